@@ -1,0 +1,1 @@
+# executor: filled in by its issue

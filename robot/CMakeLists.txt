@@ -1,0 +1,15 @@
+add_library(scara_robot STATIC
+  description_yaml.cpp
+  kinematics.cpp
+  servo_conversion.cpp
+  servo_model.cpp
+  sha256.cpp)
+add_library(scara::robot ALIAS scara_robot)
+target_include_directories(scara_robot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scara_robot
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp OpenSSL::Crypto scara_warnings)
+target_compile_features(scara_robot PUBLIC cxx_std_20)
+
+add_executable(scara-robot scara_robot_main.cpp)
+target_link_libraries(scara-robot PRIVATE scara::robot Boost::program_options scara_warnings)

@@ -1,0 +1,322 @@
+#include "robot/description_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <string_view>
+
+#include "robot/servo_conversion.hpp"
+#include "robot/sha256.hpp"
+
+namespace scara::robot {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr std::string_view kCanonicalHeader = "scara-robot-description/1\n";
+
+struct ParseFailure {
+  std::string key;
+  int line;
+  std::string message;
+};
+
+int line_of(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+std::string join(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string shortest(double value) {
+  char buffer[64];
+  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, end);
+}
+
+// Reads one description, remembering every effective leaf for the canonical form.
+class Reader {
+ public:
+  std::map<std::string, std::string> canonical;
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, std::string message) const {
+    throw ParseFailure{key, line_of(at), std::move(message)};
+  }
+
+  void require_map(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsMap()) fail(node, path, "must be a mapping of keys");
+  }
+
+  // Every required key present, nothing unknown, no key twice.
+  void check_keys(const YAML::Node& node, const std::string& path,
+                  std::initializer_list<std::string_view> required,
+                  std::initializer_list<std::string_view> optional = {}) const {
+    require_map(node, path);
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      const YAML::Node& key_node = entry.first;
+      if (!key_node.IsScalar()) fail(key_node, path, "keys must be plain names");
+      const std::string key = key_node.Scalar();
+      bool known = false;
+      for (std::string_view k : required) known = known || k == key;
+      for (std::string_view k : optional) known = known || k == key;
+      if (!known) fail(key_node, join(path, key), "unknown key");
+      if (!seen.insert(key).second) fail(key_node, join(path, key), "key given twice");
+    }
+    for (std::string_view k : required)
+      if (!seen.count(std::string(k))) fail(node, join(path, k), "missing key");
+  }
+
+  std::string plain_scalar(const YAML::Node& node, const std::string& path,
+                           std::string_view what) const {
+    if (!node.IsScalar()) fail(node, path, "must be " + std::string(what));
+    if (node.Tag() != "?") fail(node, path, "must be " + std::string(what) + ", not a quoted string");
+    return node.Scalar();
+  }
+
+  double number(const YAML::Node& node, const std::string& path) {
+    const std::string text = plain_scalar(node, path, "a number");
+    double value = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size())
+      fail(node, path, "must be a number, got '" + text + "'");
+    if (!std::isfinite(value)) fail(node, path, "must be finite, got '" + text + "'");
+    canonical[path] = shortest(value);
+    return value;
+  }
+
+  long long integer(const YAML::Node& node, const std::string& path) {
+    const std::string text = plain_scalar(node, path, "an integer");
+    long long value = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size())
+      fail(node, path, "must be an integer, got '" + text + "'");
+    canonical[path] = std::to_string(value);
+    return value;
+  }
+
+  std::string text(const YAML::Node& node, const std::string& path) {
+    if (!node.IsScalar()) fail(node, path, "must be a text value");
+    canonical[path] = node.Scalar();
+    return node.Scalar();
+  }
+
+  void record_default(const std::string& path, std::string value) { canonical[path] = std::move(value); }
+};
+
+Links read_links(Reader& r, const YAML::Node& node) {
+  r.check_keys(node, "links", {"l1_mm", "l2_mm", "l3_mm", "l4_mm"});
+  Links links;
+  const std::pair<const char*, double*> fields[] = {
+      {"l1_mm", &links.l1_mm}, {"l2_mm", &links.l2_mm}, {"l3_mm", &links.l3_mm}, {"l4_mm", &links.l4_mm}};
+  for (auto [key, out] : fields) {
+    const std::string path = join("links", key);
+    *out = r.number(node[key], path);
+    if (*out < 0) r.fail(node[key], path, "a length cannot be negative");
+  }
+  for (const char* key : {"l2_mm", "l3_mm"})
+    if (node[key].as<double>() == 0) r.fail(node[key], join("links", key), "must be greater than 0");
+  return links;
+}
+
+void read_limits(Reader& r, const YAML::Node& node, const std::string& path, JointType type,
+                 JointLimits& limits) {
+  const bool prismatic = type == JointType::prismatic;
+  const char* min_key = prismatic ? "min_mm" : "min_deg";
+  const char* max_key = prismatic ? "max_mm" : "max_deg";
+  const char* vel_key = prismatic ? "velocity_mm_s" : "velocity_deg_s";
+  const char* acc_key = prismatic ? "acceleration_mm_s2" : "acceleration_deg_s2";
+  const char* fol_key = prismatic ? "following_error_mm" : "following_error_deg";
+  r.check_keys(node, path, {min_key, max_key, vel_key, acc_key}, {fol_key});
+  const double scale = prismatic ? 1.0 : kDegToRad;
+  limits.min = scale * r.number(node[min_key], join(path, min_key));
+  limits.max = scale * r.number(node[max_key], join(path, max_key));
+  if (!(limits.min < limits.max))
+    r.fail(node[max_key], join(path, max_key), std::string("must be greater than ") + min_key);
+  limits.velocity = scale * r.number(node[vel_key], join(path, vel_key));
+  if (!(limits.velocity > 0)) r.fail(node[vel_key], join(path, vel_key), "must be greater than 0");
+  limits.acceleration = scale * r.number(node[acc_key], join(path, acc_key));
+  if (!(limits.acceleration > 0)) r.fail(node[acc_key], join(path, acc_key), "must be greater than 0");
+  const double default_following = prismatic ? 1.0 : 5.0;  // mm or deg
+  if (node[fol_key]) {
+    limits.following_error = scale * r.number(node[fol_key], join(path, fol_key));
+    if (!(limits.following_error > 0))
+      r.fail(node[fol_key], join(path, fol_key), "must be greater than 0");
+  } else {
+    limits.following_error = scale * default_following;
+    r.record_default(join(path, fol_key), shortest(default_following));
+  }
+}
+
+void read_servo(Reader& r, const YAML::Node& node, const std::string& path, ServoConfig& servo) {
+  r.check_keys(node, path, {"model", "id", "zero_tick", "sign"}, {"mode"});
+  const std::string model = r.text(node["model"], join(path, "model"));
+  servo.model = find_servo_model(model);
+  if (!servo.model) {
+    std::string known;
+    for (const ServoModel& m : servo_models()) known += (known.empty() ? "" : ", ") + std::string(m.name);
+    r.fail(node["model"], join(path, "model"), "unknown servo model '" + model + "' (known: " + known + ")");
+  }
+  const long long id = r.integer(node["id"], join(path, "id"));
+  if (id < 0 || id > 253) r.fail(node["id"], join(path, "id"), "must be a bus ID from 0 to 253");
+  servo.id = static_cast<int>(id);
+  const long long zero = r.integer(node["zero_tick"], join(path, "zero_tick"));
+  if (zero < -1000000 || zero > 1000000) r.fail(node["zero_tick"], join(path, "zero_tick"), "is out of any servo's range");
+  servo.zero_tick = static_cast<std::int32_t>(zero);
+  const long long sign = r.integer(node["sign"], join(path, "sign"));
+  if (sign != 1 && sign != -1) r.fail(node["sign"], join(path, "sign"), "must be 1 or -1");
+  servo.sign = static_cast<int>(sign);
+  servo.mode = ServoMode::joint;
+  if (node["mode"]) {
+    const std::string mode = r.text(node["mode"], join(path, "mode"));
+    if (mode == "multi-turn") servo.mode = ServoMode::multi_turn;
+    else if (mode != "joint") r.fail(node["mode"], join(path, "mode"), "must be 'joint' or 'multi-turn', got '" + mode + "'");
+    if (servo.mode == ServoMode::multi_turn && !servo.model->has_multi_turn)
+      r.fail(node["mode"], join(path, "mode"), model + " has no multi-turn mode");
+  } else {
+    r.record_default(join(path, "mode"), "joint");
+  }
+}
+
+// The servo must reach the whole joint range in ticks, and move as fast as the velocity limit.
+void check_joint_against_servo(Reader& r, const YAML::Node& node, const std::string& path,
+                               const JointDescription& joint) {
+  const TickRange range = servo_tick_range(joint.servo);
+  const bool prismatic = joint.type == JointType::prismatic;
+  const char* ends[] = {prismatic ? "min_mm" : "min_deg", prismatic ? "max_mm" : "max_deg"};
+  const double values[] = {joint.limits.min, joint.limits.max};
+  for (int i = 0; i < 2; ++i) {
+    const TickConversion c = joint_to_tick(joint, values[i]);
+    if (!range.contains(c.tick)) {
+      std::ostringstream msg;
+      msg << "the servo cannot reach this end of the range: it needs tick " << c.tick << ", but "
+          << joint.servo.model->name << (joint.servo.mode == ServoMode::multi_turn ? " (multi-turn)" : " (joint mode)")
+          << " accepts " << range.min_tick << ".." << range.max_tick;
+      r.fail(node["limits"][ends[i]], join(path, std::string("limits.") + ends[i]), msg.str());
+    }
+  }
+  const double needed = joint_speed_to_moving_speed(joint, joint.limits.velocity);
+  const double no_load = joint.servo.model->no_load_speed_rad_s() * joint.servo.model->speed_units_per_rad_s();
+  if (needed > no_load) {
+    const char* key = prismatic ? "velocity_mm_s" : "velocity_deg_s";
+    r.fail(node["limits"][key], join(path, std::string("limits.") + key),
+           "is faster than the servo's no-load speed (" + shortest(joint.servo.model->no_load_speed_rpm) + " rpm)");
+  }
+}
+
+JointDescription read_joint(Reader& r, const YAML::Node& node, const std::string& path, JointType expected) {
+  const bool prismatic = expected == JointType::prismatic;
+  if (prismatic) r.check_keys(node, path, {"type", "lead_mm_per_rev", "limits", "servo"});
+  else r.check_keys(node, path, {"type", "limits", "servo"});
+  JointDescription joint;
+  const std::string type = r.text(node["type"], join(path, "type"));
+  const char* expected_name = prismatic ? "prismatic" : "revolute";
+  if (type != expected_name)
+    r.fail(node["type"], join(path, "type"), std::string("must be '") + expected_name + "' (the arm is PRRR), got '" + type + "'");
+  joint.type = expected;
+  if (prismatic) {
+    joint.lead_mm_per_rev = r.number(node["lead_mm_per_rev"], join(path, "lead_mm_per_rev"));
+    if (!(joint.lead_mm_per_rev > 0)) r.fail(node["lead_mm_per_rev"], join(path, "lead_mm_per_rev"), "must be greater than 0");
+  }
+  read_limits(r, node["limits"], join(path, "limits"), expected, joint.limits);
+  read_servo(r, node["servo"], join(path, "servo"), joint.servo);
+  check_joint_against_servo(r, node, path, joint);
+  return joint;
+}
+
+RobotDescription read_description(Reader& r, const YAML::Node& root) {
+  if (!root.IsMap()) r.fail(root, "", "the description must be a YAML mapping");
+  r.check_keys(root, "", {"name", "links", "joints"}, {"bus", "pen"});
+  RobotDescription robot;
+  robot.name = r.text(root["name"], "name");
+  if (robot.name.empty()) r.fail(root["name"], "name", "must not be empty");
+  robot.links = read_links(r, root["links"]);
+
+  const YAML::Node joints = root["joints"];
+  r.check_keys(joints, "joints", {"d1", "theta2", "theta3", "theta4"});
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const std::string name(kJointNames[i]);
+    robot.joints[i] = read_joint(r, joints[name], join("joints", name),
+                                 i == 0 ? JointType::prismatic : JointType::revolute);
+  }
+  for (std::size_t i = 0; i < kJointCount; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (robot.joints[i].servo.id == robot.joints[j].servo.id)
+        r.fail(joints[std::string(kJointNames[i])]["servo"]["id"], "joints." + std::string(kJointNames[i]) + ".servo.id",
+               "is already used by joints." + std::string(kJointNames[j]));
+
+  if (root["bus"]) {
+    r.check_keys(root["bus"], "bus", {}, {"baud_rate"});
+    if (root["bus"]["baud_rate"]) {
+      const long long baud = r.integer(root["bus"]["baud_rate"], "bus.baud_rate");
+      if (baud < 1200 || baud > 4500000) r.fail(root["bus"]["baud_rate"], "bus.baud_rate", "must be between 1200 and 4500000 bps");
+      robot.bus.baud_rate = static_cast<int>(baud);
+    }
+  }
+  if (!r.canonical.count("bus.baud_rate")) r.record_default("bus.baud_rate", std::to_string(robot.bus.baud_rate));
+
+  if (root["pen"]) {
+    const YAML::Node pen = root["pen"];
+    r.check_keys(pen, "pen", {"draw_z_mm", "travel_z_mm"});
+    PenHeights heights;
+    heights.draw_z_mm = r.number(pen["draw_z_mm"], "pen.draw_z_mm");
+    heights.travel_z_mm = r.number(pen["travel_z_mm"], "pen.travel_z_mm");
+    const JointLimits& z = robot.joints[0].limits;
+    for (const char* key : {"draw_z_mm", "travel_z_mm"}) {
+      const double v = pen[key].as<double>();
+      if (v < z.min || v > z.max) r.fail(pen[key], join("pen", key), "must lie within the d1 limits");
+    }
+    if (heights.draw_z_mm == heights.travel_z_mm) r.fail(pen["travel_z_mm"], "pen.travel_z_mm", "must differ from draw_z_mm");
+    robot.pen = heights;
+  }
+  return robot;
+}
+
+}  // namespace
+
+std::string DescriptionError::describe() const {
+  std::ostringstream out;
+  out << source;
+  if (line > 0) out << ':' << line;
+  out << ": ";
+  if (!key.empty()) out << key << ": ";
+  out << message;
+  return out.str();
+}
+
+Expected<RobotDescription, DescriptionError> parse_robot_description(const std::string& yaml_text,
+                                                                     const std::string& source) {
+  Reader reader;
+  try {
+    const YAML::Node root = YAML::Load(yaml_text);
+    RobotDescription robot = read_description(reader, root);
+    std::string canonical(kCanonicalHeader);
+    for (const auto& [key, value] : reader.canonical) canonical += key + "=" + value + "\n";
+    robot.canonical_form = std::move(canonical);
+    robot.fingerprint = sha256_hex(robot.canonical_form);
+    return robot;
+  } catch (const ParseFailure& f) {
+    return Unexpected(DescriptionError{source, f.key, f.line, f.message});
+  } catch (const YAML::Exception& e) {
+    return Unexpected(DescriptionError{source, "", e.mark.line >= 0 ? e.mark.line + 1 : 0, "not valid YAML: " + e.msg});
+  }
+}
+
+Expected<RobotDescription, DescriptionError> load_robot_description(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Unexpected(DescriptionError{path, "", 0, "cannot open the robot description"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Unexpected(DescriptionError{path, "", 0, "cannot read the robot description"});
+  return parse_robot_description(text.str(), path);
+}
+
+}  // namespace scara::robot

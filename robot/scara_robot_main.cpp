@@ -1,0 +1,191 @@
+// scara-robot: inspect a robot description, run forward and inverse kinematics from the shell.
+#include <boost/program_options.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "robot/description_yaml.hpp"
+#include "robot/exit_codes.hpp"
+#include "robot/kinematics.hpp"
+#include "robot/servo_conversion.hpp"
+
+namespace po = boost::program_options;
+using namespace scara;
+using namespace scara::robot;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+const char* kUsage =
+    "usage:\n"
+    "  scara-robot info ROBOT.yaml\n"
+    "  scara-robot fk ROBOT.yaml D1_MM THETA2_DEG THETA3_DEG THETA4_DEG [--csv]\n"
+    "  scara-robot ik ROBOT.yaml X_MM Y_MM Z_MM PHI_DEG [--elbow pos|neg] [--csv]\n"
+    "\n"
+    "Units: lengths and d1 in mm, angles in degrees, goalN in servo ticks.\n"
+    "fk prints the tool pose (x, y, z in mm, phi in degrees about z) from joint values.\n"
+    "ik prints the joint values and servo goal ticks for a tool pose on one elbow branch\n"
+    "(pos: theta3 >= 0, the default; neg: theta3 <= 0). An unreachable pose exits "
+    "with code 5 and the reason.\n"
+    "--csv prints one header line and one line of values in full double precision.\n";
+
+struct UsageError {
+  std::string message;
+};
+
+double parse_number(const std::string& text, const char* what) {
+  double v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
+    throw UsageError{std::string(what) + " must be a finite number, got '" + text + "'"};
+  return v;
+}
+
+std::string full(double v) {
+  char buf[64];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+int print_info(const RobotDescription& robot) {
+  const Links& l = robot.links;
+  std::printf("robot        %s\n", robot.name.c_str());
+  std::printf("fingerprint  %s\n", robot.fingerprint.c_str());
+  std::printf("links        l1 %g mm, l2 %g mm, l3 %g mm, l4 %g mm\n", l.l1_mm, l.l2_mm, l.l3_mm, l.l4_mm);
+  std::printf("bus          %d bps\n", robot.bus.baud_rate);
+  if (robot.pen) std::printf("pen          draw at d1 = %g mm, travel at %g mm\n", robot.pen->draw_z_mm, robot.pen->travel_z_mm);
+  std::printf("\n%-7s %-10s %-20s %-12s %-14s %-10s %-7s %s\n", "joint", "type", "range", "velocity", "acceleration",
+              "servo", "id", "ticks");
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const JointDescription& j = robot.joints[i];
+    const bool prismatic = j.type == JointType::prismatic;
+    const double s = prismatic ? 1.0 : kRadToDeg;
+    const char* u = prismatic ? "mm" : "deg";
+    char range[64], vel[32], acc[32], ticks[48];
+    std::snprintf(range, sizeof range, "%g..%g %s", j.limits.min * s, j.limits.max * s, u);
+    std::snprintf(vel, sizeof vel, "%g %s/s", j.limits.velocity * s, u);
+    std::snprintf(acc, sizeof acc, "%g %s/s2", j.limits.acceleration * s, u);
+    std::snprintf(ticks, sizeof ticks, "%lld..%lld", static_cast<long long>(joint_to_tick(j, j.limits.min).tick),
+                  static_cast<long long>(joint_to_tick(j, j.limits.max).tick));
+    std::string servo = std::string(j.servo.model->name) + (j.servo.mode == ServoMode::multi_turn ? " mt" : "");
+    std::printf("%-7s %-10s %-20s %-12s %-14s %-10s %-7d %s\n", std::string(kJointNames[i]).c_str(),
+                prismatic ? "prismatic" : "revolute", range, vel, acc, servo.c_str(), j.servo.id, ticks);
+  }
+  const ReachAnnulus wrist = wrist_reach_annulus(l);
+  const ReachAnnulus tool = tool_reach_annulus(l);
+  std::printf("\nreach (about axis 2 at x = %g mm, before joint limits)\n", l.l1_mm);
+  std::printf("  wrist      %g..%g mm\n", wrist.inner_mm, wrist.outer_mm);
+  std::printf("  tool point %g..%g mm with a free phi\n", tool.inner_mm, tool.outer_mm);
+  return kExitOk;
+}
+
+int run_fk(const RobotDescription& robot, const std::vector<std::string>& args, bool csv) {
+  if (args.size() != 4) throw UsageError{"fk needs D1_MM THETA2_DEG THETA3_DEG THETA4_DEG"};
+  const JointVector q{parse_number(args[0], "D1_MM"), parse_number(args[1], "THETA2_DEG") * kDegToRad,
+                      parse_number(args[2], "THETA3_DEG") * kDegToRad, parse_number(args[3], "THETA4_DEG") * kDegToRad};
+  if (auto failure = check_joint_limits(robot, q))
+    std::cerr << "scara-robot: warning: " << failure->describe() << "\n";
+  const ToolPose p = forward_kinematics(robot.links, q);
+  const double phi_deg = p.phi_rad * kRadToDeg;
+  if (csv) {
+    std::cout << "x_mm,y_mm,z_mm,phi_deg\n"
+              << full(p.x_mm) << ',' << full(p.y_mm) << ',' << full(p.z_mm) << ',' << full(phi_deg) << '\n';
+  } else {
+    std::printf("x %.6f mm  y %.6f mm  z %.6f mm  phi %.6f deg\n", p.x_mm, p.y_mm, p.z_mm, phi_deg);
+  }
+  return kExitOk;
+}
+
+int run_ik(const RobotDescription& robot, const std::vector<std::string>& args, const std::string& elbow_text,
+           bool csv) {
+  if (args.size() != 4) throw UsageError{"ik needs X_MM Y_MM Z_MM PHI_DEG"};
+  Elbow elbow;
+  if (elbow_text == "pos") elbow = Elbow::positive;
+  else if (elbow_text == "neg") elbow = Elbow::negative;
+  else throw UsageError{"--elbow must be pos or neg, got '" + elbow_text + "'"};
+  const ToolPose pose{parse_number(args[0], "X_MM"), parse_number(args[1], "Y_MM"), parse_number(args[2], "Z_MM"),
+                      parse_number(args[3], "PHI_DEG") * kDegToRad};
+  auto q = inverse_kinematics(robot, pose, elbow);
+  if (!q) {
+    std::cerr << "scara-robot: unreachable: " << q.error().describe() << "\n";
+    return kExitUnreachable;
+  }
+  const std::array<double, kJointCount> values = q->as_array();
+  std::array<std::int64_t, kJointCount> goals{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const JointDescription& j = robot.joints[i];
+    goals[i] = joint_to_tick(j, values[i]).tick;
+    if (!servo_tick_range(j.servo).contains(goals[i])) {
+      std::cerr << "scara-robot: unreachable: " << kJointNames[i] << " needs tick " << goals[i]
+                << ", outside the servo's range\n";
+      return kExitUnreachable;
+    }
+  }
+  if (csv) {
+    std::cout << "d1_mm,theta2_deg,theta3_deg,theta4_deg,goal1,goal2,goal3,goal4\n"
+              << full(q->d1_mm) << ',' << full(q->theta2_rad * kRadToDeg) << ',' << full(q->theta3_rad * kRadToDeg)
+              << ',' << full(q->theta4_rad * kRadToDeg);
+    for (std::int64_t g : goals) std::cout << ',' << g;
+    std::cout << '\n';
+  } else {
+    std::printf("d1 %.6f mm  theta2 %.6f deg  theta3 %.6f deg  theta4 %.6f deg\n", q->d1_mm, q->theta2_rad * kRadToDeg,
+                q->theta3_rad * kRadToDeg, q->theta4_rad * kRadToDeg);
+    std::printf("goal ticks %lld %lld %lld %lld\n", static_cast<long long>(goals[0]), static_cast<long long>(goals[1]),
+                static_cast<long long>(goals[2]), static_cast<long long>(goals[3]));
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    po::options_description options("options");
+    options.add_options()("help,h", "show this help")("csv", "print CSV with full precision")(
+        "elbow", po::value<std::string>()->default_value("pos"), "ik elbow branch: pos (theta3 >= 0) or neg");
+    po::options_description hidden;
+    hidden.add_options()("args", po::value<std::vector<std::string>>(), "");
+    po::options_description all;
+    all.add(options).add(hidden);
+    po::positional_options_description positional;
+    positional.add("args", -1);
+    po::variables_map vm;
+    // Long options only, so that negative numbers such as -150 stay positional.
+    const int style = po::command_line_style::unix_style ^ po::command_line_style::allow_short;
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).style(style).run(), vm);
+    po::notify(vm);
+    if (vm.count("help")) {
+      std::cout << kUsage << "\n" << options;
+      return kExitOk;
+    }
+    std::vector<std::string> args = vm.count("args") ? vm["args"].as<std::vector<std::string>>() : std::vector<std::string>{};
+    if (args.size() < 2) throw UsageError{"expected a command and a robot description"};
+    const std::string command = args[0];
+    if (command != "info" && command != "fk" && command != "ik") throw UsageError{"unknown command '" + command + "'"};
+    auto robot = load_robot_description(args[1]);
+    if (!robot) {
+      std::cerr << "scara-robot: " << robot.error().describe() << "\n";
+      return kExitBadInput;
+    }
+    const std::vector<std::string> rest(args.begin() + 2, args.end());
+    if (command == "info") {
+      if (!rest.empty()) throw UsageError{"info takes only the robot description"};
+      return print_info(*robot);
+    }
+    if (command == "fk") return run_fk(*robot, rest, vm.count("csv") > 0);
+    return run_ik(*robot, rest, vm["elbow"].as<std::string>(), vm.count("csv") > 0);
+  } catch (const UsageError& e) {
+    std::cerr << "scara-robot: " << e.message << "\n" << kUsage;
+    return kExitUsage;
+  } catch (const po::error& e) {
+    std::cerr << "scara-robot: " << e.what() << "\n" << kUsage;
+    return kExitUsage;
+  }
+}

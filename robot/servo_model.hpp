@@ -1,0 +1,41 @@
+#pragma once
+// Dynamixel servo models as data: resolution, tick ranges and speed units (../shared/DYNAMIXEL.md).
+// Ticks become angles here and in servo_conversion.hpp, nowhere else.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace scara::robot {
+
+struct ServoModel {
+  std::string_view name;           //!< as written in a robot description, e.g. "MX-28"
+  std::uint16_t model_number;      //!< control-table address 0 (Protocol 1.0 firmware)
+  int ticks_per_range;             //!< ticks spanning range_deg (AX-12A: 1024 over 300 deg)
+  double range_deg;                //!< angle covered by ticks_per_range in joint mode
+  std::int32_t joint_min_tick;     //!< goal position range in joint mode
+  std::int32_t joint_max_tick;
+  bool has_multi_turn;             //!< MX only: CW = CCW = 4095 selects multi-turn
+  std::int32_t multi_turn_min_tick;
+  std::int32_t multi_turn_max_tick;
+  double moving_speed_unit_rpm;    //!< one unit of Moving Speed (address 32)
+  std::uint16_t moving_speed_max;  //!< largest Moving Speed value in joint mode
+  double no_load_speed_rpm;        //!< the servo never turns faster than this
+  std::uint8_t temperature_limit_c;   //!< factory default of address 11
+  std::uint8_t min_voltage_limit_dv;  //!< factory default of address 12, 0.1 V units
+  std::uint8_t max_voltage_limit_dv;  //!< factory default of address 13, 0.1 V units
+
+  double ticks_per_rad() const;
+  //! Moving Speed units per rad/s of motor speed.
+  double speed_units_per_rad_s() const;
+  double no_load_speed_rad_s() const;
+};
+
+//! Every servo model the project knows.
+std::span<const ServoModel> servo_models();
+//! The model with this name, or nothing.
+const ServoModel* find_servo_model(std::string_view name);
+//! The model with this model number (as read from address 0), or nothing.
+const ServoModel* find_servo_model(std::uint16_t model_number);
+
+}  // namespace scara::robot

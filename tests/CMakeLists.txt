@@ -1,0 +1,16 @@
+# Each folder of tests/ mirrors a library and owns its CMakeLists.txt (tests and benchmarks).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+if(SCARA_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+set(scara_test_dirs robot formats executor)
+if(SCARA_BUILD_COMPILER)
+  list(APPEND scara_test_dirs geometry compiler)
+endif()
+foreach(dir IN LISTS scara_test_dirs)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
