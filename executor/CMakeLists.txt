@@ -1,1 +1,1 @@
-# executor: filled in by its issue
+# scara::executor (owned by the executor issue).

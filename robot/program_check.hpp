@@ -1,0 +1,54 @@
+#pragma once
+// Validation of a sampled program against a robot, as it will be sent: goal ticks, Moving
+// Speeds, joint limits, finite-difference velocity and acceleration, pen and elbow rules.
+// The compiler runs it before writing, scara-prog check and scara-exec before streaming.
+//
+// Velocity and acceleration are the finite differences of the planned joint values q, and
+// the goal ticks must quantize q (within half a tick). Differences of the ticks themselves
+// would add one tick per period of noise (29 deg/s on an AX-12A at 10 ms), so the ticks
+// are held to the velocity limit plus one tick per period instead.
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "robot/description.hpp"
+#include "robot/program.hpp"
+
+namespace scara::robot {
+
+struct ProgramCheckOptions {
+  double limit_tolerance = 1e-3;  //!< relative slack on velocity and acceleration limits
+};
+
+struct ProgramViolation {
+  enum class Kind {
+    empty,               //!< no samples
+    bad_period,          //!< period not finite and positive
+    bad_time,            //!< t_s is not index * period
+    not_finite,          //!< a planned joint value is NaN or infinite
+    segments,            //!< segments do not cover the samples in order
+    joint_limit,         //!< planned value outside the joint's limits
+    tick_range,          //!< goal tick outside the servo's range or the joint limits' ticks
+    tick_mismatch,       //!< goal tick is not the quantized planned value
+    velocity,            //!< finite-difference velocity over the limit
+    acceleration,        //!< finite-difference acceleration over the limit
+    moving_speed,        //!< Moving Speed 0 (= full speed), above max, or too fast for the limit
+    not_at_rest,         //!< the first or last two samples differ (must start and end at rest)
+    pen_down_off_draw,   //!< pen down outside a draw segment, or up inside one
+    elbow_flip_pen_down, //!< theta3 changes sign while the pen is down
+  };
+  Kind kind = Kind::empty;
+  std::size_t sample = 0;
+  JointId joint = JointId::d1;
+  double value = 0;  //!< offending value, native unit (mm, rad, mm/s, rad/s, ...); ticks for tick kinds
+  double limit = 0;  //!< the limit it broke, same unit
+
+  //! One line naming the sample, the joint, the value and the limit in display units.
+  std::string describe() const;
+};
+
+//! The first violation in sample order, or nothing when the program is valid.
+std::optional<ProgramViolation> check_program(const RobotDescription& robot, const SampledProgram& program,
+                                              const ProgramCheckOptions& options = {});
+
+}  // namespace scara::robot
