@@ -1,6 +1,7 @@
 add_library(scara_robot STATIC
   description_yaml.cpp
   kinematics.cpp
+  program_check.cpp
   servo_conversion.cpp
   servo_model.cpp
   sha256.cpp)

@@ -28,8 +28,9 @@ struct ProgramViolation {
     not_finite,          //!< a planned joint value is NaN or infinite
     segments,            //!< segments do not cover the samples in order
     joint_limit,         //!< planned value outside the joint's limits
-    tick_range,          //!< goal tick outside the servo's range or the joint limits' ticks
-    tick_mismatch,       //!< goal tick is not the quantized planned value
+    tick_range,          //!< goal tick outside the servo's range, or its joint value outside the
+                         //!< joint limits (a planner rounds inward at a limit)
+    tick_mismatch,       //!< goal tick more than half a tick (+1e-6) from the planned value
     velocity,            //!< finite-difference velocity over the limit
     acceleration,        //!< finite-difference acceleration over the limit
     moving_speed,        //!< Moving Speed 0 (= full speed), above max, or too fast for the limit
