@@ -6,3 +6,7 @@ add_executable(robot_tests
 target_link_libraries(robot_tests PRIVATE scara::robot GTest::gtest_main scara_warnings)
 target_compile_definitions(robot_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(robot_tests)
+
+add_test(NAME scara_robot_cli
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scara_robot_cli_test.sh $<TARGET_FILE:scara-robot>
+          ${PROJECT_SOURCE_DIR}/samples/robot/scara.yaml)
