@@ -10,3 +10,9 @@ gtest_discover_tests(robot_tests)
 add_test(NAME scara_robot_cli
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scara_robot_cli_test.sh $<TARGET_FILE:scara-robot>
           ${PROJECT_SOURCE_DIR}/samples/robot/scara.yaml)
+
+if(SCARA_BUILD_BENCHMARKS)
+  add_executable(kinematics_bench kinematics_bench.cpp)
+  target_link_libraries(kinematics_bench PRIVATE scara::robot benchmark::benchmark scara_warnings)
+  target_compile_definitions(kinematics_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+endif()
