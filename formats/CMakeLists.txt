@@ -1,5 +1,11 @@
-# scara::formats: every file format (owned by the programs issue).
-add_library(scara_formats INTERFACE)
+# scara::formats: every file format (JPROG, CSV, SVG). Reads and writes, decides nothing.
+# Links scara::robot only: no OpenCV, no CGAL, so the executor and scara-prog stay small.
+add_library(scara_formats STATIC
+  jprog_reader.cpp
+  jprog_syntax.cpp
+  jprog_writer.cpp
+  number_text.cpp)
 add_library(scara::formats ALIAS scara_formats)
-target_include_directories(scara_formats INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(scara_formats INTERFACE scara::robot)
+target_include_directories(scara_formats PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scara_formats PUBLIC scara::robot PRIVATE scara_warnings)
+target_compile_features(scara_formats PUBLIC cxx_std_20)

@@ -1,0 +1,37 @@
+#pragma once
+// JPROG version 1: a sampled program as reviewable, diffable text (specified in formats/JPROG.md).
+// The writer is deterministic (C locale, fixed decimals, '\n'); the reader is strict and says
+// on which line and why it refused a file, including a checksum or sample-count mismatch.
+#include <string>
+#include <string_view>
+
+#include "formats/program.hpp"
+#include "robot/expected.hpp"
+
+namespace scara::formats {
+
+inline constexpr int kJprogVersion = 1;
+
+//! Why a program could not be written or read.
+struct JprogError {
+  std::string source;  //!< file name, or "<string>"
+  int line = 0;        //!< 1-based line of the problem; 0 when it is not tied to a line
+  std::string message;
+
+  //! "part.jprog:12: expected 14 fields, found 13"
+  std::string describe() const;
+};
+
+//! The program as JPROG text. Fails (line 0) when the program cannot be represented exactly:
+//! segments that do not cover the samples in order, non-finite values, text fields with line
+//! breaks or malformed keys.
+Expected<std::string, JprogError> write_jprog(const Program& program);
+
+//! Parses JPROG text strictly: every line, key order, field count, number syntax, the sample
+//! count and the SHA-256 of the last line. Angles come back in radians.
+Expected<Program, JprogError> read_jprog(std::string_view text, const std::string& source = "<string>");
+
+//! Reads and parses a file (read_jprog with the path as source).
+Expected<Program, JprogError> load_jprog(const std::string& path);
+
+}  // namespace scara::formats

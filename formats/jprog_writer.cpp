@@ -1,0 +1,150 @@
+#include <cmath>
+#include <numbers>
+
+#include "formats/jprog.hpp"
+#include "formats/jprog_syntax.hpp"
+#include "formats/number_text.hpp"
+#include "robot/sha256.hpp"
+
+namespace scara::formats {
+
+std::string JprogError::describe() const {
+  std::string text = source;
+  if (line > 0) text += concat(":", format_int(line));
+  return concat(text, ": ", message);
+}
+
+namespace {
+
+using Failure = Unexpected<JprogError>;
+
+Failure fail(std::string message) { return Unexpected(JprogError{"<program>", 0, std::move(message)}); }
+
+std::string degrees(double rad) { return format_fixed(rad * 180.0 / std::numbers::pi, jprog::kJointDecimals); }
+
+std::optional<std::string> header_problem(const ProgramHeader& h) {
+  for (const auto& note : h.notes)
+    if (!jprog::is_line_text(note)) return concat("note \"", note, "\" has a control character or edge space");
+  if (h.generator.empty() || !jprog::is_line_text(h.generator)) return "generator must be one line of text";
+  if (!jprog::is_hex64(h.photo_sha256)) return "photo_sha256 must be 64 lowercase hex digits";
+  if (h.robot_name.empty() || !jprog::is_line_text(h.robot_name)) return "robot_name must be one line of text";
+  if (!jprog::is_hex64(h.robot_fingerprint)) return "robot_fingerprint must be 64 lowercase hex digits";
+  if (!jprog::is_word(h.calibration_model)) return "calibration_model must be a word of [a-z0-9_.-]";
+  if (!jprog::is_hex64(h.calibration_fingerprint)) return "calibration_fingerprint must be 64 lowercase hex digits";
+  for (const auto& [key, value] : h.options) {
+    if (!jprog::is_word(key)) return concat("option key \"", key, "\" must be a word of [a-z0-9_.-]");
+    if (value.empty() || !jprog::is_line_text(value)) return concat("option ", key, " needs a one-line value");
+  }
+  const auto& s = h.summary;
+  for (double v : {s.duration_s, s.drawn_length_mm, s.penup_length_mm, s.penup_time_s,
+                   s.quantization_error_max_mm, s.quantization_error_rms_mm, s.reach_margin_mm})
+    if (!std::isfinite(v)) return "summary holds a non-finite value";
+  for (std::size_t j = 0; j < robot::kJointCount; ++j)
+    if (!std::isfinite(s.peak_velocity_fraction[j]) || !std::isfinite(s.peak_acceleration_fraction[j]))
+      return "summary holds a non-finite value";
+  if (s.lifts < 0) return "summary lifts is negative";
+  return std::nullopt;
+}
+
+std::optional<std::string> body_problem(const robot::SampledProgram& body) {
+  if (!std::isfinite(body.period_s) || body.period_s <= 0) return "period_s must be finite and positive";
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < body.segments.size(); ++i) {
+    const auto& seg = body.segments[i];
+    if (seg.first_sample != next)
+      return concat("segment ", format_int(static_cast<std::int64_t>(i)), " does not start where the previous one ends");
+    if ((seg.kind == robot::SegmentKind::draw) != (seg.ring >= 0))
+      return concat("segment ", format_int(static_cast<std::int64_t>(i)), ": a draw segment needs a ring, others none");
+    next += seg.sample_count;
+  }
+  if (next != body.samples.size()) return "segments do not cover the samples";
+  for (std::size_t i = 0; i < body.samples.size(); ++i) {
+    const auto& s = body.samples[i];
+    if (!std::isfinite(s.t_s))
+      return concat("sample ", format_int(static_cast<std::int64_t>(i)), " has a non-finite time");
+    for (double q : s.q.as_array())
+      if (!std::isfinite(q)) return concat("sample ", format_int(static_cast<std::int64_t>(i)), " has a non-finite joint");
+  }
+  return std::nullopt;
+}
+
+void append_sample(std::string& out, const robot::ProgramSample& s) {
+  out += format_fixed(s.t_s, jprog::kTimeDecimals);
+  out += s.pen_down ? " 1 " : " 0 ";
+  out += format_fixed(s.q.d1_mm, jprog::kJointDecimals);
+  for (double rad : {s.q.theta2_rad, s.q.theta3_rad, s.q.theta4_rad}) {
+    out += ' ';
+    out += degrees(rad);
+  }
+  for (auto tick : s.goal_tick) {
+    out += ' ';
+    out += format_int(tick);
+  }
+  for (auto speed : s.moving_speed) {
+    out += ' ';
+    out += format_int(speed);
+  }
+  out += '\n';
+}
+
+}  // namespace
+
+Expected<std::string, JprogError> write_jprog(const Program& program) {
+  const auto& h = program.header;
+  if (auto problem = header_problem(h)) return fail(*problem);
+  if (auto problem = body_problem(program.body)) return fail(*problem);
+
+  std::string out;
+  out.reserve(256 + program.body.samples.size() * 96);
+  const auto line = [&out](std::string_view key, std::string_view value) {
+    out += key;
+    if (!value.empty()) {
+      out += ' ';
+      out += value;
+    }
+    out += '\n';
+  };
+  line(jprog::kMagic, format_int(kJprogVersion));
+  for (const auto& note : h.notes) line("note", note);
+  line("generator", h.generator);
+  line("photo_sha256", h.photo_sha256);
+  line("robot_name", h.robot_name);
+  line("robot_fingerprint", h.robot_fingerprint);
+  line("calibration_model", h.calibration_model);
+  line("calibration_fingerprint", h.calibration_fingerprint);
+  for (const auto& [key, value] : h.options) line("option", concat(key, " ", value));
+  line("period_s", format_fixed(program.body.period_s, jprog::kTimeDecimals));
+  line("columns", jprog::kColumns);
+  line("units", jprog::kUnits);
+
+  const auto& s = h.summary;
+  const auto f = [](double v) { return format_fixed(v, jprog::kSummaryDecimals); };
+  const auto four = [&f](const std::array<double, robot::kJointCount>& a) {
+    return concat(f(a[0]), " ", f(a[1]), " ", f(a[2]), " ", f(a[3]));
+  };
+  line("summary", concat("duration_s ", f(s.duration_s)));
+  line("summary", concat("drawn_length_mm ", f(s.drawn_length_mm)));
+  line("summary", concat("penup_length_mm ", f(s.penup_length_mm)));
+  line("summary", concat("penup_time_s ", f(s.penup_time_s)));
+  line("summary", concat("lifts ", format_int(s.lifts)));
+  line("summary", concat("peak_velocity_fraction ", four(s.peak_velocity_fraction)));
+  line("summary", concat("peak_acceleration_fraction ", four(s.peak_acceleration_fraction)));
+  line("summary", concat("quantization_error_max_mm ", f(s.quantization_error_max_mm)));
+  line("summary", concat("quantization_error_rms_mm ", f(s.quantization_error_rms_mm)));
+  line("summary", concat("reach_margin_mm ", f(s.reach_margin_mm)));
+  line("body", "");
+
+  const auto& body = program.body;
+  for (const auto& seg : body.segments) {
+    std::string marker(robot::segment_kind_name(seg.kind));
+    if (seg.kind == robot::SegmentKind::draw) marker += concat(" ", format_int(seg.ring));
+    line("segment", marker);
+    for (std::size_t i = seg.first_sample; i < seg.first_sample + seg.sample_count; ++i)
+      append_sample(out, body.samples[i]);
+  }
+  const std::string digest = sha256_hex(out);
+  line("end", concat(format_int(static_cast<std::int64_t>(body.samples.size())), " ", digest));
+  return out;
+}
+
+}  // namespace scara::formats

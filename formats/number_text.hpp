@@ -1,0 +1,32 @@
+#pragma once
+// Numbers as text independent of the global locale: std::to_chars / std::from_chars only.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace scara::formats {
+
+//! The parts joined, in order. (Avoids `"literal" + std::string(...)`, which GCC 12 warns about.)
+template <class... Parts>
+std::string concat(const Parts&... parts) {
+  std::string out;
+  (out.append(std::string_view(parts)), ...);
+  return out;
+}
+
+//! value with exactly `decimals` places ("-0.000" is written "0.000"). Precondition: finite.
+std::string format_fixed(double value, int decimals);
+
+//! A decimal integer.
+std::string format_int(std::int64_t value);
+
+//! Parses `-?[0-9]{1,8}\.[0-9]{decimals}` exactly as format_fixed writes it (no '+', no exponent,
+//! no leading zeros, no "-0.000"), or nothing. At most 8 whole digits keep 15 significant digits,
+//! so format_fixed(parse_fixed(s)) == s.
+std::optional<double> parse_fixed(std::string_view text, int decimals);
+
+//! Parses `-?[0-9]+` within [min, max] (no '+', no leading zeros except "0"), or nothing.
+std::optional<std::int64_t> parse_int(std::string_view text, std::int64_t min, std::int64_t max);
+
+}  // namespace scara::formats
