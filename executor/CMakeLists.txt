@@ -1,1 +1,15 @@
-# scara::executor (owned by the executor issue).
+# scara::executor: serial port, Protocol 1.0 codec, simulator, pre-flight, approach, streamer.
+# Links robot and formats only (no OpenCV, no CGAL, no scara::geometry).
+add_library(scara_executor STATIC
+  bus.cpp
+  control_table.cpp
+  protocol.cpp
+  pty_sim.cpp
+  serial_port.cpp
+  servo_sim.cpp)
+add_library(scara::executor ALIAS scara_executor)
+target_include_directories(scara_executor PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scara_executor PUBLIC scara::robot scara::formats PRIVATE scara_warnings)
+target_compile_features(scara_executor PUBLIC cxx_std_20)
+find_package(Threads REQUIRED)
+target_link_libraries(scara_executor PUBLIC Threads::Threads util)

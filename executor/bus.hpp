@@ -1,0 +1,66 @@
+#pragma once
+// Protocol 1.0 transactions on a serial port: one instruction out, its status back within a
+// timeout derived from the baud rate, the packet sizes and the servo's return delay.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "executor/protocol.hpp"
+#include "executor/serial_port.hpp"
+#include "robot/expected.hpp"
+
+namespace scara::executor {
+
+//! Why a transaction has no status packet.
+struct BusFailure {
+  enum class Kind {
+    timeout,  //!< nothing valid arrived in time (silent servo, or every reply lost)
+    corrupt,  //!< bytes arrived but no checksum-valid status from this ID
+    io,       //!< the port failed
+  };
+  Kind kind = Kind::timeout;
+  std::uint8_t id = 0;
+  std::string describe() const;
+};
+
+//! A status packet's contents.
+struct StatusReply {
+  std::uint8_t error = 0;            //!< StatusErrorBit mask
+  std::vector<std::uint8_t> data;    //!< parameters (READ: the bytes read)
+};
+
+//! Bytes on the wire, for the bus budget.
+struct BusTraffic {
+  std::size_t bytes_out = 0;
+  std::size_t bytes_in = 0;
+};
+
+class Bus {
+ public:
+  Bus(SerialPort& port, const ReplyTiming& timing) : port_(port), timing_(timing) {}
+
+  Expected<StatusReply, BusFailure> ping(std::uint8_t id);
+  Expected<StatusReply, BusFailure> read(std::uint8_t id, std::uint8_t address, std::uint8_t length);
+  //! A WRITE; when expect_reply is false (status return level < 2) only the send is checked.
+  Expected<StatusReply, BusFailure> write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data,
+                                          bool expect_reply = true);
+  //! SYNC_WRITE to the broadcast ID: no reply. False on an I/O error.
+  bool sync_write(std::uint8_t address, std::uint8_t data_length, std::span<const SyncWriteEntry> entries);
+
+  const BusTraffic& traffic() const { return traffic_; }
+  const ReplyTiming& timing() const { return timing_; }
+  void set_return_delay_us(int us) { timing_.return_delay_us = us; }
+
+ private:
+  Expected<StatusReply, BusFailure> transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
+                                             std::size_t reply_parameters);
+
+  SerialPort& port_;
+  ReplyTiming timing_;
+  PacketParser parser_;
+  BusTraffic traffic_;
+};
+
+}  // namespace scara::executor

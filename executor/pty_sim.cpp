@@ -1,0 +1,169 @@
+#include "executor/pty_sim.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <termios.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "executor/control_table.hpp"
+
+namespace scara::executor {
+namespace {
+
+std::int64_t monotonic_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+void sleep_until_ns(std::int64_t t_ns) {
+  const timespec ts{static_cast<time_t>(t_ns / 1000000000), static_cast<long>(t_ns % 1000000000)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+}  // namespace
+
+std::vector<LoggedGoal> goals_written(const std::vector<LoggedInstruction>& log) {
+  std::vector<LoggedGoal> goals;
+  for (const LoggedInstruction& e : log) {
+    const std::vector<std::uint8_t>& p = e.packet.parameters;
+    const auto code = static_cast<Instruction>(e.packet.code);
+    auto add = [&](std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data) {
+      if (address > reg::kGoalPosition || address + data.size() < reg::kGoalPosition + 2u) return;
+      const std::size_t at = reg::kGoalPosition - address;
+      goals.push_back({e.t_s, id, static_cast<std::int16_t>(make_word(data[at], data[at + 1]))});
+    };
+    if (code == Instruction::write && p.size() >= 2) {
+      add(e.packet.id, p[0], std::span(p).subspan(1));
+    } else if (code == Instruction::sync_write && e.packet.id == kBroadcastId && p.size() >= 2) {
+      const std::size_t length = p[1];
+      for (std::size_t at = 2; at + 1 + length <= p.size(); at += 1 + length)
+        add(p[at], p[0], std::span(p).subspan(at + 1, length));
+    }
+  }
+  return goals;
+}
+
+bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint8_t address) {
+  for (const LoggedInstruction& e : log) {
+    const std::vector<std::uint8_t>& p = e.packet.parameters;
+    const auto code = static_cast<Instruction>(e.packet.code);
+    if ((code == Instruction::write || code == Instruction::reg_write) && p.size() >= 2 && p[0] <= address &&
+        address < p[0] + p.size() - 1)
+      return true;
+    if (code == Instruction::sync_write && p.size() >= 2 && p[0] <= address && address < p[0] + p[1]) return true;
+  }
+  return false;
+}
+
+std::string format_instruction(const LoggedInstruction& entry) {
+  char head[64];
+  std::snprintf(head, sizeof head, "%.6f id=%u ", entry.t_s, entry.packet.id);
+  std::string line = head + instruction_name(entry.packet.code);
+  for (std::uint8_t b : entry.packet.parameters) {
+    char hex[4];
+    std::snprintf(hex, sizeof hex, " %02X", b);
+    line += hex;
+  }
+  return line;
+}
+
+PtySimulator::PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions& options)
+    : options_(options), chain_(std::move(servos), options.seed) {}
+
+Expected<std::unique_ptr<PtySimulator>, std::string> PtySimulator::start(std::vector<SimServoSpec> servos,
+                                                                         const PtySimOptions& options) {
+  std::unique_ptr<PtySimulator> sim(new PtySimulator(std::move(servos), options));
+  termios raw{};
+  cfmakeraw(&raw);
+  char name[128] = {};
+  if (openpty(&sim->master_fd_, &sim->slave_fd_, name, &raw, nullptr) != 0)
+    return Unexpected(std::string("openpty failed: ") + std::strerror(errno));
+  fcntl(sim->master_fd_, F_SETFD, FD_CLOEXEC);
+  fcntl(sim->slave_fd_, F_SETFD, FD_CLOEXEC);
+  sim->device_path_ = name;
+  if (!options.log_path.empty()) {
+    sim->log_file_ = std::fopen(options.log_path.c_str(), "w");
+    if (!sim->log_file_) return Unexpected("cannot write " + options.log_path + ": " + std::strerror(errno));
+  }
+  sim->start_ns_ = monotonic_ns();
+  sim->thread_ = std::thread([s = sim.get()] { s->serve(); });
+  return sim;
+}
+
+PtySimulator::~PtySimulator() {
+  stop();
+  if (master_fd_ >= 0) ::close(master_fd_);
+  if (slave_fd_ >= 0) ::close(slave_fd_);
+  if (log_file_) std::fclose(log_file_);
+}
+
+void PtySimulator::stop() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+double PtySimulator::now_s() const { return static_cast<double>(monotonic_ns() - start_ns_) * 1e-9; }
+
+std::vector<LoggedInstruction> PtySimulator::instructions() const {
+  std::lock_guard lock(log_mutex_);
+  return log_;
+}
+
+void PtySimulator::serve() {
+  PacketParser parser;
+  std::int64_t bus_free_ns = 0;
+  std::array<std::uint8_t, 512> buffer{};
+  const auto wire_ns = [&](std::size_t bytes) -> std::int64_t {
+    return options_.model_wire_time ? std::llround(wire_time_us(bytes, options_.baud_rate) * 1000.0) : 0;
+  };
+  while (!stop_) {
+    pollfd p{master_fd_, POLLIN, 0};
+    if (::poll(&p, 1, 20) <= 0 || !(p.revents & POLLIN)) continue;
+    const ssize_t n = ::read(master_fd_, buffer.data(), buffer.size());
+    if (n <= 0) continue;
+    parser.feed(std::span(buffer.data(), static_cast<std::size_t>(n)));
+    while (auto packet = parser.next()) {
+      const std::int64_t received_ns = monotonic_ns();
+      LoggedInstruction entry{static_cast<double>(received_ns - start_ns_) * 1e-9, *packet};
+      if (log_file_) {
+        std::fprintf(log_file_, "%s\n", format_instruction(entry).c_str());
+        std::fflush(log_file_);
+      }
+      {
+        std::lock_guard lock(log_mutex_);
+        log_.push_back(entry);
+      }
+      std::int64_t t_ns = std::max(received_ns, bus_free_ns) + wire_ns(packet->wire_size());
+      std::vector<SimReply> replies;
+      std::vector<int> delays_us;
+      {
+        std::lock_guard lock(chain_mutex_);
+        replies = chain_.execute(*packet, static_cast<double>(t_ns - start_ns_) * 1e-9);
+        for (const SimReply& r : replies) delays_us.push_back(options_.model_wire_time ? chain_.servo(r.id)->return_delay_us() : 0);
+      }
+      for (std::size_t i = 0; i < replies.size(); ++i) {
+        t_ns += static_cast<std::int64_t>(delays_us[i]) * 1000 + wire_ns(replies[i].bytes.size());
+        sleep_until_ns(t_ns);
+        std::size_t done = 0;
+        while (done < replies[i].bytes.size()) {
+          const ssize_t w = ::write(master_fd_, replies[i].bytes.data() + done, replies[i].bytes.size() - done);
+          if (w <= 0) break;
+          done += static_cast<std::size_t>(w);
+        }
+      }
+      bus_free_ns = t_ns;
+    }
+  }
+}
+
+}  // namespace scara::executor

@@ -1,0 +1,88 @@
+#pragma once
+// The servo chain served on a pseudo-terminal (openpty), as scara-sim and `scara-exec --sim`
+// run it. A pty moves bytes instantly, so the server models the bus itself: an instruction
+// occupies the wire for 10 bits per byte at the configured baud, the servo waits its Return
+// Delay Time, and its reply is written when its last byte would have arrived.
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "executor/protocol.hpp"
+#include "executor/servo_sim.hpp"
+#include "robot/expected.hpp"
+
+namespace scara::executor {
+
+//! One instruction as the simulated bus received it.
+struct LoggedInstruction {
+  double t_s = 0;  //!< since the simulator started, CLOCK_MONOTONIC
+  Packet packet;
+};
+
+//! One goal position a servo was told, decoded from WRITE or SYNC_WRITE.
+struct LoggedGoal {
+  double t_s = 0;
+  std::uint8_t id = 0;
+  std::int32_t goal_tick = 0;  //!< signed for multi-turn servos
+};
+//! Every goal written, in arrival order.
+std::vector<LoggedGoal> goals_written(const std::vector<LoggedInstruction>& log);
+//! Whether any instruction wrote address (a WRITE or SYNC_WRITE covering it).
+bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint8_t address);
+//! "0.012345 id=254 SYNC_WRITE 1E 04 01 ..."
+std::string format_instruction(const LoggedInstruction& entry);
+
+struct PtySimOptions {
+  int baud_rate = 1000000;
+  bool model_wire_time = true;   //!< delay replies by wire time and return delay
+  std::uint64_t seed = 1;        //!< for dropped and corrupted replies
+  std::string log_path;          //!< text log of every instruction, empty for none
+};
+
+class PtySimulator {
+ public:
+  //! Opens a pty and starts serving on a thread.
+  static Expected<std::unique_ptr<PtySimulator>, std::string> start(std::vector<SimServoSpec> servos,
+                                                                    const PtySimOptions& options);
+  ~PtySimulator();
+  PtySimulator(const PtySimulator&) = delete;
+  PtySimulator& operator=(const PtySimulator&) = delete;
+
+  //! The device to open, e.g. /dev/pts/7.
+  const std::string& device_path() const { return device_path_; }
+  void stop();
+  //! A copy of the instruction log so far.
+  std::vector<LoggedInstruction> instructions() const;
+  //! Runs f on the chain under the server's lock (to inspect servo state).
+  template <class F>
+  auto with_chain(F&& f) {
+    std::lock_guard lock(chain_mutex_);
+    return f(chain_);
+  }
+  //! Seconds since start on the simulator's clock.
+  double now_s() const;
+
+ private:
+  PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions& options);
+  void serve();
+
+  PtySimOptions options_;
+  ServoChain chain_;
+  int master_fd_ = -1;
+  int slave_fd_ = -1;
+  std::string device_path_;
+  std::FILE* log_file_ = nullptr;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  mutable std::mutex log_mutex_;
+  std::mutex chain_mutex_;
+  std::vector<LoggedInstruction> log_;
+  std::int64_t start_ns_ = 0;
+};
+
+}  // namespace scara::executor

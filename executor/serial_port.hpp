@@ -1,0 +1,65 @@
+#pragma once
+// A Linux serial port for the Dynamixel bus: raw 8N1, any baud rate through termios2/BOTHER,
+// exclusive open (TIOCEXCL), reads bounded by CLOCK_MONOTONIC deadlines.
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "robot/expected.hpp"
+
+namespace scara::executor {
+
+using MonotonicClock = std::chrono::steady_clock;  // CLOCK_MONOTONIC on Linux
+
+struct SerialError {
+  std::string device;
+  std::string message;  //!< what failed and errno's text
+  std::string describe() const { return device + ": " + message; }
+};
+
+class SerialPort {
+ public:
+  //! Opens the device raw 8N1 at baud_rate bps (custom rates allowed) and claims it exclusively.
+  static Expected<SerialPort, SerialError> open(const std::string& device, int baud_rate);
+
+  SerialPort(SerialPort&& other) noexcept;
+  SerialPort& operator=(SerialPort&& other) noexcept;
+  SerialPort(const SerialPort&) = delete;
+  SerialPort& operator=(const SerialPort&) = delete;
+  ~SerialPort();
+
+  //! Writes every byte (blocking); false on an I/O error.
+  bool write_all(std::span<const std::uint8_t> bytes);
+  //! Reads what is available, waiting until the deadline for at least one byte; 0 on timeout.
+  std::size_t read_some(std::span<std::uint8_t> buffer, MonotonicClock::time_point deadline);
+  //! Drops received bytes not yet read.
+  void discard_input();
+
+  const std::string& device() const { return device_; }
+  int fd() const { return fd_; }
+
+ private:
+  SerialPort(int fd, std::string device) : fd_(fd), device_(std::move(device)) {}
+  int fd_ = -1;
+  std::string device_;
+};
+
+//! Puts an open terminal into raw 8N1 at baud_rate with termios2 (BOTHER for any rate).
+//! Returns errno's text on failure.
+std::optional<std::string> configure_raw_8n1(int fd, int baud_rate);
+
+//! The FTDI latency timer of a tty, in ms, if the device has one.
+struct LatencyTimer {
+  std::string sysfs_path;  //!< /sys/bus/usb-serial/devices/<tty>/latency_timer
+  int milliseconds = 0;
+};
+//! Reads the latency timer of a device such as /dev/ttyUSB0 (sysfs_root for tests).
+std::optional<LatencyTimer> read_latency_timer(const std::string& device,
+                                               const std::string& sysfs_root = "/sys/bus/usb-serial/devices");
+//! A one-line warning with the fix when the timer is above 1 ms, or nothing.
+std::optional<std::string> latency_timer_warning(const LatencyTimer& timer);
+
+}  // namespace scara::executor
