@@ -1,4 +1,12 @@
-# scara::geometry: polygon types and CGAL wrappers (owned by the vision/geometry issue).
-add_library(scara_geometry INTERFACE)
+# scara::geometry: polygon types in mm, measures, and the CGAL wrappers.
+# CGAL is confined to simplify.cpp and offset.cpp (CI builds on 2 cores; keep it that way).
+find_package(CGAL REQUIRED)
+
+add_library(scara_geometry STATIC
+  ring_ops.cpp
+  simplify.cpp
+  offset.cpp)
 add_library(scara::geometry ALIAS scara_geometry)
-target_include_directories(scara_geometry INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(scara_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scara_geometry PRIVATE CGAL::CGAL scara_warnings)
+target_compile_features(scara_geometry PUBLIC cxx_std_20)

@@ -1,0 +1,133 @@
+#pragma once
+// Stage 1 of scara-cc: a photo of dark parts on a light ground -> outlines in robot mm.
+//
+//   photo (BGR or grey) -> object mask (threshold, clean-up) -> objects with holes (contour
+//   hierarchy) -> edges refined to sub-pixel (grey-level iso-line) or Harris corners ->
+//   undistort (CameraModel) -> plane mapping (Calibration) -> orient -> simplify (CGAL).
+#include <opencv2/core/mat.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "compiler/calibration/calibration.hpp"
+#include "compiler/calibration/pixel_point.hpp"
+#include "geometry/polygon.hpp"
+#include "robot/expected.hpp"
+
+namespace scara::compiler {
+
+//! How object pixels are told from the background.
+enum class ThresholdMode {
+  kHls,       //!< fixed HLS ranges on 0-255 scales (the paper's method; the default)
+  kGrey,      //!< fixed grey level: object where grey <= grey_level (or >= for light parts)
+  kOtsu,      //!< Otsu's global threshold on the grey image
+  kAuto,      //!< background flattening (large-scale closing divides out the lighting), then Otsu
+  kAdaptive,  //!< cv::adaptiveThreshold (local Gaussian mean minus adaptive_c)
+};
+
+//! An inclusive range on a 0-255 scale.
+struct Range255 {
+  int min = 0;
+  int max = 255;
+};
+
+//! What to do with an object that touches the image border.
+enum class BorderPolicy {
+  kSkip,  //!< leave it out and report it (default)
+  kFail,  //!< fail the stage
+  kKeep,  //!< keep it (its outline follows the image border)
+};
+
+//! How the outline polygon is made.
+enum class OutlineMode {
+  kSubpixel,  //!< every boundary pixel moved to the grey-level iso-line (default)
+  kHarris,    //!< Harris corners refined with cornerSubPix, ordered along the outline (paper)
+};
+
+//! Every option of the vision stage (printed into the program header by vision_options_text).
+struct VisionOptions {
+  ThresholdMode threshold = ThresholdMode::kHls;  //!< mask method (--threshold)
+  //! HLS ranges on LabVIEW's 0-255 scales, inclusive (the paper's: hue 0-184, sat 0-255,
+  //! lum 0-29); hue is mapped to OpenCV's 8-bit 0-180 scale internally.
+  Range255 hue{0, 184};
+  Range255 saturation{0, 255};  //!< see hue
+  Range255 luminance{0, 29};    //!< see hue
+  int grey_level = 100;         //!< kGrey threshold, grey level 0-255
+  bool dark_objects = true;     //!< objects darker than the ground (false: lighter), kGrey/kOtsu/kAuto/kAdaptive
+  int adaptive_block_px = 51;   //!< kAdaptive neighbourhood side, px (odd, >= 3)
+  int adaptive_c = 10;          //!< kAdaptive offset below the local mean, grey levels
+  int flatten_kernel_px = 0;    //!< kAuto background-closing kernel side, px (0: 1/8 of the shorter image side)
+  bool equalize = false;        //!< histogram equalization of the grey/lightness channel first
+  int open_px = 1;              //!< morphological opening radius, px (0: none)
+  int close_px = 1;             //!< morphological closing radius, px (0: none)
+  bool fill_holes = false;      //!< fill every hole of every object (holes lost)
+  double min_area_mm2 = 20;     //!< objects smaller than this are removed (and counted), mm²
+  double min_hole_area_mm2 = 2; //!< holes smaller than this are filled (and counted), mm²
+  BorderPolicy border = BorderPolicy::kSkip;  //!< objects touching the image border
+  OutlineMode outline = OutlineMode::kSubpixel;  //!< sub-pixel iso-line or Harris corners
+  double harris_quality = 0.05;  //!< Harris: corner response relative to the strongest (0-1)
+  double harris_min_distance_px = 8;  //!< Harris: smallest distance between corners, px
+  double harris_max_offset_px = 3;    //!< Harris: corners farther than this from the outline are ignored, px
+  double simplify_tolerance_mm = 0.05;  //!< CGAL topology-preserving simplification, mm (0: none)
+};
+
+//! Parses the text of `scara-cc --threshold` into options (leaving the others unchanged):
+//!   paper | hls:H0-H1,S0-S1,L0-L1 (0-255 scales) | grey:T | otsu | auto | adaptive[:BLOCK,C]
+//! each optionally followed by ",light" for parts lighter than the ground.
+Expected<VisionOptions, std::string> parse_threshold(std::string_view text, VisionOptions options);
+
+//! Sets one option by its key in vision_options_text() (e.g. "min_area_mm2", "20"); the
+//! CLI forwards `--vision KEY=VALUE` here. Errors name the key and the allowed values.
+Expected<VisionOptions, std::string> set_vision_option(std::string_view key, std::string_view value,
+                                                       VisionOptions options);
+
+//! Canonical key/value pairs of all options, in a fixed order (for the program header).
+std::vector<std::pair<std::string, std::string>> vision_options_text(const VisionOptions& options);
+
+//! Why the vision stage produced nothing.
+struct VisionFailure {
+  enum class Kind {
+    kBadImage,        //!< empty image or unsupported type
+    kBadOptions,      //!< an option is out of range
+    kEmptyMask,       //!< the threshold selected no pixel
+    kFullMask,        //!< the threshold selected (nearly) the whole image
+    kNoObject,        //!< nothing left above the minimum area / away from the border
+    kBorderObject,    //!< an object touches the border and the policy is kFail
+    kOutlineFailed,   //!< an outline could not be made (e.g. too few Harris corners)
+    kBadMapping,      //!< a pixel maps behind the homography's horizon
+  };
+  Kind kind = Kind::kNoObject;
+  std::string message;  //!< says what and where, e.g. "object 2 touches the image border"
+  int object = -1;      //!< the object concerned (in found order), or -1
+};
+
+//! Counts and notes of what the stage did (for the report and the program header).
+struct VisionReport {
+  int objects_found = 0;        //!< connected objects in the cleaned mask
+  int skipped_at_border = 0;    //!< objects left out because they touch the border
+  int removed_small = 0;        //!< objects under min_area_mm2
+  int holes_found = 0;          //!< holes kept in the outlines
+  int holes_filled_small = 0;   //!< holes under min_hole_area_mm2 (filled)
+  int threshold_level = -1;     //!< grey level Otsu/auto picked, or -1
+  double mask_fraction = 0;     //!< share of the image the mask covers (0-1)
+  std::vector<std::string> notes;  //!< one line per notable event, e.g. border objects
+};
+
+//! The stage's result: outlines in mm and the same outlines in (distorted) image pixels.
+struct ContourResult {
+  std::vector<geometry::ShapeMm> shapes_mm;  //!< robot mm, outer CCW, holes CW, simplified
+  std::vector<ShapePx> shapes_px;            //!< image px, for previews (before simplification)
+  VisionReport report;
+};
+
+//! Runs the whole stage on an 8-bit BGR or grey photo. Objects come in a fixed order:
+//! by the top-left corner of their bounding box in the image (y, then x).
+Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo_bgr_or_grey,
+                                                        const Calibration& calibration,
+                                                        const std::optional<CameraModel>& camera,
+                                                        const VisionOptions& options);
+
+}  // namespace scara::compiler
