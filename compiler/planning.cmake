@@ -1,0 +1,11 @@
+# compiler/toolpath and compiler/planning (issue 4). No OpenCV here: the sources are an object
+# library (so planning tests build without the vision stage) whose objects go into scara_compiler.
+add_library(scara_planning_objects OBJECT
+  ${CMAKE_CURRENT_LIST_DIR}/toolpath/fixed_text.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/toolpath/toolpath_csv.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/plan_options.cpp)
+target_include_directories(scara_planning_objects PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scara_planning_objects
+  PUBLIC scara::formats scara::robot scara::geometry
+  PRIVATE scara_warnings)
+target_sources(scara_compiler PRIVATE $<TARGET_OBJECTS:scara_planning_objects>)

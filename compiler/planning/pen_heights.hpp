@@ -1,0 +1,16 @@
+#pragma once
+// The d1 values for drawing and travelling: options first, then the robot's pen block, then defaults.
+#include "compiler/planning/plan.hpp"
+
+namespace scara::compiler {
+
+struct PenHeightsMm {
+  double draw_z_mm = 0;
+  double travel_z_mm = 0;
+};
+
+//! Defaults: robot.pen if present, else draw = d1 min + 25 % of the d1 range and
+//! travel = draw + min(3 mm, 25 % of the range). Not checked against the limits here.
+PenHeightsMm resolve_pen_heights(const PlanOptions& options, const robot::RobotDescription& robot);
+
+}  // namespace scara::compiler

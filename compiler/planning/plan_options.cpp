@@ -1,0 +1,153 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "compiler/planning/pen_heights.hpp"
+#include "compiler/planning/plan.hpp"
+#include "compiler/toolpath/fixed_text.hpp"
+
+namespace scara::compiler {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+std::vector<std::string_view> split_commas(std::string_view text) {
+  std::vector<std::string_view> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    parts.push_back(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return parts;
+}
+
+OptionError error(std::string_view key, std::string message) { return {std::string(key), std::move(message)}; }
+
+std::string quoted(std::string_view v) {
+  std::string text(1, '\'');
+  text.append(v);
+  text.push_back('\'');
+  return text;
+}
+
+// A number in (lo, hi] or [lo, hi] as asked.
+std::optional<OptionError> number_in(std::string_view key, std::string_view value, double lo, bool lo_open, double hi,
+                                     double& out) {
+  const auto v = parse_number(value);
+  if (!v) return error(key, quoted(value) + " is not a number");
+  if ((lo_open ? !(*v > lo) : !(*v >= lo)) || !(*v <= hi))
+    return error(key, quoted(value) + " is outside " + (lo_open ? "(" : "[") + fixed_text(lo, 3) + ", " +
+                          fixed_text(hi, 3) + "]");
+  out = *v;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<std::string> plan_option_keys() {
+  return {"feed", "tol", "period-ms", "phi", "phi-tol", "elbow", "place", "scale", "tool-radius",
+          "draw-z", "travel-z", "corners", "order"};
+}
+
+std::optional<OptionError> set_plan_option(PlanOptions& options, std::string_view key, std::string_view value) {
+  PlanOptions o = options;
+  double v = 0;
+  if (key == "feed") {
+    if (auto e = number_in(key, value, 0, true, 1000, v)) return e;
+    o.feed_mm_s = v;
+  } else if (key == "tol") {
+    if (auto e = number_in(key, value, 0, true, 10, v)) return e;
+    o.tol_mm = v;
+  } else if (key == "period-ms") {
+    if (auto e = number_in(key, value, 1, false, 1000, v)) return e;
+    o.period_s = v / 1000.0;
+  } else if (key == "phi") {
+    if (value == "auto") {
+      o.phi_mode = PhiMode::automatic;
+    } else {
+      if (auto e = number_in(key, value, -360, false, 360, v)) return error(key, quoted(value) + " is not 'auto' or a number of degrees in [-360, 360]");
+      o.phi_mode = PhiMode::constant;
+      o.phi_rad = v * kDegToRad;
+    }
+  } else if (key == "phi-tol") {
+    if (auto e = number_in(key, value, 0, false, 10, v)) return e;
+    o.phi_tolerance_rad = v * kDegToRad;
+  } else if (key == "elbow") {
+    if (value == "pos") o.elbow = ElbowChoice::positive;
+    else if (value == "neg") o.elbow = ElbowChoice::negative;
+    else if (value == "auto") o.elbow = ElbowChoice::automatic;
+    else return error(key, quoted(value) + " is not pos, neg or auto");
+  } else if (key == "place") {
+    const auto parts = split_commas(value);
+    if (parts.size() < 2 || parts.size() > 3) return error(key, quoted(value) + " is not DX_MM,DY_MM[,ROT_DEG]");
+    double dx = 0, dy = 0, rot = 0;
+    if (auto e = number_in(key, parts[0], -10000, false, 10000, dx)) return e;
+    if (auto e = number_in(key, parts[1], -10000, false, 10000, dy)) return e;
+    if (parts.size() == 3)
+      if (auto e = number_in(key, parts[2], -360, false, 360, rot)) return e;
+    o.place_dx_mm = dx;
+    o.place_dy_mm = dy;
+    o.place_rot_rad = rot * kDegToRad;
+  } else if (key == "scale") {
+    if (auto e = number_in(key, value, 0, true, 1000, v)) return e;
+    o.scale = v;
+  } else if (key == "tool-radius") {
+    if (auto e = number_in(key, value, 0, false, 100, v)) return e;
+    o.tool_radius_mm = v;
+  } else if (key == "draw-z") {
+    if (auto e = number_in(key, value, -10000, false, 10000, v)) return e;
+    o.draw_z_mm = v;
+  } else if (key == "travel-z") {
+    if (auto e = number_in(key, value, -10000, false, 10000, v)) return e;
+    o.travel_z_mm = v;
+  } else if (key == "corners") {
+    if (value == "stop") o.corners = CornerMode::stop;
+    else if (value == "blend") o.corners = CornerMode::blend;
+    else return error(key, quoted(value) + " is not stop or blend");
+  } else if (key == "order") {
+    if (value == "on") o.optimize_order = true;
+    else if (value == "off") o.optimize_order = false;
+    else return error(key, quoted(value) + " is not on or off");
+  } else {
+    return error(key, "unknown planning option");
+  }
+  options = o;
+  return std::nullopt;
+}
+
+PenHeightsMm resolve_pen_heights(const PlanOptions& options, const robot::RobotDescription& robot) {
+  const robot::JointLimits& d1 = robot.joint(robot::JointId::d1).limits;
+  const double range = d1.max - d1.min;
+  PenHeightsMm pen;
+  pen.draw_z_mm = robot.pen ? robot.pen->draw_z_mm : d1.min + 0.25 * range;
+  pen.travel_z_mm = robot.pen ? robot.pen->travel_z_mm : pen.draw_z_mm + std::min(3.0, 0.25 * range);
+  if (options.draw_z_mm) pen.draw_z_mm = *options.draw_z_mm;
+  if (options.travel_z_mm) pen.travel_z_mm = *options.travel_z_mm;
+  return pen;
+}
+
+std::vector<std::pair<std::string, std::string>> canonical_plan_options(const PlanOptions& o,
+                                                                       const robot::RobotDescription& robot) {
+  const double to_deg = 180.0 / std::numbers::pi;
+  const PenHeightsMm pen = resolve_pen_heights(o, robot);
+  return {
+      {"feed", fixed_text(o.feed_mm_s, 3)},
+      {"tol", fixed_text(o.tol_mm, 4)},
+      {"period-ms", fixed_text(o.period_s * 1000.0, 3)},
+      {"phi", o.phi_mode == PhiMode::automatic ? "auto" : fixed_text(o.phi_rad * to_deg, 4)},
+      {"phi-tol", fixed_text(o.phi_tolerance_rad * to_deg, 4)},
+      {"elbow", o.elbow == ElbowChoice::positive ? "pos" : o.elbow == ElbowChoice::negative ? "neg" : "auto"},
+      {"place", fixed_text(o.place_dx_mm, 4) + "," + fixed_text(o.place_dy_mm, 4) + "," +
+                    fixed_text(o.place_rot_rad * to_deg, 4)},
+      {"scale", fixed_text(o.scale, 6)},
+      {"tool-radius", fixed_text(o.tool_radius_mm, 4)},
+      {"draw-z", fixed_text(pen.draw_z_mm, 4)},
+      {"travel-z", fixed_text(pen.travel_z_mm, 4)},
+      {"corners", o.corners == CornerMode::stop ? "stop" : "blend"},
+      {"order", o.optimize_order ? "on" : "off"},
+  };
+}
+
+}  // namespace scara::compiler
