@@ -1,10 +1,13 @@
 # scara::formats: every file format (JPROG, CSV, SVG). Reads and writes, decides nothing.
 # Links scara::robot only: no OpenCV, no CGAL, so the executor and scara-prog stay small.
 add_library(scara_formats STATIC
+  atomic_file.cpp
   jprog_reader.cpp
   jprog_syntax.cpp
   jprog_writer.cpp
-  number_text.cpp)
+  number_text.cpp
+  program_csv.cpp
+  svg.cpp)
 add_library(scara::formats ALIAS scara_formats)
 target_include_directories(scara_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scara_formats PUBLIC scara::robot PRIVATE scara_warnings)

@@ -4,8 +4,10 @@ target_include_directories(scara_formats_test_programs PUBLIC ${CMAKE_CURRENT_SO
 target_compile_definitions(scara_formats_test_programs PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 
 add_executable(formats_tests
+  csv_and_file_test.cpp
   jprog_test.cpp
-  number_text_test.cpp)
+  number_text_test.cpp
+  svg_test.cpp)
 target_link_libraries(formats_tests PRIVATE scara::formats scara_formats_test_programs GTest::gtest_main scara_warnings)
 gtest_discover_tests(formats_tests)
 

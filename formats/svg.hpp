@@ -1,0 +1,54 @@
+#pragma once
+// A small deterministic SVG writer: shapes in user units (1 unit = 1 px of the canvas), numbers
+// with 3 decimals in the C locale, text XML-escaped, elements in the order they were added.
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace scara::formats {
+
+struct SvgPoint {
+  double x = 0;
+  double y = 0;
+};
+
+struct SvgStyle {
+  std::string stroke = "none";  //!< colour, e.g. "#d62728", or "none"
+  std::string fill = "none";
+  double stroke_width = 1;      //!< user units
+  std::string dash;             //!< stroke-dasharray, e.g. "4 2"; empty for solid
+  double opacity = 1;           //!< 0..1
+};
+
+class SvgBuilder {
+ public:
+  //! A canvas of width x height user units with a white background unless `background` is "none".
+  SvgBuilder(double width, double height, std::string_view background = "#ffffff");
+
+  void line(SvgPoint a, SvgPoint b, const SvgStyle& style);
+  void polyline(std::span<const SvgPoint> points, const SvgStyle& style, bool closed = false);
+  void circle(SvgPoint centre, double radius, const SvgStyle& style);
+  void rect(SvgPoint corner, double width, double height, const SvgStyle& style);
+  //! Text with its baseline starting at `at`; anchor is start, middle or end.
+  void text(SvgPoint at, std::string_view content, double size, std::string_view colour = "#000000",
+            std::string_view anchor = "start");
+  //! An embedded raster image (data URI), e.g. mime "image/jpeg" with the file's bytes.
+  void image(SvgPoint corner, double width, double height, std::string_view mime, std::string_view bytes);
+  //! A <title> comment-like label for the document (shown by viewers).
+  void title(std::string_view content);
+
+  //! The finished document.
+  std::string str() const;
+
+ private:
+  double width_;
+  double height_;
+  std::string body_;
+};
+
+//! Text with &, <, >, " escaped for XML.
+std::string xml_escape(std::string_view text);
+//! RFC 4648 base64 with padding.
+std::string base64(std::string_view bytes);
+
+}  // namespace scara::formats
