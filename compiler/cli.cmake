@@ -1,0 +1,17 @@
+# compiler/cli (issue 5): scara-prog and scara-cc. The mains are thin; the logic is in small files
+# in compiler/cli/. The review tool's objects need only formats and robot (no OpenCV, no CGAL),
+# so scara-prog links them directly and stays small; they also go into scara_compiler.
+add_library(scara_prog_objects OBJECT
+  ${CMAKE_CURRENT_LIST_DIR}/cli/program_diff.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/program_info.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/program_plot.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_prog.cpp)
+target_include_directories(scara_prog_objects PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scara_prog_objects
+  PUBLIC scara::formats scara::robot Boost::program_options
+  PRIVATE scara_warnings)
+target_sources(scara_compiler PRIVATE $<TARGET_OBJECTS:scara_prog_objects>)
+
+add_executable(scara-prog ${CMAKE_CURRENT_LIST_DIR}/cli/scara_prog_main.cpp)
+target_link_libraries(scara-prog PRIVATE scara_prog_objects scara_warnings)
+target_link_libraries(scara_compiler PUBLIC Boost::program_options)
