@@ -101,7 +101,7 @@ struct VisionFailure {
   };
   Kind kind = Kind::kNoObject;
   std::string message;  //!< says what and where, e.g. "object 2 touches the image border"
-  int object = -1;      //!< the object concerned (in found order), or -1
+  int object = -1;      //!< the object concerned, numbered from 1 in found order, or -1
 };
 
 //! Counts and notes of what the stage did (for the report and the program header).

@@ -1,0 +1,110 @@
+// Applying a calibration: undistortion, the plane mapping, canonical text and fingerprints.
+#include <opencv2/calib3d.hpp>
+
+#include <charconv>
+#include <cmath>
+
+#include "compiler/calibration/calibration.hpp"
+#include "robot/sha256.hpp"
+
+namespace scara::compiler {
+namespace {
+
+std::string shortest(double v) {
+  if (v == 0) v = 0;  // no "-0"
+  char buffer[64];
+  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, end);
+}
+
+}  // namespace
+
+geometry::PointMm px_to_mm(const Calibration& c, PointPx p) {
+  const auto& h = c.px_to_mm;
+  const double x = h[0] * p.x_px + h[1] * p.y_px + h[2];
+  const double y = h[3] * p.x_px + h[4] * p.y_px + h[5];
+  const double w = h[6] * p.x_px + h[7] * p.y_px + h[8];
+  return {x / w, y / w};
+}
+
+geometry::RingMm px_to_mm(const Calibration& c, const RingPx& ring) {
+  geometry::RingMm out;
+  out.points.reserve(ring.points.size());
+  for (const PointPx& p : ring.points) out.points.push_back(px_to_mm(c, p));
+  return out;
+}
+
+bool maps_forward(const Calibration& c, PointPx p) {
+  const auto& h = c.px_to_mm;
+  return h[6] * p.x_px + h[7] * p.y_px + h[8] > 0;
+}
+
+std::optional<PointPx> mm_to_px(const Calibration& c, geometry::PointMm p) {
+  const auto& h = c.px_to_mm;
+  // Inverse by the adjugate.
+  const double a = h[0], b = h[1], cc = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7], i = h[8];
+  const double det = a * (e * i - f * hh) - b * (d * i - f * g) + cc * (d * hh - e * g);
+  if (!(std::abs(det) > 1e-300)) return std::nullopt;
+  const double inv[9] = {e * i - f * hh, cc * hh - b * i, b * f - cc * e,
+                         f * g - d * i,  a * i - cc * g,  cc * d - a * f,
+                         d * hh - e * g, b * g - a * hh,  a * e - b * d};
+  const double x = inv[0] * p.x_mm + inv[1] * p.y_mm + inv[2];
+  const double y = inv[3] * p.x_mm + inv[4] * p.y_mm + inv[5];
+  const double w = inv[6] * p.x_mm + inv[7] * p.y_mm + inv[8];
+  if (w == 0) return std::nullopt;
+  return PointPx{x / w, y / w};
+}
+
+std::string canonical_text(const Calibration& c) {
+  std::string out = "scara-calibration/1\nmodel=";
+  out += to_string(c.model);
+  out += "\npx_to_mm=";
+  for (std::size_t i = 0; i < 9; ++i) {
+    if (i) out += ",";
+    out += shortest(c.px_to_mm[i]);
+  }
+  if (c.paper) {
+    out += "\nm=" + shortest(c.paper->m) + "\nn=" + shortest(c.paper->n) + "\nk=" + shortest(c.paper->k) +
+           "\nl=" + shortest(c.paper->l);
+  }
+  out += "\npoints=" + std::to_string(c.point_count);
+  out += "\nrms_mm=" + shortest(c.rms_mm) + "\nmax_mm=" + shortest(c.max_mm);
+  if (c.loo_rms_mm) out += "\nloo_rms_mm=" + shortest(*c.loo_rms_mm);
+  if (c.loo_max_mm) out += "\nloo_max_mm=" + shortest(*c.loo_max_mm);
+  out += "\n";
+  return out;
+}
+
+std::string fingerprint(const Calibration& c) { return sha256_hex(canonical_text(c)); }
+
+std::string canonical_text(const CameraModel& m) {
+  std::string out = "scara-camera/1\n";
+  out += "image_px=" + std::to_string(m.image_width_px) + "x" + std::to_string(m.image_height_px);
+  out += "\nfx_px=" + shortest(m.fx_px) + "\nfy_px=" + shortest(m.fy_px) + "\ncx_px=" + shortest(m.cx_px) +
+         "\ncy_px=" + shortest(m.cy_px) + "\ndistortion=";
+  for (std::size_t i = 0; i < m.distortion.size(); ++i) {
+    if (i) out += ",";
+    out += shortest(m.distortion[i]);
+  }
+  out += "\nrms_px=" + shortest(m.rms_px) + "\nimages=" + std::to_string(m.image_count) + "\n";
+  return out;
+}
+
+std::string fingerprint(const CameraModel& m) { return sha256_hex(canonical_text(m)); }
+
+std::vector<PointPx> undistort(const CameraModel& m, const std::vector<PointPx>& points) {
+  if (points.empty()) return {};
+  std::vector<cv::Point2d> in;
+  in.reserve(points.size());
+  for (const PointPx& p : points) in.emplace_back(p.x_px, p.y_px);
+  const cv::Matx33d k(m.fx_px, 0, m.cx_px, 0, m.fy_px, m.cy_px, 0, 0, 1);
+  const cv::Mat d(1, 5, CV_64F, const_cast<double*>(m.distortion.data()));
+  std::vector<cv::Point2d> out;
+  cv::undistortPoints(in, out, k, d, cv::noArray(), k);
+  std::vector<PointPx> result;
+  result.reserve(out.size());
+  for (const auto& p : out) result.push_back({p.x, p.y});
+  return result;
+}
+
+}  // namespace scara::compiler

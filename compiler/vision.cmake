@@ -1,0 +1,17 @@
+# Vision and calibration stage of scara::compiler, and the scara-calib CLI.
+target_sources(scara_compiler PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/calibration_fit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/calibration_files.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/calibration_mapping.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/chessboard.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/point_pairs_csv.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/mask.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/subpixel_edges.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/harris_outline.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/pipeline.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/vision_options.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/rings_csv.cpp)
+target_link_libraries(scara_compiler PRIVATE yaml-cpp)
+
+add_executable(scara-calib ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_main.cpp)
+target_link_libraries(scara-calib PRIVATE scara::compiler Boost::program_options scara_warnings)

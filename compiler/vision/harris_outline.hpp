@@ -1,0 +1,24 @@
+#pragma once
+// The paper's feature method: polygon vertices from Harris corners (internal).
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include <optional>
+#include <vector>
+
+#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/vision/pipeline.hpp"
+
+namespace scara::compiler::vision {
+
+//! Harris corners (cv::goodFeaturesToTrack with the Harris measure, quality relative to the
+//! strongest corner near any of the rings), refined with cv::cornerSubPix, for a set of rings.
+std::vector<cv::Point2f> harris_corners(const cv::Mat& grey, const std::vector<std::vector<cv::Point>>& rings,
+                                        const VisionOptions& options);
+
+//! The polygon whose vertices are the corners lying within harris_max_offset_px of the
+//! ring, ordered along it; nothing when fewer than 3 corners lie on the ring.
+std::optional<RingPx> harris_polygon(const std::vector<cv::Point>& ring, const std::vector<cv::Point2f>& corners,
+                                     const VisionOptions& options);
+
+}  // namespace scara::compiler::vision

@@ -1,0 +1,109 @@
+// Object masks: the paper's HLS ranges, a fixed grey level, Otsu, background-flattened
+// Otsu for uneven lighting, adaptive thresholding; then morphological open/close.
+#include "compiler/vision/mask.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace scara::compiler::vision {
+namespace {
+
+cv::Mat bgr_of(const cv::Mat& photo) {
+  cv::Mat bgr;
+  if (photo.channels() == 1) cv::cvtColor(photo, bgr, cv::COLOR_GRAY2BGR);
+  else if (photo.channels() == 4) cv::cvtColor(photo, bgr, cv::COLOR_BGRA2BGR);
+  else bgr = photo;
+  return bgr;
+}
+
+// LabVIEW's 8-bit hue (0-255 for the full circle) on OpenCV's 8-bit scale (0-180).
+int hue_to_opencv(int hue_255, bool upper) {
+  const double h = hue_255 * 180.0 / 255.0;
+  return std::clamp(static_cast<int>(upper ? std::ceil(h) : std::floor(h)), 0, 180);
+}
+
+cv::Mat hls_mask(const cv::Mat& photo, const VisionOptions& o) {
+  cv::Mat hls;
+  cv::cvtColor(bgr_of(photo), hls, cv::COLOR_BGR2HLS);
+  if (o.equalize) {
+    std::vector<cv::Mat> channels;
+    cv::split(hls, channels);
+    cv::equalizeHist(channels[1], channels[1]);
+    cv::merge(channels, hls);
+  }
+  cv::Mat mask;
+  cv::inRange(hls, cv::Scalar(hue_to_opencv(o.hue.min, false), o.luminance.min, o.saturation.min),
+              cv::Scalar(hue_to_opencv(o.hue.max, true), o.luminance.max, o.saturation.max), mask);
+  return mask;
+}
+
+// Divides out the lighting: the background estimate is a large closing (dark parts) or
+// opening (light parts) of the grey image, computed at quarter resolution and smoothed.
+cv::Mat flattened(const cv::Mat& grey, const VisionOptions& o) {
+  const int shorter = std::min(grey.cols, grey.rows);
+  const int kernel_px = o.flatten_kernel_px > 0 ? o.flatten_kernel_px : std::max(15, shorter / 3);
+  const double scale = 0.25;
+  cv::Mat small;
+  cv::resize(grey, small, cv::Size(), scale, scale, cv::INTER_AREA);
+  const int k = std::max(3, static_cast<int>(kernel_px * scale) | 1);
+  cv::Mat background;
+  cv::morphologyEx(small, background, o.dark_objects ? cv::MORPH_CLOSE : cv::MORPH_OPEN,
+                   cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
+  cv::GaussianBlur(background, background, cv::Size(), k / 4.0 + 1);
+  cv::resize(background, background, grey.size(), 0, 0, cv::INTER_LINEAR);
+  cv::Mat g, b, flat;
+  grey.convertTo(g, CV_32F);
+  background.convertTo(b, CV_32F);
+  cv::max(b, 1.0, b);
+  cv::divide(g, b, flat, 200.0);
+  flat.convertTo(flat, CV_8U);
+  return flat;
+}
+
+}  // namespace
+
+cv::Mat to_grey(const cv::Mat& photo) {
+  cv::Mat grey;
+  if (photo.channels() == 3) cv::cvtColor(photo, grey, cv::COLOR_BGR2GRAY);
+  else if (photo.channels() == 4) cv::cvtColor(photo, grey, cv::COLOR_BGRA2GRAY);
+  else grey = photo.clone();
+  return grey;
+}
+
+ObjectMask object_mask(const cv::Mat& photo, const cv::Mat& grey_in, const VisionOptions& o) {
+  ObjectMask result;
+  cv::Mat grey = grey_in;
+  if (o.equalize && o.threshold != ThresholdMode::kHls) cv::equalizeHist(grey_in, grey);
+  const int invert = o.dark_objects ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY;
+  switch (o.threshold) {
+    case ThresholdMode::kHls:
+      result.mask = hls_mask(photo, o);
+      break;
+    case ThresholdMode::kGrey:
+      // dark: grey <= level; light: grey >= level.
+      cv::threshold(grey, result.mask, o.dark_objects ? o.grey_level : o.grey_level - 1, 255, invert);
+      break;
+    case ThresholdMode::kOtsu:
+      result.threshold_level = static_cast<int>(cv::threshold(grey, result.mask, 0, 255, invert | cv::THRESH_OTSU));
+      break;
+    case ThresholdMode::kAuto:
+      result.threshold_level =
+          static_cast<int>(cv::threshold(flattened(grey, o), result.mask, 0, 255, invert | cv::THRESH_OTSU));
+      break;
+    case ThresholdMode::kAdaptive:
+      cv::adaptiveThreshold(grey, result.mask, 255, cv::ADAPTIVE_THRESH_GAUSSIAN_C, invert, o.adaptive_block_px,
+                            o.adaptive_c);
+      break;
+  }
+  if (o.open_px > 0)
+    cv::morphologyEx(result.mask, result.mask, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.open_px + 1, 2 * o.open_px + 1)));
+  if (o.close_px > 0)
+    cv::morphologyEx(result.mask, result.mask, cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.close_px + 1, 2 * o.close_px + 1)));
+  return result;
+}
+
+}  // namespace scara::compiler::vision

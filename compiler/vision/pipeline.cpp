@@ -1,0 +1,250 @@
+// The vision stage: photo -> outlines in robot mm (see pipeline.hpp for the stages).
+#include "compiler/vision/pipeline.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "compiler/vision/harris_outline.hpp"
+#include "compiler/vision/mask.hpp"
+#include "compiler/vision/subpixel_edges.hpp"
+#include "geometry/ring_ops.hpp"
+#include "geometry/simplify.hpp"
+
+namespace scara::compiler {
+namespace {
+
+using Failure = VisionFailure;
+using Kind = VisionFailure::Kind;
+
+Unexpected<Failure> failure(Kind kind, std::string message, int object = -1) {
+  return Unexpected(Failure{kind, std::move(message), object});
+}
+
+std::string fixed(double v, int decimals) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(decimals);
+  out << v;
+  return out.str();
+}
+
+std::optional<std::string> check_options(const VisionOptions& o) {
+  auto range_ok = [](Range255 r) { return 0 <= r.min && r.min <= r.max && r.max <= 255; };
+  if (!range_ok(o.hue) || !range_ok(o.saturation) || !range_ok(o.luminance))
+    return "HLS ranges must satisfy 0 <= min <= max <= 255";
+  if (o.grey_level < 0 || o.grey_level > 255) return "grey_level must be 0-255";
+  if (o.adaptive_block_px < 3 || o.adaptive_block_px % 2 == 0) return "adaptive_block_px must be odd and >= 3";
+  if (o.flatten_kernel_px < 0) return "flatten_kernel_px must be >= 0";
+  if (o.open_px < 0 || o.close_px < 0 || o.open_px > 50 || o.close_px > 50) return "open_px and close_px must be 0-50";
+  if (!(o.min_area_mm2 >= 0) || !(o.min_hole_area_mm2 >= 0)) return "minimum areas must be >= 0 mm²";
+  if (!(o.simplify_tolerance_mm >= 0) || o.simplify_tolerance_mm > 5) return "simplify_tolerance_mm must be 0-5 mm";
+  if (!(o.harris_quality > 0 && o.harris_quality < 1)) return "harris_quality must be in (0, 1)";
+  if (!(o.harris_min_distance_px >= 1)) return "harris_min_distance_px must be >= 1";
+  if (!(o.harris_max_offset_px >= 0.5)) return "harris_max_offset_px must be >= 0.5";
+  return std::nullopt;
+}
+
+std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
+  std::vector<PointPx> out;
+  out.reserve(contour.size());
+  for (const cv::Point& p : contour) out.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+  return out;
+}
+
+// Pixels (distorted) -> undistorted -> mm; nothing if a point lies behind the horizon.
+std::optional<geometry::RingMm> ring_to_mm(const std::vector<PointPx>& ring_px, const Calibration& calibration,
+                                           const std::optional<CameraModel>& camera) {
+  const std::vector<PointPx> ideal = camera ? undistort(*camera, ring_px) : ring_px;
+  geometry::RingMm ring;
+  ring.points.reserve(ideal.size());
+  for (const PointPx& p : ideal) {
+    if (!maps_forward(calibration, p)) return std::nullopt;
+    ring.points.push_back(px_to_mm(calibration, p));
+  }
+  return ring;
+}
+
+struct Candidate {
+  int outer = -1;          // contour index
+  std::vector<int> holes;  // contour indices
+  cv::Rect box;
+};
+
+const char* mode_name(ThresholdMode mode) {
+  switch (mode) {
+    case ThresholdMode::kHls: return "hls";
+    case ThresholdMode::kGrey: return "grey";
+    case ThresholdMode::kOtsu: return "otsu";
+    case ThresholdMode::kAuto: return "auto";
+    case ThresholdMode::kAdaptive: return "adaptive";
+  }
+  return "?";
+}
+
+}  // namespace
+
+Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, const Calibration& calibration,
+                                                        const std::optional<CameraModel>& camera,
+                                                        const VisionOptions& options) {
+  if (photo.empty()) return failure(Kind::kBadImage, "the photo is empty");
+  if (photo.depth() != CV_8U || (photo.channels() != 1 && photo.channels() != 3 && photo.channels() != 4))
+    return failure(Kind::kBadImage, "the photo must be 8-bit grey, BGR or BGRA");
+  if (photo.cols < 16 || photo.rows < 16) return failure(Kind::kBadImage, "the photo is smaller than 16x16 px");
+  if (auto problem = check_options(options)) return failure(Kind::kBadOptions, *problem);
+  if (camera && (camera->image_width_px != photo.cols || camera->image_height_px != photo.rows))
+    return failure(Kind::kBadImage, "the photo is " + std::to_string(photo.cols) + "x" + std::to_string(photo.rows) +
+                                        " px but the camera model was calibrated at " +
+                                        std::to_string(camera->image_width_px) + "x" +
+                                        std::to_string(camera->image_height_px));
+
+  ContourResult result;
+  VisionReport& report = result.report;
+  const cv::Mat grey = vision::to_grey(photo);
+  vision::ObjectMask object_mask = vision::object_mask(photo, grey, options);
+  cv::Mat& mask = object_mask.mask;
+  report.threshold_level = object_mask.threshold_level;
+  const double selected = cv::countNonZero(mask);
+  report.mask_fraction = selected / static_cast<double>(mask.total());
+  if (selected == 0)
+    return failure(Kind::kEmptyMask, std::string("the threshold (") + mode_name(options.threshold) +
+                                         ") selected no pixel: no dark object, or wrong ranges (try --threshold auto)");
+  if (report.mask_fraction > 0.9)
+    return failure(Kind::kFullMask, "the threshold (" + std::string(mode_name(options.threshold)) + ") selected " +
+                                        fixed(100 * report.mask_fraction, 1) +
+                                        "% of the image: the photo is all dark or the ranges are wrong");
+
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+  std::vector<Candidate> candidates;
+  for (int i = 0; i < static_cast<int>(contours.size()); ++i) {
+    if (hierarchy[static_cast<std::size_t>(i)][3] != -1) continue;
+    Candidate c;
+    c.outer = i;
+    c.box = cv::boundingRect(contours[static_cast<std::size_t>(i)]);
+    for (int h = hierarchy[static_cast<std::size_t>(i)][2]; h != -1; h = hierarchy[static_cast<std::size_t>(h)][0])
+      c.holes.push_back(h);
+    candidates.push_back(std::move(c));
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.box.y != b.box.y ? a.box.y < b.box.y : a.box.x < b.box.x;
+  });
+  report.objects_found = static_cast<int>(candidates.size());
+
+  // Which objects and holes stay.
+  std::vector<std::pair<int, std::vector<int>>> kept;  // (outer, holes) contour indices
+  std::vector<int> kept_number;
+  for (std::size_t n = 0; n < candidates.size(); ++n) {
+    const Candidate& c = candidates[n];
+    const int number = static_cast<int>(n) + 1;
+    const bool at_border = c.box.x <= 0 || c.box.y <= 0 || c.box.x + c.box.width >= photo.cols ||
+                           c.box.y + c.box.height >= photo.rows;
+    const auto outer_mm = ring_to_mm(to_px(contours[static_cast<std::size_t>(c.outer)]), calibration, camera);
+    if (!outer_mm)
+      return failure(Kind::kBadMapping, "object " + std::to_string(number) +
+                                            " lies partly behind the horizon of the calibration's homography",
+                     number);
+    double area = std::abs(geometry::signed_area_mm2(*outer_mm));
+    std::vector<int> holes;
+    for (int h : c.holes) {
+      const auto hole_mm = ring_to_mm(to_px(contours[static_cast<std::size_t>(h)]), calibration, camera);
+      if (!hole_mm) continue;
+      const double hole_area = std::abs(geometry::signed_area_mm2(*hole_mm));
+      if (options.fill_holes) continue;
+      if (hole_area < options.min_hole_area_mm2) {
+        ++report.holes_filled_small;
+        continue;
+      }
+      area -= hole_area;
+      holes.push_back(h);
+    }
+    if (area < options.min_area_mm2) {
+      ++report.removed_small;
+      continue;
+    }
+    if (at_border) {
+      const std::string where = "object " + std::to_string(number) + " (" + fixed(area, 1) +
+                                " mm², bounding box at x " + std::to_string(c.box.x) + ".." +
+                                std::to_string(c.box.x + c.box.width - 1) + " px, y " + std::to_string(c.box.y) +
+                                ".." + std::to_string(c.box.y + c.box.height - 1) + " px) touches the image border";
+      if (options.border == BorderPolicy::kFail) return failure(Kind::kBorderObject, where, number);
+      if (options.border == BorderPolicy::kSkip) {
+        ++report.skipped_at_border;
+        report.notes.push_back(where + ": skipped");
+        continue;
+      }
+      report.notes.push_back(where + ": kept");
+    }
+    kept.emplace_back(c.outer, std::move(holes));
+    kept_number.push_back(number);
+  }
+  if (kept.empty()) {
+    std::string message = "no object above the minimum area " + fixed(options.min_area_mm2, 1) + " mm²";
+    if (options.border == BorderPolicy::kSkip && report.skipped_at_border > 0)
+      message += " away from the image border";
+    message += " (found " + std::to_string(report.objects_found) + ": " + std::to_string(report.removed_small) +
+               " too small, " + std::to_string(report.skipped_at_border) + " at the border)";
+    return failure(Kind::kNoObject, message);
+  }
+
+  // Outlines in px: sub-pixel iso-line, or Harris polygons.
+  const vision::EdgeField field = vision::edge_field(grey, mask);
+  std::vector<cv::Point2f> corners;
+  if (options.outline == OutlineMode::kHarris) {
+    std::vector<std::vector<cv::Point>> rings;
+    for (const auto& [outer, holes] : kept) {
+      rings.push_back(contours[static_cast<std::size_t>(outer)]);
+      for (int h : holes) rings.push_back(contours[static_cast<std::size_t>(h)]);
+    }
+    corners = vision::harris_corners(grey, rings, options);
+  }
+  vision::RefineStats stats;
+  int harris_fallbacks = 0;
+  auto outline_of = [&](int contour_index) {
+    const auto& contour = contours[static_cast<std::size_t>(contour_index)];
+    if (options.outline == OutlineMode::kHarris) {
+      if (auto polygon = vision::harris_polygon(contour, corners, options)) return *polygon;
+      ++harris_fallbacks;
+    }
+    return vision::refine_ring(field, contour, stats);
+  };
+  std::vector<geometry::ShapeMm> shapes_mm;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const auto& [outer, holes] = kept[k];
+    ShapePx shape_px;
+    shape_px.outer = outline_of(outer);
+    for (int h : holes) shape_px.holes.push_back(outline_of(h));
+    geometry::ShapeMm shape_mm;
+    auto outer_mm = ring_to_mm(shape_px.outer.points, calibration, camera);
+    if (!outer_mm)
+      return failure(Kind::kBadMapping, "object " + std::to_string(kept_number[k]) + " maps behind the horizon",
+                     kept_number[k]);
+    shape_mm.outer = std::move(*outer_mm);
+    for (const RingPx& hole : shape_px.holes) {
+      auto hole_mm = ring_to_mm(hole.points, calibration, camera);
+      if (!hole_mm)
+        return failure(Kind::kBadMapping, "a hole of object " + std::to_string(kept_number[k]) +
+                                              " maps behind the horizon",
+                       kept_number[k]);
+      shape_mm.holes.push_back(std::move(*hole_mm));
+    }
+    report.holes_found += static_cast<int>(shape_mm.holes.size());
+    shapes_mm.push_back(geometry::oriented(std::move(shape_mm)));
+    result.shapes_px.push_back(std::move(shape_px));
+  }
+  if (stats.low_contrast > 0)
+    report.notes.push_back(std::to_string(stats.low_contrast) +
+                           " boundary points had under 8 grey levels of contrast and were moved 0.5 px out");
+  if (stats.loops_removed > 0)
+    report.notes.push_back(std::to_string(stats.loops_removed) + " small loops were cut from refined outlines");
+  if (harris_fallbacks > 0)
+    report.notes.push_back(std::to_string(harris_fallbacks) +
+                           " rings had fewer than 3 Harris corners and use the sub-pixel outline instead");
+  result.shapes_mm = geometry::simplify(shapes_mm, options.simplify_tolerance_mm);
+  return result;
+}
+
+}  // namespace scara::compiler

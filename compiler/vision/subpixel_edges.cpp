@@ -1,0 +1,149 @@
+// Sub-pixel edge location by the half-contrast iso-line.
+//
+// Contract: for a straight edge blurred by a symmetric point-spread function, the grey
+// level at the true edge is the mean of the two plateau levels, whatever the blur; so the
+// midpoint crossing along the edge normal is an unbiased edge estimate (the pixel-centre
+// trace of findContours lies about 0.5 px inside). Levels are taken locally (2-3 px either
+// side), which also cancels slowly varying lighting. Stages: outward normal from the
+// gradient of the Gaussian-blurred mask; grey profile sampled bilinearly every 0.1 px over
+// ±3 px; crossing nearest to the expected 0.5 px by linear interpolation; loops cut.
+// Corners are rounded by the blur itself (by ~0.77 σ on a 90° corner); see harris_outline.
+#include "compiler/vision/subpixel_edges.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace scara::compiler::vision {
+namespace {
+
+float bilinear(const cv::Mat& m, double x, double y) {
+  x = std::clamp(x, 0.0, static_cast<double>(m.cols - 1));
+  y = std::clamp(y, 0.0, static_cast<double>(m.rows - 1));
+  const int x0 = std::min(static_cast<int>(x), m.cols - 2 < 0 ? 0 : m.cols - 2);
+  const int y0 = std::min(static_cast<int>(y), m.rows - 2 < 0 ? 0 : m.rows - 2);
+  const int x1 = std::min(x0 + 1, m.cols - 1);
+  const int y1 = std::min(y0 + 1, m.rows - 1);
+  const double fx = x - x0, fy = y - y0;
+  const float* r0 = m.ptr<float>(y0);
+  const float* r1 = m.ptr<float>(y1);
+  return static_cast<float>((1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x1]));
+}
+
+double cross(PointPx o, PointPx a, PointPx b) {
+  return (a.x_px - o.x_px) * (b.y_px - o.y_px) - (a.y_px - o.y_px) * (b.x_px - o.x_px);
+}
+
+bool proper_or_touching(PointPx a, PointPx b, PointPx c, PointPx d) {
+  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0) &&
+         std::max(a.x_px, b.x_px) >= std::min(c.x_px, d.x_px) && std::max(c.x_px, d.x_px) >= std::min(a.x_px, b.x_px) &&
+         std::max(a.y_px, b.y_px) >= std::min(c.y_px, d.y_px) && std::max(c.y_px, d.y_px) >= std::min(a.y_px, b.y_px);
+}
+
+}  // namespace
+
+EdgeField edge_field(const cv::Mat& grey, const cv::Mat& mask) {
+  EdgeField f;
+  grey.convertTo(f.grey_f, CV_32F);
+  cv::Mat soft;
+  mask.convertTo(soft, CV_32F, 1.0 / 255.0);
+  cv::GaussianBlur(soft, soft, cv::Size(0, 0), 2.0);
+  cv::Sobel(soft, f.outward_x, CV_32F, 1, 0, 3, -1.0);
+  cv::Sobel(soft, f.outward_y, CV_32F, 0, 1, 3, -1.0);
+  return f;
+}
+
+RingPx remove_loops(RingPx ring, int& loops_removed) {
+  auto& p = ring.points;
+  bool changed = true;
+  while (changed && p.size() > 3) {
+    changed = false;
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n && !changed; ++i) {
+      // Loops from refinement are short: look a limited distance ahead.
+      for (std::size_t step = 2; step < std::min<std::size_t>(n - 1, 40) && !changed; ++step) {
+        const std::size_t j = (i + step) % n;
+        if ((j + 1) % n == i) continue;
+        if (!proper_or_touching(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) continue;
+        // Edges i and j cross: drop the vertices i+1 .. j (the loop between them).
+        std::vector<PointPx> kept;
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::size_t offset = (k + n - i) % n;  // position after i
+          if (offset >= 1 && offset <= step) continue;
+          kept.push_back(p[k]);
+        }
+        if (kept.size() < 3) return ring;
+        p = std::move(kept);
+        ++loops_removed;
+        changed = true;
+      }
+    }
+  }
+  return ring;
+}
+
+RingPx refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, RefineStats& stats) {
+  constexpr double kReach = 3.0;
+  constexpr double kStep = 0.1;
+  constexpr int kSamples = static_cast<int>(2 * kReach / kStep) + 1;
+  RingPx ring;
+  ring.points.reserve(contour.size());
+  float profile[kSamples];
+  for (const cv::Point& c : contour) {
+    double nx = f.outward_x.at<float>(c.y, c.x);
+    double ny = f.outward_y.at<float>(c.y, c.x);
+    const double norm = std::hypot(nx, ny);
+    if (norm < 1e-6) {
+      ring.points.push_back({static_cast<double>(c.x), static_cast<double>(c.y)});
+      continue;
+    }
+    nx /= norm;
+    ny /= norm;
+    for (int i = 0; i < kSamples; ++i) {
+      const double s = -kReach + i * kStep;
+      profile[i] = bilinear(f.grey_f, c.x + s * nx, c.y + s * ny);
+    }
+    // Plateau levels: mean over s in [-3, -2] (object) and [2, 3] (ground).
+    double inside = 0, outside = 0;
+    const int plateau = static_cast<int>(1.0 / kStep) + 1;
+    for (int i = 0; i < plateau; ++i) {
+      inside += profile[i];
+      outside += profile[kSamples - 1 - i];
+    }
+    inside /= plateau;
+    outside /= plateau;
+    const double mid = (inside + outside) / 2;
+    double best_s = 0.5;
+    bool found = false;
+    if (std::abs(outside - inside) >= 8) {
+      double best_distance = 1e9;
+      for (int i = 0; i + 1 < kSamples; ++i) {
+        const double a = profile[i] - mid, b = profile[i + 1] - mid;
+        if ((a <= 0 && b > 0) || (a >= 0 && b < 0)) {
+          const double s = -kReach + (i + a / (a - b)) * kStep;
+          if (std::abs(s - 0.5) < best_distance) {
+            best_distance = std::abs(s - 0.5);
+            best_s = s;
+            found = true;
+          }
+        }
+      }
+    }
+    if (!found) ++stats.low_contrast;
+    best_s = std::clamp(best_s, -1.5, 2.0);
+    ring.points.push_back({c.x + best_s * nx, c.y + best_s * ny});
+  }
+  // Drop points that landed on their predecessor.
+  RingPx clean;
+  for (const PointPx& p : ring.points)
+    if (clean.points.empty() || std::hypot(p.x_px - clean.points.back().x_px, p.y_px - clean.points.back().y_px) > 0.02)
+      clean.points.push_back(p);
+  while (clean.points.size() > 3 && std::hypot(clean.points.front().x_px - clean.points.back().x_px,
+                                               clean.points.front().y_px - clean.points.back().y_px) <= 0.02)
+    clean.points.pop_back();
+  return remove_loops(std::move(clean), stats.loops_removed);
+}
+
+}  // namespace scara::compiler::vision

@@ -1,0 +1,36 @@
+#pragma once
+// Sub-pixel outlines: boundary pixel centres moved onto the grey-level iso-line.
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include <vector>
+
+#include "compiler/calibration/pixel_point.hpp"
+
+namespace scara::compiler::vision {
+
+//! Images the refinement samples, computed once per photo.
+struct EdgeField {
+  cv::Mat grey_f;     //!< CV_32F grey levels
+  cv::Mat outward_x;  //!< CV_32F x component of the direction from object to ground
+  cv::Mat outward_y;  //!< CV_32F y component
+};
+
+//! Prepares the grey image and the outward directions (gradient of the blurred mask).
+EdgeField edge_field(const cv::Mat& grey, const cv::Mat& mask);
+
+//! Counts of what the refinement did to one ring.
+struct RefineStats {
+  int low_contrast = 0;  //!< points where object and ground differ by < 8 grey levels (moved 0.5 px out)
+  int loops_removed = 0; //!< small self-intersecting loops cut out after refinement
+};
+
+//! Moves each boundary pixel centre of a findContours ring along the outward direction to
+//! the point where the grey level crosses the midpoint between the local object level
+//! (2-3 px inside) and ground level (2-3 px outside); the result is a simple ring.
+RingPx refine_ring(const EdgeField& field, const std::vector<cv::Point>& contour, RefineStats& stats);
+
+//! Cuts small loops out of a ring until no two of its edges cross.
+RingPx remove_loops(RingPx ring, int& loops_removed);
+
+}  // namespace scara::compiler::vision
