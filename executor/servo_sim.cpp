@@ -85,7 +85,8 @@ void SimServo::advance(double t_s) {
   }
   const double dt_s = std::max(0.0, t_s - last_t_s_);
   last_t_s_ = std::max(last_t_s_, t_s);
-  if (torque_enabled() && word(reg::kTorqueLimit) > 0) {
+  const bool stuck = f.stuck_at_s && t_s >= *f.stuck_at_s;
+  if (torque_enabled() && word(reg::kTorqueLimit) > 0 && !stuck) {
     const robot::ServoModel& m = *spec_.model;
     const std::uint16_t units = word(reg::kMovingSpeed) & 0x3FF;
     double rpm = units == 0 ? m.no_load_speed_rpm : units * m.moving_speed_unit_rpm;
@@ -172,10 +173,11 @@ std::optional<SimReply> ServoChain::status(SimServo& servo, std::uint8_t extra_e
   if (!always && servo.status_return_level() < 2) return std::nullopt;
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const SimFaults& f = servo.spec().faults;
-  if (f.drop_rate > 0 && uniform(random_) < f.drop_rate) return std::nullopt;
+  const bool rates_apply = t_s >= f.rates_from_s;
+  if (rates_apply && f.drop_rate > 0 && uniform(random_) < f.drop_rate) return std::nullopt;
   std::vector<std::uint8_t> bytes =
       encode_packet({servo.spec().id, static_cast<std::uint8_t>(servo.status_error() | extra_error), std::move(data)});
-  if (f.corrupt_rate > 0 && uniform(random_) < f.corrupt_rate) {
+  if (rates_apply && f.corrupt_rate > 0 && uniform(random_) < f.corrupt_rate) {
     std::uniform_int_distribution<std::size_t> pick(2, bytes.size() - 1);
     bytes[pick(random_)] ^= 0x5A;
   }

@@ -20,9 +20,11 @@ struct SimFaults {
   bool absent = false;                      //!< never answers anything
   double drop_rate = 0;                     //!< probability a reply is not sent
   double corrupt_rate = 0;                  //!< probability a sent reply has a damaged byte
+  double rates_from_s = 0;                  //!< drop and corrupt rates apply from this time on
   std::optional<double> silent_after_s;     //!< stops answering from this time on
   std::optional<double> overload_at_s;      //!< raises overload (and shuts down) at this time
   std::optional<double> overheat_at_s;      //!< raises overheating at this time
+  std::optional<double> stuck_at_s;         //!< blocked from this time on: stops moving, no error bit
 };
 
 struct SimServoSpec {

@@ -1,5 +1,7 @@
 # Tests of scara::executor; the pty tests run the simulator and the executor over a real openpty.
 add_executable(executor_tests
+  exec_stream_test.cpp
   protocol_test.cpp)
 target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main scara_warnings)
+target_compile_definitions(executor_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(executor_tests)

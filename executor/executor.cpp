@@ -1,0 +1,197 @@
+#include "executor/executor.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include "executor/bus.hpp"
+#include "executor/control_table.hpp"
+#include "executor/joint_move.hpp"
+#include "executor/preflight.hpp"
+#include "executor/run_log.hpp"
+#include "executor/streamer.hpp"
+#include "robot/exit_codes.hpp"
+#include "robot/program_check.hpp"
+#include "robot/servo_conversion.hpp"
+
+namespace scara::executor {
+namespace {
+
+using robot::kJointCount;
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+// Tells every active servo to hold where it is now; returns the held ticks (nothing if unread).
+std::array<std::optional<std::int32_t>, kJointCount> hold_present(Bus& bus, const robot::RobotDescription& robot,
+                                                                 std::array<bool, kJointCount>& active) {
+  std::array<std::optional<std::int32_t>, kJointCount> held{};
+  std::array<std::int32_t, kJointCount> goal{};
+  std::array<std::uint16_t, kJointCount> speed{};
+  for (std::size_t k = 0; k < kJointCount; ++k) {
+    if (!active[k]) continue;
+    const robot::JointDescription& joint = robot.joints[k];
+    auto r = bus.read(static_cast<std::uint8_t>(joint.servo.id), reg::kPresentPosition, 2);
+    if (!r) {
+      active[k] = false;
+      continue;
+    }
+    goal[k] = decode_position(joint.servo, make_word(r->data[0], r->data[1]));
+    held[k] = goal[k];
+    speed[k] = static_cast<std::uint16_t>(std::max(1.0, std::ceil(robot::joint_speed_to_moving_speed(joint, 0.1 * joint.limits.velocity))));
+  }
+  bus.sync_write(reg::kGoalPosition, 4, goal_entries(robot, goal, speed, active));
+  return held;
+}
+
+}  // namespace
+
+ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& robot, const formats::Program& program,
+                               const ExecuteOptions& options) {
+  ExecuteOutcome outcome;
+  ReplyTiming timing{robot.bus.baud_rate, 0, options.turnaround_us};
+  if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing))
+    return {failure->exit_code, failure->message, "", 0};
+
+  std::unique_ptr<std::FILE, FileCloser> csv;
+  if (!options.log_path.empty()) {
+    csv.reset(std::fopen(options.log_path.c_str(), "w"));
+    if (!csv) return {kExitOutput, "cannot write " + options.log_path + ": " + std::strerror(errno), "", 0};
+  }
+
+  Bus bus(port, timing);
+  auto report = check_servos(bus, robot, program.body);
+  if (!report) return {report.error().exit_code, "pre-flight: " + report.error().message, "", 0};
+
+  const robot::SampledProgram& body = program.body;
+  const robot::ProgramSample& first = body.samples[options.from_sample];
+  const double lift_d1 = pen_up_d1_mm(robot, body, report->present.d1_mm);
+  const robot::SampledProgram approach =
+      plan_approach(robot, report->present, first.q, lift_d1, options.approach_fraction, body.period_s);
+  if (auto v = robot::check_program(robot, approach))
+    return {kExitPreflight, "pre-flight: no safe approach from the present pose: " + v->describe(), "", 0};
+
+  // Torque on, holding the present pose.
+  const std::array<bool, kJointCount> all{true, true, true, true};
+  std::array<std::int32_t, kJointCount> present{};
+  for (std::size_t k = 0; k < kJointCount; ++k) present[k] = report->servos[k].present_tick;
+  bus.sync_write(reg::kGoalPosition, 4, goal_entries(robot, present, approach.samples.front().moving_speed, all));
+  for (std::size_t k = 0; k < kJointCount; ++k) {
+    const std::uint8_t on = 1;
+    auto r = bus.write(static_cast<std::uint8_t>(robot.joints[k].servo.id), reg::kTorqueEnable, std::span(&on, 1),
+                       report->servos[k].status_return_level >= 2);
+    if (!r) return {kExitServoSilent, "enabling torque: " + r.error().describe(), "", 0};
+  }
+
+  RunLog log(robot, csv.get());
+  CycleFanout observers;
+  observers.add(&log);
+  std::unique_ptr<ProgressDisplay> progress;
+
+  StreamOptions stream;
+  stream.period_s = body.period_s;
+  stream.stop_requested = options.stop_requested;
+  stream.silent_reads_limit = options.silent_reads_limit;
+  stream.corrupt_reads_limit = options.corrupt_reads_limit;
+
+  log.set_phase("approach");
+  StreamResult result = stream_samples(bus, robot, approach.samples, stream, &log);
+  if (!result.stop) {
+    log.set_phase("program");
+    if (options.progress) {
+      progress = std::make_unique<ProgressDisplay>(options.progress, options.progress_is_terminal, options.from_sample,
+                                                   body.samples.size() - options.from_sample, body.period_s);
+      observers.add(progress.get());
+    }
+    stream.first_sample_index = options.from_sample;
+    result = stream_samples(bus, robot, std::span(body.samples).subspan(options.from_sample), stream, &observers);
+    outcome.samples_streamed = result.samples_sent;
+    if (progress) progress->finish();
+  }
+
+  if (result.stop) {
+    const StopReason& stop = *result.stop;
+    outcome.exit_code = stop.exit_code();
+    outcome.reason = stop.message;
+    std::array<bool, kJointCount> active = all;
+    const bool servo_unreliable = stop.kind == StopReason::Kind::servo_silent ||
+                                  stop.kind == StopReason::Kind::corrupt_replies || stop.kind == StopReason::Kind::io;
+    if (servo_unreliable) active[stop.joint] = false;
+    const auto held = hold_present(bus, robot, active);
+    outcome.reason += "; arm held";
+    const bool d1_faulty = stop.kind != StopReason::Kind::interrupted && stop.joint == 0;
+    if (d1_faulty || !held[0]) {
+      outcome.reason += "; pen not lifted (d1 servo is the faulty one)";
+    } else {
+      std::array<double, kJointCount> q{};
+      for (std::size_t k = 0; k < kJointCount; ++k)
+        q[k] = robot::tick_to_joint(robot.joints[k], held[k] ? *held[k] : result.last_goal_tick[k]);
+      const robot::JointVector from = robot::JointVector::from_array(q);
+      robot::JointVector to = from;
+      to.d1_mm = pen_up_d1_mm(robot, body, from.d1_mm);
+      robot::SampledProgram lift;
+      lift.period_s = body.period_s;
+      lift.samples = plan_joint_move(robot, from, to, options.approach_fraction, body.period_s);
+      lift.segments.push_back({robot::SegmentKind::lift, -1, 0, lift.samples.size()});
+      if (auto v = robot::check_program(robot, lift)) {
+        outcome.reason += "; pen not lifted (" + v->describe() + ")";
+      } else if (to.d1_mm > from.d1_mm) {
+        StreamOptions lift_stream = stream;
+        lift_stream.stop_requested = nullptr;
+        lift_stream.first_sample_index = 0;
+        lift_stream.active = active;
+        log.set_phase("lift");
+        const StreamResult lifted = stream_samples(bus, robot, lift.samples, lift_stream, &log);
+        char text[64];
+        std::snprintf(text, sizeof text, "; pen lifted to d1 = %.2f mm", to.d1_mm);
+        outcome.reason += lifted.stop ? "; pen lift stopped: " + lifted.stop->message : std::string(text);
+      }
+    }
+  }
+  outcome.summary = format_summary(robot, log.summary());
+  return outcome;
+}
+
+ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Program& program,
+                       const ExecuteOptions& options, int baud_rate, std::string& report) {
+  const ReplyTiming timing{baud_rate, 0, options.turnaround_us};
+  const robot::SampledProgram& body = program.body;
+  char line[256];
+  std::snprintf(line, sizeof line, "program: %zu samples at %.1f ms (%.2f s), robot '%s'\n", body.samples.size(),
+                body.period_s * 1e3, static_cast<double>(body.samples.size()) * body.period_s,
+                program.header.robot_name.c_str());
+  report += line;
+  for (const robot::ProgramSegment& s : body.segments) {
+    std::snprintf(line, sizeof line, "  %-8s samples %zu..%zu  t %.2f..%.2f s\n",
+                  std::string(robot::segment_kind_name(s.kind)).c_str(), s.first_sample,
+                  s.first_sample + s.sample_count - 1, static_cast<double>(s.first_sample) * body.period_s,
+                  static_cast<double>(s.first_sample + s.sample_count - 1) * body.period_s);
+    report += line;
+  }
+  const std::size_t sync_bytes = kPacketOverhead + 1 + 2 + kJointCount * 5;
+  const double sync_us = wire_time_us(sync_bytes, baud_rate);
+  const double read_us = wire_time_us(16, baud_rate);
+  const double worst_us = sync_us + reply_timeout_us(8, 8, timing);
+  std::snprintf(line, sizeof line,
+                "bus per cycle at %d bps: SYNC_WRITE %zu bytes %.0f us + one READ 16 bytes %.0f us + return delay; "
+                "wire %.1f%% of the %.0f us period; worst case with the %d us turnaround %.1f%%\n",
+                baud_rate, sync_bytes, sync_us, read_us, 100.0 * (sync_us + read_us) / (body.period_s * 1e6),
+                body.period_s * 1e6, options.turnaround_us, 100.0 * worst_us / (body.period_s * 1e6));
+  report += line;
+  if (options.from_sample > 0) {
+    std::snprintf(line, sizeof line, "resume at sample %zu (t = %.2f s), approached pen up\n", options.from_sample,
+                  static_cast<double>(options.from_sample) * body.period_s);
+    report += line;
+  }
+  if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing)) {
+    report += "check: FAILED: " + failure->message + "\n";
+    return {failure->exit_code, failure->message, "", 0};
+  }
+  report += "check: fingerprint matches, program within every limit, cycle fits the period\n";
+  report += "not checked without the bus: servo models, modes, voltage, temperature, present pose\n";
+  return {};
+}
+
+}  // namespace scara::executor

@@ -1,0 +1,152 @@
+#include "executor/preflight.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "executor/control_table.hpp"
+#include "robot/exit_codes.hpp"
+#include "robot/program_check.hpp"
+#include "robot/servo_conversion.hpp"
+
+namespace scara::executor {
+namespace {
+
+std::string servo_name(const robot::RobotDescription& robot, std::size_t k) {
+  return "servo " + std::to_string(robot.joints[k].servo.id) + " (" + std::string(robot::kJointNames[k]) + ")";
+}
+
+std::string volts(std::uint8_t dv) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.1f", dv / 10.0);
+  return text;
+}
+
+std::string model_text(std::uint16_t number) {
+  const robot::ServoModel* m = robot::find_servo_model(number);
+  return std::to_string(number) + (m ? " (" + std::string(m->name) + ")" : std::string(" (unknown)"));
+}
+
+}  // namespace
+
+std::int32_t decode_position(const robot::ServoConfig& servo, std::uint16_t raw) {
+  if (servo.mode == robot::ServoMode::multi_turn) return static_cast<std::int16_t>(raw);
+  return raw;
+}
+
+std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescription& robot,
+                                                        const formats::Program& program, std::size_t from_sample,
+                                                        const ReplyTiming& timing) {
+  if (program.header.robot_fingerprint != robot.fingerprint)
+    return PreflightFailure{kExitValidation, "the program was made for robot '" + program.header.robot_name +
+                                                 "' (fingerprint " + program.header.robot_fingerprint.substr(0, 12) +
+                                                 "...), not for '" + robot.name + "' (" + robot.fingerprint.substr(0, 12) + "...)"};
+  if (auto v = robot::check_program(robot, program.body))
+    return PreflightFailure{kExitValidation, "program check failed: " + v->describe()};
+  if (from_sample >= program.body.samples.size())
+    return PreflightFailure{kExitValidation, "--from-sample " + std::to_string(from_sample) + " is past the last sample " +
+                                                 std::to_string(program.body.samples.size() - 1)};
+  const double sync_bytes = kPacketOverhead + 1 + 2 + robot::kJointCount * 5.0;
+  const double cycle_us = wire_time_us(static_cast<std::size_t>(sync_bytes), timing.baud_rate) +
+                          reply_timeout_us(8, 8, timing);
+  if (cycle_us > program.body.period_s * 1e6) {
+    std::ostringstream m;
+    m << "one cycle (SYNC_WRITE and one READ with its timeout) needs " << cycle_us << " us at " << timing.baud_rate
+      << " bps, more than the period of " << program.body.period_s * 1e6 << " us";
+    return PreflightFailure{kExitValidation, m.str()};
+  }
+  return std::nullopt;
+}
+
+Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::RobotDescription& robot,
+                                                         const robot::SampledProgram& program) {
+  PreflightReport report;
+  auto fail = [](std::string message) { return Unexpected(PreflightFailure{kExitPreflight, std::move(message)}); };
+  for (std::size_t k = 0; k < robot::kJointCount; ++k) {
+    const robot::JointDescription& joint = robot.joints[k];
+    const auto id = static_cast<std::uint8_t>(joint.servo.id);
+    const std::string name = servo_name(robot, k);
+    ServoReport& s = report.servos[k];
+
+    std::string failure;
+    auto read = [&](std::uint8_t address, std::uint8_t length) -> std::optional<std::vector<std::uint8_t>> {
+      auto r = bus.read(id, address, length);
+      if (!r) {
+        failure = name + ": " + r.error().describe() + " (READ address " + std::to_string(address) + ")";
+        return std::nullopt;
+      }
+      if (r->error != 0) {
+        failure = name + " reports " + describe_status_error(r->error);
+        return std::nullopt;
+      }
+      return std::move(r->data);
+    };
+
+    auto ping = bus.ping(id);
+    if (!ping) return fail(name + " does not answer PING: " + ping.error().describe());
+    if (ping->error != 0) return fail(name + " reports " + describe_status_error(ping->error));
+    auto model = read(reg::kModelNumber, 2);
+    if (!model) return fail(failure);
+    s.model_number = make_word((*model)[0], (*model)[1]);
+    if (s.model_number != joint.servo.model->model_number)
+      return fail(name + " is model " + model_text(s.model_number) + ", the description says " +
+                  model_text(joint.servo.model->model_number));
+    auto settings = read(reg::kReturnDelayTime, 1);
+    auto level = settings ? read(reg::kStatusReturnLevel, 1) : std::nullopt;
+    if (!level) return fail(failure);
+    s.return_delay_raw = (*settings)[0];
+    s.status_return_level = (*level)[0];
+    if (s.status_return_level < 1)
+      return fail(name + " has Status Return Level 0 (answers only PING); set it to 1 or 2");
+    report.max_return_delay_us = std::max(report.max_return_delay_us, 2 * s.return_delay_raw);
+    bus.set_return_delay_us(report.max_return_delay_us);
+
+    auto limits = read(reg::kCwAngleLimit, 4);
+    if (!limits) return fail(failure);
+    s.cw_angle_limit = make_word((*limits)[0], (*limits)[1]);
+    s.ccw_angle_limit = make_word((*limits)[2], (*limits)[3]);
+    const bool multi_turn_registers = joint.servo.model->has_multi_turn && s.cw_angle_limit == reg::kMultiTurnAngleLimit &&
+                                      s.ccw_angle_limit == reg::kMultiTurnAngleLimit;
+    const std::string limits_text = "CW/CCW angle limits " + std::to_string(s.cw_angle_limit) + "/" + std::to_string(s.ccw_angle_limit);
+    if (joint.servo.mode == robot::ServoMode::multi_turn && !multi_turn_registers)
+      return fail(name + " is not in multi-turn mode (" + limits_text + ", multi-turn needs 4095/4095)");
+    if (joint.servo.mode == robot::ServoMode::joint) {
+      if (multi_turn_registers) return fail(name + " is in multi-turn mode (" + limits_text + "), the description says joint mode");
+      if (s.cw_angle_limit == 0 && s.ccw_angle_limit == 0)
+        return fail(name + " is in wheel mode (" + limits_text + "), the description says joint mode");
+      for (std::size_t i = 0; i < program.samples.size(); ++i) {
+        const std::int32_t goal = program.samples[i].goal_tick[k];
+        if (goal < s.cw_angle_limit || goal > s.ccw_angle_limit)
+          return fail(name + ": sample " + std::to_string(i) + " goal tick " + std::to_string(goal) + " is outside its " + limits_text);
+      }
+    }
+
+    auto eeprom = read(reg::kTemperatureLimit, 3);
+    if (!eeprom) return fail(failure);
+    s.temperature_limit_c = (*eeprom)[0];
+    s.min_voltage_dv = (*eeprom)[1];
+    s.max_voltage_dv = (*eeprom)[2];
+    auto present = read(reg::kPresentVoltage, 2);
+    if (!present) return fail(failure);
+    s.voltage_dv = (*present)[0];
+    s.temperature_c = (*present)[1];
+    if (s.voltage_dv < s.min_voltage_dv || s.voltage_dv > s.max_voltage_dv)
+      return fail(name + " supply is " + volts(s.voltage_dv) + " V, outside its limits " + volts(s.min_voltage_dv) + ".." +
+                  volts(s.max_voltage_dv) + " V");
+    if (s.temperature_c >= s.temperature_limit_c)
+      return fail(name + " is at " + std::to_string(s.temperature_c) + " C, at or above its limit " +
+                  std::to_string(s.temperature_limit_c) + " C");
+
+    auto position = read(reg::kPresentPosition, 2);
+    if (!position) return fail(failure);
+    s.present_tick = decode_position(joint.servo, make_word((*position)[0], (*position)[1]));
+    if (!robot::servo_tick_range(joint.servo).contains(s.present_tick))
+      return fail(name + " present position " + std::to_string(s.present_tick) + " is outside the servo's range");
+  }
+  std::array<double, robot::kJointCount> q{};
+  for (std::size_t k = 0; k < robot::kJointCount; ++k) q[k] = robot::tick_to_joint(robot.joints[k], report.servos[k].present_tick);
+  report.present = robot::JointVector::from_array(q);
+  return report;
+}
+
+}  // namespace scara::executor

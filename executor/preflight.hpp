@@ -1,0 +1,58 @@
+#pragma once
+// Pre-flight: everything checked before any torque is enabled or any goal is written.
+// Program checks need no bus (also for --dry-run); servo checks only read (PING and READ).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "executor/bus.hpp"
+#include "formats/program.hpp"
+#include "robot/description.hpp"
+#include "robot/joints.hpp"
+
+namespace scara::executor {
+
+//! Why pre-flight refused, with the exit code the CLI uses.
+struct PreflightFailure {
+  int exit_code = 0;    //!< kExitValidation for the program, kExitPreflight for the servos
+  std::string message;  //!< one line naming the servo or sample
+};
+
+//! The program against the robot: fingerprint, check_program, the resume sample, the bus
+//! budget of one cycle at the baud rate.
+std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescription& robot,
+                                                        const formats::Program& program, std::size_t from_sample,
+                                                        const ReplyTiming& timing);
+
+//! What the servos reported.
+struct ServoReport {
+  std::uint16_t model_number = 0;
+  std::uint8_t return_delay_raw = 0;   //!< register 5, 2 µs units
+  std::uint8_t status_return_level = 2;
+  std::uint16_t cw_angle_limit = 0;
+  std::uint16_t ccw_angle_limit = 0;
+  std::uint8_t temperature_limit_c = 0;
+  std::uint8_t min_voltage_dv = 0;
+  std::uint8_t max_voltage_dv = 0;
+  std::uint8_t voltage_dv = 0;
+  std::uint8_t temperature_c = 0;
+  std::int32_t present_tick = 0;       //!< signed in multi-turn mode
+};
+
+struct PreflightReport {
+  std::array<ServoReport, robot::kJointCount> servos{};
+  robot::JointVector present;          //!< the present pose, from the present ticks
+  int max_return_delay_us = 0;
+};
+
+//! Reads a present position register as the servo's mode means it.
+std::int32_t decode_position(const robot::ServoConfig& servo, std::uint16_t raw);
+
+//! PING, model number, status return level, angle limits against the mode and the program's
+//! goal range, voltage and temperature against the servo's limits, present positions.
+//! Reads only. The program supplies the goal ticks that must lie inside the angle limits.
+Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::RobotDescription& robot,
+                                                         const robot::SampledProgram& program);
+
+}  // namespace scara::executor

@@ -1,0 +1,81 @@
+#pragma once
+// The run's record: one CSV row per cycle, written and flushed as it happens so an abort loses
+// nothing, and the summary (following error per joint and at the tool, lateness percentiles).
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "executor/streamer.hpp"
+#include "robot/description.hpp"
+
+namespace scara::executor {
+
+//! Percentiles by nearest rank of a set of values (µs).
+struct LatenessStats {
+  double p50_us = 0;
+  double p99_us = 0;
+  double max_us = 0;
+};
+LatenessStats lateness_stats(std::vector<double> values_us);
+
+struct RunSummary {
+  std::size_t cycles = 0;
+  std::array<double, 4> max_following_error{};     //!< native units: mm for d1, rad otherwise
+  std::array<double, 4> max_following_error_tool_mm{};  //!< tool-point displacement that error causes
+  LatenessStats lateness;
+  std::size_t max_bus_bytes = 0;                    //!< per cycle
+  double mean_bus_bytes = 0;
+};
+
+//! One line per joint and one for lateness, degrees for revolute joints.
+std::string format_summary(const robot::RobotDescription& robot, const RunSummary& summary);
+
+class RunLog : public CycleObserver {
+ public:
+  //! csv may be null (summary only). Writes the header row.
+  RunLog(const robot::RobotDescription& robot, std::FILE* csv);
+  //! The phase written in the rows that follow: "approach", "program" or "lift".
+  void set_phase(std::string phase) { phase_ = std::move(phase); }
+  void on_cycle(const CycleRecord& record) override;
+  //! Only the "program" phase counts towards lateness and following error.
+  RunSummary summary() const;
+
+ private:
+  const robot::RobotDescription& robot_;
+  std::FILE* csv_;
+  std::string phase_ = "program";
+  std::vector<double> lateness_us_;
+  RunSummary summary_;
+  double bus_bytes_total_ = 0;
+};
+
+//! A bar with sample count, elapsed and remaining time on a terminal; plain lines otherwise.
+class ProgressDisplay : public CycleObserver {
+ public:
+  ProgressDisplay(std::FILE* out, bool terminal, std::size_t first_sample, std::size_t sample_count, double period_s);
+  void on_cycle(const CycleRecord& record) override;
+  //! Ends the bar's line.
+  void finish();
+
+ private:
+  std::FILE* out_;
+  bool terminal_;
+  std::size_t first_, count_;
+  double period_s_;
+  std::size_t cycles_ = 0;
+};
+
+//! Passes every cycle to several observers.
+class CycleFanout : public CycleObserver {
+ public:
+  void add(CycleObserver* o) { observers_.push_back(o); }
+  void on_cycle(const CycleRecord& record) override {
+    for (CycleObserver* o : observers_) o->on_cycle(record);
+  }
+
+ private:
+  std::vector<CycleObserver*> observers_;
+};
+
+}  // namespace scara::executor

@@ -1,0 +1,146 @@
+// scara-exec: streams a JPROG program to the arm's servos (or the simulator) with pre-flight
+// checks, a planned approach, fault stops and a per-cycle log.
+#include <boost/program_options.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "executor/executor.hpp"
+#include "executor/pty_sim.hpp"
+#include "executor/serial_port.hpp"
+#include "executor/sim_faults.hpp"
+#include "formats/jprog.hpp"
+#include "robot/description_yaml.hpp"
+#include "robot/exit_codes.hpp"
+
+namespace po = boost::program_options;
+using namespace scara;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+void on_signal(int) { g_stop = true; }
+
+const char* kUsage =
+    "usage: scara-exec PART.jprog --robot R.yaml (--port DEV | --sim) [options]\n"
+    "  --baud BPS            bus rate (default: the robot description's)\n"
+    "  --log FILE.csv        one row per cycle, flushed as it goes\n"
+    "  --from-sample N       resume an aborted program at sample N (approached pen up)\n"
+    "  --dry-run             checks, schedule and bus budget; no bus\n"
+    "  --approach-fraction F fraction of the joint limits for approach and lift (default 0.25)\n"
+    "  --turnaround-us N     USB/OS latency allowed per reply (default 3000)\n"
+    "  --sim                 run against the servo simulator in-process (on a pty)\n"
+    "  --sim-fault KIND=ID[:VALUE]  inject a simulator fault (see scara-sim --help)\n"
+    "Exit codes: 0 done, 3 bad input, 6 program invalid or not for this robot, 10 pre-flight refused,\n"
+    "11 servo silent, 12 corrupt replies, 13 servo error bit, 14 following error, 15 interrupted.\n";
+
+int jprog_exit_code(const formats::JprogError& e) {
+  // The reader's integrity failures (sample count, SHA-256) live on the 'end' line.
+  return e.message.rfind("end:", 0) == 0 ? kExitValidation : kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string program_path, robot_path, port_path;
+  int baud = 0;
+  executor::ExecuteOptions options;
+  std::vector<std::string> sim_faults;
+  po::options_description desc("options");
+  desc.add_options()("help,h", "usage")("program", po::value(&program_path), "JPROG file")(
+      "robot", po::value(&robot_path), "robot description")("port", po::value(&port_path), "serial device")(
+      "baud", po::value(&baud), "bps")("log", po::value(&options.log_path), "CSV log")(
+      "from-sample", po::value(&options.from_sample), "resume sample")("dry-run", "no bus")(
+      "approach-fraction", po::value(&options.approach_fraction), "fraction")(
+      "turnaround-us", po::value(&options.turnaround_us), "us")("sim", "simulator")(
+      "sim-fault", po::value(&sim_faults)->composing(), "fault");
+  po::positional_options_description positional;
+  positional.add("program", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(desc).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "scara-exec: " << e.what() << "\n" << kUsage;
+    return kExitUsage;
+  }
+  if (vm.count("help")) {
+    std::cout << kUsage;
+    return kExitOk;
+  }
+  const bool dry = vm.count("dry-run") > 0;
+  const bool sim = vm.count("sim") > 0;
+  if (program_path.empty() || robot_path.empty() || (!dry && sim == !port_path.empty())) {
+    std::cerr << "scara-exec: need PART.jprog, --robot and exactly one of --port or --sim\n" << kUsage;
+    return kExitUsage;
+  }
+  if (!(options.approach_fraction > 0 && options.approach_fraction <= 1)) {
+    std::cerr << "scara-exec: --approach-fraction must be within (0, 1]\n";
+    return kExitUsage;
+  }
+  auto robot = robot::load_robot_description(robot_path);
+  if (!robot) {
+    std::cerr << "scara-exec: " << robot.error().describe() << "\n";
+    return kExitBadInput;
+  }
+  if (baud > 0) robot->bus.baud_rate = baud;
+  auto program = formats::load_jprog(program_path);
+  if (!program) {
+    std::cerr << "scara-exec: " << program.error().describe() << "\n";
+    return jprog_exit_code(program.error());
+  }
+
+  if (dry) {
+    std::string report;
+    const executor::ExecuteOutcome outcome = executor::dry_run(*robot, *program, options, robot->bus.baud_rate, report);
+    std::cout << report;
+    if (outcome.exit_code != kExitOk) std::cerr << "scara-exec: " << outcome.reason << "\n";
+    return outcome.exit_code;
+  }
+
+  std::unique_ptr<executor::PtySimulator> simulator;
+  if (sim) {
+    std::vector<executor::SimServoSpec> servos = executor::sim_servos_for(*robot);
+    for (const std::string& f : sim_faults)
+      if (auto e = executor::apply_sim_fault(servos, f)) {
+        std::cerr << "scara-exec: " << *e << "\n";
+        return kExitUsage;
+      }
+    executor::PtySimOptions sim_options;
+    sim_options.baud_rate = robot->bus.baud_rate;
+    auto started = executor::PtySimulator::start(servos, sim_options);
+    if (!started) {
+      std::cerr << "scara-exec: simulator: " << started.error() << "\n";
+      return kExitInternal;
+    }
+    simulator = std::move(*started);
+    port_path = simulator->device_path();
+    std::cerr << "scara-exec: simulator on " << port_path << "\n";
+  } else if (auto timer = executor::read_latency_timer(port_path)) {
+    if (auto warning = executor::latency_timer_warning(*timer)) std::cerr << "scara-exec: " << *warning << "\n";
+  }
+
+  auto port = executor::SerialPort::open(port_path, robot->bus.baud_rate);
+  if (!port) {
+    std::cerr << "scara-exec: " << port.error().describe() << "\n";
+    return kExitBadInput;
+  }
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  options.stop_requested = &g_stop;
+  options.progress = stdout;
+  options.progress_is_terminal = isatty(STDOUT_FILENO) != 0;
+
+  const executor::ExecuteOutcome outcome = executor::execute_program(*port, *robot, *program, options);
+  std::cout << outcome.summary;
+  std::cout.flush();
+  if (outcome.exit_code != kExitOk) std::cerr << "scara-exec: " << outcome.reason << "\n";
+  return outcome.exit_code;
+}

@@ -1,0 +1,84 @@
+// scara-sim: a simulated Dynamixel servo chain on a pseudo-terminal, for scara-exec without hardware.
+#include <boost/program_options.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "executor/pty_sim.hpp"
+#include "executor/sim_faults.hpp"
+#include "robot/description_yaml.hpp"
+#include "robot/exit_codes.hpp"
+
+namespace po = boost::program_options;
+using namespace scara;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+const char* kUsage =
+    "usage: scara-sim --robot R.yaml [--log FILE] [--baud BPS] [--seed N] [--fault KIND=ID[:VALUE]]...\n"
+    "Serves the robot's servos (IDs, models, modes from R.yaml, at their zero ticks) on a new\n"
+    "pseudo-terminal, prints its device path on the first line, and runs until SIGINT or SIGTERM.\n"
+    "--log FILE writes every instruction received, with its time in seconds since start.\n"
+    "Faults (repeatable): absent=ID, drop=ID:RATE[:FROM_S], corrupt=ID:RATE[:FROM_S], silent=ID:T_S,\n"
+    "overload=ID:T_S, overheat=ID:T_S, stuck=ID:T_S, voltage=ID:DV (0.1 V), temperature=ID:C,\n"
+    "model=ID:NUMBER, limits=ID:CW:CCW.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string robot_path;
+  executor::PtySimOptions options;
+  std::vector<std::string> faults;
+  int baud = 0;
+  po::options_description desc("options");
+  desc.add_options()("help,h", "usage")("robot", po::value(&robot_path), "robot description YAML")(
+      "log", po::value(&options.log_path), "instruction log file")("baud", po::value(&baud), "bus baud rate (default: the robot's)")(
+      "seed", po::value(&options.seed), "seed for dropped and corrupted replies")(
+      "fault", po::value(&faults)->composing(), "fault to inject");
+  po::variables_map vm;
+  try {
+    po::store(po::parse_command_line(argc, argv, desc), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "scara-sim: " << e.what() << "\n" << kUsage;
+    return kExitUsage;
+  }
+  if (vm.count("help")) {
+    std::cout << kUsage;
+    return kExitOk;
+  }
+  if (robot_path.empty()) {
+    std::cerr << "scara-sim: --robot is required\n" << kUsage;
+    return kExitUsage;
+  }
+  auto robot = robot::load_robot_description(robot_path);
+  if (!robot) {
+    std::cerr << "scara-sim: " << robot.error().describe() << "\n";
+    return kExitBadInput;
+  }
+  std::vector<executor::SimServoSpec> servos = executor::sim_servos_for(*robot);
+  for (const std::string& f : faults)
+    if (auto e = executor::apply_sim_fault(servos, f)) {
+      std::cerr << "scara-sim: " << *e << "\n";
+      return kExitUsage;
+    }
+  options.baud_rate = baud > 0 ? baud : robot->bus.baud_rate;
+  auto sim = executor::PtySimulator::start(servos, options);
+  if (!sim) {
+    std::cerr << "scara-sim: " << sim.error() << "\n";
+    return kExitOutput;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::printf("%s\n", (*sim)->device_path().c_str());
+  std::fflush(stdout);
+  while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  (*sim)->stop();
+  std::fprintf(stderr, "scara-sim: %zu instructions received\n", (*sim)->instructions().size());
+  return kExitOk;
+}

@@ -1,0 +1,91 @@
+#include "executor/sim_faults.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace scara::executor {
+namespace {
+
+std::vector<std::string> split(const std::string& text, char by) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t at = text.find(by, start);
+    parts.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) return parts;
+    start = at + 1;
+  }
+}
+
+std::optional<double> number(const std::string& text) {
+  double v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, const std::string& option) {
+  const std::size_t eq = option.find('=');
+  if (eq == std::string::npos) return "fault '" + option + "' must be KIND=ID[:VALUE...]";
+  const std::string kind = option.substr(0, eq);
+  const std::vector<std::string> args = split(option.substr(eq + 1), ':');
+  const auto id = number(args[0]);
+  SimServoSpec* servo = nullptr;
+  for (SimServoSpec& s : servos)
+    if (id && s.id == *id) servo = &s;
+  if (!servo) return "fault '" + option + "': no simulated servo with ID '" + args[0] + "'";
+  std::vector<double> values;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const auto v = number(args[i]);
+    if (!v) return "fault '" + option + "': '" + args[i] + "' is not a number";
+    values.push_back(*v);
+  }
+  auto need = [&](std::size_t n) -> std::optional<std::string> {
+    if (values.size() != n) return "fault '" + option + "' needs " + std::to_string(n) + " value(s) after the ID";
+    return std::nullopt;
+  };
+  auto rate = [&](double& field) -> std::optional<std::string> {
+    if (auto e = need(1)) return e;
+    if (values[0] < 0 || values[0] > 1) return "fault '" + option + "': rate must be within 0..1";
+    field = values[0];
+    return std::nullopt;
+  };
+  if (kind == "absent") {
+    if (auto e = need(0)) return e;
+    servo->faults.absent = true;
+  } else if (kind == "drop" || kind == "corrupt") {
+    if (values.size() == 2) {  // ID:RATE:FROM_S
+      if (values[1] < 0) return "fault '" + option + "': start time must be >= 0";
+      servo->faults.rates_from_s = values[1];
+      values.pop_back();
+    }
+    return rate(kind == "drop" ? servo->faults.drop_rate : servo->faults.corrupt_rate);
+  } else if (kind == "silent" || kind == "overload" || kind == "overheat" || kind == "stuck") {
+    if (auto e = need(1)) return e;
+    auto& field = kind == "silent"     ? servo->faults.silent_after_s
+                  : kind == "overload" ? servo->faults.overload_at_s
+                  : kind == "overheat" ? servo->faults.overheat_at_s
+                                       : servo->faults.stuck_at_s;
+    field = values[0];
+  } else if (kind == "voltage") {
+    if (auto e = need(1)) return e;
+    servo->voltage_dv = static_cast<std::uint8_t>(std::clamp(values[0], 0.0, 255.0));
+  } else if (kind == "temperature") {
+    if (auto e = need(1)) return e;
+    servo->temperature_c = static_cast<std::uint8_t>(std::clamp(values[0], 0.0, 255.0));
+  } else if (kind == "model") {
+    if (auto e = need(1)) return e;
+    servo->model_number = static_cast<std::uint16_t>(values[0]);
+  } else if (kind == "limits") {
+    if (auto e = need(2)) return e;
+    servo->angle_limits = std::array<std::uint16_t, 2>{static_cast<std::uint16_t>(values[0]), static_cast<std::uint16_t>(values[1])};
+  } else {
+    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, silent, overload, overheat, stuck, voltage, temperature, model, limits)";
+  }
+  return std::nullopt;
+}
+
+}  // namespace scara::executor

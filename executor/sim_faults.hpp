@@ -1,0 +1,17 @@
+#pragma once
+// Fault options of the simulator as text, shared by scara-sim and `scara-exec --sim`:
+//   absent=ID  drop=ID:RATE[:FROM_S]  corrupt=ID:RATE[:FROM_S]  silent=ID:T_S  overload=ID:T_S
+//   overheat=ID:T_S  stuck=ID:T_S
+//   voltage=ID:DV (0.1 V)  temperature=ID:C  model=ID:NUMBER  limits=ID:CW:CCW
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "executor/servo_sim.hpp"
+
+namespace scara::executor {
+
+//! Applies one fault option to the servo it names; the problem as text when it is malformed.
+std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, const std::string& option);
+
+}  // namespace scara::executor

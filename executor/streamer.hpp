@@ -1,0 +1,76 @@
+#pragma once
+// The streaming loop: one SYNC_WRITE of Goal Position + Moving Speed per sample on absolute
+// CLOCK_MONOTONIC deadlines, one present-position READ per cycle in turn, and the faults that
+// stop it (silent servo, repeated corrupt replies, error bits, following error, a stop request).
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "executor/bus.hpp"
+#include "robot/description.hpp"
+#include "robot/program.hpp"
+
+namespace scara::executor {
+
+//! Why streaming stopped early.
+struct StopReason {
+  enum class Kind { interrupted, servo_silent, corrupt_replies, servo_error, following_error, io };
+  Kind kind = Kind::interrupted;
+  std::size_t joint = 0;      //!< index of the servo's joint (not for interrupted)
+  std::size_t sample = 0;     //!< program sample index being sent when it stopped
+  std::string message;        //!< one line naming the servo and the sample
+
+  int exit_code() const;
+};
+
+//! What happened in one cycle, for the log and the summary.
+struct CycleRecord {
+  std::size_t sample = 0;           //!< program sample index
+  double t_s = 0;                   //!< planned time of the sample within its stream
+  double lateness_us = 0;           //!< wake-up time minus the deadline
+  std::array<std::int32_t, 4> goal_tick{};
+  std::optional<std::size_t> read_joint;   //!< the joint read this cycle, if the read succeeded
+  std::int32_t present_tick = 0;
+  double following_error = 0;       //!< |present - previous goal| of read_joint, mm or rad
+  std::size_t bus_bytes = 0;        //!< bytes out and in during the cycle
+};
+
+//! Receives every cycle (log, progress); called outside the time-critical part of the cycle.
+class CycleObserver {
+ public:
+  virtual ~CycleObserver() = default;
+  virtual void on_cycle(const CycleRecord& record) = 0;
+};
+
+struct StreamOptions {
+  double period_s = 0.01;
+  std::size_t first_sample_index = 0;          //!< index of samples[0] in the program (for names)
+  const std::atomic<bool>* stop_requested = nullptr;
+  int silent_reads_limit = 3;                  //!< consecutive unanswered reads of one servo
+  int corrupt_reads_limit = 3;                 //!< consecutive corrupt replies of one servo
+  bool check_following_error = true;
+  std::array<bool, 4> active{true, true, true, true};  //!< servos written and read
+};
+
+//! What the stream left behind.
+struct StreamResult {
+  std::size_t samples_sent = 0;
+  std::optional<StopReason> stop;
+  std::array<std::int32_t, 4> last_goal_tick{};
+  std::array<std::optional<std::int32_t>, 4> last_present_tick{};
+};
+
+//! Streams samples until the end, a fault or a stop request. Precondition: samples are checked.
+StreamResult stream_samples(Bus& bus, const robot::RobotDescription& robot,
+                            std::span<const robot::ProgramSample> samples, const StreamOptions& options,
+                            CycleObserver* observer);
+
+//! The SYNC_WRITE entries of one sample (Goal Position, Moving Speed) for the active servos.
+std::vector<SyncWriteEntry> goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
+                                         const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active);
+
+}  // namespace scara::executor

@@ -1,0 +1,108 @@
+#pragma once
+// Shared by the pty tests: the sample robot, a short valid program, and one run of the
+// executor against the simulator over a real pseudo-terminal.
+#include <atomic>
+#include <numbers>
+#include <vector>
+
+#include "executor/executor.hpp"
+#include "executor/joint_move.hpp"
+#include "executor/pty_sim.hpp"
+#include "executor/serial_port.hpp"
+#include "executor/servo_sim.hpp"
+#include "executor/sim_faults.hpp"
+#include "formats/program.hpp"
+#include "robot/description_yaml.hpp"
+#include "robot/servo_conversion.hpp"
+
+namespace scara::executor::testing {
+
+inline robot::RobotDescription sample_robot() {
+  auto r = robot::load_robot_description(SCARA_SAMPLES_DIR "/robot/scara.yaml");
+  if (!r) throw std::runtime_error(r.error().describe());
+  return *r;
+}
+
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+
+//! Pose A → B → A in joint space: d1 10 → 9 → 10 mm, the revolute joints over tens of degrees.
+//! About 2 * `leg_s` seconds at 10 ms; valid under check_program (start and end at rest).
+inline formats::Program sample_program(const robot::RobotDescription& robot, double fraction = 0.9) {
+  const robot::JointVector a{10.0, 20 * kDeg, 30 * kDeg, -10 * kDeg};
+  const robot::JointVector b{9.0, 45 * kDeg, 55 * kDeg, -35 * kDeg};
+  formats::Program p;
+  p.header.generator = "executor tests";
+  p.header.robot_name = robot.name;
+  p.header.robot_fingerprint = robot.fingerprint;
+  p.body.period_s = 0.01;
+  for (const auto& leg : {plan_joint_move(robot, a, b, fraction, 0.01), plan_joint_move(robot, b, a, fraction, 0.01)}) {
+    for (robot::ProgramSample s : leg) {
+      s.t_s = static_cast<double>(p.body.samples.size()) * 0.01;
+      p.body.samples.push_back(s);
+    }
+  }
+  p.body.segments.push_back({robot::SegmentKind::travel, -1, 0, p.body.samples.size()});
+  return p;
+}
+
+//! Simulated servos resting at a sample's goal ticks.
+inline std::vector<SimServoSpec> servos_at(const robot::RobotDescription& robot, const robot::ProgramSample& s) {
+  std::vector<SimServoSpec> servos = sim_servos_for(robot);
+  for (std::size_t k = 0; k < servos.size(); ++k) servos[k].initial_position_tick = s.goal_tick[k];
+  return servos;
+}
+
+struct SimRun {
+  ExecuteOutcome outcome;
+  std::vector<LoggedInstruction> log;
+  std::vector<double> final_position_tick;  //!< per servo, in chain order
+};
+
+//! Starts the simulator, opens its pty like a serial port, runs the program, stops.
+//! `during` runs on its own thread while the program streams (e.g. to send SIGINT).
+template <class During>
+SimRun run_on_sim(const robot::RobotDescription& robot, const formats::Program& program,
+                  std::vector<SimServoSpec> servos, ExecuteOptions options, During during) {
+  PtySimOptions sim_options;
+  sim_options.baud_rate = robot.bus.baud_rate;
+  auto sim = PtySimulator::start(std::move(servos), sim_options);
+  if (!sim) throw std::runtime_error(sim.error());
+  auto port = SerialPort::open((*sim)->device_path(), robot.bus.baud_rate);
+  if (!port) throw std::runtime_error(port.error().describe());
+  SimRun run;
+  std::thread side([&] { during(**sim); });
+  run.outcome = execute_program(*port, robot, program, options);
+  side.join();
+  (*sim)->stop();
+  run.log = (*sim)->instructions();
+  (*sim)->with_chain([&](ServoChain& chain) {
+    for (SimServo& s : chain.servos()) run.final_position_tick.push_back(s.position_tick());
+    return 0;
+  });
+  return run;
+}
+
+inline SimRun run_on_sim(const robot::RobotDescription& robot, const formats::Program& program,
+                         std::vector<SimServoSpec> servos, ExecuteOptions options = {}) {
+  return run_on_sim(robot, program, std::move(servos), options, [](PtySimulator&) {});
+}
+
+//! Applies fault options or throws.
+inline std::vector<SimServoSpec> with_faults(std::vector<SimServoSpec> servos, std::initializer_list<const char*> faults) {
+  for (const char* f : faults)
+    if (auto e = apply_sim_fault(servos, f)) throw std::runtime_error(*e);
+  return servos;
+}
+
+//! Goal ticks of the joint limits of each servo, as (min, max).
+inline std::vector<std::pair<std::int64_t, std::int64_t>> limit_ticks(const robot::RobotDescription& robot) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> out;
+  for (const robot::JointDescription& j : robot.joints) {
+    const std::int64_t a = robot::joint_to_tick(j, j.limits.min).tick;
+    const std::int64_t b = robot::joint_to_tick(j, j.limits.max).tick;
+    out.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  return out;
+}
+
+}  // namespace scara::executor::testing

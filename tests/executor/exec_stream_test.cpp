@@ -1,0 +1,158 @@
+// scara-exec's run against the simulator over a real pty: a full program, resume, Ctrl-C.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "exec_fixture.hpp"
+#include "executor/control_table.hpp"
+#include "robot/exit_codes.hpp"
+
+namespace scara::executor {
+namespace {
+
+using namespace testing;
+
+// Every goal the simulator received lies within the joint limits of its servo.
+void expect_goals_within_limits(const robot::RobotDescription& robot, const std::vector<LoggedInstruction>& log) {
+  const auto limits = limit_ticks(robot);
+  for (const LoggedGoal& g : goals_written(log)) {
+    std::size_t k = 0;
+    while (k < robot.joints.size() && robot.joints[k].servo.id != g.id) ++k;
+    ASSERT_LT(k, robot.joints.size()) << "goal for unknown servo " << int(g.id);
+    EXPECT_GE(g.goal_tick, limits[k].first) << "servo " << int(g.id) << " at t " << g.t_s;
+    EXPECT_LE(g.goal_tick, limits[k].second) << "servo " << int(g.id) << " at t " << g.t_s;
+  }
+}
+
+// The goals one servo received, in order.
+std::vector<std::int32_t> goals_of(const std::vector<LoggedInstruction>& log, int id) {
+  std::vector<std::int32_t> out;
+  for (const LoggedGoal& g : goals_written(log))
+    if (g.id == id) out.push_back(g.goal_tick);
+  return out;
+}
+
+TEST(ExecStream, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  const std::string csv = ::testing::TempDir() + "exec_full.csv";
+  ExecuteOptions options;
+  options.log_path = csv;
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
+  ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
+  expect_goals_within_limits(robot, run.log);
+  const std::size_t n = program.body.samples.size();
+  for (std::size_t k = 0; k < robot.joints.size(); ++k) {
+    const std::vector<std::int32_t> goals = goals_of(run.log, robot.joints[k].servo.id);
+    ASSERT_GE(goals.size(), n);
+    // The program's goals are the last n written, in sample order.
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_EQ(goals[goals.size() - n + i], program.body.samples[i].goal_tick[k]) << "joint " << k << " sample " << i;
+    EXPECT_NEAR(run.final_position_tick[k], program.body.samples.back().goal_tick[k], 1.0) << "joint " << k;
+  }
+  // Torque was enabled once per servo, after pre-flight.
+  EXPECT_TRUE(wrote_address(run.log, reg::kTorqueEnable));
+  // The CSV has a header and one row per cycle, the program's rows numbered in order.
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("phase,sample,t_s,lateness_us", 0), 0u);
+  std::size_t program_rows = 0;
+  while (std::getline(in, line))
+    if (line.rfind("program,", 0) == 0) {
+      EXPECT_EQ(line.rfind("program," + std::to_string(program_rows) + ",", 0), 0u) << line;
+      ++program_rows;
+    }
+  EXPECT_EQ(program_rows, n);
+  EXPECT_NE(run.outcome.summary.find("max following error theta2"), std::string::npos);
+}
+
+TEST(ExecStream, ApproachLiftsFirstThenTravelsThenLowers) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  // Start away from the first sample: d1 lower, theta2 elsewhere.
+  robot::ProgramSample start = program.body.samples.front();
+  start.goal_tick[0] = static_cast<std::int32_t>(robot::joint_to_tick(robot.joints[0], 9.5).tick);
+  start.goal_tick[1] = static_cast<std::int32_t>(robot::joint_to_tick(robot.joints[1], 5 * kDeg).tick);
+  ExecuteOptions options;
+  options.approach_fraction = 1.0;
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, start), options);
+  ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  expect_goals_within_limits(robot, run.log);
+  const std::vector<std::int32_t> d1 = goals_of(run.log, robot.joints[0].servo.id);
+  const std::vector<std::int32_t> t2 = goals_of(run.log, robot.joints[1].servo.id);
+  ASSERT_EQ(d1.size(), t2.size());
+  const std::int32_t lift_tick = static_cast<std::int32_t>(robot::joint_to_tick(robot.joints[0], 10.0).tick);
+  // theta2 moves only while d1 is at the travel height; d1 never jumps more than a period allows.
+  const double max_step = robot.joints[0].limits.velocity * 0.01 / robot::joint_units_per_tick(robot.joints[0]) + 1;
+  const std::size_t approach_end = d1.size() - program.body.samples.size();
+  ASSERT_GT(approach_end, 10u);
+  EXPECT_EQ(d1[approach_end - 1], program.body.samples.front().goal_tick[0]);
+  for (std::size_t i = 1; i < d1.size(); ++i) {
+    if (i < approach_end && t2[i] != t2[i - 1]) {
+      EXPECT_EQ(d1[i], lift_tick) << "theta2 moved with the pen down at write " << i;
+    }
+    EXPECT_LE(std::abs(d1[i] - d1[i - 1]), max_step) << "d1 jumped at write " << i;
+  }
+}
+
+TEST(ExecStream, ResumeStartsAtTheRequestedSample) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  ExecuteOptions options;
+  options.from_sample = program.body.samples.size() / 3;
+  options.approach_fraction = 1.0;
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
+  ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size() - options.from_sample);
+  expect_goals_within_limits(robot, run.log);
+  const std::size_t n = program.body.samples.size() - options.from_sample;
+  const std::vector<std::int32_t> goals = goals_of(run.log, robot.joints[1].servo.id);
+  for (std::size_t i = 0; i < n; ++i)
+    ASSERT_EQ(goals[goals.size() - n + i], program.body.samples[options.from_sample + i].goal_tick[1]);
+}
+
+std::atomic<bool> g_interrupted{false};
+void on_sigint(int) { g_interrupted = true; }
+
+TEST(ExecStream, SigintHoldsTheArmWithinTwoPeriods) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  struct sigaction action {};
+  action.sa_handler = on_sigint;
+  sigemptyset(&action.sa_mask);
+  struct sigaction previous {};
+  sigaction(SIGINT, &action, &previous);
+  g_interrupted = false;
+  ExecuteOptions options;
+  options.stop_requested = &g_interrupted;
+  double signal_t_s = 0;
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options,
+                                [&](PtySimulator& sim) {
+                                  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+                                  signal_t_s = sim.now_s();
+                                  kill(getpid(), SIGINT);
+                                });
+  sigaction(SIGINT, &previous, nullptr);
+  EXPECT_EQ(run.outcome.exit_code, kExitInterrupted) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("arm held"), std::string::npos) << run.outcome.reason;
+  EXPECT_LT(run.outcome.samples_streamed, program.body.samples.size());
+  expect_goals_within_limits(robot, run.log);
+  // After two periods every theta2 goal is the same held value, at the servo's final position.
+  const int id = robot.joints[1].servo.id;
+  std::vector<std::int32_t> late;
+  for (const LoggedGoal& g : goals_written(run.log))
+    if (g.id == id && g.t_s > signal_t_s + 2 * program.body.period_s) late.push_back(g.goal_tick);
+  ASSERT_FALSE(late.empty());
+  for (std::int32_t g : late) EXPECT_EQ(g, late.front());
+  EXPECT_NEAR(run.final_position_tick[1], late.front(), 1.0);
+}
+
+}  // namespace
+}  // namespace scara::executor
