@@ -3,7 +3,16 @@
 add_library(scara_planning_objects OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/toolpath/fixed_text.cpp
   ${CMAKE_CURRENT_LIST_DIR}/toolpath/toolpath_csv.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/planning/plan_options.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/toolpath/placement.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/toolpath/ordering.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/plan_options.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/ring_pose.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/draw_path.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/time_optimal.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/trajectory.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/sampling.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/program_figures.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/plan.cpp)
 target_include_directories(scara_planning_objects PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scara_planning_objects
   PUBLIC scara::formats scara::robot scara::geometry

@@ -5,3 +5,7 @@ add_executable(planning_tests
 target_link_libraries(planning_tests PRIVATE scara_planning_objects scara::robot GTest::gtest_main scara_warnings)
 target_compile_definitions(planning_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(planning_tests)
+
+add_executable(plan_smoke plan_smoke_main.cpp)
+target_link_libraries(plan_smoke PRIVATE scara_planning_objects scara::robot scara_warnings)
+target_compile_definitions(plan_smoke PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

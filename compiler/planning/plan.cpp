@@ -1,0 +1,348 @@
+#include "compiler/planning/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "compiler/planning/draw_path.hpp"
+#include "compiler/planning/failure.hpp"
+#include "compiler/planning/pen_heights.hpp"
+#include "compiler/planning/program_figures.hpp"
+#include "compiler/planning/ring_pose.hpp"
+#include "compiler/planning/sampling.hpp"
+#include "compiler/planning/trajectory.hpp"
+#include "compiler/toolpath/fixed_text.hpp"
+#include "compiler/toolpath/ordering.hpp"
+#include "compiler/toolpath/placement.hpp"
+#include "geometry/offset.hpp"
+#include "robot/exit_codes.hpp"
+
+namespace scara::compiler {
+namespace {
+
+using geometry::PointMm;
+using robot::JointVector;
+using robot::SegmentKind;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// Grid spacing of the time-optimal parameterization along drawn paths, mm.
+constexpr double kGridStepMm = 0.05;
+// Share of the joint velocity and acceleration limits planned at first; the sampled program is
+// checked and, if a finite difference still exceeds a limit, re-planned with 2 % less.
+constexpr double kFirstLimitScale = 0.995;
+constexpr int kLimitRetries = 8;
+// Seam candidates per ring (vertex 0, the input seam, always among them).
+constexpr std::size_t kSeamCandidates = 24;
+
+PlanFailure failure(PlanFailure::Kind kind, std::string message, int ring = -1, int point = -1, PointMm at = {}) {
+  return plan_failure(kind, std::move(message), ring, point, at);
+}
+
+// Input rings, numbered: shapes in order, each outer ring then its holes.
+std::vector<std::vector<PointMm>> flatten(const std::vector<geometry::ShapeMm>& shapes) {
+  std::vector<std::vector<PointMm>> rings;
+  for (const geometry::ShapeMm& s : shapes) {
+    rings.push_back(s.outer.points);
+    for (const geometry::RingMm& h : s.holes) rings.push_back(h.points);
+  }
+  return rings;
+}
+
+std::optional<PlanFailure> check_options(const PlanOptions& o, const robot::RobotDescription& robot, const PenHeightsMm& pen) {
+  auto bad = [](std::string m) { return failure(PlanFailure::Kind::bad_option, std::move(m)); };
+  if (!(o.feed_mm_s > 0) || !std::isfinite(o.feed_mm_s)) return bad("feed must be a positive number of mm/s");
+  if (!(o.tol_mm > 0) || !std::isfinite(o.tol_mm)) return bad("tol must be a positive number of mm");
+  if (!(o.period_s > 0) || !std::isfinite(o.period_s)) return bad("period must be a positive number of ms");
+  if (!(o.scale > 0) || !std::isfinite(o.scale)) return bad("scale must be positive");
+  if (!(o.tool_radius_mm >= 0)) return bad("tool radius must be >= 0 mm");
+  const robot::JointLimits& d1 = robot.joint(robot::JointId::d1).limits;
+  for (auto [name, z] : {std::pair{"draw z", pen.draw_z_mm}, std::pair{"travel z", pen.travel_z_mm}})
+    if (!(z >= d1.min && z <= d1.max))
+      return bad(std::string(name) + " " + fixed_text(z, 3) + " mm is outside the d1 limits " + fixed_text(d1.min, 3) +
+                 ".." + fixed_text(d1.max, 3) + " mm");
+  if (!(pen.travel_z_mm > pen.draw_z_mm))
+    return bad("travel z " + fixed_text(pen.travel_z_mm, 3) + " mm must be above draw z " + fixed_text(pen.draw_z_mm, 3) + " mm");
+  return std::nullopt;
+}
+
+std::optional<PlanFailure> check_rings(const std::vector<std::vector<PointMm>>& rings) {
+  if (rings.empty()) return failure(PlanFailure::Kind::bad_input, "there is no outline to draw");
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    if (rings[r].size() < 3)
+      return failure(PlanFailure::Kind::bad_input, "ring has " + std::to_string(rings[r].size()) + " points, needs >= 3",
+                     static_cast<int>(r));
+    for (std::size_t i = 0; i < rings[r].size(); ++i)
+      if (!std::isfinite(rings[r][i].x_mm) || !std::isfinite(rings[r][i].y_mm))
+        return failure(PlanFailure::Kind::bad_input, "coordinate is not a finite number", static_cast<int>(r),
+                       static_cast<int>(i));
+  }
+  return std::nullopt;
+}
+
+Expected<std::vector<geometry::ShapeMm>, PlanFailure> compensate(const std::vector<geometry::ShapeMm>& shapes, double radius_mm) {
+  if (radius_mm == 0) return shapes;
+  const geometry::OffsetResult r = geometry::offset(shapes, radius_mm);
+  if (!r.vanished.empty()) {
+    const geometry::VanishedRing& v = r.vanished.front();
+    return Unexpected(failure(PlanFailure::Kind::compensation,
+                              "tool-radius compensation of " + fixed_text(radius_mm, 3) + " mm removes shape " +
+                                  std::to_string(v.shape) + (v.hole < 0 ? " outer ring" : " hole " + std::to_string(v.hole)) +
+                                  ": " + v.reason));
+  }
+  return r.shapes;
+}
+
+std::vector<PointMm> rotated(const std::vector<PointMm>& pts, std::size_t start) {
+  std::vector<PointMm> out;
+  for (std::size_t i = 0; i < pts.size(); ++i) out.push_back(pts[(start + i) % pts.size()]);
+  return out;
+}
+
+// Seam candidates: vertex 0 and up to kSeamCandidates - 1 more, evenly spread by index.
+std::vector<std::size_t> seam_candidates(std::size_t n) {
+  std::vector<std::size_t> c;
+  const std::size_t count = std::min(n, kSeamCandidates);
+  for (std::size_t k = 0; k < count; ++k) c.push_back(k * n / count);
+  return c;
+}
+
+struct RingPlan {
+  std::vector<PointMm> points;  // after compensation and placement, input order
+  RingPose pose;
+  std::vector<std::size_t> candidates;
+  std::vector<std::optional<JointVector>> candidate_q;  // at travel z
+};
+
+double line_time(const std::optional<JointVector>& a, const std::optional<JointVector>& b, const MotionLimits& lim) {
+  if (!a || !b) return 1e9;  // an unreachable seam is never chosen over a reachable one
+  JointArray dq;
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) dq[j] = b->as_array()[j] - a->as_array()[j];
+  return line_profile(dq, lim).duration_s();
+}
+
+JointVector at_z(JointVector q, double z) {
+  q.d1_mm = z;
+  return q;
+}
+
+struct Built {
+  std::vector<Motion> motions;
+};
+
+Expected<Built, PlanFailure> build_motions(const robot::RobotDescription& robot, const std::vector<RingPlan>& rings,
+                                           const Toolpath& toolpath, const PlanOptions& options, const MotionLimits& lim,
+                                           double period_s) {
+  Built b;
+  const double draw_z = toolpath.draw_z_mm, travel_z = toolpath.travel_z_mm;
+  const double blend_tol = 0.5 * options.tol_mm;  // half of tol is left to simplification upstream
+  std::optional<JointVector> here;
+  for (std::size_t k = 0; k < toolpath.rings.size(); ++k) {
+    const ToolpathRing& tr = toolpath.rings[k];
+    const RingPlan& rp = rings[static_cast<std::size_t>(tr.ring)];
+    auto seam_q = robot::inverse_kinematics(robot, {tr.points[0].x_mm, tr.points[0].y_mm, travel_z, tr.phi_rad}, tr.elbow);
+    if (!seam_q) {
+      PlanFailure f = failure(PlanFailure::Kind::unreachable, "the seam is not reachable", tr.ring,
+                              static_cast<int>(tr.seam_index), tr.points[0]);
+      f.ik = seam_q.error();
+      return Unexpected(f);
+    }
+    (void)rp;
+    if (here) b.motions.push_back(joint_line_motion(SegmentKind::travel, -1, *here, *seam_q, lim));
+    b.motions.push_back(joint_line_motion(SegmentKind::plunge, tr.ring, *seam_q, at_z(*seam_q, draw_z), lim));
+    JointVector q = at_z(*seam_q, draw_z);
+    for (const PathRun& run : draw_runs(tr.points, options.corners == CornerMode::blend, blend_tol)) {
+      auto m = draw_run_motion(robot, run, tr.ring, tr.phi_rad, tr.elbow, draw_z, q, lim, options.feed_mm_s, kGridStepMm);
+      if (!m) {
+        PlanFailure f = m.error();
+        // Name the vertex in the input ring rather than in the ring as drawn.
+        if (f.point >= 0) f.point = static_cast<int>((static_cast<std::size_t>(f.point) + tr.seam_index) % tr.points.size());
+        return Unexpected(f);
+      }
+      q = m->end_joints();
+      b.motions.push_back(std::move(*m));
+    }
+    b.motions.push_back(joint_line_motion(SegmentKind::lift, tr.ring, q, at_z(q, travel_z), lim));
+    here = at_z(q, travel_z);
+  }
+  double t = period_s;  // samples 0 and 1 hold the start (the approach)
+  for (Motion& m : b.motions) {
+    m.start_s = t;
+    t += m.duration_s;
+  }
+  return b;
+}
+
+std::string describe_limits_fraction(const std::array<double, robot::kJointCount>& f) {
+  std::string s;
+  for (std::size_t j = 0; j < robot::kJointCount; ++j)
+  {
+    if (j) s.push_back(' ');
+    s.append(robot::kJointNames[j]);
+    s.push_back('=');
+    s.append(fixed_text(f[j], 3));
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string PlanFailure::describe() const {
+  std::ostringstream out;
+  if (ring >= 0) {
+    out << "ring " << ring;
+    if (point >= 0) out << ", point " << point;
+    out << " (" << fixed_text(x_mm, 3) << ", " << fixed_text(y_mm, 3) << ") mm: ";
+  }
+  if (ik) out << ik->describe() << (message.empty() ? "" : "; ");
+  if (violation) out << violation->describe() << (message.empty() ? "" : "; ");
+  out << message;
+  return out.str();
+}
+
+int PlanFailure::exit_code() const {
+  switch (kind) {
+    case Kind::bad_option: return kExitUsage;
+    case Kind::bad_input: return kExitBadInput;
+    case Kind::compensation: return kExitBadInput;
+    case Kind::unreachable: return kExitUnreachable;
+    case Kind::unreachable_anywhere: return kExitUnreachable;
+    case Kind::validation: return kExitValidation;
+    case Kind::path_error: return kExitValidation;
+  }
+  return kExitInternal;
+}
+
+Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& robot,
+                                               const std::vector<geometry::ShapeMm>& shapes, const PlanOptions& options) {
+  const PenHeightsMm pen = resolve_pen_heights(options, robot);
+  if (auto f = check_options(options, robot, pen)) return Unexpected(*f);
+  if (auto f = check_rings(flatten(shapes))) return Unexpected(*f);
+  auto compensated = compensate(shapes, options.tool_radius_mm);
+  if (!compensated) return Unexpected(compensated.error());
+  const std::vector<geometry::ShapeMm> placed =
+      place_shapes(*compensated, {.scale = options.scale, .dx_mm = options.place_dx_mm, .dy_mm = options.place_dy_mm,
+                                  .rot_rad = options.place_rot_rad});
+  const std::vector<std::vector<PointMm>> ring_points = flatten(placed);
+  if (auto f = check_rings(ring_points)) return Unexpected(*f);
+
+  // Orientation and elbow per ring, then seam candidates with their joints at travel height.
+  std::vector<RingPlan> rings(ring_points.size());
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    rings[r].points = ring_points[r];
+    auto pose = choose_ring_pose(robot, ring_points[r], static_cast<int>(r), options);
+    if (!pose) return Unexpected(pose.error());
+    rings[r].pose = *pose;
+    rings[r].candidates = seam_candidates(ring_points[r].size());
+    for (std::size_t c : rings[r].candidates) {
+      auto q = robot::inverse_kinematics(
+          robot, {ring_points[r][c].x_mm, ring_points[r][c].y_mm, pen.travel_z_mm, pose->phi_rad}, pose->elbow);
+      rings[r].candidate_q.push_back(q ? std::optional<JointVector>(*q) : std::nullopt);
+    }
+  }
+
+  // Ordering by joint-space travel time (lifts and plunges are the same for every order).
+  const MotionLimits full = scaled_limits(robot, 1.0);
+  OrderingProblem problem;
+  for (const RingPlan& r : rings) problem.candidate_count.push_back(r.candidates.size());
+  problem.cost = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j) {
+    return line_time(rings[a].candidate_q[i], rings[b].candidate_q[j], full);
+  };
+  const RingOrder input = input_ring_order(problem);
+  const RingOrder order = options.optimize_order ? optimize_ring_order(problem) : input;
+
+  PlanResult result;
+  Toolpath& tp = result.toolpath;
+  tp.draw_z_mm = pen.draw_z_mm;
+  tp.travel_z_mm = pen.travel_z_mm;
+  for (std::size_t k = 0; k < order.order.size(); ++k) {
+    const std::size_t r = order.order[k];
+    ToolpathRing ring;
+    ring.ring = static_cast<int>(r);
+    ring.order = static_cast<int>(k);
+    ring.seam_index = rings[r].candidates[order.seam[r]];
+    ring.points = rotated(rings[r].points, ring.seam_index);
+    ring.phi_rad = rings[r].pose.phi_rad;
+    ring.elbow = rings[r].pose.elbow;
+    tp.rings.push_back(std::move(ring));
+  }
+  const JointVector lift_from = {pen.draw_z_mm, 0, 0, 0}, lift_to = {pen.travel_z_mm, 0, 0, 0};
+  const double lift_s = joint_line_motion(SegmentKind::lift, -1, lift_from, lift_to, full).duration_s;
+  for (std::size_t k = 0; k + 1 < tp.rings.size(); ++k) {
+    const std::size_t a = order.order[k], b = order.order[k + 1];
+    tp.travels.push_back({.from_order = static_cast<int>(k), .to_order = static_cast<int>(k + 1), .from = tp.rings[k].points[0],
+                          .to = tp.rings[k + 1].points[0],
+                          .time_s = 2 * lift_s + problem.cost(a, order.seam[a], b, order.seam[b])});
+  }
+
+  // Time-optimal motions, sampled, quantized and checked; re-planned with less of the limits
+  // while a finite difference of the sampled program exceeds one.
+  RingPolylines polylines = ring_points;
+  double limit_scale = kFirstLimitScale;
+  std::optional<SampledMotions> sampled;
+  for (int attempt = 0; attempt <= kLimitRetries; ++attempt, limit_scale *= 0.98) {
+    auto built = build_motions(robot, rings, tp, options, scaled_limits(robot, limit_scale), options.period_s);
+    if (!built) return Unexpected(built.error());
+    auto s = sample_motions(robot, built->motions, options.period_s);
+    if (!s) return Unexpected(s.error());
+    const auto violation = robot::check_program(robot, s->program);
+    if (!violation) {
+      sampled = std::move(*s);
+      break;
+    }
+    const bool dynamic = violation->kind == robot::ProgramViolation::Kind::velocity ||
+                         violation->kind == robot::ProgramViolation::Kind::acceleration;
+    if (!dynamic || attempt == kLimitRetries) {
+      const SampleTrace& tr = s->trace[violation->sample];
+      PlanFailure f = failure(PlanFailure::Kind::validation, "the sampled program breaks a limit", tr.ring, tr.vertex, tr.intended);
+      f.violation = *violation;
+      return Unexpected(f);
+    }
+  }
+  if (auto f = check_path_error(robot, *sampled, polylines, options.tol_mm)) return Unexpected(*f);
+
+  const ProgramFigures fig = measure_program(robot, *sampled, polylines, options.phi_tolerance_rad);
+  result.program = std::move(sampled->program);
+  result.summary = fig.summary;
+  PlanReport& rep = result.report;
+  const double n_rings = static_cast<double>(tp.rings.size());
+  // Pen-up time: the first plunge, lift + travel + plunge between rings, the last lift.
+  rep.penup_time_input_order_s = n_rings * 2 * lift_s + input.cost;
+  rep.penup_time_s = n_rings * 2 * lift_s + order.cost;
+  rep.lifts_input_order = static_cast<int>(tp.rings.size());
+  rep.lifts = fig.summary.lifts;
+  rep.quantization_error_max_mm = fig.summary.quantization_error_max_mm;
+  rep.quantization_error_rms_mm = fig.summary.quantization_error_rms_mm;
+  rep.quantization_max_phi_trick_mm = fig.trick_max_mm;
+  rep.quantization_rms_phi_trick_mm = fig.trick_rms_mm;
+  rep.path_error_max_mm = fig.path_error_max_mm;
+  rep.path_error_rms_mm = fig.path_error_rms_mm;
+  rep.limit_scale = limit_scale;
+  const formats::ProgramSummary& s = fig.summary;
+  std::ostringstream t;
+  t << "duration_s " << fixed_text(s.duration_s, 3) << "\n"
+    << "samples " << result.program.samples.size() << " at " << fixed_text(options.period_s * 1000, 3) << " ms\n"
+    << "rings " << tp.rings.size() << "\n"
+    << "drawn_length_mm " << fixed_text(s.drawn_length_mm, 3) << "\n"
+    << "penup_length_mm " << fixed_text(s.penup_length_mm, 3) << "\n"
+    << "penup_time_s " << fixed_text(s.penup_time_s, 3) << " (planned: input order " << fixed_text(rep.penup_time_input_order_s, 3)
+    << ", after ordering " << fixed_text(rep.penup_time_s, 3) << ")\n"
+    << "lifts " << s.lifts << " (input order " << rep.lifts_input_order << ")\n"
+    << "peak_velocity_fraction " << describe_limits_fraction(s.peak_velocity_fraction) << "\n"
+    << "peak_acceleration_fraction " << describe_limits_fraction(s.peak_acceleration_fraction) << "\n"
+    << "limit_scale " << fixed_text(limit_scale, 4) << "\n"
+    << "quantization_error_mm max " << fixed_text(s.quantization_error_max_mm, 4) << " rms "
+    << fixed_text(s.quantization_error_rms_mm, 4) << "\n"
+    << "quantization_error_phi_trick_mm max " << fixed_text(fig.trick_max_mm, 4) << " rms " << fixed_text(fig.trick_rms_mm, 4)
+    << " (phi-tol " << fixed_text(options.phi_tolerance_rad * kRadToDeg, 3) << " deg; not applied to the ticks)\n"
+    << "path_error_mm max " << fixed_text(fig.path_error_max_mm, 4) << " rms " << fixed_text(fig.path_error_rms_mm, 4) << "\n"
+    << "reach_margin_mm " << fixed_text(s.reach_margin_mm, 3) << "\n";
+  for (const ToolpathRing& r : tp.rings)
+    t << "ring " << r.ring << " order " << r.order << " seam " << r.seam_index << " phi_deg " << fixed_text(r.phi_rad * kRadToDeg, 3)
+      << " elbow " << (r.elbow == robot::Elbow::positive ? "pos" : "neg") << " margin_mm "
+      << fixed_text(rings[static_cast<std::size_t>(r.ring)].pose.worst_margin_mm, 3) << "\n";
+  rep.text = t.str();
+  return result;
+}
+
+}  // namespace scara::compiler

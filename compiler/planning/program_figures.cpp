@@ -1,0 +1,181 @@
+#include "compiler/planning/program_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "compiler/planning/draw_path.hpp"
+#include "compiler/planning/failure.hpp"
+#include "robot/kinematics.hpp"
+#include "robot/servo_conversion.hpp"
+
+namespace scara::compiler {
+namespace {
+
+using geometry::PointMm;
+using robot::JointVector;
+
+JointVector tick_joints(const robot::RobotDescription& robot, const robot::ProgramSample& s) {
+  std::array<double, robot::kJointCount> a{};
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) a[j] = robot::tick_to_joint(robot.joints[j], s.goal_tick[j]);
+  return JointVector::from_array(a);
+}
+
+PointMm fk_xy(const robot::RobotDescription& robot, const JointVector& q) {
+  const robot::ToolPose p = robot::forward_kinematics(robot.links, q);
+  return {p.x_mm, p.y_mm};
+}
+
+double dist(PointMm a, PointMm b) { return std::hypot(a.x_mm - b.x_mm, a.y_mm - b.y_mm); }
+
+// Distance to the ring near a vertex (edges around it), else to the whole ring.
+double distance_near(const std::vector<PointMm>& ring, int vertex, PointMm p, double enough) {
+  const std::size_t n = ring.size();
+  if (n > 16 && vertex >= 0) {
+    std::vector<PointMm> local;
+    const int count = static_cast<int>(n);
+    for (int k = -3; k <= 4; ++k) local.push_back(ring[static_cast<std::size_t>(((vertex + k) % count + count) % count)]);
+    // `local` is an open chain: measure its edges one by one.
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < local.size(); ++i) {
+      const std::vector<PointMm> edge{local[i], local[i + 1]};
+      best = std::min(best, distance_to_ring_mm(edge, p));
+    }
+    if (best <= enough) return best;
+  }
+  return distance_to_ring_mm(ring, p);
+}
+
+double best_tick_error(const robot::RobotDescription& robot, const robot::ProgramSample& s, PointMm target,
+                       double phi_plan, double phi_window) {
+  const auto& j2 = robot.joints[1];
+  const auto& j3 = robot.joints[2];
+  const auto& j4 = robot.joints[3];
+  const robot::Links& l = robot.links;
+  double best = dist(fk_xy(robot, tick_joints(robot, s)), target);
+  for (int d2 = -2; d2 <= 2; ++d2)
+    for (int d3 = -2; d3 <= 2; ++d3) {
+      const std::int64_t t2 = s.goal_tick[1] + d2, t3 = s.goal_tick[2] + d3;
+      if (!robot::servo_tick_range(j2.servo).contains(t2) || !robot::servo_tick_range(j3.servo).contains(t3)) continue;
+      const double a2 = robot::tick_to_joint(j2, t2), a3 = robot::tick_to_joint(j3, t3);
+      if (a2 < j2.limits.min || a2 > j2.limits.max || a3 < j3.limits.min || a3 > j3.limits.max) continue;
+      const double wx = l.l1_mm + l.l2_mm * std::cos(a2) + l.l3_mm * std::cos(a2 + a3);
+      const double wy = l.l2_mm * std::sin(a2) + l.l3_mm * std::sin(a2 + a3);
+      double phi = std::atan2(target.y_mm - wy, target.x_mm - wx);
+      phi += 2 * std::numbers::pi * std::round((phi_plan - phi) / (2 * std::numbers::pi));
+      phi = std::clamp(phi, phi_plan - phi_window, phi_plan + phi_window);
+      const double t4_exact = robot::joint_to_tick(j4, phi - a2 - a3).exact_tick;
+      for (std::int64_t t4 : {static_cast<std::int64_t>(std::floor(t4_exact)), static_cast<std::int64_t>(std::ceil(t4_exact))}) {
+        if (!robot::servo_tick_range(j4.servo).contains(t4)) continue;
+        const double a4 = robot::tick_to_joint(j4, t4);
+        if (a4 < j4.limits.min || a4 > j4.limits.max) continue;
+        if (std::abs(a2 + a3 + a4 - phi_plan) > phi_window + 1e-12) continue;
+        best = std::min(best, dist(fk_xy(robot, {s.q.d1_mm, a2, a3, a4}), target));
+      }
+    }
+  return best;
+}
+
+}  // namespace
+
+double quantization_floor_mm(const robot::RobotDescription& robot, const JointVector& q) {
+  const robot::Links& l = robot.links;
+  const PointMm tool = fk_xy(robot, q);
+  const PointMm axis2{l.l1_mm, 0};
+  const PointMm axis3{l.l1_mm + l.l2_mm * std::cos(q.theta2_rad), l.l2_mm * std::sin(q.theta2_rad)};
+  const double levers[] = {0, dist(tool, axis2), dist(tool, axis3), l.l4_mm};
+  double floor = 1e-6;
+  for (std::size_t j = 1; j < robot::kJointCount; ++j) floor += levers[j] * 0.5 * robot::joint_units_per_tick(robot.joints[j]);
+  return floor;
+}
+
+std::optional<PlanFailure> check_path_error(const robot::RobotDescription& robot, const SampledMotions& sampled,
+                                            const RingPolylines& rings, double tol_mm) {
+  for (std::size_t k = 0; k < sampled.program.samples.size(); ++k) {
+    const robot::ProgramSample& s = sampled.program.samples[k];
+    const SampleTrace& tr = sampled.trace[k];
+    if (!s.pen_down || tr.ring < 0) continue;
+    const PointMm p = fk_xy(robot, tick_joints(robot, s));
+    const double bound = tol_mm + quantization_floor_mm(robot, s.q);
+    const double d = distance_near(rings[static_cast<std::size_t>(tr.ring)], tr.vertex, p, bound);
+    if (d > bound) {
+      PlanFailure f = plan_failure(PlanFailure::Kind::path_error, "", tr.ring, tr.vertex, p);
+      f.message = "sample " + std::to_string(k) + ": the quantized ticks put the tool " + std::to_string(d) +
+                  " mm from the outline, more than tol + quantization floor = " + std::to_string(bound) + " mm";
+      return f;
+    }
+  }
+  return std::nullopt;
+}
+
+ProgramFigures measure_program(const robot::RobotDescription& robot, const SampledMotions& sampled,
+                               const RingPolylines& rings, double phi_tolerance_rad) {
+  ProgramFigures fig;
+  formats::ProgramSummary& sum = fig.summary;
+  const auto& samples = sampled.program.samples;
+  const double dt = sampled.program.period_s;
+  const std::size_t n = samples.size();
+  sum.duration_s = n > 0 ? static_cast<double>(n - 1) * dt : 0.0;
+  for (const robot::ProgramSegment& seg : sampled.program.segments)
+    if (seg.kind == robot::SegmentKind::lift) ++sum.lifts;
+  for (const auto& ring : rings)
+    for (std::size_t i = 0; i < ring.size(); ++i) sum.drawn_length_mm += dist(ring[i], ring[(i + 1) % ring.size()]);
+  // Pen-up length and time: FK path of consecutive samples not both pen down.
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    if (samples[k].pen_down && samples[k + 1].pen_down) continue;
+    const robot::ToolPose a = robot::forward_kinematics(robot.links, samples[k].q);
+    const robot::ToolPose b = robot::forward_kinematics(robot.links, samples[k + 1].q);
+    const double len = std::sqrt(std::pow(a.x_mm - b.x_mm, 2) + std::pow(a.y_mm - b.y_mm, 2) + std::pow(a.z_mm - b.z_mm, 2));
+    sum.penup_length_mm += len;
+    if (len > 0) sum.penup_time_s += dt;
+  }
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    const robot::JointLimits& lim = robot.joints[j].limits;
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      const double v = (samples[k + 1].q.as_array()[j] - samples[k].q.as_array()[j]) / dt;
+      sum.peak_velocity_fraction[j] = std::max(sum.peak_velocity_fraction[j], std::abs(v) / lim.velocity);
+      if (k + 2 < n) {
+        const double a = (samples[k + 2].q.as_array()[j] - 2 * samples[k + 1].q.as_array()[j] + samples[k].q.as_array()[j]) / (dt * dt);
+        sum.peak_acceleration_fraction[j] = std::max(sum.peak_acceleration_fraction[j], std::abs(a) / lim.acceleration);
+      }
+    }
+  }
+  double q_sq = 0, p_sq = 0, t_sq = 0;
+  std::size_t drawn = 0;
+  sum.reach_margin_mm = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < n; ++k) {
+    const robot::ProgramSample& s = samples[k];
+    const SampleTrace& tr = sampled.trace[k];
+    if (!s.pen_down || tr.ring < 0) continue;
+    ++drawn;
+    const PointMm planned = fk_xy(robot, s.q);
+    const PointMm quantized = fk_xy(robot, tick_joints(robot, s));
+    const double eq = dist(planned, quantized);
+    sum.quantization_error_max_mm = std::max(sum.quantization_error_max_mm, eq);
+    q_sq += eq * eq;
+    const double ep = distance_near(rings[static_cast<std::size_t>(tr.ring)], tr.vertex, quantized, 1.0);
+    fig.path_error_max_mm = std::max(fig.path_error_max_mm, ep);
+    p_sq += ep * ep;
+    // The phi error nearest rounding can already have: half a tick of each revolute joint.
+    double rounding_phi = 0;
+    for (std::size_t j = 1; j < robot::kJointCount; ++j) rounding_phi += 0.5 * robot::joint_units_per_tick(robot.joints[j]);
+    const double phi_plan = s.q.theta2_rad + s.q.theta3_rad + s.q.theta4_rad;
+    const double et = best_tick_error(robot, s, planned, phi_plan, phi_tolerance_rad + rounding_phi);
+    fig.trick_max_mm = std::max(fig.trick_max_mm, et);
+    t_sq += et * et;
+    const robot::ToolPose pose = robot::forward_kinematics(robot.links, s.q);
+    const robot::Elbow elbow = s.q.theta3_rad >= 0 ? robot::Elbow::positive : robot::Elbow::negative;
+    sum.reach_margin_mm = std::min(sum.reach_margin_mm, robot::reach_margin(robot, pose, elbow).radial_mm());
+  }
+  if (drawn > 0) {
+    sum.quantization_error_rms_mm = std::sqrt(q_sq / static_cast<double>(drawn));
+    fig.path_error_rms_mm = std::sqrt(p_sq / static_cast<double>(drawn));
+    fig.trick_rms_mm = std::sqrt(t_sq / static_cast<double>(drawn));
+  } else {
+    sum.reach_margin_mm = 0;
+  }
+  return fig;
+}
+
+}  // namespace scara::compiler

@@ -1,0 +1,42 @@
+#pragma once
+// Planner-side checks and figures of a sampled, quantized program.
+//
+// Path check: for every pen-down sample, the forward kinematics of its goal ticks must lie
+// within tol + floor of the drawn ring's polyline, where floor is the first-order worst case of
+// the quantization: sum over revolute joints of lever_j * half a tick_j (lever: distance from
+// the joint's axis to the tool point at the planned pose) plus 1e-6 mm for rounding.
+// Quantization-aware phi ("phi trick", report only): per pen-down sample, among the ticks
+// theta2 +-2, theta3 +-2 around the nearest and theta4 nearest to the best orientation, the
+// combination whose FK lands closest to the planned point with |phi - planned phi| <=
+// phi_tol + the phi error nearest rounding may already have.
+#include <optional>
+#include <vector>
+
+#include "compiler/planning/plan.hpp"
+#include "compiler/planning/sampling.hpp"
+
+namespace scara::compiler {
+
+//! Closed polylines of the toolpath, indexed by input ring number.
+using RingPolylines = std::vector<std::vector<geometry::PointMm>>;
+
+struct ProgramFigures {
+  formats::ProgramSummary summary;
+  double path_error_max_mm = 0;  //!< FK of goal ticks vs the ring polyline, pen-down samples
+  double path_error_rms_mm = 0;
+  double trick_max_mm = 0;       //!< quantization error with the phi trick
+  double trick_rms_mm = 0;
+};
+
+//! The first pen-down sample whose quantized FK is too far from its ring, as a failure.
+std::optional<PlanFailure> check_path_error(const robot::RobotDescription& robot, const SampledMotions& sampled,
+                                            const RingPolylines& rings, double tol_mm);
+
+//! Summary (formats::ProgramSummary) and error figures of a program.
+ProgramFigures measure_program(const robot::RobotDescription& robot, const SampledMotions& sampled,
+                               const RingPolylines& rings, double phi_tolerance_rad);
+
+//! First-order bound (mm) of the tool displacement from rounding every joint to its nearest tick.
+double quantization_floor_mm(const robot::RobotDescription& robot, const robot::JointVector& q);
+
+}  // namespace scara::compiler

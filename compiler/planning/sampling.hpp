@@ -1,0 +1,35 @@
+#pragma once
+// Fixed-period sampling of the motions, tick quantization and Moving Speeds.
+//
+// Sample k is at t = k * period. Samples 0 and 1 hold the first pose (the approach segment:
+// the program starts at rest); the motions run from t = period on; the last two samples hold
+// the final pose. Goal tick = the nearest tick of the planned joint value. Moving Speed of
+// sample k = the speed that carries the servo from goal k-1 to goal k in one period, rounded
+// up so it arrives on time, at least 1 (0 would mean full speed); sample 0 has 1.
+#include <vector>
+
+#include "compiler/planning/trajectory.hpp"
+
+namespace scara::compiler {
+
+//! Where each sample came from, for naming failures and measuring path error.
+struct SampleTrace {
+  std::size_t motion = 0;      //!< index of the motion (the approach samples: 0)
+  int ring = -1;               //!< input ring number when drawing
+  int vertex = -1;             //!< ring vertex of the drawn piece when drawing
+  geometry::PointMm intended;  //!< path point the sample plans (drawing), else FK of q
+};
+
+struct SampledMotions {
+  robot::SampledProgram program;
+  std::vector<SampleTrace> trace;  //!< one per sample
+};
+
+Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescription& robot,
+                                                     const std::vector<Motion>& motions, double period_s);
+
+//! Moving Speed (1..) that moves `joint` by |tick_b - tick_a| in period_s.
+std::uint16_t moving_speed_for(const robot::JointDescription& joint, std::int64_t tick_a, std::int64_t tick_b,
+                               double period_s);
+
+}  // namespace scara::compiler

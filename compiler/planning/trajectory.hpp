@@ -1,0 +1,57 @@
+#pragma once
+// The continuous trajectory: a sequence of rest-to-rest motions, each timed optimally.
+//   joint line: lift, plunge (d1 only) and travel (all joints, straight in joint space);
+//   draw run:   a run of lines and arcs at constant phi, elbow and d1, timed on a path grid.
+#include <vector>
+
+#include "compiler/planning/draw_path.hpp"
+#include "compiler/planning/plan.hpp"
+#include "compiler/planning/time_optimal.hpp"
+#include "robot/description.hpp"
+#include "robot/program.hpp"
+
+namespace scara::compiler {
+
+struct Motion {
+  robot::SegmentKind kind = robot::SegmentKind::travel;
+  int ring = -1;           //!< input ring number (draw motions; lift/plunge: the ring left/entered)
+  double start_s = 0;      //!< start time in the program
+  double duration_s = 0;
+  // Joint line.
+  robot::JointVector q0, q1;
+  LineProfile line;
+  // Draw run.
+  PathRun run;
+  std::vector<double> piece_start_s;  //!< path parameter where each piece starts, mm
+  double phi_rad = 0;
+  robot::Elbow elbow = robot::Elbow::positive;
+  double z_mm = 0;
+  std::vector<PathGridPoint> grid;
+  std::vector<int> grid_piece;              //!< piece of each grid point
+  std::vector<robot::JointVector> grid_q;   //!< joints at each grid point
+  PathTiming timing;
+
+  bool is_draw() const { return kind == robot::SegmentKind::draw; }
+  //! Path point (mm) and piece at local time t (draw only).
+  geometry::PointMm point_at(double t_local, std::size_t* interval = nullptr, int* piece = nullptr) const;
+  //! Joints at local time t in [0, duration] (clamped), or why the IK failed (draw only).
+  Expected<robot::JointVector, robot::IkFailure> joints_at(const robot::RobotDescription& robot, double t_local) const;
+  robot::JointVector start_joints() const { return is_draw() ? grid_q.front() : q0; }
+  robot::JointVector end_joints() const { return is_draw() ? grid_q.back() : q1; }
+};
+
+//! A joint-space line from q0 to q1.
+Motion joint_line_motion(robot::SegmentKind kind, int ring, const robot::JointVector& q0, const robot::JointVector& q1,
+                         const MotionLimits& limits);
+
+//! A draw run timed under the limits and the feed; grid spacing at most grid_step_mm.
+//! Fails where a grid point has no IK solution continuous with the previous one.
+Expected<Motion, PlanFailure> draw_run_motion(const robot::RobotDescription& robot, const PathRun& run, int ring,
+                                              double phi_rad, robot::Elbow elbow, double z_mm,
+                                              const robot::JointVector& q_near, const MotionLimits& limits,
+                                              double feed_mm_s, double grid_step_mm);
+
+//! Joint limits (velocity, acceleration) of the robot times a factor <= 1.
+MotionLimits scaled_limits(const robot::RobotDescription& robot, double factor);
+
+}  // namespace scara::compiler

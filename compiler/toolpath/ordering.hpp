@@ -1,0 +1,35 @@
+#pragma once
+// Order of closed rings and the seam of each, minimising the summed cost of the moves between
+// them (an open path: the program starts at the first seam and ends at the last).
+//
+// Contract: every ring has >= 1 seam candidate; candidate 0 is the input seam. cost(a, i, b, j)
+// is the cost of moving from ring a's candidate i to ring b's candidate j, symmetric, >= 0.
+// optimize_ring_order never returns a cost above input_ring_order's.
+// Method: nearest-neighbour construction from several start rings, then alternating 2-opt on
+// the order (segment reversal) and an exact dynamic programme over the seams of a fixed order
+// (closed rings are left and entered at the same seam), until neither improves.
+// (Lin 1965 for 2-opt; the seam programme is a shortest path through a layered graph.)
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace scara::compiler {
+
+struct OrderingProblem {
+  std::vector<std::size_t> candidate_count;  //!< seam candidates per ring
+  std::function<double(std::size_t ring_a, std::size_t cand_a, std::size_t ring_b, std::size_t cand_b)> cost;
+};
+
+struct RingOrder {
+  std::vector<std::size_t> order;  //!< ring indices in drawing order
+  std::vector<std::size_t> seam;   //!< chosen candidate per ring (indexed by ring, not by order)
+  double cost = 0;                 //!< summed cost of the moves between consecutive rings
+};
+
+//! The input order with candidate 0 everywhere.
+RingOrder input_ring_order(const OrderingProblem& problem);
+
+//! Greedy + 2-opt + seam programme; the better of that and the input order.
+RingOrder optimize_ring_order(const OrderingProblem& problem);
+
+}  // namespace scara::compiler
