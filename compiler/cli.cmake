@@ -15,3 +15,12 @@ target_sources(scara_compiler PRIVATE $<TARGET_OBJECTS:scara_prog_objects>)
 add_executable(scara-prog ${CMAKE_CURRENT_LIST_DIR}/cli/scara_prog_main.cpp)
 target_link_libraries(scara-prog PRIVATE scara_prog_objects scara_warnings)
 target_link_libraries(scara_compiler PUBLIC Boost::program_options)
+
+# scara-cc: its logic is compiled into scara_compiler (it needs the vision and planning stages).
+target_sources(scara_compiler PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/cli/batch.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/compile_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/preview.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc.cpp)
+add_executable(scara-cc ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc_main.cpp)
+target_link_libraries(scara-cc PRIVATE scara::compiler Boost::program_options scara_warnings)

@@ -1,0 +1,36 @@
+#include "compiler/cli/batch.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+
+#include "formats/number_text.hpp"
+#include "robot/exit_codes.hpp"
+
+namespace scara::compiler::cli {
+
+std::vector<CompileOutcome> compile_all(const std::vector<std::string>& photo_paths, const CompileSettings& settings,
+                                        unsigned jobs) {
+  std::vector<CompileOutcome> outcomes(photo_paths.size());
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, photo_paths.size())));
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&]() {
+    for (std::size_t i = next++; i < photo_paths.size(); i = next++) {
+      try {
+        outcomes[i] = compile_photo(photo_paths[i], settings);
+      } catch (const std::exception& e) {
+        outcomes[i].exit_code = kExitInternal;
+        outcomes[i].error = formats::concat(photo_paths[i], ": internal error: ", e.what());
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned t = 1; t < jobs; ++t) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  return outcomes;
+}
+
+}  // namespace scara::compiler::cli

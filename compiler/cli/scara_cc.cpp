@@ -1,0 +1,321 @@
+#include "compiler/cli/scara_cc.hpp"
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <set>
+#include <thread>
+
+#include "compiler/cli/batch.hpp"
+#include "compiler/cli/compile_job.hpp"
+#include "compiler/generator.hpp"
+#include "formats/atomic_file.hpp"
+#include "formats/number_text.hpp"
+#include "robot/description_yaml.hpp"
+#include "robot/exit_codes.hpp"
+
+namespace scara::compiler::cli {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using formats::concat;
+using formats::format_fixed;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: scara-cc PHOTO -o PART.jprog --robot R.yaml --calib C.yaml [--camera CAM.yaml] [options]\n"
+    "       scara-cc PHOTO... -O OUTDIR/ --robot R.yaml --calib C.yaml [options]   (batch, all cores)\n";
+
+constexpr const char* kExitCodes =
+    "exit codes: 0 ok; 1 batch: see the first failed photo's message; 2 usage; 3 unreadable or malformed\n"
+    "input (photo, robot, calibration, camera, config); 4 nothing found in the photo; 5 out of reach or\n"
+    "a joint limit; 6 the program failed validation; 7 an output could not be written; 70 internal error.\n"
+    "Outputs are written atomically: a failed compile never leaves a partial file or changes an existing one.\n";
+
+//! Unit and meaning of each planning option (keys of plan_option_keys()).
+const std::map<std::string, std::string>& plan_option_help() {
+  static const std::map<std::string, std::string> help = {
+      {"feed", "tool speed limit while drawing, mm/s"},
+      {"tol", "allowed deviation from the outline (corner blending + sampling), mm"},
+      {"period-ms", "sample period, ms"},
+      {"phi", "tool orientation: 'auto' or a constant, deg"},
+      {"phi-tol", "orientation freedom per sample for the tick choice, deg (0: off)"},
+      {"elbow", "elbow branch: pos | neg | auto"},
+      {"place", "placement DX_MM,DY_MM[,ROT_DEG]: shift in mm, rotation in deg about the outlines' centroid"},
+      {"scale", "uniform scale about the outlines' centroid, > 0"},
+      {"tool-radius", "tool radius offset, outward on outer rings, inward on holes, mm (0: a pen)"},
+      {"draw-z", "d1 while drawing, mm (default: robot pen.draw_z_mm, else d1 min + 25 % of its range)"},
+      {"travel-z", "d1 while travelling, mm (default: robot pen.travel_z_mm, else draw-z + min(3 mm, 25 % of the range))"},
+      {"corners", "corners: stop | blend (arcs within --tol)"},
+      {"order", "ring order: on (greedy + 2-opt on travel time) | off (input order)"},
+  };
+  return help;
+}
+
+struct Usage {
+  std::string message;
+};
+
+po::options_description general_options() {
+  po::options_description o("options");
+  o.add_options()
+      ("help,h", "this help")
+      ("photo", po::value<std::vector<std::string>>()->composing(), "photo file(s) (JPEG, PNG, ...)")
+      ("output,o", po::value<std::string>(), "output file for one photo ('-': stdout)")
+      ("output-dir,O", po::value<std::string>(), "output folder for a batch: NAME.jprog (or .contours.csv / .toolpath.csv) per photo")
+      ("robot", po::value<std::string>(), "robot description YAML (required)")
+      ("calib", po::value<std::string>(), "plane calibration CALIB.yaml (required; from scara-calib)")
+      ("camera", po::value<std::string>(), "lens model CAMERA.yaml (default: none, no undistortion)")
+      ("config", po::value<std::string>(), "read these same options from FILE (KEY = VALUE lines; paths relative to FILE); the command line wins")
+      ("emit", po::value<std::string>()->default_value("program"), "stop after a stage: contours (CSV, mm) | toolpath (CSV, mm) | program (JPROG)")
+      ("preview", po::value<std::vector<std::string>>()->composing(), "write a preview FILE.svg or FILE.png (repeatable; batch: 'svg' or 'png' for OUTDIR/NAME.preview.EXT)")
+      ("timings", po::bool_switch(), "print the time of each stage to stderr (ms)")
+      ("report", po::bool_switch(), "print the planner's report to stderr")
+      ("note", po::value<std::vector<std::string>>()->composing(), "a note line for the program header (repeatable)")
+      ("jobs,j", po::value<unsigned>()->default_value(0), "batch: parallel compiles (0: every core)")
+      ("threshold", po::value<std::string>(), "vision: paper | hls:H0-H1,S0-S1,L0-L1 | grey:T | otsu | auto | adaptive[:BLOCK,C], each optionally ',light' (default: paper's HLS ranges)")
+      ("vision", po::value<std::vector<std::string>>()->composing(), "vision: KEY=VALUE (repeatable; keys and defaults below)");
+  return o;
+}
+
+po::options_description plan_options_description() {
+  po::options_description o("planning options (defaults in brackets)");
+  robot::RobotDescription no_robot;
+  std::map<std::string, std::string> defaults;
+  for (const auto& [key, value] : canonical_plan_options(PlanOptions{}, no_robot)) defaults[key] = value;
+  for (const auto& key : plan_option_keys()) {
+    const auto help = plan_option_help().find(key);
+    std::string text = help == plan_option_help().end() ? "see compiler/planning/plan.hpp" : help->second;
+    if (key != "draw-z" && key != "travel-z" && defaults.count(key)) text += concat(" [", defaults[key], "]");
+    o.add_options()(key.c_str(), po::value<std::string>(), text.c_str());
+  }
+  return o;
+}
+
+std::string vision_keys_help() {
+  std::string text = "vision keys (--vision KEY=VALUE), units in the names, defaults after '=':\n ";
+  std::size_t column = 1;
+  for (const auto& [key, value] : vision_options_text(VisionOptions{})) {
+    const std::string item = concat(" ", key, "=", value);
+    if (column + item.size() > 100) {
+      text += "\n ";
+      column = 1;
+    }
+    text += item;
+    column += item.size();
+  }
+  return text + "\n";
+}
+
+template <class T>
+T load_or_throw(Expected<T, std::string> value, const std::string& what) {
+  if (!value) throw Usage{concat(what, ": ", value.error())};
+  return std::move(*value);
+}
+
+struct Run {
+  std::vector<std::string> photos;
+  std::string output, output_dir;
+  std::vector<std::string> previews;
+  bool timings = false, report = false;
+  unsigned jobs = 0;
+  CompileSettings settings;
+};
+
+//! The option's value, with paths from a config file made relative to that file.
+std::string path_option(const po::variables_map& vm, const std::string& key, const std::map<std::string, fs::path>& base) {
+  const std::string value = vm[key].as<std::string>();
+  const auto it = base.find(key);
+  if (it == base.end() || fs::path(value).is_absolute()) return value;
+  return (it->second / value).lexically_normal().string();
+}
+
+int input_failure(std::ostream& err, const std::string& message) {
+  err << "scara-cc: " << message << "\n";
+  return kExitBadInput;
+}
+
+std::string stem_output(const std::string& dir, const std::string& photo, EmitStage emit) {
+  const std::string stem = fs::path(photo).stem().string();
+  const char* ext = emit == EmitStage::program ? ".jprog" : emit == EmitStage::toolpath ? ".toolpath.csv" : ".contours.csv";
+  return (fs::path(dir) / concat(stem, ext)).string();
+}
+
+void print_timings(std::ostream& err, const std::string& photo, const StageTimings& t) {
+  err << "timings " << photo << ": read " << format_fixed(t.read_ms, 1) << " ms, vision " << format_fixed(t.vision_ms, 1)
+      << " ms, plan " << format_fixed(t.plan_ms, 1) << " ms, write " << format_fixed(t.write_ms, 1) << " ms, preview "
+      << format_fixed(t.preview_ms, 1) << " ms, total "
+      << format_fixed(t.read_ms + t.vision_ms + t.plan_ms + t.write_ms + t.preview_ms, 1) << " ms\n";
+}
+
+//! Writes the outputs of one outcome; returns the exit code.
+int write_outcome(const CompileOutcome& outcome, const std::string& output, const std::vector<std::string>& previews,
+                  std::ostream& out, std::ostream& err) {
+  for (const auto& preview : previews) {
+    const bool png = fs::path(preview).extension() == ".png";
+    if (auto e = formats::write_file_atomically(preview, png ? outcome.png_preview : outcome.svg_preview)) {
+      err << "scara-cc: " << *e << "\n";
+      return kExitOutput;
+    }
+  }
+  if (output == "-") {
+    out << outcome.output;
+    return kExitOk;
+  }
+  if (auto e = formats::write_file_atomically(output, outcome.output)) {
+    err << "scara-cc: " << *e << "\n";
+    return kExitOutput;
+  }
+  return kExitOk;
+}
+
+int run(const Run& r, std::ostream& out, std::ostream& err) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const bool batch = !r.output_dir.empty();
+  const auto outcomes = compile_all(r.photos, r.settings, batch ? r.jobs : 1);
+  int status = kExitOk;
+  int failures = 0;
+  for (std::size_t i = 0; i < r.photos.size(); ++i) {
+    const auto& o = outcomes[i];
+    for (const auto& w : o.warnings) err << "scara-cc: " << r.photos[i] << ": " << w << "\n";
+    if (r.report && !o.plan_report.empty()) err << o.plan_report;
+    if (r.timings) print_timings(err, r.photos[i], o.timings);
+    int code = o.exit_code;
+    if (code != kExitOk) {
+      err << "scara-cc: " << o.error << "\n";
+    } else {
+      const std::string target = batch ? stem_output(r.output_dir, r.photos[i], r.settings.emit) : r.output;
+      std::vector<std::string> previews;
+      for (const auto& p : r.previews)
+        previews.push_back(batch ? (fs::path(r.output_dir) / concat(fs::path(r.photos[i]).stem().string(), ".preview.", p)).string() : p);
+      code = write_outcome(o, target, previews, out, err);
+      if (batch && code == kExitOk) err << "scara-cc: " << r.photos[i] << " -> " << target << "\n";
+    }
+    if (code != kExitOk) {
+      ++failures;
+      if (status == kExitOk) status = code;
+    }
+  }
+  if (batch) {
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    err << "scara-cc: " << r.photos.size() - static_cast<std::size_t>(failures) << " of " << r.photos.size()
+        << " photos compiled, " << failures << " failed";
+    if (r.timings) err << "; " << format_fixed(wall_s, 3) << " s, " << format_fixed(static_cast<double>(r.photos.size()) / wall_s, 2) << " photos/s";
+    err << "\n";
+  }
+  return status;
+}
+
+}  // namespace
+
+int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  auto options = general_options();
+  const auto plan_desc = plan_options_description();
+  options.add(plan_desc);
+  po::positional_options_description positional;
+  positional.add("photo", -1);
+  po::variables_map vm;
+  std::map<std::string, fs::path> config_base;  // option -> folder of the config file that gave it
+  try {
+    po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+    if (vm.count("help")) {
+      out << kUsage << "\n" << options << "\n" << vision_keys_help() << "\n" << kExitCodes;
+      return kExitOk;
+    }
+    if (vm.count("config")) {
+      const std::string config = vm["config"].as<std::string>();
+      std::ifstream in(config);
+      if (!in) return input_failure(err, concat(config, ": cannot open the config file"));
+      const auto parsed = po::parse_config_file(in, options);
+      po::variables_map from_file;
+      po::store(parsed, from_file);
+      if (from_file.count("config")) throw Usage{concat(config, ": a config file cannot name another config")};
+      for (const auto& key : {"robot", "calib", "camera"})
+        if (from_file.count(key) && !vm.count(key)) config_base[key] = fs::path(config).parent_path();
+      po::store(parsed, vm);
+    }
+    po::notify(vm);
+  } catch (const po::error& e) {
+    err << "scara-cc: " << e.what() << "\n" << kUsage << "(scara-cc --help lists every option)\n";
+    return kExitUsage;
+  } catch (const Usage& u) {
+    err << "scara-cc: " << u.message << "\n";
+    return kExitUsage;
+  }
+
+  Run r;
+  try {
+    if (!vm.count("photo")) throw Usage{"no photo given"};
+    r.photos = vm["photo"].as<std::vector<std::string>>();
+    if (!vm.count("robot")) throw Usage{"--robot R.yaml is required (a program compiled for the wrong arm is dangerous)"};
+    if (!vm.count("calib")) throw Usage{"--calib C.yaml is required (pixels become millimetres only through it)"};
+    if (vm.count("output") == vm.count("output-dir")) throw Usage{"give exactly one of -o FILE (one photo) or -O OUTDIR (batch)"};
+    if (vm.count("output")) {
+      r.output = vm["output"].as<std::string>();
+      if (r.photos.size() != 1) throw Usage{"-o takes one photo; use -O OUTDIR for several"};
+    } else {
+      r.output_dir = vm["output-dir"].as<std::string>();
+      if (!fs::is_directory(r.output_dir)) throw Usage{concat(r.output_dir, ": -O needs an existing folder")};
+      std::set<std::string> stems;
+      for (const auto& p : r.photos)
+        if (!stems.insert(fs::path(p).stem().string()).second)
+          throw Usage{concat("two photos share the name '", fs::path(p).stem().string(), "': their outputs would collide")};
+    }
+    const std::string emit = vm["emit"].as<std::string>();
+    if (emit == "contours") r.settings.emit = EmitStage::contours;
+    else if (emit == "toolpath") r.settings.emit = EmitStage::toolpath;
+    else if (emit == "program") r.settings.emit = EmitStage::program;
+    else throw Usage{concat("--emit: '", emit, "' is not contours, toolpath or program")};
+    if (vm.count("preview")) r.previews = vm["preview"].as<std::vector<std::string>>();
+    for (const auto& p : r.previews) {
+      const std::string ext = r.output_dir.empty() ? fs::path(p).extension().string() : concat(".", p);
+      if (ext != ".svg" && ext != ".png")
+        throw Usage{concat("--preview: '", p, r.output_dir.empty() ? "' must end in .svg or .png" : "' must be svg or png in batch mode")};
+      (ext == ".svg" ? r.settings.want_svg_preview : r.settings.want_png_preview) = true;
+    }
+    r.timings = vm["timings"].as<bool>();
+    r.report = vm["report"].as<bool>();
+    r.jobs = vm["jobs"].as<unsigned>();
+    if (vm.count("note")) r.settings.notes = vm["note"].as<std::vector<std::string>>();
+    if (vm.count("threshold"))
+      r.settings.vision = load_or_throw(parse_threshold(vm["threshold"].as<std::string>(), r.settings.vision), "--threshold");
+    if (vm.count("vision"))
+      for (const auto& kv : vm["vision"].as<std::vector<std::string>>()) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos) throw Usage{concat("--vision: '", kv, "' is not KEY=VALUE")};
+        r.settings.vision = load_or_throw(set_vision_option(kv.substr(0, eq), kv.substr(eq + 1), r.settings.vision), "--vision");
+      }
+    for (const auto& key : plan_option_keys())
+      if (vm.count(key))
+        if (auto e = set_plan_option(r.settings.plan, key, vm[key].as<std::string>())) throw Usage{concat("--", e->describe())};
+  } catch (const Usage& u) {
+    err << "scara-cc: " << u.message << "\n";
+    return kExitUsage;
+  }
+
+  auto robot = robot::load_robot_description(path_option(vm, "robot", config_base));
+  if (!robot) return input_failure(err, robot.error().describe());
+  r.settings.robot = std::move(*robot);
+  const auto calib_path = path_option(vm, "calib", config_base);
+  auto calibration = load_calibration(calib_path);
+  if (!calibration) return input_failure(err, concat(calib_path, ": ", calibration.error()));
+  r.settings.calibration = std::move(*calibration);
+  if (vm.count("camera")) {
+    const auto camera_path = path_option(vm, "camera", config_base);
+    auto camera = load_camera(camera_path);
+    if (!camera) return input_failure(err, concat(camera_path, ": ", camera.error()));
+    r.settings.camera = std::move(*camera);
+  }
+  for (const auto& note : r.settings.notes)
+    if (note.find_first_of("\r\n") != std::string::npos) {
+      err << "scara-cc: --note must be one line\n";
+      return kExitUsage;
+    }
+  return run(r, out, err);
+}
+
+}  // namespace scara::compiler::cli
