@@ -26,7 +26,9 @@ PathPiece line(PointMm a, PointMm b, int vertex) {
 }
 
 struct Corner {
-  double tangent_mm = 0;  // distance from the vertex to each tangent point; 0: a stop
+  enum class Kind { straight, arc, stop };
+  Kind kind = Kind::stop;
+  double tangent_mm = 0;  // distance from the vertex to each tangent point (arc only)
   PathPiece arc;
 };
 
@@ -40,7 +42,11 @@ Corner blend_corner(PointMm prev, PointMm v, PointMm next, double tol_mm, int ve
   const double ox = (next.x_mm - v.x_mm) / l_out, oy = (next.y_mm - v.y_mm) / l_out;
   const double cross = ix * oy - iy * ox, dot = ix * ox + iy * oy;
   const double turn = std::atan2(std::abs(cross), dot);  // 0 straight on, pi reversal
-  if (turn < 1e-9 || turn > kMaxBlendTurnRad) return c;
+  if (turn < 1e-9) {
+    c.kind = Corner::Kind::straight;
+    return c;
+  }
+  if (turn > kMaxBlendTurnRad) return c;
   const double half_tan = std::tan(turn / 2);
   // Distance from the vertex to the arc's midpoint: R (1 / cos(turn/2) - 1).
   const double r_tol = tol_mm / (1.0 / std::cos(turn / 2) - 1.0);
@@ -49,6 +55,7 @@ Corner blend_corner(PointMm prev, PointMm v, PointMm next, double tol_mm, int ve
   const double side = cross > 0 ? 1.0 : -1.0;  // centre to the left for a left turn
   const PointMm t_in{v.x_mm - ix * t, v.y_mm - iy * t};
   const PointMm centre{t_in.x_mm - side * iy * r, t_in.y_mm + side * ix * r};
+  c.kind = Corner::Kind::arc;
   c.tangent_mm = t;
   c.arc.kind = PathPiece::Kind::arc;
   c.arc.start = centre;
@@ -94,11 +101,8 @@ std::vector<PathRun> draw_runs(const std::vector<PointMm>& pts, bool blend, doub
     trimmed.length_mm = edge.length_mm - t_start - t_end;
     if (trimmed.length_mm > 1e-12) run.push_back(trimmed);
     if (next == 0) break;
-    if (corners[next].tangent_mm > 0) {
-      run.push_back(corners[next].arc);
-    } else {
-      flush();  // a stop at this vertex
-    }
+    if (corners[next].kind == Corner::Kind::arc) run.push_back(corners[next].arc);
+    if (corners[next].kind == Corner::Kind::stop) flush();
   }
   flush();
   return runs;

@@ -5,7 +5,8 @@
 // Blend mode: one run from the seam round the ring back to the seam; every other vertex whose
 // turn is below kMaxBlendTurnRad is replaced by the circular arc tangent to both edges whose
 // distance from the vertex is at most blend_tol_mm, with tangent points no farther than half
-// of either edge from the vertex (so neighbouring arcs never overlap); sharper turns stop.
+// of either edge from the vertex (so neighbouring arcs never overlap); sharper turns stop, and
+// a vertex where the path runs straight on (or a repeated point) needs nothing.
 // Deviation: every path point lies within blend_tol_mm of the ring's polyline.
 #include <vector>
 

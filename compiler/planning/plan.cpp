@@ -130,8 +130,7 @@ struct Built {
   std::vector<Motion> motions;
 };
 
-Expected<Built, PlanFailure> build_motions(const robot::RobotDescription& robot, const std::vector<RingPlan>& rings,
-                                           const Toolpath& toolpath, const PlanOptions& options, const MotionLimits& lim,
+Expected<Built, PlanFailure> build_motions(const robot::RobotDescription& robot, const Toolpath& toolpath, const PlanOptions& options, const MotionLimits& lim,
                                            double period_s) {
   Built b;
   const double draw_z = toolpath.draw_z_mm, travel_z = toolpath.travel_z_mm;
@@ -139,7 +138,6 @@ Expected<Built, PlanFailure> build_motions(const robot::RobotDescription& robot,
   std::optional<JointVector> here;
   for (std::size_t k = 0; k < toolpath.rings.size(); ++k) {
     const ToolpathRing& tr = toolpath.rings[k];
-    const RingPlan& rp = rings[static_cast<std::size_t>(tr.ring)];
     auto seam_q = robot::inverse_kinematics(robot, {tr.points[0].x_mm, tr.points[0].y_mm, travel_z, tr.phi_rad}, tr.elbow);
     if (!seam_q) {
       PlanFailure f = failure(PlanFailure::Kind::unreachable, "the seam is not reachable", tr.ring,
@@ -147,7 +145,6 @@ Expected<Built, PlanFailure> build_motions(const robot::RobotDescription& robot,
       f.ik = seam_q.error();
       return Unexpected(f);
     }
-    (void)rp;
     if (here) b.motions.push_back(joint_line_motion(SegmentKind::travel, -1, *here, *seam_q, lim));
     b.motions.push_back(joint_line_motion(SegmentKind::plunge, tr.ring, *seam_q, at_z(*seam_q, draw_z), lim));
     JointVector q = at_z(*seam_q, draw_z);
@@ -160,6 +157,8 @@ Expected<Built, PlanFailure> build_motions(const robot::RobotDescription& robot,
         return Unexpected(f);
       }
       q = m->end_joints();
+      m->seam_index = tr.seam_index;
+      m->ring_size = tr.points.size();
       b.motions.push_back(std::move(*m));
     }
     b.motions.push_back(joint_line_motion(SegmentKind::lift, tr.ring, q, at_z(q, travel_z), lim));
@@ -281,7 +280,7 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
   double limit_scale = kFirstLimitScale;
   std::optional<SampledMotions> sampled;
   for (int attempt = 0; attempt <= kLimitRetries; ++attempt, limit_scale *= 0.98) {
-    auto built = build_motions(robot, rings, tp, options, scaled_limits(robot, limit_scale), options.period_s);
+    auto built = build_motions(robot, tp, options, scaled_limits(robot, limit_scale), options.period_s);
     if (!built) return Unexpected(built.error());
     auto s = sample_motions(robot, built->motions, options.period_s);
     if (!s) return Unexpected(s.error());

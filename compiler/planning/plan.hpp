@@ -31,7 +31,10 @@ enum class CornerMode { stop, blend };
 //! Every option that shapes a program. Text forms (CLI keys) in brackets.
 struct PlanOptions {
   double feed_mm_s = 20.0;      //!< [feed] tool speed limit while drawing, mm/s; default 20
-  double tol_mm = 0.1;          //!< [tol] allowed deviation from the outline (blending + sampling), mm; default 0.1
+  //! [tol] allowed deviation from the outline, mm; default 0.1. Corner blends use at most half
+  //! (the rest is left to simplification upstream); samples lie exactly on the blended path; the
+  //! quantized ticks are checked against tol + the quantization floor.
+  double tol_mm = 0.1;
   double period_s = 0.010;      //!< [period-ms] sample period, s; default 10 ms
   PhiMode phi_mode = PhiMode::automatic;  //!< [phi] "auto" (default) or a constant in degrees
   double phi_rad = 0.0;         //!< tool orientation when phi_mode is constant, rad; default 0

@@ -56,7 +56,7 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
       if (motion.is_draw()) {
         int piece = 0;
         trace.intended = motion.point_at(t - motion.start_s, nullptr, &piece);
-        trace.vertex = motion.run[static_cast<std::size_t>(piece)].vertex;
+        trace.vertex = motion.input_vertex(piece);
       }
     }
     if (trace.ring < 0) {

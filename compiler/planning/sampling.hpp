@@ -16,7 +16,7 @@ namespace scara::compiler {
 struct SampleTrace {
   std::size_t motion = 0;      //!< index of the motion (the approach samples: 0)
   int ring = -1;               //!< input ring number when drawing
-  int vertex = -1;             //!< ring vertex of the drawn piece when drawing
+  int vertex = -1;             //!< input ring vertex of the drawn piece when drawing
   geometry::PointMm intended;  //!< path point the sample plans (drawing), else FK of q
 };
 

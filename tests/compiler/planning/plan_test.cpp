@@ -312,3 +312,63 @@ TEST(PlanProgram, PhiAutoMaximisesTheWorstMargin) {
 
 }  // namespace
 }  // namespace scara::compiler
+
+namespace scara::compiler {
+namespace {
+
+TEST(PlanProgram, ToolRadiusOffsetsTheOutlineOutward) {
+  PlanOptions o;
+  ASSERT_FALSE(set_plan_option(o, "tool-radius", "1.5"));
+  const auto r = plan_program(reference_robot(), {testing::square(100, 140, 30)}, o);
+  ASSERT_TRUE(r) << r.error().describe();
+  // A square grown by a disc: four sides plus a full circle of the radius (arcs as polylines).
+  EXPECT_NEAR(r->summary.drawn_length_mm, 4 * 30 + 2 * std::numbers::pi * 1.5, 0.05);
+  for (const PointMm& p : r->toolpath.rings.at(0).points) {
+    const double dx = std::max(std::abs(p.x_mm - 100) - 15, 0.0), dy = std::max(std::abs(p.y_mm - 140) - 15, 0.0);
+    EXPECT_NEAR(std::hypot(dx, dy), 1.5, 0.02);
+  }
+}
+
+TEST(PlanProgram, AHoleNarrowerThanTheToolIsNamed) {
+  ShapeMm frame = testing::square(100, 140, 30);
+  frame.holes.push_back(testing::square_ring(100, 140, 2, false));
+  PlanOptions o;
+  ASSERT_FALSE(set_plan_option(o, "tool-radius", "1.5"));
+  const auto r = plan_program(reference_robot(), {frame}, o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, PlanFailure::Kind::compensation);
+  EXPECT_NE(r.error().describe().find("hole 0"), std::string::npos) << r.error().describe();
+}
+
+TEST(PlanProgram, StraightThroughVerticesDoNotStopWhenBlending) {
+  // The same square with a point in the middle of every edge.
+  ShapeMm plain = testing::square(100, 140, 30), split;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const PointMm a = plain.outer.points[i], b = plain.outer.points[(i + 1) % 4];
+    split.outer.points.push_back(a);
+    split.outer.points.push_back({(a.x_mm + b.x_mm) / 2, (a.y_mm + b.y_mm) / 2});
+  }
+  PlanOptions o;
+  o.phi_mode = PhiMode::constant;
+  o.phi_rad = 45 * kDeg;
+  const PlanResult a = plan_or_fail({plain}, o), b = plan_or_fail({split}, o);
+  EXPECT_NEAR(a.summary.duration_s, b.summary.duration_s, 2 * o.period_s);
+  o.corners = CornerMode::stop;
+  EXPECT_GT(plan_or_fail({split}, o).summary.duration_s, b.summary.duration_s + 0.1);
+}
+
+TEST(PlanProgram, FailuresNameTheInputVertex) {
+  // A long thin triangle whose far tip (input vertex 1) is out of reach at phi 0.
+  ShapeMm tri{{{{100, 140}, {330, 140}, {100, 150}}}, {}};
+  PlanOptions o;
+  ASSERT_FALSE(set_plan_option(o, "phi", "0"));
+  ASSERT_FALSE(set_plan_option(o, "order", "off"));
+  const auto r = plan_program(reference_robot(), {tri}, o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().ring, 0);
+  EXPECT_TRUE(r.error().point == 0 || r.error().point == 1) << r.error().describe();
+  EXPECT_GT(r.error().x_mm, 270);
+}
+
+}  // namespace
+}  // namespace scara::compiler
