@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "compiler/vision/corner_sharpening.hpp"
 #include "compiler/vision/harris_outline.hpp"
 #include "compiler/vision/mask.hpp"
 #include "compiler/vision/subpixel_edges.hpp"
@@ -203,13 +204,21 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   }
   vision::RefineStats stats;
   int harris_fallbacks = 0;
+  int corners_rebuilt = 0;
   auto outline_of = [&](int contour_index) {
     const auto& contour = contours[static_cast<std::size_t>(contour_index)];
     if (options.outline == OutlineMode::kHarris) {
       if (auto polygon = vision::harris_polygon(contour, corners, options)) return *polygon;
       ++harris_fallbacks;
     }
-    return vision::refine_ring(field, contour, stats);
+    if (!options.refine_edges) return RingPx{to_px(contour)};
+    RingPx ring = vision::refine_ring(field, contour, stats);
+    if (options.sharpen_corners) {
+      vision::CornerSharpening tuning;
+      tuning.min_turn_deg = options.corner_min_turn_deg;
+      corners_rebuilt += vision::sharpen_corners(ring, tuning);
+    }
+    return ring;
   };
   std::vector<geometry::ShapeMm> shapes_mm;
   for (std::size_t k = 0; k < kept.size(); ++k) {
@@ -240,6 +249,8 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
                            " boundary points had under 8 grey levels of contrast and were moved 0.5 px out");
   if (stats.loops_removed > 0)
     report.notes.push_back(std::to_string(stats.loops_removed) + " small loops were cut from refined outlines");
+  if (corners_rebuilt > 0)
+    report.notes.push_back(std::to_string(corners_rebuilt) + " corners rebuilt from their straight edges");
   if (harris_fallbacks > 0)
     report.notes.push_back(std::to_string(harris_fallbacks) +
                            " rings had fewer than 3 Harris corners and use the sub-pixel outline instead");

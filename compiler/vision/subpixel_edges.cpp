@@ -6,7 +6,8 @@
 // trace of findContours lies about 0.5 px inside). Levels are taken locally (2-3 px either
 // side), which also cancels slowly varying lighting. Stages: outward normal from the
 // gradient of the Gaussian-blurred mask; grey profile sampled bilinearly every 0.1 px over
-// ±3 px; crossing nearest to the expected 0.5 px by linear interpolation; loops cut.
+// ±5 px; crossing nearest to the expected 0.5 px by linear interpolation, then again with
+// the levels re-centred on that crossing; loops cut; corners rebuilt (corner_sharpening).
 // Corners are rounded by the blur itself (by ~0.77 σ on a 90° corner); see harris_outline.
 #include "compiler/vision/subpixel_edges.hpp"
 
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace scara::compiler::vision {
 namespace {
@@ -85,12 +87,36 @@ RingPx remove_loops(RingPx ring, int& loops_removed) {
 }
 
 RingPx refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, RefineStats& stats) {
-  constexpr double kReach = 3.0;
+  constexpr double kReach = 5.0;
   constexpr double kStep = 0.1;
   constexpr int kSamples = static_cast<int>(2 * kReach / kStep) + 1;
   RingPx ring;
   ring.points.reserve(contour.size());
   float profile[kSamples];
+  auto index_of = [&](double s) { return std::clamp(static_cast<int>(std::lround((s + kReach) / kStep)), 0, kSamples - 1); };
+  // Mean of the profile over [a, b] (px along the normal).
+  auto level = [&](double a, double b) {
+    double sum = 0;
+    int count = 0;
+    for (int i = index_of(a); i <= index_of(b); ++i, ++count) sum += profile[i];
+    return count ? sum / count : 0.0;
+  };
+  // The mid-level crossing nearest to `expected`, with levels 2-3 px either side of `centre`.
+  auto crossing = [&](double centre, double expected) -> std::optional<double> {
+    const double inside = level(centre - 3, centre - 2);
+    const double outside = level(centre + 2, centre + 3);
+    if (std::abs(outside - inside) < 8) return std::nullopt;
+    const double mid = (inside + outside) / 2;
+    std::optional<double> best;
+    for (int i = index_of(centre - 2); i < index_of(centre + 2); ++i) {
+      const double a = profile[i] - mid, b = profile[i + 1] - mid;
+      if ((a <= 0 && b > 0) || (a >= 0 && b < 0)) {
+        const double s = -kReach + (i + a / (a - b)) * kStep;
+        if (!best || std::abs(s - expected) < std::abs(*best - expected)) best = s;
+      }
+    }
+    return best;
+  };
   for (const cv::Point& c : contour) {
     double nx = f.outward_x.at<float>(c.y, c.x);
     double ny = f.outward_y.at<float>(c.y, c.x);
@@ -105,34 +131,15 @@ RingPx refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, Re
       const double s = -kReach + i * kStep;
       profile[i] = bilinear(f.grey_f, c.x + s * nx, c.y + s * ny);
     }
-    // Plateau levels: mean over s in [-3, -2] (object) and [2, 3] (ground).
-    double inside = 0, outside = 0;
-    const int plateau = static_cast<int>(1.0 / kStep) + 1;
-    for (int i = 0; i < plateau; ++i) {
-      inside += profile[i];
-      outside += profile[kSamples - 1 - i];
+    // Pass 1 around the pixel centre; pass 2 re-centred on the first estimate, so a mask
+    // boundary that sits off the edge (tight fixed thresholds) does not bias the levels.
+    std::optional<double> s = crossing(0.0, 0.5);
+    if (s) {
+      const double first = std::clamp(*s, -2.0, 2.0);
+      if (auto second = crossing(first, first)) s = second;
     }
-    inside /= plateau;
-    outside /= plateau;
-    const double mid = (inside + outside) / 2;
-    double best_s = 0.5;
-    bool found = false;
-    if (std::abs(outside - inside) >= 8) {
-      double best_distance = 1e9;
-      for (int i = 0; i + 1 < kSamples; ++i) {
-        const double a = profile[i] - mid, b = profile[i + 1] - mid;
-        if ((a <= 0 && b > 0) || (a >= 0 && b < 0)) {
-          const double s = -kReach + (i + a / (a - b)) * kStep;
-          if (std::abs(s - 0.5) < best_distance) {
-            best_distance = std::abs(s - 0.5);
-            best_s = s;
-            found = true;
-          }
-        }
-      }
-    }
-    if (!found) ++stats.low_contrast;
-    best_s = std::clamp(best_s, -1.5, 2.0);
+    if (!s) ++stats.low_contrast;
+    const double best_s = std::clamp(s.value_or(0.5), -2.5, 2.5);
     ring.points.push_back({c.x + best_s * nx, c.y + best_s * ny});
   }
   // Drop points that landed on their predecessor.

@@ -217,6 +217,9 @@ Result set_vision_option(std::string_view key, std::string_view value, VisionOpt
     else return bad("subpixel or harris");
     return o;
   }
+  if (k == "refine_edges") return set_bool(o.refine_edges);
+  if (k == "sharpen_corners") return set_bool(o.sharpen_corners);
+  if (k == "corner_min_turn_deg") return set_double(o.corner_min_turn_deg, 1, 179);
   if (k == "harris_quality") {
     auto r = set_double(o.harris_quality, 0, 1);
     if (r && !(r->harris_quality > 0 && r->harris_quality < 1)) return bad("a number strictly between 0 and 1");
@@ -252,6 +255,9 @@ std::vector<std::pair<std::string, std::string>> vision_options_text(const Visio
       {"min_hole_area_mm2", shortest(o.min_hole_area_mm2)},
       {"border", border_name(o.border)},
       {"outline", o.outline == OutlineMode::kHarris ? "harris" : "subpixel"},
+      {"refine_edges", o.refine_edges ? "true" : "false"},
+      {"sharpen_corners", o.sharpen_corners ? "true" : "false"},
+      {"corner_min_turn_deg", shortest(o.corner_min_turn_deg)},
       {"harris_quality", shortest(o.harris_quality)},
       {"harris_min_distance_px", shortest(o.harris_min_distance_px)},
       {"harris_max_offset_px", shortest(o.harris_max_offset_px)},

@@ -1,0 +1,26 @@
+# Vision and calibration tests, the synthetic-photo kit, the sample-photo writer and the
+# accuracy benchmark.
+add_library(scara_vision_testkit STATIC synthetic_photo.cpp)
+target_include_directories(scara_vision_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(scara_vision_testkit PUBLIC scara::compiler PRIVATE scara_warnings)
+
+add_executable(vision_tests
+  calibration_fit_test.cpp
+  calibration_files_test.cpp
+  mask_modes_test.cpp
+  outlines_test.cpp
+  vision_options_test.cpp)
+target_link_libraries(vision_tests PRIVATE scara_vision_testkit GTest::gtest_main scara_warnings)
+target_compile_definitions(vision_tests PRIVATE
+  SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
+  SCARA_CALIB_EXE="$<TARGET_FILE:scara-calib>")
+add_dependencies(vision_tests scara-calib)
+gtest_discover_tests(vision_tests)
+
+# Writes samples/photos/*.png, their truth CSVs and samples/calib/*.yaml:
+#   scara-make-sample-photos SAMPLES_DIR
+add_executable(scara-make-sample-photos make_sample_photos_main.cpp)
+target_link_libraries(scara-make-sample-photos PRIVATE scara_vision_testkit scara_warnings)
+
+add_executable(vision_accuracy_bench vision_accuracy_bench.cpp)
+target_link_libraries(vision_accuracy_bench PRIVATE scara_vision_testkit scara_warnings)

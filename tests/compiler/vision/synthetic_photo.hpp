@@ -1,0 +1,55 @@
+#pragma once
+// Synthetic photos with known truth, for tests, the accuracy benchmark and sample photos:
+// dark shapes with holes and sharp corners, rendered with exact area coverage through a
+// known mm -> px homography (perspective), then lighting, blur, noise and JPEG.
+#include <opencv2/core/mat.hpp>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "compiler/calibration/calibration.hpp"
+#include "geometry/polygon.hpp"
+
+namespace scara::testing {
+
+struct SyntheticScene {
+  std::vector<geometry::ShapeMm> shapes_mm;  //!< the truth, robot mm
+  int width_px = 1280;                       //!< image width, px
+  int height_px = 720;                       //!< image height, px
+  std::array<double, 9> mm_to_px{};          //!< row-major homography robot mm -> image px
+  double ground_level = 200;                 //!< grey level of the ground (before lighting)
+  double object_level = 20;                  //!< grey level of the parts
+  double lighting_falloff = 0.0;             //!< fractional darkening from the left edge to the right, plus vignette
+  double blur_sigma_px = 0.0;                //!< Gaussian optical blur, px
+  double noise_sigma = 0.0;                  //!< Gaussian sensor noise, grey levels
+  int jpeg_quality = 0;                      //!< 0: none; else JPEG round trip at this quality
+  bool colour = false;                       //!< BGR output with a slight warm tint, else grey
+  std::uint64_t seed = 1;                    //!< noise seed
+  int rows_per_px = 16;                      //!< coverage sub-rows per pixel row (x coverage is exact)
+};
+
+//! The homography mm -> px of the reference camera: the paper's axis-swapped mapping
+//! (x_px ≈ (y_mm + 232.9)/0.585, y_px ≈ (x_mm + 277.8)/0.564, about 0.565 mm/px) with a
+//! keystone of `keystone_px` across the workspace (0: affine).
+std::array<double, 9> reference_mm_to_px(double keystone_px = 6.0);
+
+//! The true calibration px -> mm of a scene (inverse of mm_to_px, homography model).
+compiler::Calibration truth_calibration(const SyntheticScene& scene);
+
+//! Renders the scene (8-bit grey, or BGR when colour is set).
+cv::Mat render(const SyntheticScene& scene);
+
+//! A regular polygon (CCW) of `sides` vertices with circumradius r_mm, first vertex at angle_rad.
+geometry::RingMm regular_polygon(double cx_mm, double cy_mm, double r_mm, int sides, double angle_rad = 0);
+//! An axis-aligned rectangle (CCW).
+geometry::RingMm rectangle(double x0_mm, double y0_mm, double x1_mm, double y1_mm);
+//! The same ring reversed (CCW <-> CW).
+geometry::RingMm reversed(geometry::RingMm ring);
+
+//! Scene (a): one polygonal part with sharp and acute corners and a square hole.
+std::vector<geometry::ShapeMm> part_with_hole_mm();
+//! Scene (b): several objects (triangle, annulus, concave star, plate with two holes).
+std::vector<geometry::ShapeMm> several_objects_mm();
+
+}  // namespace scara::testing

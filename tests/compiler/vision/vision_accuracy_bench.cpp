@@ -1,0 +1,109 @@
+// Accuracy benchmark of the vision stage: outline error in mm against the true geometry of
+// synthetic photos at the paper's scale (~0.565 mm/px), both directions (outline -> truth
+// and truth -> outline), for several imaging conditions and modes. Prints a table.
+//   vision_accuracy_bench [SEEDS]   (default 5 seeds per condition)
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "compiler/vision/pipeline.hpp"
+#include "geometry/ring_ops.hpp"
+#include "synthetic_photo.hpp"
+
+using namespace scara;
+
+namespace {
+
+struct Condition {
+  const char* name;
+  double blur_sigma_px;
+  double noise_sigma;
+  double lighting_falloff;
+  int jpeg_quality;
+  bool colour;
+};
+
+struct Mode {
+  const char* name;
+  const char* threshold;
+  compiler::OutlineMode outline;
+  double simplify_mm;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
+  const Condition conditions[] = {
+      {"ideal (no blur, no noise)", 0.0, 0.0, 0.0, 0, false},
+      {"blur 0.8 px", 0.8, 0.0, 0.0, 0, false},
+      {"blur 0.8, noise 3, light -25%, JPEG 90, colour", 0.8, 3.0, 0.25, 90, true},
+      {"blur 1.2, noise 5, light -40%, JPEG 75, colour", 1.2, 5.0, 0.40, 75, true},
+  };
+  const Mode modes[] = {
+      {"paper HLS, sub-pixel, simplify 0.05", "paper", compiler::OutlineMode::kSubpixel, 0.05},
+      {"auto, sub-pixel, simplify 0.05", "auto", compiler::OutlineMode::kSubpixel, 0.05},
+      {"auto, sub-pixel, no simplify", "auto", compiler::OutlineMode::kSubpixel, 0.0},
+      {"auto, pixel-centre trace (no refinement)", "auto", compiler::OutlineMode::kSubpixel, -1},
+      {"auto, Harris corners", "auto", compiler::OutlineMode::kHarris, 0.05},
+  };
+  struct SceneDef {
+    const char* name;
+    std::vector<geometry::ShapeMm> shapes;
+  };
+  const SceneDef scenes[] = {{"part-with-hole", testing::part_with_hole_mm()},
+                             {"several-objects", testing::several_objects_mm()}};
+  std::printf("scale: reference camera, %s; %d seeds per row; distances sampled every 0.05 mm\n",
+              "about 0.565 mm/px with a 6 px keystone", seeds);
+  std::printf("%-16s %-48s %-42s %9s %9s %9s %9s\n", "scene", "condition", "mode", "o->t rms", "o->t max",
+              "t->o rms", "t->o max");
+  for (const SceneDef& scene_def : scenes) {
+    for (const Condition& cond : conditions) {
+      for (const Mode& mode : modes) {
+        if (mode.outline == compiler::OutlineMode::kHarris && std::string(scene_def.name) != "part-with-hole") continue;
+        double ot_rms2 = 0, ot_max = 0, to_rms2 = 0, to_max = 0;
+        int runs = 0;
+        std::string failure;
+        for (int seed = 1; seed <= seeds; ++seed) {
+          testing::SyntheticScene scene;
+          scene.shapes_mm = scene_def.shapes;
+          scene.mm_to_px = testing::reference_mm_to_px();
+          scene.blur_sigma_px = cond.blur_sigma_px;
+          scene.noise_sigma = cond.noise_sigma;
+          scene.lighting_falloff = cond.lighting_falloff;
+          scene.jpeg_quality = cond.jpeg_quality;
+          scene.colour = cond.colour;
+          scene.seed = static_cast<std::uint64_t>(seed);
+          const cv::Mat photo = testing::render(scene);
+          auto options = compiler::parse_threshold(mode.threshold, compiler::VisionOptions{});
+          options->outline = mode.outline;
+          options->simplify_tolerance_mm = mode.simplify_mm < 0 ? 0 : mode.simplify_mm;
+          if (mode.simplify_mm < 0) options = compiler::set_vision_option("refine_edges", "false", *options);
+          if (!options) {
+            failure = options.error();
+            break;
+          }
+          auto result = compiler::extract_outlines(photo, testing::truth_calibration(scene), std::nullopt, *options);
+          if (!result) {
+            failure = result.error().message;
+            break;
+          }
+          const auto ot = geometry::boundary_distance(result->shapes_mm, scene.shapes_mm, 0.05);
+          const auto to = geometry::boundary_distance(scene.shapes_mm, result->shapes_mm, 0.05);
+          ot_rms2 += ot.rms_mm * ot.rms_mm;
+          to_rms2 += to.rms_mm * to.rms_mm;
+          ot_max = std::max(ot_max, ot.max_mm);
+          to_max = std::max(to_max, to.max_mm);
+          ++runs;
+        }
+        if (!failure.empty()) {
+          std::printf("%-16s %-48s %-42s FAILED: %s\n", scene_def.name, cond.name, mode.name, failure.c_str());
+          continue;
+        }
+        std::printf("%-16s %-48s %-42s %9.3f %9.3f %9.3f %9.3f\n", scene_def.name, cond.name, mode.name,
+                    std::sqrt(ot_rms2 / runs), ot_max, std::sqrt(to_rms2 / runs), to_max);
+      }
+    }
+  }
+  return 0;
+}
