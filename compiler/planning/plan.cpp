@@ -192,6 +192,8 @@ std::string PlanFailure::describe() const {
     out << "ring " << ring;
     if (point >= 0) out << ", point " << point;
     out << " (" << fixed_text(x_mm, 3) << ", " << fixed_text(y_mm, 3) << ") mm: ";
+  } else if (violation) {
+    out << "travel at (" << fixed_text(x_mm, 3) << ", " << fixed_text(y_mm, 3) << ") mm: ";
   }
   if (ik) out << ik->describe() << (message.empty() ? "" : "; ");
   if (violation) out << violation->describe() << (message.empty() ? "" : "; ");

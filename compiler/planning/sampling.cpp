@@ -43,7 +43,7 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
       const Motion& motion = motions[m];
       kind = motion.kind;
       trace.motion = m;
-      trace.ring = motion.is_draw() ? motion.ring : -1;
+      trace.ring = motion.ring;
       auto joints = motion.joints_at(robot, t - motion.start_s);
       if (!joints) {
         const geometry::PointMm p = motion.is_draw() ? motion.point_at(t - motion.start_s) : geometry::PointMm{};
@@ -59,12 +59,12 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
         trace.vertex = motion.input_vertex(piece);
       }
     }
-    if (trace.ring < 0) {
+    sample.q = q;
+    sample.pen_down = kind == SegmentKind::draw;
+    if (!sample.pen_down) {
       const robot::ToolPose fk = robot::forward_kinematics(robot.links, q);
       trace.intended = {fk.x_mm, fk.y_mm};
     }
-    sample.q = q;
-    sample.pen_down = kind == SegmentKind::draw;
     for (std::size_t j = 0; j < robot::kJointCount; ++j) {
       const std::int64_t tick = robot::joint_to_tick(robot.joints[j], q.as_array()[j]).tick;
       sample.goal_tick[j] = static_cast<std::int32_t>(std::clamp<std::int64_t>(tick, INT32_MIN, INT32_MAX));
@@ -72,7 +72,7 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
           k == 0 ? std::uint16_t{1} : moving_speed_for(robot.joints[j], prog.samples.back().goal_tick[j], tick, period_s);
     }
     // Segments: consecutive samples of one kind and ring.
-    const int ring = kind == SegmentKind::draw ? trace.ring : -1;
+    const int ring = kind == SegmentKind::draw ? trace.ring : -1;  // the program names rings of draws only
     if (prog.segments.empty() || prog.segments.back().kind != kind || prog.segments.back().ring != ring)
       prog.segments.push_back({.kind = kind, .ring = ring, .first_sample = k, .sample_count = 0});
     ++prog.segments.back().sample_count;

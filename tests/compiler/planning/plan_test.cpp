@@ -372,3 +372,27 @@ TEST(PlanProgram, FailuresNameTheInputVertex) {
 
 }  // namespace
 }  // namespace scara::compiler
+
+namespace scara::compiler {
+namespace {
+
+TEST(PlanProgram, AProgramTheServosCannotFollowFailsValidationNamingJointAndLimit) {
+  // Revolute joints allowed 20 rad/s, beyond what the largest Moving Speed gives (about 12 rad/s).
+  robot::RobotDescription fast = reference_robot();
+  for (std::size_t j = 1; j < 4; ++j) fast.joints[j].limits.velocity = 20, fast.joints[j].limits.acceleration = 400;
+  PlanOptions o;
+  ASSERT_FALSE(set_plan_option(o, "feed", "1000"));
+  ASSERT_FALSE(set_plan_option(o, "phi", "90"));
+  const auto r = plan_program(fast, {testing::square(150, 0, 30), testing::square(0, 200, 30)}, o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, PlanFailure::Kind::validation) << r.error().describe();
+  ASSERT_TRUE(r.error().violation);
+  EXPECT_EQ(r.error().violation->kind, robot::ProgramViolation::Kind::moving_speed);
+  EXPECT_NE(r.error().violation->joint, robot::JointId::d1);
+  EXPECT_EQ(r.error().exit_code(), kExitValidation);
+  EXPECT_NE(r.error().describe().find("Moving Speed"), std::string::npos) << r.error().describe();
+  EXPECT_NE(r.error().describe().find(") mm: sample "), std::string::npos) << r.error().describe();
+}
+
+}  // namespace
+}  // namespace scara::compiler
