@@ -99,6 +99,14 @@ void SvgBuilder::image(SvgPoint corner, double width, double height, std::string
                   base64(bytes), "\"/>\n");
 }
 
+void SvgBuilder::begin_clip(SvgPoint corner, double width, double height) {
+  const std::string id = concat("clip", format_int(++clip_count_));
+  body_ += concat("<clipPath id=\"", id, "\"><rect x=\"", num(corner.x), "\" y=\"", num(corner.y), "\" width=\"", num(width),
+                  "\" height=\"", num(height), "\"/></clipPath>\n<g clip-path=\"url(#", id, ")\">\n");
+}
+
+void SvgBuilder::end_clip() { body_ += "</g>\n"; }
+
 void SvgBuilder::title(std::string_view content) { body_ += concat("<title>", xml_escape(content), "</title>\n"); }
 
 std::string SvgBuilder::str() const {

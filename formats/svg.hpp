@@ -34,6 +34,9 @@ class SvgBuilder {
             std::string_view anchor = "start");
   //! An embedded raster image (data URI), e.g. mime "image/jpeg" with the file's bytes.
   void image(SvgPoint corner, double width, double height, std::string_view mime, std::string_view bytes);
+  //! Everything added until end_clip() is clipped to this rectangle (no nesting).
+  void begin_clip(SvgPoint corner, double width, double height);
+  void end_clip();
   //! A <title> comment-like label for the document (shown by viewers).
   void title(std::string_view content);
 
@@ -44,6 +47,7 @@ class SvgBuilder {
   double width_;
   double height_;
   std::string body_;
+  int clip_count_ = 0;
 };
 
 //! Text with &, <, >, " escaped for XML.

@@ -46,12 +46,12 @@ Layout make_layout(const PreviewInput& in) {
   l.panel_x = l.photo_w;
   l.annulus = robot::tool_reach_annulus(in.robot->links);
   l.axis2_x_mm = in.robot->links.l1_mm;
-  double x0 = l.axis2_x_mm - l.annulus.outer_mm, x1 = l.axis2_x_mm + l.annulus.outer_mm;
-  double y0 = -l.annulus.outer_mm, y1 = l.annulus.outer_mm;
+  // Zoom on the parts (with a margin) so that they are legible; the reach circles show as arcs
+  // where they come near. Without parts, the whole annulus.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   const auto include = [&](const geometry::PointMm& p) {
     x0 = std::min(x0, p.x_mm), x1 = std::max(x1, p.x_mm), y0 = std::min(y0, p.y_mm), y1 = std::max(y1, p.y_mm);
   };
-  include({0, 0});
   for (const auto& shape : in.contours->shapes_mm) {
     for (const auto& p : shape.outer.points) include(p);
     for (const auto& hole : shape.holes)
@@ -60,9 +60,14 @@ Layout make_layout(const PreviewInput& in) {
   if (in.toolpath)
     for (const auto& ring : in.toolpath->rings)
       for (const auto& p : ring.points) include(p);
+  if (x0 > x1) {
+    include({l.axis2_x_mm - l.annulus.outer_mm, -l.annulus.outer_mm});
+    include({l.axis2_x_mm + l.annulus.outer_mm, l.annulus.outer_mm});
+  }
+  const double margin = std::max(25.0, 0.15 * std::max(x1 - x0, y1 - y0));
   l.cx_mm = (x0 + x1) / 2;
   l.cy_mm = (y0 + y1) / 2;
-  l.px_per_mm = 0.9 * l.panel_size / std::max({x1 - x0, y1 - y0, 1.0});
+  l.px_per_mm = 0.9 * l.panel_size / std::max({x1 - x0 + 2 * margin, y1 - y0 + 2 * margin, 1.0});
   return l;
 }
 
@@ -90,6 +95,9 @@ struct Painter {
   virtual void poly(const std::vector<SvgPoint>& pts, const std::string& colour, double width, bool closed, bool dashed) = 0;
   virtual void disc(SvgPoint c, double r, const std::string& fill, const std::string& stroke) = 0;
   virtual void label(SvgPoint at, const std::string& text, double size, const std::string& colour) = 0;
+  //! What is painted until end_panel() stays inside the rectangle.
+  virtual void begin_panel(SvgPoint corner, double width, double height) = 0;
+  virtual void end_panel() = 0;
 };
 
 void paint(const PreviewInput& in, const Layout& l, Painter& p) {
@@ -106,17 +114,23 @@ void paint(const PreviewInput& in, const Layout& l, Painter& p) {
     }
   }
   // Robot side: the reach annulus about axis 2, the base and axis 2.
+  p.begin_panel({l.panel_x, 0}, l.panel_size, l.panel_size);
   const auto axis2 = l.robot_px(l.axis2_x_mm, 0);
   p.disc(axis2, l.annulus.outer_mm * l.px_per_mm, "#eef3ee", "#8a9a8a");
   p.disc(axis2, l.annulus.inner_mm * l.px_per_mm, "#ffffff", "#8a9a8a");
   p.disc(l.robot_px(0, 0), 4, "#000000", "#000000");
   p.disc(axis2, 3, "#555555", "#555555");
-  p.label({l.panel_x + 8, 18}, "robot base frame (mm), x right, y up; grey: reach of the tool point", 13, "#333333");
+  p.label({l.panel_x + 8, 18}, "robot base frame, x right, y up; grey circles: reach of the tool point about axis 2", 13,
+          "#333333");
+  const SvgPoint bar{l.panel_x + 10, l.panel_size - 30};
+  p.poly({bar, {bar.x + 10 * l.px_per_mm, bar.y}}, "#000000", 2, false, false);
+  p.label({bar.x + 10 * l.px_per_mm + 6, bar.y + 4}, "10 mm", 12, "#000000");
   if (!in.toolpath) {
     for (const auto& shape : in.contours->shapes_mm) {
       p.poly(ring_robot(l, shape.outer.points), kOuterColour, 1.5, true, false);
       for (const auto& hole : shape.holes) p.poly(ring_robot(l, hole.points), kHoleColour, 1.5, true, false);
     }
+    p.end_panel();
     return;
   }
   for (const auto& travel : in.toolpath->travels)
@@ -131,6 +145,7 @@ void paint(const PreviewInput& in, const Layout& l, Painter& p) {
   }
   p.label({l.panel_x + 8, l.panel_size - 10}, "blue: drawn (dot = start, number = order), red dashed: pen-up travel", 13,
           "#333333");
+  p.end_panel();
 }
 
 struct SvgPainter : Painter {
@@ -145,6 +160,8 @@ struct SvgPainter : Painter {
   void label(SvgPoint at, const std::string& text, double size, const std::string& colour) override {
     svg.text(at, text, size, colour);
   }
+  void begin_panel(SvgPoint corner, double width, double height) override { svg.begin_clip(corner, width, height); }
+  void end_panel() override { svg.end_clip(); }
 };
 
 cv::Scalar bgr(const std::string& hex) {
@@ -153,9 +170,22 @@ cv::Scalar bgr(const std::string& hex) {
 }
 
 struct CvPainter : Painter {
-  cv::Mat& canvas;
-  explicit CvPainter(cv::Mat& c) : canvas(c) {}
-  static cv::Point pt(SvgPoint p) { return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))}; }
+  cv::Mat whole;
+  cv::Mat canvas;      //!< where painting goes: the whole canvas or a panel of it (which clips)
+  SvgPoint offset;     //!< canvas origin in whole-canvas coordinates
+  explicit CvPainter(cv::Mat& c) : whole(c), canvas(c) {}
+  cv::Point pt(SvgPoint p) const {
+    return {static_cast<int>(std::lround(p.x - offset.x)), static_cast<int>(std::lround(p.y - offset.y))};
+  }
+  void begin_panel(SvgPoint corner, double width, double height) override {
+    const cv::Rect r(static_cast<int>(corner.x), static_cast<int>(corner.y), static_cast<int>(width), static_cast<int>(height));
+    canvas = whole(r & cv::Rect(0, 0, whole.cols, whole.rows));
+    offset = corner;
+  }
+  void end_panel() override {
+    canvas = whole;
+    offset = {};
+  }
   void poly(const std::vector<SvgPoint>& pts, const std::string& colour, double width, bool closed, bool dashed) override {
     const int thickness = std::max(1, static_cast<int>(std::lround(width)));
     const std::size_t n = pts.size();

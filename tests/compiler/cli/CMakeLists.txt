@@ -10,3 +10,37 @@ add_executable(cli_cc_tests scara_cc_test.cpp)
 target_link_libraries(cli_cc_tests PRIVATE scara::compiler GTest::gtest_main scara_warnings)
 target_compile_definitions(cli_cc_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(cli_cc_tests)
+
+# Golden programs: one ctest golden_NAME per line of samples/golden/cases.txt
+#   NAME | PHOTO (under samples/) | CALIB (under samples/) | scara-cc options
+# Regenerate: UPDATE_GOLDEN=1 ctest -R golden   or   cmake --build BUILD --target golden-update
+set(golden_cases ${PROJECT_SOURCE_DIR}/samples/golden/cases.txt)
+if(EXISTS ${golden_cases})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${golden_cases})
+  file(STRINGS ${golden_cases} golden_lines REGEX "^[^#].*\\|")
+  add_custom_target(golden-update)
+  foreach(line IN LISTS golden_lines)
+    string(REPLACE "|" ";" fields "${line}")
+    list(LENGTH fields field_count)
+    if(NOT field_count EQUAL 4)
+      message(FATAL_ERROR "${golden_cases}: '${line}' needs 4 fields separated by |")
+    endif()
+    set(parts "")
+    foreach(field IN LISTS fields)
+      string(STRIP "${field}" field)
+      list(APPEND parts "${field}")
+    endforeach()
+    list(GET parts 0 name)
+    list(GET parts 1 photo)
+    list(GET parts 2 calib)
+    list(GET parts 3 options)
+    set(golden_args
+      -DSCARA_CC=$<TARGET_FILE:scara-cc> -DSCARA_PROG=$<TARGET_FILE:scara-prog>
+      -DSAMPLES=${PROJECT_SOURCE_DIR}/samples -DNAME=${name} -DPHOTO=${photo} -DCALIB=${calib}
+      "-DOPTIONS=${options}" -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden)
+    add_test(NAME golden_${name} COMMAND ${CMAKE_COMMAND} ${golden_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake)
+    add_custom_command(TARGET golden-update POST_BUILD
+      COMMAND ${CMAKE_COMMAND} ${golden_args} -DUPDATE=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake VERBATIM)
+  endforeach()
+  add_dependencies(golden-update scara-cc scara-prog)
+endif()
