@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <clocale>
+#include <locale>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -87,14 +88,21 @@ TEST_F(JprogTest, ReadBackProgramStillPassesTheRobotCheck) {
   EXPECT_FALSE(violation.has_value()) << violation->describe();
 }
 
+struct CommaDecimal : std::numpunct<char> {
+  char do_decimal_point() const override { return ','; }
+  std::string do_grouping() const override { return "\3"; }
+  char do_thousands_sep() const override { return '.'; }
+};
+
 TEST_F(JprogTest, OutputDoesNotDependOnTheGlobalLocale) {
   const std::string c_locale = text();
-  const char* comma = nullptr;
-  for (const char* name : {"de_DE.UTF-8", "fr_FR.UTF-8", "de_DE.utf8"})
-    if (std::setlocale(LC_ALL, name)) comma = name;
-  if (!comma) GTEST_SKIP() << "no locale with a decimal comma installed";
+  // A global C++ locale with a decimal comma and digit grouping, and a C locale with one if installed.
+  const std::locale previous = std::locale::global(std::locale(std::locale::classic(), new CommaDecimal));
+  for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8"})
+    if (std::setlocale(LC_ALL, name)) break;
   const std::string other = text();
   std::setlocale(LC_ALL, "C");
+  std::locale::global(previous);
   EXPECT_EQ(c_locale, other);
 }
 
