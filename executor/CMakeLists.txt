@@ -8,6 +8,7 @@ add_library(scara_executor STATIC
   preflight.cpp
   protocol.cpp
   pty_sim.cpp
+  realtime.cpp
   run_log.cpp
   sim_faults.cpp
   serial_port.cpp

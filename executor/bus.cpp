@@ -17,6 +17,16 @@ std::string BusFailure::describe() const {
 
 Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
                                                 std::size_t reply_parameters) {
+  // Protocol 1.0 replies carry no sequence number: a reply arriving after its timeout would be
+  // taken for the next one of the same length. After a timeout, wait half a turnaround for it
+  // and throw it away before asking again.
+  std::array<std::uint8_t, 256> buffer{};
+  if (reply_may_be_late_) {
+    const auto drain_until = MonotonicClock::now() + std::chrono::microseconds(timing_.turnaround_us / 2);
+    while (port_.read_some(buffer, drain_until) > 0) {
+    }
+    reply_may_be_late_ = false;
+  }
   port_.discard_input();
   parser_.clear();
   const std::size_t corrupt_before = parser_.corrupt_count();
@@ -25,7 +35,6 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
   if (!port_.write_all(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id});
   traffic_.bytes_out += packet.size();
   const auto deadline = MonotonicClock::now() + timeout;
-  std::array<std::uint8_t, 256> buffer{};
   bool any_bytes = false;
   for (;;) {
     const std::size_t n = port_.read_some(buffer, deadline);
@@ -38,6 +47,7 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
       return StatusReply{p->code, std::move(p->parameters)};
     }
   }
+  reply_may_be_late_ = true;
   if (any_bytes || parser_.corrupt_count() != corrupt_before) return Unexpected(BusFailure{BusFailure::Kind::corrupt, id});
   return Unexpected(BusFailure{BusFailure::Kind::timeout, id});
 }

@@ -52,6 +52,7 @@ class Bus {
   const BusTraffic& traffic() const { return traffic_; }
   const ReplyTiming& timing() const { return timing_; }
   void set_return_delay_us(int us) { timing_.return_delay_us = us; }
+  void set_turnaround_us(int us) { timing_.turnaround_us = us; }
 
  private:
   Expected<StatusReply, BusFailure> transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
@@ -61,6 +62,7 @@ class Bus {
   ReplyTiming timing_;
   PacketParser parser_;
   BusTraffic traffic_;
+  bool reply_may_be_late_ = false;  //!< the last transaction timed out: its reply may still come
 };
 
 }  // namespace scara::executor

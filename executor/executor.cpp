@@ -1,5 +1,6 @@
 #include "executor/executor.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -9,6 +10,7 @@
 #include "executor/control_table.hpp"
 #include "executor/joint_move.hpp"
 #include "executor/preflight.hpp"
+#include "executor/realtime.hpp"
 #include "executor/run_log.hpp"
 #include "executor/streamer.hpp"
 #include "robot/exit_codes.hpp"
@@ -53,17 +55,19 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   ExecuteOutcome outcome;
   ReplyTiming timing{robot.bus.baud_rate, 0, options.turnaround_us};
   if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing))
-    return {failure->exit_code, failure->message, "", 0};
+    return {failure->exit_code, failure->message, "", 0, ""};
 
   std::unique_ptr<std::FILE, FileCloser> csv;
   if (!options.log_path.empty()) {
     csv.reset(std::fopen(options.log_path.c_str(), "w"));
-    if (!csv) return {kExitOutput, "cannot write " + options.log_path + ": " + std::strerror(errno), "", 0};
+    if (!csv) return {kExitOutput, "cannot write " + options.log_path + ": " + std::strerror(errno), "", 0, ""};
   }
 
+  const RealtimeScope realtime(options.realtime_priority);
+  outcome.note = realtime.note();
   Bus bus(port, timing);
   auto report = check_servos(bus, robot, program.body);
-  if (!report) return {report.error().exit_code, "pre-flight: " + report.error().message, "", 0};
+  if (!report) return {report.error().exit_code, "pre-flight: " + report.error().message, "", 0, outcome.note};
 
   const robot::SampledProgram& body = program.body;
   const robot::ProgramSample& first = body.samples[options.from_sample];
@@ -71,19 +75,24 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   const robot::SampledProgram approach =
       plan_approach(robot, report->present, first.q, lift_d1, options.approach_fraction, body.period_s);
   if (auto v = robot::check_program(robot, approach))
-    return {kExitPreflight, "pre-flight: no safe approach from the present pose: " + v->describe(), "", 0};
+    return {kExitPreflight, "pre-flight: no safe approach from the present pose: " + v->describe(), "", 0, outcome.note};
 
   // Torque on, holding the present pose.
   const std::array<bool, kJointCount> all{true, true, true, true};
   std::array<std::int32_t, kJointCount> present{};
   for (std::size_t k = 0; k < kJointCount; ++k) present[k] = report->servos[k].present_tick;
   bus.sync_write(reg::kGoalPosition, 4, goal_entries(robot, present, approach.samples.front().moving_speed, all));
+  // Torque Enable is idempotent: tried three times with pre-flight's patience.
+  bus.set_turnaround_us(std::max(options.turnaround_us, 20000));
   for (std::size_t k = 0; k < kJointCount; ++k) {
     const std::uint8_t on = 1;
-    auto r = bus.write(static_cast<std::uint8_t>(robot.joints[k].servo.id), reg::kTorqueEnable, std::span(&on, 1),
-                       report->servos[k].status_return_level >= 2);
-    if (!r) return {kExitServoSilent, "enabling torque: " + r.error().describe(), "", 0};
+    const auto id = static_cast<std::uint8_t>(robot.joints[k].servo.id);
+    const bool reply = report->servos[k].status_return_level >= 2;
+    auto r = bus.write(id, reg::kTorqueEnable, std::span(&on, 1), reply);
+    for (int attempt = 1; !r && attempt < 3; ++attempt) r = bus.write(id, reg::kTorqueEnable, std::span(&on, 1), reply);
+    if (!r) return {kExitServoSilent, "enabling torque: " + r.error().describe(), "", 0, outcome.note};
   }
+  bus.set_turnaround_us(options.turnaround_us);
 
   RunLog log(robot, csv.get());
   CycleFanout observers;
@@ -142,6 +151,7 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
         lift_stream.stop_requested = nullptr;
         lift_stream.first_sample_index = 0;
         lift_stream.active = active;
+        if (stop.kind != StopReason::Kind::interrupted) lift_stream.active[stop.joint] = false;  // holds where it is
         log.set_phase("lift");
         const StreamResult lifted = stream_samples(bus, robot, lift.samples, lift_stream, &log);
         char text[64];
@@ -187,7 +197,7 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
   }
   if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing)) {
     report += "check: FAILED: " + failure->message + "\n";
-    return {failure->exit_code, failure->message, "", 0};
+    return {failure->exit_code, failure->message, "", 0, ""};
   }
   report += "check: fingerprint matches, program within every limit, cycle fits the period\n";
   report += "not checked without the bus: servo models, modes, voltage, temperature, present pose\n";

@@ -26,6 +26,7 @@ struct ExecuteOptions {
   int turnaround_us = 3000;           //!< allowance for USB and OS latency per reply
   int silent_reads_limit = 3;
   int corrupt_reads_limit = 3;
+  int realtime_priority = 0;          //!< SCHED_FIFO priority while running, 0 for none
 };
 
 struct ExecuteOutcome {
@@ -33,6 +34,7 @@ struct ExecuteOutcome {
   std::string reason;   //!< one line; empty on success
   std::string summary;  //!< lateness and following-error summary, empty if nothing streamed
   std::size_t samples_streamed = 0;
+  std::string note;     //!< e.g. real-time scheduling unavailable; empty when nothing to say
 };
 
 ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& robot, const formats::Program& program,

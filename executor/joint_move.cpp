@@ -32,8 +32,11 @@ struct UnitTrapezoid {
   }
 };
 
+// A joint at rest keeps the previous sample's Moving Speed, so a servo still a tick or two
+// behind finishes at speed instead of crawling at Moving Speed 1.
 robot::ProgramSample make_sample(const robot::RobotDescription& robot, const robot::JointVector& q,
-                                 const robot::JointVector& previous, double period_s, double t_s) {
+                                 const robot::JointVector& previous, const std::array<std::uint16_t, kJointCount>& previous_speed,
+                                 double period_s, double t_s) {
   robot::ProgramSample s;
   s.t_s = t_s;
   s.q = q;
@@ -43,6 +46,7 @@ robot::ProgramSample make_sample(const robot::RobotDescription& robot, const rob
     s.goal_tick[k] = static_cast<std::int32_t>(robot::joint_to_tick(joint, q[j]).tick);
     const double units = robot::joint_speed_to_moving_speed(joint, (q[j] - previous[j]) / period_s);
     s.moving_speed[k] = static_cast<std::uint16_t>(std::clamp(std::ceil(units), 1.0, static_cast<double>(joint.servo.model->moving_speed_max)));
+    if (q[j] == previous[j]) s.moving_speed[k] = std::max<std::uint16_t>(previous_speed[k], 1);
   }
   return s;
 }
@@ -62,9 +66,11 @@ std::vector<robot::ProgramSample> plan_joint_move(const robot::RobotDescription&
   }
   std::vector<robot::ProgramSample> samples;
   robot::JointVector previous = from;
+  std::array<std::uint16_t, kJointCount> previous_speed{1, 1, 1, 1};
   auto push = [&](const robot::JointVector& q) {
-    samples.push_back(make_sample(robot, q, previous, period_s, static_cast<double>(samples.size()) * period_s));
+    samples.push_back(make_sample(robot, q, previous, previous_speed, period_s, static_cast<double>(samples.size()) * period_s));
     previous = q;
+    previous_speed = samples.back().moving_speed;
   };
   push(from);
   push(from);

@@ -15,7 +15,8 @@ namespace scara::executor {
 //! acceleration keep every joint within fraction × its velocity and acceleration limits. Sampled
 //! at period_s from t = 0, with the end repeated so the move ends at rest (two equal samples).
 //! Goal ticks are joint_to_tick of q; Moving Speed is the speed that reaches each sample's goal
-//! from the previous one in one period (at least 1, since 0 means full speed).
+//! from the previous one in one period (at least 1, since 0 means full speed); a joint at rest
+//! keeps the previous sample's Moving Speed.
 std::vector<robot::ProgramSample> plan_joint_move(const robot::RobotDescription& robot, const robot::JointVector& from,
                                                   const robot::JointVector& to, double fraction, double period_s);
 

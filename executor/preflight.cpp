@@ -12,6 +12,9 @@
 namespace scara::executor {
 namespace {
 
+constexpr int kPreflightAttempts = 3;
+constexpr int kPreflightTurnaroundUs = 20000;
+
 std::string servo_name(const robot::RobotDescription& robot, std::size_t k) {
   return "servo " + std::to_string(robot.joints[k].servo.id) + " (" + std::string(robot::kJointNames[k]) + ")";
 }
@@ -61,6 +64,15 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
 Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::RobotDescription& robot,
                                                          const robot::SampledProgram& program) {
   PreflightReport report;
+  // Pre-flight is not time-critical: a generous turnaround keeps a slow reply from being lost
+  // (or taken for the next one). Streaming restores the caller's.
+  const int streaming_turnaround_us = bus.timing().turnaround_us;
+  bus.set_turnaround_us(std::max(streaming_turnaround_us, kPreflightTurnaroundUs));
+  struct Restore {
+    Bus& bus;
+    int us;
+    ~Restore() { bus.set_turnaround_us(us); }
+  } restore{bus, streaming_turnaround_us};
   auto fail = [](std::string message) { return Unexpected(PreflightFailure{kExitPreflight, std::move(message)}); };
   for (std::size_t k = 0; k < robot::kJointCount; ++k) {
     const robot::JointDescription& joint = robot.joints[k];
@@ -68,23 +80,29 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     const std::string name = servo_name(robot, k);
     ServoReport& s = report.servos[k];
 
+    // Each READ is tried up to three times: one lost reply must not refuse a healthy servo.
+    // Error bits are collected and reported after the specific checks, which explain them.
     std::string failure;
+    std::uint8_t error_bits = 0;
     auto read = [&](std::uint8_t address, std::uint8_t length) -> std::optional<std::vector<std::uint8_t>> {
-      auto r = bus.read(id, address, length);
-      if (!r) {
-        failure = name + ": " + r.error().describe() + " (READ address " + std::to_string(address) + ")";
-        return std::nullopt;
+      for (int attempt = 1;; ++attempt) {
+        auto r = bus.read(id, address, length);
+        if (r) {
+          error_bits |= r->error;
+          return std::move(r->data);
+        }
+        if (attempt == kPreflightAttempts) {
+          failure = name + ": " + r.error().describe() + " (READ address " + std::to_string(address) + ", " +
+                    std::to_string(kPreflightAttempts) + " tries)";
+          return std::nullopt;
+        }
       }
-      if (r->error != 0) {
-        failure = name + " reports " + describe_status_error(r->error);
-        return std::nullopt;
-      }
-      return std::move(r->data);
     };
 
     auto ping = bus.ping(id);
+    for (int attempt = 1; !ping && attempt < kPreflightAttempts; ++attempt) ping = bus.ping(id);
     if (!ping) return fail(name + " does not answer PING: " + ping.error().describe());
-    if (ping->error != 0) return fail(name + " reports " + describe_status_error(ping->error));
+    error_bits |= ping->error;
     auto model = read(reg::kModelNumber, 2);
     if (!model) return fail(failure);
     s.model_number = make_word((*model)[0], (*model)[1]);
@@ -142,6 +160,7 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     s.present_tick = decode_position(joint.servo, make_word((*position)[0], (*position)[1]));
     if (!robot::servo_tick_range(joint.servo).contains(s.present_tick))
       return fail(name + " present position " + std::to_string(s.present_tick) + " is outside the servo's range");
+    if (error_bits != 0) return fail(name + " reports " + describe_status_error(error_bits));
   }
   std::array<double, robot::kJointCount> q{};
   for (std::size_t k = 0; k < robot::kJointCount; ++k) q[k] = robot::tick_to_joint(robot.joints[k], report.servos[k].present_tick);

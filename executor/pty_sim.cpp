@@ -14,6 +14,7 @@
 #include <cstring>
 
 #include "executor/control_table.hpp"
+#include "executor/realtime.hpp"
 
 namespace scara::executor {
 namespace {
@@ -120,6 +121,7 @@ std::vector<LoggedInstruction> PtySimulator::instructions() const {
 }
 
 void PtySimulator::serve() {
+  const RealtimeScope realtime(options_.realtime_priority);
   PacketParser parser;
   std::int64_t bus_free_ns = 0;
   std::array<std::uint8_t, 512> buffer{};

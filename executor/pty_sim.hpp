@@ -42,6 +42,7 @@ struct PtySimOptions {
   bool model_wire_time = true;   //!< delay replies by wire time and return delay
   std::uint64_t seed = 1;        //!< for dropped and corrupted replies
   std::string log_path;          //!< text log of every instruction, empty for none
+  int realtime_priority = 0;     //!< SCHED_FIFO priority of the serving thread, 0 for none
 };
 
 class PtySimulator {

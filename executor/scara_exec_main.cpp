@@ -1,6 +1,7 @@
 // scara-exec: streams a JPROG program to the arm's servos (or the simulator) with pre-flight
 // checks, a planned approach, fault stops and a per-cycle log.
 #include <boost/program_options.hpp>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -33,6 +34,7 @@ const char* kUsage =
     "  --dry-run             checks, schedule and bus budget; no bus\n"
     "  --approach-fraction F fraction of the joint limits for approach and lift (default 0.25)\n"
     "  --turnaround-us N     USB/OS latency allowed per reply (default 3000)\n"
+    "  --realtime-priority P SCHED_FIFO priority of the streaming thread (default 50, 0: none)\n"
     "  --sim                 run against the servo simulator in-process (on a pty)\n"
     "  --sim-fault KIND=ID[:VALUE]  inject a simulator fault (see scara-sim --help)\n"
     "Exit codes: 0 done, 3 bad input, 6 program invalid or not for this robot, 10 pre-flight refused,\n"
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
       "from-sample", po::value(&options.from_sample), "resume sample")("dry-run", "no bus")(
       "approach-fraction", po::value(&options.approach_fraction), "fraction")(
       "turnaround-us", po::value(&options.turnaround_us), "us")("sim", "simulator")(
+      "realtime-priority", po::value(&options.realtime_priority)->default_value(50), "SCHED_FIFO")(
       "sim-fault", po::value(&sim_faults)->composing(), "fault");
   po::positional_options_description positional;
   positional.add("program", 1);
@@ -112,6 +115,7 @@ int main(int argc, char** argv) {
       }
     executor::PtySimOptions sim_options;
     sim_options.baud_rate = robot->bus.baud_rate;
+    sim_options.realtime_priority = options.realtime_priority > 0 ? options.realtime_priority + 1 : 0;
     auto started = executor::PtySimulator::start(servos, sim_options);
     if (!started) {
       std::cerr << "scara-exec: simulator: " << started.error() << "\n";
@@ -138,7 +142,10 @@ int main(int argc, char** argv) {
   options.progress = stdout;
   options.progress_is_terminal = isatty(STDOUT_FILENO) != 0;
 
+  if (options.realtime_priority > 0 && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+    std::cerr << "scara-exec: note: memory not locked (mlockall failed); page faults may delay cycles\n";
   const executor::ExecuteOutcome outcome = executor::execute_program(*port, *robot, *program, options);
+  if (!outcome.note.empty()) std::cerr << "scara-exec: note: " << outcome.note << "\n";
   std::cout << outcome.summary;
   std::cout.flush();
   if (outcome.exit_code != kExitOk) std::cerr << "scara-exec: " << outcome.reason << "\n";

@@ -1,5 +1,6 @@
 # Tests of scara::executor; the pty tests run the simulator and the executor over a real openpty.
 add_executable(executor_tests
+  exec_fault_test.cpp
   exec_stream_test.cpp
   protocol_test.cpp)
 target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main scara_warnings)

@@ -52,6 +52,10 @@ inline std::vector<SimServoSpec> servos_at(const robot::RobotDescription& robot,
   return servos;
 }
 
+inline constexpr int kTestRealtimePriority = 20;
+//! Reply allowance on the shared test machine (the CLI's default is 3000 µs for real FTDI).
+inline constexpr int kTestTurnaroundUs = 5000;
+
 struct SimRun {
   ExecuteOutcome outcome;
   std::vector<LoggedInstruction> log;
@@ -65,6 +69,11 @@ SimRun run_on_sim(const robot::RobotDescription& robot, const formats::Program& 
                   std::vector<SimServoSpec> servos, ExecuteOptions options, During during) {
   PtySimOptions sim_options;
   sim_options.baud_rate = robot.bus.baud_rate;
+  // The machine running the tests is shared: real-time scheduling where permitted keeps the
+  // simulator's replies inside the executor's timeouts; elsewhere the limits below still hold.
+  sim_options.realtime_priority = kTestRealtimePriority + 1;
+  if (options.realtime_priority == 0) options.realtime_priority = kTestRealtimePriority;
+  options.turnaround_us = kTestTurnaroundUs;
   auto sim = PtySimulator::start(std::move(servos), sim_options);
   if (!sim) throw std::runtime_error(sim.error());
   auto port = SerialPort::open((*sim)->device_path(), robot.bus.baud_rate);
@@ -75,8 +84,12 @@ SimRun run_on_sim(const robot::RobotDescription& robot, const formats::Program& 
   side.join();
   (*sim)->stop();
   run.log = (*sim)->instructions();
+  const double end_s = (*sim)->now_s();
   (*sim)->with_chain([&](ServoChain& chain) {
-    for (SimServo& s : chain.servos()) run.final_position_tick.push_back(s.position_tick());
+    for (SimServo& s : chain.servos()) {
+      s.advance(end_s);
+      run.final_position_tick.push_back(s.position_tick());
+    }
     return 0;
   });
   return run;

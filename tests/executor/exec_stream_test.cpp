@@ -54,7 +54,9 @@ TEST(ExecStream, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
     // The program's goals are the last n written, in sample order.
     for (std::size_t i = 0; i < n; ++i)
       ASSERT_EQ(goals[goals.size() - n + i], program.body.samples[i].goal_tick[k]) << "joint " << k << " sample " << i;
-    EXPECT_NEAR(run.final_position_tick[k], program.body.samples.back().goal_tick[k], 1.0) << "joint " << k;
+    // The run ends when the last sample is sent; the servo is then within its following-error limit.
+    const double limit_ticks = robot.joints[k].limits.following_error / robot::joint_units_per_tick(robot.joints[k]);
+    EXPECT_NEAR(run.final_position_tick[k], program.body.samples.back().goal_tick[k], limit_ticks) << "joint " << k;
   }
   // Torque was enabled once per servo, after pre-flight.
   EXPECT_TRUE(wrote_address(run.log, reg::kTorqueEnable));

@@ -1,0 +1,29 @@
+#include "executor/realtime.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <cstring>
+
+namespace scara::executor {
+
+RealtimeScope::RealtimeScope(int priority) {
+  if (priority <= 0) return;
+  sched_param old{};
+  pthread_getschedparam(pthread_self(), &old_policy_, &old);
+  old_priority_ = old.sched_priority;
+  sched_param p{};
+  p.sched_priority = priority;
+  const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
+  if (rc == 0) active_ = true;
+  else note_ = std::string("SCHED_FIFO not available (") + std::strerror(rc) + "); timing depends on the system's load";
+}
+
+RealtimeScope::~RealtimeScope() {
+  if (!active_) return;
+  sched_param old{};
+  old.sched_priority = old_priority_;
+  pthread_setschedparam(pthread_self(), old_policy_, &old);
+}
+
+}  // namespace scara::executor

@@ -1,0 +1,155 @@
+// Faults while streaming and refusals in pre-flight, each against the simulator over a real
+// pty: the right exit code, a reason naming the servo and the sample, the arm held, no goal
+// outside the joint limits, and no torque or goal at all when pre-flight refuses.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "exec_fixture.hpp"
+#include "executor/control_table.hpp"
+#include "robot/exit_codes.hpp"
+
+namespace scara::executor {
+namespace {
+
+using namespace testing;
+
+void expect_goals_within_limits(const robot::RobotDescription& robot, const std::vector<LoggedInstruction>& log) {
+  const auto limits = limit_ticks(robot);
+  for (const LoggedGoal& g : goals_written(log))
+    for (std::size_t k = 0; k < robot.joints.size(); ++k)
+      if (robot.joints[k].servo.id == g.id) {
+        EXPECT_GE(g.goal_tick, limits[k].first) << "servo " << int(g.id);
+        EXPECT_LE(g.goal_tick, limits[k].second) << "servo " << int(g.id);
+      }
+}
+
+struct StreamFault {
+  const char* name;
+  const char* fault;
+  int exit_code;
+  const char* servo;      //!< expected in the reason
+  const char* words;      //!< expected in the reason
+  bool pen_lifted;
+};
+
+class ExecFault : public ::testing::TestWithParam<StreamFault> {};
+
+TEST_P(ExecFault, StopsHoldsAndNamesTheServoAndSample) {
+  const StreamFault& f = GetParam();
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {f.fault}));
+  EXPECT_EQ(run.outcome.exit_code, f.exit_code) << run.outcome.reason;
+  const std::string& reason = run.outcome.reason;
+  EXPECT_NE(reason.find(f.servo), std::string::npos) << reason;
+  EXPECT_NE(reason.find(f.words), std::string::npos) << reason;
+  EXPECT_NE(reason.find(" at sample "), std::string::npos) << reason;
+  EXPECT_NE(reason.find("arm held"), std::string::npos) << reason;
+  EXPECT_EQ(reason.find('\n'), std::string::npos) << "one line";
+  EXPECT_EQ(reason.find("pen lifted") != std::string::npos, f.pen_lifted) << reason;
+  EXPECT_LT(run.outcome.samples_streamed, program.body.samples.size());
+  EXPECT_GT(run.outcome.samples_streamed, 10u) << "the fault is scheduled 0.4 s in";
+  expect_goals_within_limits(robot, run.log);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Faults, ExecFault,
+    ::testing::Values(
+        StreamFault{"silent", "silent=3:0.4", kExitServoSilent, "servo 3 (theta3)", "stopped answering", true},
+        StreamFault{"corrupt", "corrupt=2:1:0.4", kExitCorruptReplies, "servo 2 (theta2)", "corrupt replies", true},
+        StreamFault{"overload", "overload=4:0.4", kExitServoError, "servo 4 (theta4)", "overload", true},
+        StreamFault{"overheat", "overheat=2:0.4", kExitServoError, "servo 2 (theta2)", "overheating", true},
+        StreamFault{"stuck", "stuck=3:0.4", kExitFollowingError, "servo 3 (theta3)", "following error", true},
+        StreamFault{"d1_overload", "overload=1:0.4", kExitServoError, "servo 1 (d1)", "pen not lifted", false}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ExecFaultTolerance, IsolatedDropsAndCorruptionsDoNotStopTheProgram) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  const SimRun run = run_on_sim(robot, program,
+                                with_faults(servos_at(robot, program.body.samples.front()), {"drop=2:0.05:0.1", "corrupt=3:0.05:0.1"}));
+  EXPECT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
+}
+
+struct PreflightCase {
+  const char* name;
+  const char* fault;
+  const char* words;
+};
+
+class ExecPreflight : public ::testing::TestWithParam<PreflightCase> {};
+
+TEST_P(ExecPreflight, RefusesWithoutTorqueOrGoal) {
+  const PreflightCase& c = GetParam();
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {c.fault}));
+  EXPECT_EQ(run.outcome.exit_code, kExitPreflight) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find(c.words), std::string::npos) << run.outcome.reason;
+  EXPECT_FALSE(wrote_address(run.log, reg::kTorqueEnable));
+  EXPECT_TRUE(goals_written(run.log).empty());
+  for (const LoggedInstruction& e : run.log) {
+    const auto code = static_cast<Instruction>(e.packet.code);
+    EXPECT_TRUE(code == Instruction::ping || code == Instruction::read) << format_instruction(e);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Refusals, ExecPreflight,
+    ::testing::Values(PreflightCase{"absent", "absent=3", "servo 3 (theta3) does not answer PING"},
+                      PreflightCase{"wrong_model", "model=2:12", "is model 12 (AX-12A), the description says 29 (MX-28)"},
+                      PreflightCase{"d1_not_multi_turn", "limits=1:0:4095", "servo 1 (d1) is not in multi-turn mode"},
+                      PreflightCase{"theta2_multi_turn", "limits=2:4095:4095", "is in multi-turn mode"},
+                      PreflightCase{"wheel_mode", "limits=4:0:0", "servo 4 (theta4) is in wheel mode"},
+                      PreflightCase{"narrow_limits", "limits=2:2100:2200", "is outside its CW/CCW angle limits"},
+                      PreflightCase{"low_voltage", "voltage=2:50", "supply is 5.0 V, outside its limits 6.0..16.0 V"},
+                      PreflightCase{"hot", "temperature=3:85", "servo 3 (theta3) is at 85 C"},
+                      PreflightCase{"silent_replies", "corrupt=4:1", "servo 4 (theta4)"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ExecPreflightProgram, WrongRobotFingerprintTouchesNoServo) {
+  const robot::RobotDescription robot = sample_robot();
+  formats::Program program = sample_program(robot);
+  program.header.robot_fingerprint = std::string(64, 'a');
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()));
+  EXPECT_EQ(run.outcome.exit_code, kExitValidation);
+  EXPECT_NE(run.outcome.reason.find("fingerprint"), std::string::npos) << run.outcome.reason;
+  EXPECT_TRUE(run.log.empty());
+}
+
+TEST(ExecPreflightProgram, ProgramOutsideTheLimitsTouchesNoServo) {
+  const robot::RobotDescription robot = sample_robot();
+  formats::Program program = sample_program(robot);
+  program.body.samples[40].goal_tick[1] += 300;  // a goal that does not quantize its planned value
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()));
+  EXPECT_EQ(run.outcome.exit_code, kExitValidation);
+  EXPECT_NE(run.outcome.reason.find("sample 40"), std::string::npos) << run.outcome.reason;
+  EXPECT_TRUE(run.log.empty());
+}
+
+TEST(ExecPreflightProgram, ResumePastTheEndIsRefused) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  ExecuteOptions options;
+  options.from_sample = program.body.samples.size();
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
+  EXPECT_EQ(run.outcome.exit_code, kExitValidation);
+  EXPECT_TRUE(run.log.empty());
+}
+
+TEST(ExecPreflightProgram, PresentPoseOutsideTheLimitsHasNoApproach) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  robot::ProgramSample start = program.body.samples.front();
+  start.goal_tick[1] = 4000;  // theta2 beyond +150 deg
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, start));
+  EXPECT_EQ(run.outcome.exit_code, kExitPreflight);
+  EXPECT_NE(run.outcome.reason.find("no safe approach"), std::string::npos) << run.outcome.reason;
+  EXPECT_FALSE(wrote_address(run.log, reg::kTorqueEnable));
+  EXPECT_TRUE(goals_written(run.log).empty());
+}
+
+}  // namespace
+}  // namespace scara::executor
