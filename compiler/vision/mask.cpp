@@ -33,9 +33,23 @@ cv::Mat hls_mask(const cv::Mat& photo, const VisionOptions& o) {
     cv::equalizeHist(channels[1], channels[1]);
     cv::merge(channels, hls);
   }
-  cv::Mat mask;
-  cv::inRange(hls, cv::Scalar(hue_to_opencv(o.hue.min, false), o.luminance.min, o.saturation.min),
-              cv::Scalar(hue_to_opencv(o.hue.max, true), o.luminance.max, o.saturation.max), mask);
+  cv::Mat mask, hue_ok, lum_sat_ok;
+  cv::inRange(hls, cv::Scalar(0, o.luminance.min, o.saturation.min), cv::Scalar(180, o.luminance.max, o.saturation.max),
+              lum_sat_ok);
+  cv::inRange(hls, cv::Scalar(hue_to_opencv(o.hue.min, false), 0, 0), cv::Scalar(hue_to_opencv(o.hue.max, true), 255, 255),
+              hue_ok);
+  // Chroma = max - min over B, G, R; below hue_min_chroma the hue test does not apply.
+  std::vector<cv::Mat> bgr;
+  cv::split(bgr_of(photo), bgr);
+  cv::Mat high, low, chroma;
+  cv::max(bgr[0], bgr[1], high);
+  cv::max(high, bgr[2], high);
+  cv::min(bgr[0], bgr[1], low);
+  cv::min(low, bgr[2], low);
+  cv::subtract(high, low, chroma);
+  cv::Mat achromatic = chroma < o.hue_min_chroma;
+  cv::bitwise_or(hue_ok, achromatic, hue_ok);
+  cv::bitwise_and(lum_sat_ok, hue_ok, mask);
   return mask;
 }
 

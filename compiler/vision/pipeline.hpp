@@ -55,6 +55,9 @@ struct VisionOptions {
   Range255 hue{0, 184};
   Range255 saturation{0, 255};  //!< see hue
   Range255 luminance{0, 29};    //!< see hue
+  //! Hue is undefined for grey pixels: the hue range applies only where the chroma
+  //! (max - min of B, G, R) is at least this, in grey levels (noise alone gives dark pixels random hues).
+  int hue_min_chroma = 16;
   int grey_level = 100;         //!< kGrey threshold, grey level 0-255
   bool dark_objects = true;     //!< objects darker than the ground (false: lighter), kGrey/kOtsu/kAuto/kAdaptive
   int adaptive_block_px = 51;   //!< kAdaptive neighbourhood side, px (odd, >= 3)

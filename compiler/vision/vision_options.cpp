@@ -184,6 +184,7 @@ Result set_vision_option(std::string_view key, std::string_view value, VisionOpt
   if (k == "hue") return set_range(o.hue);
   if (k == "saturation") return set_range(o.saturation);
   if (k == "luminance") return set_range(o.luminance);
+  if (k == "hue_min_chroma") return set_int(o.hue_min_chroma, 0, 255);
   if (k == "grey_level") return set_int(o.grey_level, 0, 255);
   if (k == "polarity") {
     if (value == "dark") o.dark_objects = true;
@@ -242,6 +243,7 @@ std::vector<std::pair<std::string, std::string>> vision_options_text(const Visio
       {"hue", range_text(o.hue)},
       {"saturation", range_text(o.saturation)},
       {"luminance", range_text(o.luminance)},
+      {"hue_min_chroma", std::to_string(o.hue_min_chroma)},
       {"grey_level", std::to_string(o.grey_level)},
       {"polarity", o.dark_objects ? "dark" : "light"},
       {"adaptive_block_px", std::to_string(o.adaptive_block_px)},

@@ -29,6 +29,7 @@ testing::SyntheticScene realistic(std::vector<geometry::ShapeMm> shapes, std::ui
   testing::SyntheticScene scene;
   scene.shapes_mm = std::move(shapes);
   scene.mm_to_px = testing::reference_mm_to_px();
+  scene.object_level = 10;  // dark enough for the paper's luminance range 0-29 under noise and JPEG
   scene.blur_sigma_px = 0.8;
   scene.noise_sigma = 2.0;
   scene.lighting_falloff = 0.25;
