@@ -2,7 +2,9 @@
 add_executable(executor_tests
   exec_fault_test.cpp
   exec_stream_test.cpp
-  protocol_test.cpp)
+  protocol_test.cpp
+  serial_port_test.cpp
+  servo_sim_test.cpp)
 target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main scara_warnings)
 target_compile_definitions(executor_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(executor_tests)

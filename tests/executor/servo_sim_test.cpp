@@ -1,0 +1,186 @@
+// The simulated servo chain without a pty: control tables, status return level, motion,
+// multi-turn, error bits and faults, all driven by explicit times.
+#include "executor/servo_sim.hpp"
+
+#include <gtest/gtest.h>
+
+#include "executor/control_table.hpp"
+
+namespace scara::executor {
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+
+SimServoSpec spec(std::uint8_t id, const char* model, std::int32_t at, bool multi_turn = false) {
+  SimServoSpec s;
+  s.id = id;
+  s.model = robot::find_servo_model(model);
+  s.initial_position_tick = at;
+  s.multi_turn = multi_turn;
+  return s;
+}
+
+Packet instruction(std::uint8_t id, Instruction code, Bytes params) {
+  return {id, static_cast<std::uint8_t>(code), std::move(params)};
+}
+
+// The one status packet a call returns, parsed.
+Packet reply(const std::vector<SimReply>& replies) {
+  EXPECT_EQ(replies.size(), 1u);
+  PacketParser parser;
+  parser.feed(replies.at(0).bytes);
+  auto p = parser.next();
+  EXPECT_TRUE(p);
+  return *p;
+}
+
+TEST(ServoSim, AnswersPingAndReadsTheControlTable) {
+  ServoChain chain({spec(1, "AX-12A", 512), spec(2, "MX-28", 2048)});
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {}), 0)).code, 0);
+  const Packet model = reply(chain.execute(instruction(2, Instruction::read, {reg::kModelNumber, 2}), 0));
+  EXPECT_EQ(make_word(model.parameters[0], model.parameters[1]), 29);
+  const Packet limits = reply(chain.execute(instruction(1, Instruction::read, {reg::kCwAngleLimit, 4}), 0));
+  EXPECT_EQ(limits.parameters, (Bytes{0, 0, 0xFF, 0x03}));
+  EXPECT_TRUE(chain.execute(instruction(9, Instruction::ping, {}), 0).empty()) << "no servo 9";
+}
+
+TEST(ServoSim, ReadOnlyAndUnknownAddressesRefuseWrites) {
+  ServoChain chain({spec(1, "AX-12A", 512)});
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kPresentPosition, 0, 0}), 0)).code, kErrorRange);
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kModelNumber, 1}), 0)).code, kErrorRange);
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kMultiTurnOffset, 0, 0}), 0)).code, kErrorRange)
+      << "AX-12A has no Multi Turn Offset";
+  // EEPROM locked: the write is refused until power-off.
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kLock, 1}), 0)).code, 0);
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kReturnDelayTime, 0}), 0)).code, kErrorRange);
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {0x00}), 0)).code, 0);
+  EXPECT_EQ(reply(chain.execute(instruction(1, static_cast<Instruction>(0x7F), {}), 0)).code,
+            kErrorInstruction);
+}
+
+TEST(ServoSim, StatusReturnLevelDecidesWhoAnswers) {
+  ServoChain chain({spec(1, "MX-28", 2048)});
+  chain.execute(instruction(1, Instruction::write, {reg::kStatusReturnLevel, 1}), 0);
+  EXPECT_TRUE(chain.execute(instruction(1, Instruction::write, {reg::kLed, 1}), 0).empty());
+  EXPECT_EQ(chain.execute(instruction(1, Instruction::read, {reg::kLed, 1}), 0).size(), 1u);
+  chain.execute(instruction(1, Instruction::write, {reg::kStatusReturnLevel, 0}), 0);
+  EXPECT_TRUE(chain.execute(instruction(1, Instruction::read, {reg::kLed, 1}), 0).empty());
+  EXPECT_EQ(chain.execute(instruction(1, Instruction::ping, {}), 0).size(), 1u) << "PING is always answered";
+}
+
+TEST(ServoSim, MovesAtMovingSpeedCappedAtNoLoadSpeed) {
+  ServoChain chain({spec(1, "MX-28", 1000)});
+  chain.execute(instruction(1, Instruction::write, {reg::kTorqueEnable, 1}), 0);
+  // 100 units = 11.4 rpm = 778.24 ticks/s on an MX-28.
+  chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, low_byte(3000), high_byte(3000), 100, 0}), 0);
+  chain.servo(1)->advance(0.5);
+  EXPECT_NEAR(chain.servo(1)->position_tick(), 1000 + 0.5 * 11.4 / 60 * 4096, 1e-6);
+  // 1023 units would be 117 rpm; the servo stops at its 55 rpm no-load speed.
+  chain.execute(instruction(1, Instruction::write, {reg::kMovingSpeed, 0xFF, 0x03}), 0.5);
+  const double before = chain.servo(1)->position_tick();
+  chain.servo(1)->advance(0.6);
+  EXPECT_NEAR(chain.servo(1)->position_tick() - before, 0.1 * 55.0 / 60 * 4096, 1e-6);
+  chain.servo(1)->advance(5.0);
+  EXPECT_DOUBLE_EQ(chain.servo(1)->position_tick(), 3000);
+}
+
+TEST(ServoSim, TorqueOffDoesNotMove) {
+  ServoChain chain({spec(1, "AX-12A", 512)});
+  chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, 0, 3, 0, 0}), 0);
+  chain.servo(1)->advance(2.0);
+  EXPECT_DOUBLE_EQ(chain.servo(1)->position_tick(), 512);
+}
+
+TEST(ServoSim, MultiTurnTakesSignedGoalsJointModeRaisesAngleLimit) {
+  ServoChain chain({spec(1, "MX-28", 0, true), spec(2, "AX-12A", 512)});
+  for (std::uint8_t id : {1, 2}) chain.execute(instruction(id, Instruction::write, {reg::kTorqueEnable, 1}), 0);
+  const auto minus = static_cast<std::uint16_t>(static_cast<std::int16_t>(-5000));
+  chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, low_byte(minus), high_byte(minus), 0, 0}), 0);
+  chain.servo(1)->advance(10.0);
+  EXPECT_DOUBLE_EQ(chain.servo(1)->position_tick(), -5000);
+  const Packet present = reply(chain.execute(instruction(1, Instruction::read, {reg::kPresentPosition, 2}), 10.0));
+  EXPECT_EQ(static_cast<std::int16_t>(make_word(present.parameters[0], present.parameters[1])), -5000);
+  // AX-12A with CW/CCW limits 200..800: a goal of 900 is refused with the angle-limit bit.
+  chain.execute(instruction(2, Instruction::write, {reg::kCwAngleLimit, 200, 0, low_byte(800), high_byte(800)}), 0);
+  const Packet refused = reply(chain.execute(instruction(2, Instruction::write, {reg::kGoalPosition, low_byte(900), high_byte(900)}), 0));
+  EXPECT_EQ(refused.code, kErrorAngleLimit);
+  chain.servo(2)->advance(5.0);
+  EXPECT_DOUBLE_EQ(chain.servo(2)->position_tick(), 512);
+  const Packet over = reply(chain.execute(instruction(2, Instruction::write, {reg::kGoalPosition, 0, 4}), 0));
+  EXPECT_EQ(over.code, kErrorRange | kErrorAngleLimit) << "1024 is past an AX-12A's range; the refused 900 still latches";
+}
+
+TEST(ServoSim, SyncWriteReachesEveryListedServoWithoutReply) {
+  ServoChain chain({spec(1, "MX-28", 0), spec(2, "MX-28", 0)});
+  const Packet sync{kBroadcastId, static_cast<std::uint8_t>(Instruction::sync_write),
+                    {reg::kGoalPosition, 4, 1, 0x00, 0x02, 0x64, 0x00, 2, 0x00, 0x03, 0x64, 0x00}};
+  EXPECT_TRUE(chain.execute(sync, 0).empty());
+  const Packet g1 = reply(chain.execute(instruction(1, Instruction::read, {reg::kGoalPosition, 2}), 0));
+  const Packet g2 = reply(chain.execute(instruction(2, Instruction::read, {reg::kGoalPosition, 2}), 0));
+  EXPECT_EQ(make_word(g1.parameters[0], g1.parameters[1]), 0x200);
+  EXPECT_EQ(make_word(g2.parameters[0], g2.parameters[1]), 0x300);
+}
+
+TEST(ServoSim, BulkReadAnswersOnlyMxServosInOrder) {
+  ServoChain chain({spec(1, "MX-28", 100), spec(2, "AX-12A", 200), spec(3, "MX-28", 300)});
+  const Packet bulk{kBroadcastId, static_cast<std::uint8_t>(Instruction::bulk_read),
+                    {0x00, 2, 3, reg::kPresentPosition, 2, 2, reg::kPresentPosition, 2, 1, reg::kPresentPosition}};
+  const std::vector<SimReply> replies = chain.execute(bulk, 0);
+  ASSERT_EQ(replies.size(), 2u);
+  EXPECT_EQ(replies[0].id, 3);
+  EXPECT_EQ(replies[1].id, 1);
+}
+
+TEST(ServoSim, ScheduledOverloadShutsDownAndReportsTheBit) {
+  SimServoSpec s = spec(1, "MX-28", 0);
+  s.faults.overload_at_s = 1.0;
+  ServoChain chain({s});
+  chain.execute(instruction(1, Instruction::write, {reg::kTorqueEnable, 1}), 0);
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {}), 0.5)).code, 0);
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {}), 1.0)).code, kErrorOverload);
+  const Packet torque = reply(chain.execute(instruction(1, Instruction::read, {reg::kTorqueLimit, 2}), 1.1));
+  EXPECT_EQ(make_word(torque.parameters[0], torque.parameters[1]), 0) << "Shutdown mask 36 includes overload";
+  chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, 0, 8}), 1.1);
+  chain.servo(1)->advance(3.0);
+  EXPECT_DOUBLE_EQ(chain.servo(1)->position_tick(), 0);
+}
+
+TEST(ServoSim, LowVoltageAndOverheatingShowInEveryStatus) {
+  SimServoSpec low = spec(1, "AX-12A", 512);
+  low.voltage_dv = 55;
+  SimServoSpec hot = spec(2, "AX-12A", 512);
+  hot.faults.overheat_at_s = 0.2;
+  ServoChain chain({low, hot});
+  EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {}), 0)).code, kErrorInputVoltage);
+  EXPECT_EQ(reply(chain.execute(instruction(2, Instruction::ping, {}), 0.1)).code, 0);
+  EXPECT_EQ(reply(chain.execute(instruction(2, Instruction::ping, {}), 0.3)).code, kErrorOverheating);
+  const Packet t = reply(chain.execute(instruction(2, Instruction::read, {reg::kPresentTemperature, 1}), 0.3));
+  EXPECT_GT(t.parameters[0], 70);
+}
+
+TEST(ServoSim, AbsentSilentDroppedAndCorruptedReplies) {
+  SimServoSpec absent = spec(1, "MX-28", 0);
+  absent.faults.absent = true;
+  SimServoSpec silent = spec(2, "MX-28", 0);
+  silent.faults.silent_after_s = 1.0;
+  SimServoSpec lossy = spec(3, "MX-28", 0);
+  lossy.faults.drop_rate = 0.5;
+  SimServoSpec noisy = spec(4, "MX-28", 0);
+  noisy.faults.corrupt_rate = 1.0;
+  ServoChain chain({absent, silent, lossy, noisy}, 7);
+  EXPECT_TRUE(chain.execute(instruction(1, Instruction::ping, {}), 0).empty());
+  EXPECT_EQ(chain.execute(instruction(2, Instruction::ping, {}), 0.9).size(), 1u);
+  EXPECT_TRUE(chain.execute(instruction(2, Instruction::ping, {}), 1.0).empty());
+  int answered = 0;
+  for (int i = 0; i < 400; ++i) answered += static_cast<int>(chain.execute(instruction(3, Instruction::ping, {}), 0).size());
+  EXPECT_GT(answered, 140);
+  EXPECT_LT(answered, 260);
+  PacketParser parser;
+  for (int i = 0; i < 20; ++i) parser.feed(chain.execute(instruction(4, Instruction::ping, {}), 0).at(0).bytes);
+  int valid = 0;
+  while (parser.next()) ++valid;
+  EXPECT_LT(valid, 20) << "a damaged byte breaks the checksum (or the header)";
+}
+
+}  // namespace
+}  // namespace scara::executor
