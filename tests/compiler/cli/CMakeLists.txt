@@ -44,3 +44,9 @@ if(EXISTS ${golden_cases})
   endforeach()
   add_dependencies(golden-update scara-cc scara-prog)
 endif()
+
+if(SCARA_BUILD_BENCHMARKS)
+  # The floor of bench_scara_cc.sh: decode, threshold and trace only, linked like scara-cc.
+  add_executable(scara-cc-floor cc_floor_main.cpp)
+  target_link_libraries(scara-cc-floor PRIVATE scara::compiler scara_warnings)
+endif()
