@@ -8,3 +8,9 @@ add_executable(executor_tests
 target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main scara_warnings)
 target_compile_definitions(executor_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(executor_tests)
+
+# Streaming benchmark (prints figures); ctest runs it only for 2 s to keep it building and working.
+add_executable(exec_bench exec_bench.cpp)
+target_link_libraries(exec_bench PRIVATE scara::executor scara_warnings)
+target_compile_definitions(exec_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+add_test(NAME exec_bench_short COMMAND exec_bench --duration 2)
