@@ -17,3 +17,8 @@ if(SCARA_BUILD_BENCHMARKS)
   target_link_libraries(planning_figures PRIVATE scara_planning_objects scara::robot scara_warnings)
   target_compile_definitions(planning_figures PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 endif()
+
+if(SCARA_BUILD_BENCHMARKS)
+  add_executable(planning_program_path_error program_path_error_main.cpp)
+  target_link_libraries(planning_program_path_error PRIVATE scara_planning_objects scara::formats scara::robot scara_warnings)
+endif()

@@ -396,3 +396,23 @@ TEST(PlanProgram, AProgramTheServosCannotFollowFailsValidationNamingJointAndLimi
 
 }  // namespace
 }  // namespace scara::compiler
+
+namespace scara::compiler {
+namespace {
+
+TEST(PlanProgram, RepeatedPointsTinyRingsAndSpikesStillGiveValidPrograms) {
+  ShapeMm repeated{{{{90, 130}, {90, 130}, {110, 130}, {110, 150}, {110, 150}, {90, 150}}}, {}};
+  ShapeMm tiny = testing::square(150, 100, 0.2);
+  ShapeMm spike{{{{60, 160}, {80, 160}, {70, 161}, {80, 162}, {60, 162}}}, {}};  // a 180-degree-ish turn
+  for (CornerMode corners : {CornerMode::stop, CornerMode::blend}) {
+    PlanOptions o;
+    o.corners = corners;
+    const auto r = plan_program(reference_robot(), {repeated, tiny, spike}, o);
+    ASSERT_TRUE(r) << r.error().describe();
+    expect_program_within_limits(r->program);
+    EXPECT_FALSE(robot::check_program(reference_robot(), r->program));
+  }
+}
+
+}  // namespace
+}  // namespace scara::compiler
