@@ -43,6 +43,14 @@ if(EXISTS ${golden_cases})
       COMMAND ${CMAKE_COMMAND} ${golden_args} -DUPDATE=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake VERBATIM)
   endforeach()
   add_dependencies(golden-update scara-cc scara-prog)
+  # The golden check itself: a compile with another option must be reported with the diff summary.
+  add_test(NAME cli_reference_program_mismatch_is_reported
+    COMMAND ${CMAKE_COMMAND} -DSCARA_CC=$<TARGET_FILE:scara-cc> -DSCARA_PROG=$<TARGET_FILE:scara-prog>
+      -DSAMPLES=${PROJECT_SOURCE_DIR}/samples -DNAME=part-with-hole -DPHOTO=photos/part-with-hole.jpg
+      -DCALIB=calib/reference-camera.yaml "-DOPTIONS=--feed 19" -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/mismatch
+      -DGOLDEN_FILE=${PROJECT_SOURCE_DIR}/samples/golden/part-with-hole.jprog -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake)
+  set_tests_properties(cli_reference_program_mismatch_is_reported PROPERTIES
+    PASS_REGULAR_EXPRESSION "differs from.*option plan.feed: 20.000 -> 19.000.*max tool deviation")
 endif()
 
 if(SCARA_BUILD_BENCHMARKS)

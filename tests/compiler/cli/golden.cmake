@@ -10,6 +10,9 @@ foreach(var SCARA_CC SCARA_PROG SAMPLES NAME PHOTO CALIB OUT_DIR)
 endforeach()
 separate_arguments(option_list UNIX_COMMAND "${OPTIONS}")
 set(golden "${SAMPLES}/golden/${NAME}.jprog")
+if(DEFINED GOLDEN_FILE)  # a test of this script compares against another file, never updating it
+  set(golden "${GOLDEN_FILE}")
+endif()
 set(out "${OUT_DIR}/${NAME}.jprog")
 file(MAKE_DIRECTORY "${OUT_DIR}")
 # The note says how the file was made, with paths relative to the repository (no absolute paths).
@@ -25,7 +28,7 @@ execute_process(
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "golden ${NAME}: scara-cc failed with exit code ${rc}:\n${err}")
 endif()
-if(UPDATE OR "$ENV{UPDATE_GOLDEN}")
+if((UPDATE OR "$ENV{UPDATE_GOLDEN}") AND NOT DEFINED GOLDEN_FILE)
   file(COPY_FILE "${out}" "${golden}")
   message(STATUS "golden ${NAME}: updated ${golden}")
   return()
