@@ -68,8 +68,15 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
     for (std::size_t j = 0; j < robot::kJointCount; ++j) {
       const std::int64_t tick = robot::joint_to_tick(robot.joints[j], q.as_array()[j]).tick;
       sample.goal_tick[j] = static_cast<std::int32_t>(std::clamp<std::int64_t>(tick, INT32_MIN, INT32_MAX));
-      sample.moving_speed[j] =
-          k == 0 ? std::uint16_t{1} : moving_speed_for(robot.joints[j], prog.samples.back().goal_tick[j], tick, period_s);
+      if (k == 0) {
+        sample.moving_speed[j] = 1;
+      } else {
+        const robot::ProgramSample& previous = prog.samples.back();
+        // An unchanged goal keeps the previous speed: a servo still catching up should not crawl.
+        sample.moving_speed[j] = tick == previous.goal_tick[j]
+                                     ? previous.moving_speed[j]
+                                     : moving_speed_for(robot.joints[j], previous.goal_tick[j], tick, period_s);
+      }
     }
     // Segments: consecutive samples of one kind and ring.
     const int ring = kind == SegmentKind::draw ? trace.ring : -1;  // the program names rings of draws only

@@ -5,7 +5,9 @@
 // the program starts at rest); the motions run from t = period on; the last two samples hold
 // the final pose. Goal tick = the nearest tick of the planned joint value. Moving Speed of
 // sample k = the speed that carries the servo from goal k-1 to goal k in one period, rounded
-// up so it arrives on time, at least 1 (0 would mean full speed); sample 0 has 1.
+// up so it arrives on time, at least 1 (0 would mean full speed); when the goal does not
+// change, the previous sample's value (any value arrives on time, and a servo still catching
+// up keeps its pace); sample 0 has 1.
 #include <vector>
 
 #include "compiler/planning/trajectory.hpp"

@@ -71,7 +71,9 @@ void expect_program_within_limits(const robot::SampledProgram& p) {
                                      robot::tick_to_joint(joint, p.samples[k].goal_tick[j])) / dt;
         const double given = robot::moving_speed_to_joint_speed(joint, p.samples[k + 1].moving_speed[j]);
         EXPECT_GE(given, need * (1 - 1e-9));
-        if (p.samples[k + 1].moving_speed[j] > 1) {
+        if (p.samples[k + 1].goal_tick[j] == p.samples[k].goal_tick[j]) {
+          EXPECT_EQ(p.samples[k + 1].moving_speed[j], p.samples[k].moving_speed[j]);
+        } else if (p.samples[k + 1].moving_speed[j] > 1) {
           EXPECT_LT(robot::moving_speed_to_joint_speed(joint, p.samples[k + 1].moving_speed[j] - 1), need);
         }
       }
