@@ -131,8 +131,10 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
     const auto held = hold_present(bus, robot, active);
     outcome.reason += "; arm held";
     const bool d1_faulty = stop.kind != StopReason::Kind::interrupted && stop.joint == 0;
-    if (d1_faulty || !held[0]) {
+    if (d1_faulty) {
       outcome.reason += "; pen not lifted (d1 servo is the faulty one)";
+    } else if (!held[0]) {
+      outcome.reason += "; pen not lifted (d1 servo did not answer)";
     } else {
       std::array<double, kJointCount> q{};
       for (std::size_t k = 0; k < kJointCount; ++k)

@@ -1,12 +1,15 @@
 # Tests of scara::executor; the pty tests run the simulator and the executor over a real openpty.
 add_executable(executor_tests
+  exec_cli_test.cpp
   exec_fault_test.cpp
   exec_stream_test.cpp
   protocol_test.cpp
   serial_port_test.cpp
   servo_sim_test.cpp)
 target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main scara_warnings)
-target_compile_definitions(executor_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+target_compile_definitions(executor_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
+  SCARA_EXEC_PATH="$<TARGET_FILE:scara-exec>" SCARA_SIM_PATH="$<TARGET_FILE:scara-sim>")
+add_dependencies(executor_tests scara-exec scara-sim)
 gtest_discover_tests(executor_tests)
 
 # Streaming benchmark (prints figures); ctest runs it only for 2 s to keep it building and working.

@@ -34,6 +34,9 @@ inline formats::Program sample_program(const robot::RobotDescription& robot, dou
   p.header.generator = "executor tests";
   p.header.robot_name = robot.name;
   p.header.robot_fingerprint = robot.fingerprint;
+  p.header.photo_sha256 = std::string(64, '0');  // no photo: a hand-made joint-space program
+  p.header.calibration_model = "none";
+  p.header.calibration_fingerprint = std::string(64, '0');
   p.body.period_s = 0.01;
   for (const auto& leg : {plan_joint_move(robot, a, b, fraction, 0.01), plan_joint_move(robot, b, a, fraction, 0.01)}) {
     for (robot::ProgramSample s : leg) {

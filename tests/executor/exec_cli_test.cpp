@@ -1,0 +1,179 @@
+// The scara-exec and scara-sim binaries as a user runs them: JPROG files, exit codes,
+// messages, --dry-run, --log, SIGINT, and scara-exec talking to a separate scara-sim process.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "exec_fixture.hpp"
+#include "formats/jprog.hpp"
+#include "robot/exit_codes.hpp"
+
+extern char** environ;
+
+namespace scara::executor {
+namespace {
+
+using namespace testing;
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + "exec_cli_" + name; }
+
+pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+Result wait_for(pid_t pid, const std::string& out, const std::string& err) {
+  Result r;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+Result run(std::vector<std::string> args) {
+  const std::string out = temp("stdout.txt"), err = temp("stderr.txt");
+  return wait_for(spawn(args, out, err), out, err);
+}
+
+const std::string kRobot = SCARA_SAMPLES_DIR "/robot/scara.yaml";
+
+std::string write_program(const std::string& name) {
+  const robot::RobotDescription robot = sample_robot();
+  auto text = formats::write_jprog(sample_program(robot));
+  if (!text) throw std::runtime_error(text.error().describe());
+  const std::string path = temp(name);
+  std::ofstream(path) << *text;
+  return path;
+}
+
+// The sample program starts at pose A (d1 = 10 mm); the simulated d1 starts there too (tick
+// 8192) and the revolute servos at their zero ticks, so each run has a short real approach.
+std::vector<std::string> exec_sim(const std::string& program) {
+  return {SCARA_EXEC_PATH, program, "--robot", kRobot, "--sim", "--sim-fault", "position=1:8192",
+          "--approach-fraction", "1", "--turnaround-us", "5000"};
+}
+
+TEST(ExecCli, StreamsAJprogOnTheInProcessSimulatorAndLogsEveryCycle) {
+  const std::string program = write_program("ok.jprog");
+  const std::string csv = temp("ok.csv");
+  std::vector<std::string> args = exec_sim(program);
+  args.insert(args.end(), {"--log", csv});
+  const Result r = run(args);
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("lateness over"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sample 118/118"), std::string::npos) << "plain progress lines off a terminal: " << r.out;
+  const std::string log = slurp(csv);
+  EXPECT_NE(log.find("\nprogram,117,"), std::string::npos);
+  EXPECT_NE(log.find("\napproach,0,"), std::string::npos);
+}
+
+TEST(ExecCli, PreflightRefusalHasItsExitCodeAndMessage) {
+  std::vector<std::string> args = exec_sim(write_program("absent.jprog"));
+  args.insert(args.end(), {"--sim-fault", "absent=3"});
+  const Result r = run(args);
+  EXPECT_EQ(r.exit_code, kExitPreflight);
+  EXPECT_NE(r.err.find("servo 3 (theta3) does not answer PING"), std::string::npos) << r.err;
+}
+
+TEST(ExecCli, DryRunPrintsScheduleBudgetAndChecks) {
+  const Result r = run({SCARA_EXEC_PATH, write_program("dry.jprog"), "--robot", kRobot, "--dry-run"});
+  EXPECT_EQ(r.exit_code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("program: 118 samples at 10.0 ms"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bus per cycle at 1000000 bps: SYNC_WRITE 28 bytes 280 us"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("check: fingerprint matches"), std::string::npos) << r.out;
+}
+
+TEST(ExecCli, EditedJprogFailsItsChecksum) {
+  const std::string path = write_program("edited.jprog");
+  std::string text = slurp(path);
+  const std::size_t segment = text.find("\nsegment");
+  ASSERT_NE(segment, std::string::npos);
+  const std::size_t at = text.find('\n', segment + 1) + 1;  // the first sample line
+  const std::size_t digit = text.find_first_of("123456789", text.find(' ', at + 12));
+  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  std::ofstream(path) << text;
+  const Result r = run({SCARA_EXEC_PATH, path, "--robot", kRobot, "--dry-run"});
+  EXPECT_EQ(r.exit_code, kExitValidation) << r.err;
+  EXPECT_NE(r.err.find("SHA-256"), std::string::npos) << r.err;
+}
+
+TEST(ExecCli, ProgramForAnotherRobotIsRefused) {
+  const std::string program = write_program("other.jprog");
+  std::string yaml = slurp(kRobot);
+  const std::size_t at = yaml.find("l4_mm: 30");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 9, "l4_mm: 31");
+  const std::string other = temp("other.yaml");
+  std::ofstream(other) << yaml;
+  const Result r = run({SCARA_EXEC_PATH, program, "--robot", other, "--sim"});
+  EXPECT_EQ(r.exit_code, kExitValidation);
+  EXPECT_NE(r.err.find("fingerprint"), std::string::npos) << r.err;
+}
+
+TEST(ExecCli, SigintStopsWithItsExitCode) {
+  const std::string out = temp("int.out"), err = temp("int.err");
+  const pid_t pid = spawn(exec_sim(write_program("int.jprog")), out, err);
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(900));  // pre-flight, approach, into the program
+  kill(pid, SIGINT);
+  const Result r = wait_for(pid, out, err);
+  EXPECT_EQ(r.exit_code, kExitInterrupted) << r.err;
+  EXPECT_NE(r.err.find("stopped by signal at sample"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("arm held"), std::string::npos) << r.err;
+}
+
+TEST(ExecCli, ScaraExecDrivesASeparateScaraSimProcess) {
+  const std::string sim_out = temp("sim.out"), sim_err = temp("sim.err"), sim_log = temp("sim.log");
+  const pid_t sim = spawn({SCARA_SIM_PATH, "--robot", kRobot, "--log", sim_log, "--fault", "position=1:8192"}, sim_out, sim_err);
+  ASSERT_GT(sim, 0);
+  std::string device;
+  for (int i = 0; i < 100 && device.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::string text = slurp(sim_out);
+    if (text.find('\n') != std::string::npos) device = text.substr(0, text.find('\n'));
+  }
+  ASSERT_EQ(device.rfind("/dev/pts/", 0), 0u) << device;
+  const Result r = run({SCARA_EXEC_PATH, write_program("sep.jprog"), "--robot", kRobot, "--port", device,
+                        "--approach-fraction", "1", "--turnaround-us", "5000"});
+  kill(sim, SIGTERM);
+  const Result s = wait_for(sim, sim_out, sim_err);
+  EXPECT_EQ(r.exit_code, kExitOk) << r.err;
+  EXPECT_EQ(s.exit_code, 0);
+  const std::string log = slurp(sim_log);
+  EXPECT_NE(log.find(" id=1 PING"), std::string::npos);
+  EXPECT_NE(log.find(" id=254 SYNC_WRITE 1E 04 01 "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace scara::executor
