@@ -35,7 +35,10 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-std::string temp(const std::string& name) { return ::testing::TempDir() + "exec_cli_" + name; }
+// Per-test names: ctest runs tests in parallel processes sharing the temp directory.
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "exec_cli_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+}
 
 pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {
   posix_spawn_file_actions_t actions;

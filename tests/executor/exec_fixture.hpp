@@ -58,6 +58,9 @@ inline std::vector<SimServoSpec> servos_at(const robot::RobotDescription& robot,
 inline constexpr int kTestRealtimePriority = 20;
 //! Reply allowance on the shared test machine (the CLI's default is 3000 µs for real FTDI).
 inline constexpr int kTestTurnaroundUs = 5000;
+//! Consecutive failed reads before a stop (the CLI's default is 3): a pty's bytes are moved by
+//! a kernel worker at normal priority, which a loaded test machine can delay past a timeout.
+inline constexpr int kTestFailedReadsLimit = 5;
 
 struct SimRun {
   ExecuteOutcome outcome;
@@ -77,6 +80,8 @@ SimRun run_on_sim(const robot::RobotDescription& robot, const formats::Program& 
   sim_options.realtime_priority = kTestRealtimePriority + 1;
   if (options.realtime_priority == 0) options.realtime_priority = kTestRealtimePriority;
   options.turnaround_us = kTestTurnaroundUs;
+  options.silent_reads_limit = kTestFailedReadsLimit;
+  options.corrupt_reads_limit = kTestFailedReadsLimit;
   auto sim = PtySimulator::start(std::move(servos), sim_options);
   if (!sim) throw std::runtime_error(sim.error());
   auto port = SerialPort::open((*sim)->device_path(), robot.bus.baud_rate);
