@@ -3,7 +3,9 @@ add_executable(executor_tests
   exec_cli_test.cpp
   exec_fault_test.cpp
   exec_stream_test.cpp
+  joint_move_test.cpp
   protocol_test.cpp
+  run_log_test.cpp
   serial_port_test.cpp
   servo_sim_test.cpp)
 target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main scara_warnings)

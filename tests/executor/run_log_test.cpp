@@ -1,0 +1,71 @@
+// The per-cycle CSV, the summary's percentiles and the progress display.
+#include "executor/run_log.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "exec_fixture.hpp"
+
+namespace scara::executor {
+namespace {
+
+std::string read_all(std::FILE* f) {
+  std::rewind(f);
+  std::string text;
+  for (int c; (c = std::fgetc(f)) != EOF;) text.push_back(static_cast<char>(c));
+  return text;
+}
+
+TEST(RunLog, LatenessPercentilesByNearestRank) {
+  std::vector<double> v;
+  for (int i = 1; i <= 200; ++i) v.push_back(i);
+  const LatenessStats s = lateness_stats(v);
+  EXPECT_EQ(s.p50_us, 100);
+  EXPECT_EQ(s.p99_us, 198);
+  EXPECT_EQ(s.max_us, 200);
+  EXPECT_EQ(lateness_stats({}).max_us, 0);
+}
+
+TEST(RunLog, WritesOneFlushedRowPerCycleAndSummarisesTheProgramPhase) {
+  const robot::RobotDescription robot = testing::sample_robot();
+  std::FILE* f = std::tmpfile();
+  RunLog log(robot, f);
+  log.set_phase("approach");
+  log.on_cycle({0, 0.0, 50, {0, 2048, 2048, 512}, std::nullopt, 0, 0, 44});
+  log.set_phase("program");
+  log.on_cycle({7, 0.07, 120, {8192, 2048, 2048, 512}, 1, 2060, 12 / 4096.0 * 2 * 3.14159265358979, 44});
+  EXPECT_EQ(read_all(f),
+            "phase,sample,t_s,lateness_us,goal_d1,goal_theta2,goal_theta3,goal_theta4,present_d1,present_theta2,"
+            "present_theta3,present_theta4,following_error,bus_bytes\n"
+            "approach,0,0.000,50.0,0,2048,2048,512,,,,,,44\n"
+            "program,7,0.070,120.0,8192,2048,2048,512,,2060,,,1.0547,44\n");
+  const RunSummary s = log.summary();
+  EXPECT_EQ(s.cycles, 1u);
+  EXPECT_EQ(s.lateness.max_us, 120);
+  EXPECT_NEAR(s.max_following_error[1] * 180 / 3.14159265358979, 1.0547, 1e-3);
+  // theta2's error moves the tool by the error times the reach from axis 2 (l2 + l3 + l4 at zero).
+  EXPECT_NEAR(s.max_following_error_tool_mm[1], s.max_following_error[1] * (130 + 110 + 30), 0.01);
+  std::fclose(f);
+}
+
+TEST(RunLog, ProgressIsABarOnATerminalAndLinesOtherwise) {
+  std::FILE* tty = std::tmpfile();
+  ProgressDisplay bar(tty, true, 0, 20, 0.01);
+  for (std::size_t i = 0; i < 20; ++i) bar.on_cycle({i, 0, 0, {}, std::nullopt, 0, 0, 0});
+  bar.finish();
+  const std::string b = read_all(tty);
+  EXPECT_NE(b.find("\r[##############################] 20/20  0.2 s elapsed, 0.0 s left"), std::string::npos) << b;
+  std::FILE* plain = std::tmpfile();
+  ProgressDisplay lines(plain, false, 0, 250, 0.01);
+  for (std::size_t i = 0; i < 250; ++i) lines.on_cycle({i, 0, 0, {}, std::nullopt, 0, 0, 0});
+  EXPECT_EQ(read_all(plain),
+            "sample 100/250  1.0 s elapsed, 1.5 s left\nsample 200/250  2.0 s elapsed, 0.5 s left\n"
+            "sample 250/250  2.5 s elapsed, 0.0 s left\n");
+  std::fclose(tty);
+  std::fclose(plain);
+}
+
+}  // namespace
+}  // namespace scara::executor
