@@ -300,6 +300,15 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
       return Unexpected(f);
     }
   }
+  // Every ring must be drawn by at least one pen-down sample.
+  std::vector<bool> drawn(rings.size(), false);
+  for (const robot::ProgramSegment& seg : sampled->program.segments)
+    if (seg.kind == SegmentKind::draw) drawn[static_cast<std::size_t>(seg.ring)] = true;
+  for (const ToolpathRing& r : tp.rings)
+    if (!drawn[static_cast<std::size_t>(r.ring)])
+      return Unexpected(failure(PlanFailure::Kind::bad_input,
+                                "the ring is drawn in less than one sample period; it would not appear in the program",
+                                r.ring, static_cast<int>(r.seam_index), r.points[0]));
   if (auto f = check_path_error(robot, *sampled, polylines, options.tol_mm)) return Unexpected(*f);
 
   const ProgramFigures fig = measure_program(robot, *sampled, polylines, options.phi_tolerance_rad);

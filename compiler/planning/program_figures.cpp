@@ -105,6 +105,23 @@ std::optional<PlanFailure> check_path_error(const robot::RobotDescription& robot
                   " mm from the outline, more than tol + quantization floor = " + std::to_string(bound) + " mm";
       return f;
     }
+    // Between this goal and the next one of the same ring, halfway in joint space.
+    if (k + 1 >= sampled.program.samples.size()) continue;
+    const robot::ProgramSample& next = sampled.program.samples[k + 1];
+    if (!next.pen_down || sampled.trace[k + 1].ring != tr.ring) continue;
+    const auto a = tick_joints(robot, s).as_array(), b = tick_joints(robot, next).as_array();
+    std::array<double, robot::kJointCount> mid{};
+    for (std::size_t j = 0; j < robot::kJointCount; ++j) mid[j] = 0.5 * (a[j] + b[j]);
+    const PointMm m = fk_xy(robot, JointVector::from_array(mid));
+    const double mid_bound = tol_mm + std::max(quantization_floor_mm(robot, s.q), quantization_floor_mm(robot, next.q));
+    const double dm = distance_near(rings[static_cast<std::size_t>(tr.ring)], tr.vertex, m, mid_bound);
+    if (dm > mid_bound) {
+      PlanFailure f = plan_failure(PlanFailure::Kind::path_error, "", tr.ring, tr.vertex, m);
+      f.message = "between samples " + std::to_string(k) + " and " + std::to_string(k + 1) + " the tool passes " +
+                  std::to_string(dm) + " mm from the outline, more than tol + quantization floor = " +
+                  std::to_string(mid_bound) + " mm";
+      return f;
+    }
   }
   return std::nullopt;
 }

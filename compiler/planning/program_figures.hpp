@@ -4,7 +4,8 @@
 // Path check: for every pen-down sample, the forward kinematics of its goal ticks must lie
 // within tol + floor of the drawn ring's polyline, where floor is the first-order worst case of
 // the quantization: sum over revolute joints of lever_j * half a tick_j (lever: distance from
-// the joint's axis to the tool point at the planned pose) plus 1e-6 mm for rounding.
+// the joint's axis to the tool point at the planned pose) plus 1e-6 mm for rounding; the same
+// holds halfway (in joint space) between consecutive goals of a ring, where the servos pass.
 // Quantization-aware phi ("phi trick", report only): per pen-down sample, among the ticks
 // theta2 +-2, theta3 +-2 around the nearest and theta4 nearest to the best orientation, the
 // combination whose FK lands closest to the planned point with |phi - planned phi| <=

@@ -418,3 +418,37 @@ TEST(PlanProgram, RepeatedPointsTinyRingsAndSpikesStillGiveValidPrograms) {
 
 }  // namespace
 }  // namespace scara::compiler
+
+namespace scara::compiler {
+namespace {
+
+TEST(PlanProgram, ARingDrawnBetweenTwoSamplesIsRefusedNotDropped) {
+  PlanOptions o;
+  ASSERT_FALSE(set_plan_option(o, "period-ms", "1000"));
+  const auto r = plan_program(reference_robot(), {testing::square(100, 140, 20), testing::square(60, 170, 0.3)}, o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, PlanFailure::Kind::bad_input);
+  EXPECT_EQ(r.error().ring, 1) << r.error().describe();
+  EXPECT_NE(r.error().describe().find("less than one sample period"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace scara::compiler
+
+namespace scara::compiler {
+namespace {
+
+TEST(PlanProgram, GoalsTooFarApartToFollowTheOutlineBetweenThemFail) {
+  // At one sample a second the servos cut across corners between goals.
+  PlanOptions o;
+  ASSERT_FALSE(set_plan_option(o, "period-ms", "1000"));
+  const auto r = plan_program(reference_robot(), {testing::square(100, 140, 20)}, o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, PlanFailure::Kind::path_error);
+  EXPECT_EQ(r.error().ring, 0);
+  EXPECT_NE(r.error().describe().find("between samples"), std::string::npos) << r.error().describe();
+  EXPECT_EQ(r.error().exit_code(), kExitValidation);
+}
+
+}  // namespace
+}  // namespace scara::compiler
