@@ -114,16 +114,16 @@ std::string radius_text(double r) {
   return out.str();
 }
 
-// Matches each input hole to the output hole that contains one of its vertices; reports
+// Matches each input hole to the output hole that contains one of its vertices (a grown
+// hole contains its original); reports
 // holes that have none (merged with the outside) or share one (merged with another hole).
 void report_hole_fates(std::size_t s, const ShapeMm& input, const std::vector<ShapeMm>& pieces,
-                       const std::vector<bool>& already_reported, OffsetResult& result,
+                       OffsetResult& result,
                        const std::string& reason_outside) {
-  std::vector<std::pair<std::size_t, std::size_t>> owner_of_output;  // (piece, hole) per owner
   std::vector<int> first_owner_hole;
   std::vector<std::pair<std::size_t, std::size_t>> seen;
   for (std::size_t h = 0; h < input.holes.size(); ++h) {
-    if (already_reported[h] || input.holes[h].points.empty()) continue;
+    if (input.holes[h].points.empty()) continue;
     const PointMm probe = input.holes[h].points.front();
     bool found = false;
     for (std::size_t p = 0; p < pieces.size() && !found; ++p)
@@ -161,7 +161,7 @@ void offset_outward(std::size_t s, const ShapeMm& shape, double r, double tol, O
   set.polygons_with_holes(std::back_inserter(out));
   std::vector<ShapeMm> pieces;
   for (const auto& pwh : out) pieces.push_back(to_shape(pwh, tol));
-  report_hole_fates(s, shape, pieces, vanished, result, "hole vanished");
+  // A shrinking hole cannot merge with anything: its fate is known from its inset.
   for (ShapeMm& piece : pieces) {
     result.shapes.push_back(std::move(piece));
     result.source_shape.push_back(s);
@@ -189,7 +189,7 @@ void offset_inward(std::size_t s, const ShapeMm& shape, double d, double tol, Of
   std::vector<ShapeMm> pieces;
   for (const auto& pwh : out) pieces.push_back(to_shape(pwh, tol));
   if (pieces.size() > 1) result.split_shapes.push_back(s);
-  report_hole_fates(s, shape, pieces, std::vector<bool>(shape.holes.size(), false), result,
+  report_hole_fates(s, shape, pieces, result,
                     "hole merged with the outer boundary");
   for (ShapeMm& piece : pieces) {
     result.shapes.push_back(std::move(piece));

@@ -28,7 +28,8 @@ struct OffsetResult {
   std::vector<std::size_t> split_shapes;
 };
 
-//! Default largest distance in mm between a true offset arc and its polyline.
+//! Default largest distance in mm between a true offset arc and its polyline (the
+//! polyline's vertices lie on the arc, its chords inside it).
 inline constexpr double kDefaultArcToleranceMm = 0.01;
 
 //! Offsets each shape separately by radius_mm: for radius_mm > 0 outer rings grow and

@@ -48,15 +48,9 @@ void douglas_peucker(const std::vector<PointPx>& p, std::size_t first, std::size
   douglas_peucker(p, worst_index, last, tolerance, kept);
 }
 
-struct Line {
-  double cx, cy;  // a point on the line
-  double dx, dy;  // unit direction, along the ring
-  double rms;
-  std::size_t first_used, last_used;  // ring indices of the fitted points' ends
-};
+}  // namespace
 
-// Total least squares through the points of edge [a, b] that are more than trim from both ends.
-std::optional<Line> fit_edge(const std::vector<PointPx>& p, std::size_t a, std::size_t b, double trim) {
+std::optional<EdgeLine> fit_edge_line(const std::vector<PointPx>& p, std::size_t a, std::size_t b, double trim) {
   const std::size_t n = p.size();
   const std::size_t span = (b + n - a) % n;
   std::vector<double> arc(span + 1, 0.0);
@@ -85,7 +79,7 @@ std::optional<Line> fit_edge(const std::vector<PointPx>& p, std::size_t a, std::
     syy += y * y;
   }
   const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
-  Line line{mx, my, std::cos(angle), std::sin(angle), 0, used.front(), used.back()};
+  EdgeLine line{mx, my, std::cos(angle), std::sin(angle), 0, used.front(), used.back()};
   // Direction along the ring.
   const PointPx& s = p[a];
   const PointPx& e = p[b];
@@ -98,11 +92,21 @@ std::optional<Line> fit_edge(const std::vector<PointPx>& p, std::size_t a, std::
     const double d = (p[i].x_px - mx) * line.dy - (p[i].y_px - my) * line.dx;
     sum2 += d * d;
   }
-  line.rms = std::sqrt(sum2 / static_cast<double>(used.size()));
+  line.rms_px = std::sqrt(sum2 / static_cast<double>(used.size()));
   return line;
 }
 
-}  // namespace
+std::optional<PointPx> intersect(const EdgeLine& in, const EdgeLine& out) {
+  const double det = in.dx * (-out.dy) - in.dy * (-out.dx);
+  if (std::abs(det) < 1e-9) return std::nullopt;
+  const double rx = out.cx_px - in.cx_px, ry = out.cy_px - in.cy_px;
+  const double u = (rx * (-out.dy) - ry * (-out.dx)) / det;
+  return PointPx{in.cx_px + u * in.dx, in.cy_px + u * in.dy};
+}
+
+double turn_rad(const EdgeLine& a, const EdgeLine& b) {
+  return std::atan2(a.dx * b.dy - a.dy * b.dx, a.dx * b.dx + a.dy * b.dy);
+}
 
 int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
   std::vector<PointPx>& p = ring.points;
@@ -124,10 +128,10 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
   douglas_peucker(p, far, 0, t.dp_tolerance_px, corners);
   const std::size_t k = corners.size();
   if (k < 3) return 0;
-  std::vector<std::optional<Line>> edges(k);
+  std::vector<std::optional<EdgeLine>> edges(k);
   for (std::size_t e = 0; e < k; ++e) {
-    edges[e] = fit_edge(p, corners[e], corners[(e + 1) % k], t.trim_px);
-    if (edges[e] && edges[e]->rms > t.straight_rms_px) edges[e].reset();
+    edges[e] = fit_edge_line(p, corners[e], corners[(e + 1) % k], t.trim_px);
+    if (edges[e] && edges[e]->rms_px > t.straight_rms_px) edges[e].reset();
   }
   const double min_turn = t.min_turn_deg * std::numbers::pi / 180;
   // For each ring index, the corner point that replaces it (if any).
@@ -149,17 +153,12 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
       ++skipped;
     }
     if (!edges[next] || next == e || gap_px > 2 * t.trim_px) continue;
-    const Line& in = *edges[e];
-    const Line& out = *edges[next];
-    const double cross = in.dx * out.dy - in.dy * out.dx;
-    const double dot = in.dx * out.dx + in.dy * out.dy;
-    if (std::abs(std::atan2(cross, dot)) < min_turn) continue;
-    // Intersection of the two lines.
-    const double det = in.dx * (-out.dy) - in.dy * (-out.dx);
-    if (std::abs(det) < 1e-9) continue;
-    const double rx = out.cx - in.cx, ry = out.cy - in.cy;
-    const double u = (rx * (-out.dy) - ry * (-out.dx)) / det;
-    const PointPx corner{in.cx + u * in.dx, in.cy + u * in.dy};
+    const EdgeLine& in = *edges[e];
+    const EdgeLine& out = *edges[next];
+    if (std::abs(turn_rad(in, out)) < min_turn) continue;
+    const auto crossing = intersect(in, out);
+    if (!crossing) continue;
+    const PointPx corner = *crossing;
     const PointPx& candidate = p[corners[(e + 1) % k]];
     if (std::hypot(corner.x_px - candidate.x_px, corner.y_px - candidate.y_px) > 3 * t.trim_px) continue;
     // Replace the points strictly between the two fitted stretches.

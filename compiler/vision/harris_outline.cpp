@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "compiler/vision/corner_sharpening.hpp"
 
 namespace scara::compiler::vision {
 
@@ -25,14 +28,15 @@ std::vector<cv::Point2f> harris_corners(const cv::Mat& grey, const std::vector<s
   return corners;
 }
 
-std::optional<RingPx> harris_polygon(const std::vector<cv::Point>& ring, const std::vector<cv::Point2f>& corners,
+std::optional<RingPx> harris_polygon(const RingPx& refined, const std::vector<cv::Point2f>& corners,
                                      const VisionOptions& o) {
+  const auto& ring = refined.points;
   std::vector<std::pair<std::size_t, cv::Point2f>> on_ring;
   for (const cv::Point2f& c : corners) {
     double best = 1e18;
     std::size_t best_index = 0;
     for (std::size_t i = 0; i < ring.size(); ++i) {
-      const double d = std::hypot(c.x - ring[i].x, c.y - ring[i].y);
+      const double d = std::hypot(c.x - ring[i].x_px, c.y - ring[i].y_px);
       if (d < best) {
         best = d;
         best_index = i;
@@ -40,11 +44,31 @@ std::optional<RingPx> harris_polygon(const std::vector<cv::Point>& ring, const s
     }
     if (best <= o.harris_max_offset_px) on_ring.emplace_back(best_index, c);
   }
-  if (on_ring.size() < 3) return std::nullopt;
-  std::stable_sort(on_ring.begin(), on_ring.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(on_ring.begin(), on_ring.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  on_ring.erase(std::unique(on_ring.begin(), on_ring.end(),
+                            [](const auto& a, const auto& b) { return a.first == b.first; }),
+                on_ring.end());
+  const std::size_t k = on_ring.size();
+  if (k < 3) return std::nullopt;
+  // Lines through the refined outline between consecutive corners.
+  std::vector<std::optional<EdgeLine>> edges(k);
+  for (std::size_t e = 0; e < k; ++e) {
+    edges[e] = fit_edge_line(ring, on_ring[e].first, on_ring[(e + 1) % k].first, 4.0);
+    if (edges[e] && edges[e]->rms_px > 0.25) edges[e].reset();
+  }
+  constexpr double kMinTurnRad = 10 * std::numbers::pi / 180;
   RingPx polygon;
-  for (const auto& [index, c] : on_ring) polygon.points.push_back({c.x, c.y});
+  for (std::size_t c = 0; c < k; ++c) {
+    PointPx vertex{on_ring[c].second.x, on_ring[c].second.y};
+    const auto& in = edges[(c + k - 1) % k];
+    const auto& out = edges[c];
+    if (in && out && std::abs(turn_rad(*in, *out)) >= kMinTurnRad) {
+      if (const auto x = intersect(*in, *out);
+          x && std::hypot(x->x_px - vertex.x_px, x->y_px - vertex.y_px) <= o.harris_max_offset_px)
+        vertex = *x;
+    }
+    polygon.points.push_back(vertex);
+  }
   return polygon;
 }
 

@@ -17,8 +17,10 @@ std::vector<cv::Point2f> harris_corners(const cv::Mat& grey, const std::vector<s
                                         const VisionOptions& options);
 
 //! The polygon whose vertices are the corners lying within harris_max_offset_px of the
-//! ring, ordered along it; nothing when fewer than 3 corners lie on the ring.
-std::optional<RingPx> harris_polygon(const std::vector<cv::Point>& ring, const std::vector<cv::Point2f>& corners,
+//! sub-pixel ring, ordered along it; each vertex between two straight stretches of the
+//! ring (turning at least 10°) is then moved to the intersection of their fitted lines.
+//! Nothing when fewer than 3 corners lie on the ring.
+std::optional<RingPx> harris_polygon(const RingPx& refined_ring, const std::vector<cv::Point2f>& corners,
                                      const VisionOptions& options);
 
 }  // namespace scara::compiler::vision

@@ -207,12 +207,12 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   int corners_rebuilt = 0;
   auto outline_of = [&](int contour_index) {
     const auto& contour = contours[static_cast<std::size_t>(contour_index)];
-    if (options.outline == OutlineMode::kHarris) {
-      if (auto polygon = vision::harris_polygon(contour, corners, options)) return *polygon;
-      ++harris_fallbacks;
-    }
     if (!options.refine_edges) return RingPx{to_px(contour)};
     RingPx ring = vision::refine_ring(field, contour, stats);
+    if (options.outline == OutlineMode::kHarris) {
+      if (auto polygon = vision::harris_polygon(ring, corners, options)) return *polygon;
+      ++harris_fallbacks;
+    }
     if (options.sharpen_corners) {
       vision::CornerSharpening tuning;
       tuning.min_turn_deg = options.corner_min_turn_deg;
