@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set-up for a fresh Debian 12 machine. Idempotent: installs only missing packages,
 # rebuilds only what changed.
-#   ./setup.sh        install, build (Release), run the main job on the bundled sample
+#   ./setup.sh        install, build (Release), compile the bundled sample photo into out/
 #   ./setup.sh test   install, build, run every test through ctest
 #   ./setup.sh build  install and build only
 # SCARA_WERROR=ON turns warnings into errors (CI); SCARA_BUILD_DIR picks the build folder.
@@ -35,8 +35,14 @@ build() {
   cmake --build "$build_dir" -j"$(nproc)"
 }
 
+# The bundled sample photo compiled into a program and its preview, in out/.
 main_job() {
-  "$build_dir/robot/scara-robot" info samples/robot/scara.yaml
+  mkdir -p out
+  "$build_dir/compiler/scara-cc" samples/photos/several-objects.jpg \
+    --robot samples/robot/scara.yaml --calib samples/calib/reference-camera.yaml \
+    -o out/several-objects.jprog --preview out/several-objects.svg --timings
+  "$build_dir/compiler/scara-prog" info out/several-objects.jprog
+  echo "setup: wrote out/several-objects.jprog (the program) and out/several-objects.svg (its preview)"
 }
 
 case "${1:-run}" in
