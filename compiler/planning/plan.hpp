@@ -91,10 +91,10 @@ struct PlanReport {
 };
 
 struct PlanResult {
-  robot::SampledProgram program;
-  formats::ProgramSummary summary;
-  Toolpath toolpath;
-  PlanReport report;
+  robot::SampledProgram program;    //!< validated: robot::check_program and the path checks passed
+  formats::ProgramSummary summary;  //!< for the program header
+  Toolpath toolpath;                //!< drawn rings and travels, for --emit toolpath and previews
+  PlanReport report;                //!< figures for people and benchmarks
 };
 
 //! Why no program was produced: where (ring, point, mm, sample), what and the limit.

@@ -13,25 +13,24 @@
 namespace scara::compiler {
 
 struct Motion {
-  robot::SegmentKind kind = robot::SegmentKind::travel;
+  robot::SegmentKind kind = robot::SegmentKind::travel;  //!< the program segment it fills
   int ring = -1;           //!< input ring number (draw motions; lift/plunge: the ring left/entered)
   std::size_t seam_index = 0;  //!< draw: input index of the ring's first drawn point
   std::size_t ring_size = 0;   //!< draw: number of ring points
   double start_s = 0;      //!< start time in the program
   double duration_s = 0;
-  // Joint line.
-  robot::JointVector q0, q1;
-  LineProfile line;
-  // Draw run.
-  PathRun run;
+  robot::JointVector q0;  //!< joint line: start (mm, rad)
+  robot::JointVector q1;  //!< joint line: end
+  LineProfile line;       //!< joint line: timing of the line parameter
+  PathRun run;            //!< draw: the lines and arcs, mm
   std::vector<double> piece_start_s;  //!< path parameter where each piece starts, mm
-  double phi_rad = 0;
-  robot::Elbow elbow = robot::Elbow::positive;
-  double z_mm = 0;
-  std::vector<PathGridPoint> grid;
+  double phi_rad = 0;     //!< draw: tool orientation held
+  robot::Elbow elbow = robot::Elbow::positive;  //!< draw: branch held
+  double z_mm = 0;        //!< draw: d1 held
+  std::vector<PathGridPoint> grid;          //!< draw: path grid with dq/ds, d2q/ds2
   std::vector<int> grid_piece;              //!< piece of each grid point
   std::vector<robot::JointVector> grid_q;   //!< joints at each grid point
-  PathTiming timing;
+  PathTiming timing;                        //!< draw: time-optimal timing on the grid
 
   bool is_draw() const { return kind == robot::SegmentKind::draw; }
   //! Input ring vertex that starts (or is rounded by) a piece, for naming locations.
