@@ -46,7 +46,7 @@ class Reader {
 
  private:
   Unexpected<JprogError> fail(std::size_t line_index, std::string message) const {
-    return Unexpected(JprogError{source_, static_cast<int>(line_index + 1), std::move(message)});
+    return Unexpected<JprogError>{JprogError{source_, static_cast<int>(line_index + 1), std::move(message)}};
   }
   Unexpected<JprogError> fail_here(std::string message) const { return fail(next_, std::move(message)); }
 
@@ -325,10 +325,10 @@ Expected<Program, JprogError> read_jprog(std::string_view text, const std::strin
 
 Expected<Program, JprogError> load_jprog(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Unexpected(JprogError{path, 0, "cannot open the file"});
+  if (!in) return Unexpected<JprogError>{JprogError{path, 0, "cannot open the file"}};
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) return Unexpected(JprogError{path, 0, "cannot read the file"});
+  if (in.bad()) return Unexpected<JprogError>{JprogError{path, 0, "cannot read the file"}};
   return read_jprog(buffer.str(), path);
 }
 

@@ -18,7 +18,7 @@ namespace {
 
 using Failure = Unexpected<JprogError>;
 
-Failure fail(std::string message) { return Unexpected(JprogError{"<program>", 0, std::move(message)}); }
+Failure fail(std::string message) { return Unexpected<JprogError>{JprogError{"<program>", 0, std::move(message)}}; }
 
 std::string degrees(double rad) { return format_fixed(rad * 180.0 / std::numbers::pi, jprog::kJointDecimals); }
 

@@ -183,7 +183,7 @@ int run(const Run& r, std::ostream& out, std::ostream& err) {
     const auto& o = outcomes[i];
     for (const auto& w : o.warnings) err << "scara-cc: " << r.photos[i] << ": " << w << "\n";
     if (r.report && !o.plan_report.empty()) err << o.plan_report;
-    if (r.timings) print_timings(err, r.photos[i], o.timings);
+    if (r.timings && o.timings.read_ms > 0) print_timings(err, r.photos[i], o.timings);
     int code = o.exit_code;
     if (code != kExitOk) {
       err << "scara-cc: " << o.error << "\n";
