@@ -174,8 +174,7 @@ Expected<Built, PlanFailure> build_motions(const robot::RobotDescription& robot,
 
 std::string describe_limits_fraction(const std::array<double, robot::kJointCount>& f) {
   std::string s;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j)
-  {
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
     if (j) s.push_back(' ');
     s.append(robot::kJointNames[j]);
     s.push_back('=');
