@@ -77,6 +77,9 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   if (auto v = robot::check_program(robot, approach))
     return {kExitPreflight, "pre-flight: no safe approach from the present pose: " + v->describe(), "", 0, outcome.note};
 
+  if (options.stop_requested && options.stop_requested->load())
+    return {kExitInterrupted, "stopped by signal during pre-flight; nothing was written", "", 0, outcome.note};
+
   // Torque on, holding the present pose.
   const std::array<bool, kJointCount> all{true, true, true, true};
   std::array<std::int32_t, kJointCount> present{};

@@ -95,9 +95,10 @@ TEST(ExecCli, StreamsAJprogOnTheInProcessSimulatorAndLogsEveryCycle) {
   const Result r = run(args);
   ASSERT_EQ(r.exit_code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("lateness over"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("sample 118/118"), std::string::npos) << "plain progress lines off a terminal: " << r.out;
+  const std::string n = std::to_string(sample_program(sample_robot()).body.samples.size());
+  EXPECT_NE(r.out.find("sample " + n + "/" + n), std::string::npos) << "plain progress lines off a terminal: " << r.out;
   const std::string log = slurp(csv);
-  EXPECT_NE(log.find("\nprogram,117,"), std::string::npos);
+  EXPECT_NE(log.find("\nprogram," + std::to_string(std::stoi(n) - 1) + ","), std::string::npos);
   EXPECT_NE(log.find("\napproach,0,"), std::string::npos);
 }
 
@@ -112,7 +113,8 @@ TEST(ExecCli, PreflightRefusalHasItsExitCodeAndMessage) {
 TEST(ExecCli, DryRunPrintsScheduleBudgetAndChecks) {
   const Result r = run({SCARA_EXEC_PATH, write_program("dry.jprog"), "--robot", kRobot, "--dry-run"});
   EXPECT_EQ(r.exit_code, kExitOk) << r.err;
-  EXPECT_NE(r.out.find("program: 118 samples at 10.0 ms"), std::string::npos) << r.out;
+  const std::size_t n = sample_program(sample_robot()).body.samples.size();
+  EXPECT_NE(r.out.find("program: " + std::to_string(n) + " samples at 10.0 ms"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("bus per cycle at 1000000 bps: SYNC_WRITE 28 bytes 280 us"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("check: fingerprint matches"), std::string::npos) << r.out;
 }

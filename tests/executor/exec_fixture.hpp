@@ -25,9 +25,11 @@ inline robot::RobotDescription sample_robot() {
 
 inline constexpr double kDeg = std::numbers::pi / 180.0;
 
-//! Pose A → B → A in joint space: d1 10 → 9 → 10 mm, the revolute joints over tens of degrees.
-//! About 2 * `leg_s` seconds at 10 ms; valid under check_program (start and end at rest).
-inline formats::Program sample_program(const robot::RobotDescription& robot, double fraction = 0.9) {
+//! Pose A → B → A in joint space: d1 10 → 9 → 10 mm, the revolute joints over 25 degrees, at
+//! `fraction` of the limits; about 1.6 s at 10 ms at 0.6; valid under check_program. (A stall of
+//! the shared test machine leaves a servo behind by the distance of the missed periods, so the
+//! tests do not run at full speed.)
+inline formats::Program sample_program(const robot::RobotDescription& robot, double fraction = 0.6) {
   const robot::JointVector a{10.0, 20 * kDeg, 30 * kDeg, -10 * kDeg};
   const robot::JointVector b{9.0, 45 * kDeg, 55 * kDeg, -35 * kDeg};
   formats::Program p;
