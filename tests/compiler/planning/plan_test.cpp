@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <random>
 
@@ -116,10 +117,17 @@ PlanOptions random_options(std::mt19937_64& rng) {
   return o;
 }
 
+// Trials of the random property tests: 40, or SCARA_PLAN_TRIALS from the environment.
+int trial_count() {
+  const char* env = std::getenv("SCARA_PLAN_TRIALS");
+  return env ? std::max(1, std::atoi(env)) : 40;
+}
+
 TEST(PlanProgram, RandomProgramsNeverExceedLimitsAndFollowTheToolpath) {
   std::mt19937_64 rng(977);
   int planned = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  const int trials = trial_count();
+  for (int trial = 0; trial < trials; ++trial) {
     const std::vector<ShapeMm> shapes = random_shapes(rng);
     const PlanOptions o = random_options(rng);
     auto r = plan_program(reference_robot(), shapes, o);
@@ -152,7 +160,7 @@ TEST(PlanProgram, RandomProgramsNeverExceedLimitsAndFollowTheToolpath) {
     EXPECT_LE(r->report.penup_time_s, r->report.penup_time_input_order_s + 1e-9);
     EXPECT_EQ(r->summary.lifts, static_cast<int>(r->toolpath.rings.size()));
   }
-  EXPECT_GE(planned, 30);
+  EXPECT_GE(planned, trials * 3 / 4);
 }
 
 TEST(PlanProgram, StopModeComesToRestAtEveryVertex) {
