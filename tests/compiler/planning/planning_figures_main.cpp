@@ -159,6 +159,9 @@ std::vector<Case> cases() {
   std::vector<ShapeMm> many;
   for (int k = 0; k < 12; ++k) many.push_back({testing::random_ring(rng, 60 + 17.0 * (k % 6), 110 + 40.0 * (k / 6) + (k % 3), 3, 7, 7), {}});
   out.push_back({"twelve", many});
+  std::vector<ShapeMm> grid;
+  for (int k = 0; k < 60; ++k) grid.push_back(testing::square(50 + 12.0 * (k % 10), 100 + 12.0 * (k / 10), 6));
+  out.push_back({"sixty", grid});
   return out;
 }
 
