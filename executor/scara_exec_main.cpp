@@ -34,6 +34,7 @@ const char* kUsage =
     "  --dry-run             checks, schedule and bus budget; no bus\n"
     "  --approach-fraction F fraction of the joint limits for approach and lift (default 0.25)\n"
     "  --turnaround-us N     USB/OS latency allowed per reply (default 3000)\n"
+    "  --failed-reads N      consecutive unanswered or corrupt reads of a servo that stop (default 3)\n"
     "  --realtime-priority P SCHED_FIFO priority of the streaming thread (default 50, 0: none)\n"
     "  --sim                 run against the servo simulator in-process (on a pty)\n"
     "  --sim-fault KIND=ID[:VALUE]  inject a simulator fault (see scara-sim --help)\n"
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
       "from-sample", po::value(&options.from_sample), "resume sample")("dry-run", "no bus")(
       "approach-fraction", po::value(&options.approach_fraction), "fraction")(
       "turnaround-us", po::value(&options.turnaround_us), "us")("sim", "simulator")(
+      "failed-reads", po::value(&options.silent_reads_limit), "reads")(
       "realtime-priority", po::value(&options.realtime_priority)->default_value(50), "SCHED_FIFO")(
       "sim-fault", po::value(&sim_faults)->composing(), "fault");
   po::positional_options_description positional;
@@ -79,6 +81,11 @@ int main(int argc, char** argv) {
   const bool sim = vm.count("sim") > 0;
   if (program_path.empty() || robot_path.empty() || (!dry && sim == !port_path.empty())) {
     std::cerr << "scara-exec: need PART.jprog, --robot and exactly one of --port or --sim\n" << kUsage;
+    return kExitUsage;
+  }
+  options.corrupt_reads_limit = options.silent_reads_limit;
+  if (options.silent_reads_limit < 1 || options.turnaround_us < 0) {
+    std::cerr << "scara-exec: --failed-reads must be at least 1 and --turnaround-us not negative\n";
     return kExitUsage;
   }
   if (!(options.approach_fraction > 0 && options.approach_fraction <= 1)) {

@@ -84,7 +84,7 @@ std::string write_program(const std::string& name) {
 // 8192) and the revolute servos at their zero ticks, so each run has a short real approach.
 std::vector<std::string> exec_sim(const std::string& program) {
   return {SCARA_EXEC_PATH, program, "--robot", kRobot, "--sim", "--sim-fault", "position=1:8192",
-          "--approach-fraction", "1", "--turnaround-us", "5000"};
+          "--approach-fraction", "1", "--turnaround-us", "5000", "--failed-reads", "5"};
 }
 
 TEST(ExecCli, StreamsAJprogOnTheInProcessSimulatorAndLogsEveryCycle) {
@@ -170,7 +170,7 @@ TEST(ExecCli, ScaraExecDrivesASeparateScaraSimProcess) {
   }
   ASSERT_EQ(device.rfind("/dev/pts/", 0), 0u) << device;
   const Result r = run({SCARA_EXEC_PATH, write_program("sep.jprog"), "--robot", kRobot, "--port", device,
-                        "--approach-fraction", "1", "--turnaround-us", "5000"});
+                        "--approach-fraction", "1", "--turnaround-us", "5000", "--failed-reads", "5"});
   kill(sim, SIGTERM);
   const Result s = wait_for(sim, sim_out, sim_err);
   EXPECT_EQ(r.exit_code, kExitOk) << r.err;
