@@ -16,8 +16,9 @@ ProgramViolation violation(Kind kind, std::size_t sample, JointId joint = JointI
   return {kind, sample, joint, value, limit};
 }
 
-// Ticks are compared exactly; tick_to_joint of a rounded tick is within half a tick of q.
-constexpr double kHalfTickSlack = 0.5 + 1e-6;
+// A goal is the floor or the ceiling of the planned value's exact tick: nearest rounding, or the
+// neighbour a quantization-aware planner picks because its forward kinematics land closer.
+constexpr double kTickSlack = 1.0 + 1e-6;
 
 std::optional<ProgramViolation> check_sample(const RobotDescription& robot, const ProgramSample& s, std::size_t i) {
   const auto q = s.q.as_array();
@@ -39,7 +40,7 @@ std::optional<ProgramViolation> check_sample(const RobotDescription& robot, cons
       return violation(Kind::tick_range, i, j, static_cast<double>(tick), joint_to_tick(joint, bound).exact_tick);
     }
     const double exact = joint_to_tick(joint, q[k]).exact_tick;
-    if (std::abs(static_cast<double>(tick) - exact) > kHalfTickSlack)
+    if (std::abs(static_cast<double>(tick) - exact) > kTickSlack)
       return violation(Kind::tick_mismatch, i, j, static_cast<double>(tick), exact);
     const std::uint16_t speed = s.moving_speed[k];
     if (speed == 0 || speed > joint.servo.model->moving_speed_max)

@@ -4,7 +4,8 @@
 // The compiler runs it before writing, scara-prog check and scara-exec before streaming.
 //
 // Velocity and acceleration are the finite differences of the planned joint values q, and
-// the goal ticks must quantize q (within half a tick). Differences of the ticks themselves
+// the goal ticks must quantize q (the floor or the ceiling of its exact tick, so that a planner
+// may pick the neighbour whose forward kinematics land closer). Differences of the ticks themselves
 // would add one tick per period of noise (29 deg/s on an AX-12A at 10 ms), so the ticks
 // are held to the velocity limit plus one tick per period instead.
 #include <cstddef>
@@ -30,7 +31,7 @@ struct ProgramViolation {
     joint_limit,         //!< planned value outside the joint's limits
     tick_range,          //!< goal tick outside the servo's range, or its joint value outside the
                          //!< joint limits (a planner rounds inward at a limit)
-    tick_mismatch,       //!< goal tick more than half a tick (+1e-6) from the planned value
+    tick_mismatch,       //!< goal tick a whole tick (+1e-6) or more from the planned value's exact tick
     velocity,            //!< finite-difference velocity over the limit
     acceleration,        //!< finite-difference acceleration over the limit
     moving_speed,        //!< Moving Speed 0 (= full speed), above max, or too fast for the limit

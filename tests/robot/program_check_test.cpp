@@ -93,6 +93,17 @@ TEST(ProgramCheck, EditedTickNoLongerMatchesThePlan) {
   EXPECT_EQ(v->sample, 80u);
 }
 
+TEST(ProgramCheck, TheOtherNeighbourTickIsAccepted) {
+  const RobotDescription& robot = reference_robot();
+  SampledProgram p = smooth_program(robot);
+  const double exact = joint_to_tick(robot.joints[1], p.samples[80].q.theta2_rad).exact_tick;
+  ASSERT_NE(exact, std::round(exact));
+  // Nearest rounding chose one side; a quantization-aware planner may choose the other.
+  p.samples[80].goal_tick[1] = static_cast<std::int32_t>(p.samples[80].goal_tick[1] == std::floor(exact) ? std::ceil(exact) : std::floor(exact));
+  auto v = check_program(robot, p);
+  EXPECT_FALSE(v) << v->describe();
+}
+
 TEST(ProgramCheck, PlannedValueOutsideLimits) {
   RobotDescription robot = reference_robot();
   robot.joints[1].limits.max = 25 * kDeg;  // the program reaches 30 deg
