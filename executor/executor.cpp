@@ -109,7 +109,9 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   stream.corrupt_reads_limit = options.corrupt_reads_limit;
 
   log.set_phase("approach");
+  stream.sample_label = "approach step";
   StreamResult result = stream_samples(bus, robot, approach.samples, stream, &log);
+  stream.sample_label = "sample";
   if (!result.stop) {
     log.set_phase("program");
     if (options.progress) {
@@ -155,6 +157,7 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
         StreamOptions lift_stream = stream;
         lift_stream.stop_requested = nullptr;
         lift_stream.first_sample_index = 0;
+        lift_stream.sample_label = "lift step";
         lift_stream.active = active;
         if (stop.kind != StopReason::Kind::interrupted) lift_stream.active[stop.joint] = false;  // holds where it is
         log.set_phase("lift");
@@ -165,7 +168,7 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
       }
     }
   }
-  outcome.summary = format_summary(robot, log.summary());
+  if (log.summary().cycles > 0) outcome.summary = format_summary(robot, log.summary());
   return outcome;
 }
 

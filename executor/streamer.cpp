@@ -90,7 +90,7 @@ StreamResult stream_samples(Bus& bus, const robot::RobotDescription& robot,
     record.t_s = static_cast<double>(i) * options.period_s;
     record.lateness_us = static_cast<double>(monotonic_ns() - deadline_ns) * 1e-3;
     auto stop = [&](StopReason::Kind kind, std::size_t joint, std::string message) {
-      result.stop = StopReason{kind, joint, index, std::move(message) + " at sample " + std::to_string(index)};
+      result.stop = StopReason{kind, joint, index, std::move(message) + " at " + options.sample_label + " " + std::to_string(index)};
     };
     if (options.stop_requested && options.stop_requested->load()) {
       stop(StopReason::Kind::interrupted, 0, "stopped by signal");

@@ -49,6 +49,7 @@ class CycleObserver {
 struct StreamOptions {
   double period_s = 0.01;
   std::size_t first_sample_index = 0;          //!< index of samples[0] in the program (for names)
+  std::string sample_label = "sample";         //!< how a stop names the cycle: "sample", "approach step"
   const std::atomic<bool>* stop_requested = nullptr;
   int silent_reads_limit = 3;                  //!< consecutive unanswered reads of one servo
   int corrupt_reads_limit = 3;                 //!< consecutive corrupt replies of one servo

@@ -73,6 +73,19 @@ TEST(ExecFaultTolerance, IsolatedDropsAndCorruptionsDoNotStopTheProgram) {
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
 }
 
+TEST(ExecFaultApproach, AFaultDuringTheApproachNamesTheApproachStep) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  robot::ProgramSample start = program.body.samples.front();
+  start.goal_tick[1] = 2048;  // theta2 at 0 deg: a 20 deg travel before the program
+  const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, start), {"overload=3:0.1"}));
+  EXPECT_EQ(run.outcome.exit_code, kExitServoError);
+  EXPECT_NE(run.outcome.reason.find("servo 3 (theta3) reports overload at approach step "), std::string::npos)
+      << run.outcome.reason;
+  EXPECT_EQ(run.outcome.samples_streamed, 0u);
+  expect_goals_within_limits(robot, run.log);
+}
+
 struct PreflightCase {
   const char* name;
   const char* fault;
