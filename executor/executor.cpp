@@ -97,7 +97,7 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   }
   bus.set_turnaround_us(options.turnaround_us);
 
-  RunLog log(robot, csv.get());
+  RunLog log(robot, csv.get(), body.period_s);
   CycleFanout observers;
   observers.add(&log);
   std::unique_ptr<ProgressDisplay> progress;

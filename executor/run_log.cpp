@@ -26,8 +26,8 @@ LatenessStats lateness_stats(std::vector<double> values_us) {
 std::string format_summary(const robot::RobotDescription& robot, const RunSummary& summary) {
   std::string out;
   char line[200];
-  std::snprintf(line, sizeof line, "lateness over %zu cycles: p50 %.0f us, p99 %.0f us, max %.0f us\n", summary.cycles,
-                summary.lateness.p50_us, summary.lateness.p99_us, summary.lateness.max_us);
+  std::snprintf(line, sizeof line, "lateness over %zu cycles: p50 %.0f us, p99 %.0f us, max %.0f us; %zu cycles over one period late\n",
+                summary.cycles, summary.lateness.p50_us, summary.lateness.p99_us, summary.lateness.max_us, summary.late_cycles);
   out += line;
   for (std::size_t k = 0; k < robot::kJointCount; ++k) {
     const bool prismatic = robot.joints[k].type == robot::JointType::prismatic;
@@ -42,7 +42,8 @@ std::string format_summary(const robot::RobotDescription& robot, const RunSummar
   return out;
 }
 
-RunLog::RunLog(const robot::RobotDescription& robot, std::FILE* csv) : robot_(robot), csv_(csv) {
+RunLog::RunLog(const robot::RobotDescription& robot, std::FILE* csv, double period_s)
+    : robot_(robot), csv_(csv), period_s_(period_s) {
   if (csv_) {
     std::fprintf(csv_, "phase,sample,t_s,lateness_us,goal_d1,goal_theta2,goal_theta3,goal_theta4,"
                        "present_d1,present_theta2,present_theta3,present_theta4,following_error,bus_bytes\n");
@@ -70,6 +71,7 @@ void RunLog::on_cycle(const CycleRecord& r) {
   if (phase_ != "program") return;
   ++summary_.cycles;
   lateness_us_.push_back(r.lateness_us);
+  if (r.lateness_us > period_s_ * 1e6) ++summary_.late_cycles;
   summary_.max_bus_bytes = std::max(summary_.max_bus_bytes, r.bus_bytes);
   bus_bytes_total_ += static_cast<double>(r.bus_bytes);
   if (r.read_joint) {

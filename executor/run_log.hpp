@@ -24,6 +24,7 @@ struct RunSummary {
   std::array<double, 4> max_following_error{};     //!< native units: mm for d1, rad otherwise
   std::array<double, 4> max_following_error_tool_mm{};  //!< tool-point displacement that error causes
   LatenessStats lateness;
+  std::size_t late_cycles = 0;                      //!< cycles that woke more than one period late
   std::size_t max_bus_bytes = 0;                    //!< per cycle
   double mean_bus_bytes = 0;
 };
@@ -34,7 +35,7 @@ std::string format_summary(const robot::RobotDescription& robot, const RunSummar
 class RunLog : public CycleObserver {
  public:
   //! csv may be null (summary only). Writes the header row.
-  RunLog(const robot::RobotDescription& robot, std::FILE* csv);
+  RunLog(const robot::RobotDescription& robot, std::FILE* csv, double period_s);
   //! The phase written in the rows that follow: "approach", "program" or "lift".
   void set_phase(std::string phase) { phase_ = std::move(phase); }
   void on_cycle(const CycleRecord& record) override;
@@ -44,6 +45,7 @@ class RunLog : public CycleObserver {
  private:
   const robot::RobotDescription& robot_;
   std::FILE* csv_;
+  double period_s_;
   std::string phase_ = "program";
   std::vector<double> lateness_us_;
   RunSummary summary_;

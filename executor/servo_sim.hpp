@@ -34,7 +34,7 @@ struct SimServoSpec {
   std::int32_t initial_position_tick = 0;
   std::uint8_t voltage_dv = 120;            //!< Present Voltage, 0.1 V
   std::uint8_t temperature_c = 35;          //!< Present Temperature
-  std::uint8_t return_delay = 0;            //!< Return Delay Time register, 2 µs units
+  std::uint8_t return_delay = 250;          //!< Return Delay Time register, 2 µs units (factory 250 = 500 µs)
   std::optional<std::uint16_t> model_number;  //!< reported instead of the model's (a wrong servo)
   std::optional<std::array<std::uint16_t, 2>> angle_limits;  //!< CW, CCW instead of the mode's
   SimFaults faults;

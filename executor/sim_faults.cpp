@@ -73,6 +73,9 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
   } else if (kind == "position") {
     if (auto e = need(1)) return e;
     servo->initial_position_tick = static_cast<std::int32_t>(values[0]);
+  } else if (kind == "delay") {
+    if (auto e = need(1)) return e;
+    servo->return_delay = static_cast<std::uint8_t>(std::clamp(values[0], 0.0, 254.0));
   } else if (kind == "voltage") {
     if (auto e = need(1)) return e;
     servo->voltage_dv = static_cast<std::uint8_t>(std::clamp(values[0], 0.0, 255.0));
@@ -86,7 +89,7 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
     if (auto e = need(2)) return e;
     servo->angle_limits = std::array<std::uint16_t, 2>{static_cast<std::uint16_t>(values[0]), static_cast<std::uint16_t>(values[1])};
   } else {
-    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, silent, overload, overheat, stuck, position, voltage, temperature, model, limits)";
+    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, silent, overload, overheat, stuck, position, delay, voltage, temperature, model, limits)";
   }
   return std::nullopt;
 }

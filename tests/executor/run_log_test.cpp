@@ -31,19 +31,23 @@ TEST(RunLog, LatenessPercentilesByNearestRank) {
 TEST(RunLog, WritesOneFlushedRowPerCycleAndSummarisesTheProgramPhase) {
   const robot::RobotDescription robot = testing::sample_robot();
   std::FILE* f = std::tmpfile();
-  RunLog log(robot, f);
+  RunLog log(robot, f, 0.01);
   log.set_phase("approach");
   log.on_cycle({0, 0.0, 50, {0, 2048, 2048, 512}, std::nullopt, 0, 0, 44});
   log.set_phase("program");
   log.on_cycle({7, 0.07, 120, {8192, 2048, 2048, 512}, 1, 2060, 12 / 4096.0 * 2 * 3.14159265358979, 44});
+  log.on_cycle({8, 0.08, 15000, {8192, 2048, 2048, 512}, std::nullopt, 0, 0, 28});
   EXPECT_EQ(read_all(f),
             "phase,sample,t_s,lateness_us,goal_d1,goal_theta2,goal_theta3,goal_theta4,present_d1,present_theta2,"
             "present_theta3,present_theta4,following_error,bus_bytes\n"
             "approach,0,0.000,50.0,0,2048,2048,512,,,,,,44\n"
-            "program,7,0.070,120.0,8192,2048,2048,512,,2060,,,1.0547,44\n");
+            "program,7,0.070,120.0,8192,2048,2048,512,,2060,,,1.0547,44\n"
+            "program,8,0.080,15000.0,8192,2048,2048,512,,,,,,28\n");
   const RunSummary s = log.summary();
-  EXPECT_EQ(s.cycles, 1u);
-  EXPECT_EQ(s.lateness.max_us, 120);
+  EXPECT_EQ(s.cycles, 2u);
+  EXPECT_EQ(s.lateness.max_us, 15000);
+  EXPECT_EQ(s.late_cycles, 1u) << "15 ms late at a 10 ms period";
+  EXPECT_EQ(s.max_bus_bytes, 44u);
   EXPECT_NEAR(s.max_following_error[1] * 180 / 3.14159265358979, 1.0547, 1e-3);
   // theta2's error moves the tool by the error times the reach from axis 2 (l2 + l3 + l4 at zero).
   EXPECT_NEAR(s.max_following_error_tool_mm[1], s.max_following_error[1] * (130 + 110 + 30), 0.01);
