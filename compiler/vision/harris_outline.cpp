@@ -69,6 +69,21 @@ std::optional<RingPx> harris_polygon(const RingPx& refined, const std::vector<cv
     }
     polygon.points.push_back(vertex);
   }
+  // The polygon must follow the outline: every refined point more than 4 px from the
+  // corners lies within harris_max_deviation_px of its edge (else it is not polygonal here).
+  const std::size_t n = ring.size();
+  for (std::size_t e = 0; e < k; ++e) {
+    const PointPx a = polygon.points[e];
+    const PointPx b = polygon.points[(e + 1) % k];
+    const double length = std::hypot(b.x_px - a.x_px, b.y_px - a.y_px);
+    if (length == 0) return std::nullopt;
+    for (std::size_t i = on_ring[e].first; i != on_ring[(e + 1) % k].first; i = (i + 1) % n) {
+      const PointPx p = ring[i];
+      if (std::hypot(p.x_px - a.x_px, p.y_px - a.y_px) < 4 || std::hypot(p.x_px - b.x_px, p.y_px - b.y_px) < 4) continue;
+      const double d = std::abs((p.x_px - a.x_px) * (b.y_px - a.y_px) - (p.y_px - a.y_px) * (b.x_px - a.x_px)) / length;
+      if (d > o.harris_max_deviation_px) return std::nullopt;
+    }
+  }
   return polygon;
 }
 

@@ -19,7 +19,8 @@ std::vector<cv::Point2f> harris_corners(const cv::Mat& grey, const std::vector<s
 //! The polygon whose vertices are the corners lying within harris_max_offset_px of the
 //! sub-pixel ring, ordered along it; each vertex between two straight stretches of the
 //! ring (turning at least 10°) is then moved to the intersection of their fitted lines.
-//! Nothing when fewer than 3 corners lie on the ring.
+//! Nothing when fewer than 3 corners lie on the ring, or when the ring strays more than
+//! harris_max_deviation_px from the polygon away from the corners (a curve, or a missed corner).
 std::optional<RingPx> harris_polygon(const RingPx& refined_ring, const std::vector<cv::Point2f>& corners,
                                      const VisionOptions& options);
 

@@ -45,6 +45,7 @@ std::optional<std::string> check_options(const VisionOptions& o) {
   if (!(o.harris_quality > 0 && o.harris_quality < 1)) return "harris_quality must be in (0, 1)";
   if (!(o.harris_min_distance_px >= 1)) return "harris_min_distance_px must be >= 1";
   if (!(o.harris_max_offset_px >= 0.5)) return "harris_max_offset_px must be >= 0.5";
+  if (!(o.harris_max_deviation_px > 0)) return "harris_max_deviation_px must be > 0";
   return std::nullopt;
 }
 
@@ -135,32 +136,57 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   });
   report.objects_found = static_cast<int>(candidates.size());
 
-  // Which objects and holes stay.
-  std::vector<std::pair<int, std::vector<int>>> kept;  // (outer, holes) contour indices
-  std::vector<int> kept_number;
+  // Outlines in px (sub-pixel iso-line, corners rebuilt), for every candidate: the areas
+  // that decide what stays are measured on them, in mm.
+  const vision::EdgeField field = vision::edge_field(grey, mask);
+  vision::RefineStats stats;
+  int corners_rebuilt = 0;
+  auto refined = [&](int contour_index) {
+    const auto& contour = contours[static_cast<std::size_t>(contour_index)];
+    if (!options.refine_edges) return RingPx{to_px(contour)};
+    RingPx ring = vision::refine_ring(field, contour, stats);
+    if (options.sharpen_corners && options.outline == OutlineMode::kSubpixel) {
+      vision::CornerSharpening tuning;
+      tuning.min_turn_deg = options.corner_min_turn_deg;
+      corners_rebuilt += vision::sharpen_corners(ring, tuning);
+    }
+    return ring;
+  };
+  struct Kept {
+    int number;
+    std::vector<int> contour_indices;  // outer first, then the kept holes
+    ShapePx shape_px;
+  };
+  std::vector<Kept> kept;
   for (std::size_t n = 0; n < candidates.size(); ++n) {
     const Candidate& c = candidates[n];
     const int number = static_cast<int>(n) + 1;
     const bool at_border = c.box.x <= 0 || c.box.y <= 0 || c.box.x + c.box.width >= photo.cols ||
                            c.box.y + c.box.height >= photo.rows;
-    const auto outer_mm = ring_to_mm(to_px(contours[static_cast<std::size_t>(c.outer)]), calibration, camera);
+    Kept k{number, {c.outer}, {}};
+    k.shape_px.outer = refined(c.outer);
+    const auto outer_mm = ring_to_mm(k.shape_px.outer.points, calibration, camera);
     if (!outer_mm)
       return failure(Kind::kBadMapping, "object " + std::to_string(number) +
                                             " lies partly behind the horizon of the calibration's homography",
                      number);
     double area = std::abs(geometry::signed_area_mm2(*outer_mm));
-    std::vector<int> holes;
-    for (int h : c.holes) {
-      const auto hole_mm = ring_to_mm(to_px(contours[static_cast<std::size_t>(h)]), calibration, camera);
-      if (!hole_mm) continue;
-      const double hole_area = std::abs(geometry::signed_area_mm2(*hole_mm));
-      if (options.fill_holes) continue;
-      if (hole_area < options.min_hole_area_mm2) {
-        ++report.holes_filled_small;
-        continue;
+    if (!options.fill_holes) {
+      for (int h : c.holes) {
+        RingPx hole = refined(h);
+        const auto hole_mm = ring_to_mm(hole.points, calibration, camera);
+        if (!hole_mm)
+          return failure(Kind::kBadMapping, "a hole of object " + std::to_string(number) + " maps behind the horizon",
+                         number);
+        const double hole_area = std::abs(geometry::signed_area_mm2(*hole_mm));
+        if (hole_area < options.min_hole_area_mm2) {
+          ++report.holes_filled_small;
+          continue;
+        }
+        area -= hole_area;
+        k.contour_indices.push_back(h);
+        k.shape_px.holes.push_back(std::move(hole));
       }
-      area -= hole_area;
-      holes.push_back(h);
     }
     if (area < options.min_area_mm2) {
       ++report.removed_small;
@@ -179,8 +205,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
       }
       report.notes.push_back(where + ": kept");
     }
-    kept.emplace_back(c.outer, std::move(holes));
-    kept_number.push_back(number);
+    kept.push_back(std::move(k));
   }
   if (kept.empty()) {
     std::string message = "no object above the minimum area " + fixed(options.min_area_mm2, 1) + " mm²";
@@ -191,58 +216,40 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     return failure(Kind::kNoObject, message);
   }
 
-  // Outlines in px: sub-pixel iso-line, or Harris polygons.
-  const vision::EdgeField field = vision::edge_field(grey, mask);
-  std::vector<cv::Point2f> corners;
+  // Harris mode: polygon vertices from corners on the refined rings.
+  int harris_fallbacks = 0;
   if (options.outline == OutlineMode::kHarris) {
     std::vector<std::vector<cv::Point>> rings;
-    for (const auto& [outer, holes] : kept) {
-      rings.push_back(contours[static_cast<std::size_t>(outer)]);
-      for (int h : holes) rings.push_back(contours[static_cast<std::size_t>(h)]);
+    for (const Kept& k : kept)
+      for (int index : k.contour_indices) rings.push_back(contours[static_cast<std::size_t>(index)]);
+    const std::vector<cv::Point2f> corners = vision::harris_corners(grey, rings, options);
+    auto polygon_of = [&](RingPx& ring) {
+      if (auto polygon = vision::harris_polygon(ring, corners, options)) ring = std::move(*polygon);
+      else ++harris_fallbacks;
+    };
+    for (Kept& k : kept) {
+      polygon_of(k.shape_px.outer);
+      for (RingPx& hole : k.shape_px.holes) polygon_of(hole);
     }
-    corners = vision::harris_corners(grey, rings, options);
   }
-  vision::RefineStats stats;
-  int harris_fallbacks = 0;
-  int corners_rebuilt = 0;
-  auto outline_of = [&](int contour_index) {
-    const auto& contour = contours[static_cast<std::size_t>(contour_index)];
-    if (!options.refine_edges) return RingPx{to_px(contour)};
-    RingPx ring = vision::refine_ring(field, contour, stats);
-    if (options.outline == OutlineMode::kHarris) {
-      if (auto polygon = vision::harris_polygon(ring, corners, options)) return *polygon;
-      ++harris_fallbacks;
-    }
-    if (options.sharpen_corners) {
-      vision::CornerSharpening tuning;
-      tuning.min_turn_deg = options.corner_min_turn_deg;
-      corners_rebuilt += vision::sharpen_corners(ring, tuning);
-    }
-    return ring;
-  };
+
   std::vector<geometry::ShapeMm> shapes_mm;
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    const auto& [outer, holes] = kept[k];
-    ShapePx shape_px;
-    shape_px.outer = outline_of(outer);
-    for (int h : holes) shape_px.holes.push_back(outline_of(h));
+  for (Kept& k : kept) {
     geometry::ShapeMm shape_mm;
-    auto outer_mm = ring_to_mm(shape_px.outer.points, calibration, camera);
+    auto outer_mm = ring_to_mm(k.shape_px.outer.points, calibration, camera);
     if (!outer_mm)
-      return failure(Kind::kBadMapping, "object " + std::to_string(kept_number[k]) + " maps behind the horizon",
-                     kept_number[k]);
+      return failure(Kind::kBadMapping, "object " + std::to_string(k.number) + " maps behind the horizon", k.number);
     shape_mm.outer = std::move(*outer_mm);
-    for (const RingPx& hole : shape_px.holes) {
+    for (const RingPx& hole : k.shape_px.holes) {
       auto hole_mm = ring_to_mm(hole.points, calibration, camera);
       if (!hole_mm)
-        return failure(Kind::kBadMapping, "a hole of object " + std::to_string(kept_number[k]) +
-                                              " maps behind the horizon",
-                       kept_number[k]);
+        return failure(Kind::kBadMapping, "a hole of object " + std::to_string(k.number) + " maps behind the horizon",
+                       k.number);
       shape_mm.holes.push_back(std::move(*hole_mm));
     }
     report.holes_found += static_cast<int>(shape_mm.holes.size());
     shapes_mm.push_back(geometry::oriented(std::move(shape_mm)));
-    result.shapes_px.push_back(std::move(shape_px));
+    result.shapes_px.push_back(std::move(k.shape_px));
   }
   if (stats.low_contrast > 0)
     report.notes.push_back(std::to_string(stats.low_contrast) +
@@ -253,7 +260,8 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     report.notes.push_back(std::to_string(corners_rebuilt) + " corners rebuilt from their straight edges");
   if (harris_fallbacks > 0)
     report.notes.push_back(std::to_string(harris_fallbacks) +
-                           " rings had fewer than 3 Harris corners and use the sub-pixel outline instead");
+                           " rings are not Harris polygons (fewer than 3 corners, or the outline strays from the polygon) "
+                           "and use the sub-pixel outline instead");
   result.shapes_mm = geometry::simplify(shapes_mm, options.simplify_tolerance_mm);
   return result;
 }

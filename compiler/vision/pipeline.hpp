@@ -74,9 +74,10 @@ struct VisionOptions {
   bool refine_edges = true;     //!< kSubpixel: move edges to the iso-line (false: raw pixel-centre trace, ~0.5 px inside)
   bool sharpen_corners = true;  //!< kSubpixel: rebuild corners between straight edges by line intersection
   double corner_min_turn_deg = 20;  //!< sharpen only corners turning at least this much, degrees
-  double harris_quality = 0.001;  //!< Harris: corner response relative to the strongest (0-1)
-  double harris_min_distance_px = 8;  //!< Harris: smallest distance between corners, px
+  double harris_quality = 0.001;  //!< Harris: corner response relative to the strongest near the outlines (0-1); tuned by vision_accuracy_bench
+  double harris_min_distance_px = 10;  //!< Harris: smallest distance between corners, px
   double harris_max_offset_px = 3;    //!< Harris: corners farther than this from the outline are ignored, px
+  double harris_max_deviation_px = 0.2;  //!< Harris: largest outline-to-polygon distance away from corners, px
   double simplify_tolerance_mm = 0.05;  //!< CGAL topology-preserving simplification, mm (0: none)
 };
 

@@ -227,6 +227,7 @@ Result set_vision_option(std::string_view key, std::string_view value, VisionOpt
     return r;
   }
   if (k == "harris_min_distance_px") return set_double(o.harris_min_distance_px, 1, 1000);
+  if (k == "harris_max_deviation_px") return set_double(o.harris_max_deviation_px, 0.01, 10);
   if (k == "harris_max_offset_px") return set_double(o.harris_max_offset_px, 0.5, 50);
   if (k == "simplify_tolerance_mm") return set_double(o.simplify_tolerance_mm, 0, 5);
   std::string keys;
@@ -263,6 +264,7 @@ std::vector<std::pair<std::string, std::string>> vision_options_text(const Visio
       {"harris_quality", shortest(o.harris_quality)},
       {"harris_min_distance_px", shortest(o.harris_min_distance_px)},
       {"harris_max_offset_px", shortest(o.harris_max_offset_px)},
+      {"harris_max_deviation_px", shortest(o.harris_max_deviation_px)},
       {"simplify_tolerance_mm", shortest(o.simplify_tolerance_mm)},
   };
 }

@@ -1,1 +1,80 @@
 #include <gtest/gtest.h>
+
+#include <set>
+
+#include "compiler/vision/pipeline.hpp"
+
+namespace scara::compiler {
+namespace {
+
+TEST(VisionOptions, ParseThresholdModes) {
+  const VisionOptions d;
+  auto hls = parse_threshold("hls:0-255,10-200,0-40", d);
+  ASSERT_TRUE(hls) << hls.error();
+  EXPECT_EQ(hls->threshold, ThresholdMode::kHls);
+  EXPECT_EQ(hls->saturation.min, 10);
+  EXPECT_EQ(hls->luminance.max, 40);
+  auto grey = parse_threshold("grey:120,light", d);
+  ASSERT_TRUE(grey);
+  EXPECT_EQ(grey->threshold, ThresholdMode::kGrey);
+  EXPECT_EQ(grey->grey_level, 120);
+  EXPECT_FALSE(grey->dark_objects);
+  EXPECT_EQ(parse_threshold("auto", d)->threshold, ThresholdMode::kAuto);
+  EXPECT_EQ(parse_threshold("otsu", d)->threshold, ThresholdMode::kOtsu);
+  auto adaptive = parse_threshold("adaptive:31,5", d);
+  ASSERT_TRUE(adaptive);
+  EXPECT_EQ(adaptive->adaptive_block_px, 31);
+  auto paper = parse_threshold("paper", *hls);
+  ASSERT_TRUE(paper);
+  EXPECT_EQ(paper->luminance.max, 29);
+  EXPECT_EQ(paper->hue.max, 184);
+}
+
+TEST(VisionOptions, ParseThresholdErrors) {
+  const VisionOptions d;
+  for (const char* bad : {"", "magic", "hls:0-255,0-255", "hls:0-300,0-255,0-29", "hls:9-3,0-255,0-29", "grey:",
+                          "grey:256", "adaptive:30,5", "auto:3", "paper,light"}) {
+    auto r = parse_threshold(bad, d);
+    EXPECT_FALSE(r) << bad;
+    if (!r) {
+      EXPECT_NE(r.error().find("--threshold"), std::string::npos);
+    }
+  }
+}
+
+TEST(VisionOptions, TextRoundTripsThroughSetOption) {
+  VisionOptions o;
+  o.threshold = ThresholdMode::kAdaptive;
+  o.min_area_mm2 = 12.5;
+  o.fill_holes = true;
+  o.border = BorderPolicy::kKeep;
+  o.outline = OutlineMode::kHarris;
+  o.dark_objects = false;
+  const auto text = vision_options_text(o);
+  std::set<std::string> keys;
+  VisionOptions rebuilt;
+  for (const auto& [key, value] : text) {
+    EXPECT_TRUE(keys.insert(key).second) << "duplicate key " << key;
+    auto next = set_vision_option(key, value, rebuilt);
+    ASSERT_TRUE(next) << next.error();
+    rebuilt = *next;
+  }
+  EXPECT_EQ(vision_options_text(rebuilt), text);
+}
+
+TEST(VisionOptions, SetOptionErrors) {
+  const VisionOptions d;
+  auto unknown = set_vision_option("colour", "red", d);
+  ASSERT_FALSE(unknown);
+  EXPECT_NE(unknown.error().find("unknown vision option 'colour'"), std::string::npos);
+  EXPECT_FALSE(set_vision_option("min_area_mm2", "-1", d));
+  EXPECT_FALSE(set_vision_option("min_area_mm2", "12mm", d));
+  EXPECT_FALSE(set_vision_option("fill_holes", "maybe", d));
+  EXPECT_FALSE(set_vision_option("border", "wrap", d));
+  EXPECT_FALSE(set_vision_option("adaptive_block_px", "30", d));
+  EXPECT_FALSE(set_vision_option("harris_quality", "1", d));
+  EXPECT_TRUE(set_vision_option("simplify_tolerance_mm", "0", d));
+}
+
+}  // namespace
+}  // namespace scara::compiler
