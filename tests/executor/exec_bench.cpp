@@ -1,7 +1,9 @@
 // Streaming benchmark: a long program at a fixed period against the simulator on a pty,
 // through execute_program with its CSV log. Prints the period median, lateness percentiles
 // and bus bytes per cycle against the baud rate's budget.
-//   exec_bench [--duration S] [--period-ms MS] [--realtime-priority P]
+//   exec_bench [--duration S] [--period-ms MS] [--realtime-priority P] [--failed-reads N]
+// A pty's bytes are moved by a kernel worker at normal priority: on a loaded machine it can
+// stall for tens of ms, which the default 3 failed reads take for a silent servo.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -20,13 +22,15 @@ int main(int argc, char** argv) {
   double duration_s = 60;
   double period_ms = 10;
   int priority = 50;
+  int failed_reads = 3;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     if (key == "--duration") duration_s = std::atof(argv[i + 1]);
     else if (key == "--period-ms") period_ms = std::atof(argv[i + 1]);
     else if (key == "--realtime-priority") priority = std::atoi(argv[i + 1]);
+    else if (key == "--failed-reads") failed_reads = std::max(1, std::atoi(argv[i + 1]));
     else {
-      std::fprintf(stderr, "usage: exec_bench [--duration S] [--period-ms MS] [--realtime-priority P]\n");
+      std::fprintf(stderr, "usage: exec_bench [--duration S] [--period-ms MS] [--realtime-priority P] [--failed-reads N]\n");
       return 2;
     }
   }
@@ -58,6 +62,8 @@ int main(int argc, char** argv) {
   ExecuteOptions options;
   options.log_path = "exec_bench.csv";
   options.realtime_priority = priority;
+  options.silent_reads_limit = failed_reads;
+  options.corrupt_reads_limit = failed_reads;
   const ExecuteOutcome outcome = execute_program(*port, robot, program, options);
   (*sim)->stop();
   if (outcome.exit_code != 0) {
@@ -91,7 +97,7 @@ int main(int argc, char** argv) {
   mean_bytes /= static_cast<double>(bytes.size());
   const double max_bytes = *std::max_element(bytes.begin(), bytes.end());
   const double budget_bytes = robot.bus.baud_rate / 10.0 * period_s;
-  std::printf("cycles %zu at %.1f ms (%.1f s), baud %d, SCHED_FIFO %s\n", wake_s.size(), period_ms,
+  std::printf("cycles %zu at %.1f ms (%.1f s), baud %d, SCHED_FIFO %s, return delay 500 us\n", wake_s.size(), period_ms,
               static_cast<double>(wake_s.size()) * period_s, robot.bus.baud_rate, outcome.note.empty() && priority > 0 ? "on" : "off");
   std::printf("period median %.4f ms (%+.3f %% of the period)\n", median_ms, 100.0 * (median_ms - period_ms) / period_ms);
   std::printf("lateness p50 %.0f us, p99 %.0f us, max %.0f us\n", late.p50_us, late.p99_us, late.max_us);
