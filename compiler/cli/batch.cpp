@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <opencv2/core/utility.hpp>
 #include <thread>
 
 #include "formats/number_text.hpp"
@@ -15,6 +16,8 @@ std::vector<CompileOutcome> compile_all(const std::vector<std::string>& photo_pa
   std::vector<CompileOutcome> outcomes(photo_paths.size());
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
   jobs = std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, photo_paths.size())));
+  // Parallel across photos, not inside one: OpenCV's own worker threads would oversubscribe the cores.
+  if (jobs > 1) cv::setNumThreads(1);
   std::atomic<std::size_t> next{0};
   const auto worker = [&]() {
     for (std::size_t i = next++; i < photo_paths.size(); i = next++) {

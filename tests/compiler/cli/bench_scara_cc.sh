@@ -14,27 +14,33 @@ robot=$root/samples/robot/scara.yaml
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-median_ms() {  # command... -> median wall time of $runs runs, ms
-  local times=()
+# Median of $runs runs of a command: "WALL_MS CPU_MS" (CPU = user + system, less sensitive than
+# wall time to other processes on a shared machine).
+median_ms() {
+  local walls=() cpus=()
   for _ in $(seq "$runs"); do
-    local t0 t1
-    t0=$(date +%s%N)
-    "$@" >/dev/null 2>&1
-    t1=$(date +%s%N)
-    times+=($(( (t1 - t0) / 1000 )))
+    local t
+    /usr/bin/time -o "$work/time" -f '%e %U %S' "$@" >/dev/null 2>&1 || true
+    t=$(tail -1 "$work/time")
+    walls+=($(awk '{printf "%d", $1 * 1000}' <<<"$t"))
+    cpus+=($(awk '{printf "%d", ($2 + $3) * 1000}' <<<"$t"))
   done
-  printf '%s\n' "${times[@]}" | sort -n | awk '{a[NR]=$1} END {printf "%.1f", (NR % 2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2) / 1000}'
+  local med='{a[NR]=$1} END {printf "%.0f", (NR % 2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'
+  echo "$(printf '%s\n' "${walls[@]}" | sort -n | awk "$med") $(printf '%s\n' "${cpus[@]}" | sort -n | awk "$med")"
 }
 
 echo "photo: $photo ($(identify -format '%wx%h' "$photo" 2>/dev/null || echo 'size unknown'))"
-echo "runs: $runs (median wall time, whole process)"
+echo "runs: $runs (medians, whole process; /usr/bin/time resolution 10 ms)"
 floor_ms=$(median_ms "$floor" "$photo")
 cc_ms=$(median_ms "$cc" "$photo" -o "$work/p.jprog" --robot "$robot" --calib "$calib")
 contours_ms=$(median_ms "$cc" "$photo" -o "$work/c.csv" --robot "$robot" --calib "$calib" --emit contours)
-echo "floor (decode + threshold + trace):   $floor_ms ms"
-echo "scara-cc --emit contours:             $contours_ms ms"
-echo "scara-cc (program):                   $cc_ms ms"
-awk -v a="$cc_ms" -v b="$floor_ms" -v c="$contours_ms" 'BEGIN {printf "ratio program/floor: %.2f   contours/floor: %.2f\n", a / b, c / b}'
+printf '%-40s %8s %8s\n' "" "wall ms" "cpu ms"
+printf '%-40s %8s %8s\n' "floor (decode + threshold + trace)" $floor_ms
+printf '%-40s %8s %8s\n' "scara-cc --emit contours" $contours_ms
+printf '%-40s %8s %8s\n' "scara-cc (program)" $cc_ms
+awk -v a="$cc_ms" -v b="$floor_ms" -v c="$contours_ms" 'BEGIN {
+  split(a, x, " "); split(b, y, " "); split(c, z, " ");
+  printf "ratio program/floor: wall %.2f, cpu %.2f   contours/floor: wall %.2f, cpu %.2f\n", x[1] / y[1], x[2] / y[2], z[1] / y[1], z[2] / y[2] }'
 echo "per-stage times of one compile (--timings):"
 "$cc" "$photo" -o "$work/p.jprog" --robot "$robot" --calib "$calib" --timings 2>&1 | grep '^timings'
 
