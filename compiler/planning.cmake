@@ -11,6 +11,7 @@ add_library(scara_planning_objects OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/planning/time_optimal.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/trajectory.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/sampling.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/tick_choice.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/program_figures.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/plan.cpp)
 target_include_directories(scara_planning_objects PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "compiler/planning/program_figures.hpp"
 #include "compiler/planning/ring_pose.hpp"
 #include "compiler/planning/sampling.hpp"
+#include "compiler/planning/tick_choice.hpp"
 #include "compiler/planning/trajectory.hpp"
 #include "compiler/toolpath/fixed_text.hpp"
 #include "compiler/toolpath/ordering.hpp"
@@ -299,6 +300,18 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
       return Unexpected(f);
     }
   }
+  // Quantization-aware ticks (--phi-tol): pen-down goals may take the other neighbouring tick;
+  // the program is checked again as it will be written.
+  if (options.phi_tolerance_rad > 0) {
+    choose_draw_ticks(robot, sampled->program, options.phi_tolerance_rad);
+    if (const auto violation = robot::check_program(robot, sampled->program)) {
+      const SampleTrace& tr = sampled->trace[violation->sample];
+      PlanFailure f = failure(PlanFailure::Kind::validation, "the quantization-aware ticks break a limit", tr.ring,
+                              tr.vertex, tr.intended);
+      f.violation = *violation;
+      return Unexpected(f);
+    }
+  }
   // Every ring must be drawn by at least one pen-down sample.
   std::vector<bool> drawn(rings.size(), false);
   for (const robot::ProgramSegment& seg : sampled->program.segments)
@@ -310,7 +323,7 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
                                 r.ring, static_cast<int>(r.seam_index), r.points[0]));
   if (auto f = check_path_error(robot, *sampled, polylines, options.tol_mm)) return Unexpected(*f);
 
-  const ProgramFigures fig = measure_program(robot, *sampled, polylines, options.phi_tolerance_rad);
+  const ProgramFigures fig = measure_program(robot, *sampled, polylines);
   result.program = std::move(sampled->program);
   result.summary = fig.summary;
   PlanReport& rep = result.report;
@@ -322,8 +335,8 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
   rep.lifts = fig.summary.lifts;
   rep.quantization_error_max_mm = fig.summary.quantization_error_max_mm;
   rep.quantization_error_rms_mm = fig.summary.quantization_error_rms_mm;
-  rep.quantization_max_phi_trick_mm = fig.trick_max_mm;
-  rep.quantization_rms_phi_trick_mm = fig.trick_rms_mm;
+  rep.quantization_error_max_nearest_mm = fig.nearest_max_mm;
+  rep.quantization_error_rms_nearest_mm = fig.nearest_rms_mm;
   rep.path_error_max_mm = fig.path_error_max_mm;
   rep.path_error_rms_mm = fig.path_error_rms_mm;
   rep.limit_scale = limit_scale;
@@ -341,9 +354,11 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
     << "peak_acceleration_fraction " << describe_limits_fraction(s.peak_acceleration_fraction) << "\n"
     << "limit_scale " << fixed_text(limit_scale, 4) << "\n"
     << "quantization_error_mm max " << fixed_text(s.quantization_error_max_mm, 4) << " rms "
-    << fixed_text(s.quantization_error_rms_mm, 4) << "\n"
-    << "quantization_error_phi_trick_mm max " << fixed_text(fig.trick_max_mm, 4) << " rms " << fixed_text(fig.trick_rms_mm, 4)
-    << " (phi-tol " << fixed_text(options.phi_tolerance_rad * kRadToDeg, 3) << " deg; not applied to the ticks)\n"
+    << fixed_text(s.quantization_error_rms_mm, 4) << " (ticks as written; phi-tol "
+    << fixed_text(options.phi_tolerance_rad * kRadToDeg, 3) << " deg"
+    << (options.phi_tolerance_rad > 0 ? ", quantization-aware ticks" : ", nearest ticks") << ")\n"
+    << "quantization_error_nearest_mm max " << fixed_text(fig.nearest_max_mm, 4) << " rms "
+    << fixed_text(fig.nearest_rms_mm, 4) << " (without: every goal the nearest tick)\n"
     << "path_error_mm max " << fixed_text(fig.path_error_max_mm, 4) << " rms " << fixed_text(fig.path_error_rms_mm, 4) << "\n"
     << "reach_margin_mm " << fixed_text(s.reach_margin_mm, 3) << "\n";
   for (const ToolpathRing& r : tp.rings)

@@ -4,6 +4,7 @@
 //   outlines --(scale, placement, tool-radius offset)--> rings --(phi, elbow per ring)-->
 //   --(order, seams)--> toolpath --(time-optimal parameterization)--> trajectory
 //   --(fixed-period sampling, tick quantization, Moving Speeds)--> SampledProgram
+//   --(with --phi-tol: quantization-aware pen-down ticks, Moving Speeds again)-->
 //   --(robot::check_program + planner checks on the quantized ticks)--> PlanResult
 //
 // Pure function: no I/O, no clock; the same inputs give the same program.
@@ -50,8 +51,8 @@ struct PlanOptions {
   std::optional<double> travel_z_mm;
   CornerMode corners = CornerMode::blend;  //!< [corners] stop | blend (default: arcs within tol)
   bool optimize_order = true;   //!< [order] on (default: greedy + 2-opt on joint-space time) | off (input order, first vertex)
-  //! [phi-tol] orientation freedom per sample for the quantization-aware tick choice, rad (text: deg);
-  //! default 0 (off). Reported only; see PlanReport::quantization_*_phi_trick_mm.
+  //! [phi-tol] orientation freedom per pen-down sample for the quantization-aware tick choice
+  //! (planning/tick_choice), rad (text: deg); default 0 (off: every goal the nearest tick).
   double phi_tolerance_rad = 0.0;
 };
 
@@ -80,10 +81,10 @@ struct PlanReport {
   double penup_time_s = 0;               //!< pen-up time after ordering
   int lifts_input_order = 0;
   int lifts = 0;
-  double quantization_error_max_mm = 0;  //!< FK of the goal ticks vs the planned point, nearest ticks
-  double quantization_error_rms_mm = 0;
-  double quantization_max_phi_trick_mm = 0;  //!< same, ticks chosen with phi free within phi-tol
-  double quantization_rms_phi_trick_mm = 0;
+  double quantization_error_max_mm = 0;  //!< FK of the goal ticks as written vs the planned point, mm
+  double quantization_error_rms_mm = 0;  //!< same, rms over pen-down samples, mm
+  double quantization_error_max_nearest_mm = 0;  //!< same with every goal the nearest tick (phi-tol 0), mm
+  double quantization_error_rms_nearest_mm = 0;  //!< rms of that, mm
   double path_error_max_mm = 0;          //!< FK of the goal ticks vs the toolpath, over draw samples
   double path_error_rms_mm = 0;
   double limit_scale = 1;                //!< fraction of the joint limits the final plan used

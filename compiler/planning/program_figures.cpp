@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "compiler/planning/draw_path.hpp"
 #include "compiler/planning/failure.hpp"
@@ -47,34 +46,11 @@ double distance_near(const std::vector<PointMm>& ring, int vertex, PointMm p, do
   return distance_to_ring_mm(ring, p);
 }
 
-double best_tick_error(const robot::RobotDescription& robot, const robot::ProgramSample& s, PointMm target,
-                       double phi_plan, double phi_window) {
-  const auto& j2 = robot.joints[1];
-  const auto& j3 = robot.joints[2];
-  const auto& j4 = robot.joints[3];
-  const robot::Links& l = robot.links;
-  double best = dist(fk_xy(robot, tick_joints(robot, s)), target);
-  for (int d2 = -2; d2 <= 2; ++d2)
-    for (int d3 = -2; d3 <= 2; ++d3) {
-      const std::int64_t t2 = s.goal_tick[1] + d2, t3 = s.goal_tick[2] + d3;
-      if (!robot::servo_tick_range(j2.servo).contains(t2) || !robot::servo_tick_range(j3.servo).contains(t3)) continue;
-      const double a2 = robot::tick_to_joint(j2, t2), a3 = robot::tick_to_joint(j3, t3);
-      if (a2 < j2.limits.min || a2 > j2.limits.max || a3 < j3.limits.min || a3 > j3.limits.max) continue;
-      const double wx = l.l1_mm + l.l2_mm * std::cos(a2) + l.l3_mm * std::cos(a2 + a3);
-      const double wy = l.l2_mm * std::sin(a2) + l.l3_mm * std::sin(a2 + a3);
-      double phi = std::atan2(target.y_mm - wy, target.x_mm - wx);
-      phi += 2 * std::numbers::pi * std::round((phi_plan - phi) / (2 * std::numbers::pi));
-      phi = std::clamp(phi, phi_plan - phi_window, phi_plan + phi_window);
-      const double t4_exact = robot::joint_to_tick(j4, phi - a2 - a3).exact_tick;
-      for (std::int64_t t4 : {static_cast<std::int64_t>(std::floor(t4_exact)), static_cast<std::int64_t>(std::ceil(t4_exact))}) {
-        if (!robot::servo_tick_range(j4.servo).contains(t4)) continue;
-        const double a4 = robot::tick_to_joint(j4, t4);
-        if (a4 < j4.limits.min || a4 > j4.limits.max) continue;
-        if (std::abs(a2 + a3 + a4 - phi_plan) > phi_window + 1e-12) continue;
-        best = std::min(best, dist(fk_xy(robot, {s.q.d1_mm, a2, a3, a4}), target));
-      }
-    }
-  return best;
+JointVector nearest_tick_joints(const robot::RobotDescription& robot, const JointVector& q) {
+  std::array<double, robot::kJointCount> a{};
+  for (std::size_t j = 0; j < robot::kJointCount; ++j)
+    a[j] = robot::tick_to_joint(robot.joints[j], robot::joint_to_tick(robot.joints[j], q.as_array()[j]).tick);
+  return JointVector::from_array(a);
 }
 
 }  // namespace
@@ -127,7 +103,7 @@ std::optional<PlanFailure> check_path_error(const robot::RobotDescription& robot
 }
 
 ProgramFigures measure_program(const robot::RobotDescription& robot, const SampledMotions& sampled,
-                               const RingPolylines& rings, double phi_tolerance_rad) {
+                               const RingPolylines& rings) {
   ProgramFigures fig;
   formats::ProgramSummary& sum = fig.summary;
   const auto& samples = sampled.program.samples;
@@ -158,7 +134,7 @@ ProgramFigures measure_program(const robot::RobotDescription& robot, const Sampl
       }
     }
   }
-  double q_sq = 0, p_sq = 0, t_sq = 0;
+  double q_sq = 0, p_sq = 0, n_sq = 0;
   std::size_t drawn = 0;
   sum.reach_margin_mm = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < n; ++k) {
@@ -174,13 +150,9 @@ ProgramFigures measure_program(const robot::RobotDescription& robot, const Sampl
     const double ep = distance_near(rings[static_cast<std::size_t>(tr.ring)], tr.vertex, quantized, 1.0);
     fig.path_error_max_mm = std::max(fig.path_error_max_mm, ep);
     p_sq += ep * ep;
-    // The phi error nearest rounding can already have: half a tick of each revolute joint.
-    double rounding_phi = 0;
-    for (std::size_t j = 1; j < robot::kJointCount; ++j) rounding_phi += 0.5 * robot::joint_units_per_tick(robot.joints[j]);
-    const double phi_plan = s.q.theta2_rad + s.q.theta3_rad + s.q.theta4_rad;
-    const double et = best_tick_error(robot, s, planned, phi_plan, phi_tolerance_rad + rounding_phi);
-    fig.trick_max_mm = std::max(fig.trick_max_mm, et);
-    t_sq += et * et;
+    const double en = dist(planned, fk_xy(robot, nearest_tick_joints(robot, s.q)));
+    fig.nearest_max_mm = std::max(fig.nearest_max_mm, en);
+    n_sq += en * en;
     const robot::ToolPose pose = robot::forward_kinematics(robot.links, s.q);
     const robot::Elbow elbow = s.q.theta3_rad >= 0 ? robot::Elbow::positive : robot::Elbow::negative;
     sum.reach_margin_mm = std::min(sum.reach_margin_mm, robot::reach_margin(robot, pose, elbow).radial_mm());
@@ -188,7 +160,7 @@ ProgramFigures measure_program(const robot::RobotDescription& robot, const Sampl
   if (drawn > 0) {
     sum.quantization_error_rms_mm = std::sqrt(q_sq / static_cast<double>(drawn));
     fig.path_error_rms_mm = std::sqrt(p_sq / static_cast<double>(drawn));
-    fig.trick_rms_mm = std::sqrt(t_sq / static_cast<double>(drawn));
+    fig.nearest_rms_mm = std::sqrt(n_sq / static_cast<double>(drawn));
   } else {
     sum.reach_margin_mm = 0;
   }

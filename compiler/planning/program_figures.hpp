@@ -6,10 +6,10 @@
 // the quantization: sum over revolute joints of lever_j * half a tick_j (lever: distance from
 // the joint's axis to the tool point at the planned pose) plus 1e-6 mm for rounding; the same
 // holds halfway (in joint space) between consecutive goals of a ring, where the servos pass.
-// Quantization-aware phi ("phi trick", report only): per pen-down sample, among the ticks
-// theta2 +-2, theta3 +-2 around the nearest and theta4 nearest to the best orientation, the
-// combination whose FK lands closest to the planned point with |phi - planned phi| <=
-// phi_tol + the phi error nearest rounding may already have.
+// Quantization error: FK of the goal ticks as written against FK of the planned joints, over
+// pen-down samples; "nearest" is the same with every joint rounded to its nearest tick (what the
+// program holds without --phi-tol), so a report can say the error with and without the
+// quantization-aware tick choice (planning/tick_choice).
 #include <optional>
 #include <vector>
 
@@ -25,8 +25,8 @@ struct ProgramFigures {
   formats::ProgramSummary summary;
   double path_error_max_mm = 0;  //!< FK of goal ticks vs the ring polyline, pen-down samples
   double path_error_rms_mm = 0;
-  double trick_max_mm = 0;       //!< quantization error with the phi trick
-  double trick_rms_mm = 0;
+  double nearest_max_mm = 0;     //!< quantization error with nearest ticks, mm
+  double nearest_rms_mm = 0;
 };
 
 //! The first pen-down sample whose quantized FK is too far from its ring, as a failure.
@@ -35,7 +35,7 @@ std::optional<PlanFailure> check_path_error(const robot::RobotDescription& robot
 
 //! Summary (formats::ProgramSummary) and error figures of a program.
 ProgramFigures measure_program(const robot::RobotDescription& robot, const SampledMotions& sampled,
-                               const RingPolylines& rings, double phi_tolerance_rad);
+                               const RingPolylines& rings);
 
 //! First-order bound (mm) of the tool displacement from rounding every joint to its nearest tick.
 double quantization_floor_mm(const robot::RobotDescription& robot, const robot::JointVector& q);

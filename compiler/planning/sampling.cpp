@@ -19,6 +19,23 @@ std::uint16_t moving_speed_for(const robot::JointDescription& joint, std::int64_
   return static_cast<std::uint16_t>(std::clamp(units, 1.0, 65535.0));
 }
 
+void assign_moving_speeds(const robot::RobotDescription& robot, robot::SampledProgram& program) {
+  auto& samples = program.samples;
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+      if (k == 0) {
+        samples[k].moving_speed[j] = 1;
+        continue;
+      }
+      const robot::ProgramSample& previous = samples[k - 1];
+      // An unchanged goal keeps the previous speed: a servo still catching up should not crawl.
+      samples[k].moving_speed[j] =
+          samples[k].goal_tick[j] == previous.goal_tick[j]
+              ? previous.moving_speed[j]
+              : moving_speed_for(robot.joints[j], previous.goal_tick[j], samples[k].goal_tick[j], program.period_s);
+    }
+}
+
 Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescription& robot,
                                                      const std::vector<Motion>& motions, double period_s) {
   SampledMotions out;
@@ -68,15 +85,6 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
     for (std::size_t j = 0; j < robot::kJointCount; ++j) {
       const std::int64_t tick = robot::joint_to_tick(robot.joints[j], q.as_array()[j]).tick;
       sample.goal_tick[j] = static_cast<std::int32_t>(std::clamp<std::int64_t>(tick, INT32_MIN, INT32_MAX));
-      if (k == 0) {
-        sample.moving_speed[j] = 1;
-      } else {
-        const robot::ProgramSample& previous = prog.samples.back();
-        // An unchanged goal keeps the previous speed: a servo still catching up should not crawl.
-        sample.moving_speed[j] = tick == previous.goal_tick[j]
-                                     ? previous.moving_speed[j]
-                                     : moving_speed_for(robot.joints[j], previous.goal_tick[j], tick, period_s);
-      }
     }
     // Segments: consecutive samples of one kind and ring.
     const int ring = kind == SegmentKind::draw ? trace.ring : -1;  // the program names rings of draws only
@@ -86,6 +94,7 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
     prog.samples.push_back(sample);
     out.trace.push_back(trace);
   }
+  assign_moving_speeds(robot, prog);
   return out;
 }
 

@@ -3,6 +3,7 @@ add_executable(planning_tests
   ordering_test.cpp
   plan_options_test.cpp
   plan_test.cpp
+  tick_choice_test.cpp
   time_optimal_test.cpp
   toolpath_csv_test.cpp)
 target_link_libraries(planning_tests PRIVATE scara_planning_objects scara::robot GTest::gtest_main scara_warnings)

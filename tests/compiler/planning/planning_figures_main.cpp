@@ -10,11 +10,15 @@
 //   lifts, plunges, travels: max over joints of the single-joint minimum time (a trapezoid or a
 //     triangle), a bound for any path between the two configurations.
 //
-//   planning_figures            (run from anywhere; reads samples/robot/scara.yaml)
+// Quantization error (FK of the goal ticks vs the planned point, pen-down samples): q_max/q_rms
+// of the ticks as written, qn_max/qn_rms with every goal the nearest tick (without --phi-tol).
+//
+//   planning_figures [PHI_TOL_DEG]   (default 0; run from anywhere; reads samples/robot/scara.yaml)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <random>
 
@@ -167,17 +171,24 @@ std::vector<Case> cases() {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   const robot::RobotDescription& robot = testing::reference_robot();
-  std::printf("%-11s %-6s %5s %9s %9s %7s %8s %8s %8s %8s %8s %8s %9s %9s\n", "case", "corner", "feed", "dur_s", "bound_s",
-              "ratio", "path_rms", "path_max", "q_max", "trick_max", "penup_in", "penup", "plan_ms", "points");
+  const double phi_tol_deg = argc > 1 ? std::strtod(argv[1], nullptr) : 0.0;
+  if (argc > 2 || !(phi_tol_deg >= 0 && phi_tol_deg <= 10)) {
+    std::fprintf(stderr, "usage: planning_figures [PHI_TOL_DEG in 0..10]\n");
+    return 2;
+  }
+  std::printf("phi-tol %.3f deg\n", phi_tol_deg);
+  std::printf("%-11s %-6s %5s %9s %9s %7s %8s %8s %8s %8s %8s %8s %8s %8s %9s %9s\n", "case", "corner", "feed", "dur_s",
+              "bound_s", "ratio", "path_rms", "path_max", "q_max", "q_rms", "qn_max", "qn_rms", "penup_in", "penup", "plan_ms",
+              "points");
   for (const Case& c : cases())
     for (CornerMode corner : {CornerMode::stop, CornerMode::blend})
       for (double feed : {20.0, 60.0}) {
         PlanOptions o;
         o.corners = corner;
         o.feed_mm_s = feed;
-        o.phi_tolerance_rad = 1.0 * std::numbers::pi / 180;
+        o.phi_tolerance_rad = phi_tol_deg * std::numbers::pi / 180;
         const auto t0 = std::chrono::steady_clock::now();
         auto plan = plan_program(robot, c.shapes, o);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -191,10 +202,11 @@ int main() {
           for (const auto& h : s.holes) points += h.points.size();
         }
         const double bound = lower_bound_s(robot, *plan, o);
-        std::printf("%-11s %-6s %5.0f %9.3f %9.3f %7.4f %8.4f %8.4f %8.4f %8.4f %8.3f %8.3f %9.1f %9zu\n", c.name,
-                    corner == CornerMode::stop ? "stop" : "blend", feed, plan->summary.duration_s, bound,
+        std::printf("%-11s %-6s %5.0f %9.3f %9.3f %7.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %8.3f %9.1f %9zu\n",
+                    c.name, corner == CornerMode::stop ? "stop" : "blend", feed, plan->summary.duration_s, bound,
                     plan->summary.duration_s / bound, plan->report.path_error_rms_mm, plan->report.path_error_max_mm,
-                    plan->summary.quantization_error_max_mm, plan->report.quantization_max_phi_trick_mm,
+                    plan->summary.quantization_error_max_mm, plan->summary.quantization_error_rms_mm,
+                    plan->report.quantization_error_max_nearest_mm, plan->report.quantization_error_rms_nearest_mm,
                     plan->report.penup_time_input_order_s, plan->report.penup_time_s, ms, points);
       }
   return 0;
