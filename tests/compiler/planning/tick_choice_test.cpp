@@ -186,16 +186,19 @@ TEST(TickChoice, RandomProgramsWithPhiTolPassTheProgramCheck) {
   }
 }
 
-// Joints moving at up to their velocity limit every period: nearest-to-nearest differences reach
-// the tick-velocity bound, so a free floor/ceil choice would break it; the lookahead must not.
+// Joints moving at up to their velocity limit every period. The tick-velocity bound is
+// B = v_max (1 + 1e-3) dt / tick + 1 ticks per period; a goal moved to the other neighbour is up
+// to 1.5 ticks from the next sample's nearest tick beyond the planned step, so with frac(B) > 0.5
+// a free floor/ceil choice breaks the bound (14.5 ms: B = 15.86 for theta2/3, 6.94 for theta4;
+// 10 ms: 11.25 and 5.10, where it cannot). The lookahead must keep it.
 TEST(TickChoice, LookaheadKeepsTheTickVelocityBoundAtFullSpeed) {
   const auto& robot = reference_robot();
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> unit(-1, 1), tol_deg(0.5, 10);
-  for (int trial = 0; trial < 20; ++trial) {
+  for (int trial = 0; trial < 30; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     robot::SampledProgram p;
-    p.period_s = 0.010;
+    p.period_s = trial % 3 == 0 ? 0.010 : trial % 3 == 1 ? 0.0145 : 0.017;
     std::array<double, robot::kJointCount> q{10, 30 * kDeg, 60 * kDeg, -40 * kDeg};
     for (std::size_t k = 0; k < 400; ++k) {
       robot::ProgramSample s;
