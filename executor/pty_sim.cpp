@@ -15,6 +15,7 @@
 
 #include "executor/control_table.hpp"
 #include "executor/realtime.hpp"
+#include "executor/serial_port.hpp"
 
 namespace scara::executor {
 namespace {
@@ -136,6 +137,16 @@ void PtySimulator::serve() {
     parser.feed(std::span(buffer.data(), static_cast<std::size_t>(n)));
     while (auto packet = parser.next()) {
       const std::int64_t received_ns = monotonic_ns();
+      // A servo at another baud rate sees noise, not packets.
+      const std::optional<int> port_baud = terminal_baud_rate(slave_fd_);
+      if (port_baud && *port_baud != options_.baud_rate) {
+        if (log_file_) {
+          std::fprintf(log_file_, "%.6f ignored: the port is at %d bps, the bus at %d bps\n",
+                       static_cast<double>(received_ns - start_ns_) * 1e-9, *port_baud, options_.baud_rate);
+          std::fflush(log_file_);
+        }
+        continue;
+      }
       LoggedInstruction entry{static_cast<double>(received_ns - start_ns_) * 1e-9, *packet};
       if (log_file_) {
         std::fprintf(log_file_, "%s\n", format_instruction(entry).c_str());

@@ -29,6 +29,12 @@ std::optional<std::string> configure_raw_8n1(int fd, int baud_rate) {
   return std::nullopt;
 }
 
+std::optional<int> terminal_baud_rate(int fd) {
+  struct termios2 tio {};
+  if (ioctl(fd, TCGETS2, &tio) != 0) return std::nullopt;
+  return static_cast<int>(tio.c_ospeed);
+}
+
 Expected<SerialPort, SerialError> SerialPort::open(const std::string& device, int baud_rate) {
   const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return Unexpected(SerialError{device, std::string("cannot open: ") + std::strerror(errno)});

@@ -51,6 +51,9 @@ class SerialPort {
 //! Returns errno's text on failure.
 std::optional<std::string> configure_raw_8n1(int fd, int baud_rate);
 
+//! The output baud rate a terminal is set to (termios2), if it can be read.
+std::optional<int> terminal_baud_rate(int fd);
+
 //! The FTDI latency timer of a tty, in ms, if the device has one.
 struct LatencyTimer {
   std::string sysfs_path;  //!< /sys/bus/usb-serial/devices/<tty>/latency_timer

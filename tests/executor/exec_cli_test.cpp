@@ -158,6 +158,38 @@ TEST(ExecCli, SigintStopsWithItsExitCode) {
   EXPECT_NE(r.err.find("arm held"), std::string::npos) << r.err;
 }
 
+// Starts scara-sim with extra arguments and returns its pid and pty path.
+std::pair<pid_t, std::string> start_scara_sim(const std::vector<std::string>& extra, const std::string& out,
+                                              const std::string& err) {
+  std::vector<std::string> args{SCARA_SIM_PATH, "--robot", kRobot};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const pid_t pid = spawn(args, out, err);
+  std::string device;
+  for (int i = 0; pid > 0 && i < 100 && device.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const std::string text = slurp(out);
+    if (text.find('\n') != std::string::npos) device = text.substr(0, text.find('\n'));
+  }
+  return {pid, device};
+}
+
+TEST(ExecCli, AWrongBaudRateMeansNoServoAnswers) {
+  const std::string out = temp("sim.out"), err = temp("sim.err");
+  const auto [sim, device] = start_scara_sim({}, out, err);
+  ASSERT_GT(sim, 0);
+  const Result r = run({SCARA_EXEC_PATH, write_program("baud.jprog"), "--robot", kRobot, "--port", device, "--baud", "500000"});
+  kill(sim, SIGTERM);
+  wait_for(sim, out, err);
+  EXPECT_EQ(r.exit_code, kExitPreflight) << r.err;
+  EXPECT_NE(r.err.find("servo 1 (d1) does not answer PING"), std::string::npos) << r.err;
+}
+
+TEST(ExecCli, ABaudRateTooSlowForThePeriodIsRefusedBeforeTheBus) {
+  const Result r = run({SCARA_EXEC_PATH, write_program("slow.jprog"), "--robot", kRobot, "--dry-run", "--baud", "57600"});
+  EXPECT_EQ(r.exit_code, kExitValidation);
+  EXPECT_NE(r.err.find("at 57600 bps, more than the period of 10000 us"), std::string::npos) << r.err;
+}
+
 TEST(ExecCli, ScaraExecDrivesASeparateScaraSimProcess) {
   const std::string sim_out = temp("sim.out"), sim_err = temp("sim.err"), sim_log = temp("sim.log");
   const pid_t sim = spawn({SCARA_SIM_PATH, "--robot", kRobot, "--log", sim_log, "--fault", "position=1:8192"}, sim_out, sim_err);

@@ -107,6 +107,18 @@ TEST(SerialPort, SimulatorRepliesNoSoonerThanTheWireAllows) {
   EXPECT_EQ(bus.traffic().bytes_in, 8u);
 }
 
+TEST(SerialPort, SimulatorIgnoresAPortAtAnotherBaudRate) {
+  auto sim = start_sim(1000000);
+  auto port = SerialPort::open(sim->device_path(), 57600);
+  ASSERT_TRUE(port);
+  EXPECT_EQ(terminal_baud_rate(port->fd()), 57600);
+  Bus bus(*port, {57600, 0, 5000});
+  auto r = bus.ping(1);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, BusFailure::Kind::timeout);
+  EXPECT_TRUE(sim->instructions().empty());
+}
+
 TEST(SerialPort, SimulatorLogsEveryInstructionWithItsTime) {
   auto sim = start_sim(1000000);
   auto port = SerialPort::open(sim->device_path(), 1000000);
