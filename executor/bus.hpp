@@ -41,7 +41,9 @@ class Bus {
  public:
   Bus(SerialPort& port, const ReplyTiming& timing) : port_(port), timing_(timing) {}
 
+  //! PING: answered whatever the status return level.
   Expected<StatusReply, BusFailure> ping(std::uint8_t id);
+  //! READ of length bytes from address; the reply's data holds exactly length bytes.
   Expected<StatusReply, BusFailure> read(std::uint8_t id, std::uint8_t address, std::uint8_t length);
   //! A WRITE; when expect_reply is false (status return level < 2) only the send is checked.
   Expected<StatusReply, BusFailure> write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data,
@@ -49,6 +51,7 @@ class Bus {
   //! SYNC_WRITE to the broadcast ID: no reply. False on an I/O error.
   bool sync_write(std::uint8_t address, std::uint8_t data_length, std::span<const SyncWriteEntry> entries);
 
+  //! Bytes written and read since construction.
   const BusTraffic& traffic() const { return traffic_; }
   const ReplyTiming& timing() const { return timing_; }
   void set_return_delay_us(int us) { timing_.return_delay_us = us; }
