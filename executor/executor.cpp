@@ -153,9 +153,11 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
       lift.segments.push_back({robot::SegmentKind::lift, -1, 0, lift.samples.size()});
       if (auto v = robot::check_program(robot, lift)) {
         outcome.reason += "; pen not lifted (" + v->describe() + ")";
-      } else if (to.d1_mm > from.d1_mm) {
+      } else if (to.d1_mm <= from.d1_mm) {
+        outcome.reason += "; pen already up";
+      } else {
         StreamOptions lift_stream = stream;
-        lift_stream.stop_requested = nullptr;
+        lift_stream.stop_requested = options.abort_lift;
         lift_stream.first_sample_index = 0;
         lift_stream.sample_label = "lift step";
         lift_stream.active = active;
@@ -164,7 +166,13 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
         const StreamResult lifted = stream_samples(bus, robot, lift.samples, lift_stream, &log);
         char text[64];
         std::snprintf(text, sizeof text, "; pen lifted to d1 = %.2f mm", to.d1_mm);
-        outcome.reason += lifted.stop ? "; pen lift stopped: " + lifted.stop->message : std::string(text);
+        if (lifted.stop) {
+          std::array<bool, kJointCount> still = lift_stream.active;
+          hold_present(bus, robot, still);
+          outcome.reason += "; pen lift stopped: " + lifted.stop->message + "; held again";
+        } else {
+          outcome.reason += text;
+        }
       }
     }
   }

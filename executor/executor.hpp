@@ -23,6 +23,7 @@ struct ExecuteOptions {
   std::FILE* progress = nullptr;      //!< progress output, null for none
   bool progress_is_terminal = false;
   const std::atomic<bool>* stop_requested = nullptr;  //!< set by SIGINT / SIGTERM
+  const std::atomic<bool>* abort_lift = nullptr;      //!< set by a second signal: stop the pen lift too
   int turnaround_us = 3000;           //!< allowance for USB and OS latency per reply
   int silent_reads_limit = 3;
   int corrupt_reads_limit = 3;

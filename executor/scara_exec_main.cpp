@@ -22,9 +22,13 @@ using namespace scara;
 
 namespace {
 
+// The first SIGINT/SIGTERM stops streaming (hold, lift the pen); a second one stops the lift.
 std::atomic<bool> g_stop{false};
+std::atomic<bool> g_abort_lift{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
-void on_signal(int) { g_stop = true; }
+void on_signal(int) {
+  if (g_stop.exchange(true)) g_abort_lift = true;
+}
 
 const char* kUsage =
     "usage: scara-exec PART.jprog --robot R.yaml (--port DEV | --sim) [options]\n"
@@ -146,6 +150,7 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
   options.stop_requested = &g_stop;
+  options.abort_lift = &g_abort_lift;
   options.progress = stdout;
   options.progress_is_terminal = isatty(STDOUT_FILENO) != 0;
 

@@ -156,5 +156,27 @@ TEST(ExecStream, SigintHoldsTheArmWithinTwoPeriods) {
   EXPECT_NEAR(run.final_position_tick[1], late.front(), 1.0);
 }
 
+TEST(ExecStream, ASecondSignalStopsThePenLiftAndHoldsAgain) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  std::atomic<bool> stop{false};
+  std::atomic<bool> abort_lift{false};
+  ExecuteOptions options;
+  options.stop_requested = &stop;
+  options.abort_lift = &abort_lift;
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options,
+                                [&](PtySimulator&) {
+                                  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+                                  stop = true;  // d1 is then below 10 mm: the lift takes well over 100 ms
+                                  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                                  abort_lift = true;
+                                });
+  EXPECT_EQ(run.outcome.exit_code, kExitInterrupted);
+  EXPECT_NE(run.outcome.reason.find("; pen lift stopped: stopped by signal at lift step "), std::string::npos)
+      << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("; held again"), std::string::npos) << run.outcome.reason;
+  expect_goals_within_limits(robot, run.log);
+}
+
 }  // namespace
 }  // namespace scara::executor
