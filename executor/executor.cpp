@@ -70,6 +70,15 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   if (!report) return {report.error().exit_code, "pre-flight: " + report.error().message, "", 0, outcome.note};
 
   const robot::SampledProgram& body = program.body;
+  const ReplyTiming measured{timing.baud_rate, report->max_return_delay_us, options.turnaround_us};
+  if (cycle_worst_case_us(measured) > body.period_s * 1e6) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "pre-flight: with the servos' return delay of %d us one cycle needs %.0f us, more than the %.0f us "
+                  "period; lower Return Delay Time (address 5)",
+                  report->max_return_delay_us, cycle_worst_case_us(measured), body.period_s * 1e6);
+    return {kExitPreflight, text, "", 0, outcome.note};
+  }
   const robot::ProgramSample& first = body.samples[options.from_sample];
   const double lift_d1 = pen_up_d1_mm(robot, body, report->present.d1_mm);
   const robot::SampledProgram approach =
@@ -206,10 +215,19 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
                 baud_rate, sync_bytes, sync_us, read_us, 100.0 * (sync_us + read_us) / (body.period_s * 1e6),
                 body.period_s * 1e6, options.turnaround_us, 100.0 * worst_us / (body.period_s * 1e6));
   report += line;
-  if (options.from_sample > 0) {
+  if (options.from_sample > 0 && options.from_sample < body.samples.size()) {
     std::snprintf(line, sizeof line, "resume at sample %zu (t = %.2f s), approached pen up\n", options.from_sample,
                   static_cast<double>(options.from_sample) * body.period_s);
     report += line;
+    for (const robot::ProgramSegment& seg : body.segments) {
+      if (options.from_sample < seg.first_sample || options.from_sample >= seg.first_sample + seg.sample_count) continue;
+      if (options.from_sample != seg.first_sample) {
+        std::snprintf(line, sizeof line,
+                      "  note: inside the %s segment starting at sample %zu; the program resumes in motion there\n",
+                      std::string(robot::segment_kind_name(seg.kind)).c_str(), seg.first_sample);
+        report += line;
+      }
+    }
   }
   if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing)) {
     report += "check: FAILED: " + failure->message + "\n";

@@ -37,6 +37,11 @@ std::int32_t decode_position(const robot::ServoConfig& servo, std::uint16_t raw)
   return raw;
 }
 
+double cycle_worst_case_us(const ReplyTiming& timing) {
+  const std::size_t sync_bytes = kPacketOverhead + 1 + 2 + robot::kJointCount * 5;
+  return wire_time_us(sync_bytes, timing.baud_rate) + reply_timeout_us(8, 8, timing);
+}
+
 std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescription& robot,
                                                         const formats::Program& program, std::size_t from_sample,
                                                         const ReplyTiming& timing) {
@@ -49,9 +54,7 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
   if (from_sample >= program.body.samples.size())
     return PreflightFailure{kExitValidation, "--from-sample " + std::to_string(from_sample) + " is past the last sample " +
                                                  std::to_string(program.body.samples.size() - 1)};
-  const double sync_bytes = kPacketOverhead + 1 + 2 + robot::kJointCount * 5.0;
-  const double cycle_us = wire_time_us(static_cast<std::size_t>(sync_bytes), timing.baud_rate) +
-                          reply_timeout_us(8, 8, timing);
+  const double cycle_us = cycle_worst_case_us(timing);
   if (cycle_us > program.body.period_s * 1e6) {
     std::ostringstream m;
     m << "one cycle (SYNC_WRITE and one READ with its timeout) needs " << cycle_us << " us at " << timing.baud_rate

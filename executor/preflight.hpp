@@ -19,6 +19,10 @@ struct PreflightFailure {
   std::string message;  //!< one line naming the servo or sample
 };
 
+//! Worst-case time of one streaming cycle: the SYNC_WRITE of 4 servos on the wire and one READ
+//! of Present Position up to its timeout (wire, return delay, turnaround), µs.
+double cycle_worst_case_us(const ReplyTiming& timing);
+
 //! The program against the robot: fingerprint, check_program, the resume sample, the bus
 //! budget of one cycle at the baud rate.
 std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescription& robot,

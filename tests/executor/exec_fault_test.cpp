@@ -122,6 +122,17 @@ INSTANTIATE_TEST_SUITE_P(
                       PreflightCase{"silent_replies", "corrupt=4:1", "servo 4 (theta4)"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+TEST(ExecPreflightProgram, AReturnDelayTooLongForThePeriodIsRefused) {
+  // At 5.7 ms a cycle fits with no return delay (0.44 ms on the wire + the tests' 5 ms turnaround)
+  // but not with 254 x 2 us.
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot, 0.6, 0.0057);
+  const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"delay=2:254"}));
+  EXPECT_EQ(run.outcome.exit_code, kExitPreflight) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("return delay of 508 us"), std::string::npos) << run.outcome.reason;
+  EXPECT_FALSE(wrote_address(run.log, reg::kTorqueEnable));
+}
+
 TEST(ExecPreflightProgram, WrongRobotFingerprintTouchesNoServo) {
   const robot::RobotDescription robot = sample_robot();
   formats::Program program = sample_program(robot);

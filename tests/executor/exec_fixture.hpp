@@ -29,7 +29,8 @@ inline constexpr double kDeg = std::numbers::pi / 180.0;
 //! `fraction` of the limits; about 1.6 s at 10 ms at 0.6; valid under check_program. (A stall of
 //! the shared test machine leaves a servo behind by the distance of the missed periods, so the
 //! tests do not run at full speed.)
-inline formats::Program sample_program(const robot::RobotDescription& robot, double fraction = 0.6) {
+inline formats::Program sample_program(const robot::RobotDescription& robot, double fraction = 0.6,
+                                       double period_s = 0.01) {
   const robot::JointVector a{10.0, 20 * kDeg, 30 * kDeg, -10 * kDeg};
   const robot::JointVector b{9.0, 45 * kDeg, 55 * kDeg, -35 * kDeg};
   formats::Program p;
@@ -39,10 +40,10 @@ inline formats::Program sample_program(const robot::RobotDescription& robot, dou
   p.header.photo_sha256 = std::string(64, '0');  // no photo: a hand-made joint-space program
   p.header.calibration_model = "none";
   p.header.calibration_fingerprint = std::string(64, '0');
-  p.body.period_s = 0.01;
-  for (const auto& leg : {plan_joint_move(robot, a, b, fraction, 0.01), plan_joint_move(robot, b, a, fraction, 0.01)}) {
+  p.body.period_s = period_s;
+  for (const auto& leg : {plan_joint_move(robot, a, b, fraction, period_s), plan_joint_move(robot, b, a, fraction, period_s)}) {
     for (robot::ProgramSample s : leg) {
-      s.t_s = static_cast<double>(p.body.samples.size()) * 0.01;
+      s.t_s = static_cast<double>(p.body.samples.size()) * period_s;
       p.body.samples.push_back(s);
     }
   }
