@@ -7,10 +7,9 @@ namespace scara {
 
 template <class E>
 struct Unexpected {
+  explicit Unexpected(E e) : error(std::move(e)) {}
   E error;
 };
-template <class E>
-Unexpected(E) -> Unexpected<E>;
 
 template <class T, class E>
 class Expected {
