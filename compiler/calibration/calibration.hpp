@@ -79,6 +79,8 @@ std::string fingerprint(const CameraModel& camera);
 //! Removes lens distortion: maps distorted pixels to the pixels an ideal pinhole camera
 //! with the same intrinsics would see (so the plane mapping stays in pixel units).
 std::vector<PointPx> undistort(const CameraModel& camera, const std::vector<PointPx>& points_px);
+//! The inverse of undistort(): where the lens puts ideal pinhole pixels (Brown-Conrady forward).
+std::vector<PointPx> distort(const CameraModel& camera, const std::vector<PointPx>& points_px);
 
 // ---- Fitting ------------------------------------------------------------------------
 

@@ -100,11 +100,28 @@ std::vector<PointPx> undistort(const CameraModel& m, const std::vector<PointPx>&
   const cv::Matx33d k(m.fx_px, 0, m.cx_px, 0, m.fy_px, m.cy_px, 0, 0, 1);
   const cv::Mat d(1, 5, CV_64F, const_cast<double*>(m.distortion.data()));
   std::vector<cv::Point2d> out;
-  cv::undistortPoints(in, out, k, d, cv::noArray(), k);
+  // Iterate to convergence (the default 5 iterations leave ~0.01 px at strong distortion).
+  cv::undistortPoints(in, out, k, d, cv::noArray(), k,
+                      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12));
   std::vector<PointPx> result;
   result.reserve(out.size());
   for (const auto& p : out) result.push_back({p.x, p.y});
   return result;
+}
+
+std::vector<PointPx> distort(const CameraModel& m, const std::vector<PointPx>& points) {
+  const auto& d = m.distortion;  // k1, k2, p1, p2, k3
+  std::vector<PointPx> out;
+  out.reserve(points.size());
+  for (const PointPx& p : points) {
+    const double x = (p.x_px - m.cx_px) / m.fx_px, y = (p.y_px - m.cy_px) / m.fy_px;
+    const double r2 = x * x + y * y;
+    const double radial = 1 + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
+    const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
+    const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
+    out.push_back({m.fx_px * xd + m.cx_px, m.fy_px * yd + m.cy_px});
+  }
+  return out;
 }
 
 }  // namespace scara::compiler

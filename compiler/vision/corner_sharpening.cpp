@@ -126,6 +126,22 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
   douglas_peucker(p, 0, far, t.dp_tolerance_px, corners);
   corners.push_back(far);
   douglas_peucker(p, far, 0, t.dp_tolerance_px, corners);
+  // Drop candidates where the chords hardly turn (a kink from noise splitting an edge).
+  for (bool changed = true; changed && corners.size() > 3;) {
+    changed = false;
+    for (std::size_t c = 0; c < corners.size(); ++c) {
+      const PointPx& a = p[corners[(c + corners.size() - 1) % corners.size()]];
+      const PointPx& b = p[corners[c]];
+      const PointPx& d = p[corners[(c + 1) % corners.size()]];
+      const double turn = std::atan2((b.x_px - a.x_px) * (d.y_px - b.y_px) - (b.y_px - a.y_px) * (d.x_px - b.x_px),
+                                     (b.x_px - a.x_px) * (d.x_px - b.x_px) + (b.y_px - a.y_px) * (d.y_px - b.y_px));
+      if (std::abs(turn) < 8 * std::numbers::pi / 180) {
+        corners.erase(corners.begin() + static_cast<std::ptrdiff_t>(c));
+        changed = true;
+        break;
+      }
+    }
+  }
   const std::size_t k = corners.size();
   if (k < 3) return 0;
   std::vector<std::optional<EdgeLine>> edges(k);

@@ -56,10 +56,8 @@ std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
   return out;
 }
 
-// Pixels (distorted) -> undistorted -> mm; nothing if a point lies behind the horizon.
-std::optional<geometry::RingMm> ring_to_mm(const std::vector<PointPx>& ring_px, const Calibration& calibration,
-                                           const std::optional<CameraModel>& camera) {
-  const std::vector<PointPx> ideal = camera ? undistort(*camera, ring_px) : ring_px;
+// Undistorted pixels -> mm; nothing if a point lies behind the horizon.
+std::optional<geometry::RingMm> ring_to_mm(const std::vector<PointPx>& ideal, const Calibration& calibration) {
   geometry::RingMm ring;
   ring.points.reserve(ideal.size());
   for (const PointPx& p : ideal) {
@@ -141,10 +139,16 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   const vision::EdgeField field = vision::edge_field(grey, mask);
   vision::RefineStats stats;
   int corners_rebuilt = 0;
+  // Refined in the image, then undistorted: corners are rebuilt and Harris lines fitted
+  // where straight edges are straight (ideal pinhole pixels).
+  auto ideal = [&](RingPx ring) {
+    if (camera) ring.points = undistort(*camera, ring.points);
+    return ring;
+  };
   auto refined = [&](int contour_index) {
     const auto& contour = contours[static_cast<std::size_t>(contour_index)];
-    if (!options.refine_edges) return RingPx{to_px(contour)};
-    RingPx ring = vision::refine_ring(field, contour, stats);
+    if (!options.refine_edges) return ideal(RingPx{to_px(contour)});
+    RingPx ring = ideal(vision::refine_ring(field, contour, stats));
     if (options.sharpen_corners && options.outline == OutlineMode::kSubpixel) {
       vision::CornerSharpening tuning;
       tuning.min_turn_deg = options.corner_min_turn_deg;
@@ -155,7 +159,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   struct Kept {
     int number;
     std::vector<int> contour_indices;  // outer first, then the kept holes
-    ShapePx shape_px;
+    ShapePx shape_px;  // undistorted px until the end
   };
   std::vector<Kept> kept;
   for (std::size_t n = 0; n < candidates.size(); ++n) {
@@ -165,7 +169,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
                            c.box.y + c.box.height >= photo.rows;
     Kept k{number, {c.outer}, {}};
     k.shape_px.outer = refined(c.outer);
-    const auto outer_mm = ring_to_mm(k.shape_px.outer.points, calibration, camera);
+    const auto outer_mm = ring_to_mm(k.shape_px.outer.points, calibration);
     if (!outer_mm)
       return failure(Kind::kBadMapping, "object " + std::to_string(number) +
                                             " lies partly behind the horizon of the calibration's homography",
@@ -174,7 +178,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     if (!options.fill_holes) {
       for (int h : c.holes) {
         RingPx hole = refined(h);
-        const auto hole_mm = ring_to_mm(hole.points, calibration, camera);
+        const auto hole_mm = ring_to_mm(hole.points, calibration);
         if (!hole_mm)
           return failure(Kind::kBadMapping, "a hole of object " + std::to_string(number) + " maps behind the horizon",
                          number);
@@ -222,7 +226,14 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     std::vector<std::vector<cv::Point>> rings;
     for (const Kept& k : kept)
       for (int index : k.contour_indices) rings.push_back(contours[static_cast<std::size_t>(index)]);
-    const std::vector<cv::Point2f> corners = vision::harris_corners(grey, rings, options);
+    std::vector<cv::Point2f> corners = vision::harris_corners(grey, rings, options);
+    if (camera && !corners.empty()) {
+      std::vector<PointPx> points;
+      for (const cv::Point2f& c : corners) points.push_back({c.x, c.y});
+      points = undistort(*camera, points);
+      for (std::size_t i = 0; i < corners.size(); ++i)
+        corners[i] = cv::Point2f(static_cast<float>(points[i].x_px), static_cast<float>(points[i].y_px));
+    }
     auto polygon_of = [&](RingPx& ring) {
       if (auto polygon = vision::harris_polygon(ring, corners, options)) ring = std::move(*polygon);
       else ++harris_fallbacks;
@@ -236,12 +247,12 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   std::vector<geometry::ShapeMm> shapes_mm;
   for (Kept& k : kept) {
     geometry::ShapeMm shape_mm;
-    auto outer_mm = ring_to_mm(k.shape_px.outer.points, calibration, camera);
+    auto outer_mm = ring_to_mm(k.shape_px.outer.points, calibration);
     if (!outer_mm)
       return failure(Kind::kBadMapping, "object " + std::to_string(k.number) + " maps behind the horizon", k.number);
     shape_mm.outer = std::move(*outer_mm);
     for (const RingPx& hole : k.shape_px.holes) {
-      auto hole_mm = ring_to_mm(hole.points, calibration, camera);
+      auto hole_mm = ring_to_mm(hole.points, calibration);
       if (!hole_mm)
         return failure(Kind::kBadMapping, "a hole of object " + std::to_string(k.number) + " maps behind the horizon",
                        k.number);
@@ -249,11 +260,18 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     }
     report.holes_found += static_cast<int>(shape_mm.holes.size());
     shapes_mm.push_back(geometry::oriented(std::move(shape_mm)));
+    if (camera) {  // back to the photo's pixels for previews
+      k.shape_px.outer.points = distort(*camera, k.shape_px.outer.points);
+      for (RingPx& hole : k.shape_px.holes) hole.points = distort(*camera, hole.points);
+    }
     result.shapes_px.push_back(std::move(k.shape_px));
   }
   if (stats.low_contrast > 0)
     report.notes.push_back(std::to_string(stats.low_contrast) +
-                           " boundary points had under 8 grey levels of contrast and were moved 0.5 px out");
+                           " boundary points had no edge of 8 grey levels across them and were dropped");
+  if (stats.unrefined_rings > 0)
+    report.notes.push_back(std::to_string(stats.unrefined_rings) +
+                           " rings had almost no edge contrast and keep the pixel-centre trace");
   if (stats.loops_removed > 0)
     report.notes.push_back(std::to_string(stats.loops_removed) + " small loops were cut from refined outlines");
   if (corners_rebuilt > 0)

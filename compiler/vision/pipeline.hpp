@@ -126,7 +126,7 @@ struct VisionReport {
 //! The stage's result: outlines in mm and the same outlines in (distorted) image pixels.
 struct ContourResult {
   std::vector<geometry::ShapeMm> shapes_mm;  //!< robot mm, outer CCW, holes CW, simplified
-  std::vector<ShapePx> shapes_px;            //!< image px, for previews (before simplification)
+  std::vector<ShapePx> shapes_px;            //!< the same outlines in the photo's px, for previews (before simplification)
   VisionReport report;
 };
 

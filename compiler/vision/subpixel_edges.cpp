@@ -138,9 +138,19 @@ RingPx refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, Re
       const double first = std::clamp(*s, -2.0, 2.0);
       if (auto second = crossing(first, first)) s = second;
     }
-    if (!s) ++stats.low_contrast;
-    const double best_s = std::clamp(s.value_or(0.5), -2.5, 2.5);
+    if (!s) {
+      // No edge across this point (e.g. a notch of mask noise inside the part): drop it.
+      ++stats.low_contrast;
+      continue;
+    }
+    const double best_s = std::clamp(*s, -2.5, 2.5);
     ring.points.push_back({c.x + best_s * nx, c.y + best_s * ny});
+  }
+  if (ring.points.size() < 3) {
+    ring.points.clear();
+    for (const cv::Point& c : contour) ring.points.push_back({static_cast<double>(c.x), static_cast<double>(c.y)});
+    ++stats.unrefined_rings;
+    return ring;
   }
   // Drop points that landed on their predecessor.
   RingPx clean;

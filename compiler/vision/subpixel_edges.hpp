@@ -21,7 +21,8 @@ EdgeField edge_field(const cv::Mat& grey, const cv::Mat& mask);
 
 //! Counts of what the refinement did to one ring.
 struct RefineStats {
-  int low_contrast = 0;  //!< points where object and ground differ by < 8 grey levels (moved 0.5 px out)
+  int low_contrast = 0;  //!< points dropped: no edge of >= 8 grey levels across them
+  int unrefined_rings = 0;  //!< rings left as the pixel-centre trace (fewer than 3 refined points)
   int loops_removed = 0; //!< small self-intersecting loops cut out after refinement
 };
 

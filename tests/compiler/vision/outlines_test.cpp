@@ -123,6 +123,30 @@ TEST(Outlines, HarrisModeReportsRingsWithoutCorners) {
   EXPECT_TRUE(reported);
 }
 
+TEST(Outlines, LensDistortionIsRemovedWithTheCameraModel) {
+  CameraModel lens;
+  lens.image_width_px = 1280;
+  lens.image_height_px = 720;
+  lens.fx_px = lens.fy_px = 1000;
+  lens.cx_px = 640;
+  lens.cy_px = 360;
+  lens.distortion = {-0.25, 0.05, 0.001, -0.0005, 0};
+  SyntheticScene scene = scene_of(testing::part_with_hole_mm());
+  scene.lens = lens;
+  const cv::Mat photo = testing::render(scene);
+  const Calibration calibration = testing::truth_calibration(scene);  // maps undistorted px
+  auto with = extract_outlines(photo, calibration, lens, VisionOptions{});
+  ASSERT_TRUE(with) << with.error().message;
+  const auto to = geometry::boundary_distance(scene.shapes_mm, with->shapes_mm, 0.05);
+  const auto from = geometry::boundary_distance(with->shapes_mm, scene.shapes_mm, 0.05);
+  EXPECT_LT(to.rms_mm, 0.1);
+  EXPECT_LT(to.max_mm, 0.35);
+  EXPECT_LT(from.max_mm, 0.35);
+  auto without = extract_outlines(photo, calibration, std::nullopt, VisionOptions{});
+  ASSERT_TRUE(without);
+  EXPECT_GT(geometry::boundary_distance(scene.shapes_mm, without->shapes_mm, 0.05).max_mm, 1.0);
+}
+
 std::vector<geometry::ShapeMm> read_truth(const std::string& path) {
   std::ifstream in(path);
   std::string line;

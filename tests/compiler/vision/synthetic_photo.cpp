@@ -45,6 +45,16 @@ void add_span(float* row, int width, double a, double b, float weight) {
 
 }  // namespace
 
+cv::Point2d distort(const compiler::CameraModel& m, cv::Point2d p) {
+  const double x = (p.x - m.cx_px) / m.fx_px, y = (p.y - m.cy_px) / m.fy_px;
+  const auto& d = m.distortion;  // k1, k2, p1, p2, k3
+  const double r2 = x * x + y * y;
+  const double radial = 1 + d[0] * r2 + d[1] * r2 * r2 + d[4] * r2 * r2 * r2;
+  const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
+  const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
+  return {m.fx_px * xd + m.cx_px, m.fy_px * yd + m.cy_px};
+}
+
 std::array<double, 9> reference_mm_to_px(double keystone_px) {
   // The paper's fit, inverted: x_px = (y_mm - l)/k, y_px = (x_mm - n)/m.
   const double m = 0.563607, n = -277.7600, k = 0.584577, l = -232.923;
@@ -82,7 +92,17 @@ cv::Mat render(const SyntheticScene& scene) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const cv::Point2d a = apply(scene.mm_to_px, p[i].x_mm, p[i].y_mm);
       const cv::Point2d b = apply(scene.mm_to_px, p[(i + 1) % p.size()].x_mm, p[(i + 1) % p.size()].y_mm);
-      edges.push_back({a.x, a.y, b.x, b.y});
+      if (!scene.lens) {
+        edges.push_back({a.x, a.y, b.x, b.y});
+        continue;
+      }
+      const int pieces = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y))));
+      cv::Point2d previous = distort(*scene.lens, a);
+      for (int k = 1; k <= pieces; ++k) {
+        const cv::Point2d next = distort(*scene.lens, a + (b - a) * (static_cast<double>(k) / pieces));
+        edges.push_back({previous.x, previous.y, next.x, next.y});
+        previous = next;
+      }
     }
   };
   for (const auto& shape : scene.shapes_mm) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "compiler/calibration/calibration.hpp"
@@ -27,7 +28,13 @@ struct SyntheticScene {
   bool colour = false;                       //!< BGR output with a slight warm tint, else grey
   std::uint64_t seed = 1;                    //!< noise seed
   int rows_per_px = 16;                      //!< coverage sub-rows per pixel row (x coverage is exact)
+  //! Lens distortion applied after mm_to_px (which then gives undistorted pixels); edges are
+  //! subdivided every 1 px so that they bend as a real lens bends them.
+  std::optional<compiler::CameraModel> lens;
 };
+
+//! Applies the Brown-Conrady model of the camera to an undistorted pixel.
+cv::Point2d distort(const compiler::CameraModel& camera, cv::Point2d undistorted_px);
 
 //! The homography mm -> px of the reference camera: the paper's axis-swapped mapping
 //! (x_px ≈ (y_mm + 232.9)/0.585, y_px ≈ (x_mm + 277.8)/0.564, about 0.565 mm/px) with a
