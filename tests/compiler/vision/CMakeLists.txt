@@ -24,3 +24,4 @@ target_link_libraries(scara-make-sample-photos PRIVATE scara_vision_testkit scar
 
 add_executable(vision_accuracy_bench vision_accuracy_bench.cpp)
 target_link_libraries(vision_accuracy_bench PRIVATE scara_vision_testkit scara_warnings)
+target_compile_definitions(vision_accuracy_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

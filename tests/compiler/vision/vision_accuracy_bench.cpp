@@ -1,7 +1,13 @@
 // Accuracy benchmark of the vision stage: outline error in mm against the true geometry of
 // synthetic photos at the paper's scale (~0.565 mm/px), both directions (outline -> truth
 // and truth -> outline), for several imaging conditions and modes. Prints a table.
+// Then the real photo samples/photos/pca_test1.jpg (six nominally identical parts): no
+// truth, so it prints the spread of area and perimeter across the six parts and the
+// distance between the outlines of two threshold modes.
 //   vision_accuracy_bench [SEEDS]   (default 5 seeds per condition)
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -105,5 +111,39 @@ int main(int argc, char** argv) {
       }
     }
   }
+  // Real photo.
+  const cv::Mat photo = cv::imread(std::string(SCARA_SAMPLES_DIR) + "/photos/pca_test1.jpg", cv::IMREAD_COLOR);
+  auto calibration = compiler::load_calibration(std::string(SCARA_SAMPLES_DIR) + "/calib/pca_test1.yaml");
+  if (photo.empty() || !calibration) {
+    std::printf("pca_test1: sample missing\n");
+    return 1;
+  }
+  auto outlines = [&](const char* threshold) {
+    return compiler::extract_outlines(photo, *calibration, std::nullopt,
+                                      *compiler::parse_threshold(threshold, compiler::VisionOptions{}));
+  };
+  auto a = outlines("auto");
+  auto b = outlines("otsu");
+  if (!a || !b) {
+    std::printf("pca_test1: FAILED\n");
+    return 1;
+  }
+  double sum = 0, sum2 = 0, psum = 0, psum2 = 0;
+  for (const auto& shape : a->shapes_mm) {
+    const double area = geometry::area_mm2(shape), perimeter = geometry::perimeter_mm(shape.outer);
+    sum += area;
+    sum2 += area * area;
+    psum += perimeter;
+    psum2 += perimeter * perimeter;
+  }
+  const double n = static_cast<double>(a->shapes_mm.size());
+  const double mean = sum / n, pmean = psum / n;
+  const double sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  const double psd = std::sqrt(std::max(0.0, psum2 / n - pmean * pmean));
+  const auto ab = geometry::boundary_distance(a->shapes_mm, b->shapes_mm, 0.05);
+  std::printf("\npca_test1.jpg (real, 0.23 mm/px): %zu parts; area %.1f mm² ± %.1f (sd), perimeter %.2f mm ± %.2f;"
+              " equivalent edge spread sd(area)/perimeter = %.3f mm\n",
+              a->shapes_mm.size(), mean, sd, pmean, psd, sd / pmean);
+  std::printf("pca_test1.jpg: auto vs otsu outlines: rms %.3f mm, max %.3f mm\n", ab.rms_mm, ab.max_mm);
   return 0;
 }
