@@ -167,6 +167,21 @@ TEST(ScaraCalib, BadInputsFailWithoutOutput) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(ScaraCalib, CameraModelUndistortsThePointsFirst) {
+  const auto dir = temp_dir();
+  const auto plain = dir / "plain.yaml";
+  const auto undistorted = dir / "undistorted.yaml";
+  const std::string points = "--points " + kSamples + "/calib/paper-points.csv --model affine ";
+  ASSERT_EQ(run(points + "-o " + plain.string()), 0);
+  ASSERT_EQ(run(points + "--camera " + kSamples + "/calib/opencv-left-camera.yaml -o " + undistorted.string()), 0);
+  auto a = load_calibration(plain.string());
+  auto b = load_calibration(undistorted.string());
+  ASSERT_TRUE(a && b);
+  EXPECT_NE(a->px_to_mm, b->px_to_mm);
+  EXPECT_EQ(run(points + "--camera " + dir.string() + "/missing.yaml -o " + (dir / "x.yaml").string()), 3);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.yaml"));
+}
+
 TEST(ScaraCalib, ChessboardGivesTheCameraModel) {
   const auto out = temp_dir() / "camera.yaml";
   ASSERT_EQ(run("--chessboard '" + kSamples + "/calib/chessboard/left*.jpg' --pattern 9x6 --square-mm 25 -o " +
