@@ -182,6 +182,14 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
     const std::size_t to = out.first_used;
     const std::size_t count = (to + n - from) % n;
     if (count == 0 || count > n / 2) continue;
+    // A real fillet keeps the outline far from the would-be vertex.
+    double nearest = 1e18;
+    for (std::size_t j = 0; j < count; ++j) {
+      const PointPx& q = p[(from + j) % n];
+      nearest = std::min(nearest, std::hypot(q.x_px - corner.x_px, q.y_px - corner.y_px));
+    }
+    const double interior = std::numbers::pi - std::abs(turn_rad(in, out));
+    if (nearest > t.max_rounding_px / std::sin(interior / 2)) continue;
     for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
     replacement[from] = corner;
     ++rebuilt;

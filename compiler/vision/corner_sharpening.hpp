@@ -12,7 +12,11 @@ namespace scara::compiler::vision {
 struct CornerSharpening {
   double min_turn_deg = 20;       //!< corners turning less than this are left alone, degrees
   double trim_px = 5;             //!< points this close to a corner are not used to fit its edges, px
-  double straight_rms_px = 0.12;  //!< an edge counts as straight when its line fit rms is below this, px
+  double straight_rms_px = 0.2;   //!< an edge counts as straight when its line fit rms is below this, px
+  //! A sharp corner blurred by the optics keeps a refined point within about this much (px),
+  //! divided by sin(interior angle / 2), of the rebuilt vertex; a farther outline is a real
+  //! fillet and is left round (fillets under ~5 px radius on a 90° corner cannot be told from blur and may be rebuilt sharp).
+  double max_rounding_px = 2.0;
   double dp_tolerance_px = 0.7;   //!< Douglas-Peucker tolerance that finds corner candidates, px
 };
 
@@ -38,7 +42,7 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b);
 //! For every corner between two straight edges (found by Douglas-Peucker, each edge a
 //! total-least-squares line through its points away from the corners), replaces the
 //! rounded points near the corner by the intersection of the two lines. Curves, short
-//! edges and shallow corners are left untouched. Returns the number of corners rebuilt.
+//! edges, shallow corners and fillets wider than the blur are left untouched. Returns the number of corners rebuilt.
 int sharpen_corners(RingPx& ring, const CornerSharpening& tuning);
 
 }  // namespace scara::compiler::vision

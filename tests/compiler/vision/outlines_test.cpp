@@ -98,6 +98,25 @@ TEST(Outlines, SquareEdgesSitOnTheTruth) {
   EXPECT_LT(r.shapes_mm[0].outer.points.size() * 4, raw.shapes_mm[0].outer.points.size());
 }
 
+// Corners are rebuilt only where the optics rounded a sharp corner: a part with 5 mm
+// (8.8 px) fillets must keep them.
+TEST(Outlines, FilletsStayRound) {
+  geometry::ShapeMm rounded;
+  const double r = 5, x0 = 40, y0 = 140, x1 = 80, y1 = 180;
+  const double cx[4] = {x1 - r, x1 - r, x0 + r, x0 + r}, cy[4] = {y0 + r, y1 - r, y1 - r, y0 + r};
+  for (int c = 0; c < 4; ++c)
+    for (int i = 0; i <= 16; ++i) {
+      const double a = (c - 1) * std::numbers::pi / 2 + i * std::numbers::pi / 32;
+      rounded.outer.points.push_back({cx[c] + r * std::cos(a), cy[c] + r * std::sin(a)});
+    }
+  const std::vector<geometry::ShapeMm> truth{rounded};
+  const auto result = run(scene_of(truth));
+  const auto to = geometry::boundary_distance(truth, result.shapes_mm, 0.05);
+  const auto from = geometry::boundary_distance(result.shapes_mm, truth, 0.05);
+  EXPECT_LT(to.max_mm, 0.2);
+  EXPECT_LT(from.max_mm, 0.2);  // a rebuilt sharp corner would sit r(√2-1) = 2.07 mm out
+}
+
 TEST(Outlines, HarrisModeGivesThePolygon) {
   const SyntheticScene scene = scene_of(testing::part_with_hole_mm());
   VisionOptions o;
