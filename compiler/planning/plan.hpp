@@ -8,6 +8,7 @@
 //   --(robot::check_program + planner checks on the quantized ticks)--> PlanResult
 //
 // Pure function: no I/O, no clock; the same inputs give the same program.
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,8 +53,9 @@ struct PlanOptions {
   CornerMode corners = CornerMode::blend;  //!< [corners] stop | blend (default: arcs within tol)
   bool optimize_order = true;   //!< [order] on (default: greedy + 2-opt on joint-space time) | off (input order, first vertex)
   //! [phi-tol] orientation freedom per pen-down sample for the quantization-aware tick choice
-  //! (planning/tick_choice), rad (text: deg); default 0 (off: every goal the nearest tick).
-  double phi_tolerance_rad = 0.0;
+  //! (planning/tick_choice), rad (text: deg); default 0.1 deg; 0 turns it off (every goal the
+  //! nearest tick). A pen's orientation does not matter, and the choice halves the quantization error.
+  double phi_tolerance_rad = 0.1 * std::numbers::pi / 180.0;
 };
 
 //! A bad option key or value: "phi: 'abc' is not a number or 'auto'".

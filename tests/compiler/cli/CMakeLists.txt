@@ -50,7 +50,7 @@ if(EXISTS ${golden_cases})
       -DCALIB=calib/reference-camera.yaml "-DOPTIONS=--feed 19" -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/mismatch
       -DGOLDEN_FILE=${PROJECT_SOURCE_DIR}/samples/golden/part-with-hole.jprog -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake)
   set_tests_properties(cli_reference_program_mismatch_is_reported PROPERTIES
-    PASS_REGULAR_EXPRESSION "differs from.*option plan.feed: 20.000 -> 19.000.*max tool deviation")
+    PASS_REGULAR_EXPRESSION "differs.*option plan[.]feed: 20[.]000 -> 19[.]000.*max tool deviation")
 endif()
 
 if(SCARA_BUILD_BENCHMARKS)

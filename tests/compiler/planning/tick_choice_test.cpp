@@ -115,8 +115,10 @@ std::pair<double, double> quantization_error(const robot::SampledProgram& p, boo
 }
 
 TEST(TickChoice, PhiTolZeroKeepsNearestTicksAndTheSamplingRule) {
+  PlanOptions off;
+  off.phi_tolerance_rad = 0;
   for (const auto& shapes : synthetic_cases()) {
-    auto r = plan_program(reference_robot(), shapes, PlanOptions{});
+    auto r = plan_program(reference_robot(), shapes, off);
     ASSERT_TRUE(r) << r.error().describe();
     for (std::size_t k = 0; k < r->program.samples.size(); ++k)
       for (std::size_t j = 0; j < robot::kJointCount; ++j)
@@ -133,6 +135,7 @@ TEST(TickChoice, PhiTolOnlyMovesPenDownTicksAndNeverIncreasesTheQuantizationErro
     for (const auto& shapes : synthetic_cases()) {
       SCOPED_TRACE("phi-tol " + std::to_string(tol_deg) + " case " + std::to_string(case_index++));
       PlanOptions o;
+      o.phi_tolerance_rad = 0;
       auto off = plan_program(reference_robot(), shapes, o);
       o.phi_tolerance_rad = tol_deg * kDeg;
       auto on = plan_program(reference_robot(), shapes, o);
