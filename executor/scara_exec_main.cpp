@@ -46,8 +46,7 @@ const char* kUsage =
     "11 servo silent, 12 corrupt replies, 13 servo error bit, 14 following error, 15 interrupted.\n";
 
 int jprog_exit_code(const formats::JprogError& e) {
-  // The reader's integrity failures (sample count, SHA-256) live on the 'end' line.
-  return e.message.rfind("end:", 0) == 0 ? kExitValidation : kExitBadInput;
+  return e.kind == formats::JprogError::Kind::integrity ? kExitValidation : kExitBadInput;
 }
 
 }  // namespace

@@ -14,9 +14,14 @@ inline constexpr int kJprogVersion = 1;
 
 //! Why a program could not be written or read.
 struct JprogError {
+  enum class Kind {
+    malformed,  //!< unreadable file or text that is not JPROG v1
+    integrity,  //!< well-formed, but truncated or edited: the sample count or SHA-256 disagrees
+  };
   std::string source;  //!< file name, or "<string>"
   int line = 0;        //!< 1-based line of the problem; 0 when it is not tied to a line
   std::string message;
+  Kind kind = Kind::malformed;
 
   //! "part.jprog:12: expected 14 fields, found 13"
   std::string describe() const;

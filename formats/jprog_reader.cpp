@@ -49,6 +49,11 @@ class Reader {
     return Unexpected<JprogError>{JprogError{source_, static_cast<int>(line_index + 1), std::move(message)}};
   }
   Unexpected<JprogError> fail_here(std::string message) const { return fail(next_, std::move(message)); }
+  Unexpected<JprogError> fail_integrity(std::size_t line_index, std::string message) const {
+    Unexpected<JprogError> f = fail(line_index, std::move(message));
+    f.error.kind = JprogError::Kind::integrity;
+    return f;
+  }
 
   bool at_end() const { return next_ >= lines_.size(); }
   std::string_view peek() const { return lines_[next_].text; }
@@ -262,7 +267,7 @@ Expected<Program, JprogError> Reader::run() {
   for (std::size_t start = 0; start < text_.size();) {
     const auto end = text_.find('\n', start);
     if (end == std::string_view::npos) {
-      return fail(lines_.size(), "last line has no '\\n' ending (truncated?)");
+      return fail_integrity(lines_.size(), "last line has no '\\n' ending (truncated?)");
     }
     const auto t = text_.substr(start, end - start);
     if (t.find('\r') != std::string_view::npos) return fail(lines_.size(), "carriage return: lines must end in '\\n' only");
@@ -301,7 +306,7 @@ Expected<Program, JprogError> Reader::run() {
     }
     ++next_;
   }
-  if (at_end()) return fail_here("file ends without its 'end <count> <sha256>' line (truncated?)");
+  if (at_end()) return fail_integrity(next_, "file ends without its 'end <count> <sha256>' line (truncated?)");
 
   const auto end_fields = split_fields(peek());
   if (!end_fields || end_fields->size() != 3 || !jprog::is_hex64((*end_fields)[2]))
@@ -309,10 +314,10 @@ Expected<Program, JprogError> Reader::run() {
   const auto count = parse_int((*end_fields)[1], 0, std::numeric_limits<std::int64_t>::max());
   if (!count) return fail_here("end: sample count must be a non-negative integer");
   if (static_cast<std::size_t>(*count) != body.samples.size())
-    return fail_here(concat("end: says ", format_int(*count), " samples but the body holds ", format_int(static_cast<std::int64_t>(body.samples.size())), " (lines lost or added)"));
+    return fail_integrity(next_, concat("end: says ", format_int(*count), " samples but the body holds ", format_int(static_cast<std::int64_t>(body.samples.size())), " (lines lost or added)"));
   const auto digest = sha256_hex(text_.substr(0, lines_[next_].offset));
   if (digest != (*end_fields)[2])
-    return fail_here("end: SHA-256 of the lines before does not match (the file was edited or corrupted)");
+    return fail_integrity(next_, "end: SHA-256 of the lines before does not match (the file was edited or corrupted)");
   if (next_ + 1 != lines_.size()) return fail(next_ + 1, "text after the 'end' line");
   return program;
 }

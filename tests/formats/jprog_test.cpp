@@ -122,6 +122,7 @@ TEST_F(JprogTest, EditedDigitIsCaughtByTheChecksum) {
   ASSERT_FALSE(read.has_value());
   EXPECT_NE(read.error().message.find("SHA-256"), std::string::npos) << read.error().describe();
   EXPECT_EQ(read.error().line, line_of(t, "\nend ") + 1);
+  EXPECT_EQ(read.error().kind, JprogError::Kind::integrity);
 }
 
 TEST_F(JprogTest, TruncationIsDetected) {
@@ -133,6 +134,8 @@ TEST_F(JprogTest, TruncationIsDetected) {
   const auto cut_at_line = read_jprog(t.substr(0, t.rfind('\n', mid) + 1));
   ASSERT_FALSE(cut_at_line.has_value());
   EXPECT_NE(cut_at_line.error().message.find("truncated"), std::string::npos);
+  EXPECT_EQ(cut_mid_line.error().kind, JprogError::Kind::integrity);
+  EXPECT_EQ(cut_at_line.error().kind, JprogError::Kind::integrity);
 }
 
 TEST_F(JprogTest, LostSampleLineIsDetectedByTheCount) {
@@ -144,6 +147,7 @@ TEST_F(JprogTest, LostSampleLineIsDetectedByTheCount) {
   const auto read = read_jprog(sealed);
   ASSERT_FALSE(read.has_value());
   EXPECT_NE(read.error().message.find("lines lost or added"), std::string::npos) << read.error().describe();
+  EXPECT_EQ(read.error().kind, JprogError::Kind::integrity);
 }
 
 struct Malformed {
@@ -189,6 +193,7 @@ TEST_F(JprogTest, MalformedLinesAreNamedWithTheirLineNumber) {
       EXPECT_EQ(read.error().line, expected_line) << read.error().describe();
     }
     EXPECT_EQ(read.error().describe().substr(0, 10), "bad.jprog:");
+    EXPECT_EQ(read.error().kind, JprogError::Kind::malformed) << c.name;
   }
 }
 
