@@ -136,7 +136,6 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
 
   // Outlines in px (sub-pixel iso-line, corners rebuilt), for every candidate: the areas
   // that decide what stays are measured on them, in mm.
-  const vision::EdgeField field = vision::edge_field(grey, mask);
   vision::RefineStats stats;
   int corners_rebuilt = 0;
   // Refined in the image, then undistorted: corners are rebuilt and Harris lines fitted
@@ -145,6 +144,8 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     if (camera) ring.points = undistort(*camera, ring.points);
     return ring;
   };
+  // The outward directions over one object's bounding box (its holes lie inside it).
+  vision::EdgeField field;
   auto refined = [&](int contour_index) {
     const auto& contour = contours[static_cast<std::size_t>(contour_index)];
     if (!options.refine_edges) return ideal(RingPx{to_px(contour)});
@@ -168,6 +169,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     const bool at_border = c.box.x <= 0 || c.box.y <= 0 || c.box.x + c.box.width >= photo.cols ||
                            c.box.y + c.box.height >= photo.rows;
     Kept k{number, {c.outer}, {}};
+    if (options.refine_edges) field = vision::edge_field(grey, mask, c.box);
     k.shape_px.outer = refined(c.outer);
     const auto outer_mm = ring_to_mm(k.shape_px.outer.points, calibration);
     if (!outer_mm)

@@ -5,7 +5,7 @@
 // midpoint crossing along the edge normal is an unbiased edge estimate (the pixel-centre
 // trace of findContours lies about 0.5 px inside). Levels are taken locally (2-3 px either
 // side), which also cancels slowly varying lighting. Stages: outward normal from the
-// gradient of the Gaussian-blurred mask; grey profile sampled bilinearly every 0.1 px over
+// gradient of the Gaussian-blurred mask (over each object's bounding box only); grey profile sampled bilinearly every 0.1 px over
 // ±5 px; crossing nearest to the expected 0.5 px by linear interpolation, then again with
 // the levels re-centred on that crossing; loops cut; corners rebuilt (corner_sharpening).
 // Corners are rounded by the blur itself (by ~0.77 σ on a 90° corner); see harris_outline.
@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 namespace scara::compiler::vision {
@@ -28,8 +29,8 @@ float bilinear(const cv::Mat& m, double x, double y) {
   const int x1 = std::min(x0 + 1, m.cols - 1);
   const int y1 = std::min(y0 + 1, m.rows - 1);
   const double fx = x - x0, fy = y - y0;
-  const float* r0 = m.ptr<float>(y0);
-  const float* r1 = m.ptr<float>(y1);
+  const std::uint8_t* r0 = m.ptr<std::uint8_t>(y0);
+  const std::uint8_t* r1 = m.ptr<std::uint8_t>(y1);
   return static_cast<float>((1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x1]));
 }
 
@@ -46,12 +47,22 @@ bool proper_or_touching(PointPx a, PointPx b, PointPx c, PointPx d) {
 
 }  // namespace
 
-EdgeField edge_field(const cv::Mat& grey, const cv::Mat& mask) {
+EdgeField edge_field(const cv::Mat& grey, const cv::Mat& mask, cv::Rect region) {
+  constexpr double kSigma = 2.0;
+  const int ksize = cvRound(kSigma * 4 * 2 + 1) | 1;  // OpenCV's choice for CV_32F at this σ
+  const int margin = ksize / 2 + 1;                   // blur radius + the Sobel's 1 px
+  const cv::Rect image(0, 0, mask.cols, mask.rows);
+  region &= image;
+  // The mask around the region: where the margin is cut by the photo's border, the blur and
+  // the Sobel reflect there, as on the whole photo; elsewhere they only read real mask pixels.
+  const cv::Rect around =
+      cv::Rect(region.x - margin, region.y - margin, region.width + 2 * margin, region.height + 2 * margin) & image;
   EdgeField f;
-  grey.convertTo(f.grey_f, CV_32F);
+  f.grey = grey;
+  f.origin = around.tl();
   cv::Mat soft;
-  mask.convertTo(soft, CV_32F, 1.0 / 255.0);
-  cv::GaussianBlur(soft, soft, cv::Size(0, 0), 2.0);
+  mask(around).convertTo(soft, CV_32F, 1.0 / 255.0);
+  cv::GaussianBlur(soft, soft, cv::Size(ksize, ksize), kSigma);
   cv::Sobel(soft, f.outward_x, CV_32F, 1, 0, 3, -1.0);
   cv::Sobel(soft, f.outward_y, CV_32F, 0, 1, 3, -1.0);
   return f;
@@ -118,8 +129,8 @@ RingPx refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, Re
     return best;
   };
   for (const cv::Point& c : contour) {
-    double nx = f.outward_x.at<float>(c.y, c.x);
-    double ny = f.outward_y.at<float>(c.y, c.x);
+    double nx = f.outward_x.at<float>(c.y - f.origin.y, c.x - f.origin.x);
+    double ny = f.outward_y.at<float>(c.y - f.origin.y, c.x - f.origin.x);
     const double norm = std::hypot(nx, ny);
     if (norm < 1e-6) {
       ring.points.push_back({static_cast<double>(c.x), static_cast<double>(c.y)});
@@ -129,7 +140,7 @@ RingPx refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, Re
     ny /= norm;
     for (int i = 0; i < kSamples; ++i) {
       const double s = -kReach + i * kStep;
-      profile[i] = bilinear(f.grey_f, c.x + s * nx, c.y + s * ny);
+      profile[i] = bilinear(f.grey, c.x + s * nx, c.y + s * ny);
     }
     // Pass 1 around the pixel centre; pass 2 re-centred on the first estimate, so a mask
     // boundary that sits off the edge (tight fixed thresholds) does not bias the levels.

@@ -9,15 +9,19 @@
 
 namespace scara::compiler::vision {
 
-//! Images the refinement samples, computed once per photo.
+//! What the refinement samples for one object: the photo's grey levels and, over the
+//! object's bounding box only, the outward directions.
 struct EdgeField {
-  cv::Mat grey_f;     //!< CV_32F grey levels
-  cv::Mat outward_x;  //!< CV_32F x component of the direction from object to ground
+  cv::Mat grey;       //!< CV_8U grey levels of the whole photo (shared, not copied)
+  cv::Point origin;   //!< photo px of outward_x(0, 0)
+  cv::Mat outward_x;  //!< CV_32F x component of the direction from object to ground, over the region
   cv::Mat outward_y;  //!< CV_32F y component
 };
 
-//! Prepares the grey image and the outward directions (gradient of the blurred mask).
-EdgeField edge_field(const cv::Mat& grey, const cv::Mat& mask);
+//! The outward directions (gradient of the mask blurred with σ 2 px) over `region` (photo px,
+//! clipped to the photo), equal to computing them on the whole photo and cutting out the region:
+//! the blur reads the mask around the region, and reflects at the photo's border as before.
+EdgeField edge_field(const cv::Mat& grey, const cv::Mat& mask, cv::Rect region);
 
 //! Counts of what the refinement did to one ring.
 struct RefineStats {
@@ -29,6 +33,7 @@ struct RefineStats {
 //! Moves each boundary pixel centre of a findContours ring along the outward direction to
 //! the point where the grey level crosses the midpoint between the local object level
 //! (2-3 px inside) and ground level (2-3 px outside); the result is a simple ring.
+//! Every contour point must lie in the field's region.
 RingPx refine_ring(const EdgeField& field, const std::vector<cv::Point>& contour, RefineStats& stats);
 
 //! Cuts small loops out of a ring until no two of its edges cross.
