@@ -89,13 +89,14 @@ std::optional<ProgramViolation> check_program(const RobotDescription& robot, con
     const double tick_step = joint_units_per_tick(joint);
     // Moving Speed may carry the servo one tick per period beyond the velocity limit.
     const double speed_max_units = std::ceil(joint_speed_to_moving_speed(joint, v_max + tick_step / dt));
+    for (std::size_t i = 0; i < n; ++i)
+      if (p.samples[i].moving_speed[k] > speed_max_units)
+        return violation(Kind::moving_speed, i, j, p.samples[i].moving_speed[k], speed_max_units);
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const double v = (p.samples[i + 1].q[j] - p.samples[i].q[j]) / dt;
       if (std::abs(v) > v_max) return violation(Kind::velocity, i, j, v, v_max);
       const double tick_v = (tick_to_joint(joint, p.samples[i + 1].goal_tick[k]) - tick_to_joint(joint, p.samples[i].goal_tick[k])) / dt;
       if (std::abs(tick_v) > v_max + tick_step / dt) return violation(Kind::velocity, i, j, tick_v, v_max + tick_step / dt);
-      if (p.samples[i].moving_speed[k] > speed_max_units)
-        return violation(Kind::moving_speed, i, j, p.samples[i].moving_speed[k], speed_max_units);
       if (i + 2 < n) {
         const double a = (p.samples[i + 2].q[j] - 2 * p.samples[i + 1].q[j] + p.samples[i].q[j]) / (dt * dt);
         if (std::abs(a) > a_max) return violation(Kind::acceleration, i + 1, j, a, a_max);

@@ -141,6 +141,13 @@ TEST(ProgramCheck, MovingSpeedZeroMeansFullSpeedAndIsRefused) {
   v = check_program(robot, p);
   ASSERT_TRUE(v);
   EXPECT_EQ(v->kind, Kind::moving_speed);
+  // The last sample too: a lagging servo would catch up at that speed.
+  p = smooth_program(robot);
+  p.samples.back().moving_speed[2] = 1000;
+  v = check_program(robot, p);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->kind, Kind::moving_speed);
+  EXPECT_EQ(v->sample, p.samples.size() - 1);
 }
 
 TEST(ProgramCheck, TimesMustBeIndexTimesPeriod) {
