@@ -142,6 +142,19 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
       }
     }
 
+    if (joint.servo.model->has_multi_turn) {
+      // A divider or an offset left by another tool scales or shifts every goal and every present
+      // position alike, so nothing downstream could notice: the tick conversion assumes 1 and 0.
+      auto scaling = read(reg::kMultiTurnOffset, 3);
+      if (!scaling) return fail(failure);
+      s.multi_turn_offset = static_cast<std::int16_t>(make_word((*scaling)[0], (*scaling)[1]));
+      s.resolution_divider = (*scaling)[2];
+      if (s.multi_turn_offset != 0)
+        return fail(name + " has Multi Turn Offset (address 20) = " + std::to_string(s.multi_turn_offset) + ", needs 0");
+      if (s.resolution_divider != 1)
+        return fail(name + " has Resolution Divider (address 22) = " + std::to_string(s.resolution_divider) + ", needs 1");
+    }
+
     auto eeprom = read(reg::kTemperatureLimit, 3);
     if (!eeprom) return fail(failure);
     s.temperature_limit_c = (*eeprom)[0];

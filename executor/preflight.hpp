@@ -36,6 +36,8 @@ struct ServoReport {
   std::uint8_t status_return_level = 2;
   std::uint16_t cw_angle_limit = 0;
   std::uint16_t ccw_angle_limit = 0;
+  std::int16_t multi_turn_offset = 0;  //!< register 20 (MX only), ticks; must be 0
+  std::uint8_t resolution_divider = 1; //!< register 22 (MX only); must be 1
   std::uint8_t temperature_limit_c = 0;
   std::uint8_t min_voltage_dv = 0;
   std::uint8_t max_voltage_dv = 0;
@@ -54,7 +56,7 @@ struct PreflightReport {
 std::int32_t decode_position(const robot::ServoConfig& servo, std::uint16_t raw);
 
 //! PING, model number, status return level, angle limits against the mode and the program's
-//! goal range, voltage and temperature against the servo's limits, present positions.
+//! goal range, Multi Turn Offset 0 and Resolution Divider 1 on MX servos, voltage and temperature against the servo's limits, present positions.
 //! Reads only. The program supplies the goal ticks that must lie inside the angle limits.
 Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::RobotDescription& robot,
                                                          const robot::SampledProgram& program);

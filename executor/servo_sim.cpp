@@ -48,6 +48,10 @@ void SimServo::reset_to_factory() {
     set_word(reg::kCwAngleLimit, reg::kMultiTurnAngleLimit);
     set_word(reg::kCcwAngleLimit, reg::kMultiTurnAngleLimit);
   }
+  if (spec_.model->has_multi_turn) {
+    set_word(reg::kMultiTurnOffset, static_cast<std::uint16_t>(spec_.multi_turn_offset));
+    memory_[reg::kResolutionDivider] = spec_.resolution_divider;
+  }
   memory_[reg::kPresentVoltage] = spec_.voltage_dv;
   memory_[reg::kPresentTemperature] = spec_.temperature_c;
   goal_tick_ = std::round(position_tick_);
@@ -66,6 +70,10 @@ bool SimServo::multi_turn() const {
   return spec_.model->has_multi_turn && word(reg::kCwAngleLimit) == reg::kMultiTurnAngleLimit &&
          word(reg::kCcwAngleLimit) == reg::kMultiTurnAngleLimit;
 }
+
+double SimServo::divider() const { return std::max<std::uint8_t>(memory_[reg::kResolutionDivider], 1); }
+
+std::int16_t SimServo::multi_turn_offset() const { return static_cast<std::int16_t>(word(reg::kMultiTurnOffset)); }
 
 bool SimServo::silent_at(double t_s) const {
   return spec_.faults.absent || (spec_.faults.silent_after_s && t_s >= *spec_.faults.silent_after_s);
@@ -96,7 +104,8 @@ void SimServo::advance(double t_s) {
     const double error = goal_tick_ - position_tick_;
     position_tick_ += std::clamp(error, -step, step);
   }
-  const long present = std::lround(position_tick_);
+  // In multi-turn mode an MX reports (shaft / Resolution Divider) + Multi Turn Offset.
+  const long present = multi_turn() ? std::lround(position_tick_ / divider()) + multi_turn_offset() : std::lround(position_tick_);
   set_word(reg::kPresentPosition, static_cast<std::uint16_t>(static_cast<std::int16_t>(present)));
   memory_[reg::kMoving] = std::abs(goal_tick_ - position_tick_) > 0.5 ? 1 : 0;
 }
@@ -109,7 +118,7 @@ bool SimServo::read(std::uint8_t address, std::uint8_t length, std::vector<std::
 
 void SimServo::apply_goal(std::uint16_t raw) {
   if (multi_turn()) {
-    goal_tick_ = static_cast<std::int16_t>(raw);
+    goal_tick_ = (static_cast<std::int16_t>(raw) - multi_turn_offset()) * divider();
     angle_limit_error_ = 0;
     return;
   }

@@ -37,6 +37,8 @@ struct SimServoSpec {
   std::uint8_t return_delay = 250;          //!< Return Delay Time register, 2 µs units (factory 250 = 500 µs)
   std::optional<std::uint16_t> model_number;  //!< reported instead of the model's (a wrong servo)
   std::optional<std::array<std::uint16_t, 2>> angle_limits;  //!< CW, CCW instead of the mode's
+  std::int16_t multi_turn_offset = 0;       //!< Multi Turn Offset register (MX), ticks
+  std::uint8_t resolution_divider = 1;      //!< Resolution Divider register (MX), 1..4
   SimFaults faults;
 };
 
@@ -75,6 +77,9 @@ class SimServo {
   std::uint16_t word(std::uint8_t address) const;
   void set_word(std::uint8_t address, std::uint16_t value);
   bool multi_turn() const;
+  //! Resolution Divider register, at least 1.
+  double divider() const;
+  std::int16_t multi_turn_offset() const;
   void apply_goal(std::uint16_t raw);
   void shutdown_on(std::uint8_t bit);
 

@@ -85,11 +85,19 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
   } else if (kind == "model") {
     if (auto e = need(1)) return e;
     servo->model_number = static_cast<std::uint16_t>(values[0]);
+  } else if (kind == "offset") {
+    if (auto e = need(1)) return e;
+    if (values[0] < -32768 || values[0] > 32767) return "fault '" + option + "': offset must be within -32768..32767";
+    servo->multi_turn_offset = static_cast<std::int16_t>(values[0]);
+  } else if (kind == "divider") {
+    if (auto e = need(1)) return e;
+    if (values[0] < 0 || values[0] > 255) return "fault '" + option + "': divider must be within 0..255";
+    servo->resolution_divider = static_cast<std::uint8_t>(values[0]);
   } else if (kind == "limits") {
     if (auto e = need(2)) return e;
     servo->angle_limits = std::array<std::uint16_t, 2>{static_cast<std::uint16_t>(values[0]), static_cast<std::uint16_t>(values[1])};
   } else {
-    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, silent, overload, overheat, stuck, position, delay, voltage, temperature, model, limits)";
+    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, silent, overload, overheat, stuck, position, delay, voltage, temperature, model, limits, offset, divider)";
   }
   return std::nullopt;
 }

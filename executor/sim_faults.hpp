@@ -3,6 +3,7 @@
 //   absent=ID  drop=ID:RATE[:FROM_S]  corrupt=ID:RATE[:FROM_S]  silent=ID:T_S  overload=ID:T_S
 //   overheat=ID:T_S  stuck=ID:T_S
 //   voltage=ID:DV (0.1 V)  temperature=ID:C  model=ID:NUMBER  limits=ID:CW:CCW
+//   offset=ID:TICKS (Multi Turn Offset, MX)  divider=ID:N (Resolution Divider, MX)
 //   position=ID:TICK (where the servo starts), delay=ID:RAW (Return Delay Time register)
 #include <optional>
 #include <string>

@@ -119,6 +119,8 @@ INSTANTIATE_TEST_SUITE_P(
                       PreflightCase{"narrow_limits", "limits=2:2100:2200", "is outside its CW/CCW angle limits"},
                       PreflightCase{"low_voltage", "voltage=2:50", "supply is 5.0 V, outside its limits 6.0..16.0 V"},
                       PreflightCase{"hot", "temperature=3:85", "servo 3 (theta3) is at 85 C"},
+                      PreflightCase{"d1_divider", "divider=1:4", "servo 1 (d1) has Resolution Divider (address 22) = 4, needs 1"},
+                      PreflightCase{"theta2_offset", "offset=2:-100", "servo 2 (theta2) has Multi Turn Offset (address 20) = -100, needs 0"},
                       PreflightCase{"silent_replies", "corrupt=4:1", "servo 4 (theta4)"}),
     [](const auto& info) { return std::string(info.param.name); });
 

@@ -110,6 +110,21 @@ TEST(ServoSim, MultiTurnTakesSignedGoalsJointModeRaisesAngleLimit) {
   EXPECT_EQ(over.code, kErrorRange | kErrorAngleLimit) << "1024 is past an AX-12A's range; the refused 900 still latches";
 }
 
+TEST(ServoSim, MultiTurnDividerAndOffsetScaleGoalAndPresentAlike) {
+  SimServoSpec s = spec(1, "MX-28", 0, true);
+  s.resolution_divider = 4;
+  s.multi_turn_offset = 10;
+  ServoChain chain({s});
+  chain.execute(instruction(1, Instruction::write, {reg::kTorqueEnable, 1}), 0);
+  chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, low_byte(1010), high_byte(1010), 0, 0}), 0);
+  chain.servo(1)->advance(10.0);
+  EXPECT_DOUBLE_EQ(chain.servo(1)->position_tick(), 4000) << "the shaft moves 4x as far";
+  const Packet present = reply(chain.execute(instruction(1, Instruction::read, {reg::kPresentPosition, 2}), 10.0));
+  EXPECT_EQ(make_word(present.parameters[0], present.parameters[1]), 1010) << "and reports the goal it was given";
+  const Packet scaling = reply(chain.execute(instruction(1, Instruction::read, {reg::kMultiTurnOffset, 3}), 10.0));
+  EXPECT_EQ(scaling.parameters, (Bytes{10, 0, 4}));
+}
+
 TEST(ServoSim, SyncWriteReachesEveryListedServoWithoutReply) {
   ServoChain chain({spec(1, "MX-28", 0), spec(2, "MX-28", 0)});
   const Packet sync{kBroadcastId, static_cast<std::uint8_t>(Instruction::sync_write),
