@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace scara::compiler::vision {
 namespace {
@@ -24,32 +26,41 @@ int hue_to_opencv(int hue_255, bool upper) {
   return std::clamp(static_cast<int>(upper ? std::ceil(h) : std::floor(h)), 0, 180);
 }
 
+// One pass over the photo in strips of rows (HLS converted per strip into a small reused
+// buffer), so no whole-photo temporaries: a pixel is kept when its L and S are in range and
+// its hue is in range or its chroma (max - min over B, G, R) is below hue_min_chroma.
 cv::Mat hls_mask(const cv::Mat& photo, const VisionOptions& o) {
-  cv::Mat hls;
-  cv::cvtColor(bgr_of(photo), hls, cv::COLOR_BGR2HLS);
+  const cv::Mat bgr = bgr_of(photo);
+  cv::Mat equalized;  // the whole photo's HLS, L equalized (equalization needs every pixel's L)
   if (o.equalize) {
+    cv::cvtColor(bgr, equalized, cv::COLOR_BGR2HLS);
     std::vector<cv::Mat> channels;
-    cv::split(hls, channels);
+    cv::split(equalized, channels);
     cv::equalizeHist(channels[1], channels[1]);
-    cv::merge(channels, hls);
+    cv::merge(channels, equalized);
   }
-  cv::Mat mask, hue_ok, lum_sat_ok;
-  cv::inRange(hls, cv::Scalar(0, o.luminance.min, o.saturation.min), cv::Scalar(180, o.luminance.max, o.saturation.max),
-              lum_sat_ok);
-  cv::inRange(hls, cv::Scalar(hue_to_opencv(o.hue.min, false), 0, 0), cv::Scalar(hue_to_opencv(o.hue.max, true), 255, 255),
-              hue_ok);
-  // Chroma = max - min over B, G, R; below hue_min_chroma the hue test does not apply.
-  std::vector<cv::Mat> bgr;
-  cv::split(bgr_of(photo), bgr);
-  cv::Mat high, low, chroma;
-  cv::max(bgr[0], bgr[1], high);
-  cv::max(high, bgr[2], high);
-  cv::min(bgr[0], bgr[1], low);
-  cv::min(low, bgr[2], low);
-  cv::subtract(high, low, chroma);
-  cv::Mat achromatic = chroma < o.hue_min_chroma;
-  cv::bitwise_or(hue_ok, achromatic, hue_ok);
-  cv::bitwise_and(lum_sat_ok, hue_ok, mask);
+  const int hue_min = hue_to_opencv(o.hue.min, false), hue_max = hue_to_opencv(o.hue.max, true);
+  auto in = [](int v, int lo, int hi) { return lo <= v && v <= hi; };
+  cv::Mat mask(bgr.size(), CV_8U);
+  cv::Mat strip;
+  constexpr int kStripRows = 16;
+  for (int y0 = 0; y0 < bgr.rows; y0 += kStripRows) {
+    const int y1 = std::min(y0 + kStripRows, bgr.rows);
+    if (o.equalize) strip = equalized.rowRange(y0, y1);
+    else cv::cvtColor(bgr.rowRange(y0, y1), strip, cv::COLOR_BGR2HLS);
+    for (int y = y0; y < y1; ++y) {
+      const std::uint8_t* c = bgr.ptr<std::uint8_t>(y);
+      const std::uint8_t* h = strip.ptr<std::uint8_t>(y - y0);
+      std::uint8_t* m = mask.ptr<std::uint8_t>(y);
+      for (int x = 0; x < bgr.cols; ++x, c += 3, h += 3) {
+        const int chroma = std::max({c[0], c[1], c[2]}) - std::min({c[0], c[1], c[2]});
+        const bool hue_ok = in(h[0], hue_min, hue_max) || chroma < o.hue_min_chroma;
+        const bool keep = in(h[0], 0, 180) && in(h[1], o.luminance.min, o.luminance.max) &&
+                          in(h[2], o.saturation.min, o.saturation.max) && hue_ok;
+        m[x] = keep ? 255 : 0;
+      }
+    }
+  }
   return mask;
 }
 
