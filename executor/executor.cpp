@@ -221,12 +221,10 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
     report += line;
     for (const robot::ProgramSegment& seg : body.segments) {
       if (options.from_sample < seg.first_sample || options.from_sample >= seg.first_sample + seg.sample_count) continue;
-      if (options.from_sample != seg.first_sample) {
-        std::snprintf(line, sizeof line,
-                      "  note: inside the %s segment starting at sample %zu; the program resumes in motion there\n",
-                      std::string(robot::segment_kind_name(seg.kind)).c_str(), seg.first_sample);
-        report += line;
-      }
+      std::snprintf(line, sizeof line, "  inside the %s segment starting at sample %zu; %s\n",
+                    std::string(robot::segment_kind_name(seg.kind)).c_str(), seg.first_sample,
+                    is_rest_sample(body, options.from_sample) ? "at rest there" : "in motion there: refused");
+      report += line;
     }
   }
   if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing)) {

@@ -42,6 +42,10 @@ double cycle_worst_case_us(const ReplyTiming& timing) {
   return wire_time_us(sync_bytes, timing.baud_rate) + reply_timeout_us(8, 8, timing);
 }
 
+bool is_rest_sample(const robot::SampledProgram& program, std::size_t i) {
+  return i == 0 || program.samples[i].goal_tick == program.samples[i - 1].goal_tick;
+}
+
 std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescription& robot,
                                                         const formats::Program& program, std::size_t from_sample,
                                                         const ReplyTiming& timing) {
@@ -54,6 +58,19 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
   if (from_sample >= program.body.samples.size())
     return PreflightFailure{kExitValidation, "--from-sample " + std::to_string(from_sample) + " is past the last sample " +
                                                  std::to_string(program.body.samples.size() - 1)};
+  if (!is_rest_sample(program.body, from_sample)) {
+    // The approach ends at rest; a sample in motion would follow it with a jump to full speed
+    // that no check has seen. At a rest sample the junction is the program's own.
+    std::string m = "--from-sample " + std::to_string(from_sample) + " is in motion (it differs from sample " +
+                    std::to_string(from_sample - 1) + "); resume at a rest sample: ";
+    std::size_t before = from_sample - 1;
+    while (!is_rest_sample(program.body, before)) --before;
+    m += "nearest earlier " + std::to_string(before);
+    std::size_t after = from_sample + 1;
+    while (after < program.body.samples.size() && !is_rest_sample(program.body, after)) ++after;
+    m += after < program.body.samples.size() ? ", nearest later " + std::to_string(after) : ", none later";
+    return PreflightFailure{kExitValidation, m};
+  }
   const double cycle_us = cycle_worst_case_us(timing);
   if (cycle_us > program.body.period_s * 1e6) {
     std::ostringstream m;

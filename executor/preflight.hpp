@@ -23,8 +23,12 @@ struct PreflightFailure {
 //! of Present Position up to its timeout (wire, return delay, turnaround), µs.
 double cycle_worst_case_us(const ReplyTiming& timing);
 
-//! The program against the robot: fingerprint, check_program, the resume sample, the bus
-//! budget of one cycle at the baud rate.
+//! True when sample i is at rest: i = 0, or its goals equal its predecessor's in every joint.
+bool is_rest_sample(const robot::SampledProgram& program, std::size_t i);
+
+//! The program against the robot: fingerprint, check_program, the resume sample (inside the
+//! program and at rest, so that the approach's stop joins the program as the program itself
+//! does), the bus budget of one cycle at the baud rate.
 std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescription& robot,
                                                         const formats::Program& program, std::size_t from_sample,
                                                         const ReplyTiming& timing);

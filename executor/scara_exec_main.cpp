@@ -34,7 +34,7 @@ const char* kUsage =
     "usage: scara-exec PART.jprog --robot R.yaml (--port DEV | --sim) [options]\n"
     "  --baud BPS            bus rate (default: the robot description's)\n"
     "  --log FILE.csv        one row per cycle, flushed as it goes\n"
-    "  --from-sample N       resume an aborted program at sample N (approached pen up)\n"
+    "  --from-sample N       resume an aborted program at rest sample N (approached pen up)\n"
     "  --dry-run             checks, schedule and bus budget; no bus\n"
     "  --approach-fraction F fraction of the joint limits for approach and lift (default 0.25)\n"
     "  --turnaround-us N     USB/OS latency allowed per reply (default 3000)\n"

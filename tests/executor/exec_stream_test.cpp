@@ -104,11 +104,20 @@ TEST(ExecStream, ApproachLiftsFirstThenTravelsThenLowers) {
   }
 }
 
-TEST(ExecStream, ResumeStartsAtTheRequestedSample) {
+// The first rest sample after `from` (see is_rest_sample), or 0.
+std::size_t rest_sample_after(const robot::SampledProgram& program, std::size_t from) {
+  for (std::size_t i = from; i < program.samples.size(); ++i)
+    if (i > 0 && program.samples[i].goal_tick == program.samples[i - 1].goal_tick) return i;
+  return 0;
+}
+
+TEST(ExecStream, ResumeStartsAtTheRequestedRestSample) {
   const robot::RobotDescription robot = sample_robot();
   const formats::Program program = sample_program(robot);
   ExecuteOptions options;
-  options.from_sample = program.body.samples.size() / 3;
+  options.from_sample = rest_sample_after(program.body, program.body.samples.size() / 3);
+  ASSERT_GT(options.from_sample, program.body.samples.size() / 3);
+  ASSERT_LT(options.from_sample, program.body.samples.size() * 2 / 3) << "B, where the legs meet, is at rest";
   options.approach_fraction = 1.0;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
   ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
@@ -118,6 +127,20 @@ TEST(ExecStream, ResumeStartsAtTheRequestedSample) {
   const std::vector<std::int32_t> goals = goals_of(run.log, robot.joints[1].servo.id);
   for (std::size_t i = 0; i < n; ++i)
     ASSERT_EQ(goals[goals.size() - n + i], program.body.samples[options.from_sample + i].goal_tick[1]);
+}
+
+TEST(ExecStream, ResumeInMotionIsRefusedNamingTheNearestRestSamples) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  const std::size_t rest = rest_sample_after(program.body, program.body.samples.size() / 3);
+  ExecuteOptions options;
+  options.from_sample = program.body.samples.size() / 4;  // mid-trapezoid of the first leg
+  ASSERT_NE(program.body.samples[options.from_sample].goal_tick, program.body.samples[options.from_sample - 1].goal_tick);
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
+  EXPECT_EQ(run.outcome.exit_code, kExitValidation) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("is in motion"), std::string::npos) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find(", nearest later " + std::to_string(rest)), std::string::npos) << run.outcome.reason;
+  EXPECT_TRUE(run.log.empty()) << "refused before the bus";
 }
 
 std::atomic<bool> g_interrupted{false};
