@@ -78,12 +78,15 @@ cv::Mat flattened(const cv::Mat& grey, const VisionOptions& o) {
                    cv::getStructuringElement(cv::MORPH_RECT, cv::Size(k, k)));
   cv::GaussianBlur(background, background, cv::Size(), k / 4.0 + 1);
   cv::resize(background, background, grey.size(), 0, 0, cv::INTER_LINEAR);
-  cv::Mat g, b, flat;
-  grey.convertTo(g, CV_32F);
-  background.convertTo(b, CV_32F);
-  cv::max(b, 1.0, b);
-  cv::divide(g, b, flat, 200.0);
-  flat.convertTo(flat, CV_8U);
+  // grey / max(background, 1) * 200 in float, rounded to 8 bits, row by row (no float images).
+  cv::Mat flat(grey.size(), CV_8U);
+  for (int y = 0; y < grey.rows; ++y) {
+    const std::uint8_t* g = grey.ptr<std::uint8_t>(y);
+    const std::uint8_t* b = background.ptr<std::uint8_t>(y);
+    std::uint8_t* f = flat.ptr<std::uint8_t>(y);
+    for (int x = 0; x < grey.cols; ++x)
+      f[x] = cv::saturate_cast<std::uint8_t>(static_cast<float>(g[x]) * 200.0f / std::max(static_cast<float>(b[x]), 1.0f));
+  }
   return flat;
 }
 
