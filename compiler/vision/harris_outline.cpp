@@ -16,12 +16,25 @@ namespace scara::compiler::vision {
 
 std::vector<cv::Point2f> harris_corners(const cv::Mat& grey, const std::vector<std::vector<cv::Point>>& rings,
                                         const VisionOptions& o) {
-  cv::Mat band = cv::Mat::zeros(grey.size(), CV_8U);
   const int thickness = 2 * static_cast<int>(std::ceil(o.harris_max_offset_px)) + 1;
-  cv::polylines(band, rings, true, cv::Scalar(255), thickness);
+  // Only the rings' bounding box, with a margin for the band, the Harris block (5 px), its
+  // Sobel (3 px) and the 3x3 local-maximum test, so that in the band the response is the
+  // whole photo's.
+  cv::Rect box;
+  for (const auto& ring : rings) box |= cv::boundingRect(ring);
+  const int margin = thickness / 2 + 8;
+  const cv::Rect roi =
+      cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+      cv::Rect(0, 0, grey.cols, grey.rows);
+  std::vector<std::vector<cv::Point>> shifted = rings;
+  for (auto& ring : shifted)
+    for (cv::Point& p : ring) p -= roi.tl();
+  cv::Mat band = cv::Mat::zeros(roi.size(), CV_8U);
+  cv::polylines(band, shifted, true, cv::Scalar(255), thickness);
   std::vector<cv::Point2f> corners;
-  cv::goodFeaturesToTrack(grey, corners, 1000, o.harris_quality, o.harris_min_distance_px, band, 5,
+  cv::goodFeaturesToTrack(grey(roi), corners, 1000, o.harris_quality, o.harris_min_distance_px, band, 5,
                           /*useHarrisDetector=*/true, 0.04);
+  for (cv::Point2f& c : corners) c += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
   if (corners.empty()) return corners;
   cv::cornerSubPix(grey, corners, cv::Size(4, 4), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 1e-3));
