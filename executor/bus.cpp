@@ -1,7 +1,9 @@
 #include "executor/bus.hpp"
 
 #include <array>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace scara::executor {
 
@@ -15,26 +17,31 @@ std::string BusFailure::describe() const {
   return servo + ": unknown bus failure";
 }
 
+bool Bus::send(const std::vector<std::uint8_t>& packet) {
+  const auto start = std::max(MonotonicClock::now(), wire_free_at_);
+  if (!port_.write_all(packet)) return false;
+  traffic_.bytes_out += packet.size();
+  wire_free_at_ = start + std::chrono::microseconds(std::lround(wire_time_us(packet.size(), timing_.baud_rate)));
+  return true;
+}
+
 Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
                                                 std::size_t reply_parameters) {
   // Protocol 1.0 replies carry no sequence number: a reply arriving after its timeout would be
-  // taken for the next one of the same length. After a timeout, wait half a turnaround for it
-  // and throw it away before asking again.
+  // taken for the next one with the same ID and length. After a timeout, input for half a
+  // turnaround past that timeout is a late reply and thrown away (in streaming that time has
+  // passed before the next cycle's READ, so it costs nothing); a reply later still is taken as lost.
   std::array<std::uint8_t, 256> buffer{};
-  if (reply_may_be_late_) {
-    const auto drain_until = MonotonicClock::now() + std::chrono::microseconds(timing_.turnaround_us / 2);
-    while (port_.read_some(buffer, drain_until) > 0) {
-    }
-    reply_may_be_late_ = false;
+  while (MonotonicClock::now() < late_reply_until_ && port_.read_some(buffer, late_reply_until_) > 0) {
   }
   port_.discard_input();
   parser_.clear();
   const std::size_t corrupt_before = parser_.corrupt_count();
   const std::size_t reply_bytes = kPacketOverhead + 1 + reply_parameters;
-  const auto timeout = std::chrono::microseconds(static_cast<long>(reply_timeout_us(packet.size(), reply_bytes, timing_)));
-  if (!port_.write_all(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id});
-  traffic_.bytes_out += packet.size();
-  const auto deadline = MonotonicClock::now() + timeout;
+  if (!send(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id});
+  // The instruction leaves the wire at wire_free_at_ (after whatever was still queued, e.g. this
+  // cycle's SYNC_WRITE); then the servo's return delay, its reply, and the turnaround allowance.
+  const auto deadline = wire_free_at_ + std::chrono::microseconds(std::lround(reply_timeout_us(0, reply_bytes, timing_)));
   bool any_bytes = false;
   for (;;) {
     const std::size_t n = port_.read_some(buffer, deadline);
@@ -47,7 +54,7 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
       return StatusReply{p->code, std::move(p->parameters)};
     }
   }
-  reply_may_be_late_ = true;
+  late_reply_until_ = deadline + std::chrono::microseconds(timing_.turnaround_us / 2);
   if (any_bytes || parser_.corrupt_count() != corrupt_before) return Unexpected(BusFailure{BusFailure::Kind::corrupt, id});
   return Unexpected(BusFailure{BusFailure::Kind::timeout, id});
 }
@@ -62,16 +69,13 @@ Expected<StatusReply, BusFailure> Bus::write(std::uint8_t id, std::uint8_t addre
                                              bool expect_reply) {
   const std::vector<std::uint8_t> packet = encode_write(id, address, data);
   if (expect_reply) return transact(id, packet, 0);
-  if (!port_.write_all(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id});
-  traffic_.bytes_out += packet.size();
+  if (!send(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id});
   return StatusReply{};
 }
 
 bool Bus::sync_write(std::uint8_t address, std::uint8_t data_length, std::span<const SyncWriteEntry> entries) {
   const std::vector<std::uint8_t> packet = encode_sync_write(address, data_length, entries);
-  if (!port_.write_all(packet)) return false;
-  traffic_.bytes_out += packet.size();
-  return true;
+  return send(packet);
 }
 
 }  // namespace scara::executor

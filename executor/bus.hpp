@@ -60,12 +60,18 @@ class Bus {
  private:
   Expected<StatusReply, BusFailure> transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
                                              std::size_t reply_parameters);
+  //! Writes a packet and advances wire_free_at_ by its wire time; false on an I/O error.
+  bool send(const std::vector<std::uint8_t>& packet);
 
   SerialPort& port_;
   ReplyTiming timing_;
   PacketParser parser_;
   BusTraffic traffic_;
-  bool reply_may_be_late_ = false;  //!< the last transaction timed out: its reply may still come
+  //! When the bytes written so far will have left the wire: write() returns as soon as the
+  //! driver has them, so a reply's timeout starts here, not at the return of write().
+  MonotonicClock::time_point wire_free_at_{};
+  //! After a timeout, input until this time is a late reply and is thrown away.
+  MonotonicClock::time_point late_reply_until_{};
 };
 
 }  // namespace scara::executor

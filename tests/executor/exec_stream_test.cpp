@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include "exec_fixture.hpp"
@@ -109,6 +110,38 @@ std::size_t rest_sample_after(const robot::SampledProgram& program, std::size_t 
   for (std::size_t i = from; i < program.samples.size(); ++i)
     if (i > 0 && program.samples[i].goal_tick == program.samples[i - 1].goal_tick) return i;
   return 0;
+}
+
+TEST(ExecStream, LowBaudRateStreamsTheWholeProgram) {
+  // At 38400 bps this cycle's SYNC_WRITE (28 bytes, 7.3 ms) is still on the wire when the READ
+  // is written: its reply comes 12 ms after write() returns, past a timeout that would start
+  // there (9.7 ms with the tests' turnaround). The timeout starts when the queue has left the wire.
+  robot::RobotDescription robot = sample_robot();
+  robot.bus.baud_rate = 38400;
+  const formats::Program program = sample_program(robot, 0.6, 0.02);
+  const std::string csv = ::testing::TempDir() + "exec_low_baud.csv";
+  ExecuteOptions options;
+  options.log_path = csv;
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
+  ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
+  // Not one timeout after another: a failed read is retried next cycle, so a stop alone would
+  // not show reads lost to a short timeout. A row with no present position is an unanswered read.
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::size_t rows = 0;
+  std::size_t unanswered = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    ASSERT_GE(fields.size(), 12u) << line;
+    ++rows;
+    if (fields[8].empty() && fields[9].empty() && fields[10].empty() && fields[11].empty()) ++unanswered;
+  }
+  EXPECT_GT(rows, program.body.samples.size() - 1);
+  EXPECT_LT(unanswered * 20, rows) << unanswered << " of " << rows << " reads unanswered (a stalled test machine may lose one)";
 }
 
 TEST(ExecStream, ResumeStartsAtTheRequestedRestSample) {
