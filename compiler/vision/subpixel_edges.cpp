@@ -5,9 +5,10 @@
 // midpoint crossing along the edge normal is an unbiased edge estimate (the pixel-centre
 // trace of findContours lies about 0.5 px inside). Levels are taken locally (2-3 px either
 // side), which also cancels slowly varying lighting. Stages: outward normal from the
-// gradient of the Gaussian-blurred mask (over each object's bounding box only); grey profile sampled bilinearly every 0.1 px over
-// ±5 px; crossing nearest to the expected 0.5 px by linear interpolation, then again with
-// the levels re-centred on that crossing; loops cut; corners rebuilt (corner_sharpening).
+// gradient of the Gaussian-blurred mask (over each object's bounding box only); grey
+// profile sampled bilinearly every 0.1 px over ±5 px; crossing nearest to the expected
+// 0.5 px by linear interpolation, then again with the levels re-centred on that crossing;
+// loops cut; corners rebuilt (corner_sharpening).
 // Corners are rounded by the blur itself (by ~0.77 σ on a 90° corner); see harris_outline.
 #include "compiler/vision/subpixel_edges.hpp"
 
