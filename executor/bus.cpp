@@ -32,7 +32,10 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
   // turnaround past that timeout is a late reply and thrown away (in streaming that time has
   // passed before the next cycle's READ, so it costs nothing); a reply later still is taken as lost.
   std::array<std::uint8_t, 256> buffer{};
-  while (MonotonicClock::now() < late_reply_until_ && port_.read_some(buffer, late_reply_until_) > 0) {
+  while (MonotonicClock::now() < late_reply_until_) {
+    const auto n = port_.read_some(buffer, late_reply_until_);
+    if (!n) return Unexpected(BusFailure{BusFailure::Kind::io, id});
+    if (*n == 0) break;
   }
   port_.discard_input();
   parser_.clear();
@@ -44,15 +47,17 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
   const auto deadline = wire_free_at_ + std::chrono::microseconds(std::lround(reply_timeout_us(0, reply_bytes, timing_)));
   bool any_bytes = false;
   for (;;) {
-    const std::size_t n = port_.read_some(buffer, deadline);
-    if (n == 0) break;
+    const auto n = port_.read_some(buffer, deadline);
+    if (!n) return Unexpected(BusFailure{BusFailure::Kind::io, id});
+    if (*n == 0) break;
     any_bytes = true;
-    traffic_.bytes_in += n;
-    parser_.feed(std::span(buffer.data(), n));
+    traffic_.bytes_in += *n;
+    parser_.feed(std::span(buffer.data(), *n));
     while (auto p = parser_.next()) {
       if (p->id != id || p->parameters.size() != reply_parameters) continue;  // stale or foreign
       return StatusReply{p->code, std::move(p->parameters)};
     }
+    if (MonotonicClock::now() >= deadline) break;  // a babbling device must not keep us here
   }
   late_reply_until_ = deadline + std::chrono::microseconds(timing_.turnaround_us / 2);
   if (any_bytes || parser_.corrupt_count() != corrupt_before) return Unexpected(BusFailure{BusFailure::Kind::corrupt, id});

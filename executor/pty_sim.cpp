@@ -129,9 +129,29 @@ void PtySimulator::serve() {
   const auto wire_ns = [&](std::size_t bytes) -> std::int64_t {
     return options_.model_wire_time ? std::llround(wire_time_us(bytes, options_.baud_rate) * 1000.0) : 0;
   };
+  std::vector<std::array<double, 2>> babble_windows;
+  {
+    std::lock_guard lock(chain_mutex_);
+    for (const SimServo& s : chain_.servos())
+      if (s.spec().faults.babble_s) babble_windows.push_back(*s.spec().faults.babble_s);
+  }
+  const std::array<std::uint8_t, 4096> garbage = [] {
+    std::array<std::uint8_t, 4096> g{};
+    for (std::size_t i = 0; i < g.size(); ++i) g[i] = static_cast<std::uint8_t>(0x11 * (i % 15));  // never 0xFF
+    return g;
+  }();
+  const auto babbling_now = [&] {
+    const double t_s = now_s();
+    for (const auto& w : babble_windows)
+      if (t_s >= w[0] && t_s < w[1]) return true;
+    return false;
+  };
   while (!stop_) {
-    pollfd p{master_fd_, POLLIN, 0};
-    if (::poll(&p, 1, 20) <= 0 || !(p.revents & POLLIN)) continue;
+    const bool babbling = babbling_now();
+    pollfd p{master_fd_, static_cast<short>(POLLIN | (babbling ? POLLOUT : 0)), 0};
+    if (::poll(&p, 1, babbling ? 1 : 20) <= 0) continue;
+    if (babbling && (p.revents & POLLOUT) && ::write(master_fd_, garbage.data(), garbage.size()) < 0) continue;
+    if (!(p.revents & POLLIN)) continue;
     const ssize_t n = ::read(master_fd_, buffer.data(), buffer.size());
     if (n <= 0) continue;
     parser.feed(std::span(buffer.data(), static_cast<std::size_t>(n)));
@@ -167,6 +187,7 @@ void PtySimulator::serve() {
       for (std::size_t i = 0; i < replies.size(); ++i) {
         t_ns += static_cast<std::int64_t>(delays_us[i]) * 1000 + wire_ns(replies[i].bytes.size());
         sleep_until_ns(t_ns);
+        if (babbling_now()) continue;  // the garbage jams the bus: no reply gets through
         std::size_t done = 0;
         while (done < replies[i].bytes.size()) {
           const ssize_t w = ::write(master_fd_, replies[i].bytes.data() + done, replies[i].bytes.size() - done);

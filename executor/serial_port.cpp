@@ -86,13 +86,13 @@ bool SerialPort::write_all(std::span<const std::uint8_t> bytes) {
   return true;
 }
 
-std::size_t SerialPort::read_some(std::span<std::uint8_t> buffer, MonotonicClock::time_point deadline) {
+std::optional<std::size_t> SerialPort::read_some(std::span<std::uint8_t> buffer, MonotonicClock::time_point deadline) {
   for (;;) {
     const ssize_t n = ::read(fd_, buffer.data(), buffer.size());
     if (n > 0) return static_cast<std::size_t>(n);
-    if (n < 0 && errno != EAGAIN && errno != EINTR) return 0;
+    if (n < 0 && errno != EAGAIN && errno != EINTR) return std::nullopt;
     const auto now = MonotonicClock::now();
-    if (now >= deadline) return 0;
+    if (now >= deadline) return std::size_t{0};
     const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(deadline - now);
     const timespec ts{static_cast<time_t>(wait.count() / 1000000), static_cast<long>(wait.count() % 1000000) * 1000};
     pollfd p{fd_, POLLIN, 0};
@@ -103,7 +103,7 @@ std::size_t SerialPort::read_some(std::span<std::uint8_t> buffer, MonotonicClock
 void SerialPort::discard_input() {
   ioctl(fd_, TCFLSH, TCIFLUSH);
   std::uint8_t scratch[256];
-  while (::read(fd_, scratch, sizeof scratch) > 0) {
+  for (int chunk = 0; chunk < 16 && ::read(fd_, scratch, sizeof scratch) > 0; ++chunk) {
   }
 }
 

@@ -33,9 +33,11 @@ class SerialPort {
 
   //! Writes every byte (blocking); false on an I/O error.
   bool write_all(std::span<const std::uint8_t> bytes);
-  //! Reads what is available, waiting until the deadline for at least one byte; 0 on timeout.
-  std::size_t read_some(std::span<std::uint8_t> buffer, MonotonicClock::time_point deadline);
+  //! Reads what is available, waiting until the deadline for at least one byte; 0 on timeout,
+  //! nothing on an I/O error (e.g. EIO when the adapter is unplugged).
+  std::optional<std::size_t> read_some(std::span<std::uint8_t> buffer, MonotonicClock::time_point deadline);
   //! Drops received bytes not yet read.
+  //! Throws away pending input, at most a few kB (a babbling device cannot keep it reading).
   void discard_input();
 
   const std::string& device() const { return device_; }

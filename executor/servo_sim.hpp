@@ -25,6 +25,7 @@ struct SimFaults {
   std::optional<double> overload_at_s;      //!< raises overload (and shuts down) at this time
   std::optional<double> overheat_at_s;      //!< raises overheating at this time
   std::optional<double> stuck_at_s;         //!< blocked from this time on: stops moving, no error bit
+  std::optional<std::array<double, 2>> babble_s;  //!< from, until: floods the bus with garbage (pty server)
 };
 
 struct SimServoSpec {

@@ -3,6 +3,7 @@
 // outside the joint limits, and no torque or goal at all when pre-flight refuses.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 
 #include "exec_fixture.hpp"
@@ -63,6 +64,20 @@ INSTANTIATE_TEST_SUITE_P(
         StreamFault{"stuck", "stuck=3:0.4", kExitFollowingError, "servo 3 (theta3)", "following error", true},
         StreamFault{"d1_overload", "overload=1:0.4", kExitServoError, "servo 1 (d1)", "pen not lifted", false}),
     [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ExecFault, ABabblingBusStopsWithinTheTimeouts) {
+  // Garbage without pause from 0.4 s to 3 s: every read must still end at its deadline (a read
+  // loop that returned to reading on each byte would spin until the garbage stops).
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  const auto start = std::chrono::steady_clock::now();
+  const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"babble=2:0.4:3"}));
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(run.outcome.exit_code, kExitCorruptReplies) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("corrupt replies in a row at sample "), std::string::npos) << run.outcome.reason;
+  EXPECT_LT(elapsed_s, 2.5) << "the stop came after the garbage ended, not at the timeouts";
+  expect_goals_within_limits(robot, run.log);
+}
 
 TEST(ExecFaultTolerance, IsolatedDropsAndCorruptionsDoNotStopTheProgram) {
   const robot::RobotDescription robot = sample_robot();

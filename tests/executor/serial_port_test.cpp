@@ -69,7 +69,7 @@ TEST(SerialPort, ReadTimesOutAtTheDeadline) {
   ASSERT_TRUE(port);
   std::array<std::uint8_t, 16> buffer{};
   const auto start = MonotonicClock::now();
-  EXPECT_EQ(port->read_some(buffer, start + std::chrono::milliseconds(20)), 0u);
+  EXPECT_EQ(port->read_some(buffer, start + std::chrono::milliseconds(20)), std::optional<std::size_t>(0));
   EXPECT_GE(MonotonicClock::now() - start, std::chrono::milliseconds(20));
 }
 
