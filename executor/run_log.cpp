@@ -99,6 +99,7 @@ ProgressDisplay::ProgressDisplay(std::FILE* out, bool terminal, std::size_t firs
     : out_(out), terminal_(terminal), first_(first_sample), count_(sample_count), period_s_(period_s) {}
 
 void ProgressDisplay::on_cycle(const CycleRecord& r) {
+  if (failed_) return;
   ++cycles_;
   const std::size_t done = r.sample + 1 - first_;
   const double elapsed = static_cast<double>(done) * period_s_;
@@ -114,10 +115,12 @@ void ProgressDisplay::on_cycle(const CycleRecord& r) {
     if (done % per_line != 0 && done != count_) return;
     std::fprintf(out_, "sample %zu/%zu  %.1f s elapsed, %.1f s left\n", r.sample + 1, first_ + count_, elapsed, left);
   }
-  std::fflush(out_);
+  // A reader gone (EPIPE) or a full disk: progress is not worth a failing write per cycle.
+  if (std::fflush(out_) != 0 || std::ferror(out_)) failed_ = true;
 }
 
 void ProgressDisplay::finish() {
+  if (failed_) return;
   if (terminal_) std::fputs("\n", out_);
   std::fflush(out_);
 }

@@ -66,6 +66,7 @@ class ProgressDisplay : public CycleObserver {
   std::size_t first_, count_;
   double period_s_;
   std::size_t cycles_ = 0;
+  bool failed_ = false;  //!< a write to out_ failed: no more output
 };
 
 //! Passes every cycle to several observers.

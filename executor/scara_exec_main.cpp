@@ -22,7 +22,8 @@ using namespace scara;
 
 namespace {
 
-// The first SIGINT/SIGTERM stops streaming (hold, lift the pen); a second one stops the lift.
+// The first SIGINT/SIGTERM/SIGHUP stops streaming (hold, lift the pen); a second one stops the
+// lift. SIGHUP is a dropped ssh session: it must not kill the process with the pen down.
 std::atomic<bool> g_stop{false};
 std::atomic<bool> g_abort_lift{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
@@ -43,7 +44,8 @@ const char* kUsage =
     "  --sim                 run against the servo simulator in-process (on a pty)\n"
     "  --sim-fault KIND=ID[:VALUE]  inject a simulator fault (see scara-sim --help)\n"
     "Exit codes: 0 done, 3 bad input, 6 program invalid or not for this robot, 10 pre-flight refused,\n"
-    "11 servo silent, 12 corrupt replies, 13 servo error bit, 14 following error, 15 interrupted.\n";
+    "11 servo silent, 12 corrupt replies, 13 servo error bit, 14 following error,\n"
+    "15 interrupted (SIGINT, SIGTERM or SIGHUP: controlled stop).\n";
 
 int jprog_exit_code(const formats::JprogError& e) {
   return e.kind == formats::JprogError::Kind::integrity ? kExitValidation : kExitBadInput;
@@ -148,6 +150,10 @@ int main(int argc, char** argv) {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGHUP, &action, nullptr);
+  // A dead reader of stdout (`| tee` killed) must not kill the stream: writes then fail with
+  // EPIPE and the progress display falls silent.
+  std::signal(SIGPIPE, SIG_IGN);
   options.stop_requested = &g_stop;
   options.abort_lift = &g_abort_lift;
   options.progress = stdout;

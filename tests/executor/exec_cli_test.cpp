@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -37,7 +38,9 @@ std::string slurp(const std::string& path) {
 
 // Per-test names: ctest runs tests in parallel processes sharing the temp directory.
 std::string temp(const std::string& name) {
-  return ::testing::TempDir() + "exec_cli_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + name;
+  std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::replace(test.begin(), test.end(), '/', '_');  // parameterised tests are named "Name/param"
+  return ::testing::TempDir() + "exec_cli_" + test + "_" + name;
 }
 
 pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {
@@ -146,17 +149,23 @@ TEST(ExecCli, ProgramForAnotherRobotIsRefused) {
   EXPECT_NE(r.err.find("fingerprint"), std::string::npos) << r.err;
 }
 
-TEST(ExecCli, SigintStopsWithItsExitCode) {
+class ExecCliSignal : public ::testing::TestWithParam<int> {};
+
+// SIGHUP (a dropped ssh session) stops like Ctrl-C instead of killing the process mid-stream.
+TEST_P(ExecCliSignal, StopsWithItsExitCode) {
   const std::string out = temp("int.out"), err = temp("int.err");
   const pid_t pid = spawn(exec_sim(write_program("int.jprog")), out, err);
   ASSERT_GT(pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(900));  // pre-flight, approach, into the program
-  kill(pid, SIGINT);
+  kill(pid, GetParam());
   const Result r = wait_for(pid, out, err);
   EXPECT_EQ(r.exit_code, kExitInterrupted) << r.err;
   EXPECT_NE(r.err.find("stopped by signal at sample"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("arm held"), std::string::npos) << r.err;
 }
+
+INSTANTIATE_TEST_SUITE_P(Signals, ExecCliSignal, ::testing::Values(SIGINT, SIGHUP),
+                         [](const auto& info) { return std::string(info.param == SIGINT ? "sigint" : "sighup"); });
 
 // Starts scara-sim with extra arguments and returns its pid and pty path.
 std::pair<pid_t, std::string> start_scara_sim(const std::vector<std::string>& extra, const std::string& out,
