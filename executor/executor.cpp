@@ -26,10 +26,16 @@ struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
 
-// Tells every active servo to hold where it is now; returns the held ticks (nothing if unread).
-std::array<std::optional<std::int32_t>, kJointCount> hold_present(Bus& bus, const robot::RobotDescription& robot,
-                                                                 std::array<bool, kJointCount>& active) {
+// What hold_present did: the held ticks (nothing if unread) and whether the hold was sent.
+struct HoldResult {
   std::array<std::optional<std::int32_t>, kJointCount> held{};
+  bool sent = false;   //!< a SYNC_WRITE went out to at least one servo
+  std::string reason;  //!< why not, when !sent
+};
+
+// Tells every active servo to hold where it is now.
+HoldResult hold_present(Bus& bus, const robot::RobotDescription& robot, std::array<bool, kJointCount>& active) {
+  HoldResult result;
   std::array<std::int32_t, kJointCount> goal{};
   std::array<std::uint16_t, kJointCount> speed{};
   for (std::size_t k = 0; k < kJointCount; ++k) {
@@ -41,11 +47,22 @@ std::array<std::optional<std::int32_t>, kJointCount> hold_present(Bus& bus, cons
       continue;
     }
     goal[k] = decode_position(joint.servo, make_word(r->data[0], r->data[1]));
-    held[k] = goal[k];
+    result.held[k] = goal[k];
     speed[k] = static_cast<std::uint16_t>(std::max(1.0, std::ceil(robot::joint_speed_to_moving_speed(joint, 0.1 * joint.limits.velocity))));
   }
-  bus.sync_write(reg::kGoalPosition, 4, goal_entries(robot, goal, speed, active));
-  return held;
+  if (std::none_of(active.begin(), active.end(), [](bool a) { return a; })) {
+    result.reason = "no servo answered a read of its present position";
+  } else if (!bus.sync_write(reg::kGoalPosition, 4, goal_entries(robot, goal, speed, active))) {
+    result.reason = "serial port write failed";
+  } else {
+    result.sent = true;
+  }
+  return result;
+}
+
+// "; arm held" or why the hold was not sent.
+std::string hold_text(const HoldResult& hold) {
+  return hold.sent ? "; arm held" : "; hold NOT sent (" + hold.reason + ")";
 }
 
 }  // namespace
@@ -93,7 +110,9 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   const std::array<bool, kJointCount> all{true, true, true, true};
   std::array<std::int32_t, kJointCount> present{};
   for (std::size_t k = 0; k < kJointCount; ++k) present[k] = report->servos[k].present_tick;
-  bus.sync_write(reg::kGoalPosition, 4, goal_entries(robot, present, approach.samples.front().moving_speed, all));
+  if (!bus.sync_write(reg::kGoalPosition, 4, goal_entries(robot, present, approach.samples.front().moving_speed, all)))
+    return {kExitServoSilent, "writing the present pose as goal before torque: serial port write failed; torque not enabled",
+            "", 0, outcome.note};
   // Torque Enable is idempotent: tried three times with pre-flight's patience.
   bus.set_turnaround_us(std::max(options.turnaround_us, 20000));
   for (std::size_t k = 0; k < kJointCount; ++k) {
@@ -142,8 +161,9 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
     const bool servo_unreliable = stop.kind == StopReason::Kind::servo_silent ||
                                   stop.kind == StopReason::Kind::corrupt_replies || stop.kind == StopReason::Kind::io;
     if (servo_unreliable) active[stop.joint] = false;
-    const auto held = hold_present(bus, robot, active);
-    outcome.reason += "; arm held";
+    const HoldResult hold = hold_present(bus, robot, active);
+    const auto& held = hold.held;
+    outcome.reason += hold_text(hold);
     const bool d1_faulty = stop.kind != StopReason::Kind::interrupted && stop.joint == 0;
     if (d1_faulty) {
       outcome.reason += "; pen not lifted (d1 servo is the faulty one)";
@@ -177,8 +197,8 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
         std::snprintf(text, sizeof text, "; pen lifted to d1 = %.2f mm", to.d1_mm);
         if (lifted.stop) {
           std::array<bool, kJointCount> still = lift_stream.active;
-          hold_present(bus, robot, still);
-          outcome.reason += "; pen lift stopped: " + lifted.stop->message + "; held again";
+          const HoldResult again = hold_present(bus, robot, still);
+          outcome.reason += "; pen lift stopped: " + lifted.stop->message + (again.sent ? "; held again" : hold_text(again));
         } else {
           outcome.reason += text;
         }

@@ -193,6 +193,26 @@ TEST(ExecCli, AWrongBaudRateMeansNoServoAnswers) {
   EXPECT_NE(r.err.find("servo 1 (d1) does not answer PING"), std::string::npos) << r.err;
 }
 
+TEST(ExecCli, APortThatDiesMidStreamIsNotReportedAsHeld) {
+  // scara-sim killed: its pty's master closes, every read and write of the port fails (EIO).
+  const std::string out = temp("sim.out"), err = temp("sim.err");
+  const auto [sim, device] = start_scara_sim({"--fault", "position=1:8192"}, out, err);
+  ASSERT_GT(sim, 0);
+  const std::string exec_out = temp("exec.out"), exec_err = temp("exec.err");
+  const pid_t exec = spawn({SCARA_EXEC_PATH, write_program("dies.jprog"), "--robot", kRobot, "--port", device,
+                            "--approach-fraction", "1", "--turnaround-us", "5000", "--failed-reads", "5"},
+                           exec_out, exec_err);
+  ASSERT_GT(exec, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(900));  // pre-flight, approach, into the program
+  kill(sim, SIGKILL);
+  wait_for(sim, out, err);
+  const Result r = wait_for(exec, exec_out, exec_err);
+  EXPECT_EQ(r.exit_code, kExitServoSilent) << r.err;
+  EXPECT_NE(r.err.find("serial port"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("hold NOT sent"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("arm held"), std::string::npos) << r.err;
+}
+
 TEST(ExecCli, ABaudRateTooSlowForThePeriodIsRefusedBeforeTheBus) {
   const Result r = run({SCARA_EXEC_PATH, write_program("slow.jprog"), "--robot", kRobot, "--dry-run", "--baud", "57600"});
   EXPECT_EQ(r.exit_code, kExitValidation);
