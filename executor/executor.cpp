@@ -160,11 +160,11 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
     std::array<bool, kJointCount> active = all;
     const bool servo_unreliable = stop.kind == StopReason::Kind::servo_silent ||
                                   stop.kind == StopReason::Kind::corrupt_replies || stop.kind == StopReason::Kind::io;
-    if (servo_unreliable) active[stop.joint] = false;
+    if (servo_unreliable && stop.joint) active[*stop.joint] = false;
     const HoldResult hold = hold_present(bus, robot, active);
     const auto& held = hold.held;
     outcome.reason += hold_text(hold);
-    const bool d1_faulty = stop.kind != StopReason::Kind::interrupted && stop.joint == 0;
+    const bool d1_faulty = stop.joint == std::size_t{0};
     if (d1_faulty) {
       outcome.reason += "; pen not lifted (d1 servo is the faulty one)";
     } else if (!held[0]) {
@@ -190,7 +190,7 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
         lift_stream.first_sample_index = 0;
         lift_stream.sample_label = "lift step";
         lift_stream.active = active;
-        if (stop.kind != StopReason::Kind::interrupted) lift_stream.active[stop.joint] = false;  // holds where it is
+        if (stop.joint) lift_stream.active[*stop.joint] = false;  // holds where it is
         log.set_phase("lift");
         const StreamResult lifted = stream_samples(bus, robot, lift.samples, lift_stream, &log);
         char text[64];

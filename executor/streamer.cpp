@@ -89,18 +89,18 @@ StreamResult stream_samples(Bus& bus, const robot::RobotDescription& robot,
     record.sample = index;
     record.t_s = static_cast<double>(i) * options.period_s;
     record.lateness_us = static_cast<double>(monotonic_ns() - deadline_ns) * 1e-3;
-    auto stop = [&](StopReason::Kind kind, std::size_t joint, std::string message) {
+    auto stop = [&](StopReason::Kind kind, std::optional<std::size_t> joint, std::string message) {
       result.stop = StopReason{kind, joint, index, std::move(message) + " at " + options.sample_label + " " + std::to_string(index)};
     };
     if (options.stop_requested && options.stop_requested->load()) {
-      stop(StopReason::Kind::interrupted, 0, "stopped by signal");
+      stop(StopReason::Kind::interrupted, std::nullopt, "stopped by signal");
       break;
     }
     const std::size_t bytes_before = bus.traffic().bytes_out + bus.traffic().bytes_in;
     const robot::ProgramSample& sample = samples[i];
     record.goal_tick = sample.goal_tick;
     if (!bus.sync_write(reg::kGoalPosition, 4, goal_entries(robot, sample.goal_tick, sample.moving_speed, options.active))) {
-      stop(StopReason::Kind::io, 0, "serial port write failed");
+      stop(StopReason::Kind::io, std::nullopt, "serial port write failed");
       break;
     }
     ++result.samples_sent;
@@ -128,7 +128,7 @@ StreamResult stream_samples(Bus& bus, const robot::RobotDescription& robot,
         advance_read();
       }
     } else if (reply.error().kind == BusFailure::Kind::io) {
-      stop(StopReason::Kind::io, k, "serial port I/O error reading " + name);
+      stop(StopReason::Kind::io, std::nullopt, "serial port I/O error reading " + name);  // the port, not the servo
     } else if (reply.error().kind == BusFailure::Kind::timeout) {
       if (++silent[k] >= options.silent_reads_limit)
         stop(StopReason::Kind::servo_silent, k, name + " stopped answering (" + std::to_string(silent[k]) + " reads unanswered)");

@@ -20,7 +20,7 @@ namespace scara::executor {
 struct StopReason {
   enum class Kind { interrupted, servo_silent, corrupt_replies, servo_error, following_error, io };
   Kind kind = Kind::interrupted;
-  std::size_t joint = 0;      //!< index of the servo's joint (not for interrupted)
+  std::optional<std::size_t> joint;  //!< index of the faulty servo's joint; none for a signal or a port failure
   std::size_t sample = 0;     //!< program sample index being sent when it stopped
   std::string message;        //!< one line naming the servo and the sample
 

@@ -211,6 +211,7 @@ TEST(ExecCli, APortThatDiesMidStreamIsNotReportedAsHeld) {
   EXPECT_NE(r.err.find("serial port"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("hold NOT sent"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("arm held"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("d1 servo is the faulty one"), std::string::npos) << "the port failed, not d1: " << r.err;
 }
 
 TEST(ExecCli, ABaudRateTooSlowForThePeriodIsRefusedBeforeTheBus) {
