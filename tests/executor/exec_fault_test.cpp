@@ -6,6 +6,7 @@
 #include <chrono>
 #include <string>
 
+#include "exec_checks.hpp"
 #include "exec_fixture.hpp"
 #include "executor/control_table.hpp"
 #include "robot/exit_codes.hpp"
@@ -14,16 +15,6 @@ namespace scara::executor {
 namespace {
 
 using namespace testing;
-
-void expect_goals_within_limits(const robot::RobotDescription& robot, const std::vector<LoggedInstruction>& log) {
-  const auto limits = limit_ticks(robot);
-  for (const LoggedGoal& g : goals_written(log))
-    for (std::size_t k = 0; k < robot.joints.size(); ++k)
-      if (robot.joints[k].servo.id == g.id) {
-        EXPECT_GE(g.goal_tick, limits[k].first) << "servo " << int(g.id);
-        EXPECT_LE(g.goal_tick, limits[k].second) << "servo " << int(g.id);
-      }
-}
 
 struct StreamFault {
   const char* name;
@@ -51,7 +42,7 @@ TEST_P(ExecFault, StopsHoldsAndNamesTheServoAndSample) {
   EXPECT_EQ(reason.find("pen lifted") != std::string::npos, f.pen_lifted) << reason;
   EXPECT_LT(run.outcome.samples_streamed, program.body.samples.size());
   EXPECT_GT(run.outcome.samples_streamed, 10u) << "the fault is scheduled 0.4 s in";
-  expect_goals_within_limits(robot, run.log);
+  expect_safe_writes(robot, run.log);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -76,7 +67,7 @@ TEST(ExecFault, ABabblingBusStopsWithinTheTimeouts) {
   EXPECT_EQ(run.outcome.exit_code, kExitCorruptReplies) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("corrupt replies in a row at sample "), std::string::npos) << run.outcome.reason;
   EXPECT_LT(elapsed_s, 2.5) << "the stop came after the garbage ended, not at the timeouts";
-  expect_goals_within_limits(robot, run.log);
+  expect_safe_writes(robot, run.log);
 }
 
 TEST(ExecFaultTolerance, IsolatedDropsAndCorruptionsDoNotStopTheProgram) {
@@ -98,7 +89,7 @@ TEST(ExecFaultApproach, AFaultDuringTheApproachNamesTheApproachStep) {
   EXPECT_NE(run.outcome.reason.find("servo 3 (theta3) reports overload at approach step "), std::string::npos)
       << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, 0u);
-  expect_goals_within_limits(robot, run.log);
+  expect_safe_writes(robot, run.log);
 }
 
 struct PreflightCase {

@@ -118,15 +118,4 @@ inline std::vector<SimServoSpec> with_faults(std::vector<SimServoSpec> servos, s
   return servos;
 }
 
-//! Goal ticks of the joint limits of each servo, as (min, max).
-inline std::vector<std::pair<std::int64_t, std::int64_t>> limit_ticks(const robot::RobotDescription& robot) {
-  std::vector<std::pair<std::int64_t, std::int64_t>> out;
-  for (const robot::JointDescription& j : robot.joints) {
-    const std::int64_t a = robot::joint_to_tick(j, j.limits.min).tick;
-    const std::int64_t b = robot::joint_to_tick(j, j.limits.max).tick;
-    out.emplace_back(std::min(a, b), std::max(a, b));
-  }
-  return out;
-}
-
 }  // namespace scara::executor::testing

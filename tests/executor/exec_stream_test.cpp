@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "exec_checks.hpp"
 #include "exec_fixture.hpp"
 #include "executor/control_table.hpp"
 #include "robot/exit_codes.hpp"
@@ -17,18 +18,6 @@ namespace scara::executor {
 namespace {
 
 using namespace testing;
-
-// Every goal the simulator received lies within the joint limits of its servo.
-void expect_goals_within_limits(const robot::RobotDescription& robot, const std::vector<LoggedInstruction>& log) {
-  const auto limits = limit_ticks(robot);
-  for (const LoggedGoal& g : goals_written(log)) {
-    std::size_t k = 0;
-    while (k < robot.joints.size() && robot.joints[k].servo.id != g.id) ++k;
-    ASSERT_LT(k, robot.joints.size()) << "goal for unknown servo " << int(g.id);
-    EXPECT_GE(g.goal_tick, limits[k].first) << "servo " << int(g.id) << " at t " << g.t_s;
-    EXPECT_LE(g.goal_tick, limits[k].second) << "servo " << int(g.id) << " at t " << g.t_s;
-  }
-}
 
 // The goals one servo received, in order.
 std::vector<std::int32_t> goals_of(const std::vector<LoggedInstruction>& log, int id) {
@@ -47,7 +36,7 @@ TEST(ExecStream, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
   ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
-  expect_goals_within_limits(robot, run.log);
+  expect_safe_writes(robot, run.log);
   const std::size_t n = program.body.samples.size();
   for (std::size_t k = 0; k < robot.joints.size(); ++k) {
     const std::vector<std::int32_t> goals = goals_of(run.log, robot.joints[k].servo.id);
@@ -87,7 +76,7 @@ TEST(ExecStream, ApproachLiftsFirstThenTravelsThenLowers) {
   options.approach_fraction = 1.0;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, start), options);
   ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
-  expect_goals_within_limits(robot, run.log);
+  expect_safe_writes(robot, run.log);
   const std::vector<std::int32_t> d1 = goals_of(run.log, robot.joints[0].servo.id);
   const std::vector<std::int32_t> t2 = goals_of(run.log, robot.joints[1].servo.id);
   ASSERT_EQ(d1.size(), t2.size());
@@ -125,6 +114,7 @@ TEST(ExecStream, LowBaudRateStreamsTheWholeProgram) {
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
   ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
+  expect_safe_writes(robot, run.log);
   // Not one timeout after another: a failed read is retried next cycle, so a stop alone would
   // not show reads lost to a short timeout. A row with no present position is an unanswered read.
   std::ifstream in(csv);
@@ -155,7 +145,7 @@ TEST(ExecStream, ResumeStartsAtTheRequestedRestSample) {
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
   ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size() - options.from_sample);
-  expect_goals_within_limits(robot, run.log);
+  expect_safe_writes(robot, run.log);
   const std::size_t n = program.body.samples.size() - options.from_sample;
   const std::vector<std::int32_t> goals = goals_of(run.log, robot.joints[1].servo.id);
   for (std::size_t i = 0; i < n; ++i)
@@ -201,7 +191,7 @@ TEST(ExecStream, SigintHoldsTheArmWithinTwoPeriods) {
   EXPECT_EQ(run.outcome.exit_code, kExitInterrupted) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("arm held"), std::string::npos) << run.outcome.reason;
   EXPECT_LT(run.outcome.samples_streamed, program.body.samples.size());
-  expect_goals_within_limits(robot, run.log);
+  expect_safe_writes(robot, run.log);
   // After two periods every theta2 goal is the same held value, at the servo's final position.
   const int id = robot.joints[1].servo.id;
   std::vector<std::int32_t> late;
@@ -231,7 +221,7 @@ TEST(ExecStream, ASecondSignalStopsThePenLiftAndHoldsAgain) {
   EXPECT_NE(run.outcome.reason.find("; pen lift stopped: stopped by signal at lift step "), std::string::npos)
       << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("; held again"), std::string::npos) << run.outcome.reason;
-  expect_goals_within_limits(robot, run.log);
+  expect_safe_writes(robot, run.log);
 }
 
 }  // namespace
