@@ -225,10 +225,10 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
                   static_cast<double>(s.first_sample + s.sample_count - 1) * body.period_s);
     report += line;
   }
-  const std::size_t sync_bytes = kPacketOverhead + 1 + 2 + kJointCount * 5;
+  const std::size_t sync_bytes = kGoalSyncWriteBytes;
   const double sync_us = wire_time_us(sync_bytes, baud_rate);
   const double read_us = wire_time_us(16, baud_rate);
-  const double worst_us = sync_us + reply_timeout_us(8, 8, timing);
+  const double worst_us = cycle_worst_case_us(timing);
   std::snprintf(line, sizeof line,
                 "bus per cycle at %d bps: SYNC_WRITE %zu bytes %.0f us + one READ 16 bytes %.0f us + return delay; "
                 "wire %.1f%% of the %.0f us period; worst case with the %d us turnaround %.1f%%\n",

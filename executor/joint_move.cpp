@@ -130,11 +130,4 @@ robot::SampledProgram plan_approach(const robot::RobotDescription& robot, const 
   return out;
 }
 
-robot::JointVector sample_ticks_to_joints(const robot::RobotDescription& robot, const robot::ProgramSample& sample) {
-  std::array<double, kJointCount> q{};
-  for (std::size_t k = 0; k < kJointCount; ++k)
-    q[k] = robot::tick_to_joint(robot.joint(static_cast<JointId>(k)), sample.goal_tick[k]);
-  return robot::JointVector::from_array(q);
-}
-
 }  // namespace scara::executor

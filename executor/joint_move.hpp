@@ -30,7 +30,4 @@ robot::SampledProgram plan_approach(const robot::RobotDescription& robot, const 
                                     const robot::JointVector& target, double lift_d1_mm, double fraction,
                                     double period_s);
 
-//! The joint values the goal ticks of a sample stand for.
-robot::JointVector sample_ticks_to_joints(const robot::RobotDescription& robot, const robot::ProgramSample& sample);
-
 }  // namespace scara::executor

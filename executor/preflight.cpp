@@ -15,10 +15,6 @@ namespace {
 constexpr int kPreflightAttempts = 3;
 constexpr int kPreflightTurnaroundUs = 20000;
 
-std::string servo_name(const robot::RobotDescription& robot, std::size_t k) {
-  return "servo " + std::to_string(robot.joints[k].servo.id) + " (" + std::string(robot::kJointNames[k]) + ")";
-}
-
 std::string volts(std::uint8_t dv) {
   char text[16];
   std::snprintf(text, sizeof text, "%.1f", dv / 10.0);
@@ -32,14 +28,17 @@ std::string model_text(std::uint16_t number) {
 
 }  // namespace
 
+std::string servo_name(const robot::RobotDescription& robot, std::size_t k) {
+  return "servo " + std::to_string(robot.joints[k].servo.id) + " (" + std::string(robot::kJointNames[k]) + ")";
+}
+
 std::int32_t decode_position(const robot::ServoConfig& servo, std::uint16_t raw) {
   if (servo.mode == robot::ServoMode::multi_turn) return static_cast<std::int16_t>(raw);
   return raw;
 }
 
 double cycle_worst_case_us(const ReplyTiming& timing) {
-  const std::size_t sync_bytes = kPacketOverhead + 1 + 2 + robot::kJointCount * 5;
-  return wire_time_us(sync_bytes, timing.baud_rate) + reply_timeout_us(8, 8, timing);
+  return wire_time_us(kGoalSyncWriteBytes, timing.baud_rate) + reply_timeout_us(8, 8, timing);
 }
 
 bool is_rest_sample(const robot::SampledProgram& program, std::size_t i) {

@@ -19,6 +19,9 @@ struct PreflightFailure {
   std::string message;  //!< one line naming the servo or sample
 };
 
+//! Bytes of one cycle's SYNC_WRITE: Goal Position + Moving Speed for every servo.
+inline constexpr std::size_t kGoalSyncWriteBytes = kPacketOverhead + 1 + 2 + robot::kJointCount * 5;
+
 //! Worst-case time of one streaming cycle: the SYNC_WRITE of 4 servos on the wire and one READ
 //! of Present Position up to its timeout (wire, return delay, turnaround), µs.
 double cycle_worst_case_us(const ReplyTiming& timing);
@@ -55,6 +58,9 @@ struct PreflightReport {
   robot::JointVector present;          //!< the present pose, from the present ticks
   int max_return_delay_us = 0;
 };
+
+//! "servo ID (joint name)" of joint k, as every message names a servo.
+std::string servo_name(const robot::RobotDescription& robot, std::size_t k);
 
 //! Reads a present position register as the servo's mode means it.
 std::int32_t decode_position(const robot::ServoConfig& servo, std::uint16_t raw);

@@ -18,21 +18,6 @@
 #include "executor/serial_port.hpp"
 
 namespace scara::executor {
-namespace {
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
-}
-
-void sleep_until_ns(std::int64_t t_ns) {
-  const timespec ts{static_cast<time_t>(t_ns / 1000000000), static_cast<long>(t_ns % 1000000000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
-}
-
-}  // namespace
 
 std::vector<LoggedGoal> goals_written(const std::vector<LoggedInstruction>& log) {
   std::vector<LoggedGoal> goals;

@@ -1,9 +1,15 @@
 #pragma once
 // Real-time scheduling for the streaming thread (and the simulator's): SCHED_FIFO while in
 // scope, the previous policy restored after. Without the privilege it is a no-op that says so.
+#include <cstdint>
 #include <string>
 
 namespace scara::executor {
+
+//! CLOCK_MONOTONIC now, ns.
+std::int64_t monotonic_ns();
+//! Sleeps until an absolute CLOCK_MONOTONIC time in ns (resumes after a signal).
+void sleep_until_ns(std::int64_t t_ns);
 
 class RealtimeScope {
  public:

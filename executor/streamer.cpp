@@ -9,27 +9,12 @@
 
 #include "executor/control_table.hpp"
 #include "executor/preflight.hpp"
+#include "executor/realtime.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
 namespace {
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
-}
-
-void sleep_until_ns(std::int64_t t_ns) {
-  const timespec ts{static_cast<time_t>(t_ns / 1000000000), static_cast<long>(t_ns % 1000000000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
-}
-
-std::string servo_name(const robot::RobotDescription& robot, std::size_t k) {
-  return "servo " + std::to_string(robot.joints[k].servo.id) + " (" + std::string(robot::kJointNames[k]) + ")";
-}
 
 std::string display_value(const robot::JointDescription& joint, double value) {
   char text[48];
@@ -117,7 +102,6 @@ StreamResult stream_samples(Bus& bus, const robot::RobotDescription& robot,
       } else {
         record.read_joint = k;
         record.present_tick = decode_position(joint.servo, make_word(reply->data[0], reply->data[1]));
-        result.last_present_tick[k] = record.present_tick;
         const robot::ProgramSample& previous = samples[i > 0 ? i - 1 : 0];
         record.following_error = std::abs(robot::tick_to_joint(joint, record.present_tick) -
                                           robot::tick_to_joint(joint, previous.goal_tick[k]));

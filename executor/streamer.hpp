@@ -62,7 +62,6 @@ struct StreamResult {
   std::size_t samples_sent = 0;
   std::optional<StopReason> stop;
   std::array<std::int32_t, 4> last_goal_tick{};
-  std::array<std::optional<std::int32_t>, 4> last_present_tick{};
 };
 
 //! Streams samples until the end, a fault or a stop request. Precondition: samples are checked.
