@@ -193,6 +193,31 @@ TEST(ExecCli, AWrongBaudRateMeansNoServoAnswers) {
   EXPECT_NE(r.err.find("servo 1 (d1) does not answer PING"), std::string::npos) << r.err;
 }
 
+TEST(ExecCli, ADeadStdoutReaderDoesNotKillTheStream) {
+  // stdout is a pipe whose reader is gone (a killed `| tee`): every progress write fails with
+  // EPIPE; without SIGPIPE ignored the first one would kill the process mid-stream.
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  ::close(fds[0]);
+  const std::string err = temp("pipe.err");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const std::vector<std::string> args = exec_sim(write_program("pipe.jprog"));
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << ": " << slurp(err);
+  EXPECT_EQ(WEXITSTATUS(status), kExitOk) << slurp(err);
+}
+
 TEST(ExecCli, APortThatDiesMidStreamIsNotReportedAsHeld) {
   // scara-sim killed: its pty's master closes, every read and write of the port fails (EIO).
   const std::string out = temp("sim.out"), err = temp("sim.err");
