@@ -135,7 +135,14 @@ void PtySimulator::serve() {
     const bool babbling = babbling_now();
     pollfd p{master_fd_, static_cast<short>(POLLIN | (babbling ? POLLOUT : 0)), 0};
     if (::poll(&p, 1, babbling ? 1 : 20) <= 0) continue;
-    if (babbling && (p.revents & POLLOUT) && ::write(master_fd_, garbage.data(), garbage.size()) < 0) continue;
+    if (babbling && (p.revents & POLLOUT)) {
+      // Non-blocking: with nobody reading the port a blocking write would never return (nor stop()).
+      const int flags = fcntl(master_fd_, F_GETFL);
+      fcntl(master_fd_, F_SETFL, flags | O_NONBLOCK);
+      const ssize_t w = ::write(master_fd_, garbage.data(), garbage.size());
+      fcntl(master_fd_, F_SETFL, flags);
+      if (w < 0 && !(p.revents & POLLIN)) continue;
+    }
     if (!(p.revents & POLLIN)) continue;
     const ssize_t n = ::read(master_fd_, buffer.data(), buffer.size());
     if (n <= 0) continue;
