@@ -47,7 +47,7 @@ main_job() {
 
 case "${1:-run}" in
   run) install_packages; build; main_job ;;
-  test) install_packages; build; ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" ;;
+  test) install_packages; build; ctest --test-dir "$build_dir" --output-on-failure --timeout 300 -j"$(nproc)" ;;
   build) install_packages; build ;;
   *) echo "usage: ./setup.sh [run|test|build]" >&2; exit 2 ;;
 esac
