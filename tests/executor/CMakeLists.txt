@@ -12,10 +12,13 @@ target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main s
 target_compile_definitions(executor_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
   SCARA_EXEC_PATH="$<TARGET_FILE:scara-exec>" SCARA_SIM_PATH="$<TARGET_FILE:scara-sim>")
 add_dependencies(executor_tests scara-exec scara-sim)
-gtest_discover_tests(executor_tests)
+# Alone on the machine: a pty has no priority of its own, and a parallel compile can stall it
+# long enough to look like a silent servo.
+gtest_discover_tests(executor_tests PROPERTIES RUN_SERIAL TRUE)
 
 # Streaming benchmark (prints figures); ctest runs it only for 2 s to keep it building and working.
 add_executable(exec_bench exec_bench.cpp)
 target_link_libraries(exec_bench PRIVATE scara::executor scara_warnings)
 target_compile_definitions(exec_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
-add_test(NAME exec_bench_short COMMAND exec_bench --duration 2)
+add_test(NAME exec_bench_short COMMAND exec_bench --duration 2 --failed-reads 5)
+set_tests_properties(exec_bench_short PROPERTIES RUN_SERIAL TRUE)
