@@ -73,17 +73,6 @@ struct Candidate {
   cv::Rect box;
 };
 
-const char* mode_name(ThresholdMode mode) {
-  switch (mode) {
-    case ThresholdMode::kHls: return "hls";
-    case ThresholdMode::kGrey: return "grey";
-    case ThresholdMode::kOtsu: return "otsu";
-    case ThresholdMode::kAuto: return "auto";
-    case ThresholdMode::kAdaptive: return "adaptive";
-  }
-  return "?";
-}
-
 }  // namespace
 
 Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, const Calibration& calibration,
@@ -109,10 +98,10 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   const double selected = cv::countNonZero(mask);
   report.mask_fraction = selected / static_cast<double>(mask.total());
   if (selected == 0)
-    return failure(Kind::kEmptyMask, std::string("the threshold (") + mode_name(options.threshold) +
+    return failure(Kind::kEmptyMask, std::string("the threshold (") + threshold_name(options.threshold) +
                                          ") selected no pixel: no dark object, or wrong ranges (try --threshold auto)");
   if (report.mask_fraction > 0.9)
-    return failure(Kind::kFullMask, "the threshold (" + std::string(mode_name(options.threshold)) + ") selected " +
+    return failure(Kind::kFullMask, "the threshold (" + std::string(threshold_name(options.threshold)) + ") selected " +
                                         fixed(100 * report.mask_fraction, 1) +
                                         "% of the image: the photo is all dark or the ranges are wrong");
 

@@ -86,6 +86,9 @@ struct VisionOptions {
 //! each optionally followed by ",light" for parts lighter than the ground.
 Expected<VisionOptions, std::string> parse_threshold(std::string_view text, VisionOptions options);
 
+//! The mode's name as --threshold spells it: "hls", "grey", "otsu", "auto" or "adaptive".
+const char* threshold_name(ThresholdMode mode);
+
 //! Sets one option by its key in vision_options_text() (e.g. "min_area_mm2", "20"); the
 //! CLI forwards `--vision KEY=VALUE` here. Errors name the key and the allowed values.
 Expected<VisionOptions, std::string> set_vision_option(std::string_view key, std::string_view value,

@@ -64,17 +64,6 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
   return parts;
 }
 
-const char* threshold_name(ThresholdMode m) {
-  switch (m) {
-    case ThresholdMode::kHls: return "hls";
-    case ThresholdMode::kGrey: return "grey";
-    case ThresholdMode::kOtsu: return "otsu";
-    case ThresholdMode::kAuto: return "auto";
-    case ThresholdMode::kAdaptive: return "adaptive";
-  }
-  return "?";
-}
-
 const char* border_name(BorderPolicy b) {
   switch (b) {
     case BorderPolicy::kSkip: return "skip";
@@ -267,6 +256,17 @@ std::vector<std::pair<std::string, std::string>> vision_options_text(const Visio
       {"harris_max_deviation_px", shortest(o.harris_max_deviation_px)},
       {"simplify_tolerance_mm", shortest(o.simplify_tolerance_mm)},
   };
+}
+
+const char* threshold_name(ThresholdMode m) {
+  switch (m) {
+    case ThresholdMode::kHls: return "hls";
+    case ThresholdMode::kGrey: return "grey";
+    case ThresholdMode::kOtsu: return "otsu";
+    case ThresholdMode::kAuto: return "auto";
+    case ThresholdMode::kAdaptive: return "adaptive";
+  }
+  return "?";
 }
 
 }  // namespace scara::compiler
