@@ -122,8 +122,8 @@ Links read_links(Reader& r, const YAML::Node& node) {
     *out = r.number(node[key], path);
     if (*out < 0) r.fail(node[key], path, "a length cannot be negative");
   }
-  for (const char* key : {"l2_mm", "l3_mm"})
-    if (node[key].as<double>() == 0) r.fail(node[key], join("links", key), "must be greater than 0");
+  if (links.l2_mm == 0) r.fail(node["l2_mm"], "links.l2_mm", "must be greater than 0");
+  if (links.l3_mm == 0) r.fail(node["l3_mm"], "links.l3_mm", "must be greater than 0");
   return links;
 }
 
@@ -270,10 +270,10 @@ RobotDescription read_description(Reader& r, const YAML::Node& root) {
     heights.draw_z_mm = r.number(pen["draw_z_mm"], "pen.draw_z_mm");
     heights.travel_z_mm = r.number(pen["travel_z_mm"], "pen.travel_z_mm");
     const JointLimits& z = robot.joints[0].limits;
-    for (const char* key : {"draw_z_mm", "travel_z_mm"}) {
-      const double v = pen[key].as<double>();
+    const std::pair<const char*, double> heights_by_key[] = {{"draw_z_mm", heights.draw_z_mm},
+                                                             {"travel_z_mm", heights.travel_z_mm}};
+    for (auto [key, v] : heights_by_key)
       if (v < z.min || v > z.max) r.fail(pen[key], join("pen", key), "must lie within the d1 limits");
-    }
     if (heights.draw_z_mm == heights.travel_z_mm) r.fail(pen["travel_z_mm"], "pen.travel_z_mm", "must differ from draw_z_mm");
     robot.pen = heights;
   }
