@@ -1,5 +1,6 @@
 #pragma once
 // Numbers as text independent of the global locale: std::to_chars / std::from_chars only.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,6 +18,13 @@ std::string concat(const Parts&... parts) {
 
 //! value with exactly `decimals` places ("-0.000" is written "0.000"). Precondition: finite.
 std::string format_fixed(double value, int decimals);
+
+//! The shortest text that reads back as exactly `value` ("0.1", "1e+300"; "-0" is written "0"), for
+//! canonical files and fingerprints. Precondition: finite.
+std::string format_shortest(double value);
+
+//! `text` right-aligned in `width` columns (unchanged when it is wider): table columns.
+std::string right_aligned(std::string_view text, std::size_t width);
 
 //! A decimal integer.
 std::string format_int(std::int64_t value);

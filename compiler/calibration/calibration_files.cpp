@@ -1,7 +1,6 @@
 // CALIB.yaml and CAMERA.yaml: deterministic writers and strict readers (yaml-cpp).
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -10,21 +9,17 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "formats/atomic_file.hpp"
+#include "formats/number_text.hpp"
 #include "robot/yaml_document.hpp"
 
 namespace scara::compiler {
 namespace {
 
+using formats::format_shortest;
+
 constexpr const char* kCalibrationFormat = "scara-calibration/1";
 constexpr const char* kCameraFormat = "scara-camera/1";
 constexpr std::size_t kMaxFileBytes = 1 << 20;  // a real file has a few hundred bytes
-
-std::string shortest(double v) {
-  if (v == 0) v = 0;
-  char buffer[64];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, end);
-}
 
 struct YamlError {
   std::string message;
@@ -58,14 +53,9 @@ std::map<std::string, YAML::Node> keys_of(const YAML::Node& root, const std::set
 double number(const YAML::Node& node, const std::string& key) {
   if (!node.IsScalar()) fail(node, key, "must be a number");
   const std::string& text = node.Scalar();
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (first != last && *first == '+') ++first;
-  double v = 0;
-  auto [ptr, ec] = std::from_chars(first, last, v);
-  if (text.empty() || ec != std::errc() || ptr != last || !std::isfinite(v))
-    fail(node, key, "'" + text + "' is not a finite number");
-  return v;
+  const std::optional<double> v = formats::parse_number(text);
+  if (!v) fail(node, key, "'" + text + "' is not a finite number");
+  return *v;
 }
 
 int integer(const YAML::Node& node, const std::string& key, int min_value) {
@@ -124,22 +114,22 @@ std::string calibration_yaml(const Calibration& c) {
     out += "  - [";
     for (int col = 0; col < 3; ++col) {
       if (col) out += ", ";
-      out += shortest(c.px_to_mm[static_cast<std::size_t>(3 * r + col)]);
+      out += format_shortest(c.px_to_mm[static_cast<std::size_t>(3 * r + col)]);
     }
     out += "]\n";
   }
   if (c.paper) {
     out += "# paper model: x_mm = m*y_px + n, y_mm = k*x_px + l\n";
-    out += "m: " + shortest(c.paper->m) + "\n";
-    out += "n: " + shortest(c.paper->n) + "\n";
-    out += "k: " + shortest(c.paper->k) + "\n";
-    out += "l: " + shortest(c.paper->l) + "\n";
+    out += "m: " + format_shortest(c.paper->m) + "\n";
+    out += "n: " + format_shortest(c.paper->n) + "\n";
+    out += "k: " + format_shortest(c.paper->k) + "\n";
+    out += "l: " + format_shortest(c.paper->l) + "\n";
   }
   out += "points: " + std::to_string(c.point_count) + "\n";
-  out += "rms_mm: " + shortest(c.rms_mm) + "\n";
-  out += "max_mm: " + shortest(c.max_mm) + "\n";
-  if (c.loo_rms_mm) out += "loo_rms_mm: " + shortest(*c.loo_rms_mm) + "\n";
-  if (c.loo_max_mm) out += "loo_max_mm: " + shortest(*c.loo_max_mm) + "\n";
+  out += "rms_mm: " + format_shortest(c.rms_mm) + "\n";
+  out += "max_mm: " + format_shortest(c.max_mm) + "\n";
+  if (c.loo_rms_mm) out += "loo_rms_mm: " + format_shortest(*c.loo_rms_mm) + "\n";
+  if (c.loo_max_mm) out += "loo_max_mm: " + format_shortest(*c.loo_max_mm) + "\n";
   return out;
 }
 
@@ -201,18 +191,18 @@ std::string camera_yaml(const CameraModel& m) {
   out += "format: " + std::string(kCameraFormat) + "\n";
   out += "image_width_px: " + std::to_string(m.image_width_px) + "\n";
   out += "image_height_px: " + std::to_string(m.image_height_px) + "\n";
-  out += "fx_px: " + shortest(m.fx_px) + "\n";
-  out += "fy_px: " + shortest(m.fy_px) + "\n";
-  out += "cx_px: " + shortest(m.cx_px) + "\n";
-  out += "cy_px: " + shortest(m.cy_px) + "\n";
+  out += "fx_px: " + format_shortest(m.fx_px) + "\n";
+  out += "fy_px: " + format_shortest(m.fy_px) + "\n";
+  out += "cx_px: " + format_shortest(m.cx_px) + "\n";
+  out += "cy_px: " + format_shortest(m.cy_px) + "\n";
   out += "# k1, k2, p1, p2, k3\n";
   out += "distortion: [";
   for (std::size_t i = 0; i < m.distortion.size(); ++i) {
     if (i) out += ", ";
-    out += shortest(m.distortion[i]);
+    out += format_shortest(m.distortion[i]);
   }
   out += "]\n";
-  out += "rms_px: " + shortest(m.rms_px) + "\n";
+  out += "rms_px: " + format_shortest(m.rms_px) + "\n";
   out += "images: " + std::to_string(m.image_count) + "\n";
   return out;
 }

@@ -1,23 +1,15 @@
 // Applying a calibration: undistortion, the plane mapping, canonical text and fingerprints.
 #include <opencv2/calib3d.hpp>
 
-#include <charconv>
 #include <cmath>
 
 #include "compiler/calibration/calibration.hpp"
+#include "formats/number_text.hpp"
 #include "robot/sha256.hpp"
 
 namespace scara::compiler {
-namespace {
 
-std::string shortest(double v) {
-  if (v == 0) v = 0;  // no "-0"
-  char buffer[64];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, end);
-}
-
-}  // namespace
+using formats::format_shortest;
 
 geometry::PointMm px_to_mm(const Calibration& c, PointPx p) {
   const auto& h = c.px_to_mm;
@@ -47,8 +39,8 @@ std::optional<std::string> mapping_problem(const Calibration& c, int width_px, i
       if (!maps_forward(c, p)) continue;
       const auto mm = px_to_mm(c, p);
       if (!(std::abs(mm.x_mm) <= kMaxAbsMm && std::abs(mm.y_mm) <= kMaxAbsMm))
-        return "the calibration maps pixel (" + shortest(p.x_px) + ", " + shortest(p.y_px) + ") to (" +
-               shortest(mm.x_mm) + ", " + shortest(mm.y_mm) + ") mm: not finite or beyond " + shortest(kMaxAbsMm) +
+        return "the calibration maps pixel (" + format_shortest(p.x_px) + ", " + format_shortest(p.y_px) + ") to (" +
+               format_shortest(mm.x_mm) + ", " + format_shortest(mm.y_mm) + ") mm: not finite or beyond " + format_shortest(kMaxAbsMm) +
                " mm, not a plane in the arm's reach";
     }
   return std::nullopt;
@@ -76,16 +68,16 @@ std::string canonical_text(const Calibration& c) {
   out += "\npx_to_mm=";
   for (std::size_t i = 0; i < 9; ++i) {
     if (i) out += ",";
-    out += shortest(c.px_to_mm[i]);
+    out += format_shortest(c.px_to_mm[i]);
   }
   if (c.paper) {
-    out += "\nm=" + shortest(c.paper->m) + "\nn=" + shortest(c.paper->n) + "\nk=" + shortest(c.paper->k) +
-           "\nl=" + shortest(c.paper->l);
+    out += "\nm=" + format_shortest(c.paper->m) + "\nn=" + format_shortest(c.paper->n) + "\nk=" + format_shortest(c.paper->k) +
+           "\nl=" + format_shortest(c.paper->l);
   }
   out += "\npoints=" + std::to_string(c.point_count);
-  out += "\nrms_mm=" + shortest(c.rms_mm) + "\nmax_mm=" + shortest(c.max_mm);
-  if (c.loo_rms_mm) out += "\nloo_rms_mm=" + shortest(*c.loo_rms_mm);
-  if (c.loo_max_mm) out += "\nloo_max_mm=" + shortest(*c.loo_max_mm);
+  out += "\nrms_mm=" + format_shortest(c.rms_mm) + "\nmax_mm=" + format_shortest(c.max_mm);
+  if (c.loo_rms_mm) out += "\nloo_rms_mm=" + format_shortest(*c.loo_rms_mm);
+  if (c.loo_max_mm) out += "\nloo_max_mm=" + format_shortest(*c.loo_max_mm);
   out += "\n";
   return out;
 }
@@ -95,13 +87,13 @@ std::string fingerprint(const Calibration& c) { return sha256_hex(canonical_text
 std::string canonical_text(const CameraModel& m) {
   std::string out = "scara-camera/1\n";
   out += "image_px=" + std::to_string(m.image_width_px) + "x" + std::to_string(m.image_height_px);
-  out += "\nfx_px=" + shortest(m.fx_px) + "\nfy_px=" + shortest(m.fy_px) + "\ncx_px=" + shortest(m.cx_px) +
-         "\ncy_px=" + shortest(m.cy_px) + "\ndistortion=";
+  out += "\nfx_px=" + format_shortest(m.fx_px) + "\nfy_px=" + format_shortest(m.fy_px) + "\ncx_px=" + format_shortest(m.cx_px) +
+         "\ncy_px=" + format_shortest(m.cy_px) + "\ndistortion=";
   for (std::size_t i = 0; i < m.distortion.size(); ++i) {
     if (i) out += ",";
-    out += shortest(m.distortion[i]);
+    out += format_shortest(m.distortion[i]);
   }
-  out += "\nrms_px=" + shortest(m.rms_px) + "\nimages=" + std::to_string(m.image_count) + "\n";
+  out += "\nrms_px=" + format_shortest(m.rms_px) + "\nimages=" + std::to_string(m.image_count) + "\n";
   return out;
 }
 

@@ -22,6 +22,20 @@ TEST(NumberText, HugeValuesAreWrittenWholeNotAsBufferBytes) {
   EXPECT_EQ(format_fixed(1e308, 200), "1e+308");
 }
 
+TEST(NumberText, ShortestTextReadsBackExactly) {
+  EXPECT_EQ(format_shortest(0.1), "0.1");
+  EXPECT_EQ(format_shortest(-0.0), "0");
+  EXPECT_EQ(format_shortest(1e300), "1e+300");
+  EXPECT_EQ(format_shortest(-277.7601), "-277.7601");
+  for (double v : {0.1 + 0.2, 1.0 / 3.0, -1.7976931348623157e308, 4.9406564584124654e-324})
+    EXPECT_EQ(parse_number(format_shortest(v)), v) << format_shortest(v);
+}
+
+TEST(NumberText, RightAlignedPadsNarrowTextOnly) {
+  EXPECT_EQ(right_aligned("1.50", 7), "   1.50");
+  EXPECT_EQ(right_aligned("12345678", 3), "12345678");
+}
+
 TEST(NumberText, ParseNumberTakesAnyFiniteDecimal) {
   EXPECT_EQ(parse_number("20"), 20.0);
   EXPECT_EQ(parse_number("+1.5"), 1.5);
