@@ -13,6 +13,9 @@ add_library(scara_executor STATIC
   sim_faults.cpp
   serial_port.cpp
   servo_sim.cpp
+  setup_apply.cpp
+  setup_bus.cpp
+  setup_plan.cpp
   streamer.cpp)
 add_library(scara::executor ALIAS scara_executor)
 target_include_directories(scara_executor PUBLIC ${PROJECT_SOURCE_DIR})
@@ -21,7 +24,7 @@ target_compile_features(scara_executor PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(scara_executor PUBLIC Threads::Threads util)
 
-add_executable(scara-exec scara_exec_main.cpp)
+add_executable(scara-exec scara_exec_main.cpp setup_cli.cpp)
 target_link_libraries(scara-exec PRIVATE scara::executor Boost::program_options scara_warnings)
 add_executable(scara-sim scara_sim_main.cpp)
 target_link_libraries(scara-sim PRIVATE scara::executor Boost::program_options scara_warnings)

@@ -71,7 +71,7 @@ Expected<std::unique_ptr<PtySimulator>, std::string> PtySimulator::start(std::ve
                                                                          const PtySimOptions& options) {
   // The chain talks at the bus's rate unless a servo is set otherwise: its Baud Rate register says so.
   for (SimServoSpec& s : servos)
-    if (!s.baud_register) s.baud_register = baud_register_for(options.baud_rate);
+    if (!s.baud_register && !s.factory_default) s.baud_register = baud_register_for(options.baud_rate);
   std::unique_ptr<PtySimulator> sim(new PtySimulator(std::move(servos), options));
   termios raw{};
   cfmakeraw(&raw);
@@ -114,8 +114,10 @@ void PtySimulator::serve() {
   InstructionReceiver receiver;
   std::int64_t bus_free_ns = 0;
   std::array<std::uint8_t, 512> buffer{};
-  const auto wire_ns = [&](std::size_t bytes) -> std::int64_t {
-    return options_.model_wire_time ? std::llround(wire_time_us(bytes, options_.baud_rate) * 1000.0) : 0;
+  // Bytes take the time of the rate the host's side of the line is set to (the servos that
+  // hear them talk at about that rate).
+  const auto wire_ns = [&](std::size_t bytes, int line_bps) -> std::int64_t {
+    return options_.model_wire_time ? std::llround(wire_time_us(bytes, line_bps) * 1000.0) : 0;
   };
   std::vector<std::array<double, 2>> babble_windows;
   std::vector<std::array<double, 2>> stall_windows;
@@ -201,7 +203,7 @@ void PtySimulator::serve() {
         std::lock_guard lock(log_mutex_);
         log_.push_back(entry);
       }
-      std::int64_t t_ns = std::max(received_ns, bus_free_ns) + wire_ns(packet->wire_size());
+      std::int64_t t_ns = std::max(received_ns, bus_free_ns) + wire_ns(packet->wire_size(), line_bps);
       std::vector<SimReply> replies;
       {
         std::lock_guard lock(chain_mutex_);
@@ -210,7 +212,7 @@ void PtySimulator::serve() {
       }
       for (std::size_t i = 0; i < replies.size(); ++i) {
         const int delay_us = options_.model_wire_time ? replies[i].return_delay_us : 0;
-        t_ns += static_cast<std::int64_t>(delay_us) * 1000 + wire_ns(replies[i].bytes.size());
+        t_ns += static_cast<std::int64_t>(delay_us) * 1000 + wire_ns(replies[i].bytes.size(), line_bps);
         sleep_until_ns(t_ns);
         if (babbling_now()) continue;  // the garbage jams the bus: no reply gets through
         if (stalled_now() || !held.empty()) held.insert(held.end(), replies[i].bytes.begin(), replies[i].bytes.end());

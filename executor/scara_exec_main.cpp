@@ -14,6 +14,7 @@
 #include "executor/executor.hpp"
 #include "executor/pty_sim.hpp"
 #include "executor/serial_port.hpp"
+#include "executor/setup_cli.hpp"
 #include "executor/sim_faults.hpp"
 #include "formats/jprog.hpp"
 #include "robot/description_yaml.hpp"
@@ -36,6 +37,7 @@ void on_signal(int) {
 
 const char* kUsage =
     "usage: scara-exec PART.jprog --robot R.yaml (--port DEV | --sim) [options]\n"
+    "       scara-exec setup --robot R.yaml --port DEV [--apply [--yes]]   (see scara-exec setup --help)\n"
     "  --baud BPS            bus rate (default: the robot description's)\n"
     "  --log FILE.csv        one row per cycle, flushed as it goes\n"
     "  --from-sample N       resume an aborted program at rest sample N (approached pen up)\n"
@@ -67,6 +69,7 @@ int jprog_exit_code(const formats::JprogError& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "setup") return executor::run_setup_command(argc - 1, argv + 1);
   std::string program_path, robot_path, port_path;
   long long baud = 0;
   std::string from_sample_text;

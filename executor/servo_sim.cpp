@@ -38,6 +38,10 @@ bool answers_bulk_read(const robot::ServoModel& model) { return model.model_numb
 SimServo::SimServo(const SimServoSpec& spec)
     : spec_(spec), position_tick_(spec.initial_position_tick), goal_tick_(spec.initial_position_tick) {
   load_factory_table();
+  if (spec_.factory_default) {
+    load_ram_power_on();
+    return;
+  }
   // The EEPROM as configured for this chain.
   memory_[reg::kId] = spec_.id;
   memory_[reg::kReturnDelayTime] = spec_.return_delay;
@@ -139,7 +143,7 @@ double SimServo::divider() const { return std::max<std::uint8_t>(memory_[reg::kR
 std::int16_t SimServo::multi_turn_offset() const { return static_cast<std::int16_t>(word(reg::kMultiTurnOffset)); }
 
 bool SimServo::silent_at(double t_s) const {
-  return spec_.faults.absent || (spec_.faults.silent_after_s && t_s >= *spec_.faults.silent_after_s);
+  return !connected_ || spec_.faults.absent || (spec_.faults.silent_after_s && t_s >= *spec_.faults.silent_after_s);
 }
 
 void SimServo::shutdown_on(std::uint8_t bit) {
@@ -350,8 +354,30 @@ std::vector<SimReply> ServoChain::execute(const Packet& instruction, double t_s,
     return replies;
   }
 
-  SimServo* s = servo(instruction.id);
-  if (!s || !listening(*s, t_s, line_bps)) return replies;
+  std::vector<SimServo*> addressed;
+  for (SimServo& s : servos_)
+    if (s.id() == instruction.id && listening(s, t_s, line_bps)) addressed.push_back(&s);
+  if (addressed.size() == 1) return execute_unicast(*addressed[0], instruction, t_s, line_bps);
+  // Statuses sent at the same time overlap on the wire: the host receives one damaged packet
+  // (a 0 bit wins the line, so the bytewise AND) whose checksum never matches.
+  std::vector<std::uint8_t> collided;
+  for (SimServo* s : addressed)
+    for (const SimReply& r : execute_unicast(*s, instruction, t_s, line_bps)) {
+      collided.resize(std::max(collided.size(), r.bytes.size()), 0xFF);
+      for (std::size_t i = 0; i < r.bytes.size(); ++i) collided[i] &= r.bytes[i];
+    }
+  if (collided.size() < kPacketOverhead + 1) return replies;
+  collided.back() = static_cast<std::uint8_t>(~packet_checksum(std::span(collided).subspan(2, collided.size() - 3)));
+  replies.push_back({instruction.id, std::move(collided), addressed[0]->return_delay_us()});
+  return replies;
+}
+
+std::vector<SimReply> ServoChain::execute_unicast(SimServo& servo, const Packet& instruction, double t_s,
+                                                  std::optional<int> line_bps) {
+  std::vector<SimReply> replies;
+  SimServo* s = &servo;
+  const std::vector<std::uint8_t>& p = instruction.parameters;
+  const auto code = static_cast<Instruction>(instruction.code);
   const SimFaults& f = s->spec().faults;
   if (s->take_garbled(t_s)) return answer_bad_checksum(instruction, t_s, line_bps);
   // The status goes out under the ID the instruction was addressed to, even when it wrote the ID.

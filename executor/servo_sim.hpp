@@ -46,6 +46,9 @@ struct SimServoSpec {
   std::optional<std::array<std::uint16_t, 2>> angle_limits;  //!< CW, CCW instead of the mode's
   std::int16_t multi_turn_offset = 0;       //!< Multi Turn Offset register (MX), ticks
   std::uint8_t resolution_divider = 1;      //!< Resolution Divider register (MX), 1..4
+  //! Starts as from the factory (ID 1, the model's factory baud rate and angle limits); id then
+  //! only names the servo (for faults), the ID register reads 1.
+  bool factory_default = false;
   SimFaults faults;
 };
 
@@ -87,8 +90,10 @@ class SimServo {
   int baud_rate_bps() const;
   //! Whether a line at this bit rate is within a UART's tolerance (3 %) of the servo's.
   bool hears(int line_bps) const;
-  //! Answers nothing at time t_s (absent, or gone silent).
+  //! Answers nothing at time t_s (absent, disconnected, or gone silent).
   bool silent_at(double t_s) const;
+  //! Plugs the servo into the bus or takes it off (it keeps its state meanwhile).
+  void set_connected(bool connected) { connected_ = connected; }
   //! FACTORY_RESET: every item to the table's factory value (ID 1, the factory baud rate, the
   //! factory angle limits...); torque off, the shaft where it is.
   void factory_reset();
@@ -122,6 +127,7 @@ class SimServo {
   std::uint8_t angle_limit_error_ = 0;  //!< latched until a goal inside the limits arrives
   std::vector<std::uint8_t> registered_;  //!< REG_WRITE parameters waiting for ACTION
   int garbled_taken_ = 0;                 //!< instructions the garble fault has damaged
+  bool connected_ = true;
 };
 
 //! A status packet the chain sends, and the servo that sends it.
@@ -137,7 +143,8 @@ class ServoChain {
   ServoChain(std::vector<SimServoSpec> servos, std::uint64_t seed = 1);
 
   //! Executes one instruction at time t_s; returns the status packets to send, in order. With a
-  //! line bit rate, only the servos whose baud rate matches it hear the instruction.
+  //! line bit rate, only the servos whose baud rate matches it hear the instruction. Servos that
+  //! share the addressed ID all execute it, and their statuses collide: one damaged reply.
   std::vector<SimReply> execute(const Packet& instruction, double t_s, std::optional<int> line_bps = std::nullopt);
   //! A packet that arrived with a bad checksum: the servo its ID byte names answers with the
   //! Checksum Error bit (and no data); nobody answers a broadcast.
@@ -153,6 +160,7 @@ class ServoChain {
   std::optional<SimReply> status(SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,
                                  std::vector<std::uint8_t> data, double t_s);
   bool listening(const SimServo& servo, double t_s, std::optional<int> line_bps) const;
+  std::vector<SimReply> execute_unicast(SimServo& s, const Packet& instruction, double t_s, std::optional<int> line_bps);
   std::vector<SimServo> servos_;
   std::mt19937_64 random_;
 };

@@ -20,6 +20,7 @@ enum ExitCode : int {
   kExitFollowingError = 14,   //!< scara-exec: following error over its limit
   kExitInterrupted = 15,      //!< scara-exec: stopped by SIGINT or SIGTERM
   kExitStalled = 16,          //!< scara-exec: the host or the serial link stalled past the survivable limit
+  kExitSetupWrite = 17,       //!< scara-exec setup: a servo refused a setting, or it did not read back as written
   kExitInternal = 70,         //!< a bug: please report it
 };
 

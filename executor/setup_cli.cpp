@@ -1,0 +1,172 @@
+// `scara-exec setup`: lists the servos on the bus, plans the changes to the description and,
+// with --apply, makes them (executor/setup_plan.hpp, executor/setup_apply.hpp).
+#include "executor/setup_cli.hpp"
+
+#include <boost/program_options.hpp>
+#include <unistd.h>
+
+#include <iostream>
+#include <string>
+
+#include "executor/setup_apply.hpp"
+#include "executor/setup_bus.hpp"
+#include "executor/setup_plan.hpp"
+#include "formats/number_text.hpp"
+#include "robot/description_yaml.hpp"
+#include "robot/exit_codes.hpp"
+#include "robot/option_placeholders.hpp"
+
+namespace po = boost::program_options;
+
+namespace scara::executor {
+namespace {
+
+const char* kSetupUsage =
+    "usage: scara-exec setup --robot R.yaml --port DEV [--apply [--yes]] [--baud-rates BPS,BPS...]\n"
+    "                        [--turnaround-us N]\n"
+    "Scans the bus at every standard rate for IDs 0-252, lists the servos found, and shows what must\n"
+    "change for the chain to match R.yaml (ID, baud rate, return delay, angle limits and mode, status\n"
+    "return level). Writes nothing unless --apply; then it asks first (unless --yes) and reads every\n"
+    "write back. Torque stays off and no goal is written.\n"
+    "  --apply             make the changes (servos whose IDs collide are set up one at a time: it says\n"
+    "                      which servo to connect and waits for Enter)\n"
+    "  --yes               do not ask before applying (one-at-a-time set-up still needs a terminal)\n"
+    "  --baud-rates LIST   scan only these rates, e.g. 57600,1000000 (default: all standard rates)\n"
+    "  --turnaround-us N   USB/OS latency allowed per reply (default 3000)\n"
+    "Exit codes: 0 done (or nothing to change), 2 usage (also: asked to apply without a terminal and\n"
+    "without --yes), 3 bad description or port, 10 a servo that cannot be set up (unknown model, torque\n"
+    "on, EEPROM locked, colliding servos not in the description), 11 no servo found or a needed servo\n"
+    "absent, 15 stopped at a prompt, 17 a write refused or not read back as written.\n";
+
+class TerminalOperator final : public SetupOperator {
+ public:
+  void say(const std::string& line) override { std::cout << line << "\n" << std::flush; }
+  bool wait_for(const std::string& instruction) override {
+    std::cout << instruction << " Press Enter when done (q to stop): " << std::flush;
+    std::string answer;
+    if (!std::getline(std::cin, answer)) return false;
+    return answer != "q" && answer != "Q";
+  }
+};
+
+bool ask_yes(const std::string& question) {
+  std::cout << question << " [y/N] " << std::flush;
+  std::string answer;
+  return std::getline(std::cin, answer) && (answer == "y" || answer == "Y" || answer == "yes");
+}
+
+std::optional<std::vector<int>> parse_rates(const std::string& text) {
+  std::vector<int> rates;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const auto v = formats::parse_int(std::string_view(text).substr(start, comma - start), 1, kMaxBaudRate);
+    if (!v) return std::nullopt;
+    rates.push_back(static_cast<int>(*v));
+    start = comma + 1;
+  }
+  return rates;
+}
+
+int report(const SetupFailure& f) {
+  std::cerr << "scara-exec setup: " << f.message << "\n";
+  return f.exit_code;
+}
+
+}  // namespace
+
+int run_setup_command(int argc, char** argv) {
+  std::string robot_path, port_path, rates_text;
+  int turnaround_us = 3000;
+  po::options_description desc("setup options");
+  desc.add_options()("help,h", "usage")("robot", po::value(&robot_path), "robot description")(
+      "port", po::value(&port_path), "serial device")("apply", "write")("yes", "do not ask")(
+      "baud-rates", po::value(&rates_text), "rates")("turnaround-us", po::value(&turnaround_us), "us");
+  po::variables_map vm;
+  if (auto problem = placeholder_argument(argc, argv)) {
+    std::cerr << "scara-exec setup: " << *problem << "\n";
+    return kExitUsage;
+  }
+  try {
+    po::store(po::command_line_parser(argc, argv).options(desc).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    std::cerr << "scara-exec setup: " << e.what() << "\n" << kSetupUsage;
+    return kExitUsage;
+  }
+  if (vm.count("help")) {
+    std::cout << kSetupUsage;
+    return kExitOk;
+  }
+  if (robot_path.empty() || port_path.empty()) {
+    std::cerr << "scara-exec setup: need --robot and --port\n" << kSetupUsage;
+    return kExitUsage;
+  }
+  const bool apply = vm.count("apply") > 0;
+  const bool yes = vm.count("yes") > 0;
+  if (yes && !apply) {
+    std::cerr << "scara-exec setup: --yes only goes with --apply\n";
+    return kExitUsage;
+  }
+  if (turnaround_us < 0 || turnaround_us > 1000000) {
+    std::cerr << "scara-exec setup: --turnaround-us must be within 0..1000000\n";
+    return kExitUsage;
+  }
+  const bool terminal = isatty(STDIN_FILENO) != 0;
+  if (apply && !yes && !terminal) {
+    std::cerr << "scara-exec setup: refusing to ask on a standard input that is not a terminal; "
+                 "run it at a terminal, or pass --yes to apply without asking\n";
+    return kExitUsage;
+  }
+  auto robot = robot::load_robot_description(robot_path);
+  if (!robot) {
+    std::cerr << "scara-exec setup: " << robot.error().describe() << "\n";
+    return kExitBadInput;
+  }
+  auto port = SerialPort::open(port_path, robot->bus.baud_rate);
+  if (!port) {
+    std::cerr << "scara-exec setup: " << port.error().describe() << "\n";
+    return kExitBadInput;
+  }
+  Protocol1SetupBus bus(*port, turnaround_us);
+  ScanScope scope{bus.baud_rates(), scan_ids(*robot)};
+  if (!rates_text.empty()) {
+    auto rates = parse_rates(rates_text);
+    if (!rates) {
+      std::cerr << "scara-exec setup: --baud-rates must be rates in bps separated by commas, e.g. 57600,1000000\n";
+      return kExitUsage;
+    }
+    scope.rates = std::move(*rates);
+  }
+
+  auto scan = scan_bus(bus, scope);
+  if (!scan) return report(scan.error());
+  std::cout << format_scan(bus, *scan);
+  auto plan = plan_setup(bus, *robot, *scan);
+  if (!plan) return report(plan.error());
+  std::cout << format_plan(bus, *robot, *scan, *plan) << std::flush;
+  if (plan->nothing_to_do()) return kExitOk;
+  const bool alone = !plan->one_at_a_time_reasons.empty();
+  if (!apply) {
+    std::cout << "nothing written; run again with --apply to make these changes"
+              << (alone ? " (servos are then set up one at a time)" : "") << "\n";
+    return kExitOk;
+  }
+  if (alone && !terminal) {
+    std::cerr << "scara-exec setup: the servos must be set up one at a time (" << plan->one_at_a_time_reasons.front()
+              << "), which needs a person at a terminal: run it at a terminal\n";
+    return kExitUsage;
+  }
+  if (!yes && !ask_yes(alone ? "Set up the servos one at a time as listed?" : "Write these changes to the servos?")) {
+    std::cout << "nothing written\n";
+    return kExitOk;
+  }
+  TerminalOperator person;
+  const auto failed = alone ? apply_one_at_a_time(bus, *robot, *plan, scope, person)
+                            : apply_in_place(bus, *robot, *scan, *plan, person);
+  if (failed) return report(*failed);
+  std::cout << "done: the chain matches the description (torque off, nothing moved)\n";
+  return kExitOk;
+}
+
+}  // namespace scara::executor
