@@ -247,6 +247,7 @@ std::uint8_t SimServo::write(std::uint8_t address, std::span<const std::uint8_t>
   for (const RegisterInfo& r : control_table(*spec_.model))
     if (r.address < end && r.address + r.size > address && !in_range(r, next)) return kErrorRange;
   if (locked && next[reg::kLock] == 0) return kErrorRange;
+  if (spec_.faults.eeprom_writes_lost && address < reg::kEepromEnd) return 0;
   memory_ = next;
   if (address <= reg::kGoalPosition && end >= reg::kGoalPosition + 2u) apply_goal(word(reg::kGoalPosition));
   return 0;

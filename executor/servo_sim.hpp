@@ -31,6 +31,7 @@ struct SimFaults {
   std::optional<double> garbled_from_s;     //!< from this time on, the next garbled_count instructions to this servo arrive with a bad checksum (it answers with the Checksum Error bit)
   int garbled_count = 0;
   std::optional<double> rejects_from_s;     //!< from this time on answers every instruction to it with the Instruction Error bit and executes none
+  bool eeprom_writes_lost = false;          //!< a WRITE to the EEPROM is answered without error but not kept (a worn EEPROM)
 };
 
 struct SimServoSpec {

@@ -186,6 +186,9 @@ Expected<SetupPlan, SetupFailure> plan_setup(const SetupBus& bus, const robot::R
   const auto garbled_id = [&](int id) {
     return std::any_of(scan.garbled.begin(), scan.garbled.end(), [&](const ScanResult::Garbled& g) { return g.id == id; });
   };
+  for (const ScanResult::Garbled& g : scan.garbled)
+    plan.one_at_a_time_reasons.push_back(
+        concat("more than one servo answers as ID ", format_int(g.id), " at ", rate_text(g.bps)));
   // The servo with the joint's ID and model, when there is exactly one.
   for (JointPlan& j : plan.joints) {
     const robot::ServoConfig& want = robot.joints[j.joint].servo;
@@ -223,13 +226,10 @@ Expected<SetupPlan, SetupFailure> plan_setup(const SetupBus& bus, const robot::R
       std::string names;
       for (const JointPlan* j : joints) names += concat(names.empty() ? "" : ", ", robot::kJointNames[j->joint]);
       plan.one_at_a_time_reasons.push_back(concat(
-          "which ", model.name, " is which of ", names, " cannot be told from the bus",
-          candidates.empty() ? std::string() : concat(" (", model.name, " found: ", ids_text(candidates), ")")));
+          names, " (", model.name, "): ", candidates.empty() ? std::string("none found") : ids_text(candidates),
+          scan.garbled.empty() ? "" : " and the damaged replies may hide more", "; which is which cannot be told from the bus"));
     }
   }
-  for (const ScanResult::Garbled& g : scan.garbled)
-    plan.one_at_a_time_reasons.push_back(
-        concat("more than one servo answers as ID ", format_int(g.id), " at ", rate_text(g.bps)));
 
   for (JointPlan& j : plan.joints) {
     if (!j.servo) continue;

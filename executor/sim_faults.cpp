@@ -95,6 +95,9 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
   } else if (kind == "reject") {
     if (auto e = need(1)) return e;
     servo->faults.rejects_from_s = values[0];
+  } else if (kind == "eeprom_lost") {
+    if (auto e = need(0)) return e;
+    servo->faults.eeprom_writes_lost = true;
   } else if (kind == "factory") {
     if (auto e = need(0)) return e;
     servo->factory_default = true;
@@ -135,7 +138,7 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
       if (v != std::floor(v) || v < 0 || v > 4095) return "fault '" + option + "': angle limits must be whole numbers within 0..4095";
     servo->angle_limits = std::array<std::uint16_t, 2>{static_cast<std::uint16_t>(values[0]), static_cast<std::uint16_t>(values[1])};
   } else {
-    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, garble, reject, silent, overload, overheat, stuck, position, delay, baud, factory, voltage, temperature, model, limits, offset, divider)";
+    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, garble, reject, silent, overload, overheat, stuck, position, delay, baud, factory, eeprom_lost, voltage, temperature, model, limits, offset, divider)";
   }
   return std::nullopt;
 }

@@ -1,0 +1,379 @@
+// `scara-exec setup` against the simulator over a real pty, and the simulator behaviour it
+// needs: factory-default servos (ID 1 at the model's factory rate), colliding IDs (damaged
+// replies), servos plugged in and out, replies timed at the rate the line is set to.
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <pty.h>
+
+#include <chrono>
+#include <thread>
+
+#include "exec_fixture.hpp"
+#include "exec_process.hpp"
+#include "executor/bus.hpp"
+#include "executor/control_table.hpp"
+#include "executor/preflight.hpp"
+#include "robot/exit_codes.hpp"
+
+namespace scara::executor {
+namespace {
+
+using namespace testing;
+using namespace std::chrono_literals;
+
+std::unique_ptr<PtySimulator> start_sim(std::vector<SimServoSpec> servos) {
+  PtySimOptions o;
+  o.baud_rate = 1000000;
+  o.realtime_priority = kTestRealtimePriority + 1;
+  auto sim = PtySimulator::start(std::move(servos), o);
+  if (!sim) throw std::runtime_error(sim.error());
+  return std::move(*sim);
+}
+
+SimServoSpec mx(std::uint8_t id) {
+  SimServoSpec s;
+  s.id = id;
+  s.model = robot::find_servo_model("MX-28");
+  s.initial_position_tick = 2048;
+  return s;
+}
+
+// The sample arm's servos with fault options (e.g. "factory=2").
+std::vector<SimServoSpec> arm(std::initializer_list<const char*> faults) {
+  return with_faults(sim_servos_for(sample_robot()), faults);
+}
+
+// Two rates keep a scan to about 2.5 s; every servo the tests make is at one of them.
+std::vector<std::string> setup_args(const PtySimulator& sim, std::initializer_list<std::string> extra,
+                                    const std::string& rates = "57600,1000000") {
+  std::vector<std::string> args{SCARA_EXEC_PATH, "setup", "--robot", kRobotPath, "--port", sim.device_path(),
+                                "--baud-rates", rates, "--turnaround-us", std::to_string(kTestTurnaroundUs)};
+  args.insert(args.end(), extra);
+  return args;
+}
+
+// Runs the CLI with stdin from stdin_fd (a pty slave) or /dev/null (-1).
+pid_t spawn_with_stdin(const std::vector<std::string>& args, int stdin_fd, const std::string& out, const std::string& err) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (stdin_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stdin_fd, STDIN_FILENO);
+  else posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+Result run_setup(const std::vector<std::string>& args) {
+  const std::string out = temp("setup_out.txt"), err = temp("setup_err.txt");
+  return wait_for(spawn_with_stdin(args, -1, out, err), out, err);
+}
+
+bool wrote_anything(const std::vector<LoggedInstruction>& log, std::size_t from = 0) {
+  for (std::size_t i = from; i < log.size(); ++i) {
+    const auto code = static_cast<Instruction>(log[i].packet.code);
+    if (code != Instruction::ping && code != Instruction::read) return true;
+  }
+  return false;
+}
+
+// Nothing moved: no goal, no torque, no speed ever written.
+void expect_nothing_moved(const PtySimulator& sim) {
+  const std::vector<LoggedInstruction> log = sim.instructions();
+  EXPECT_TRUE(goals_written(log).empty());
+  EXPECT_FALSE(wrote_address(log, reg::kTorqueEnable));
+  EXPECT_FALSE(wrote_address(log, reg::kMovingSpeed));
+}
+
+// The chain passes scara-exec's pre-flight (reads only) with the sample program.
+void expect_preflight_passes(const PtySimulator& sim) {
+  const robot::RobotDescription robot = sample_robot();
+  auto port = SerialPort::open(sim.device_path(), robot.bus.baud_rate);
+  ASSERT_TRUE(port);
+  Bus bus(*port, {robot.bus.baud_rate, 0, kTestTurnaroundUs});
+  auto report = check_servos(bus, robot, sample_program(robot).body);
+  EXPECT_TRUE(report) << (report ? "" : report.error().message);
+}
+
+// ---- the simulator ----
+
+TEST(SetupSim, ServosSharingAnIdGiveDamagedRepliesAndAllExecuteAWrite) {
+  auto sim = start_sim({mx(1), mx(1)});
+  auto port = SerialPort::open(sim->device_path(), 1000000);
+  ASSERT_TRUE(port);
+  Bus bus(*port, {1000000, 500, kTestTurnaroundUs});
+  auto ping = bus.ping(1);
+  ASSERT_FALSE(ping);
+  EXPECT_EQ(ping.error().kind, BusFailure::Kind::corrupt);
+  const std::uint8_t delay = 7;
+  bus.write(1, reg::kReturnDelayTime, std::span(&delay, 1));
+  sim->with_chain([](ServoChain& chain) {
+    for (SimServo& s : chain.servos()) EXPECT_EQ(s.return_delay_us(), 14);
+    chain.servos()[1].set_connected(false);
+    return 0;
+  });
+  // A new Bus: the old one still waits for a clean status to the WRITE (order matching).
+  Bus alone(*port, {1000000, 500, kTestTurnaroundUs});
+  EXPECT_TRUE(alone.ping(1)) << "alone on the bus, the other one answers cleanly";
+}
+
+TEST(SetupSim, AFactoryServoIsId1AtItsModelsFactoryRate) {
+  SimServoSpec ax = mx(4);
+  ax.model = robot::find_servo_model("AX-12A");
+  ax.initial_position_tick = 512;
+  ax.factory_default = true;
+  SimServoSpec m = mx(2);
+  m.factory_default = true;
+  m.multi_turn = true;
+  auto sim = start_sim({m, ax});
+  auto port = SerialPort::open(sim->device_path(), 57600);
+  ASSERT_TRUE(port);
+  Bus slow(*port, {57600, 500, kTestTurnaroundUs});
+  auto limits = slow.read(1, reg::kCwAngleLimit, 4);
+  ASSERT_TRUE(limits) << "the MX answers as ID 1 at 57 600 bps";
+  EXPECT_EQ(make_word(limits->data[2], limits->data[3]), 4095) << "factory joint mode 0..4095, not the spec's multi-turn";
+  EXPECT_EQ(make_word(limits->data[0], limits->data[1]), 0);
+  EXPECT_FALSE(slow.ping(4));
+  ASSERT_FALSE(configure_raw_8n1(port->fd(), 1000000));
+  Bus fast(*port, {1000000, 500, kTestTurnaroundUs});
+  auto model = fast.read(1, reg::kModelNumber, 2);
+  ASSERT_TRUE(model) << "the AX answers as ID 1 at 1 Mbps";
+  EXPECT_EQ(make_word(model->data[0], model->data[1]), 12);
+}
+
+TEST(SetupSim, RepliesTakeTheWireTimeOfTheLinesRate) {
+  auto sim = start_sim({mx(1)});
+  auto port = SerialPort::open(sim->device_path(), 1000000);
+  ASSERT_TRUE(port);
+  Bus fast(*port, {1000000, 500, kTestTurnaroundUs});
+  const std::uint8_t to_9600 = 207;
+  ASSERT_TRUE(fast.write(1, reg::kBaudRate, std::span(&to_9600, 1)));
+  ASSERT_FALSE(configure_raw_8n1(port->fd(), 9600));
+  Bus slow(*port, {9600, 500, 20000});
+  const auto start = MonotonicClock::now();
+  ASSERT_TRUE(slow.ping(1));
+  // PING and its reply are 12 bytes: 12.5 ms at 9600 bps (at the configured 1 Mbps: 0.12 ms).
+  EXPECT_GE(MonotonicClock::now() - start, 12.5ms);
+}
+
+// ---- scara-exec setup ----
+
+TEST(SetupCli, ListsAFactoryChainAndWritesNothing) {
+  auto sim = start_sim(arm({"factory=1", "factory=2", "factory=3", "factory=4"}));
+  const Result r = run_setup(setup_args(*sim, {}));
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
+  EXPECT_NE(r.out.find("found: ID 1 at 1000000 bps: AX-12A, firmware 24, joint mode (CW 0, CCW 1023), Return Delay Time 250 (500 us), "
+                       "Status Return Level 2 (every instruction), torque off"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("found: ID 1 at 57600 bps: damaged replies only"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("one servo at a time: more than one servo answers as ID 1 at 57600 bps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("nothing written"), std::string::npos);
+  EXPECT_FALSE(wrote_anything(sim->instructions()));
+}
+
+TEST(SetupCli, AppliesInPlaceReadsEveryWriteBackAndASecondRunChangesNothing) {
+  // d1's MX and theta4's AX as from the factory (ID 1 at 57 600 bps, ID 1 at 1 Mbps): told apart
+  // by their rates and models, so no servo has to be unplugged.
+  auto sim = start_sim(arm({"factory=1", "factory=4"}));
+  const Result r = run_setup(setup_args(*sim, {"--apply", "--yes"}));
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
+  EXPECT_NE(r.out.find("theta4 (AX-12A, ID 4): ID 1 -> 4, read back"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("d1 (MX-28, ID 1): Baud Rate 34 (57143 bps) -> 1 (1000000 bps), read back"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("d1 (MX-28, ID 1): CW Angle Limit 0 -> 4095, read back"), std::string::npos) << "multi-turn: " << r.out;
+  EXPECT_NE(r.out.find("done: the chain matches the description"), std::string::npos) << r.out;
+  sim->with_chain([](ServoChain& chain) {
+    for (SimServo& s : chain.servos()) {
+      EXPECT_EQ(s.id(), s.spec().id);
+      EXPECT_EQ(s.baud_rate_bps(), 1000000);
+      EXPECT_EQ(s.return_delay_us(), 0);
+      EXPECT_EQ(s.status_return_level(), 2);
+      EXPECT_FALSE(s.torque_enabled());
+    }
+    std::vector<std::uint8_t> limits;
+    chain.servos()[3].read(reg::kCwAngleLimit, 4, limits);
+    EXPECT_EQ(make_word(limits[0], limits[1]), 17) << "theta4's -145 deg, rounded outward";
+    EXPECT_EQ(make_word(limits[2], limits[3]), 1007);
+    return 0;
+  });
+  expect_nothing_moved(*sim);
+  expect_preflight_passes(*sim);
+
+  const std::size_t before = sim->instructions().size();
+  const Result again = run_setup(setup_args(*sim, {"--apply", "--yes"}));
+  ASSERT_EQ(again.exit_code, kExitOk) << again.err << again.out;
+  EXPECT_NE(again.out.find("the chain matches the description: nothing to change"), std::string::npos) << again.out;
+  EXPECT_FALSE(wrote_anything(sim->instructions(), before));
+}
+
+// Runs setup --apply on a terminal: answers each prompt by calling on_prompt(text seen so far)
+// after the servos were (dis)connected by it, then Enter; returns the result.
+template <class OnPrompt>
+Result run_setup_on_terminal(PtySimulator& sim, OnPrompt on_prompt, int max_prompts) {
+  int master = -1, slave = -1;
+  if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
+  const std::string out = temp("tty_out.txt"), err = temp("tty_err.txt");
+  const pid_t pid = spawn_with_stdin(setup_args(sim, {"--apply"}), slave, out, err);
+  std::size_t seen = 0;
+  int prompts = 0;
+  int status = 0;
+  const auto give_up = std::chrono::steady_clock::now() + 120s;
+  bool exited = false;
+  while (!(exited = waitpid(pid, &status, WNOHANG) == pid) && std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(20ms);
+    const std::string text = slurp(out);
+    std::size_t at = std::string::npos;
+    for (const char* prompt : {"[y/N] ", "(q to stop): "})
+      if (const std::size_t p = text.rfind(prompt); p != std::string::npos && (at == std::string::npos || p > at)) at = p;
+    if (at == std::string::npos || at < seen) continue;
+    seen = at + 1;
+    if (++prompts > max_prompts) {
+      ADD_FAILURE() << "more than " << max_prompts << " prompts: " << text;
+      break;
+    }
+    const std::string answer = on_prompt(text.substr(0, at)) + "\n";
+    EXPECT_EQ(::write(master, answer.data(), answer.size()), static_cast<ssize_t>(answer.size()));
+  }
+  if (!exited) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+  }
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  ::close(master);
+  ::close(slave);
+  return r;
+}
+
+void connect_only(PtySimulator& sim, std::initializer_list<std::size_t> joints) {
+  sim.with_chain([&](ServoChain& chain) {
+    for (std::size_t k = 0; k < chain.servos().size(); ++k)
+      chain.servos()[k].set_connected(std::find(joints.begin(), joints.end(), k) != joints.end());
+    return 0;
+  });
+}
+
+TEST(SetupCli, FactoryServosWithOneIdAreSetUpOneAtATimeAtTheTerminal) {
+  // All four as from the factory: the three MX-28 all answer as ID 1 at 57 600 bps.
+  auto sim = start_sim(arm({"factory=1", "factory=2", "factory=3", "factory=4"}));
+  std::vector<std::string> steps;
+  const Result r = run_setup_on_terminal(
+      *sim,
+      [&](const std::string& text) -> std::string {
+        const std::string last = text.substr(text.rfind('\n') + 1);
+        steps.push_back(last);
+        if (last.find("Set up the servos one at a time") != std::string::npos) return "y";
+        if (last.find("Connect ONLY d1's servo") != std::string::npos) {
+          // First two servos, then the AX (the wrong model), then d1's alone.
+          const std::size_t tries = std::count_if(steps.begin(), steps.end(), [](const std::string& s) {
+            return s.find("Connect ONLY d1's") != std::string::npos;
+          });
+          if (tries == 1) connect_only(*sim, {0, 1});
+          else if (tries == 2) connect_only(*sim, {3});
+          else connect_only(*sim, {0});
+          return "";
+        }
+        for (std::size_t k : {1u, 2u, 3u})
+          if (last.find("Connect ONLY " + std::string(robot::kJointNames[k]) + "'s servo") != std::string::npos) {
+            connect_only(*sim, {k});
+            return "";
+          }
+        if (last.find("Connect every servo") != std::string::npos) {
+          connect_only(*sim, {0, 1, 2, 3});
+          return "";
+        }
+        ADD_FAILURE() << "unexpected prompt: " << last;
+        return "q";
+      },
+      8);
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
+  EXPECT_NE(r.out.find("more than one servo answers: only d1's servo may be on the bus"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("that is an AX-12A; d1 needs an MX-28"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Connect ONLY theta2's servo (MX-28; it becomes ID 2 at 1000000 bps); every other servo off the bus."),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("theta3 (MX-28, ID 3): set up"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("done: the chain matches the description"), std::string::npos) << r.out;
+  expect_nothing_moved(*sim);
+  expect_preflight_passes(*sim);
+
+  const std::size_t before = sim->instructions().size();
+  const Result again = run_setup(setup_args(*sim, {"--apply", "--yes"}));
+  ASSERT_EQ(again.exit_code, kExitOk) << again.err << again.out;
+  EXPECT_NE(again.out.find("nothing to change"), std::string::npos) << again.out;
+  EXPECT_FALSE(wrote_anything(sim->instructions(), before));
+}
+
+TEST(SetupCli, StoppingAtAPromptExitsInterrupted) {
+  auto sim = start_sim(arm({"factory=1", "factory=2", "factory=3", "factory=4"}));
+  const Result r = run_setup_on_terminal(
+      *sim, [](const std::string& text) -> std::string { return text.find("[y/N]") == std::string::npos ? "y" : "q"; }, 2);
+  EXPECT_EQ(r.exit_code, kExitInterrupted) << r.err << r.out;
+  EXPECT_NE(r.err.find("stopped before d1 was set up"), std::string::npos) << r.err;
+  EXPECT_FALSE(wrote_anything(sim->instructions()));
+}
+
+struct Refusal {
+  std::vector<const char*> faults;
+  std::vector<std::string> extra;
+  int exit_code;
+  std::string message;
+  std::string rates = "1000000";
+};
+
+class SetupRefuses : public ::testing::TestWithParam<Refusal> {};
+
+TEST_P(SetupRefuses, WithItsExitCodeAndMessageAndWritesNothingItShouldNot) {
+  const Refusal& p = GetParam();
+  std::vector<SimServoSpec> servos = sim_servos_for(sample_robot());
+  for (const char* f : p.faults) ASSERT_FALSE(apply_sim_fault(servos, f)) << f;
+  auto sim = start_sim(servos);
+  std::vector<std::string> args = setup_args(*sim, {}, p.rates);
+  args.insert(args.end(), p.extra.begin(), p.extra.end());
+  const Result r = run_setup(args);
+  EXPECT_EQ(r.exit_code, p.exit_code) << r.err << r.out;
+  EXPECT_NE(r.err.find(p.message), std::string::npos) << r.err;
+  if (p.exit_code != kExitSetupWrite) {
+    EXPECT_FALSE(wrote_anything(sim->instructions()));
+  }
+  expect_nothing_moved(*sim);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SetupRefuses,
+    ::testing::Values(
+        Refusal{{"absent=1", "absent=2", "absent=3", "absent=4"}, {}, kExitServoSilent, "no servo answered at any of the 1 rates"},
+        Refusal{{"absent=3"}, {}, kExitServoSilent, "no MX-28 servo on the bus for theta3 (MX-28, ID 3)"},
+        Refusal{{"model=2:30"}, {}, kExitPreflight, "answering as ID 2 at 1000000 bps, is model number 30, not a model scara-exec drives"},
+        Refusal{{"eeprom_lost=2"}, {"--apply", "--yes"}, kExitSetupWrite,
+                "theta2 (MX-28, ID 2): wrote Return Delay Time = 0 (0 us) but it reads back 250 (500 us)"},
+        Refusal{{}, {"--apply"}, kExitUsage, "refusing to ask on a standard input that is not a terminal"},
+        Refusal{{"factory=2", "factory=3"}, {"--apply", "--yes"}, kExitUsage,
+                "the servos must be set up one at a time (more than one servo answers as ID 1 at 57600 bps)", "57600,1000000"}));
+
+TEST(SetupCli, ATorqueOnOrALockedEepromIsRefusedBeforeAnyWrite) {
+  for (const std::uint8_t address : {reg::kTorqueEnable, reg::kLock}) {
+    auto sim = start_sim(sim_servos_for(sample_robot()));
+    sim->with_chain([&](ServoChain& chain) {
+      const std::uint8_t one = 1;
+      return chain.servos()[2].write(address, std::span(&one, 1));
+    });
+    const Result r = run_setup(setup_args(*sim, {"--apply", "--yes"}, "1000000"));
+    EXPECT_EQ(r.exit_code, kExitPreflight) << r.err;
+    EXPECT_NE(r.err.find(address == reg::kLock ? "theta3 (MX-28, ID 3), answering as ID 3 at 1000000 bps, has its EEPROM locked"
+                                               : "theta3 (MX-28, ID 3), answering as ID 3 at 1000000 bps, has torque on"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(wrote_anything(sim->instructions()));
+  }
+}
+
+}  // namespace
+}  // namespace scara::executor
