@@ -29,7 +29,8 @@ const char* kUsage =
     "Faults (repeatable): absent=ID, drop=ID:RATE[:FROM_S], corrupt=ID:RATE[:FROM_S], silent=ID:T_S,\n"
     "overload=ID:T_S, overheat=ID:T_S, stuck=ID:T_S, voltage=ID:DV (0.1 V), temperature=ID:C,\n"
     "model=ID:NUMBER, limits=ID:CW:CCW; position=ID:TICK sets where a servo starts (default its zero tick),\n"
-    "delay=ID:RAW its Return Delay Time register (default 250 = 500 us, as from the factory).\n";
+    "delay=ID:RAW its Return Delay Time register (default 250 = 500 us, as from the factory);\n"
+    "factory=ID starts it as from the factory (ID 1, the model's factory rate and angle limits).\n";
 
 }  // namespace
 

@@ -44,6 +44,8 @@ namespace {
 // The longest Return Delay Time a Protocol 1.0 servo can be set to (254 × 2 µs): a scan must
 // not miss a servo someone set slow.
 constexpr int kLongestReturnDelayUs = 508;
+// Extra wait per PING when a pass at a rate has to be repeated because replies came late.
+constexpr int kPatientTurnaroundUs = 20000;
 // Tries of a READ, and of a PING whose reply came damaged: a collision stays damaged, noise does not.
 constexpr int kAttempts = 3;
 // The return delay setup leaves: the shortest (not from the sources: the executor waits what it reads).
@@ -108,14 +110,27 @@ std::string_view Protocol1SetupBus::discovery_method() const {
 }
 
 std::vector<PingHit> Protocol1SetupBus::discover(std::span<const std::uint8_t> ids) {
-  Bus& bus = *bus_;
-  std::vector<PingHit> hits;
-  for (std::uint8_t id : ids) {
-    auto r = bus.ping(id);
-    for (int attempt = 1; !r && r.error().kind == BusFailure::Kind::corrupt && attempt < kAttempts; ++attempt) r = bus.ping(id);
-    if (r) hits.push_back({id, PingOutcome::answered});
-    else if (r.error().kind == BusFailure::Kind::corrupt) hits.push_back({id, PingOutcome::garbled});
-  }
+  // One pass at the usual timeouts; `late` says bytes came after their PING's timeout (a slow
+  // host or USB link), so that an answer may have been missed.
+  const auto pass = [&](Bus& bus, bool& late) {
+    std::vector<PingHit> hits;
+    for (std::uint8_t id : ids) {
+      const std::size_t bytes_before = bus.traffic().bytes_in;
+      auto r = bus.ping(id);
+      for (int attempt = 1; !r && r.error().kind == BusFailure::Kind::corrupt && attempt < kAttempts; ++attempt) r = bus.ping(id);
+      if (r) hits.push_back({id, PingOutcome::answered});
+      else if (r.error().kind == BusFailure::Kind::corrupt) hits.push_back({id, PingOutcome::garbled});
+      else if (bus.traffic().bytes_in > bytes_before || bus.late_replies(id) > 0) late = true;
+    }
+    return hits;
+  };
+  bool late = false;
+  std::vector<PingHit> hits = pass(*bus_, late);
+  if (!late) return hits;
+  // The pass again, waiting longer: slower, and only when the first one met a late reply.
+  bus_.emplace(port_, ReplyTiming{bps_, kLongestReturnDelayUs, kPatientTurnaroundUs + 4 * turnaround_us_});
+  hits = pass(*bus_, late);
+  bus_.emplace(port_, ReplyTiming{bps_, kLongestReturnDelayUs, turnaround_us_});
   return hits;
 }
 

@@ -94,6 +94,10 @@ std::vector<Change> changes_to(const FoundServo& servo, const std::vector<Settin
   // Rate last, so that the rate changes once.
   std::stable_partition(changes.begin(), changes.end(), [](const Change& c) { return c.setting == Setting::id; });
   std::stable_partition(changes.begin(), changes.end(), [](const Change& c) { return c.setting != Setting::baud_rate; });
+  // CW above the old CCW would make CW > CCW between the two writes: then CCW goes first.
+  const auto cw = std::find_if(changes.begin(), changes.end(), [](const Change& c) { return c.setting == Setting::cw_angle_limit; });
+  const auto ccw = std::find_if(changes.begin(), changes.end(), [](const Change& c) { return c.setting == Setting::ccw_angle_limit; });
+  if (cw != changes.end() && ccw != changes.end() && cw < ccw && cw->to > ccw->from) std::iter_swap(cw, ccw);
   return changes;
 }
 
@@ -171,7 +175,8 @@ Expected<SetupPlan, SetupFailure> plan_setup(const SetupBus& bus, const robot::R
   for (const FoundServo& s : scan.servos)
     if (!s.model) return Unexpected(*refuse_to_change(bus, s, "the servo"));
   if (!scan.unreadable.empty())
-    return fail(kExitPreflight, concat(scan.unreadable.front(), ": it answers PING but its settings cannot be read"));
+    return fail(kExitPreflight, concat(scan.unreadable.front(), ": it answers PING but its settings cannot be read "
+                                                                "(Status Return Level 0 answers PING only)"));
   if (scan.servos.empty() && scan.garbled.empty())
     return fail(kExitServoSilent, concat("no servo answered at any of the ", format_int(static_cast<std::int64_t>(scan.rates.size())),
                                          " rates scanned: check the power supply, the cable and the port"));

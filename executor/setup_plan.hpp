@@ -69,7 +69,8 @@ struct SetupPlan {
   bool nothing_to_do() const;
 };
 
-//! The changes from `changes` of a found servo's settings to targets, ID first and Baud Rate last.
+//! The changes of a found servo's settings to targets, ID first and Baud Rate last (and the
+//! angle limits in the order that never has CW above CCW).
 std::vector<Change> changes_to(const FoundServo& servo, const std::vector<SettingValue>& targets);
 
 //! Why a found servo may not be changed (pre-flight code): an unknown model, torque on, EEPROM

@@ -106,7 +106,7 @@ TEST(SetupSim, ServosSharingAnIdGiveDamagedRepliesAndAllExecuteAWrite) {
   auto sim = start_sim({mx(1), mx(1)});
   auto port = SerialPort::open(sim->device_path(), 1000000);
   ASSERT_TRUE(port);
-  Bus bus(*port, {1000000, 500, kTestTurnaroundUs});
+  Bus bus(*port, {1000000, 500, 20000});
   auto ping = bus.ping(1);
   ASSERT_FALSE(ping);
   EXPECT_EQ(ping.error().kind, BusFailure::Kind::corrupt);
@@ -118,7 +118,7 @@ TEST(SetupSim, ServosSharingAnIdGiveDamagedRepliesAndAllExecuteAWrite) {
     return 0;
   });
   // A new Bus: the old one still waits for a clean status to the WRITE (order matching).
-  Bus alone(*port, {1000000, 500, kTestTurnaroundUs});
+  Bus alone(*port, {1000000, 500, 20000});
   EXPECT_TRUE(alone.ping(1)) << "alone on the bus, the other one answers cleanly";
 }
 
@@ -133,14 +133,14 @@ TEST(SetupSim, AFactoryServoIsId1AtItsModelsFactoryRate) {
   auto sim = start_sim({m, ax});
   auto port = SerialPort::open(sim->device_path(), 57600);
   ASSERT_TRUE(port);
-  Bus slow(*port, {57600, 500, kTestTurnaroundUs});
+  Bus slow(*port, {57600, 500, 20000});
   auto limits = slow.read(1, reg::kCwAngleLimit, 4);
   ASSERT_TRUE(limits) << "the MX answers as ID 1 at 57 600 bps";
   EXPECT_EQ(make_word(limits->data[2], limits->data[3]), 4095) << "factory joint mode 0..4095, not the spec's multi-turn";
   EXPECT_EQ(make_word(limits->data[0], limits->data[1]), 0);
   EXPECT_FALSE(slow.ping(4));
   ASSERT_FALSE(configure_raw_8n1(port->fd(), 1000000));
-  Bus fast(*port, {1000000, 500, kTestTurnaroundUs});
+  Bus fast(*port, {1000000, 500, 20000});
   auto model = fast.read(1, reg::kModelNumber, 2);
   ASSERT_TRUE(model) << "the AX answers as ID 1 at 1 Mbps";
   EXPECT_EQ(make_word(model->data[0], model->data[1]), 12);
@@ -150,7 +150,7 @@ TEST(SetupSim, RepliesTakeTheWireTimeOfTheLinesRate) {
   auto sim = start_sim({mx(1)});
   auto port = SerialPort::open(sim->device_path(), 1000000);
   ASSERT_TRUE(port);
-  Bus fast(*port, {1000000, 500, kTestTurnaroundUs});
+  Bus fast(*port, {1000000, 500, 20000});
   const std::uint8_t to_9600 = 207;
   ASSERT_TRUE(fast.write(1, reg::kBaudRate, std::span(&to_9600, 1)));
   ASSERT_FALSE(configure_raw_8n1(port->fd(), 9600));
@@ -186,6 +186,8 @@ TEST(SetupCli, AppliesInPlaceReadsEveryWriteBackAndASecondRunChangesNothing) {
   EXPECT_NE(r.out.find("theta4 (AX-12A, ID 4): ID 1 -> 4, read back"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("d1 (MX-28, ID 1): Baud Rate 34 (57143 bps) -> 1 (1000000 bps), read back"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("d1 (MX-28, ID 1): CW Angle Limit 0 -> 4095, read back"), std::string::npos) << "multi-turn: " << r.out;
+  EXPECT_LT(r.out.find("theta4 (AX-12A, ID 4): ID 1 -> 4"), r.out.find("d1 (MX-28, ID 1): Baud Rate"))
+      << "the AX leaves ID 1 at 1 Mbps before d1 arrives there";
   EXPECT_NE(r.out.find("done: the chain matches the description"), std::string::npos) << r.out;
   sim->with_chain([](ServoChain& chain) {
     for (SimServo& s : chain.servos()) {
@@ -318,6 +320,26 @@ TEST(SetupCli, StoppingAtAPromptExitsInterrupted) {
   EXPECT_EQ(r.exit_code, kExitInterrupted) << r.err << r.out;
   EXPECT_NE(r.err.find("stopped before d1 was set up"), std::string::npos) << r.err;
   EXPECT_FALSE(wrote_anything(sim->instructions()));
+}
+
+TEST(SetupCli, DecliningAtThePromptWritesNothing) {
+  auto sim = start_sim(arm({"factory=1", "factory=4"}));
+  const Result r = run_setup_on_terminal(*sim, [](const std::string&) -> std::string { return "n"; }, 1);
+  EXPECT_EQ(r.exit_code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("Write these changes to the servos? [y/N] nothing written"), std::string::npos) << r.out;
+  EXPECT_FALSE(wrote_anything(sim->instructions()));
+}
+
+TEST(SetupCli, ABusRateNoServoCanBeSetToIsRefused) {
+  const std::string robot_path = temp("fast.yaml");
+  std::ofstream(robot_path) << slurp(kRobotPath) << "bus: {baud_rate: 1500000}\n";
+  auto sim = start_sim(sim_servos_for(sample_robot()));
+  std::vector<std::string> args = setup_args(*sim, {}, "1000000");
+  args[3] = robot_path;
+  const Result r = run_setup(args);
+  EXPECT_EQ(r.exit_code, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("d1 (MX-28, ID 1): bus.baud_rate 1500000 bps is not a rate an MX-28 can be set to"), std::string::npos)
+      << r.err;
 }
 
 struct Refusal {
