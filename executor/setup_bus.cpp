@@ -186,6 +186,10 @@ std::optional<std::string> Protocol1SetupBus::write(std::uint8_t id, Setting set
   if (auto r = bus.read(id, reg::kStatusReturnLevel, 1); r && r->data.size() == 1) level = r->data[0];
   const bool expect_reply = level >= 2 && !(setting == Setting::status_return_level && value < 2);
   auto r = bus.write(id, p.address, data, expect_reply);
+  // Whether the status of a WRITE that changes the ID or the rate comes under the old or new ID,
+  // at the old or new rate, is not documented: a missing one is left to the read-back to judge.
+  const bool moves = setting == Setting::id || setting == Setting::baud_rate;
+  if (!r && moves && r.error().kind != BusFailure::Kind::io) return std::nullopt;
   if (!r) return expect_reply ? r.error().describe() : concat("the WRITE could not be sent: ", bus.port_error());
   if (expect_reply && r->error != 0) return concat("the servo refused it (", describe_status_error(r->error), ")");
   return std::nullopt;

@@ -271,6 +271,13 @@ std::string format_plan(const SetupBus& bus, const robot::RobotDescription& robo
       out += concat("      ", setting_name(c.setting), ": ", bus.describe_value(c.setting, c.from, model), " -> ",
                     bus.describe_value(c.setting, c.to, model), "\n");
   }
+  for (std::size_t i = 0; i < scan.servos.size(); ++i) {
+    const bool someones = std::any_of(plan.joints.begin(), plan.joints.end(), [&](const JointPlan& j) { return j.servo == i; });
+    const FoundServo& s = scan.servos[i];
+    if (!someones && plan.one_at_a_time_reasons.empty())
+      out += concat("  not in the description: the ", s.model->name, " answering as ID ", format_int(s.id), " at ",
+                    rate_text(s.baud_bps), " (left as it is)\n");
+  }
   for (const std::string& r : plan.one_at_a_time_reasons) out += concat("  one servo at a time: ", r, "\n");
   if (plan.nothing_to_do()) out += "the chain matches the description: nothing to change\n";
   return out;

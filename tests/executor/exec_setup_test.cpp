@@ -177,6 +177,20 @@ TEST(SetupCli, ListsAFactoryChainAndWritesNothing) {
   EXPECT_FALSE(wrote_anything(sim->instructions()));
 }
 
+TEST(SetupCli, AServoNotInTheDescriptionIsListedAndLeftAlone) {
+  std::vector<SimServoSpec> servos = sim_servos_for(sample_robot());
+  SimServoSpec spare = servos[3];
+  spare.id = 9;
+  servos.push_back(spare);
+  auto sim = start_sim(servos);
+  const Result r = run_setup(setup_args(*sim, {"--apply", "--yes"}, "1000000"));
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
+  EXPECT_NE(r.out.find("not in the description: the AX-12A answering as ID 9 at 1000000 bps (left as it is)"), std::string::npos)
+      << r.out;
+  for (const LoggedInstruction& e : sim->instructions())
+    EXPECT_FALSE(e.packet.id == 9 && e.packet.code == static_cast<std::uint8_t>(Instruction::write)) << format_instruction(e);
+}
+
 TEST(SetupCli, AppliesInPlaceReadsEveryWriteBackAndASecondRunChangesNothing) {
   // d1's MX and theta4's AX as from the factory (ID 1 at 57 600 bps, ID 1 at 1 Mbps): told apart
   // by their rates and models, so no servo has to be unplugged.
