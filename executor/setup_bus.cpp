@@ -98,7 +98,7 @@ std::vector<int> Protocol1SetupBus::baud_rates() const {
 
 std::optional<std::string> Protocol1SetupBus::use_baud(int bps) {
   if (auto e = configure_raw_8n1(port_.fd(), bps)) return concat(port_.device(), ": cannot set ", format_int(bps), " bps: ", *e);
-  ioctl(port_.fd(), TCFLSH, TCIOFLUSH);
+  ioctl(port_.fd(), TCFLSH, TCIFLUSH);  // what came at the old rate; every instruction sent has left the wire
   bps_ = bps;
   // A new Bus: no instruction at the old rate is waited for any more.
   bus_.emplace(port_, ReplyTiming{bps, kLongestReturnDelayUs, turnaround_us_});

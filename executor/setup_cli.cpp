@@ -60,7 +60,7 @@ std::optional<std::vector<int>> parse_rates(const std::string& text) {
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
-    const auto v = formats::parse_int(std::string_view(text).substr(start, comma - start), 1, kMaxBaudRate);
+    const auto v = formats::parse_int(std::string_view(text).substr(start, comma - start), 1200, kMaxBaudRate);
     if (!v) return std::nullopt;
     rates.push_back(static_cast<int>(*v));
     start = comma + 1;
@@ -112,6 +112,12 @@ int run_setup_command(int argc, char** argv) {
     std::cerr << "scara-exec setup: --turnaround-us must be within 0..1000000\n";
     return kExitUsage;
   }
+  const auto rates = rates_text.empty() ? std::nullopt : parse_rates(rates_text);
+  if (!rates_text.empty() && !rates) {
+    std::cerr << "scara-exec setup: --baud-rates must be rates in bps (1200.." << kMaxBaudRate
+              << ") separated by commas, e.g. 57600,1000000\n";
+    return kExitUsage;
+  }
   const bool terminal = isatty(STDIN_FILENO) != 0;
   if (apply && !yes && !terminal) {
     std::cerr << "scara-exec setup: refusing to ask on a standard input that is not a terminal; "
@@ -130,14 +136,7 @@ int run_setup_command(int argc, char** argv) {
   }
   Protocol1SetupBus bus(*port, turnaround_us);
   ScanScope scope{bus.baud_rates(), scan_ids(*robot)};
-  if (!rates_text.empty()) {
-    auto rates = parse_rates(rates_text);
-    if (!rates) {
-      std::cerr << "scara-exec setup: --baud-rates must be rates in bps separated by commas, e.g. 57600,1000000\n";
-      return kExitUsage;
-    }
-    scope.rates = std::move(*rates);
-  }
+  if (rates) scope.rates = std::move(*rates);
 
   auto scan = scan_bus(bus, scope);
   if (!scan) return report(scan.error());

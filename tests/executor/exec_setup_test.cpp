@@ -391,6 +391,8 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{{"eeprom_lost=2"}, {"--apply", "--yes"}, kExitSetupWrite,
                 "theta2 (MX-28, ID 2): wrote Return Delay Time = 0 (0 us) but it reads back 250 (500 us)"},
         Refusal{{}, {"--apply"}, kExitUsage, "refusing to ask on a standard input that is not a terminal"},
+        Refusal{{}, {"--yes"}, kExitUsage, "--yes only goes with --apply"},
+        Refusal{{}, {}, kExitUsage, "--baud-rates must be rates in bps", "57600,fast"},
         Refusal{{"factory=2", "factory=3"}, {"--apply", "--yes"}, kExitUsage,
                 "the servos must be set up one at a time (more than one servo answers as ID 1 at 57600 bps)", "57600,1000000"}));
 
