@@ -2,7 +2,9 @@
 // What `scara-exec setup` needs from a bus, whatever its protocol: the standard rates, finding
 // the servos at one rate, reading a servo's settings, writing one setting. Settings are named,
 // not addressed, so the planner (setup_plan.hpp) never sees a control table; each protocol maps
-// them to its own registers. Protocol1SetupBus is the Protocol 1.0 one (AX-12A, MX-28).
+// them to its own registers. Protocol1SetupBus is the Protocol 1.0 one (AX-12A, MX-28); a
+// Protocol 2.0 one would add its settings (its mode is a register of its own, not the angle
+// limits) and find servos with one broadcast PING per rate.
 #include <cstdint>
 #include <optional>
 #include <span>

@@ -13,6 +13,7 @@
 #include "executor/bus.hpp"
 #include "executor/control_table.hpp"
 #include "executor/preflight.hpp"
+#include "executor/setup_plan.hpp"
 #include "robot/exit_codes.hpp"
 
 namespace scara::executor {
@@ -98,6 +99,28 @@ void expect_preflight_passes(const PtySimulator& sim) {
   Bus bus(*port, {robot.bus.baud_rate, 0, kTestTurnaroundUs});
   auto report = check_servos(bus, robot, sample_program(robot).body);
   EXPECT_TRUE(report) << (report ? "" : report.error().message);
+}
+
+// ---- the plan's write order ----
+
+TEST(SetupPlan, TheIdGoesFirstTheRateLastAndCwNeverAboveCcw) {
+  FoundServo wheel;
+  wheel.model = robot::find_servo_model("MX-28");
+  wheel.settings = {{Setting::id, 1}, {Setting::baud_rate, 34}, {Setting::return_delay, 250},
+                    {Setting::cw_angle_limit, 0}, {Setting::ccw_angle_limit, 0}};
+  const std::vector<Change> c = changes_to(wheel, {{Setting::baud_rate, 1}, {Setting::return_delay, 0},
+                                                   {Setting::cw_angle_limit, 341}, {Setting::ccw_angle_limit, 3755},
+                                                   {Setting::id, 2}});
+  ASSERT_EQ(c.size(), 5u);
+  EXPECT_EQ(c[0].setting, Setting::id);
+  EXPECT_EQ(c[1].setting, Setting::return_delay);
+  EXPECT_EQ(c[2].setting, Setting::ccw_angle_limit) << "CW 341 above the old CCW 0: CCW first";
+  EXPECT_EQ(c[3].setting, Setting::cw_angle_limit);
+  EXPECT_EQ(c[4].setting, Setting::baud_rate);
+  const std::vector<Change> joint = changes_to(wheel, {{Setting::cw_angle_limit, 0}, {Setting::ccw_angle_limit, 4095}});
+  ASSERT_EQ(joint.size(), 1u) << "only what differs";
+  EXPECT_EQ(joint[0].from, 0);
+  EXPECT_EQ(joint[0].to, 4095);
 }
 
 // ---- the simulator ----
