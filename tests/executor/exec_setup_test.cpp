@@ -380,12 +380,15 @@ TEST(SetupCli, ABusRateNoServoCanBeSetToIsRefused) {
 }
 
 struct Refusal {
+  std::string name;
   std::vector<const char*> faults;
   std::vector<std::string> extra;
   int exit_code;
   std::string message;
   std::string rates = "1000000";
 };
+
+void PrintTo(const Refusal& r, std::ostream* os) { *os << r.name; }
 
 class SetupRefuses : public ::testing::TestWithParam<Refusal> {};
 
@@ -408,16 +411,17 @@ TEST_P(SetupRefuses, WithItsExitCodeAndMessageAndWritesNothingItShouldNot) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, SetupRefuses,
     ::testing::Values(
-        Refusal{{"absent=1", "absent=2", "absent=3", "absent=4"}, {}, kExitServoSilent, "no servo answered at any of the 1 rates"},
-        Refusal{{"absent=3"}, {}, kExitServoSilent, "no MX-28 servo on the bus for theta3 (MX-28, ID 3)"},
-        Refusal{{"model=2:30"}, {}, kExitPreflight, "answering as ID 2 at 1000000 bps, is model number 30, not a model scara-exec drives"},
-        Refusal{{"eeprom_lost=2"}, {"--apply", "--yes"}, kExitSetupWrite,
+        Refusal{"NoServo", {"absent=1", "absent=2", "absent=3", "absent=4"}, {}, kExitServoSilent, "no servo answered at any of the 1 rates"},
+        Refusal{"AbsentServo", {"absent=3"}, {}, kExitServoSilent, "no MX-28 servo on the bus for theta3 (MX-28, ID 3)"},
+        Refusal{"UnknownModel", {"model=2:30"}, {}, kExitPreflight, "answering as ID 2 at 1000000 bps, is model number 30, not a model scara-exec drives"},
+        Refusal{"LostEepromWrite", {"eeprom_lost=2"}, {"--apply", "--yes"}, kExitSetupWrite,
                 "theta2 (MX-28, ID 2): wrote Return Delay Time = 0 (0 us) but it reads back 250 (500 us)"},
-        Refusal{{}, {"--apply"}, kExitUsage, "refusing to ask on a standard input that is not a terminal"},
-        Refusal{{}, {"--yes"}, kExitUsage, "--yes only goes with --apply"},
-        Refusal{{}, {}, kExitUsage, "--baud-rates must be rates in bps", "57600,fast"},
-        Refusal{{"factory=2", "factory=3"}, {"--apply", "--yes"}, kExitUsage,
-                "the servos must be set up one at a time (more than one servo answers as ID 1 at 57600 bps)", "57600,1000000"}));
+        Refusal{"AskWithoutTerminal", {}, {"--apply"}, kExitUsage, "refusing to ask on a standard input that is not a terminal"},
+        Refusal{"YesWithoutApply", {}, {"--yes"}, kExitUsage, "--yes only goes with --apply"},
+        Refusal{"BadRates", {}, {}, kExitUsage, "--baud-rates must be rates in bps", "57600,fast"},
+        Refusal{"CollisionsWithoutTerminal", {"factory=2", "factory=3"}, {"--apply", "--yes"}, kExitUsage,
+                "the servos must be set up one at a time (more than one servo answers as ID 1 at 57600 bps)", "57600,1000000"}),
+    [](const ::testing::TestParamInfo<Refusal>& info) { return info.param.name; });
 
 TEST(SetupCli, ATorqueOnOrALockedEepromIsRefusedBeforeAnyWrite) {
   for (const std::uint8_t address : {reg::kTorqueEnable, reg::kLock}) {
