@@ -39,11 +39,12 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-// Per-test names: ctest runs tests in parallel processes sharing the temp directory.
+// Per-test, per-process names: ctest runs tests in parallel processes (and other checkouts may run
+// the same tests) sharing the temp directory.
 inline std::string temp(const std::string& name) {
   std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::replace(test.begin(), test.end(), '/', '_');  // parameterised tests are named "Name/param"
-  return ::testing::TempDir() + "exec_" + test + "_" + name;
+  return ::testing::TempDir() + "exec_" + std::to_string(::getpid()) + "_" + test + "_" + name;
 }
 
 inline pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {

@@ -11,6 +11,7 @@
 
 #include "exec_checks.hpp"
 #include "exec_fixture.hpp"
+#include "exec_process.hpp"
 #include "executor/control_table.hpp"
 #include "robot/exit_codes.hpp"
 
@@ -30,7 +31,7 @@ std::vector<std::int32_t> goals_of(const std::vector<LoggedInstruction>& log, in
 TEST(ExecStream, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
   const robot::RobotDescription robot = sample_robot();
   const formats::Program program = sample_program(robot);
-  const std::string csv = ::testing::TempDir() + "exec_full.csv";
+  const std::string csv = temp("full.csv");
   ExecuteOptions options;
   options.log_path = csv;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
@@ -108,7 +109,7 @@ TEST(ExecStream, LowBaudRateStreamsTheWholeProgram) {
   robot::RobotDescription robot = sample_robot();
   robot.bus.baud_rate = 38400;
   const formats::Program program = sample_program(robot, 0.6, 0.02);
-  const std::string csv = ::testing::TempDir() + "exec_low_baud.csv";
+  const std::string csv = temp("low_baud.csv");
   ExecuteOptions options;
   options.log_path = csv;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
