@@ -11,6 +11,7 @@ add_library(scara_planning_objects OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/planning/time_optimal.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/penup_move.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/over_drawn.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/penup_costs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/trajectory.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/sampling.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/tick_choice.cpp

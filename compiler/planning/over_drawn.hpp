@@ -2,11 +2,12 @@
 // Whether a pen-up travel passes over rings already drawn, and where.
 //
 // The tool path of the travel is the forward kinematics of the revolute joints' line q0 -> q1,
-// sampled at most about kOverDrawnStepMm apart. It is over a drawn ring where it comes within
-// margin_mm of that ring's polyline. The ring just left counts only once the path has been
-// farther than margin_mm from it: the travel starts on it, and leaving it (at any angle) is not
-// crossing it. The result is the first and last line parameter (0..1) over a drawn ring, or
-// nothing over clear paper.
+// sampled at most about kOverDrawnStepMm apart. It is over a ring where it comes within
+// margin_mm of that ring's lines. The ring left counts only once the path has been farther than
+// margin_mm from it: the travel starts on it, and leaving it (at any angle) is not crossing it;
+// the ring entered is not drawn yet. Each ring near the path gives the first and last line
+// parameter (0..1) near it; the part over drawn rings joins those of the rings drawn before.
+#include <cstddef>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -22,18 +23,28 @@ inline constexpr double kOverDrawnStepMm = 0.25;
 //! width with room to spare.
 inline constexpr double kOverDrawnMarginMm = 1.0;
 
-//! The edges of a drawn ring with their bounding box, for quick rejection.
+//! The edges of a ring (or open path) with their bounding box, for quick rejection.
 struct DrawnLines {
   std::vector<std::pair<geometry::PointMm, geometry::PointMm>> edges;
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
 };
 
-//! The closed ring's edges.
-DrawnLines drawn_lines(const std::vector<geometry::PointMm>& ring);
+//! The ring's edges: closed (the last point joins the first) unless `open`.
+DrawnLines drawn_lines(const std::vector<geometry::PointMm>& points, bool open);
 
-//! `drawn`: the rings drawn before the ring left; `left`: the ring left (the travel starts on it).
-std::optional<OverDrawn> over_drawn_part(const robot::RobotDescription& robot, const robot::JointVector& q0,
-                                         const robot::JointVector& q1, const std::vector<DrawnLines>& drawn,
-                                         const std::vector<geometry::PointMm>& left, double margin_mm);
+//! The part of a travel near one ring.
+struct RingCrossing {
+  std::size_t ring = 0;
+  OverDrawn part;
+};
+
+//! Every ring of `lines` (indexed by ring) the travel from ring `left` (joints q0) to ring
+//! `entered` (joints q1) passes near, by ring number.
+std::vector<RingCrossing> travel_crossings(const robot::RobotDescription& robot, const robot::JointVector& q0,
+                                           const robot::JointVector& q1, const std::vector<DrawnLines>& lines,
+                                           std::size_t left, std::size_t entered, double margin_mm);
+
+//! The part of the travel over the rings `drawn` marks (by ring), or nothing over clear paper.
+std::optional<OverDrawn> over_drawn_part(const std::vector<RingCrossing>& crossings, const std::vector<bool>& drawn);
 
 }  // namespace scara::compiler

@@ -17,13 +17,19 @@ double clearance_time(const LineProfile& up, const PenUpHeights& h, double peak)
   return peak > h.draw_z_mm ? up.t_at((h.clearance_z_mm - h.draw_z_mm) / (peak - h.draw_z_mm)) : 0.0;
 }
 
-// Move over clear paper with this peak: d1 up and down, the travel between the crossings.
-double clear_duration(const PenUpHeights& h, double peak, double travel_s, const MotionLimits& limits) {
-  const LineProfile up = d1_profile(h.draw_z_mm, peak, limits);
-  return std::max(2 * up.duration_s(), 2 * clearance_time(up, h, peak) + travel_s);
-}
-
 }  // namespace
+
+double clear_peak_z_mm(double travel_s, const PenUpHeights& h, const MotionLimits& limits) {
+  const double v = limits.velocity[0], a = limits.acceleration[0];
+  const double clearance = h.clearance_z_mm - h.draw_z_mm;
+  // The lowest peak whose rising d1 passes the clearance before it starts to slow down: any
+  // higher peak passes it no sooner.
+  const double earliest_crossing_peak = clearance + std::min(clearance, v * v / (2 * a));
+  // While the crossing lies in the slowing-down part, d1 is above the clearance for
+  // 2 sqrt(2 (peak - clearance) / a): the shortest move stays there exactly for the travel.
+  const double travel_peak = clearance + a * travel_s * travel_s / 8;
+  return h.draw_z_mm + std::min({earliest_crossing_peak, travel_peak, h.ceiling_z_mm - h.draw_z_mm});
+}
 
 JointVector PenUpMove::joints_at(double t) const {
   if (t <= 0) return q0;
@@ -57,37 +63,7 @@ PenUpMove plan_penup_move(const JointVector& q0, const JointVector& q1, const Pe
   m.xy = line_profile(dq, limits);
   const double travel_s = m.xy.duration_s();
 
-  if (over_drawn || to_ceiling) {
-    m.peak_z_mm = h.ceiling_z_mm;
-  } else {
-    // The clear-paper duration is the larger of an increasing and a non-increasing function of
-    // the peak (d1's round trip; the travel between the clearance crossings): bisect where they meet.
-    double lo = h.clearance_z_mm, hi = h.ceiling_z_mm;
-    const auto round_trip_longer = [&](double peak) {
-      const LineProfile up = d1_profile(h.draw_z_mm, peak, limits);
-      return 2 * up.duration_s() >= 2 * clearance_time(up, h, peak) + travel_s;
-    };
-    if (!round_trip_longer(hi)) {
-      lo = hi;
-    } else {
-      for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (round_trip_longer(mid) ? hi : lo) = mid;
-      }
-      // Either end of the final bracket; the shorter move (the bracket is 1e-18 of the range wide).
-      if (clear_duration(h, hi, travel_s, limits) < clear_duration(h, lo, travel_s, limits)) lo = hi;
-    }
-    // Below it the duration does not increase with the peak (the crossing time stops falling once
-    // d1 passes the clearance at full speed): the lowest peak as short as the best.
-    const double best = clear_duration(h, lo, travel_s, limits);
-    double low = h.clearance_z_mm, high = lo;
-    for (int it = 0; it < 60; ++it) {
-      const double mid = 0.5 * (low + high);
-      (clear_duration(h, mid, travel_s, limits) <= best + 1e-12 ? high : low) = mid;
-    }
-    lo = high;
-    m.peak_z_mm = lo;
-  }
+  m.peak_z_mm = over_drawn || to_ceiling ? h.ceiling_z_mm : clear_peak_z_mm(travel_s, h, limits);
   m.up = d1_profile(h.draw_z_mm, m.peak_z_mm, limits);
   const double up_s = m.up.duration_s();
   const double cross_s = clearance_time(m.up, h, m.peak_z_mm);

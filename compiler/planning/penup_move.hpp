@@ -50,6 +50,10 @@ struct PenUpMove {
   robot::SegmentKind phase_at(double t) const;
 };
 
+//! d1's peak of the shortest move over clear paper whose revolute joints travel for travel_s:
+//! the lowest in [clearance, ceiling] at which no higher peak is shorter (closed form).
+double clear_peak_z_mm(double travel_s, const PenUpHeights& heights, const MotionLimits& limits);
+
 //! The shortest move of the structure above. `over_drawn`: d1 at the ceiling while the line
 //! parameter is within it; `to_ceiling`: the peak is the ceiling even over clear paper.
 PenUpMove plan_penup_move(const robot::JointVector& q0, const robot::JointVector& q1, const PenUpHeights& heights,

@@ -9,6 +9,7 @@
 #include "compiler/planning/failure.hpp"
 #include "compiler/planning/over_drawn.hpp"
 #include "compiler/planning/pen_heights.hpp"
+#include "compiler/planning/penup_costs.hpp"
 #include "compiler/planning/program_figures.hpp"
 #include "compiler/planning/ring_pose.hpp"
 #include "compiler/planning/sampling.hpp"
@@ -127,48 +128,43 @@ struct RingPlan {
   bool open = false;            // an open path: candidates are its two ends, left at the other one
   RingPose pose;
   std::vector<std::size_t> candidates;
-  std::vector<std::optional<JointVector>> candidate_q;  // entry, at travel z
-  std::vector<std::optional<JointVector>> exit_q;       // where the ring is left, at travel z
+  RingEnds ends;  // per candidate
 };
-
-double line_time(const std::optional<JointVector>& a, const std::optional<JointVector>& b, const MotionLimits& lim) {
-  if (!a || !b) return 1e9;  // an unreachable seam is never chosen over a reachable one
-  JointArray dq;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) dq[j] = b->as_array()[j] - a->as_array()[j];
-  return line_profile(dq, lim).duration_s();
-}
 
 JointVector at_z(JointVector q, double z) {
   q.d1_mm = z;
   return q;
 }
 
+// The heights of the pen-up moves.
+PenUpHeights penup_heights(const PenHeightsMm& pen) {
+  return {.draw_z_mm = pen.draw_z_mm,
+          .clearance_z_mm = std::min(pen.clearance_z_mm() + kClearanceAimMm, pen.travel_z_mm),
+          .ceiling_z_mm = pen.travel_z_mm};
+}
+
 struct Built {
   std::vector<Motion> motions;
 };
 
-// Where each travel passes over rings drawn before it (geometry only: the same for every attempt).
-std::vector<std::optional<OverDrawn>> over_drawn_parts(const robot::RobotDescription& robot, const Toolpath& toolpath,
-                                                       const std::vector<JointVector>& exit_q,
-                                                       const std::vector<JointVector>& seam_q, double margin_mm) {
+// Where each travel of the order passes over rings drawn before it (geometry only: the same for
+// every attempt), from the crossings the ordering saw.
+std::vector<std::optional<OverDrawn>> over_drawn_parts(PenUpCosts& costs, const RingOrder& order) {
   std::vector<std::optional<OverDrawn>> out;
-  std::vector<DrawnLines> drawn;  // the rings before the one left
-  for (std::size_t k = 0; k + 1 < toolpath.rings.size(); ++k) {
-    out.push_back(over_drawn_part(robot, exit_q[k], seam_q[k + 1], drawn, toolpath.rings[k].points, margin_mm));
-    drawn.push_back(drawn_lines(toolpath.rings[k].points));
+  std::vector<bool> drawn(order.order.size(), false);
+  for (std::size_t k = 0; k + 1 < order.order.size(); ++k) {
+    const std::size_t a = order.order[k], b = order.order[k + 1];
+    drawn[a] = true;
+    out.push_back(over_drawn_part(costs.crossings(a, order.seam[a], b, order.seam[b]), drawn));
   }
   return out;
 }
 
-// Where a ring is entered (its seam) or left (its seam again, or an open path's other end).
-enum class RingEnd { seam, exit };
-
-// Joints at every ring's seam or exit (d1 at travel z), or the failure naming the first unreachable one.
-Expected<std::vector<JointVector>, PlanFailure> seam_joints(const robot::RobotDescription& robot, const Toolpath& toolpath,
-                                                            RingEnd end) {
+// Joints at every ring's seam (d1 at travel z), or the failure naming the first unreachable one.
+Expected<std::vector<JointVector>, PlanFailure> seam_joints(const robot::RobotDescription& robot, const Toolpath& toolpath) {
   std::vector<JointVector> out;
   for (const ToolpathRing& tr : toolpath.rings) {
-    const PointMm& at = end == RingEnd::exit && tr.open ? tr.points.back() : tr.points[0];
+    const PointMm& at = tr.points[0];
     auto q = robot::inverse_kinematics(robot, {at.x_mm, at.y_mm, toolpath.travel_z_mm, tr.phi_rad}, tr.elbow);
     if (!q) {
       PlanFailure f = failure(PlanFailure::Kind::unreachable, "the seam is not reachable", tr.ring,
@@ -190,9 +186,7 @@ Expected<Built, PlanFailure> build_motions(const robot::RobotDescription& robot,
                                            double period_s) {
   Built b;
   const double draw_z = toolpath.draw_z_mm;
-  const PenUpHeights heights{.draw_z_mm = draw_z,
-                             .clearance_z_mm = std::min(pen.clearance_z_mm() + kClearanceAimMm, toolpath.travel_z_mm),
-                             .ceiling_z_mm = toolpath.travel_z_mm};
+  const PenUpHeights heights = penup_heights(pen);
   const double blend_tol = 0.5 * options.tol_mm;  // half of tol is left to simplification upstream
   JointVector q = at_z(seam_q.front(), draw_z);
   b.motions.push_back(joint_line_motion(SegmentKind::plunge, toolpath.rings.front().ring, seam_q.front(), q, lim));
@@ -359,23 +353,34 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
     rings[r].pose = *pose;
     const std::size_t n = ring_points[r].size();
     rings[r].candidates = open[r] ? std::vector<std::size_t>{0, n - 1} : seam_candidates(n);
-    auto travel_q = [&](std::size_t c) -> std::optional<JointVector> {
+    // IK at travel z (as the seam joints below), then d1 at draw z.
+    auto draw_q = [&](std::size_t c) -> std::optional<JointVector> {
       auto q = robot::inverse_kinematics(
           robot, {ring_points[r][c].x_mm, ring_points[r][c].y_mm, pen.travel_z_mm, pose->phi_rad}, pose->elbow);
-      return q ? std::optional<JointVector>(*q) : std::nullopt;
+      return q ? std::optional<JointVector>(at_z(*q, pen.draw_z_mm)) : std::nullopt;
     };
     for (std::size_t c : rings[r].candidates) {
-      rings[r].candidate_q.push_back(travel_q(c));
-      rings[r].exit_q.push_back(open[r] ? travel_q(n - 1 - c) : rings[r].candidate_q.back());
+      rings[r].ends.entry.push_back(draw_q(c));
+      rings[r].ends.exit.push_back(open[r] ? draw_q(n - 1 - c) : rings[r].ends.entry.back());
     }
   }
 
-  // Ordering by joint-space travel time (lifts and plunges are the same for every order).
-  const MotionLimits full = scaled_limits(robot, 1.0);
+  // Ordering by the pen-up moves' time as planned at the first attempt's limits (the first
+  // plunge and the last lift are the same for every order).
+  const MotionLimits first_limits = scaled_limits(robot, kFirstLimitScale);
+  std::vector<RingEnds> ends;
+  std::vector<DrawnLines> lines;
+  for (const RingPlan& r : rings) {
+    ends.push_back(r.ends);
+    lines.push_back(drawn_lines(r.points, r.open));
+  }
+  PenUpCosts costs(robot, std::move(ends), std::move(lines), penup_heights(pen), !options.low_travel, first_limits,
+                   kOverDrawnMarginMm + options.tool_radius_mm);
   OrderingProblem problem;
   for (const RingPlan& r : rings) problem.candidate_count.push_back(r.candidates.size());
-  problem.cost = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j) {
-    return line_time(rings[a].exit_q[i], rings[b].candidate_q[j], full);
+  problem.cost = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j) { return costs.clear(a, i, b, j); };
+  problem.cost_after = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {
+    return costs.after(a, i, b, j, drawn);
   };
   const RingOrder input = input_ring_order(problem);
   const RingOrder order = options.optimize_order ? optimize_ring_order(problem) : input;
@@ -398,15 +403,14 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
     ring.elbow = rings[r].pose.elbow;
     tp.rings.push_back(std::move(ring));
   }
-  // Lift and plunge as the ordering sees them (rest to rest between draw z and travel z).
-  const double lift_s =
-      joint_line_motion(SegmentKind::lift, -1, {pen.draw_z_mm, 0, 0, 0}, {pen.travel_z_mm, 0, 0, 0}, full).duration_s;
-  auto seam_q = seam_joints(robot, tp, RingEnd::seam);
+  // The first plunge and the last lift, the same for every order.
+  const double end_z = options.low_travel ? penup_heights(pen).clearance_z_mm : pen.travel_z_mm;
+  const double ends_s =
+      joint_line_motion(SegmentKind::plunge, -1, {pen.travel_z_mm, 0, 0, 0}, {pen.draw_z_mm, 0, 0, 0}, first_limits).duration_s +
+      joint_line_motion(SegmentKind::lift, -1, {pen.draw_z_mm, 0, 0, 0}, {end_z, 0, 0, 0}, first_limits).duration_s;
+  auto seam_q = seam_joints(robot, tp);
   if (!seam_q) return Unexpected(seam_q.error());
-  auto exit_q = seam_joints(robot, tp, RingEnd::exit);
-  if (!exit_q) return Unexpected(exit_q.error());
-  const std::vector<std::optional<OverDrawn>> over_drawn =
-      over_drawn_parts(robot, tp, *exit_q, *seam_q, kOverDrawnMarginMm + options.tool_radius_mm);
+  const std::vector<std::optional<OverDrawn>> over_drawn = over_drawn_parts(costs, order);
   // Drawing at the feed is a lower bound of the duration: refuse a program too long to sample.
   double drawn_mm = 0;
   for (std::size_t r = 0; r < ring_points.size(); ++r) {
@@ -472,10 +476,9 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
   result.program = std::move(sampled->program);
   result.summary = fig.summary;
   PlanReport& rep = result.report;
-  const double n_rings = static_cast<double>(tp.rings.size());
-  // Pen-up time: the first plunge, lift + travel + plunge between rings, the last lift.
-  rep.penup_time_input_order_s = n_rings * 2 * lift_s + input.cost;
-  rep.penup_time_order_estimate_s = n_rings * 2 * lift_s + order.cost;
+  // Pen-up time as planned at the first attempt's limits: the first plunge, the moves, the last lift.
+  rep.penup_time_input_order_s = ends_s + input.cost;
+  rep.penup_time_order_estimate_s = ends_s + order.cost;
   rep.penup_time_s = fig.summary.penup_time_s;
   rep.lifts_input_order = static_cast<int>(tp.rings.size());
   rep.lifts = fig.summary.lifts;
@@ -493,7 +496,7 @@ Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& ro
     << "rings " << tp.rings.size() << "\n"
     << "drawn_length_mm " << formats::format_fixed(s.drawn_length_mm, 3) << "\n"
     << "penup_length_mm " << formats::format_fixed(s.penup_length_mm, 3) << "\n"
-    << "penup_time_s " << formats::format_fixed(s.penup_time_s, 3) << " (ordering's estimate, lift, travel and plunge one after another: input order "
+    << "penup_time_s " << formats::format_fixed(s.penup_time_s, 3) << " (ordering's estimate, the moves as planned before sampling: input order "
     << formats::format_fixed(rep.penup_time_input_order_s, 3) << ", after ordering " << formats::format_fixed(rep.penup_time_order_estimate_s, 3) << ")\n"
     << "lifts " << s.lifts << " (input order " << rep.lifts_input_order << ")\n"
     << "peak_velocity_fraction " << describe_limits_fraction(s.peak_velocity_fraction) << "\n"

@@ -8,27 +8,55 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxTwoOptPasses = 1000;
+constexpr int kMaxImproveRounds = 20;
+constexpr std::size_t kGreedyStarts = 16;
+// A ring moved by the refinement goes at most this many positions away.
+constexpr std::size_t kMoveReach = 12;
+// Smaller gains are rounding, not improvements.
+constexpr double kMinGain = 1e-12;
 
-double order_cost(const OrderingProblem& p, const std::vector<std::size_t>& order, const std::vector<std::size_t>& seam) {
+// Summed cost of the moves order[t] -> order[t + 1] for t in [first, last], cost_after if given.
+double moves_cost(const OrderingProblem& p, const std::vector<std::size_t>& order, const std::vector<std::size_t>& seam,
+                  std::size_t first, std::size_t last, std::vector<bool>& drawn) {
   double c = 0;
-  for (std::size_t k = 0; k + 1 < order.size(); ++k) c += p.cost(order[k], seam[order[k]], order[k + 1], seam[order[k + 1]]);
+  if (!p.cost_after) {
+    for (std::size_t t = first; t <= last; ++t) c += p.cost(order[t], seam[order[t]], order[t + 1], seam[order[t + 1]]);
+    return c;
+  }
+  std::fill(drawn.begin(), drawn.end(), false);
+  for (std::size_t t = 0; t < first; ++t) drawn[order[t]] = true;
+  for (std::size_t t = first; t <= last; ++t) {
+    drawn[order[t]] = true;
+    c += p.cost_after(order[t], seam[order[t]], order[t + 1], seam[order[t + 1]], drawn);
+  }
   return c;
 }
 
+double order_cost(const OrderingProblem& p, const std::vector<std::size_t>& order, const std::vector<std::size_t>& seam) {
+  std::vector<bool> drawn(p.candidate_count.size(), false);
+  return order.size() < 2 ? 0.0 : moves_cost(p, order, seam, 0, order.size() - 2, drawn);
+}
+
+enum class Cost { clear_paper, after_drawn };
+
 // Best seams for a fixed order: shortest path through the layers of candidates.
-void optimize_seams(const OrderingProblem& p, const std::vector<std::size_t>& order, std::vector<std::size_t>& seam) {
+void optimize_seams(const OrderingProblem& p, const std::vector<std::size_t>& order, std::vector<std::size_t>& seam,
+                    Cost cost = Cost::clear_paper) {
   const std::size_t n = order.size();
   if (n < 2) return;
   std::vector<std::vector<double>> best(n);
   std::vector<std::vector<std::size_t>> from(n);
+  std::vector<bool> drawn(p.candidate_count.size(), false);
   best[0].assign(p.candidate_count[order[0]], 0.0);
   for (std::size_t k = 1; k < n; ++k) {
     const std::size_t a = order[k - 1], b = order[k];
+    drawn[a] = true;
     best[k].assign(p.candidate_count[b], kInf);
     from[k].assign(p.candidate_count[b], 0);
     for (std::size_t j = 0; j < p.candidate_count[b]; ++j)
       for (std::size_t i = 0; i < p.candidate_count[a]; ++i) {
-        const double c = best[k - 1][i] + p.cost(a, i, b, j);
+        const double c =
+            best[k - 1][i] + (cost == Cost::after_drawn ? p.cost_after(a, i, b, j, drawn) : p.cost(a, i, b, j));
         if (c < best[k][j]) best[k][j] = c, from[k][j] = i;
       }
   }
@@ -54,7 +82,7 @@ bool two_opt(const OrderingProblem& p, std::vector<std::size_t>& order, const st
         double before = 0, after = 0;
         if (i > 0) before += c(i - 1, i), after += c(i - 1, j);
         if (j + 1 < n) before += c(j, j + 1), after += c(i, j + 1);
-        if (after < before - 1e-12) {
+        if (after < before - kMinGain) {
           std::reverse(order.begin() + static_cast<std::ptrdiff_t>(i), order.begin() + static_cast<std::ptrdiff_t>(j) + 1);
           improved = improved_any = true;
         }
@@ -93,13 +121,57 @@ RingOrder greedy_from(const OrderingProblem& p, std::size_t start) {
 
 void improve(const OrderingProblem& p, RingOrder& r) {
   optimize_seams(p, r.order, r.seam);
-  for (int round = 0; round < 20; ++round) {
+  for (int round = 0; round < kMaxImproveRounds; ++round) {
     const bool changed = two_opt(p, r.order, r.seam);
     const std::vector<std::size_t> seams_before = r.seam;
     optimize_seams(p, r.order, r.seam);
     if (!changed && seams_before == r.seam) break;
   }
   r.cost = order_cost(p, r.order, r.seam);
+}
+
+// Moves single rings (with their seams) to positions at most kMoveReach away while that lowers
+// cost_after; true if any did.
+bool move_rings(const OrderingProblem& p, RingOrder& r) {
+  const std::size_t n = r.order.size();
+  std::vector<bool> drawn(p.candidate_count.size(), false);
+  std::vector<std::size_t> trial;
+  bool improved_any = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t m = k > kMoveReach ? k - kMoveReach : 0; m < std::min(n, k + kMoveReach + 1); ++m) {
+      if (m == k) continue;
+      // Moves whose pair or drawn-before set the relocation changes.
+      const std::size_t first = std::min(k, m) > 0 ? std::min(k, m) - 1 : 0, last = std::min(std::max(k, m), n - 2);
+      trial = r.order;
+      const std::size_t ring = trial[k];
+      trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
+      trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(m), ring);
+      const double gain = moves_cost(p, r.order, r.seam, first, last, drawn) - moves_cost(p, trial, r.seam, first, last, drawn);
+      if (gain > kMinGain) {
+        r.order = trial;
+        improved_any = true;
+      }
+    }
+  }
+  return improved_any;
+}
+
+// Seam programme and ring moves on cost_after until neither improves.
+void refine_after_drawn(const OrderingProblem& p, RingOrder& r) {
+  for (int round = 0; round < kMaxImproveRounds; ++round) {
+    const std::vector<std::size_t> seams_before = r.seam;
+    optimize_seams(p, r.order, r.seam, Cost::after_drawn);
+    const bool moved = r.order.size() > 1 && move_rings(p, r);
+    if (!moved && seams_before == r.seam) break;
+  }
+  r.cost = order_cost(p, r.order, r.seam);
+}
+
+RingOrder reversed(const OrderingProblem& p, RingOrder r) {
+  std::reverse(r.order.begin(), r.order.end());
+  optimize_seams(p, r.order, r.seam);  // an open path is now entered at its other end
+  r.cost = order_cost(p, r.order, r.seam);
+  return r;
 }
 
 }  // namespace
@@ -114,17 +186,25 @@ RingOrder input_ring_order(const OrderingProblem& p) {
 }
 
 RingOrder optimize_ring_order(const OrderingProblem& p) {
-  RingOrder best = input_ring_order(p);
-  const std::size_t n = best.order.size();
-  if (n == 0) return best;
-  RingOrder improved_input = best;
-  improve(p, improved_input);
-  if (improved_input.cost < best.cost) best = improved_input;
-  const std::size_t starts = std::min<std::size_t>(n, 16);
+  const RingOrder input = input_ring_order(p);
+  const std::size_t n = input.order.size();
+  if (n == 0) return input;
+  std::vector<RingOrder> found{input};
+  improve(p, found.back());
+  const std::size_t starts = std::min(n, kGreedyStarts);
   for (std::size_t s = 0; s < starts; ++s) {
-    RingOrder r = greedy_from(p, s * n / starts);
-    improve(p, r);
-    if (r.cost < best.cost - 1e-12) best = r;
+    found.push_back(greedy_from(p, s * n / starts));
+    improve(p, found.back());
+  }
+  if (p.cost_after) {
+    for (std::size_t k = 0, count = found.size(); k < count; ++k) found.push_back(reversed(p, found[k]));
+  }
+  RingOrder best = input;
+  for (const RingOrder& r : found)
+    if (r.cost < best.cost - kMinGain) best = r;
+  if (p.cost_after) {
+    refine_after_drawn(p, best);
+    if (!(best.cost < input.cost - kMinGain)) best = input;
   }
   return best;
 }

@@ -7,11 +7,18 @@
 // closed rings. An open path is left at the end opposite its candidate, which makes the cost
 // asymmetric: 2-opt's gain is then an estimate, the seam programme and the comparison of
 // orders stay exact.
+// A move's cost may also depend on the rings drawn before it (cost_after; a pen-up move rises
+// higher over a drawn ring): then orders are compared by it, and cost is its lower bound (the
+// cost over clear paper).
 // optimize_ring_order never returns a cost above input_ring_order's.
 // Method: nearest-neighbour construction from several start rings, then alternating 2-opt on
 // the order (segment reversal) and an exact dynamic programme over the seams of a fixed order
-// (closed rings are left and entered at the same seam), until neither improves.
-// (Lin 1965 for 2-opt; the seam programme is a shortest path through a layered graph.)
+// (closed rings are left and entered at the same seam), until neither improves, all on cost.
+// With cost_after: the best of those orders and their reversals by cost_after, then the seam
+// programme on cost_after (still exact: a fixed order fixes what is drawn before each move)
+// alternating with moving single rings to nearby positions, until neither improves.
+// (Lin 1965 for 2-opt, Or 1976 for moving single rings; the seam programme is a shortest path
+// through a layered graph.)
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -21,18 +28,23 @@ namespace scara::compiler {
 struct OrderingProblem {
   std::vector<std::size_t> candidate_count;  //!< seam candidates per ring
   std::function<double(std::size_t ring_a, std::size_t cand_a, std::size_t ring_b, std::size_t cand_b)> cost;
+  //! Optional: the cost of the same move when drawn[r] marks the rings drawn before it (ring_a
+  //! among them); >= cost.
+  std::function<double(std::size_t ring_a, std::size_t cand_a, std::size_t ring_b, std::size_t cand_b,
+                       const std::vector<bool>& drawn)>
+      cost_after;
 };
 
 struct RingOrder {
   std::vector<std::size_t> order;  //!< ring indices in drawing order
   std::vector<std::size_t> seam;   //!< chosen candidate per ring (indexed by ring, not by order)
-  double cost = 0;                 //!< summed cost of the moves between consecutive rings
+  double cost = 0;                 //!< summed cost of the moves between consecutive rings (cost_after if given)
 };
 
 //! The input order with candidate 0 everywhere.
 RingOrder input_ring_order(const OrderingProblem& problem);
 
-//! Greedy + 2-opt + seam programme; the better of that and the input order.
+//! The method above; the better of its order and the input order.
 RingOrder optimize_ring_order(const OrderingProblem& problem);
 
 }  // namespace scara::compiler

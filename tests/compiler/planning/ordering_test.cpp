@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -64,6 +65,101 @@ TEST(RingOrdering, ChoosesTheSeamNearestTheNeighbour) {
   const RingOrder out = optimize_ring_order(c.problem());
   EXPECT_EQ(out.seam[1], 1u);
   EXPECT_NEAR(out.cost, 10.0, 1e-12);
+}
+
+// cost_after for a Cloud: the distance, plus `penalty` for every ring drawn before the move whose
+// first seam lies within `reach` of the straight move (a pen-up move that must rise over it).
+double cost_over(const Cloud& c, double reach, double penalty, std::size_t a, std::size_t i, std::size_t b, std::size_t j,
+                 const std::vector<bool>& drawn) {
+  const auto [ax, ay] = c.seams[a][i];
+  const auto [bx, by] = c.seams[b][j];
+  double cost = std::hypot(bx - ax, by - ay);
+  for (std::size_t r = 0; r < c.seams.size(); ++r) {
+    if (!drawn[r] || r == a || r == b) continue;
+    const auto [px, py] = c.seams[r][0];
+    const double ex = bx - ax, ey = by - ay, len_sq = ex * ex + ey * ey;
+    const double t = len_sq > 0 ? std::clamp(((px - ax) * ex + (py - ay) * ey) / len_sq, 0.0, 1.0) : 0.0;
+    if (std::hypot(px - ax - t * ex, py - ay - t * ey) < reach) cost += penalty;
+  }
+  return cost;
+}
+
+TEST(RingOrdering, WithCostsThatDependOnWhatIsDrawnNeverWorseThanTheInputOrTheClearPaperOrder) {
+  std::mt19937_64 rng(777);
+  std::uniform_real_distribution<double> pos(0, 100), off(-3, 3);
+  std::uniform_int_distribution<int> rings(1, 20), cands(1, 6);
+  int better = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    Cloud c;
+    const int n = rings(rng);
+    for (int r = 0; r < n; ++r) {
+      const double x = pos(rng), y = pos(rng);
+      std::vector<std::pair<double, double>> s;
+      for (int k = cands(rng); k > 0; --k) s.push_back({x + off(rng), y + off(rng)});
+      c.seams.push_back(s);
+    }
+    const OrderingProblem clear_paper = c.problem();
+    OrderingProblem p = clear_paper;
+    p.cost_after = [&c](std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {
+      return cost_over(c, 5.0, 30.0, a, i, b, j, drawn);
+    };
+    const RingOrder in = input_ring_order(p), out = optimize_ring_order(p);
+    const RingOrder plain = optimize_ring_order(clear_paper);
+    // The clear-paper order as the drawn-aware cost sees it.
+    double plain_cost = 0, cost = 0;
+    std::vector<bool> drawn(c.seams.size(), false);
+    for (std::size_t k = 0; k + 1 < plain.order.size(); ++k) {
+      drawn[plain.order[k]] = true;
+      plain_cost += p.cost_after(plain.order[k], plain.seam[plain.order[k]], plain.order[k + 1],
+                                 plain.seam[plain.order[k + 1]], drawn);
+    }
+    std::fill(drawn.begin(), drawn.end(), false);
+    for (std::size_t k = 0; k + 1 < out.order.size(); ++k) {
+      drawn[out.order[k]] = true;
+      cost += p.cost_after(out.order[k], out.seam[out.order[k]], out.order[k + 1], out.seam[out.order[k + 1]], drawn);
+    }
+    EXPECT_NEAR(cost, out.cost, 1e-9);
+    EXPECT_LE(out.cost, in.cost + 1e-9);
+    EXPECT_LE(out.cost, plain_cost + 1e-9);
+    better += out.cost < plain_cost - 1e-9;
+    std::vector<std::size_t> sorted = out.order;
+    std::sort(sorted.begin(), sorted.end());
+    for (int r = 0; r < n; ++r) EXPECT_EQ(sorted[static_cast<std::size_t>(r)], static_cast<std::size_t>(r));
+  }
+  EXPECT_GT(better, 10);  // the drawn-aware cost changes the order, not only the figure
+}
+
+// Rings at x = 0, 10, 20, ... (one seam each); a move between rings `pair` costs `penalty` more
+// when ring `over` is drawn before it.
+struct Penalty {
+  std::size_t a, b, over;
+};
+OrderingProblem line_with_penalties(const Cloud& c, std::vector<Penalty> penalties) {
+  OrderingProblem p = c.problem();
+  p.cost_after = [&c, penalties](std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {
+    double cost = c.problem().cost(a, i, b, j);
+    for (const Penalty& q : penalties)
+      if (((a == q.a && b == q.b) || (a == q.b && b == q.a)) && drawn[q.over]) cost += 100;
+    return cost;
+  };
+  return p;
+}
+
+TEST(RingOrdering, ReversesAnOrderThatWouldPassOverADrawnRing) {
+  Cloud c;
+  for (double x : {0.0, 10.0, 20.0}) c.seams.push_back({{x, 0}});
+  // By distance alone 0, 1, 2; but the move 1 -> 2 passes over ring 0.
+  const RingOrder out = optimize_ring_order(line_with_penalties(c, {{1, 2, 0}}));
+  EXPECT_NEAR(out.cost, 20.0, 1e-9);
+  EXPECT_EQ(out.order, (std::vector<std::size_t>{2, 1, 0}));
+}
+
+TEST(RingOrdering, MovesARingWhenNeitherDirectionOfTheShortestOrderIsClear) {
+  Cloud c;
+  for (double x : {0.0, 10.0, 20.0, 30.0}) c.seams.push_back({{x, 0}});
+  // 0, 1, 2, 3 and its reversal each pay once; the best clear orders (1, 2, 3, 0 or 2, 1, 0, 3) cost 50.
+  const RingOrder out = optimize_ring_order(line_with_penalties(c, {{2, 3, 0}, {0, 1, 3}}));
+  EXPECT_NEAR(out.cost, 50.0, 1e-9);
 }
 
 }  // namespace

@@ -71,11 +71,17 @@ TEST(PenUpMove, RandomMovesKeepTheLimitsAndTheClearanceAndBeatTheSequentialMove)
     const double sequential = 2 * joint_line_motion(robot::SegmentKind::lift, 0, q0, up0, lim).duration_s +
                               joint_line_motion(robot::SegmentKind::travel, -1, up0, up1, lim).duration_s;
     EXPECT_LT(high.duration_s, sequential);
-    // No peak in [clearance, ceiling] gives a shorter clear move.
-    for (double peak = kHeights.clearance_z_mm; peak <= kHeights.ceiling_z_mm; peak += 0.05) {
-      const PenUpHeights capped{kHeights.draw_z_mm, kHeights.clearance_z_mm, peak};
-      EXPECT_LE(clear.duration_s, plan_penup_move(q0, q1, capped, std::nullopt, true, lim).duration_s + 1e-9) << peak;
+    // No peak in [clearance, ceiling] gives a shorter clear move, and every lower peak a longer one.
+    const auto at_peak = [&](double peak) {
+      return plan_penup_move(q0, q1, {kHeights.draw_z_mm, kHeights.clearance_z_mm, peak}, std::nullopt, true, lim).duration_s;
+    };
+    for (double peak = kHeights.clearance_z_mm; peak <= kHeights.ceiling_z_mm; peak += 0.01) {
+      EXPECT_LE(clear.duration_s, at_peak(peak) + 1e-9) << peak;
+      if (peak < clear.peak_z_mm - 1e-3) {
+        EXPECT_GT(at_peak(peak), clear.duration_s + 1e-9) << peak;
+      }
     }
+    EXPECT_NEAR(at_peak(clear.peak_z_mm), clear.duration_s, 1e-12);
   }
 }
 

@@ -479,11 +479,14 @@ std::vector<std::vector<robot::ProgramSample>> drawn_samples(const robot::Sample
 }
 
 TEST(PlanProgram, LowTravelShortensPenUpTimeAndLeavesTheDrawingAlone) {
-  std::vector<ShapeMm> shapes{testing::square(100, 150, 40), testing::square(150, 90, 15), testing::square(60, 200, 12)};
-  shapes[0].holes.push_back(testing::square_ring(100, 150, 10, false));
-  PlanOptions high;
+  std::vector<ShapeMm> shapes{testing::square(150, 90, 15), testing::square(60, 200, 12), testing::square(100, 150, 40)};
+  shapes[2].holes.push_back(testing::square_ring(100, 150, 10, false));
+  // The input order for both: the ordering's costs depend on low-travel.
+  PlanOptions low_options;
+  ASSERT_FALSE(set_plan_option(low_options, "order", "off"));
+  PlanOptions high = low_options;
   ASSERT_FALSE(set_plan_option(high, "low-travel", "off"));
-  const PlanResult low_plan = plan_or_fail(shapes, PlanOptions{});
+  const PlanResult low_plan = plan_or_fail(shapes, low_options);
   const PlanResult high_plan = plan_or_fail(shapes, high);
   EXPECT_LT(low_plan.summary.penup_time_s, high_plan.summary.penup_time_s);
   // Same rings, seams and samples while drawing (every ring starts on a sample): only the time
@@ -533,6 +536,30 @@ TEST(PlanProgram, APenUpMoveOverADrawnRingIsAtTravelZThere) {
     EXPECT_NEAR(s.q.d1_mm, r.toolpath.travel_z_mm, 1e-9) << "sample " << k;
   }
   EXPECT_GT(over, 0u);
+}
+
+TEST(PlanProgram, TheOrderingAvoidsPassingOverDrawnRingsAndItsEstimateIsThePlannedMoves) {
+  // The input order (outer ring, its hole, the square outside) passes over the outer ring.
+  std::vector<ShapeMm> shapes{testing::square(100, 150, 40), testing::square(180, 60, 20)};
+  shapes[0].holes.push_back(testing::square_ring(100, 150, 10, false));
+  PlanOptions input_order;
+  ASSERT_FALSE(set_plan_option(input_order, "order", "off"));
+  const PlanResult in = plan_or_fail(shapes, input_order);
+  const PlanResult r = plan_or_fail(shapes, PlanOptions{});
+  int over = 0;
+  for (const ToolpathTravel& t : in.toolpath.travels) over += t.over_drawn;
+  ASSERT_GT(over, 0);
+  for (const ToolpathTravel& t : r.toolpath.travels) EXPECT_FALSE(t.over_drawn) << t.from_order << " to " << t.to_order;
+  EXPECT_LT(r.summary.penup_time_s, in.summary.penup_time_s);
+  // The estimate is the first plunge, the moves and the last lift as planned; the program adds at
+  // most a period per pen-up segment (sampling, every ring starting on a sample).
+  for (const PlanResult* p : {&in, &r}) {
+    ASSERT_EQ(p->report.limit_scale, 0.995);
+    const double periods = static_cast<double>(2 + 3 * p->toolpath.travels.size()) * p->program.period_s;
+    EXPECT_GE(p->summary.penup_time_s, p->report.penup_time_order_estimate_s - 1e-9);
+    EXPECT_LE(p->summary.penup_time_s, p->report.penup_time_order_estimate_s + periods);
+  }
+  EXPECT_NEAR(in.report.penup_time_order_estimate_s, in.report.penup_time_input_order_s, 1e-12);
 }
 
 TEST(PlanProgram, ClearanceOptionIsCheckedAgainstTheTravelHeight) {
