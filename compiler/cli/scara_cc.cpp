@@ -57,7 +57,7 @@ const std::map<std::string, std::string>& plan_option_help() {
       {"clearance-mm", "height above draw-z where the pen clears the paper, mm (default: robot pen.clearance_mm, else min(1 mm, travel-z - draw-z))"},
       {"low-travel", "pen-up moves over clear paper (1 mm + tool radius from every drawn ring) rise only as high as is fastest, the last lift to the clearance: on | off (always travel-z)"},
       {"corners", "corners: stop | blend (arcs within --tol)"},
-      {"order", "ring order: on (greedy + 2-opt on travel time) | off (input order)"},
+      {"order", "ring order: on (shortest pen-up time, passing over drawn rings counted) | off (input order)"},
   };
   return help;
 }
