@@ -32,6 +32,7 @@ target_link_libraries(scara_compiler PUBLIC Boost::program_options)
 target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cli/batch.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/compile_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/failure_exit_codes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/preview.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc.cpp)
 add_executable(scara-cc ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc_main.cpp)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "compiler/calibration/line_fit.hpp"
+#include "compiler/cli/failure_exit_codes.hpp"
 #include "compiler/generator.hpp"
 #include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
@@ -97,7 +98,7 @@ Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDesc
       continue;
     }
     std::string where = names_mark ? concat(mark_place(out.marks.marks[order[static_cast<std::size_t>(f.ring)]]), ": ") : std::string();
-    return Unexpected(failed(where + f.describe(), f.exit_code()));
+    return Unexpected(failed(where + f.describe(), cli::exit_code(f)));
   }
   // Commanded centres from the ticks as written.
   std::vector<std::vector<geometry::PointMm>> drawn(order.size());

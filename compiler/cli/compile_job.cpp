@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "compiler/cli/failure_exit_codes.hpp"
 #include "compiler/cli/preview.hpp"
 #include "compiler/generator.hpp"
 #include "compiler/toolpath/toolpath_csv.hpp"
@@ -23,20 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-int vision_exit_code(VisionFailure::Kind kind) {
-  switch (kind) {
-    case VisionFailure::Kind::kBadImage:
-    case VisionFailure::Kind::kBadMapping: return kExitBadInput;
-    case VisionFailure::Kind::kBadOptions: return kExitUsage;
-    case VisionFailure::Kind::kEmptyMask:
-    case VisionFailure::Kind::kFullMask:
-    case VisionFailure::Kind::kNoObject:
-    case VisionFailure::Kind::kBorderObject:
-    case VisionFailure::Kind::kOutlineFailed: return kExitNothingFound;
-  }
-  return kExitInternal;
 }
 
 CompileOutcome failed(CompileOutcome outcome, int code, std::string message) {
@@ -76,7 +63,7 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
   auto contours = extract_outlines(photo, settings.calibration, settings.camera, settings.vision);
   outcome.timings.vision_ms = ms_since(start);
   if (!contours)
-    return failed(std::move(outcome), vision_exit_code(contours.error().kind), concat(photo_path, ": ", contours.error().message));
+    return failed(std::move(outcome), exit_code(contours.error()), concat(photo_path, ": ", contours.error().message));
   outcome.warnings.insert(outcome.warnings.end(), contours->report.notes.begin(), contours->report.notes.end());
 
   PreviewInput preview{&photo, bytes->size() < 64 * 1024 * 1024 ? &*bytes : nullptr, &*contours, nullptr, &settings.robot};
@@ -100,7 +87,7 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
   start = Clock::now();
   auto plan = plan_program(settings.robot, contours->shapes_mm, contours->open_paths_mm, settings.plan);
   outcome.timings.plan_ms = ms_since(start);
-  if (!plan) return failed(std::move(outcome), plan.error().exit_code(), concat(photo_path, ": ", plan.error().describe()));
+  if (!plan) return failed(std::move(outcome), exit_code(plan.error()), concat(photo_path, ": ", plan.error().describe()));
   outcome.plan_report = plan->report.text;
   preview.toolpath = &plan->toolpath;
   if (settings.emit == EmitStage::toolpath) {

@@ -19,7 +19,6 @@
 #include "compiler/toolpath/ordering.hpp"
 #include "compiler/toolpath/placement.hpp"
 #include "geometry/offset.hpp"
-#include "robot/exit_codes.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -289,19 +288,6 @@ std::string PlanFailure::describe() const {
   if (violation) out << violation->describe() << (message.empty() ? "" : "; ");
   out << message;
   return out.str();
-}
-
-int PlanFailure::exit_code() const {
-  switch (kind) {
-    case Kind::bad_option: return kExitUsage;
-    case Kind::bad_input: return kExitBadInput;
-    case Kind::compensation: return kExitBadInput;
-    case Kind::unreachable: return kExitUnreachable;
-    case Kind::unreachable_anywhere: return kExitUnreachable;
-    case Kind::validation: return kExitValidation;
-    case Kind::path_error: return kExitValidation;
-  }
-  return kExitInternal;
 }
 
 Expected<PlanResult, PlanFailure> plan_program(const robot::RobotDescription& robot,

@@ -133,8 +133,6 @@ struct PlanFailure {
 
   //! One line: "ring 2, point 17 (151.200, 80.000) mm: theta3 = 152.1 deg is above its maximum 150 deg".
   std::string describe() const;
-  //! The scara::ExitCode for this failure (robot/exit_codes.hpp).
-  int exit_code() const;
 };
 
 //! Plans, samples, quantizes and validates the program drawing `shapes` with `robot`.

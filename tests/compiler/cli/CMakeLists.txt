@@ -6,7 +6,7 @@ target_link_libraries(cli_prog_tests PRIVATE scara_prog_objects scara_formats_te
 target_compile_definitions(cli_prog_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(cli_prog_tests)
 
-add_executable(cli_cc_tests scara_cc_test.cpp)
+add_executable(cli_cc_tests scara_cc_test.cpp failure_exit_codes_test.cpp)
 target_link_libraries(cli_cc_tests PRIVATE scara::compiler GTest::gtest_main scara_warnings)
 target_compile_definitions(cli_cc_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(cli_cc_tests)

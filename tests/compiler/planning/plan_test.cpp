@@ -13,7 +13,6 @@
 #include "compiler/toolpath/placement.hpp"
 #include "planning_shapes.hpp"
 #include "planning_test_robot.hpp"
-#include "robot/exit_codes.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
 #include "robot/units.hpp"
@@ -238,7 +237,7 @@ TEST(PlanProgram, UnreachablePlacementFailsNamingTheLocation) {
   EXPECT_EQ(r.error().ring, 0);
   EXPECT_GE(r.error().point, 0);
   EXPECT_GT(r.error().x_mm, 480);
-  EXPECT_EQ(r.error().exit_code(), kExitUnreachable);
+  EXPECT_TRUE(r.error().kind == PlanFailure::Kind::unreachable || r.error().kind == PlanFailure::Kind::unreachable_anywhere);
   EXPECT_NE(r.error().describe().find("ring 0"), std::string::npos) << r.error().describe();
 
   // With a constant phi the reason is the IK's, at a named point.
@@ -266,7 +265,6 @@ TEST(PlanProgram, BadOptionsAndInputsAreRefused) {
   auto r = plan_program(reference_robot(), {testing::square(100, 140, 20)}, o);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().kind, PlanFailure::Kind::bad_option);
-  EXPECT_EQ(r.error().exit_code(), kExitUsage);
   r = plan_program(reference_robot(), {}, PlanOptions{});
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().kind, PlanFailure::Kind::bad_input);
@@ -401,7 +399,7 @@ TEST(PlanProgram, AProgramTheServosCannotFollowFailsValidationNamingJointAndLimi
   ASSERT_TRUE(r.error().violation);
   EXPECT_EQ(r.error().violation->kind, robot::ProgramViolation::Kind::moving_speed);
   EXPECT_NE(r.error().violation->joint, robot::JointId::d1);
-  EXPECT_EQ(r.error().exit_code(), kExitValidation);
+  EXPECT_EQ(r.error().kind, PlanFailure::Kind::validation);
   EXPECT_NE(r.error().describe().find("Moving Speed"), std::string::npos) << r.error().describe();
   EXPECT_NE(r.error().describe().find(") mm: sample "), std::string::npos) << r.error().describe();
 }
@@ -458,7 +456,6 @@ TEST(PlanProgram, GoalsTooFarApartToFollowTheOutlineBetweenThemFail) {
   EXPECT_EQ(r.error().kind, PlanFailure::Kind::path_error);
   EXPECT_EQ(r.error().ring, 0);
   EXPECT_NE(r.error().describe().find("between samples"), std::string::npos) << r.error().describe();
-  EXPECT_EQ(r.error().exit_code(), kExitValidation);
 }
 
 }  // namespace

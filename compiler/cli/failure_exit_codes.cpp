@@ -1,0 +1,34 @@
+#include "compiler/cli/failure_exit_codes.hpp"
+
+#include "robot/exit_codes.hpp"
+
+namespace scara::compiler::cli {
+
+int exit_code(const VisionFailure& failure) {
+  switch (failure.kind) {
+    case VisionFailure::Kind::kBadImage:
+    case VisionFailure::Kind::kBadMapping: return kExitBadInput;
+    case VisionFailure::Kind::kBadOptions: return kExitUsage;
+    case VisionFailure::Kind::kEmptyMask:
+    case VisionFailure::Kind::kFullMask:
+    case VisionFailure::Kind::kNoObject:
+    case VisionFailure::Kind::kBorderObject:
+    case VisionFailure::Kind::kOutlineFailed: return kExitNothingFound;
+  }
+  return kExitInternal;
+}
+
+int exit_code(const PlanFailure& failure) {
+  switch (failure.kind) {
+    case PlanFailure::Kind::bad_option: return kExitUsage;
+    case PlanFailure::Kind::bad_input:
+    case PlanFailure::Kind::compensation: return kExitBadInput;
+    case PlanFailure::Kind::unreachable:
+    case PlanFailure::Kind::unreachable_anywhere: return kExitUnreachable;
+    case PlanFailure::Kind::validation:
+    case PlanFailure::Kind::path_error: return kExitValidation;
+  }
+  return kExitInternal;
+}
+
+}  // namespace scara::compiler::cli
