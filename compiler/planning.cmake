@@ -16,6 +16,11 @@ add_library(scara_planning_objects OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/planning/sampling.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/tick_choice.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/program_figures.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/failure.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/plan_inputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/plan_order.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/plan_motions.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/planning/plan_report_text.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/plan.cpp)
 target_include_directories(scara_planning_objects PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scara_planning_objects

@@ -5,6 +5,7 @@
 #include "compiler/cli/failure_exit_codes.hpp"
 #include "compiler/cli/preview.hpp"
 #include "compiler/generator.hpp"
+#include "compiler/planning/plan_report_text.hpp"
 #include "compiler/toolpath/toolpath_csv.hpp"
 #include "compiler/vision/photo_file.hpp"
 #include "compiler/vision/rings_csv.hpp"
@@ -88,7 +89,7 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
   auto plan = plan_program(settings.robot, contours->shapes_mm, contours->open_paths_mm, settings.plan);
   outcome.timings.plan_ms = ms_since(start);
   if (!plan) return failed(std::move(outcome), exit_code(plan.error()), concat(photo_path, ": ", plan.error().describe()));
-  outcome.plan_report = plan->report.text;
+  outcome.plan_report = plan_report_text(*plan, settings.plan);
   preview.toolpath = &plan->toolpath;
   if (settings.emit == EmitStage::toolpath) {
     outcome.output = toolpath_csv(plan->toolpath);

@@ -1,5 +1,6 @@
 #pragma once
 // The d1 values for drawing and travelling: options first, then the robot's pen block, then defaults.
+#include "compiler/planning/penup_move.hpp"
 #include "compiler/planning/plan.hpp"
 
 namespace scara::compiler {
@@ -16,5 +17,9 @@ struct PenHeightsMm {
 //! travel = draw + min(3 mm, 25 % of the range); clearance: robot pen.clearance_mm, else
 //! min(1 mm, travel - draw). Not checked against the limits here.
 PenHeightsMm resolve_pen_heights(const PlanOptions& options, const robot::RobotDescription& robot);
+
+//! The heights of the pen-up moves: draw z, the clearance (aimed a hair above the stated one,
+//! never above travel z) and travel z as the ceiling.
+PenUpHeights penup_move_heights(const PenHeightsMm& pen);
 
 }  // namespace scara::compiler

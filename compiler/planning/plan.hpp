@@ -60,7 +60,7 @@ struct PlanOptions {
   //! pen-up move rises to travel z. Either way the pen is at travel z while over a drawn ring.
   bool low_travel = true;
   CornerMode corners = CornerMode::blend;  //!< [corners] stop | blend (default: arcs within tol)
-  bool optimize_order = true;   //!< [order] on (default: greedy + 2-opt on joint-space time) | off (input order, first vertex)
+  bool optimize_order = true;   //!< [order] on (default: shortest pen-up time, toolpath/ordering) | off (input order, first vertex)
   //! [phi-tol] orientation freedom per pen-down sample for the quantization-aware tick choice
   //! (planning/tick_choice), rad (text: deg); default 0.1 deg; 0 turns it off (every goal the
   //! nearest tick). A pen's orientation does not matter, and the choice halves the quantization error.
@@ -88,7 +88,7 @@ std::vector<std::pair<std::string, std::string>> canonical_plan_options(const Pl
 
 //! Figures of one plan, for people (stderr or --report) and for the benchmarks.
 struct PlanReport {
-  //! The ordering's estimate of the pen-up time (lift, travel, plunge one after another) in input order.
+  //! The pen-up time as planned before sampling (first plunge, moves, last lift) in input order.
   double penup_time_input_order_s = 0;
   double penup_time_order_estimate_s = 0;  //!< the same after ordering
   double penup_time_s = 0;               //!< pen-up time of the program (summary penup_time_s)
@@ -101,7 +101,6 @@ struct PlanReport {
   double path_error_max_mm = 0;          //!< FK of the goal ticks vs the toolpath, over draw samples
   double path_error_rms_mm = 0;
   double limit_scale = 1;                //!< fraction of the joint limits the final plan used
-  std::string text;                      //!< the whole report, one figure per line
 };
 
 struct PlanResult {

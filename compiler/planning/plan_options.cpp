@@ -140,6 +140,14 @@ PenHeightsMm resolve_pen_heights(const PlanOptions& options, const robot::RobotD
 
 double PenHeightsMm::clearance_z_mm() const { return std::round((draw_z_mm + clearance_mm) * 1e6) / 1e6; }
 
+PenUpHeights penup_move_heights(const PenHeightsMm& pen) {
+  // The pen-up moves aim this far above the clearance height the program states, mm.
+  constexpr double kClearanceAimMm = 1e-6;
+  return {.draw_z_mm = pen.draw_z_mm,
+          .clearance_z_mm = std::min(pen.clearance_z_mm() + kClearanceAimMm, pen.travel_z_mm),
+          .ceiling_z_mm = pen.travel_z_mm};
+}
+
 std::vector<std::pair<std::string, std::string>> canonical_plan_options(const PlanOptions& o,
                                                                        const robot::RobotDescription& robot) {
   const double to_deg = robot::kDegPerRad;

@@ -21,6 +21,7 @@ struct ToolpathRing {
   bool reversed = false;       //!< drawn against the input ring's direction
   double phi_rad = 0;          //!< tool orientation held while drawing this ring
   robot::Elbow elbow = robot::Elbow::positive;  //!< elbow branch held while drawing this ring
+  double margin_mm = 0;        //!< the pose's worst margin (planning/ring_pose), mm
 };
 
 //! A pen-up move between two rings (or none before the first).

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "compiler/planning/draw_path.hpp"
+#include "compiler/planning/plan_report_text.hpp"
 #include "compiler/planning/program_figures.hpp"
 #include "compiler/planning/ring_pose.hpp"
 #include "compiler/toolpath/placement.hpp"
@@ -288,7 +289,7 @@ TEST(PlanProgram, SameInputsGiveTheSameProgram) {
     EXPECT_EQ(a.program.samples[k].moving_speed, b.program.samples[k].moving_speed);
     EXPECT_EQ(a.program.samples[k].q.theta2_rad, b.program.samples[k].q.theta2_rad);
   }
-  EXPECT_EQ(a.report.text, b.report.text);
+  EXPECT_EQ(plan_report_text(a, PlanOptions{}), plan_report_text(b, PlanOptions{}));
 }
 
 TEST(PlanProgram, ElbowOptionIsHeldAndAutoPicksTheLargerMargin) {

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "compiler/planning/plan.hpp"
+#include "compiler/planning/plan_report_text.hpp"
 #include "compiler/planning/sampling.hpp"
 #include "planning_shapes.hpp"
 #include "planning_test_robot.hpp"
@@ -162,7 +163,7 @@ TEST(TickChoice, PhiTolOnlyMovesPenDownTicksAndNeverIncreasesTheQuantizationErro
       EXPECT_NEAR(on->report.quantization_error_rms_nearest_mm, without_rms, 1e-12);
       EXPECT_EQ(on->report.quantization_error_max_nearest_mm, off->report.quantization_error_max_mm);
       EXPECT_EQ(on->report.quantization_error_rms_nearest_mm, off->report.quantization_error_rms_mm);
-      EXPECT_NE(on->report.text.find("quantization_error_nearest_mm"), std::string::npos);
+      EXPECT_NE(plan_report_text(*on, o).find("quantization_error_nearest_mm"), std::string::npos);
     }
   }
 }
