@@ -108,16 +108,37 @@ void ramp_legend(formats::SvgBuilder& svg, double& x, const std::string& label, 
     map_legend(svg, x, deviation_colour(k / 6.0), format_fixed(worst * (k + 1) / 6, 3), false);
 }
 
+//! A map's canvas: the clipped plot area with the frame's data, and the zoomed group the
+//! content goes into; close_map ends them and draws the frame.
+formats::SvgBuilder open_map(const std::string& id_prefix, const MapFrame& f) {
+  formats::SvgBuilder svg(kSize, kSize + kLegendH);
+  svg.set_id_prefix(id_prefix);
+  svg.begin_clip({0, 0}, kSize, kSize);
+  svg.begin_group("plot", f.data());
+  svg.begin_group("zoom");
+  return svg;
+}
+
+void close_map(formats::SvgBuilder& svg) {
+  svg.end_group();
+  svg.end_group();
+  svg.end_clip();
+  svg.rect({0, 0}, kSize, kSize, {"#999999", "none", 1, "", 1});
+}
+
+//! The legend of a map of deviations: the grey reference line (when drawn), then the ramp.
+void deviation_legend(formats::SvgBuilder& svg, const std::string& reference, const std::string& ramp, double worst) {
+  double x = 8;
+  if (!reference.empty()) map_legend(svg, x, "#888888", reference, false);
+  ramp_legend(svg, x, ramp, worst);
+}
+
 }  // namespace
 
 std::string toolpath_map_svg(const robot::SampledProgram& program, const ProgramSignals& signals,
                              const robot::RobotDescription& robot) {
   const MapFrame f = fit(signals.tool, {});
-  formats::SvgBuilder svg(kSize, kSize + kLegendH);
-  svg.set_id_prefix("toolpath-");
-  svg.begin_clip({0, 0}, kSize, kSize);
-  svg.begin_group("plot", f.data());
-  svg.begin_group("zoom");
+  formats::SvgBuilder svg = open_map("toolpath-", f);
   const std::size_t limits = reach_circles(svg, f, robot);
   const auto segment_points = [&](const robot::ProgramSegment& seg) {
     std::vector<SvgPoint> points;
@@ -146,10 +167,7 @@ std::string toolpath_map_svg(const robot::SampledProgram& program, const Program
                10, "#000000");
   }
   svg.end_group();
-  svg.end_group();
-  svg.end_group();
-  svg.end_clip();
-  svg.rect({0, 0}, kSize, kSize, {"#999999", "none", 1, "", 1});
+  close_map(svg);
   double x = 8;
   map_legend(svg, x, "#1f4e9c", "draw", false);
   map_legend(svg, x, "#e08a1e", "pen up", true);
@@ -176,11 +194,7 @@ std::string overlay_map_svg(const robot::SampledProgram& now, const robot::Sampl
     worst = std::max(worst, deviation.back());
   }
   const MapFrame f = fit(a, b);
-  formats::SvgBuilder svg(kSize, kSize + kLegendH);
-  svg.set_id_prefix("overlay-");
-  svg.begin_clip({0, 0}, kSize, kSize);
-  svg.begin_group("plot", f.data());
-  svg.begin_group("zoom");
+  formats::SvgBuilder svg = open_map("overlay-", f);
   const std::size_t limits = reach_circles(svg, f, robot);
   std::vector<SvgPoint> old_points;
   for (const auto& p : b) old_points.push_back(f.at(p.x_mm, p.y_mm));
@@ -192,13 +206,8 @@ std::string overlay_map_svg(const robot::SampledProgram& now, const robot::Sampl
   svg.begin_group("series", std::vector<SvgData>{{"label", "new"}});
   coloured_runs(svg, new_points, deviation, worst, {});
   svg.end_group();
-  svg.end_group();
-  svg.end_group();
-  svg.end_clip();
-  svg.rect({0, 0}, kSize, kSize, {"#999999", "none", 1, "", 1});
-  double x = 8;
-  map_legend(svg, x, "#888888", "old (--against)", false);
-  ramp_legend(svg, x, "new, deviation (mm) up to", worst);
+  close_map(svg);
+  deviation_legend(svg, "old (--against)", "new, deviation (mm) up to", worst);
   return map_element(svg, "overlay", 2, limits);
 }
 
@@ -215,11 +224,7 @@ std::string verify_map_svg(const std::vector<VerifyRow>& rows, const robot::Samp
     worst = std::max(worst, rows[i].error_mm);
   }
   const MapFrame f = fit(measured, signals.tool);
-  formats::SvgBuilder svg(kSize, kSize + kLegendH);
-  svg.set_id_prefix("verify-");
-  svg.begin_clip({0, 0}, kSize, kSize);
-  svg.begin_group("plot", f.data());
-  svg.begin_group("zoom");
+  formats::SvgBuilder svg = open_map("verify-", f);
   std::size_t series = 1;
   if (!signals.tool.empty()) {
     svg.begin_group("series", std::vector<SvgData>{{"label", "planned drawing"}});
@@ -238,13 +243,8 @@ std::string verify_map_svg(const std::vector<VerifyRow>& rows, const robot::Samp
   svg.begin_group("series", std::vector<SvgData>{{"label", "measured"}});
   coloured_runs(svg, points, error, worst, breaks);
   svg.end_group();
-  svg.end_group();
-  svg.end_group();
-  svg.end_clip();
-  svg.rect({0, 0}, kSize, kSize, {"#999999", "none", 1, "", 1});
-  double x = 8;
-  if (series == 2) map_legend(svg, x, "#888888", "planned drawing", false);
-  ramp_legend(svg, x, "error (mm) up to", worst);
+  close_map(svg);
+  deviation_legend(svg, series == 2 ? "planned drawing" : "", "error (mm) up to", worst);
   return map_element(svg, "verify-map", series, 0);
 }
 
