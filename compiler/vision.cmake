@@ -15,6 +15,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/calibration/target_pattern.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/target_detect.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_target.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_options.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/subpixel_edges.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_sharpening.cpp

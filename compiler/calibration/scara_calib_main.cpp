@@ -14,6 +14,7 @@
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/fit_report_text.hpp"
 #include "compiler/calibration/scara_calib_marks.hpp"
+#include "compiler/calibration/scara_calib_options.hpp"
 #include "compiler/calibration/scara_calib_target.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/number_text.hpp"
@@ -173,18 +174,11 @@ int main(int argc, char** argv) {
       "square-mm", po::value<double>(), "side of one chessboard square, mm")(
       "output,o", po::value<std::string>(), "output YAML (written atomically)");
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(options).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "scara-calib: " << e.what() << "\n";
-    return kExitUsage;
-  }
-  if (vm.count("help")) {
-    std::cout << options << "\nExit codes: 0 ok, 2 usage, 3 bad input, degenerate fit or marks not matched, 4 no stroke in the "
-                 "marks photo, 7 output not written. scara-calib marks --help: the marks program.\n";
-    return kExitOk;
-  }
+  if (auto done = parse_calib_command_line(argc, argv, options, vm,
+                                           "\nExit codes: 0 ok, 2 usage, 3 bad input, degenerate fit or marks not matched, 4 no "
+                                           "stroke in the marks photo, 7 output not written. scara-calib marks --help: the marks "
+                                           "program.\n"))
+    return *done;
   if (vm.count("points") + vm.count("chessboard") + vm.count("marks-photo") + vm.count("target") != 1) {
     std::cerr << "scara-calib: give exactly one of --points, --chessboard, --marks-photo or --target, or the command marks "
                  "or target (see --help)\n";

@@ -11,6 +11,7 @@
 #include "compiler/calibration/marks_detect.hpp"
 #include "compiler/calibration/marks_match.hpp"
 #include "compiler/calibration/marks_program.hpp"
+#include "compiler/calibration/scara_calib_options.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "formats/number_text.hpp"
@@ -25,11 +26,6 @@ namespace {
 
 using formats::concat;
 using formats::format_fixed;
-
-int fail(int code, const std::string& message) {
-  std::cerr << "scara-calib: " << message << "\n";
-  return code;
-}
 
 bool parse_grid(const std::string& text, MarkGrid& g) {
   std::istringstream in(text);
@@ -61,36 +57,29 @@ int run_marks_command(int argc, char** argv) {
       "skip-unreachable", "leave out (and list) the marks the arm cannot reach instead of failing")(
       "output,o", po::value<std::string>(), "the marks program (JPROG, written atomically)");
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(options).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    return fail(kExitUsage, e.what());
-  }
-  if (vm.count("help")) {
-    std::cout << options << "\nExit codes: 0 ok, 2 usage, 3 bad input, 5 a mark out of reach, 6 validation, 7 output not written.\n";
-    return kExitOk;
-  }
-  if (!vm.count("robot")) return fail(kExitUsage, "marks: --robot R.yaml is required");
-  if (!vm.count("output")) return fail(kExitUsage, "marks: -o MARKS.jprog is required");
+  if (auto done = parse_calib_command_line(
+          argc, argv, options, vm, "\nExit codes: 0 ok, 2 usage, 3 bad input, 5 a mark out of reach, 6 validation, 7 output not written.\n"))
+    return *done;
+  if (!vm.count("robot")) return calib_failure(kExitUsage, "marks: --robot R.yaml is required");
+  if (!vm.count("output")) return calib_failure(kExitUsage, "marks: -o MARKS.jprog is required");
   MarkGrid grid;
-  if (!parse_grid(vm["grid"].as<std::string>(), grid)) return fail(kExitUsage, "--grid must be NXxNY, e.g. 5x4");
-  if (!parse_point(vm["center"].as<std::string>(), grid.centre_mm)) return fail(kExitUsage, "--center must be X_MM,Y_MM");
+  if (!parse_grid(vm["grid"].as<std::string>(), grid)) return calib_failure(kExitUsage, "--grid must be NXxNY, e.g. 5x4");
+  if (!parse_point(vm["center"].as<std::string>(), grid.centre_mm)) return calib_failure(kExitUsage, "--center must be X_MM,Y_MM");
   grid.pitch_mm = vm["pitch-mm"].as<double>();
   grid.mark_mm = vm["mark-mm"].as<double>();
-  if (auto problem = grid_problem(grid)) return fail(kExitUsage, *problem);
+  if (auto problem = grid_problem(grid)) return calib_failure(kExitUsage, *problem);
   auto robot = robot::load_robot_description(vm["robot"].as<std::string>());
-  if (!robot) return fail(kExitBadInput, robot.error().describe());
+  if (!robot) return calib_failure(kExitBadInput, robot.error().describe());
   auto made = marks_program(*robot, grid, vm.count("skip-unreachable") > 0);
-  if (!made) return fail(made.error().exit_code, made.error().message);
+  if (!made) return calib_failure(made.error().exit_code, made.error().message);
   auto text = formats::write_jprog(made->program);
-  if (!text) return fail(kExitInternal, text.error().describe());
+  if (!text) return calib_failure(kExitInternal, text.error().describe());
   // What is checked is what the executor will read.
   const auto read_back = formats::read_jprog(*text, "<written program>");
-  if (!read_back) return fail(kExitInternal, read_back.error().describe());
+  if (!read_back) return calib_failure(kExitInternal, read_back.error().describe());
   if (const auto violation = robot::check_program(*robot, read_back->body))
-    return fail(kExitValidation, concat("the written program fails validation: ", violation->describe()));
-  if (auto problem = formats::write_file_atomically(vm["output"].as<std::string>(), *text)) return fail(kExitOutput, *problem);
+    return calib_failure(kExitValidation, concat("the written program fails validation: ", violation->describe()));
+  if (auto problem = formats::write_file_atomically(vm["output"].as<std::string>(), *text)) return calib_failure(kExitOutput, *problem);
   for (const std::string& why : made->left_out) std::cout << "left out: " << why << "\n";
   std::cout << made->marks.marks.size() - made->left_out.size() << " marks, duration " << format_fixed(made->program.header.summary.duration_s, 1)
             << " s, quantization error max " << format_fixed(made->program.header.summary.quantization_error_max_mm, 3) << " mm\n";
@@ -98,46 +87,46 @@ int run_marks_command(int argc, char** argv) {
 }
 
 int run_marks_photo(const po::variables_map& vm) {
-  if (!vm.count("marks")) return fail(kExitUsage, "--marks-photo needs --marks MARKS.jprog");
+  if (!vm.count("marks")) return calib_failure(kExitUsage, "--marks-photo needs --marks MARKS.jprog");
   auto program = formats::load_jprog(vm["marks"].as<std::string>());
-  if (!program) return fail(kExitBadInput, program.error().describe());
+  if (!program) return calib_failure(kExitBadInput, program.error().describe());
   auto marks = marks_from_options(program->header.options);
-  if (!marks) return fail(kExitBadInput, concat(vm["marks"].as<std::string>(), ": ", marks.error()));
+  if (!marks) return calib_failure(kExitBadInput, concat(vm["marks"].as<std::string>(), ": ", marks.error()));
   std::optional<CameraModel> camera;
   if (vm.count("camera")) {
     auto c = load_camera(vm["camera"].as<std::string>());
-    if (!c) return fail(kExitBadInput, c.error());
+    if (!c) return calib_failure(kExitBadInput, c.error());
     camera = *c;
   }
   const auto model_given = photo_model(vm);
-  if (!model_given) return fail(kExitUsage, "--model must be affine or homography with a photo");
+  if (!model_given) return calib_failure(kExitUsage, "--model must be affine or homography with a photo");
   const PlaneModel model = *model_given;
   const std::string photo_path = vm["marks-photo"].as<std::string>();
   const cv::Mat photo = cv::imread(photo_path, cv::IMREAD_GRAYSCALE);
-  if (photo.empty()) return fail(kExitBadInput, concat(photo_path, ": cannot read the photo"));
+  if (photo.empty()) return calib_failure(kExitBadInput, concat(photo_path, ": cannot read the photo"));
   if (camera && (photo.cols != camera->image_width_px || photo.rows != camera->image_height_px))
-    return fail(kExitBadInput, concat(photo_path, ": the photo is ", formats::format_int(photo.cols), "x", formats::format_int(photo.rows),
+    return calib_failure(kExitBadInput, concat(photo_path, ": the photo is ", formats::format_int(photo.cols), "x", formats::format_int(photo.rows),
                                       " px, the camera model is for ", formats::format_int(camera->image_width_px), "x",
                                       formats::format_int(camera->image_height_px)));
   auto finding = find_crosses(photo, camera);
-  if (!finding) return fail(kExitNothingFound, concat(photo_path, ": ", finding.error()));
+  if (!finding) return calib_failure(kExitNothingFound, concat(photo_path, ": ", finding.error()));
   const auto at = [](PointPx p) { return concat("(", format_fixed(p.x_px, 1), ", ", format_fixed(p.y_px, 1), ") px"); };
   for (const RejectedBlot& r : finding->rejected) std::cout << "left out: a blot at " << at(r.photo_px) << ": " << r.why << "\n";
   Expected<MarkMatch, std::string> match = Unexpected(std::string());
   if (vm.count("calib")) {
     auto prior = load_calibration(vm["calib"].as<std::string>());
-    if (!prior) return fail(kExitBadInput, prior.error());
+    if (!prior) return calib_failure(kExitBadInput, prior.error());
     match = match_by_prior(finding->crosses, *marks, *prior);
   } else {
     match = match_by_grid(finding->crosses, *marks);
   }
-  if (!match) return fail(kExitBadInput, concat(photo_path, ": ", match.error()));
+  if (!match) return calib_failure(kExitBadInput, concat(photo_path, ": ", match.error()));
   for (const RejectedBlot& r : match->left_out) std::cout << "left out: a cross at " << at(r.photo_px) << ": " << r.why << "\n";
   for (std::size_t k : match->missing)
     std::cout << "missing: mark " << mark_name(marks->marks[k].i, marks->marks[k].j) << " was not found\n";
   const int needed = minimum_points(model) + 2;
   if (static_cast<int>(match->pairs.size()) < needed)
-    return fail(kExitBadInput, concat(photo_path, ": ", formats::format_int(static_cast<std::int64_t>(match->pairs.size())),
+    return calib_failure(kExitBadInput, concat(photo_path, ": ", formats::format_int(static_cast<std::int64_t>(match->pairs.size())),
                                       " marks found, ", to_string(model), " needs at least ", formats::format_int(needed),
                                       " (its minimum and two to check it)"));
   std::vector<PointPair> pairs;
@@ -159,11 +148,11 @@ std::optional<PlaneModel> photo_model(const po::variables_map& vm) {
 int fit_report_and_write(const std::vector<PointPair>& pairs, const std::vector<std::string>& labels, PlaneModel model,
                          const std::string& output_path) {
   auto report = fit(pairs, model);
-  if (!report) return fail(kExitBadInput, report.error().message);
+  if (!report) return calib_failure(kExitBadInput, report.error().message);
   std::cout << fit_report_text(*report, pairs, labels);
   for (const auto& w : report->warnings) std::cerr << "scara-calib: warning: " << w << "\n";
   if (auto problem = formats::write_file_atomically(output_path, calibration_yaml(report->calibration)))
-    return fail(kExitOutput, *problem);
+    return calib_failure(kExitOutput, *problem);
   return kExitOk;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "compiler/calibration/scara_calib_marks.hpp"
+#include "compiler/calibration/scara_calib_options.hpp"
 #include "compiler/calibration/target_detect.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/number_text.hpp"
@@ -18,11 +19,6 @@ namespace po = boost::program_options;
 
 namespace scara::compiler {
 namespace {
-
-int fail(int code, const std::string& message) {
-  std::cerr << "scara-calib: " << message << "\n";
-  return code;
-}
 
 constexpr const char* kPatternHelp = "--pattern must be circles:CxR or chessboard:CxR (inner corners), C and R 3..50 and different";
 
@@ -37,51 +33,43 @@ int run_target_command(int argc, char** argv) {
       "pitch-mm", po::value<double>()->default_value(20), "distance between neighbouring points, mm")(
       "output,o", po::value<std::string>(), "the SVG (written atomically)");
   po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(argc, argv).options(options).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    return fail(kExitUsage, e.what());
-  }
-  if (vm.count("help")) {
-    std::cout << options << "\nExit codes: 0 ok, 2 usage, 7 output not written.\n";
-    return kExitOk;
-  }
-  if (!vm.count("output")) return fail(kExitUsage, "target: -o TARGET.svg is required");
+  if (auto done = parse_calib_command_line(argc, argv, options, vm, "\nExit codes: 0 ok, 2 usage, 7 output not written.\n"))
+    return *done;
+  if (!vm.count("output")) return calib_failure(kExitUsage, "target: -o TARGET.svg is required");
   const auto spec = parse_target_pattern(vm["pattern"].as<std::string>(), vm["pitch-mm"].as<double>());
-  if (!spec) return fail(kExitUsage, kPatternHelp);
+  if (!spec) return calib_failure(kExitUsage, kPatternHelp);
   if (auto problem = formats::write_file_atomically(vm["output"].as<std::string>(), target_svg(*spec)))
-    return fail(kExitOutput, *problem);
+    return calib_failure(kExitOutput, *problem);
   return kExitOk;
 }
 
 int run_target_photo(const po::variables_map& vm) {
-  if (!vm.count("pitch-mm")) return fail(kExitUsage, "--target needs --pitch-mm");
+  if (!vm.count("pitch-mm")) return calib_failure(kExitUsage, "--target needs --pitch-mm");
   const auto spec = parse_target_pattern(vm["pattern"].as<std::string>(), vm["pitch-mm"].as<double>());
-  if (!spec) return fail(kExitUsage, kPatternHelp);
-  if (!vm.count("target-origin")) return fail(kExitUsage, "--target needs --target-origin X_MM,Y_MM,ROT_DEG");
+  if (!spec) return calib_failure(kExitUsage, kPatternHelp);
+  if (!vm.count("target-origin")) return calib_failure(kExitUsage, "--target needs --target-origin X_MM,Y_MM,ROT_DEG");
   TargetPlacement place;
   {
     std::istringstream in(vm["target-origin"].as<std::string>());
     char c1 = 0, c2 = 0;
     double rot_deg = 0;
     if (!(in >> place.origin_mm.x_mm >> c1 >> place.origin_mm.y_mm >> c2 >> rot_deg) || c1 != ',' || c2 != ',' || !in.eof())
-      return fail(kExitUsage, "--target-origin must be X_MM,Y_MM,ROT_DEG");
+      return calib_failure(kExitUsage, "--target-origin must be X_MM,Y_MM,ROT_DEG");
     place.rot_rad = rot_deg * std::numbers::pi / 180;
   }
   const auto model = photo_model(vm);
-  if (!model) return fail(kExitUsage, "--model must be affine or homography with a photo");
+  if (!model) return calib_failure(kExitUsage, "--model must be affine or homography with a photo");
   std::optional<CameraModel> camera;
   if (vm.count("camera")) {
     auto c = load_camera(vm["camera"].as<std::string>());
-    if (!c) return fail(kExitBadInput, c.error());
+    if (!c) return calib_failure(kExitBadInput, c.error());
     camera = *c;
   }
   const std::string path = vm["target"].as<std::string>();
   const cv::Mat photo = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (photo.empty()) return fail(kExitBadInput, formats::concat(path, ": cannot read the photo"));
+  if (photo.empty()) return calib_failure(kExitBadInput, formats::concat(path, ": cannot read the photo"));
   auto points = find_target(photo, *spec, camera);
-  if (!points) return fail(kExitNothingFound, formats::concat(path, ": ", points.error()));
+  if (!points) return calib_failure(kExitNothingFound, formats::concat(path, ": ", points.error()));
   std::vector<PointPair> pairs;
   std::vector<std::string> labels;
   for (const TargetPoint& p : *points) {

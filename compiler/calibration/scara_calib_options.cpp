@@ -1,0 +1,33 @@
+#include "compiler/calibration/scara_calib_options.hpp"
+
+#include <boost/program_options/parsers.hpp>
+
+#include <iostream>
+
+#include "robot/exit_codes.hpp"
+
+namespace po = boost::program_options;
+
+namespace scara::compiler {
+
+int calib_failure(int code, std::string_view message) {
+  std::cerr << "scara-calib: " << message << "\n";
+  return code;
+}
+
+std::optional<int> parse_calib_command_line(int argc, char** argv, const po::options_description& options,
+                                            po::variables_map& vm, std::string_view help_tail) {
+  try {
+    po::store(po::command_line_parser(argc, argv).options(options).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    return calib_failure(kExitUsage, e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << options << help_tail;
+    return kExitOk;
+  }
+  return std::nullopt;
+}
+
+}  // namespace scara::compiler
