@@ -1,6 +1,7 @@
 #include "compiler/planning/draw_path.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +16,11 @@ PointMm PathPiece::at(double s) const {
 }
 
 namespace {
+
+// A corner turning less than this is straight on, rad.
+constexpr double kStraightTurnRad = 1e-9;
+// A trimmed edge shorter than this is left out, mm.
+constexpr double kShortestPieceMm = 1e-12;
 
 PathPiece line(PointMm a, PointMm b, int vertex) {
   PathPiece p;
@@ -42,7 +48,7 @@ Corner blend_corner(PointMm prev, PointMm v, PointMm next, double tol_mm, int ve
   const double ox = (next.x_mm - v.x_mm) / l_out, oy = (next.y_mm - v.y_mm) / l_out;
   const double cross = ix * oy - iy * ox, dot = ix * ox + iy * oy;
   const double turn = std::atan2(std::abs(cross), dot);  // 0 straight on, pi reversal
-  if (turn < 1e-9) {
+  if (turn < kStraightTurnRad) {
     c.kind = Corner::Kind::straight;
     return c;
   }
@@ -103,7 +109,7 @@ std::vector<PathRun> draw_runs(const std::vector<PointMm>& pts, bool blend, doub
     PathPiece trimmed = edge;
     trimmed.start = {a.x_mm + edge.dir_x * t_start, a.y_mm + edge.dir_y * t_start};
     trimmed.length_mm = edge.length_mm - t_start - t_end;
-    if (trimmed.length_mm > 1e-12) run.push_back(trimmed);
+    if (trimmed.length_mm > kShortestPieceMm) run.push_back(trimmed);
     if (last) break;
     if (corners[next].kind == Corner::Kind::arc) run.push_back(corners[next].arc);
     if (corners[next].kind == Corner::Kind::stop) flush();
@@ -112,24 +118,26 @@ std::vector<PathRun> draw_runs(const std::vector<PointMm>& pts, bool blend, doub
   return runs;
 }
 
-double distance_to_ring_mm(const std::vector<PointMm>& pts, PointMm p) {
+double distance_to_segment_mm(PointMm a, PointMm b, PointMm p) {
+  const double ex = b.x_mm - a.x_mm, ey = b.y_mm - a.y_mm;
+  const double len_sq = ex * ex + ey * ey;
+  double t = len_sq > 0 ? ((p.x_mm - a.x_mm) * ex + (p.y_mm - a.y_mm) * ey) / len_sq : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x_mm - a.x_mm - t * ex, p.y_mm - a.y_mm - t * ey);
+}
+
+double distance_to_ring_mm(std::span<const PointMm> pts, PointMm p) {
   const std::size_t n = pts.size();
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) {
-    const PointMm a = pts[i], b = pts[(i + 1) % n];
-    const double ex = b.x_mm - a.x_mm, ey = b.y_mm - a.y_mm;
-    const double len_sq = ex * ex + ey * ey;
-    double t = len_sq > 0 ? ((p.x_mm - a.x_mm) * ex + (p.y_mm - a.y_mm) * ey) / len_sq : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    best = std::min(best, std::hypot(p.x_mm - a.x_mm - t * ex, p.y_mm - a.y_mm - t * ey));
-  }
+  for (std::size_t i = 0; i < n; ++i) best = std::min(best, distance_to_segment_mm(pts[i], pts[(i + 1) % n], p));
   return best;
 }
 
 double distance_to_open_path_mm(const std::vector<PointMm>& pts, PointMm p) {
   if (pts.size() < 2) return pts.empty() ? std::numeric_limits<double>::infinity() : std::hypot(p.x_mm - pts[0].x_mm, p.y_mm - pts[0].y_mm);
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) best = std::min(best, distance_to_ring_mm({pts[i], pts[i + 1]}, p));
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    best = std::min(best, distance_to_ring_mm(std::array<PointMm, 2>{pts[i], pts[i + 1]}, p));
   return best;
 }
 

@@ -9,6 +9,7 @@
 // a vertex where the path runs straight on (or a repeated point) needs nothing; an arc of radius
 // below kMinBlendRadiusMm stops instead.
 // Deviation: every path point lies within blend_tol_mm of the ring's polyline.
+#include <span>
 #include <vector>
 
 #include "geometry/polygon.hpp"
@@ -43,8 +44,10 @@ using PathRun = std::vector<PathPiece>;
 std::vector<PathRun> draw_runs(const std::vector<geometry::PointMm>& points, bool blend, double blend_tol_mm,
                                bool open = false);
 
+//! Distance (mm) from p to the segment a-b.
+double distance_to_segment_mm(geometry::PointMm a, geometry::PointMm b, geometry::PointMm p);
 //! Distance (mm) from p to the closed polyline through `points`.
-double distance_to_ring_mm(const std::vector<geometry::PointMm>& points, geometry::PointMm p);
+double distance_to_ring_mm(std::span<const geometry::PointMm> points, geometry::PointMm p);
 //! Distance (mm) from p to the open polyline through `points`.
 double distance_to_open_path_mm(const std::vector<geometry::PointMm>& points, geometry::PointMm p);
 

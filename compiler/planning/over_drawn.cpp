@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "compiler/planning/draw_path.hpp"
 #include "robot/kinematics.hpp"
 
 namespace scara::compiler {
@@ -26,13 +27,6 @@ PointMm tool_xy(const robot::RobotDescription& robot, const robot::JointVector& 
   return {p.x_mm, p.y_mm};
 }
 
-double segment_distance(PointMm p, PointMm a, PointMm b) {
-  const double ex = b.x_mm - a.x_mm, ey = b.y_mm - a.y_mm;
-  const double len_sq = ex * ex + ey * ey;
-  const double t = len_sq > 0 ? std::clamp(((p.x_mm - a.x_mm) * ex + (p.y_mm - a.y_mm) * ey) / len_sq, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x_mm - a.x_mm - t * ex, p.y_mm - a.y_mm - t * ey);
-}
-
 struct Box {
   double min_x, min_y, max_x, max_y;
   bool overlaps(const DrawnLines& d, double margin) const {
@@ -44,7 +38,7 @@ struct Box {
 bool near_lines(const DrawnLines& d, PointMm p, double margin_mm) {
   if (!Box{p.x_mm, p.y_mm, p.x_mm, p.y_mm}.overlaps(d, margin_mm)) return false;
   for (const auto& [a, b] : d.edges)
-    if (segment_distance(p, a, b) <= margin_mm) return true;
+    if (distance_to_segment_mm(a, b, p) <= margin_mm) return true;
   return false;
 }
 

@@ -1,6 +1,7 @@
 #include "compiler/planning/program_figures.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -28,23 +29,29 @@ PointMm fk_xy(const robot::RobotDescription& robot, const JointVector& q) {
 
 double dist(PointMm a, PointMm b) { return std::hypot(a.x_mm - b.x_mm, a.y_mm - b.y_mm); }
 
-// Distance to the ring near a vertex (edges around it), else to the whole ring.
+// Distance to the ring near a vertex (edges from kLocalBefore vertices before it to kLocalAfter
+// after), else (farther than `enough` there, or a ring of at most kLocalRingMinPoints) to the whole ring.
+constexpr std::size_t kLocalRingMinPoints = 16;
+constexpr int kLocalBefore = 3, kLocalAfter = 4;
+// A path error up to this is taken from the edges near the sample's vertex, mm (an error
+// figure larger than that is measured against the whole ring).
+constexpr double kNearVertexMm = 1.0;
+
 double distance_near(const std::vector<PointMm>& ring, bool open, int vertex, PointMm p, double enough) {
   const std::size_t n = ring.size();
-  if (n > 16 && vertex >= 0) {
-    std::vector<PointMm> local;
-    const int count = static_cast<int>(n);
-    for (int k = -3; k <= 4; ++k) {
+  if (n > kLocalRingMinPoints && vertex >= 0) {
+    std::array<PointMm, kLocalBefore + kLocalAfter + 1> local{};
+    std::size_t count = 0;
+    const int ring_count = static_cast<int>(n);
+    for (int k = -kLocalBefore; k <= kLocalAfter; ++k) {
       const int i = vertex + k;
-      if (open && (i < 0 || i >= count)) continue;
-      local.push_back(ring[static_cast<std::size_t>((i % count + count) % count)]);
+      if (open && (i < 0 || i >= ring_count)) continue;
+      local[count++] = ring[static_cast<std::size_t>((i % ring_count + ring_count) % ring_count)];
     }
     // `local` is an open chain: measure its edges one by one.
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i + 1 < local.size(); ++i) {
-      const std::vector<PointMm> edge{local[i], local[i + 1]};
-      best = std::min(best, distance_to_ring_mm(edge, p));
-    }
+    for (std::size_t i = 0; i + 1 < count; ++i)
+      best = std::min(best, distance_to_ring_mm(std::array<PointMm, 2>{local[i], local[i + 1]}, p));
     if (best <= enough) return best;
   }
   return open ? distance_to_open_path_mm(ring, p) : distance_to_ring_mm(ring, p);
@@ -59,13 +66,16 @@ JointVector nearest_tick_joints(const robot::RobotDescription& robot, const Join
 
 }  // namespace
 
+// Added to the quantization floor for rounding, mm.
+constexpr double kFloorSlackMm = 1e-6;
+
 double quantization_floor_mm(const robot::RobotDescription& robot, const JointVector& q) {
   const robot::Links& l = robot.links;
   const PointMm tool = fk_xy(robot, q);
   const PointMm axis2{l.l1_mm, 0};
   const PointMm axis3{l.l1_mm + l.l2_mm * std::cos(q.theta2_rad), l.l2_mm * std::sin(q.theta2_rad)};
   const double levers[] = {0, dist(tool, axis2), dist(tool, axis3), l.l4_mm};
-  double floor = 1e-6;
+  double floor = kFloorSlackMm;
   for (std::size_t j = 1; j < robot::kJointCount; ++j) floor += levers[j] * 0.5 * robot::joint_units_per_tick(robot.joints[j]);
   return floor;
 }
@@ -154,7 +164,7 @@ ProgramFigures measure_program(const robot::RobotDescription& robot, const Sampl
     const double eq = dist(planned, quantized);
     sum.quantization_error_max_mm = std::max(sum.quantization_error_max_mm, eq);
     q_sq += eq * eq;
-    const double ep = distance_near(rings.points[static_cast<std::size_t>(tr.ring)], rings.open[static_cast<std::size_t>(tr.ring)], tr.vertex, quantized, 1.0);
+    const double ep = distance_near(rings.points[static_cast<std::size_t>(tr.ring)], rings.open[static_cast<std::size_t>(tr.ring)], tr.vertex, quantized, kNearVertexMm);
     fig.path_error_max_mm = std::max(fig.path_error_max_mm, ep);
     p_sq += ep * ep;
     const double en = dist(planned, fk_xy(robot, nearest_tick_joints(robot, s.q)));

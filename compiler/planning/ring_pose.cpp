@@ -1,6 +1,7 @@
 #include "compiler/planning/ring_pose.hpp"
 
 #include "compiler/planning/failure.hpp"
+#include "formats/number_text.hpp"
 #include "robot/units.hpp"
 
 #include <algorithm>
@@ -14,6 +15,14 @@ namespace {
 using geometry::PointMm;
 using robot::Elbow;
 constexpr double kPi = std::numbers::pi;
+// A ring is scored at about this many points (at least 1 mm apart) and vertices.
+constexpr double kScorePoints = 600;
+// --phi auto: a scan in steps of kCoarseStepDeg, then kRefineSteps steps either side of the
+// best at each finer step.
+constexpr int kCoarseStepDeg = 5;
+constexpr int kCoarseSteps = 360 / kCoarseStepDeg;
+constexpr double kFineStepsRad[] = {0.5 * robot::kRadPerDeg, 0.05 * robot::kRadPerDeg};
+constexpr int kRefineSteps = 10;
 
 // Points along the ring for scoring, each with the vertex that starts its edge.
 struct RingSample {
@@ -26,8 +35,8 @@ std::vector<RingSample> ring_samples(const std::vector<PointMm>& pts) {
   double perimeter = 0;
   for (std::size_t i = 0; i < n; ++i)
     perimeter += std::hypot(pts[(i + 1) % n].x_mm - pts[i].x_mm, pts[(i + 1) % n].y_mm - pts[i].y_mm);
-  const double step = std::max(1.0, perimeter / 600.0);
-  const std::size_t vertex_stride = std::max<std::size_t>(1, n / 600);
+  const double step = std::max(1.0, perimeter / kScorePoints);
+  const std::size_t vertex_stride = std::max<std::size_t>(1, n / static_cast<std::size_t>(kScorePoints));
   std::vector<RingSample> out;
   for (std::size_t i = 0; i < n; ++i) {
     const PointMm a = pts[i], b = pts[(i + 1) % n];
@@ -97,23 +106,23 @@ Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& 
     PlanFailure f = plan_failure(PlanFailure::Kind::unreachable, "", ring, w.vertex, w.p);
     auto ik = robot::inverse_kinematics(robot, {w.p.x_mm, w.p.y_mm, 0, best.phi_rad}, best.elbow);
     if (!ik) f.ik = ik.error();
-    f.message = "not reachable with phi " + std::to_string(robot::rad_to_deg(options.phi_rad)) + " deg on the " +
+    f.message = "not reachable with phi " + formats::format_fixed(robot::rad_to_deg(options.phi_rad), 6) + " deg on the " +
                 (best.elbow == Elbow::positive ? "positive" : "negative") + " elbow branch" +
                 (ik ? " (joint margin too small)" : "");
     return Unexpected(f);
   }
   // Coarse scan, then two refinements around the best.
   for (Elbow e : elbows)
-    for (int k = 0; k < 72; ++k) consider(-kPi + k * 5 * robot::kRadPerDeg, e);
-  for (double step : {0.5 * robot::kRadPerDeg, 0.05 * robot::kRadPerDeg}) {
+    for (int k = 0; k < kCoarseSteps; ++k) consider(-kPi + k * kCoarseStepDeg * robot::kRadPerDeg, e);
+  for (double step : kFineStepsRad) {
     const RingPose centre = best;
-    for (int k = -10; k <= 10; ++k) consider(centre.phi_rad + k * step, centre.elbow);
+    for (int k = -kRefineSteps; k <= kRefineSteps; ++k) consider(centre.phi_rad + k * step, centre.elbow);
   }
   if (best_score.margin >= 0) return best;
   const RingSample& w = samples[best_score.worst];
   PlanFailure f = plan_failure(PlanFailure::Kind::unreachable_anywhere, "", ring, w.vertex, w.p);
   f.message = "no tool orientation phi and elbow branch reaches the whole ring; the best leaves this point " +
-              std::to_string(-best_score.margin) + " mm beyond reach or joint limits";
+              formats::format_fixed(-best_score.margin, 6) + " mm beyond reach or joint limits";
   return Unexpected(f);
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "compiler/planning/failure.hpp"
 #include "robot/kinematics.hpp"
@@ -11,12 +13,18 @@ namespace scara::compiler {
 
 using robot::SegmentKind;
 
+namespace {
+// A quotient that should be an integer can land a hair above it; this keeps exact values exact
+// under ceil.
+constexpr double kCeilSlack = 1e-9;
+constexpr double kMaxMovingSpeed = std::numeric_limits<std::uint16_t>::max();
+}  // namespace
+
 std::uint16_t moving_speed_for(const robot::JointDescription& joint, std::int64_t tick_a, std::int64_t tick_b,
                                double period_s) {
   const double speed = std::abs(robot::tick_to_joint(joint, tick_b) - robot::tick_to_joint(joint, tick_a)) / period_s;
-  // Rounding the tick difference can land a hair above an integer; 1e-9 keeps exact values exact.
-  const double units = std::ceil(robot::joint_speed_to_moving_speed(joint, speed) - 1e-9);
-  return static_cast<std::uint16_t>(std::clamp(units, 1.0, 65535.0));
+  const double units = std::ceil(robot::joint_speed_to_moving_speed(joint, speed) - kCeilSlack);
+  return static_cast<std::uint16_t>(std::clamp(units, 1.0, kMaxMovingSpeed));
 }
 
 void assign_moving_speeds(const robot::RobotDescription& robot, robot::SampledProgram& program) {
@@ -43,7 +51,7 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
   prog.period_s = period_s;
   if (motions.empty()) return out;
   const double end_s = motions.back().start_s + motions.back().duration_s;
-  const auto last_moving = static_cast<std::size_t>(std::ceil(end_s / period_s - 1e-9));
+  const auto last_moving = static_cast<std::size_t>(std::ceil(end_s / period_s - kCeilSlack));
   const std::size_t count = std::max<std::size_t>(last_moving, 1) + 2;
   std::size_t m = 0;
   for (std::size_t k = 0; k < count; ++k) {

@@ -4,11 +4,18 @@
 #include <cmath>
 #include <limits>
 
+#include "formats/number_text.hpp"
+
 namespace scara::compiler {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kJoints = robot::kJointCount;
+// A coefficient of u smaller than this is zero (the inequality bounds x alone).
+constexpr double kZeroCoefficient = 1e-300;
+// The bisection on x stops after this many steps or at this relative width.
+constexpr int kMaxBisections = 80;
+constexpr double kRelativeWidth = 1e-13;
 
 // A linear inequality p u + r x <= w in the interval's unknowns (x = x_i, u = u_i).
 struct Inequality {
@@ -25,7 +32,7 @@ URange u_range(const std::vector<Inequality>& ineq, double x) {
   URange r;
   for (const Inequality& c : ineq) {
     const double rhs = c.w - c.r * x;
-    if (std::abs(c.p) < 1e-300) {
+    if (std::abs(c.p) < kZeroCoefficient) {
       if (rhs < 0) return {1, 0};
     } else if (c.p > 0) {
       r.hi = std::min(r.hi, rhs / c.p);
@@ -49,7 +56,7 @@ void add_acceleration(std::vector<Inequality>& ineq, const PathGridPoint& g, con
 double largest_feasible_x(const std::vector<Inequality>& ineq, double x_hi) {
   if (!u_range(ineq, x_hi).empty()) return x_hi;
   double lo = 0, hi = x_hi;
-  for (int it = 0; it < 80 && hi - lo > 1e-13 * std::max(1.0, hi); ++it) {
+  for (int it = 0; it < kMaxBisections && hi - lo > kRelativeWidth * std::max(1.0, hi); ++it) {
     const double mid = 0.5 * (lo + hi);
     (u_range(ineq, mid).empty() ? hi : lo) = mid;
   }
@@ -69,20 +76,20 @@ std::optional<PathTiming> time_optimal_timing(const std::vector<PathGridPoint>& 
   }
   // Velocity bound per point (and the speed limit of the path parameter).
   std::vector<double> x_max(n);
+  std::vector<Inequality> ineq;
   for (std::size_t i = 0; i < n; ++i) {
     double v = path_speed_max;
     for (std::size_t j = 0; j < kJoints; ++j)
       if (std::abs(grid[i].dq[j]) > 0) v = std::min(v, lim.velocity[j] / std::abs(grid[i].dq[j]));
     x_max[i] = v * v;
     // Acceleration alone at this point (the maximum velocity curve).
-    std::vector<Inequality> here;
-    add_acceleration(here, grid[i], lim, 0);
-    x_max[i] = largest_feasible_x(here, x_max[i]);
+    ineq.clear();
+    add_acceleration(ineq, grid[i], lim, 0);
+    x_max[i] = largest_feasible_x(ineq, x_max[i]);
   }
   // Backward pass: b[i] is the largest x_i from which x_N = 0 stays reachable.
   std::vector<double> b(n);
   b[n - 1] = 0;
-  std::vector<Inequality> ineq;
   for (std::size_t i = n - 1; i-- > 0;) {
     const double ds = grid[i + 1].s - grid[i].s;
     ineq.clear();
@@ -117,7 +124,7 @@ std::optional<PathTiming> time_optimal_timing(const std::vector<PathGridPoint>& 
     if (ds > 0) {
       const double speed_sum = std::sqrt(x) + std::sqrt(x_next);
       if (!(speed_sum > 0)) {
-        if (why) *why = "no admissible speed at path parameter " + std::to_string(grid[i].s);
+        if (why) *why = "no admissible speed at path parameter " + formats::format_fixed(grid[i].s, 6);
         return std::nullopt;
       }
       dt = 2 * ds / speed_sum;

@@ -11,6 +11,15 @@ namespace scara::compiler {
 using geometry::PointMm;
 using robot::JointVector;
 
+namespace {
+// Fewest grid intervals of an arc and of a line.
+constexpr int kMinArcSteps = 8;
+constexpr int kMinLineSteps = 2;
+// The derivatives' finite-difference step: this share of 1 mm, the piece's length or its
+// curvature radius, whichever is least.
+constexpr double kDerivativeStepShare = 1e-3;
+}  // namespace
+
 MotionLimits scaled_limits(const robot::RobotDescription& robot, double factor) {
   MotionLimits m;
   for (std::size_t j = 0; j < robot::kJointCount; ++j) {
@@ -98,10 +107,11 @@ Expected<Motion, PlanFailure> draw_run_motion(const robot::RobotDescription& rob
   for (std::size_t k = 0; k < run.size(); ++k) {
     const PathPiece& piece = run[k];
     m.piece_start_s.push_back(s0);
-    const int min_steps = piece.kind == PathPiece::Kind::arc ? 8 : 2;
+    const int min_steps = piece.kind == PathPiece::Kind::arc ? kMinArcSteps : kMinLineSteps;
     const int steps = std::max(min_steps, static_cast<int>(std::ceil(piece.length_mm / grid_step_mm)));
     // Derivative step: small against the piece's length and curvature radius.
-    const double h = 1e-3 * std::min({1.0, piece.length_mm, piece.kind == PathPiece::Kind::arc ? piece.radius_mm : 1.0});
+    const double h =
+        kDerivativeStepShare * std::min({1.0, piece.length_mm, piece.kind == PathPiece::Kind::arc ? piece.radius_mm : 1.0});
     for (int i = 0; i <= steps; ++i) {
       const double s_local = piece.length_mm * i / steps;
       auto q = ik_at(piece, s_local, q_prev);

@@ -8,6 +8,10 @@ using geometry::PointMm;
 using geometry::RingMm;
 using geometry::ShapeMm;
 
+// Shapes whose signed area is below this share of their squared extent have no area to turn
+// about: the mean of their points is the centre instead.
+constexpr double kDegenerateArea = 1e-12;
+
 PointMm area_centroid(const std::vector<ShapeMm>& shapes) {
   // Shoelace sums relative to a reference vertex, which keeps far-off outlines accurate.
   PointMm ref;
@@ -39,7 +43,7 @@ PointMm area_centroid(const std::vector<ShapeMm>& shapes) {
   for (const ShapeMm& s : shapes)
     for (const PointMm& p : s.outer.points)
       scale_sq = std::max(scale_sq, std::pow(p.x_mm - ref.x_mm, 2) + std::pow(p.y_mm - ref.y_mm, 2));
-  if (std::abs(area2) <= 1e-12 * scale_sq)
+  if (std::abs(area2) <= kDegenerateArea * scale_sq)
     return {ref.x_mm + mean_x / static_cast<double>(count), ref.y_mm + mean_y / static_cast<double>(count)};
   return {ref.x_mm + cx / (3 * area2), ref.y_mm + cy / (3 * area2)};
 }

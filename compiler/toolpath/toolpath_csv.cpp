@@ -1,8 +1,7 @@
 #include "compiler/toolpath/toolpath_csv.hpp"
 
-#include <numbers>
-
 #include "formats/number_text.hpp"
+#include "robot/units.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -11,7 +10,7 @@ void row(std::string& out, int order, int ring, const char* kind, std::size_t po
          double z_mm, double phi_rad, robot::Elbow elbow) {
   out += std::to_string(order) + ',' + std::to_string(ring) + ',' + kind + ',' + std::to_string(point) + ',' +
          formats::format_fixed(p.x_mm, 4) + ',' + formats::format_fixed(p.y_mm, 4) + ',' + formats::format_fixed(z_mm, 4) + ',' +
-         formats::format_fixed(phi_rad * 180.0 / std::numbers::pi, 4) + ',' + (elbow == robot::Elbow::positive ? "pos" : "neg") +
+         formats::format_fixed(robot::rad_to_deg(phi_rad), 4) + ',' + (elbow == robot::Elbow::positive ? "pos" : "neg") +
          '\n';
 }
 
