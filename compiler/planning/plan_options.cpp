@@ -124,21 +124,33 @@ std::optional<OptionError> set_plan_option(PlanOptions& options, std::string_vie
   return std::nullopt;
 }
 
+namespace {
+// Defaults without a pen block: draw z this share of d1's range above its minimum; travel z at
+// most kDefaultLiftMm (and this share of the range) above it; the clearance at most 1 mm.
+constexpr double kDefaultRangeShare = 0.25;
+constexpr double kDefaultLiftMm = 3.0;
+constexpr double kDefaultClearanceMm = 1.0;
+// Heights in the program file have 6 decimals.
+constexpr double kHeightStepsPerMm = 1e6;
+}  // namespace
+
 PenHeightsMm resolve_pen_heights(const PlanOptions& options, const robot::RobotDescription& robot) {
   const robot::JointLimits& d1 = robot.joint(robot::JointId::d1).limits;
   const double range = d1.max - d1.min;
   PenHeightsMm pen;
-  pen.draw_z_mm = robot.pen ? robot.pen->draw_z_mm : d1.min + 0.25 * range;
-  pen.travel_z_mm = robot.pen ? robot.pen->travel_z_mm : pen.draw_z_mm + std::min(3.0, 0.25 * range);
+  pen.draw_z_mm = robot.pen ? robot.pen->draw_z_mm : d1.min + kDefaultRangeShare * range;
+  pen.travel_z_mm = robot.pen ? robot.pen->travel_z_mm : pen.draw_z_mm + std::min(kDefaultLiftMm, kDefaultRangeShare * range);
   if (options.draw_z_mm) pen.draw_z_mm = *options.draw_z_mm;
   if (options.travel_z_mm) pen.travel_z_mm = *options.travel_z_mm;
   pen.clearance_mm = options.clearance_mm                           ? *options.clearance_mm
                      : robot.pen && robot.pen->clearance_mm ? *robot.pen->clearance_mm
-                                                            : std::min(1.0, pen.travel_z_mm - pen.draw_z_mm);
+                                                            : std::min(kDefaultClearanceMm, pen.travel_z_mm - pen.draw_z_mm);
   return pen;
 }
 
-double PenHeightsMm::clearance_z_mm() const { return std::round((draw_z_mm + clearance_mm) * 1e6) / 1e6; }
+double PenHeightsMm::clearance_z_mm() const {
+  return std::round((draw_z_mm + clearance_mm) * kHeightStepsPerMm) / kHeightStepsPerMm;
+}
 
 PenUpHeights penup_move_heights(const PenHeightsMm& pen) {
   // The pen-up moves aim this far above the clearance height the program states, mm.
