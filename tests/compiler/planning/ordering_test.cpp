@@ -22,19 +22,26 @@ struct Cloud {
   }
 };
 
+// 1..max_rings rings at random places in a 100 x 100 square, each with 1..max_candidates seams
+// within 3 of it.
+Cloud random_cloud(std::mt19937_64& rng, int max_rings, int max_candidates) {
+  std::uniform_real_distribution<double> pos(0, 100), off(-3, 3);
+  std::uniform_int_distribution<int> rings(1, max_rings), cands(1, max_candidates);
+  Cloud c;
+  for (int r = rings(rng); r > 0; --r) {
+    const double x = pos(rng), y = pos(rng);
+    std::vector<std::pair<double, double>> s;
+    for (int k = cands(rng); k > 0; --k) s.push_back({x + off(rng), y + off(rng)});
+    c.seams.push_back(s);
+  }
+  return c;
+}
+
 TEST(RingOrdering, NeverWorseThanTheInputOrderOnRandomInstances) {
   std::mt19937_64 rng(4242);
-  std::uniform_real_distribution<double> pos(0, 100), off(-3, 3);
-  std::uniform_int_distribution<int> rings(1, 25), cands(1, 8);
   for (int trial = 0; trial < 200; ++trial) {
-    Cloud c;
-    const int n = rings(rng);
-    for (int r = 0; r < n; ++r) {
-      const double x = pos(rng), y = pos(rng);
-      std::vector<std::pair<double, double>> s;
-      for (int k = cands(rng); k > 0; --k) s.push_back({x + off(rng), y + off(rng)});
-      c.seams.push_back(s);
-    }
+    const Cloud c = random_cloud(rng, 25, 8);
+    const int n = static_cast<int>(c.seams.size());
     const OrderingProblem p = c.problem();
     const RingOrder in = input_ring_order(p), out = optimize_ring_order(p);
     EXPECT_LE(out.cost, in.cost + 1e-9);
@@ -84,20 +91,23 @@ double cost_over(const Cloud& c, double reach, double penalty, std::size_t a, st
   return cost;
 }
 
+// The summed cost_after of an order.
+double cost_after_of(const OrderingProblem& p, const RingOrder& r) {
+  double cost = 0;
+  std::vector<bool> drawn(p.candidate_count.size(), false);
+  for (std::size_t k = 0; k + 1 < r.order.size(); ++k) {
+    drawn[r.order[k]] = true;
+    cost += p.cost_after(r.order[k], r.seam[r.order[k]], r.order[k + 1], r.seam[r.order[k + 1]], drawn);
+  }
+  return cost;
+}
+
 TEST(RingOrdering, WithCostsThatDependOnWhatIsDrawnNeverWorseThanTheInputOrTheClearPaperOrder) {
   std::mt19937_64 rng(777);
-  std::uniform_real_distribution<double> pos(0, 100), off(-3, 3);
-  std::uniform_int_distribution<int> rings(1, 20), cands(1, 6);
   int better = 0;
   for (int trial = 0; trial < 150; ++trial) {
-    Cloud c;
-    const int n = rings(rng);
-    for (int r = 0; r < n; ++r) {
-      const double x = pos(rng), y = pos(rng);
-      std::vector<std::pair<double, double>> s;
-      for (int k = cands(rng); k > 0; --k) s.push_back({x + off(rng), y + off(rng)});
-      c.seams.push_back(s);
-    }
+    const Cloud c = random_cloud(rng, 20, 6);
+    const int n = static_cast<int>(c.seams.size());
     const OrderingProblem clear_paper = c.problem();
     OrderingProblem p = clear_paper;
     p.cost_after = [&c](std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {
@@ -106,19 +116,8 @@ TEST(RingOrdering, WithCostsThatDependOnWhatIsDrawnNeverWorseThanTheInputOrTheCl
     const RingOrder in = input_ring_order(p), out = optimize_ring_order(p);
     const RingOrder plain = optimize_ring_order(clear_paper);
     // The clear-paper order as the drawn-aware cost sees it.
-    double plain_cost = 0, cost = 0;
-    std::vector<bool> drawn(c.seams.size(), false);
-    for (std::size_t k = 0; k + 1 < plain.order.size(); ++k) {
-      drawn[plain.order[k]] = true;
-      plain_cost += p.cost_after(plain.order[k], plain.seam[plain.order[k]], plain.order[k + 1],
-                                 plain.seam[plain.order[k + 1]], drawn);
-    }
-    std::fill(drawn.begin(), drawn.end(), false);
-    for (std::size_t k = 0; k + 1 < out.order.size(); ++k) {
-      drawn[out.order[k]] = true;
-      cost += p.cost_after(out.order[k], out.seam[out.order[k]], out.order[k + 1], out.seam[out.order[k + 1]], drawn);
-    }
-    EXPECT_NEAR(cost, out.cost, 1e-9);
+    const double plain_cost = cost_after_of(p, plain);
+    EXPECT_NEAR(cost_after_of(p, out), out.cost, 1e-9);
     EXPECT_LE(out.cost, in.cost + 1e-9);
     EXPECT_LE(out.cost, plain_cost + 1e-9);
     better += out.cost < plain_cost - 1e-9;

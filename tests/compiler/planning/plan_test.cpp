@@ -511,10 +511,16 @@ TEST(PlanProgram, LowTravelShortensPenUpTimeAndLeavesTheDrawingAlone) {
   EXPECT_FALSE(robot::check_program(reference_robot(), low_plan.program));
 }
 
-TEST(PlanProgram, APenUpMoveOverADrawnRingIsAtTravelZThere) {
-  // Input order: the outer ring, its hole, then a square outside: the last travel crosses the outer ring.
+// In input order (the outer ring, its hole, then a square outside) the last travel crosses the
+// outer ring.
+std::vector<ShapeMm> square_with_hole_and_square_outside() {
   std::vector<ShapeMm> shapes{testing::square(100, 150, 40), testing::square(180, 60, 20)};
   shapes[0].holes.push_back(testing::square_ring(100, 150, 10, false));
+  return shapes;
+}
+
+TEST(PlanProgram, APenUpMoveOverADrawnRingIsAtTravelZThere) {
+  const std::vector<ShapeMm> shapes = square_with_hole_and_square_outside();
   PlanOptions o;
   ASSERT_FALSE(set_plan_option(o, "order", "off"));
   const PlanResult r = plan_or_fail(shapes, o);
@@ -537,9 +543,7 @@ TEST(PlanProgram, APenUpMoveOverADrawnRingIsAtTravelZThere) {
 }
 
 TEST(PlanProgram, TheOrderingAvoidsPassingOverDrawnRingsAndItsEstimateIsThePlannedMoves) {
-  // The input order (outer ring, its hole, the square outside) passes over the outer ring.
-  std::vector<ShapeMm> shapes{testing::square(100, 150, 40), testing::square(180, 60, 20)};
-  shapes[0].holes.push_back(testing::square_ring(100, 150, 10, false));
+  const std::vector<ShapeMm> shapes = square_with_hole_and_square_outside();
   PlanOptions input_order;
   ASSERT_FALSE(set_plan_option(input_order, "order", "off"));
   const PlanResult in = plan_or_fail(shapes, input_order);
