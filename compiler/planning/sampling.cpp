@@ -53,6 +53,8 @@ Expected<SampledMotions, PlanFailure> sample_motions(const robot::RobotDescripti
   const double end_s = motions.back().start_s + motions.back().duration_s;
   const auto last_moving = static_cast<std::size_t>(std::ceil(end_s / period_s - kCeilSlack));
   const std::size_t count = std::max<std::size_t>(last_moving, 1) + 2;
+  prog.samples.reserve(count);
+  out.trace.reserve(count);
   std::size_t m = 0;
   for (std::size_t k = 0; k < count; ++k) {
     const double t = static_cast<double>(k) * period_s;
