@@ -8,6 +8,7 @@
 // the ring entered is not drawn yet. Each ring near the path gives the first and last line
 // parameter (0..1) near it; the part over drawn rings joins those of the rings drawn before.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -23,10 +24,16 @@ inline constexpr double kOverDrawnStepMm = 0.25;
 //! width with room to spare.
 inline constexpr double kOverDrawnMarginMm = 1.0;
 
-//! The edges of a ring (or open path) with their bounding box, for quick rejection.
+//! The edges of a ring (or open path) with their bounding box, for quick rejection, and a grid
+//! over the box: the edges whose bounding box meets each cell (cell c's edge indices are
+//! cell_edges[cell_start[c] .. cell_start[c + 1]), cells row by row).
 struct DrawnLines {
   std::vector<std::pair<geometry::PointMm, geometry::PointMm>> edges;
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;
+  double cell_mm = 1;
+  int columns = 0, rows = 0;
+  std::vector<std::uint32_t> cell_start;
+  std::vector<std::uint32_t> cell_edges;
 };
 
 //! The ring's edges: closed (the last point joins the first) unless `open`.
