@@ -14,12 +14,17 @@ constexpr std::size_t kGreedyStarts = 16;
 constexpr std::size_t kMoveReach = 12;
 // Smaller gains are rounding, not improvements.
 constexpr double kMinGain = 1e-12;
+// cost may exceed cost_after by rounding, up to far less than this.
+constexpr double kLowerBoundSlack = 1e-9;
 
-// Summed cost of the moves order[t] -> order[t + 1] for t in [first, last], cost_after if given.
+// cost, or cost_after (when the problem has it).
+enum class Cost { clear_paper, after_drawn };
+
+// Summed cost of the moves order[t] -> order[t + 1] for t in [first, last].
 double moves_cost(const OrderingProblem& p, const std::vector<std::size_t>& order, const std::vector<std::size_t>& seam,
-                  std::size_t first, std::size_t last, std::vector<bool>& drawn) {
+                  std::size_t first, std::size_t last, std::vector<bool>& drawn, Cost cost = Cost::after_drawn) {
   double c = 0;
-  if (!p.cost_after) {
+  if (!p.cost_after || cost == Cost::clear_paper) {
     for (std::size_t t = first; t <= last; ++t) c += p.cost(order[t], seam[order[t]], order[t + 1], seam[order[t + 1]]);
     return c;
   }
@@ -32,12 +37,11 @@ double moves_cost(const OrderingProblem& p, const std::vector<std::size_t>& orde
   return c;
 }
 
-double order_cost(const OrderingProblem& p, const std::vector<std::size_t>& order, const std::vector<std::size_t>& seam) {
+double order_cost(const OrderingProblem& p, const std::vector<std::size_t>& order, const std::vector<std::size_t>& seam,
+                  Cost cost = Cost::after_drawn) {
   std::vector<bool> drawn(p.candidate_count.size(), false);
-  return order.size() < 2 ? 0.0 : moves_cost(p, order, seam, 0, order.size() - 2, drawn);
+  return order.size() < 2 ? 0.0 : moves_cost(p, order, seam, 0, order.size() - 2, drawn, cost);
 }
-
-enum class Cost { clear_paper, after_drawn };
 
 // Best seams for a fixed order: shortest path through the layers of candidates.
 void optimize_seams(const OrderingProblem& p, const std::vector<std::size_t>& order, std::vector<std::size_t>& seam,
@@ -47,18 +51,32 @@ void optimize_seams(const OrderingProblem& p, const std::vector<std::size_t>& or
   std::vector<std::vector<double>> best(n);
   std::vector<std::vector<std::size_t>> from(n);
   std::vector<bool> drawn(p.candidate_count.size(), false);
+  std::vector<std::pair<double, std::size_t>> lower;
   best[0].assign(p.candidate_count[order[0]], 0.0);
   for (std::size_t k = 1; k < n; ++k) {
     const std::size_t a = order[k - 1], b = order[k];
     drawn[a] = true;
     best[k].assign(p.candidate_count[b], kInf);
     from[k].assign(p.candidate_count[b], 0);
-    for (std::size_t j = 0; j < p.candidate_count[b]; ++j)
-      for (std::size_t i = 0; i < p.candidate_count[a]; ++i) {
-        const double c =
-            best[k - 1][i] + (cost == Cost::after_drawn ? p.cost_after(a, i, b, j, drawn) : p.cost(a, i, b, j));
-        if (c < best[k][j]) best[k][j] = c, from[k][j] = i;
+    for (std::size_t j = 0; j < p.candidate_count[b]; ++j) {
+      if (cost == Cost::clear_paper) {
+        for (std::size_t i = 0; i < p.candidate_count[a]; ++i) {
+          const double c = best[k - 1][i] + p.cost(a, i, b, j);
+          if (c < best[k][j]) best[k][j] = c, from[k][j] = i;
+        }
+        continue;
       }
+      // cost_after >= cost: candidates in the order of that lower bound, until it exceeds the
+      // best found; the same choice as trying every one (ties: the lowest index).
+      lower.clear();
+      for (std::size_t i = 0; i < p.candidate_count[a]; ++i) lower.push_back({best[k - 1][i] + p.cost(a, i, b, j), i});
+      std::sort(lower.begin(), lower.end());
+      for (const auto& [bound, i] : lower) {
+        if (bound > best[k][j] + kLowerBoundSlack) break;
+        const double c = best[k - 1][i] + p.cost_after(a, i, b, j, drawn);
+        if (c < best[k][j] || (c == best[k][j] && i < from[k][j])) best[k][j] = c, from[k][j] = i;
+      }
+    }
   }
   std::size_t j = static_cast<std::size_t>(std::min_element(best[n - 1].begin(), best[n - 1].end()) - best[n - 1].begin());
   for (std::size_t k = n; k-- > 0;) {
@@ -127,7 +145,7 @@ void improve(const OrderingProblem& p, RingOrder& r) {
     optimize_seams(p, r.order, r.seam);
     if (!changed && seams_before == r.seam) break;
   }
-  r.cost = order_cost(p, r.order, r.seam);
+  r.cost = order_cost(p, r.order, r.seam, Cost::clear_paper);
 }
 
 // Moves single rings (with their seams) to positions at most kMoveReach away while that lowers
@@ -146,8 +164,10 @@ bool move_rings(const OrderingProblem& p, RingOrder& r) {
       const std::size_t ring = trial[k];
       trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
       trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(m), ring);
-      const double gain = moves_cost(p, r.order, r.seam, first, last, drawn) - moves_cost(p, trial, r.seam, first, last, drawn);
-      if (gain > kMinGain) {
+      const double now = moves_cost(p, r.order, r.seam, first, last, drawn);
+      // cost bounds cost_after from below: a move that cannot gain is not priced.
+      if (moves_cost(p, trial, r.seam, first, last, drawn, Cost::clear_paper) >= now - kMinGain + kLowerBoundSlack) continue;
+      if (now - moves_cost(p, trial, r.seam, first, last, drawn) > kMinGain) {
         r.order = trial;
         improved_any = true;
       }
@@ -170,8 +190,24 @@ void refine_after_drawn(const OrderingProblem& p, RingOrder& r) {
 RingOrder reversed(const OrderingProblem& p, RingOrder r) {
   std::reverse(r.order.begin(), r.order.end());
   optimize_seams(p, r.order, r.seam);  // an open path is now entered at its other end
-  r.cost = order_cost(p, r.order, r.seam);
+  r.cost = order_cost(p, r.order, r.seam, Cost::clear_paper);
   return r;
+}
+
+// The orders' costs from cost_after, in the order of their clear-paper cost (a lower bound)
+// until that exceeds the best found; the rest cannot be the best and get infinity.
+void price_after_drawn(const OrderingProblem& p, std::vector<RingOrder>& orders, double best) {
+  std::vector<std::size_t> by_bound(orders.size());
+  for (std::size_t k = 0; k < orders.size(); ++k) by_bound[k] = k;
+  std::stable_sort(by_bound.begin(), by_bound.end(),
+                   [&](std::size_t a, std::size_t b) { return orders[a].cost < orders[b].cost; });
+  std::vector<double> priced(orders.size(), kInf);
+  for (std::size_t k : by_bound) {
+    if (orders[k].cost > best + kLowerBoundSlack) break;
+    priced[k] = order_cost(p, orders[k].order, orders[k].seam);
+    best = std::min(best, priced[k]);
+  }
+  for (std::size_t k = 0; k < orders.size(); ++k) orders[k].cost = priced[k];
 }
 
 }  // namespace
@@ -198,6 +234,7 @@ RingOrder optimize_ring_order(const OrderingProblem& p) {
   }
   if (p.cost_after) {
     for (std::size_t k = 0, count = found.size(); k < count; ++k) found.push_back(reversed(p, found[k]));
+    price_after_drawn(p, found, input.cost);
   }
   RingOrder best = input;
   for (const RingOrder& r : found)
