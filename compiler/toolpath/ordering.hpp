@@ -16,7 +16,8 @@
 // (closed rings are left and entered at the same seam), until neither improves, all on cost.
 // With cost_after: the best of those orders and their reversals by cost_after, then the seam
 // programme on cost_after (still exact: a fixed order fixes what is drawn before each move)
-// alternating with moving single rings to nearby positions, until neither improves.
+// alternating with moving single rings to nearby positions, until neither improves. cost_after
+// is asked only where cost, its lower bound, leaves the choice open (it may be expensive).
 // (Lin 1965 for 2-opt, Or 1976 for moving single rings; the seam programme is a shortest path
 // through a layered graph.)
 #include <cstddef>
