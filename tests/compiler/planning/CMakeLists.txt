@@ -2,6 +2,7 @@
 add_executable(planning_tests
   ordering_test.cpp
   open_path_test.cpp
+  over_drawn_test.cpp
   plan_options_test.cpp
   plan_test.cpp
   penup_move_test.cpp
