@@ -32,10 +32,7 @@ using formats::format_fixed;
 std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
 int write_output(const std::string& path, const std::string& text) {
-  if (auto error = formats::write_file_atomically(path, text)) {
-    std::cerr << "scara-calib: " << *error << "\n";
-    return kExitOutput;
-  }
+  if (auto error = formats::write_file_atomically(path, text)) return calib_failure(kExitOutput, *error);
   return kExitOk;
 }
 
@@ -67,16 +64,10 @@ int run_points(const po::variables_map& vm) {
   if (vm.count("camera")) inputs.push_back(vm["camera"].as<std::string>());
   if (collides(inputs, vm["output"].as<std::string>())) return kExitUsage;
   auto pairs = read_point_pairs_csv(vm["points"].as<std::string>());
-  if (!pairs) {
-    std::cerr << "scara-calib: " << pairs.error() << "\n";
-    return kExitBadInput;
-  }
+  if (!pairs) return calib_failure(kExitBadInput, pairs.error());
   if (vm.count("camera")) {
     auto camera = load_camera(vm["camera"].as<std::string>());
-    if (!camera) {
-      std::cerr << "scara-calib: " << camera.error() << "\n";
-      return kExitBadInput;
-    }
+    if (!camera) return calib_failure(kExitBadInput, camera.error());
     std::vector<PointPx> px;
     for (const auto& p : *pairs) px.push_back(p.p_img_px);
     const auto ideal = undistort(*camera, px);
@@ -85,17 +76,11 @@ int run_points(const po::variables_map& vm) {
   PlaneModel model = default_model(static_cast<int>(pairs->size()));
   if (vm.count("model")) {
     const auto m = plane_model_from_string(vm["model"].as<std::string>());
-    if (!m) {
-      std::cerr << "scara-calib: --model must be paper, affine or homography\n";
-      return kExitUsage;
-    }
+    if (!m) return calib_failure(kExitUsage, "--model must be paper, affine or homography");
     model = *m;
   }
   auto report = fit(*pairs, model);
-  if (!report) {
-    std::cerr << "scara-calib: " << report.error().message << "\n";
-    return kExitBadInput;
-  }
+  if (!report) return calib_failure(kExitBadInput, report.error().message);
   std::cout << fit_report_text(*report, *pairs);
   for (const auto& w : report->warnings) std::cerr << "scara-calib: warning: " << w << "\n";
   return write_output(vm["output"].as<std::string>(), calibration_yaml(report->calibration));
@@ -112,22 +97,14 @@ int run_chessboard(const po::variables_map& vm) {
               << " inner corners, e.g. 9x6\n";
     return kExitUsage;
   }
-  if (!vm.count("square-mm")) {
-    std::cerr << "scara-calib: --chessboard needs --square-mm\n";
-    return kExitUsage;
-  }
+  if (!vm.count("square-mm")) return calib_failure(kExitUsage, "--chessboard needs --square-mm");
   spec.square_mm = vm["square-mm"].as<double>();
-  if (!(spec.square_mm > 0 && spec.square_mm <= 1000)) {
-    std::cerr << "scara-calib: --square-mm must be in (0, 1000]\n";
-    return kExitUsage;
-  }
+  if (!(spec.square_mm > 0 && spec.square_mm <= 1000))
+    return calib_failure(kExitUsage, "--square-mm must be in (0, 1000]");
   const auto paths = expand(vm["chessboard"].as<std::string>());
   if (collides(paths, vm["output"].as<std::string>())) return kExitUsage;
   auto report = calibrate_chessboard(paths, spec);
-  if (!report) {
-    std::cerr << "scara-calib: " << report.error() << "\n";
-    return kExitBadInput;
-  }
+  if (!report) return calib_failure(kExitBadInput, report.error());
   for (const auto& s : report->skipped_images) std::cerr << "scara-calib: warning: " << s << "\n";
   const CameraModel& m = report->camera;
   std::cout << "camera from " << m.image_count << " views, " << m.image_width_px << "x" << m.image_height_px
@@ -184,14 +161,8 @@ int main(int argc, char** argv) {
                  "or target (see --help)\n";
     return kExitUsage;
   }
-  if (!vm.count("output")) {
-    std::cerr << "scara-calib: -o OUTPUT.yaml is required\n";
-    return kExitUsage;
-  }
-  if (vm["output"].as<std::string>().empty()) {
-    std::cerr << "scara-calib: -o: an empty file name\n";
-    return kExitUsage;
-  }
+  if (!vm.count("output")) return calib_failure(kExitUsage, "-o OUTPUT.yaml is required");
+  if (vm["output"].as<std::string>().empty()) return calib_failure(kExitUsage, "-o: an empty file name");
   std::vector<std::string> inputs;
   for (const char* key : {"marks-photo", "marks", "target", "calib", "camera"})
     if (vm.count(key)) inputs.push_back(vm[key].as<std::string>());
@@ -202,8 +173,7 @@ int main(int argc, char** argv) {
     else if (vm.count("target")) code = run_target_photo(vm);
     else code = vm.count("points") ? run_points(vm) : run_chessboard(vm);
   } catch (const std::bad_alloc&) {
-    std::cerr << "scara-calib: out of memory: the input is larger than this machine can handle\n";
-    return kExitBadInput;
+    return calib_failure(kExitBadInput, "out of memory: the input is larger than this machine can handle");
   }
   if (const auto error = formats::flush_output(std::cout)) {
     std::cerr << "scara-calib: " << *error << "\n";
