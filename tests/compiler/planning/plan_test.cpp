@@ -8,12 +8,12 @@
 #include <random>
 
 #include "compiler/planning/draw_path.hpp"
+#include "compiler/planning/plan_report_text.hpp"
 #include "compiler/planning/program_figures.hpp"
 #include "compiler/planning/ring_pose.hpp"
 #include "compiler/toolpath/placement.hpp"
 #include "planning_shapes.hpp"
 #include "planning_test_robot.hpp"
-#include "robot/exit_codes.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
 #include "robot/units.hpp"
@@ -238,7 +238,7 @@ TEST(PlanProgram, UnreachablePlacementFailsNamingTheLocation) {
   EXPECT_EQ(r.error().ring, 0);
   EXPECT_GE(r.error().point, 0);
   EXPECT_GT(r.error().x_mm, 480);
-  EXPECT_EQ(r.error().exit_code(), kExitUnreachable);
+  EXPECT_TRUE(r.error().kind == PlanFailure::Kind::unreachable || r.error().kind == PlanFailure::Kind::unreachable_anywhere);
   EXPECT_NE(r.error().describe().find("ring 0"), std::string::npos) << r.error().describe();
 
   // With a constant phi the reason is the IK's, at a named point.
@@ -266,7 +266,6 @@ TEST(PlanProgram, BadOptionsAndInputsAreRefused) {
   auto r = plan_program(reference_robot(), {testing::square(100, 140, 20)}, o);
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().kind, PlanFailure::Kind::bad_option);
-  EXPECT_EQ(r.error().exit_code(), kExitUsage);
   r = plan_program(reference_robot(), {}, PlanOptions{});
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().kind, PlanFailure::Kind::bad_input);
@@ -290,7 +289,7 @@ TEST(PlanProgram, SameInputsGiveTheSameProgram) {
     EXPECT_EQ(a.program.samples[k].moving_speed, b.program.samples[k].moving_speed);
     EXPECT_EQ(a.program.samples[k].q.theta2_rad, b.program.samples[k].q.theta2_rad);
   }
-  EXPECT_EQ(a.report.text, b.report.text);
+  EXPECT_EQ(plan_report_text(a, PlanOptions{}), plan_report_text(b, PlanOptions{}));
 }
 
 TEST(PlanProgram, ElbowOptionIsHeldAndAutoPicksTheLargerMargin) {
@@ -401,7 +400,7 @@ TEST(PlanProgram, AProgramTheServosCannotFollowFailsValidationNamingJointAndLimi
   ASSERT_TRUE(r.error().violation);
   EXPECT_EQ(r.error().violation->kind, robot::ProgramViolation::Kind::moving_speed);
   EXPECT_NE(r.error().violation->joint, robot::JointId::d1);
-  EXPECT_EQ(r.error().exit_code(), kExitValidation);
+  EXPECT_EQ(r.error().kind, PlanFailure::Kind::validation);
   EXPECT_NE(r.error().describe().find("Moving Speed"), std::string::npos) << r.error().describe();
   EXPECT_NE(r.error().describe().find(") mm: sample "), std::string::npos) << r.error().describe();
 }
@@ -458,7 +457,6 @@ TEST(PlanProgram, GoalsTooFarApartToFollowTheOutlineBetweenThemFail) {
   EXPECT_EQ(r.error().kind, PlanFailure::Kind::path_error);
   EXPECT_EQ(r.error().ring, 0);
   EXPECT_NE(r.error().describe().find("between samples"), std::string::npos) << r.error().describe();
-  EXPECT_EQ(r.error().exit_code(), kExitValidation);
 }
 
 }  // namespace
@@ -479,11 +477,14 @@ std::vector<std::vector<robot::ProgramSample>> drawn_samples(const robot::Sample
 }
 
 TEST(PlanProgram, LowTravelShortensPenUpTimeAndLeavesTheDrawingAlone) {
-  std::vector<ShapeMm> shapes{testing::square(100, 150, 40), testing::square(150, 90, 15), testing::square(60, 200, 12)};
-  shapes[0].holes.push_back(testing::square_ring(100, 150, 10, false));
-  PlanOptions high;
+  std::vector<ShapeMm> shapes{testing::square(150, 90, 15), testing::square(60, 200, 12), testing::square(100, 150, 40)};
+  shapes[2].holes.push_back(testing::square_ring(100, 150, 10, false));
+  // The input order for both: the ordering's costs depend on low-travel.
+  PlanOptions low_options;
+  ASSERT_FALSE(set_plan_option(low_options, "order", "off"));
+  PlanOptions high = low_options;
   ASSERT_FALSE(set_plan_option(high, "low-travel", "off"));
-  const PlanResult low_plan = plan_or_fail(shapes, PlanOptions{});
+  const PlanResult low_plan = plan_or_fail(shapes, low_options);
   const PlanResult high_plan = plan_or_fail(shapes, high);
   EXPECT_LT(low_plan.summary.penup_time_s, high_plan.summary.penup_time_s);
   // Same rings, seams and samples while drawing (every ring starts on a sample): only the time
@@ -510,10 +511,16 @@ TEST(PlanProgram, LowTravelShortensPenUpTimeAndLeavesTheDrawingAlone) {
   EXPECT_FALSE(robot::check_program(reference_robot(), low_plan.program));
 }
 
-TEST(PlanProgram, APenUpMoveOverADrawnRingIsAtTravelZThere) {
-  // Input order: the outer ring, its hole, then a square outside: the last travel crosses the outer ring.
+// In input order (the outer ring, its hole, then a square outside) the last travel crosses the
+// outer ring.
+std::vector<ShapeMm> square_with_hole_and_square_outside() {
   std::vector<ShapeMm> shapes{testing::square(100, 150, 40), testing::square(180, 60, 20)};
   shapes[0].holes.push_back(testing::square_ring(100, 150, 10, false));
+  return shapes;
+}
+
+TEST(PlanProgram, APenUpMoveOverADrawnRingIsAtTravelZThere) {
+  const std::vector<ShapeMm> shapes = square_with_hole_and_square_outside();
   PlanOptions o;
   ASSERT_FALSE(set_plan_option(o, "order", "off"));
   const PlanResult r = plan_or_fail(shapes, o);
@@ -533,6 +540,28 @@ TEST(PlanProgram, APenUpMoveOverADrawnRingIsAtTravelZThere) {
     EXPECT_NEAR(s.q.d1_mm, r.toolpath.travel_z_mm, 1e-9) << "sample " << k;
   }
   EXPECT_GT(over, 0u);
+}
+
+TEST(PlanProgram, TheOrderingAvoidsPassingOverDrawnRingsAndItsEstimateIsThePlannedMoves) {
+  const std::vector<ShapeMm> shapes = square_with_hole_and_square_outside();
+  PlanOptions input_order;
+  ASSERT_FALSE(set_plan_option(input_order, "order", "off"));
+  const PlanResult in = plan_or_fail(shapes, input_order);
+  const PlanResult r = plan_or_fail(shapes, PlanOptions{});
+  int over = 0;
+  for (const ToolpathTravel& t : in.toolpath.travels) over += t.over_drawn;
+  ASSERT_GT(over, 0);
+  for (const ToolpathTravel& t : r.toolpath.travels) EXPECT_FALSE(t.over_drawn) << t.from_order << " to " << t.to_order;
+  EXPECT_LT(r.summary.penup_time_s, in.summary.penup_time_s);
+  // The estimate is the first plunge, the moves and the last lift as planned; the program adds at
+  // most a period per pen-up segment (sampling, every ring starting on a sample).
+  for (const PlanResult* p : {&in, &r}) {
+    ASSERT_EQ(p->report.limit_scale, 0.995);
+    const double periods = static_cast<double>(2 + 3 * p->toolpath.travels.size()) * p->program.period_s;
+    EXPECT_GE(p->summary.penup_time_s, p->report.penup_time_order_estimate_s - 1e-9);
+    EXPECT_LE(p->summary.penup_time_s, p->report.penup_time_order_estimate_s + periods);
+  }
+  EXPECT_NEAR(in.report.penup_time_order_estimate_s, in.report.penup_time_input_order_s, 1e-12);
 }
 
 TEST(PlanProgram, ClearanceOptionIsCheckedAgainstTheTravelHeight) {
