@@ -11,7 +11,7 @@ using namespace reg;
 
 // The items both models share; defaults that differ are overwritten per model below.
 constexpr std::array<RegisterInfo, 32> kAx12a{{
-    {kModelNumber, 2, false, 12, "Model Number"},
+    {kModelNumber, 2, false, robot::model_number::kAx12a, "Model Number"},
     {kFirmwareVersion, 1, false, 24, "Firmware Version"},
     {kId, 1, true, 1, "ID", 0, 253},
     {kBaudRate, 1, true, 1, "Baud Rate", 0, 254},
@@ -46,7 +46,7 @@ constexpr std::array<RegisterInfo, 32> kAx12a{{
 }};
 
 constexpr std::array<RegisterInfo, 34> kMx28{{
-    {kModelNumber, 2, false, 29, "Model Number"},
+    {kModelNumber, 2, false, robot::model_number::kMx28, "Model Number"},
     {kFirmwareVersion, 1, false, 36, "Firmware Version"},
     {kId, 1, true, 1, "ID", 0, 253},
     {kBaudRate, 1, true, 34, "Baud Rate", 0, 254},
@@ -85,8 +85,8 @@ constexpr std::array<RegisterInfo, 34> kMx28{{
 }  // namespace
 
 std::span<const RegisterInfo> control_table(const robot::ServoModel& model) {
-  if (model.model_number == 12) return kAx12a;
-  if (model.model_number == 29) return kMx28;
+  if (model.model_number == robot::model_number::kAx12a) return kAx12a;
+  if (model.model_number == robot::model_number::kMx28) return kMx28;
   return {};
 }
 
@@ -97,7 +97,7 @@ const RegisterInfo* find_register(std::span<const RegisterInfo> table, std::uint
 }
 
 int baud_rate_bps(std::uint8_t value, const robot::ServoModel& model) {
-  if (model.model_number == 29 && value >= 250 && value <= 252) return std::array{2250000, 2500000, 3000000}[value - 250];
+  if (model.model_number == robot::model_number::kMx28 && value >= 250 && value <= 252) return std::array{2250000, 2500000, 3000000}[value - 250];
   return static_cast<int>(std::lround(2000000.0 / (value + 1)));
 }
 

@@ -22,6 +22,10 @@ namespace {
 
 using robot::kJointCount;
 
+// Torque Enable: tries and reply allowance, pre-flight's (executor/preflight.cpp).
+constexpr int kTorqueAttempts = 3;
+constexpr int kTorqueTurnaroundUs = 20000;
+
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
@@ -120,15 +124,21 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   if (!bus.sync_write(reg::kGoalPosition, reg::kGoalAndSpeedBytes, goal_entries(robot, present, approach.samples.front().moving_speed, all)))
     return refused(kExitServoSilent, "writing the present pose as goal before torque: serial port I/O error (" +
                                          bus.port_error() + "); torque not enabled");
-  // Torque Enable is idempotent: tried three times with pre-flight's patience.
-  bus.set_turnaround_us(std::max(options.turnaround_us, 20000));
+  // Torque Enable is idempotent: tried three times with pre-flight's patience, also when the
+  // status says our WRITE arrived damaged (Checksum Error bit); any other error bit refuses.
+  bus.set_turnaround_us(std::max(options.turnaround_us, kTorqueTurnaroundUs));
   for (std::size_t k = 0; k < kJointCount; ++k) {
     const std::uint8_t on = 1;
     const auto id = static_cast<std::uint8_t>(robot.joints[k].servo.id);
     const bool reply = report->servos[k].status_return_level >= 2;
+    const auto retry = [](const auto& r) { return !r || (r->error & kErrorChecksum); };
     auto r = bus.write(id, reg::kTorqueEnable, std::span(&on, 1), reply);
-    for (int attempt = 1; !r && attempt < 3; ++attempt) r = bus.write(id, reg::kTorqueEnable, std::span(&on, 1), reply);
+    for (int attempt = 1; retry(r) && attempt < kTorqueAttempts; ++attempt) r = bus.write(id, reg::kTorqueEnable, std::span(&on, 1), reply);
     if (!r) return refused(kExitServoSilent, "enabling torque: " + r.error().describe());
+    if (r->error != 0)
+      return refused(kExitServoError, "enabling torque: " + servo_name(robot, k) + " reports " +
+                                           describe_status_error(r->error) +
+                                           (k > 0 ? "; torque is on for the servos before it, holding their present pose" : ""));
   }
   bus.set_turnaround_us(options.turnaround_us);
 

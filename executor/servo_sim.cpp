@@ -31,7 +31,7 @@ constexpr std::uint16_t kCwDirectionBit = 0x400;
 // Goal Position range in multi-turn mode (signed).
 constexpr std::int32_t kMultiTurnGoalLimit = 28672;
 
-bool answers_bulk_read(const robot::ServoModel& model) { return model.model_number == 29; }  // MX only
+bool answers_bulk_read(const robot::ServoModel& model) { return model.model_number == robot::model_number::kMx28; }  // MX only
 
 }  // namespace
 
@@ -369,7 +369,8 @@ std::vector<SimReply> ServoChain::execute(const Packet& instruction, double t_s,
         else if (!s->read(p[0], p[1], data)) error = kErrorRange;
         break;
       case Instruction::write:
-        error = p.size() >= 2 ? s->write(p[0], std::span(p).subspan(1)) : std::uint8_t{kErrorInstruction};
+        if (f.write_error) error = *f.write_error;
+        else error = p.size() >= 2 ? s->write(p[0], std::span(p).subspan(1)) : std::uint8_t{kErrorInstruction};
         break;
       case Instruction::reg_write:
         if (p.size() >= 2) s->register_write(p);

@@ -31,6 +31,7 @@ struct SimFaults {
   std::optional<double> garbled_from_s;     //!< from this time on, the next garbled_count instructions to this servo arrive with a bad checksum (it answers with the Checksum Error bit)
   int garbled_count = 0;
   std::optional<double> rejects_from_s;     //!< from this time on answers every instruction to it with the Instruction Error bit and executes none
+  std::optional<std::uint8_t> write_error;  //!< answers every WRITE to it with these error bits and executes none (reads stay clean)
 };
 
 struct SimServoSpec {
@@ -77,12 +78,12 @@ class SimServo {
 
   const SimServoSpec& spec() const { return spec_; }
   double position_tick() const { return position_tick_; }
-  bool torque_enabled() const { return memory_[24] != 0; }
+  bool torque_enabled() const { return memory_[reg::kTorqueEnable] != 0; }
   //! Return Delay Time in µs (register 5 × 2).
-  int return_delay_us() const { return memory_[5] * 2; }
-  std::uint8_t status_return_level() const { return memory_[16]; }
+  int return_delay_us() const { return memory_[reg::kReturnDelayTime] * 2; }
+  std::uint8_t status_return_level() const { return memory_[reg::kStatusReturnLevel]; }
   //! The ID register.
-  std::uint8_t id() const { return memory_[3]; }
+  std::uint8_t id() const { return memory_[reg::kId]; }
   //! The bit rate the Baud Rate register selects.
   int baud_rate_bps() const;
   //! Whether a line at this bit rate is within a UART's tolerance (3 %) of the servo's.

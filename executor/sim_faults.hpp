@@ -5,6 +5,7 @@
 //   stall=ID:FROM_S:MS (the servos answer, but the host side holds every reply for MS ms, then delivers them in order)
 //   garble=ID:FROM_S:COUNT (from then on, COUNT instructions to the servo arrive with a bad checksum: it answers with the Checksum Error bit)
 //   reject=ID:FROM_S (from then on it answers every instruction with the Instruction Error bit)
+//   write-error=ID:BITS (answers every WRITE with these status error bits and executes none)
 //   baud=ID:RAW (Baud Rate register; default: the bus's rate)
 //   voltage=ID:DV (0.1 V)  temperature=ID:C  model=ID:NUMBER  limits=ID:CW:CCW
 //   offset=ID:TICKS (Multi Turn Offset, MX)  divider=ID:N (Resolution Divider, MX)

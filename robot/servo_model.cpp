@@ -12,7 +12,7 @@ constexpr double kRpmToRadS = 2.0 * std::numbers::pi / 60.0;
 
 constexpr std::array<ServoModel, 2> kModels{{
     {.name = "AX-12A",
-     .model_number = 12,
+     .model_number = model_number::kAx12a,
      .ticks_per_range = 1024,
      .range_deg = 300.0,
      .joint_min_tick = 0,
@@ -27,7 +27,7 @@ constexpr std::array<ServoModel, 2> kModels{{
      .min_voltage_limit_dv = 60,
      .max_voltage_limit_dv = 140},
     {.name = "MX-28",
-     .model_number = 29,
+     .model_number = model_number::kMx28,
      .ticks_per_range = 4096,
      .range_deg = 360.0,
      .joint_min_tick = 0,

@@ -8,6 +8,12 @@
 
 namespace scara::robot {
 
+//! Model numbers (control-table address 0) as the servos report them (docs/dynamixel.md).
+namespace model_number {
+inline constexpr std::uint16_t kAx12a = 12;
+inline constexpr std::uint16_t kMx28 = 29;
+}  // namespace model_number
+
 struct ServoModel {
   std::string_view name;           //!< as written in a robot description, e.g. "MX-28"
   std::uint16_t model_number;      //!< control-table address 0 (Protocol 1.0 firmware)

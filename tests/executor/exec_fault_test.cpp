@@ -160,6 +160,36 @@ INSTANTIATE_TEST_SUITE_P(
                       PreflightCase{"rejects", "reject=2:0", "servo 2 (theta2) rejects PING as an undefined instruction (Instruction Error bit)"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+// A servo whose Torque Enable WRITE is answered with an error bit: refused with the servo and
+// the bit named, and no goal streamed (only the present pose written before torque).
+TEST(ExecTorque, AnErrorBitInTheTorqueEnableStatusRefuses) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"write-error=3:8"}));
+  EXPECT_EQ(run.outcome.exit_code, kExitServoError) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("enabling torque: servo 3 (theta3) reports range"), std::string::npos) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("torque is on for the servos before it"), std::string::npos) << run.outcome.reason;
+  std::size_t torque_writes_to_4 = 0;
+  for (const LoggedInstruction& e : run.log)
+    if (e.packet.id == 4 && e.packet.code == static_cast<std::uint8_t>(Instruction::write)) ++torque_writes_to_4;
+  EXPECT_EQ(torque_writes_to_4, 0u) << "servo 4 comes after the refusal";
+  const auto present = program.body.samples.front().goal_tick;
+  for (const LoggedGoal& g : goals_written(run.log)) EXPECT_EQ(g.goal_tick, present[g.id - 1u]) << "only the present pose";
+}
+
+// The Checksum Error bit on the Torque Enable status is our WRITE damaged on the wire: tried again.
+TEST(ExecTorque, AChecksumErrorBitInTheTorqueEnableStatusIsTriedAgain) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"write-error=2:16"}));
+  EXPECT_EQ(run.outcome.exit_code, kExitServoError) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("servo 2 (theta2) reports checksum"), std::string::npos) << run.outcome.reason;
+  std::size_t torque_writes = 0;
+  for (const LoggedInstruction& e : run.log)
+    if (e.packet.id == 2 && e.packet.code == static_cast<std::uint8_t>(Instruction::write)) ++torque_writes;
+  EXPECT_EQ(torque_writes, 3u) << "three tries";
+}
+
 TEST(ExecPreflightProgram, AReturnDelayTooLongForThePeriodIsRefused) {
   // At 5.7 ms a cycle fits with no return delay (0.44 ms on the wire + the tests' 5 ms turnaround)
   // but not with 254 x 2 us.
