@@ -7,6 +7,7 @@ add_library(scara_executor STATIC
   joint_move.cpp
   preflight.cpp
   protocol.cpp
+  protocol2.cpp
   pty_sim.cpp
   realtime.cpp
   run_log.cpp

@@ -6,6 +6,7 @@ add_executable(executor_tests
   exec_stream_test.cpp
   joint_move_test.cpp
   protocol_test.cpp
+  protocol2_test.cpp
   run_log_test.cpp
   serial_port_test.cpp
   servo_sim_test.cpp
