@@ -12,24 +12,33 @@ namespace scara::robot {
 namespace model_number {
 inline constexpr std::uint16_t kAx12a = 12;
 inline constexpr std::uint16_t kMx28 = 29;
+inline constexpr std::uint16_t kMx28Protocol2 = 30;  //!< an MX-28 with Protocol 2.0 firmware
+inline constexpr std::uint16_t kXm430W350 = 1020;
+inline constexpr std::uint16_t kXl430W250 = 1060;
 }  // namespace model_number
+
+//! The Dynamixel protocol a servo's firmware speaks: packets, control table and units differ.
+enum class Protocol : std::uint8_t { v1 = 1, v2 = 2 };
 
 struct ServoModel {
   std::string_view name;           //!< as written in a robot description, e.g. "MX-28"
-  std::uint16_t model_number;      //!< control-table address 0 (Protocol 1.0 firmware)
+  std::uint16_t model_number;      //!< control-table address 0
+  Protocol protocol;               //!< what its firmware speaks
   int ticks_per_range;             //!< ticks spanning range_deg (AX-12A: 1024 over 300 deg)
   double range_deg;                //!< angle covered by ticks_per_range in joint mode
-  std::int32_t joint_min_tick;     //!< goal position range in joint mode
+  std::int32_t joint_min_tick;     //!< goal position range in joint (2.0: Position Control) mode
   std::int32_t joint_max_tick;
-  bool has_multi_turn;             //!< MX only: CW = CCW = 4095 selects multi-turn
+  bool has_multi_turn;             //!< 1.0: MX, CW = CCW = 4095; 2.0: Extended Position Control mode
   std::int32_t multi_turn_min_tick;
   std::int32_t multi_turn_max_tick;
-  double moving_speed_unit_rpm;    //!< one unit of Moving Speed (address 32)
-  std::uint16_t moving_speed_max;  //!< largest Moving Speed value in joint mode
-  double no_load_speed_rpm;        //!< the servo never turns faster than this
-  std::uint8_t temperature_limit_c;   //!< factory default of address 11
-  std::uint8_t min_voltage_limit_dv;  //!< factory default of address 12, 0.1 V units
-  std::uint8_t max_voltage_limit_dv;  //!< factory default of address 13, 0.1 V units
+  //! One unit of the speed streamed with each goal: Moving Speed (1.0, address 32) or Profile
+  //! Velocity (2.0, address 112, velocity-based profile).
+  double moving_speed_unit_rpm;
+  std::uint16_t moving_speed_max;  //!< largest such value the program may stream (2.0: the factory Velocity Limit)
+  double no_load_speed_rpm;        //!< the servo never turns faster than this (at 12 V)
+  std::uint8_t temperature_limit_c;   //!< factory Temperature Limit
+  std::uint8_t min_voltage_limit_dv;  //!< factory Min Voltage Limit, 0.1 V units
+  std::uint8_t max_voltage_limit_dv;  //!< factory Max Voltage Limit, 0.1 V units
 
   double ticks_per_rad() const;
   //! Moving Speed units per rad/s of motor speed.

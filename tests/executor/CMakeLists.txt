@@ -1,5 +1,6 @@
 # Tests of scara::executor; the pty tests run the simulator and the executor over a real openpty.
 add_executable(executor_tests
+  control_table_test.cpp
   exec_cli_test.cpp
   exec_fault_test.cpp
   exec_stall_test.cpp

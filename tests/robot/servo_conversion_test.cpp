@@ -27,6 +27,27 @@ TEST(ServoModels, TableValues) {
   EXPECT_EQ(mx->multi_turn_max_tick, 28672);
 }
 
+TEST(ServoModels, Protocol2ModelsAsTheEManualGivesThem) {
+  const ServoModel* xl = find_servo_model("XL430-W250");
+  const ServoModel* xm = find_servo_model("XM430-W350");
+  const ServoModel* mx2 = find_servo_model("MX-28(2.0)");
+  ASSERT_TRUE(xl && xm && mx2);
+  EXPECT_EQ(find_servo_model(std::uint16_t{1060}), xl);
+  EXPECT_EQ(find_servo_model(std::uint16_t{1020}), xm);
+  EXPECT_EQ(find_servo_model(std::uint16_t{30}), mx2);
+  for (const ServoModel* m : {xl, xm, mx2}) {
+    EXPECT_EQ(m->protocol, Protocol::v2) << m->name;
+    EXPECT_NEAR(m->ticks_per_rad() * kDeg, 4096.0 / 360.0, 1e-12) << m->name;
+    EXPECT_EQ(m->multi_turn_max_tick, 1048575) << "Extended Position: +-256 rev";
+    // Profile Velocity: 0.229 rpm a unit, so 1 rpm is 4.367 units.
+    EXPECT_NEAR(m->speed_units_per_rad_s() * 2 * std::numbers::pi / 60.0, 1 / 0.229, 1e-9) << m->name;
+    // The factory Velocity Limit is at least the no-load speed: a streamed speed up to it is accepted.
+    EXPECT_GE(m->moving_speed_max * m->moving_speed_unit_rpm, m->no_load_speed_rpm - 0.5) << m->name;
+  }
+  EXPECT_EQ(find_servo_model("AX-12A")->protocol, Protocol::v1);
+  EXPECT_EQ(find_servo_model("MX-28")->protocol, Protocol::v1);
+}
+
 TEST(TickConversion, ZeroTickAndCentre) {
   const RobotDescription& robot = reference_robot();
   EXPECT_EQ(joint_to_tick(robot.joints[1], 0).tick, 2048);
