@@ -56,6 +56,7 @@ struct PenHeights {
 
 struct BusConfig {
   int baud_rate = 1000000;  //!< bps on the Dynamixel bus
+  Protocol protocol = Protocol::v1;  //!< what every servo on it speaks (from their models)
 };
 
 struct RobotDescription {

@@ -178,7 +178,8 @@ void read_servo(Reader& r, const YAML::Node& node, const std::string& path, Serv
     r.fail(node["model"], join(path, "model"), "unknown servo model '" + model + "' (known: " + known + ")");
   }
   const long long id = r.integer(node["id"], join(path, "id"));
-  if (id < 0 || id > 253) r.fail(node["id"], join(path, "id"), "must be a bus ID from 0 to 253");
+  const int max_id = servo.model->protocol == Protocol::v2 ? 252 : 253;  // 2.0: 253 is a header byte
+  if (id < 0 || id > max_id) r.fail(node["id"], join(path, "id"), "must be a bus ID from 0 to " + std::to_string(max_id));
   servo.id = static_cast<int>(id);
   const long long zero = r.integer(node["zero_tick"], join(path, "zero_tick"));
   if (zero < -1000000 || zero > 1000000) r.fail(node["zero_tick"], join(path, "zero_tick"), "is out of any servo's range");
@@ -265,6 +266,17 @@ RobotDescription read_description(Reader& r, const YAML::Node& root) {
     const std::string name(kJointNames[i]);
     robot.joints[i] = read_joint(r, joints[name], join("joints", name),
                                  i == 0 ? JointType::prismatic : JointType::revolute);
+  }
+  // One bus, one protocol: a Protocol 1.0 servo ignores 2.0 packets and the other way round.
+  robot.bus.protocol = robot.joints[0].servo.model->protocol;
+  for (std::size_t i = 1; i < kJointCount; ++i) {
+    const ServoModel& m = *robot.joints[i].servo.model;
+    if (m.protocol == robot.bus.protocol) continue;
+    const std::string key = "joints." + std::string(kJointNames[i]) + ".servo.model";
+    r.fail(joints[std::string(kJointNames[i])]["servo"]["model"], key,
+           std::string(m.name) + " speaks Protocol " + protocol_name(m.protocol) + ", but joints.d1.servo.model " +
+               std::string(robot.joints[0].servo.model->name) + " speaks Protocol " + protocol_name(robot.bus.protocol) +
+               ": the servos of one bus must speak one protocol (an MX-28 can be flashed to 2.0 as MX-28(2.0))");
   }
   for (std::size_t i = 0; i < kJointCount; ++i)
     for (std::size_t j = 0; j < i; ++j)

@@ -19,6 +19,8 @@ inline constexpr std::uint16_t kXl430W250 = 1060;
 
 //! The Dynamixel protocol a servo's firmware speaks: packets, control table and units differ.
 enum class Protocol : std::uint8_t { v1 = 1, v2 = 2 };
+//! "1.0" or "2.0".
+inline const char* protocol_name(Protocol p) { return p == Protocol::v2 ? "2.0" : "1.0"; }
 
 struct ServoModel {
   std::string_view name;           //!< as written in a robot description, e.g. "MX-28"

@@ -150,8 +150,39 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"name_edge_space", "name: reference-scara", "name: \" reference-scara\"", "name", "leading or trailing", 3},
         BadCase{"name_invalid_utf8", "name: reference-scara", "name: reference-\xff-scara", "name", "printable ASCII", 3},
         BadCase{"lead_unresolvable", "lead_mm_per_rev: 5", "lead_mm_per_rev: 1e300", "joints.d1.limits.max_mm", "cannot resolve", 0},
+        BadCase{"mixed_protocols", "model: AX-12A, id: 4, zero_tick: 512", "model: XL430-W250, id: 4, zero_tick: 2048", "joints.theta4.servo.model",
+                "XL430-W250 speaks Protocol 2.0, but joints.d1.servo.model MX-28 speaks Protocol 1.0: the servos of one bus must speak one protocol", 22},
         BadCase{"links_not_map", "links: {l1_mm: 30, l2_mm: 130, l3_mm: 110, l4_mm: 30}", "links: 5", "links", "mapping", 4}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+
+TEST(RobotDescription, XSeriesArmSpeaksProtocol2) {
+  auto r = load_robot_description(SCARA_SAMPLES_DIR "/robot/scara-x.yaml");
+  ASSERT_TRUE(r) << r.error().describe();
+  EXPECT_EQ(r->bus.protocol, Protocol::v2);
+  EXPECT_EQ(r->joints[0].servo.model->name, "XL430-W250");
+  EXPECT_EQ(r->joints[0].servo.mode, ServoMode::multi_turn);
+  EXPECT_EQ(r->joints[2].servo.model->name, "XM430-W350");
+  auto reference = parse_robot_description(sample_text(), "robot.yaml");
+  ASSERT_TRUE(reference);
+  EXPECT_EQ(reference->bus.protocol, Protocol::v1);
+  EXPECT_NE(r->fingerprint, reference->fingerprint);
+}
+
+TEST(RobotDescription, Protocol2IdsEndAt252) {
+  std::string text = sample_text();
+  for (const char* joint : {"MX-28, id: 1", "MX-28, id: 2", "MX-28, id: 3"}) {
+    std::string to = joint;
+    to.replace(0, 5, "MX-28(2.0)");
+    text = replaced(text, joint, to);
+  }
+  text = replaced(text, "model: AX-12A, id: 4, zero_tick: 512", "model: XL430-W250, id: 253, zero_tick: 2048");
+  const DescriptionError e = error_of(text);
+  EXPECT_EQ(e.key, "joints.theta4.servo.id") << e.describe();
+  EXPECT_NE(e.message.find("from 0 to 252"), std::string::npos) << e.describe();
+  auto ok = parse_robot_description(replaced(text, "id: 253", "id: 252"), "robot.yaml");
+  ASSERT_TRUE(ok) << ok.error().describe();
+  EXPECT_EQ(ok->bus.protocol, Protocol::v2);
+}
 
 TEST(RobotDescription, PenOutsideD1TravelIsRefused) {
   const DescriptionError e = error_of(sample_text() + "pen: {draw_z_mm: 2, travel_z_mm: 40}\n");

@@ -22,7 +22,7 @@ add_test(NAME cli_no_internal_error
           $<TARGET_FILE_DIR:scara-robot> ${PROJECT_SOURCE_DIR}/samples)
 
 # Golden programs: one ctest golden_NAME per line of samples/golden/cases.txt
-#   NAME | PHOTO (under samples/) | CALIB (under samples/) | scara-cc options
+#   NAME | PHOTO (under samples/) | CALIB (under samples/) | scara-cc options [| ROBOT (under samples/)]
 # Regenerate: UPDATE_GOLDEN=1 ctest -R golden   or   cmake --build BUILD --target golden-update
 set(golden_cases ${PROJECT_SOURCE_DIR}/samples/golden/cases.txt)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${golden_cases})
@@ -34,8 +34,8 @@ add_custom_target(golden-update)
 foreach(line IN LISTS golden_lines)
   string(REPLACE "|" ";" fields "${line}")
   list(LENGTH fields field_count)
-  if(NOT field_count EQUAL 4)
-    message(FATAL_ERROR "${golden_cases}: '${line}' needs 4 fields separated by |")
+  if(NOT field_count EQUAL 4 AND NOT field_count EQUAL 5)
+    message(FATAL_ERROR "${golden_cases}: '${line}' needs 4 or 5 fields separated by |")
   endif()
   set(parts "")
   foreach(field IN LISTS fields)
@@ -46,10 +46,14 @@ foreach(line IN LISTS golden_lines)
   list(GET parts 1 photo)
   list(GET parts 2 calib)
   list(GET parts 3 options)
+  set(robot robot/scara.yaml)
+  if(field_count EQUAL 5)
+    list(GET parts 4 robot)
+  endif()
   set(golden_args
     -DSCARA_CC=$<TARGET_FILE:scara-cc> -DSCARA_PROG=$<TARGET_FILE:scara-prog>
     -DSAMPLES=${PROJECT_SOURCE_DIR}/samples -DNAME=${name} -DPHOTO=${photo} -DCALIB=${calib}
-    "-DOPTIONS=${options}" -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden)
+    "-DOPTIONS=${options}" -DROBOT=${robot} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden)
   add_test(NAME golden_${name} COMMAND ${CMAKE_COMMAND} ${golden_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake)
   add_custom_command(TARGET golden-update POST_BUILD
     COMMAND ${CMAKE_COMMAND} ${golden_args} -DUPDATE=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/golden.cmake VERBATIM)
