@@ -17,6 +17,38 @@ std::string BusFailure::describe() const {
   return servo + ": unknown bus failure";
 }
 
+std::string describe_status_error(robot::Protocol protocol, std::uint8_t error) {
+  return protocol == robot::Protocol::v2 ? protocol2::describe_status_error(error) : describe_status_error(error);
+}
+
+bool instruction_damaged(robot::Protocol protocol, std::uint8_t error) {
+  if (protocol == robot::Protocol::v2) return protocol2::error_number(error) == protocol2::ErrorNumber::crc;
+  return (error & kErrorChecksum) != 0;
+}
+
+void Bus::feed(std::span<const std::uint8_t> bytes) {
+  if (protocol_ == robot::Protocol::v2) framer_.feed(bytes);
+  else parser_.feed(bytes);
+}
+
+std::optional<Packet> Bus::next_status() {
+  if (protocol_ == robot::Protocol::v1) return parser_.next();
+  while (auto f = framer_.next()) {
+    if (!f->packet.is_status()) continue;  // an instruction (an echo, another master): not an answer
+    return Packet{f->packet.id, f->packet.error, std::move(f->packet.parameters)};
+  }
+  return std::nullopt;
+}
+
+std::size_t Bus::damage_count() const {
+  if (protocol_ == robot::Protocol::v2) return framer_.corrupt_count() + framer_.discarded_bytes();
+  return parser_.corrupt_count() + parser_.discarded_bytes();
+}
+
+std::size_t Bus::status_bytes(std::size_t data) const {
+  return (protocol_ == robot::Protocol::v2 ? protocol2::kStatusOverhead : kPacketOverhead + 1) + data;
+}
+
 bool Bus::send(const std::vector<std::uint8_t>& packet) {
   const auto start = std::max(MonotonicClock::now(), wire_free_at_);
   if (!port_.write_all(packet)) return false;
@@ -50,8 +82,8 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
   // counted as that instruction's late reply, never taken for a newer instruction's answer.
   std::array<std::uint8_t, 256> buffer{};
   if (!take_late_replies(buffer)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
-  const std::size_t corrupt_before = parser_.corrupt_count() + parser_.discarded_bytes();
-  const std::size_t reply_bytes = kPacketOverhead + 1 + reply_parameters;
+  const std::size_t corrupt_before = damage_count();
+  const std::size_t reply_bytes = status_bytes(reply_parameters);
   if (!send(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
   const std::uint64_t seq = next_seq_++;
   expect_reply(id, seq);
@@ -76,8 +108,8 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
       continue;
     }
     traffic_.bytes_in += *n;
-    parser_.feed(std::span(buffer.data(), *n));
-    while (auto p = parser_.next()) {
+    feed(std::span(buffer.data(), *n));
+    while (auto p = next_status()) {
       const std::optional<std::uint64_t> answers = match(*p);
       if (answers != seq) {
         if (answers) ++late_replies_[p->id];
@@ -88,7 +120,7 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
     }
     if (wrong_length || MonotonicClock::now() >= deadline) break;  // a babbling device must not keep us here
   }
-  const bool damaged = parser_.corrupt_count() + parser_.discarded_bytes() != corrupt_before;
+  const bool damaged = damage_count() != corrupt_before;
   if (wrong_length || damaged) return Unexpected(BusFailure{BusFailure::Kind::corrupt, id, {}});
   return Unexpected(BusFailure{BusFailure::Kind::timeout, id, {}});
 }
@@ -99,30 +131,99 @@ bool Bus::take_late_replies(std::span<std::uint8_t> buffer) {
     if (!n) return false;
     if (*n == 0) break;
     traffic_.bytes_in += *n;
-    parser_.feed(buffer.first(*n));
+    feed(buffer.first(*n));
   }
-  while (auto p = parser_.next())  // a partial packet stays: its rest comes first (the bus is in order)
+  while (auto p = next_status())  // a partial packet stays: its rest comes first (the bus is in order)
     if (match(*p)) ++late_replies_[p->id];
   return true;
 }
 
-Expected<StatusReply, BusFailure> Bus::ping(std::uint8_t id) { return transact(id, encode_ping(id), 0); }
-
-Expected<StatusReply, BusFailure> Bus::read(std::uint8_t id, std::uint8_t address, std::uint8_t length) {
-  return transact(id, encode_read(id, address, length), length);
+Expected<StatusReply, BusFailure> Bus::ping(std::uint8_t id) {
+  if (protocol_ == robot::Protocol::v2) return transact(id, protocol2::encode_ping(id), kPing2DataBytes);
+  return transact(id, encode_ping(id), 0);
 }
 
-Expected<StatusReply, BusFailure> Bus::write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data,
+Expected<StatusReply, BusFailure> Bus::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) {
+  if (protocol_ == robot::Protocol::v2) return transact(id, protocol2::encode_read(id, address, length), length);
+  return transact(id, encode_read(id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(length)), length);
+}
+
+Expected<StatusReply, BusFailure> Bus::write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data,
                                              bool expect_reply) {
-  const std::vector<std::uint8_t> packet = encode_write(id, address, data);
+  const std::vector<std::uint8_t> packet = protocol_ == robot::Protocol::v2
+                                               ? protocol2::encode_write(id, address, data)
+                                               : encode_write(id, static_cast<std::uint8_t>(address), data);
   if (expect_reply) return transact(id, packet, 0);
   if (!send(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
   return StatusReply{};
 }
 
-bool Bus::sync_write(std::uint8_t address, std::uint8_t data_length, std::span<const SyncWriteEntry> entries) {
-  const std::vector<std::uint8_t> packet = encode_sync_write(address, data_length, entries);
-  return send(packet);
+bool Bus::sync_write(std::uint16_t address, std::uint16_t data_length, std::span<const SyncWriteEntry> entries) {
+  if (protocol_ == robot::Protocol::v2) return send(protocol2::encode_sync_write(address, data_length, entries));
+  return send(encode_sync_write(static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(data_length), entries));
+}
+
+std::vector<Expected<StatusReply, BusFailure>> Bus::sync_read(std::uint16_t address, std::uint16_t length,
+                                                              std::span<const std::uint8_t> ids) {
+  // As transact(), for several statuses: each listed servo's answer is matched by the bus's
+  // order to its own entry in waiting_, so a late answer is counted late, never taken for the next.
+  std::vector<Expected<StatusReply, BusFailure>> results;
+  const auto fail_all = [&](BusFailure::Kind kind) {
+    results.clear();
+    for (std::uint8_t id : ids) results.push_back(Unexpected(BusFailure{kind, id, kind == BusFailure::Kind::io ? port_.last_error() : ""}));
+    return results;
+  };
+  std::array<std::uint8_t, 512> buffer{};
+  if (!take_late_replies(buffer)) return fail_all(BusFailure::Kind::io);
+  const std::size_t corrupt_before = damage_count();
+  if (!send(protocol2::encode_sync_read(address, length, ids))) return fail_all(BusFailure::Kind::io);
+  std::vector<std::uint64_t> seqs;
+  for (std::uint8_t id : ids) {
+    seqs.push_back(next_seq_++);
+    expect_reply(id, seqs.back());
+  }
+  std::vector<std::optional<StatusReply>> answers(ids.size());
+  std::vector<bool> wrong_length(ids.size(), false);
+  const double replies_us = static_cast<double>(ids.size()) * (wire_time_us(status_bytes(length), timing_.baud_rate) + timing_.return_delay_us);
+  const auto turnaround = std::chrono::microseconds(timing_.turnaround_us);
+  auto deadline = std::max(wire_free_at_, MonotonicClock::now()) + turnaround +
+                  std::chrono::microseconds(std::lround(replies_us));
+  bool extended = false;
+  std::size_t settled = 0;
+  while (settled < ids.size()) {
+    const auto n = port_.read_some(buffer, deadline);
+    if (!n) return fail_all(BusFailure::Kind::io);
+    if (*n == 0) {
+      const auto now = MonotonicClock::now();  // as in transact(): our own stall is not the servos' fault
+      if (extended || now - deadline < turnaround / 2) break;
+      extended = true;
+      deadline = now + turnaround;
+      continue;
+    }
+    traffic_.bytes_in += *n;
+    feed(std::span(buffer.data(), *n));
+    while (auto p = next_status()) {
+      const std::optional<std::uint64_t> answers_seq = match(*p);
+      const auto it = answers_seq ? std::find(seqs.begin(), seqs.end(), *answers_seq) : seqs.end();
+      if (it == seqs.end()) {
+        if (answers_seq) ++late_replies_[p->id];
+        continue;
+      }
+      const auto i = static_cast<std::size_t>(it - seqs.begin());
+      if (answers[i] || wrong_length[i]) continue;
+      ++settled;
+      if (p->parameters.size() == length) answers[i] = StatusReply{p->code, std::move(p->parameters)};
+      else wrong_length[i] = true;
+    }
+    if (MonotonicClock::now() >= deadline) break;
+  }
+  const bool damaged = damage_count() != corrupt_before;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (answers[i]) results.push_back(std::move(*answers[i]));
+    else if (wrong_length[i] || damaged) results.push_back(Unexpected(BusFailure{BusFailure::Kind::corrupt, ids[i], {}}));
+    else results.push_back(Unexpected(BusFailure{BusFailure::Kind::timeout, ids[i], {}}));
+  }
+  return results;
 }
 
 }  // namespace scara::executor

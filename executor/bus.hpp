@@ -1,6 +1,7 @@
 #pragma once
-// Protocol 1.0 transactions on a serial port: one instruction out, its status back within a
-// timeout derived from the baud rate, the packet sizes and the servo's return delay.
+// Dynamixel transactions on a serial port, Protocol 1.0 or 2.0: one instruction out, its status
+// (or, for a SYNC_READ, each listed servo's) back within a timeout derived from the baud rate,
+// the packet sizes and the servo's return delay.
 #include <array>
 #include <cstddef>
 #include <deque>
@@ -11,8 +12,10 @@
 #include <vector>
 
 #include "executor/protocol.hpp"
+#include "executor/protocol2.hpp"
 #include "executor/serial_port.hpp"
 #include "robot/expected.hpp"
+#include "robot/servo_model.hpp"
 
 namespace scara::executor {
 
@@ -31,9 +34,14 @@ struct BusFailure {
 
 //! A status packet's contents.
 struct StatusReply {
-  std::uint8_t error = 0;            //!< StatusErrorBit mask
+  std::uint8_t error = 0;            //!< 1.0: StatusErrorBit mask; 2.0: the error field (alert bit, error number)
   std::vector<std::uint8_t> data;    //!< parameters (READ: the bytes read)
 };
+
+//! A status error as text in the protocol's terms ("overload", "alert (hardware error)").
+std::string describe_status_error(robot::Protocol protocol, std::uint8_t error);
+//! Whether a status error says our instruction arrived damaged (1.0 Checksum Error bit, 2.0 CRC error).
+bool instruction_damaged(robot::Protocol protocol, std::uint8_t error);
 
 //! Bytes on the wire, for the bus budget.
 struct BusTraffic {
@@ -43,17 +51,23 @@ struct BusTraffic {
 
 class Bus {
  public:
-  Bus(SerialPort& port, const ReplyTiming& timing) : port_(port), timing_(timing) {}
+  Bus(SerialPort& port, const ReplyTiming& timing, robot::Protocol protocol = robot::Protocol::v1)
+      : port_(port), timing_(timing), protocol_(protocol) {}
 
-  //! PING: answered whatever the status return level.
+  robot::Protocol protocol() const { return protocol_; }
+  //! PING: answered whatever the status return level (2.0: the data is model number and firmware).
   Expected<StatusReply, BusFailure> ping(std::uint8_t id);
   //! READ of length bytes from address; the reply's data holds exactly length bytes.
-  Expected<StatusReply, BusFailure> read(std::uint8_t id, std::uint8_t address, std::uint8_t length);
+  Expected<StatusReply, BusFailure> read(std::uint8_t id, std::uint16_t address, std::uint16_t length);
   //! A WRITE; when expect_reply is false (status return level < 2) only the send is checked.
-  Expected<StatusReply, BusFailure> write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data,
+  Expected<StatusReply, BusFailure> write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data,
                                           bool expect_reply = true);
   //! SYNC_WRITE to the broadcast ID: no reply. False on an I/O error (port_error() says which).
-  bool sync_write(std::uint8_t address, std::uint8_t data_length, std::span<const SyncWriteEntry> entries);
+  bool sync_write(std::uint16_t address, std::uint16_t data_length, std::span<const SyncWriteEntry> entries);
+  //! Protocol 2.0 SYNC_READ: each listed servo answers in the listed order; one result per ID,
+  //! in that order. A servo that does not answer can hold back those listed after it.
+  std::vector<Expected<StatusReply, BusFailure>> sync_read(std::uint16_t address, std::uint16_t length,
+                                                           std::span<const std::uint8_t> ids);
 
   //! Bytes written and read since construction.
   const BusTraffic& traffic() const { return traffic_; }
@@ -69,10 +83,20 @@ class Bus {
  private:
   Expected<StatusReply, BusFailure> transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
                                              std::size_t reply_parameters);
+  //! Feeds received bytes to the protocol's parser.
+  void feed(std::span<const std::uint8_t> bytes);
+  //! The next valid status packet (code = its error byte or field), whatever the protocol.
+  std::optional<Packet> next_status();
+  //! Parser failures so far: checksum/CRC failures and bytes that formed no packet.
+  std::size_t damage_count() const;
+  //! Bytes on the wire of a status with this many data bytes (2.0: without stuffing).
+  std::size_t status_bytes(std::size_t data) const;
   //! Reads and parses what arrived since the last transaction, counting late replies; false on
   //! an I/O error.
   bool take_late_replies(std::span<std::uint8_t> buffer);
   static constexpr int kMaxLateChunks = 16;
+  //! A Protocol 2.0 PING status carries the model number (2 bytes) and the firmware version.
+  static constexpr std::size_t kPing2DataBytes = 3;
   //! The instruction a status answers (see transact), or none when no instruction of its servo waits.
   std::optional<std::uint64_t> match(const Packet& status);
   //! Records an instruction sent that expects a status.
@@ -90,7 +114,9 @@ class Bus {
 
   SerialPort& port_;
   ReplyTiming timing_;
+  robot::Protocol protocol_;
   PacketParser parser_;
+  protocol2::PacketFramer framer_;
   BusTraffic traffic_;
   std::array<std::size_t, 256> late_replies_{};
   std::deque<Waiting> waiting_;  //!< instructions sent and not yet answered, oldest first

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "executor/protocol.hpp"  // SyncWriteEntry, shared by both protocols
+
 namespace scara::executor::protocol2 {
 
 inline constexpr std::uint8_t kBroadcastId = 0xFE;
@@ -80,11 +82,6 @@ std::vector<std::uint8_t> encode_read(std::uint8_t id, std::uint16_t address, st
 std::vector<std::uint8_t> encode_write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data);
 std::vector<std::uint8_t> encode_status(std::uint8_t id, std::uint8_t error, std::span<const std::uint8_t> data);
 
-//! One servo's part of a SYNC_WRITE: its ID and exactly the common length of data bytes.
-struct SyncWriteEntry {
-  std::uint8_t id = 0;
-  std::vector<std::uint8_t> data;
-};
 //! Precondition: every entry holds data_length bytes.
 std::vector<std::uint8_t> encode_sync_write(std::uint16_t address, std::uint16_t data_length,
                                             std::span<const SyncWriteEntry> entries);
