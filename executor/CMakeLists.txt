@@ -14,6 +14,7 @@ add_library(scara_executor STATIC
   sim_faults.cpp
   serial_port.cpp
   servo_sim.cpp
+  servo_sim2.cpp
   streamer.cpp)
 add_library(scara::executor ALIAS scara_executor)
 target_include_directories(scara_executor PUBLIC ${PROJECT_SOURCE_DIR})

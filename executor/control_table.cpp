@@ -232,6 +232,14 @@ std::uint8_t baud_register_for(int bps) {
   return static_cast<std::uint8_t>(std::clamp(std::lround(2000000.0 / bps - 1), 0L, 254L));
 }
 
+std::uint8_t baud_register_for(int bps, const robot::ServoModel& model) {
+  if (model.protocol == robot::Protocol::v1) return baud_register_for(bps);
+  std::uint8_t best = 0;
+  for (std::uint8_t v = 1; v < 8; ++v)
+    if (std::abs(baud_rate_bps(v, model) - bps) < std::abs(baud_rate_bps(best, model) - bps)) best = v;
+  return best;
+}
+
 std::uint8_t control_table_end(std::span<const RegisterInfo> table) {
   std::uint8_t end = 0;
   for (const RegisterInfo& r : table) end = std::max<std::uint8_t>(end, static_cast<std::uint8_t>(r.address + r.size));

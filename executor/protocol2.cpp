@@ -37,6 +37,22 @@ std::vector<std::uint8_t> instruction_body(Instruction instruction, std::span<co
 
 }  // namespace
 
+std::string instruction_name(std::uint8_t code) {
+  switch (static_cast<Instruction>(code)) {
+    case Instruction::ping: return "PING";
+    case Instruction::read: return "READ";
+    case Instruction::write: return "WRITE";
+    case Instruction::reg_write: return "REG_WRITE";
+    case Instruction::action: return "ACTION";
+    case Instruction::factory_reset: return "FACTORY_RESET";
+    case Instruction::reboot: return "REBOOT";
+    case Instruction::sync_read: return "SYNC_READ";
+    case Instruction::sync_write: return "SYNC_WRITE";
+    case Instruction::bulk_read: return "BULK_READ";
+  }
+  return code == kStatusInstruction ? "STATUS" : "unknown";
+}
+
 std::string describe_status_error(std::uint8_t error) {
   static constexpr std::array<const char*, 8> kNames{
       "none", "result fail", "instruction error", "CRC error", "data range error", "data length error",

@@ -40,6 +40,9 @@ enum class Instruction : std::uint8_t {
   bulk_read = 0x92,
 };
 
+//! The instruction's name ("SYNC_READ"), or "unknown".
+std::string instruction_name(std::uint8_t code);
+
 //! The status error field: bit 7 is the Alert (the Hardware Error Status register says why),
 //! bits 0-6 an error number about the instruction.
 inline constexpr std::uint8_t kAlertBit = 0x80;

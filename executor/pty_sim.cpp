@@ -19,43 +19,63 @@
 
 namespace scara::executor {
 
+namespace {
+
+// A Protocol 2.0 parameter word.
+std::uint16_t word_at(const std::vector<std::uint8_t>& p, std::size_t at) { return make_word(p[at], p[at + 1]); }
+
+// Calls f(id, address, data) for every write an instruction makes, in either protocol.
+template <class F>
+void for_each_write(const LoggedInstruction& e, F&& f) {
+  const std::vector<std::uint8_t>& p = e.packet.parameters;
+  const auto code = static_cast<Instruction>(e.packet.code);
+  const bool v2 = e.protocol == robot::Protocol::v2;
+  const std::size_t address_bytes = v2 ? 2 : 1;
+  if ((code == Instruction::write || code == Instruction::reg_write) && p.size() > address_bytes) {
+    f(e.packet.id, v2 ? word_at(p, 0) : p[0], std::span(p).subspan(address_bytes));
+  } else if (code == Instruction::sync_write && e.packet.id == kBroadcastId && p.size() >= 2 * address_bytes) {
+    const std::uint16_t address = v2 ? word_at(p, 0) : p[0];
+    const std::size_t length = v2 ? word_at(p, 2) : p[1];
+    for (std::size_t at = 2 * address_bytes; at + 1 + length <= p.size(); at += 1 + length)
+      f(p[at], address, std::span(p).subspan(at + 1, length));
+  }
+}
+
+}  // namespace
+
 std::vector<LoggedGoal> goals_written(const std::vector<LoggedInstruction>& log) {
   std::vector<LoggedGoal> goals;
   for (const LoggedInstruction& e : log) {
-    const std::vector<std::uint8_t>& p = e.packet.parameters;
-    const auto code = static_cast<Instruction>(e.packet.code);
-    auto add = [&](std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data) {
-      if (address > reg::kGoalPosition || address + data.size() < reg::kGoalPosition + 2u) return;
-      const std::size_t at = reg::kGoalPosition - address;
-      goals.push_back({e.t_s, id, static_cast<std::int16_t>(make_word(data[at], data[at + 1]))});
-    };
-    if (code == Instruction::write && p.size() >= 2) {
-      add(e.packet.id, p[0], std::span(p).subspan(1));
-    } else if (code == Instruction::sync_write && e.packet.id == kBroadcastId && p.size() >= 2) {
-      const std::size_t length = p[1];
-      for (std::size_t at = 2; at + 1 + length <= p.size(); at += 1 + length)
-        add(p[at], p[0], std::span(p).subspan(at + 1, length));
-    }
+    if (static_cast<Instruction>(e.packet.code) == Instruction::reg_write) continue;  // not a goal until ACTION
+    const bool v2 = e.protocol == robot::Protocol::v2;
+    const std::size_t goal_address = v2 ? reg2::kGoalPosition : reg::kGoalPosition;
+    const std::size_t goal_bytes = v2 ? 4 : 2;
+    for_each_write(e, [&](std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data) {
+      if (address > goal_address || address + data.size() < goal_address + goal_bytes) return;
+      const std::size_t at = goal_address - address;
+      const std::int32_t goal = v2 ? static_cast<std::int32_t>(data[at] | (data[at + 1] << 8) | (data[at + 2] << 16) |
+                                                               (static_cast<std::uint32_t>(data[at + 3]) << 24))
+                                   : static_cast<std::int16_t>(make_word(data[at], data[at + 1]));
+      goals.push_back({e.t_s, id, goal});
+    });
   }
   return goals;
 }
 
-bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint8_t address) {
-  for (const LoggedInstruction& e : log) {
-    const std::vector<std::uint8_t>& p = e.packet.parameters;
-    const auto code = static_cast<Instruction>(e.packet.code);
-    if ((code == Instruction::write || code == Instruction::reg_write) && p.size() >= 2 && p[0] <= address &&
-        address < p[0] + p.size() - 1)
-      return true;
-    if (code == Instruction::sync_write && p.size() >= 2 && p[0] <= address && address < p[0] + p[1]) return true;
-  }
-  return false;
+bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint16_t address) {
+  bool wrote = false;
+  for (const LoggedInstruction& e : log)
+    for_each_write(e, [&](std::uint8_t, std::uint16_t start, std::span<const std::uint8_t> data) {
+      if (start <= address && address < start + data.size()) wrote = true;
+    });
+  return wrote;
 }
 
 std::string format_instruction(const LoggedInstruction& entry) {
   char head[64];
   std::snprintf(head, sizeof head, "%.6f id=%u ", entry.t_s, entry.packet.id);
-  std::string line = head + instruction_name(entry.packet.code);
+  std::string line = head + (entry.protocol == robot::Protocol::v2 ? protocol2::instruction_name(entry.packet.code)
+                                                                   : instruction_name(entry.packet.code));
   for (std::uint8_t b : entry.packet.parameters) {
     char hex[4];
     std::snprintf(hex, sizeof hex, " %02X", b);
@@ -64,14 +84,30 @@ std::string format_instruction(const LoggedInstruction& entry) {
   return line;
 }
 
-PtySimulator::PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions& options)
-    : options_(options), chain_(std::move(servos), options.seed) {}
+PtySimulator::PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions& options) : options_(options) {
+  if (!servos.empty() && servos.front().model->protocol == robot::Protocol::v2) chain2_.emplace(std::move(servos), options.seed);
+  else chain_.emplace(std::move(servos), options.seed);
+}
+
+std::vector<double> PtySimulator::position_ticks(double t_s) {
+  std::lock_guard lock(chain_mutex_);
+  std::vector<double> ticks;
+  const auto collect = [&](auto& servos) {
+    for (auto& s : servos) {
+      s.advance(t_s);
+      ticks.push_back(s.position_tick());
+    }
+  };
+  if (chain_) collect(chain_->servos());
+  else collect(chain2_->servos());
+  return ticks;
+}
 
 Expected<std::unique_ptr<PtySimulator>, std::string> PtySimulator::start(std::vector<SimServoSpec> servos,
                                                                          const PtySimOptions& options) {
   // The chain talks at the bus's rate unless a servo is set otherwise: its Baud Rate register says so.
   for (SimServoSpec& s : servos)
-    if (!s.baud_register) s.baud_register = baud_register_for(options.baud_rate);
+    if (!s.baud_register) s.baud_register = baud_register_for(options.baud_rate, *s.model);
   std::unique_ptr<PtySimulator> sim(new PtySimulator(std::move(servos), options));
   termios raw{};
   cfmakeraw(&raw);
@@ -109,9 +145,33 @@ std::vector<LoggedInstruction> PtySimulator::instructions() const {
   return log_;
 }
 
+namespace {
+
+bool frame_ok(const InstructionReceiver::Frame& f) { return f.checksum_ok; }
+bool frame_ok(const protocol2::PacketFramer::Frame& f) { return f.crc_ok; }
+std::size_t packet_wire_size(const Packet& p) { return p.wire_size(); }
+std::size_t packet_wire_size(const protocol2::Packet& p) { return protocol2::encode_packet(p).size(); }
+LoggedInstruction logged(double t_s, const Packet& p) { return {t_s, p, robot::Protocol::v1}; }
+LoggedInstruction logged(double t_s, const protocol2::Packet& p) {
+  return {t_s, Packet{p.id, p.instruction, p.parameters}, robot::Protocol::v2};
+}
+std::vector<SimReply> answer(ServoChain& chain, const InstructionReceiver::Frame& f, double t_s, int bps) {
+  return f.checksum_ok ? chain.execute(f.packet, t_s, bps) : chain.answer_bad_checksum(f.packet, t_s, bps);
+}
+std::vector<SimReply> answer(ServoChain2& chain, const protocol2::PacketFramer::Frame& f, double t_s, int bps) {
+  return f.crc_ok ? chain.execute(f.packet, t_s, bps) : chain.answer_bad_crc(f.packet, t_s, bps);
+}
+
+}  // namespace
+
 void PtySimulator::serve() {
+  if (chain_) serve_chain(*chain_, InstructionReceiver{});
+  else serve_chain(*chain2_, protocol2::PacketFramer(protocol2::PacketFramer::Mode::consume));
+}
+
+template <class Chain, class Receiver>
+void PtySimulator::serve_chain(Chain& chain, Receiver receiver) {
   const RealtimeScope realtime(options_.realtime_priority);
-  InstructionReceiver receiver;
   std::int64_t bus_free_ns = 0;
   std::array<std::uint8_t, 512> buffer{};
   const auto wire_ns = [&](std::size_t bytes) -> std::int64_t {
@@ -121,7 +181,7 @@ void PtySimulator::serve() {
   std::vector<std::array<double, 2>> stall_windows;
   {
     std::lock_guard lock(chain_mutex_);
-    for (const SimServo& s : chain_.servos()) {
+    for (const auto& s : chain.servos()) {
       if (s.spec().faults.babble_s) babble_windows.push_back(*s.spec().faults.babble_s);
       if (s.spec().faults.stall_s) stall_windows.push_back(*s.spec().faults.stall_s);
     }
@@ -175,25 +235,25 @@ void PtySimulator::serve() {
     if (n <= 0) continue;
     receiver.feed(std::span(buffer.data(), static_cast<std::size_t>(n)), now_s());
     while (auto frame = receiver.next()) {
-      const Packet* packet = &frame->packet;
+      const auto* packet = &frame->packet;
       const std::int64_t received_ns = monotonic_ns();
       // A servo at another baud rate sees noise, not packets.
       const int line_bps = terminal_baud_rate(slave_fd_).value_or(options_.baud_rate);
       bool heard = false;
       {
         std::lock_guard lock(chain_mutex_);
-        heard = chain_.anyone_hears(line_bps);
+        heard = chain.anyone_hears(line_bps);
       }
-      if (!heard || !frame->checksum_ok) {
+      if (!heard || !frame_ok(*frame)) {
         if (log_file_) {
           const double t_s = static_cast<double>(received_ns - start_ns_) * 1e-9;
           if (!heard) std::fprintf(log_file_, "%.6f ignored: the port is at %d bps, no servo is\n", t_s, line_bps);
-          else std::fprintf(log_file_, "%.6f bad checksum: id=%u %s\n", t_s, packet->id, instruction_name(packet->code).c_str());
+          else std::fprintf(log_file_, "%.6f bad checksum: %s\n", t_s, format_instruction(logged(t_s, *packet)).c_str());
           std::fflush(log_file_);
         }
         if (!heard) continue;
       } else {
-        LoggedInstruction entry{static_cast<double>(received_ns - start_ns_) * 1e-9, *packet};
+        const LoggedInstruction entry = logged(static_cast<double>(received_ns - start_ns_) * 1e-9, *packet);
         if (log_file_) {
           std::fprintf(log_file_, "%s\n", format_instruction(entry).c_str());
           std::fflush(log_file_);
@@ -201,12 +261,12 @@ void PtySimulator::serve() {
         std::lock_guard lock(log_mutex_);
         log_.push_back(entry);
       }
-      std::int64_t t_ns = std::max(received_ns, bus_free_ns) + wire_ns(packet->wire_size());
+      std::int64_t t_ns = std::max(received_ns, bus_free_ns) + wire_ns(packet_wire_size(*packet));
       std::vector<SimReply> replies;
       {
         std::lock_guard lock(chain_mutex_);
         const double t_s = static_cast<double>(t_ns - start_ns_) * 1e-9;
-        replies = frame->checksum_ok ? chain_.execute(*packet, t_s, line_bps) : chain_.answer_bad_checksum(*packet, t_s, line_bps);
+        replies = answer(chain, *frame, t_s, line_bps);
       }
       for (std::size_t i = 0; i < replies.size(); ++i) {
         const int delay_us = options_.model_wire_time ? replies[i].return_delay_us : 0;

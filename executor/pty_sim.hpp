@@ -1,6 +1,6 @@
 #pragma once
 // The servo chain served on a pseudo-terminal (openpty), as scara-sim and `scara-exec --sim`
-// run it. A pty moves bytes instantly, so the server models the bus itself: an instruction
+// run it, in the protocol its servos' models speak. A pty moves bytes instantly, so the server models the bus itself: an instruction
 // occupies the wire for 10 bits per byte at the configured baud, the servo waits its Return
 // Delay Time, and its reply is written when its last byte would have arrived.
 #include <atomic>
@@ -8,12 +8,14 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "executor/protocol.hpp"
 #include "executor/servo_sim.hpp"
+#include "executor/servo_sim2.hpp"
 #include "robot/expected.hpp"
 
 namespace scara::executor {
@@ -21,7 +23,8 @@ namespace scara::executor {
 //! One instruction as the simulated bus received it.
 struct LoggedInstruction {
   double t_s = 0;  //!< since the simulator started, CLOCK_MONOTONIC
-  Packet packet;
+  Packet packet;   //!< code = the instruction; Protocol 2.0 parameters as sent (16-bit addresses)
+  robot::Protocol protocol = robot::Protocol::v1;
 };
 
 //! One goal position a servo was told, decoded from WRITE or SYNC_WRITE.
@@ -32,8 +35,9 @@ struct LoggedGoal {
 };
 //! Every goal written, in arrival order.
 std::vector<LoggedGoal> goals_written(const std::vector<LoggedInstruction>& log);
-//! Whether any instruction wrote address (a WRITE or SYNC_WRITE covering it).
-bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint8_t address);
+//! Whether any instruction wrote address (a WRITE or SYNC_WRITE covering it; the address is
+//! the protocol's: reg:: for 1.0 logs, reg2:: for 2.0 ones).
+bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint16_t address);
 //! "0.012345 id=254 SYNC_WRITE 1E 04 01 ..."
 std::string format_instruction(const LoggedInstruction& entry);
 
@@ -59,21 +63,33 @@ class PtySimulator {
   void stop();
   //! A copy of the instruction log so far.
   std::vector<LoggedInstruction> instructions() const;
-  //! Runs f on the chain under the server's lock (to inspect servo state).
+  //! Runs f on the chain under the server's lock (to inspect servo state). Protocol 1.0 chains.
   template <class F>
   auto with_chain(F&& f) {
     std::lock_guard lock(chain_mutex_);
-    return f(chain_);
+    return f(*chain_);
   }
+  //! The same for a Protocol 2.0 chain.
+  template <class F>
+  auto with_chain2(F&& f) {
+    std::lock_guard lock(chain_mutex_);
+    return f(*chain2_);
+  }
+  //! Every servo's shaft position at t_s, in ticks, in chain order (either protocol).
+  std::vector<double> position_ticks(double t_s);
   //! Seconds since start on the simulator's clock.
   double now_s() const;
 
  private:
   PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions& options);
   void serve();
+  //! The serving loop for a chain and the framing its servos use.
+  template <class Chain, class Receiver>
+  void serve_chain(Chain& chain, Receiver receiver);
 
   PtySimOptions options_;
-  ServoChain chain_;
+  std::optional<ServoChain> chain_;    //!< Protocol 1.0 servos
+  std::optional<ServoChain2> chain2_;  //!< Protocol 2.0 servos
   int master_fd_ = -1;
   int slave_fd_ = -1;
   std::string device_path_;

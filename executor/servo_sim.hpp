@@ -47,6 +47,10 @@ struct SimServoSpec {
   std::optional<std::array<std::uint16_t, 2>> angle_limits;  //!< CW, CCW instead of the mode's
   std::int16_t multi_turn_offset = 0;       //!< Multi Turn Offset register (MX), ticks
   std::uint8_t resolution_divider = 1;      //!< Resolution Divider register (MX), 1..4
+  //! Protocol 2.0 servos: angle_limits are the Min/Max Position Limit, multi_turn_offset the
+  //! Homing Offset, multi_turn selects Operating Mode 4 unless operating_mode says otherwise.
+  std::optional<std::uint8_t> operating_mode;
+  std::uint8_t drive_mode = 0;              //!< Drive Mode register (2.0)
   SimFaults faults;
 };
 

@@ -102,13 +102,7 @@ SimRun run_on_sim(const robot::RobotDescription& robot, const formats::Program& 
   (*sim)->stop();
   run.log = (*sim)->instructions();
   const double end_s = (*sim)->now_s();
-  (*sim)->with_chain([&](ServoChain& chain) {
-    for (SimServo& s : chain.servos()) {
-      s.advance(end_s);
-      run.final_position_tick.push_back(s.position_tick());
-    }
-    return 0;
-  });
+  run.final_position_tick = (*sim)->position_ticks(end_s);
   return run;
 }
 
