@@ -6,6 +6,7 @@ add_library(scara_executor STATIC
   executor.cpp
   joint_move.cpp
   preflight.cpp
+  preflight2.cpp
   protocol.cpp
   protocol2.cpp
   pty_sim.cpp

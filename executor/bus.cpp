@@ -75,7 +75,7 @@ void Bus::expect_reply(std::uint8_t id, std::uint64_t seq) {
 }
 
 Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
-                                                std::size_t reply_parameters) {
+                                                std::size_t reply_parameters, bool error_without_data) {
   // Protocol 1.0 replies carry no sequence number; the bus's order stands in for one. Every
   // instruction that expects a status waits in waiting_; each status that arrives is matched to
   // the oldest waiting instruction of its servo (match()). A reply after its timeout is thus
@@ -115,7 +115,8 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
         if (answers) ++late_replies_[p->id];
         continue;
       }
-      if (p->parameters.size() == reply_parameters) return StatusReply{p->code, std::move(p->parameters)};
+      if (p->parameters.size() == reply_parameters || (error_without_data && p->code != 0 && p->parameters.empty()))
+        return StatusReply{p->code, std::move(p->parameters)};
       wrong_length = true;  // e.g. a Checksum Error status without data: our instruction was damaged
     }
     if (wrong_length || MonotonicClock::now() >= deadline) break;  // a babbling device must not keep us here
@@ -139,7 +140,7 @@ bool Bus::take_late_replies(std::span<std::uint8_t> buffer) {
 }
 
 Expected<StatusReply, BusFailure> Bus::ping(std::uint8_t id) {
-  if (protocol_ == robot::Protocol::v2) return transact(id, protocol2::encode_ping(id), kPing2DataBytes);
+  if (protocol_ == robot::Protocol::v2) return transact(id, protocol2::encode_ping(id), kPing2DataBytes, true);
   return transact(id, encode_ping(id), 0);
 }
 

@@ -81,8 +81,10 @@ class Bus {
   void set_turnaround_us(int us) { timing_.turnaround_us = us; }
 
  private:
+  //! error_without_data: a status with an error and no data is an answer too (a 2.0 PING that
+  //! failed carries no model number), not a reply of the wrong length.
   Expected<StatusReply, BusFailure> transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
-                                             std::size_t reply_parameters);
+                                             std::size_t reply_parameters, bool error_without_data = false);
   //! Feeds received bytes to the protocol's parser.
   void feed(std::span<const std::uint8_t> bytes);
   //! The next valid status packet (code = its error byte or field), whatever the protocol.

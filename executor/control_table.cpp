@@ -193,6 +193,13 @@ std::span<const RegisterInfo> control_table(const robot::ServoModel& model) {
   return {};
 }
 
+const MotionRegisters& motion_registers(robot::Protocol protocol) {
+  static constexpr MotionRegisters kV1{reg::kTorqueEnable, reg::kGoalPosition, reg::kGoalAndSpeedBytes, reg::kPresentPosition, 2};
+  static constexpr MotionRegisters kV2{reg2::kTorqueEnable, reg2::kProfileVelocity, reg2::kProfileAndGoalBytes,
+                                       reg2::kPresentPosition, reg2::kPositionBytes};
+  return protocol == robot::Protocol::v2 ? kV2 : kV1;
+}
+
 std::string describe_hardware_error(std::uint8_t bits) {
   static constexpr std::array<std::pair<std::uint8_t, const char*>, 5> kNames{{
       {reg2::kHardwareInputVoltage, "input voltage"},

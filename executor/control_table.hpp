@@ -101,6 +101,16 @@ inline constexpr std::uint8_t kHardwareElectricalShock = 0x10;
 inline constexpr std::uint8_t kHardwareOverload = 0x20;
 }  // namespace reg2
 
+//! The registers the executor drives each servo with, per protocol.
+struct MotionRegisters {
+  std::uint16_t torque_enable;
+  std::uint16_t goal_write;        //!< first address of the per-cycle SYNC_WRITE
+  std::uint16_t goal_write_bytes;  //!< 1.0: Goal Position + Moving Speed; 2.0: Profile Velocity + Goal Position
+  std::uint16_t present_position;
+  std::uint16_t position_bytes;    //!< 1.0: 2 (signed in multi-turn mode), 2.0: 4 (signed)
+};
+const MotionRegisters& motion_registers(robot::Protocol protocol);
+
 //! "overload+overheating" for the set Hardware Error Status bits, "none" for 0.
 std::string describe_hardware_error(std::uint8_t bits);
 

@@ -45,18 +45,19 @@ HoldResult hold_present(Bus& bus, const robot::RobotDescription& robot, std::arr
   for (std::size_t k = 0; k < kJointCount; ++k) {
     if (!active[k]) continue;
     const robot::JointDescription& joint = robot.joints[k];
-    auto r = bus.read(static_cast<std::uint8_t>(joint.servo.id), reg::kPresentPosition, 2);
+    const MotionRegisters& regs = motion_registers(robot.bus.protocol);
+    auto r = bus.read(static_cast<std::uint8_t>(joint.servo.id), regs.present_position, regs.position_bytes);
     if (!r) {
       active[k] = false;
       continue;
     }
-    goal[k] = decode_position(joint.servo, make_word(r->data[0], r->data[1]));
+    goal[k] = decode_position(joint.servo, r->data);
     result.held[k] = goal[k];
     speed[k] = static_cast<std::uint16_t>(std::max(1.0, std::ceil(robot::joint_speed_to_moving_speed(joint, 0.1 * joint.limits.velocity))));
   }
   if (std::none_of(active.begin(), active.end(), [](bool a) { return a; })) {
     result.reason = "no servo answered a read of its present position";
-  } else if (!bus.sync_write(reg::kGoalPosition, reg::kGoalAndSpeedBytes, goal_entries(robot, goal, speed, active))) {
+  } else if (!send_goals(bus, robot, goal, speed, active)) {
     result.reason = "serial port write failed";
   } else {
     result.sent = true;
@@ -93,18 +94,19 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
 
   const RealtimeScope realtime(options.realtime_priority);
   outcome.note = realtime.note();
-  Bus bus(port, timing);
+  Bus bus(port, timing, robot.bus.protocol);
   auto report = check_servos(bus, robot, program.body);
   if (!report) return refused(report.error().exit_code, "pre-flight: " + report.error().message);
 
   const robot::SampledProgram& body = program.body;
   const ReplyTiming measured{timing.baud_rate, report->max_return_delay_us, options.turnaround_us};
-  if (cycle_worst_case_us(measured) > body.period_s * 1e6) {
+  if (cycle_worst_case_us(measured, robot.bus.protocol) > body.period_s * 1e6) {
     char text[200];
     std::snprintf(text, sizeof text,
                   "pre-flight: with the servos' return delay of %d us one cycle needs %.0f us, more than the %.0f us "
-                  "period; lower Return Delay Time (address 5)",
-                  report->max_return_delay_us, cycle_worst_case_us(measured), body.period_s * 1e6);
+                  "period; lower Return Delay Time (address %d)",
+                  report->max_return_delay_us, cycle_worst_case_us(measured, robot.bus.protocol), body.period_s * 1e6,
+                  robot.bus.protocol == robot::Protocol::v2 ? reg2::kReturnDelayTime : reg::kReturnDelayTime);
     return refused(kExitPreflight, text);
   }
   const robot::ProgramSample& first = body.samples[options.from_sample];
@@ -121,7 +123,7 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   const std::array<bool, kJointCount> all{true, true, true, true};
   std::array<std::int32_t, kJointCount> present{};
   for (std::size_t k = 0; k < kJointCount; ++k) present[k] = report->servos[k].present_tick;
-  if (!bus.sync_write(reg::kGoalPosition, reg::kGoalAndSpeedBytes, goal_entries(robot, present, approach.samples.front().moving_speed, all)))
+  if (!send_goals(bus, robot, present, approach.samples.front().moving_speed, all))
     return refused(kExitServoSilent, "writing the present pose as goal before torque: serial port I/O error (" +
                                          bus.port_error() + "); torque not enabled");
   // Torque Enable is idempotent: tried three times with pre-flight's patience, also when the
@@ -131,13 +133,14 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
     const std::uint8_t on = 1;
     const auto id = static_cast<std::uint8_t>(robot.joints[k].servo.id);
     const bool reply = report->servos[k].status_return_level >= 2;
-    const auto retry = [](const auto& r) { return !r || (r->error & kErrorChecksum); };
-    auto r = bus.write(id, reg::kTorqueEnable, std::span(&on, 1), reply);
-    for (int attempt = 1; retry(r) && attempt < kTorqueAttempts; ++attempt) r = bus.write(id, reg::kTorqueEnable, std::span(&on, 1), reply);
+    const auto retry = [&](const auto& r) { return !r || instruction_damaged(robot.bus.protocol, r->error); };
+    const std::uint16_t torque = motion_registers(robot.bus.protocol).torque_enable;
+    auto r = bus.write(id, torque, std::span(&on, 1), reply);
+    for (int attempt = 1; retry(r) && attempt < kTorqueAttempts; ++attempt) r = bus.write(id, torque, std::span(&on, 1), reply);
     if (!r) return refused(kExitServoSilent, "enabling torque: " + r.error().describe());
     if (r->error != 0)
       return refused(kExitServoError, "enabling torque: " + servo_name(robot, k) + " reports " +
-                                           describe_status_error(r->error) +
+                                           describe_status_error(robot.bus.protocol, r->error) +
                                            (k > 0 ? "; torque is on for the servos before it, holding their present pose" : ""));
   }
   bus.set_turnaround_us(options.turnaround_us);
@@ -256,14 +259,18 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
                   static_cast<double>(s.first_sample + s.sample_count - 1) * body.period_s);
     report += line;
   }
-  const std::size_t sync_bytes = kGoalSyncWriteBytes;
+  const robot::Protocol protocol = robot.bus.protocol;
+  const std::size_t sync_bytes = goal_sync_write_bytes(protocol);
+  const std::size_t read_bytes = cycle_read_bytes(protocol);
   const double sync_us = wire_time_us(sync_bytes, baud_rate);
-  const double read_us = wire_time_us(16, baud_rate);
-  const double worst_us = cycle_worst_case_us(timing);
+  const double read_us = wire_time_us(read_bytes, baud_rate);
+  const double worst_us = cycle_worst_case_us(timing, protocol);
   std::snprintf(line, sizeof line,
-                "bus per cycle at %d bps: SYNC_WRITE %zu bytes %.0f us + one READ 16 bytes %.0f us + return delay; "
+                "bus per cycle at %d bps (Protocol %s): SYNC_WRITE %zu bytes %.0f us + %s %zu bytes %.0f us + return delay%s; "
                 "wire %.1f%% of the %.0f us period; worst case with the %d us turnaround %.1f%%\n",
-                baud_rate, sync_bytes, sync_us, read_us, 100.0 * (sync_us + read_us) / (body.period_s * 1e6),
+                baud_rate, robot::protocol_name(protocol), sync_bytes, sync_us,
+                protocol == robot::Protocol::v2 ? "SYNC_READ of every servo" : "one READ", read_bytes, read_us,
+                protocol == robot::Protocol::v2 ? "s" : "", 100.0 * (sync_us + read_us) / (body.period_s * 1e6),
                 body.period_s * 1e6, options.turnaround_us, 100.0 * worst_us / (body.period_s * 1e6));
   report += line;
   if (options.from_sample > 0 && options.from_sample < body.samples.size()) {

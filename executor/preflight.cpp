@@ -32,13 +32,31 @@ std::string servo_name(const robot::RobotDescription& robot, std::size_t k) {
   return "servo " + std::to_string(robot.joints[k].servo.id) + " (" + std::string(robot::kJointNames[k]) + ")";
 }
 
-std::int32_t decode_position(const robot::ServoConfig& servo, std::uint16_t raw) {
+std::int32_t decode_position(const robot::ServoConfig& servo, std::span<const std::uint8_t> data) {
+  if (data.size() == 4)
+    return static_cast<std::int32_t>(data[0] | (data[1] << 8) | (data[2] << 16) | (static_cast<std::uint32_t>(data[3]) << 24));
+  const std::uint16_t raw = make_word(data[0], data[1]);
   if (servo.mode == robot::ServoMode::multi_turn) return static_cast<std::int16_t>(raw);
   return raw;
 }
 
-double cycle_worst_case_us(const ReplyTiming& timing) {
-  return wire_time_us(kGoalSyncWriteBytes, timing.baud_rate) + reply_timeout_us(8, 8, timing);
+std::size_t goal_sync_write_bytes(robot::Protocol protocol) {
+  const std::size_t per_servo = 1 + motion_registers(protocol).goal_write_bytes;
+  if (protocol == robot::Protocol::v2) return protocol2::kInstructionOverhead + 4 + robot::kJointCount * per_servo;
+  return kPacketOverhead + 1 + 2 + robot::kJointCount * per_servo;
+}
+
+std::size_t cycle_read_bytes(robot::Protocol protocol) {
+  const std::size_t position = motion_registers(protocol).position_bytes;
+  if (protocol == robot::Protocol::v2)
+    return protocol2::kInstructionOverhead + 4 + robot::kJointCount + robot::kJointCount * (protocol2::kStatusOverhead + position);
+  return (kPacketOverhead + 1 + 2) + (kPacketOverhead + 1 + position);
+}
+
+double cycle_worst_case_us(const ReplyTiming& timing, robot::Protocol protocol) {
+  const double replies = protocol == robot::Protocol::v2 ? robot::kJointCount : 1;
+  return wire_time_us(goal_sync_write_bytes(protocol) + cycle_read_bytes(protocol), timing.baud_rate) +
+         replies * timing.return_delay_us + timing.turnaround_us;
 }
 
 bool is_rest_sample(const robot::SampledProgram& program, std::size_t i) {
@@ -70,10 +88,11 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
     m += after < program.body.samples.size() ? ", nearest later " + std::to_string(after) : ", none later";
     return PreflightFailure{kExitValidation, m};
   }
-  const double cycle_us = cycle_worst_case_us(timing);
+  const double cycle_us = cycle_worst_case_us(timing, robot.bus.protocol);
   if (cycle_us > program.body.period_s * 1e6) {
     std::ostringstream m;
-    m << "one cycle (SYNC_WRITE and one READ with its timeout) needs " << cycle_us << " us at " << timing.baud_rate
+    m << (robot.bus.protocol == robot::Protocol::v2 ? "one cycle (SYNC_WRITE and a SYNC_READ of every servo with its timeout) needs "
+                                                   : "one cycle (SYNC_WRITE and one READ with its timeout) needs ") << cycle_us << " us at " << timing.baud_rate
       << " bps, more than the period of " << program.body.period_s * 1e6 << " us";
     return PreflightFailure{kExitValidation, m.str()};
   }
@@ -93,6 +112,7 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     ~Restore() { bus.set_turnaround_us(us); }
   } restore{bus, streaming_turnaround_us};
   auto fail = [](std::string message) { return Unexpected(PreflightFailure{kExitPreflight, std::move(message)}); };
+  const robot::Protocol protocol = robot.bus.protocol;
   for (std::size_t k = 0; k < robot::kJointCount; ++k) {
     const robot::JointDescription& joint = robot.joints[k];
     const auto id = static_cast<std::uint8_t>(joint.servo.id);
@@ -103,11 +123,12 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     // Error bits are collected and reported after the specific checks, which explain them.
     std::string failure;
     std::uint8_t error_bits = 0;
-    auto read = [&](std::uint8_t address, std::uint8_t length) -> std::optional<std::vector<std::uint8_t>> {
+    auto read = [&](std::uint16_t address, std::uint16_t length) -> std::optional<std::vector<std::uint8_t>> {
       for (int attempt = 1;; ++attempt) {
         auto r = bus.read(id, address, length);
         if (r) {
-          error_bits |= r->error;
+          // 1.0: bits that add up; 2.0: an error number, the first one kept.
+          error_bits = protocol == robot::Protocol::v2 && error_bits ? error_bits : static_cast<std::uint8_t>(error_bits | r->error);
           return std::move(r->data);
         }
         if (attempt == kPreflightAttempts) {
@@ -118,23 +139,34 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
       }
     };
 
-    // The Checksum Error bit says our PING reached the servo damaged on the wire: tried again.
-    const auto garbled = [](const auto& r) { return r && (r->error & kErrorChecksum); };
+    // The Checksum Error bit (2.0: the CRC error) says our PING reached the servo damaged on the wire: tried again.
+    const auto garbled = [protocol](const auto& r) { return r && instruction_damaged(protocol, r->error); };
     auto ping = bus.ping(id);
     for (int attempt = 1; (!ping || garbled(ping)) && attempt < kPreflightAttempts; ++attempt) ping = bus.ping(id);
     if (!ping) return fail(name + " does not answer PING: " + ping.error().describe());
+    const bool v2 = protocol == robot::Protocol::v2;
     if (garbled(ping))
-      return fail(name + " received our PING damaged " + std::to_string(kPreflightAttempts) +
-                  " times (Checksum Error bit): check the cable, the connectors and the baud rate");
-    if (ping->error & kErrorInstruction)
-      return fail(name + " rejects PING as an undefined instruction (Instruction Error bit): not a Protocol 1.0 servo");
+      return fail(name + " received our PING damaged " + std::to_string(kPreflightAttempts) + " times (" +
+                  (v2 ? "CRC error" : "Checksum Error bit") + "): check the cable, the connectors and the baud rate");
+    const bool rejected = v2 ? protocol2::error_number(ping->error) == protocol2::ErrorNumber::instruction
+                             : (ping->error & kErrorInstruction) != 0;
+    if (rejected)
+      return fail(name + " rejects PING as an undefined instruction (" + (v2 ? "instruction error" : "Instruction Error bit") +
+                  "): not a Protocol " + robot::protocol_name(protocol) + " servo");
     error_bits |= ping->error;
-    auto model = read(reg::kModelNumber, 2);
+    auto model = read(reg::kModelNumber, 2);  // address 0 in both protocols
     if (!model) return fail(failure);
     s.model_number = make_word((*model)[0], (*model)[1]);
     if (s.model_number != joint.servo.model->model_number)
       return fail(name + " is model " + model_text(s.model_number) + ", the description says " +
                   model_text(joint.servo.model->model_number));
+    if (v2) {
+      if (auto refusal = check_servo_registers_v2(robot, k, program, read, failure, s)) return fail(*refusal);
+      report.max_return_delay_us = std::max(report.max_return_delay_us, 2 * s.return_delay_raw);
+      bus.set_return_delay_us(report.max_return_delay_us);
+      if (error_bits != 0) return fail(name + " reports " + describe_status_error(protocol, error_bits));
+      continue;
+    }
     auto settings = read(reg::kReturnDelayTime, 1);
     auto level = settings ? read(reg::kStatusReturnLevel, 1) : std::nullopt;
     if (!level) return fail(failure);
@@ -196,7 +228,7 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
 
     auto position = read(reg::kPresentPosition, 2);
     if (!position) return fail(failure);
-    s.present_tick = decode_position(joint.servo, make_word((*position)[0], (*position)[1]));
+    s.present_tick = decode_position(joint.servo, *position);
     if (!robot::servo_tick_range(joint.servo).contains(s.present_tick))
       return fail(name + " present position " + std::to_string(s.present_tick) + " is outside the servo's range");
     if (error_bits != 0) return fail(name + " reports " + describe_status_error(error_bits));

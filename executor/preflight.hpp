@@ -3,8 +3,11 @@
 // Program checks need no bus (also for --dry-run); servo checks only read (PING and READ).
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "executor/bus.hpp"
 #include "formats/program.hpp"
@@ -19,12 +22,16 @@ struct PreflightFailure {
   std::string message;  //!< one line naming the servo or sample
 };
 
-//! Bytes of one cycle's SYNC_WRITE: Goal Position + Moving Speed for every servo.
-inline constexpr std::size_t kGoalSyncWriteBytes = kPacketOverhead + 1 + 2 + robot::kJointCount * 5;
+//! Bytes of one cycle's SYNC_WRITE: Goal Position + Moving Speed (1.0) or Profile Velocity +
+//! Goal Position (2.0, without byte stuffing) for every servo.
+std::size_t goal_sync_write_bytes(robot::Protocol protocol);
+//! Bytes of one cycle's reads: one READ and its status (1.0), or a SYNC_READ of every servo
+//! and their statuses (2.0).
+std::size_t cycle_read_bytes(robot::Protocol protocol);
 
-//! Worst-case time of one streaming cycle: the SYNC_WRITE of 4 servos on the wire and one READ
-//! of Present Position up to its timeout (wire, return delay, turnaround), µs.
-double cycle_worst_case_us(const ReplyTiming& timing);
+//! Worst-case time of one streaming cycle: the SYNC_WRITE of 4 servos on the wire and the reads
+//! of Present Position up to their timeout (wire, return delays, turnaround), µs.
+double cycle_worst_case_us(const ReplyTiming& timing, robot::Protocol protocol);
 
 //! True when sample i is at rest: i = 0, or its goals equal its predecessor's in every joint.
 bool is_rest_sample(const robot::SampledProgram& program, std::size_t i);
@@ -45,6 +52,11 @@ struct ServoReport {
   std::uint16_t ccw_angle_limit = 0;
   std::int16_t multi_turn_offset = 0;  //!< register 20 (MX only), ticks; must be 0
   std::uint8_t resolution_divider = 1; //!< register 22 (MX only); must be 1
+  std::uint8_t operating_mode = 0;     //!< 2.0: register 11, 3 or 4 as the mode says
+  std::uint8_t drive_mode = 0;         //!< 2.0: register 10; must be 0 (normal direction, velocity-based profile)
+  std::int32_t homing_offset = 0;      //!< 2.0: register 20; must be 0
+  std::int32_t min_position_limit = 0; //!< 2.0: registers 52 and 48
+  std::int32_t max_position_limit = 0;
   std::uint8_t temperature_limit_c = 0;
   std::uint8_t min_voltage_dv = 0;
   std::uint8_t max_voltage_dv = 0;
@@ -62,8 +74,15 @@ struct PreflightReport {
 //! "servo ID (joint name)" of joint k, as every message names a servo.
 std::string servo_name(const robot::RobotDescription& robot, std::size_t k);
 
-//! Reads a present position register as the servo's mode means it.
-std::int32_t decode_position(const robot::ServoConfig& servo, std::uint16_t raw);
+//! Reads a present position register (its bytes as read) as the servo's mode and protocol mean it.
+std::int32_t decode_position(const robot::ServoConfig& servo, std::span<const std::uint8_t> data);
+
+//! Protocol 2.0 servo k's registers (preflight2.cpp), read through read(address, length);
+//! a refusal as text. The 1.0 checks of check_servos in their 2.0 form.
+using RegisterRead = std::function<std::optional<std::vector<std::uint8_t>>(std::uint16_t, std::uint16_t)>;
+std::optional<std::string> check_servo_registers_v2(const robot::RobotDescription& robot, std::size_t k,
+                                                    const robot::SampledProgram& program, const RegisterRead& read,
+                                                    const std::string& read_failure, ServoReport& s);
 
 //! PING, model number, status return level, angle limits against the mode and the program's
 //! goal range, Multi Turn Offset 0 and Resolution Divider 1 on MX servos, voltage and temperature against the servo's limits, present positions.

@@ -74,7 +74,7 @@ void RunLog::on_cycle(const CycleRecord& r) {
     std::fprintf(csv_, "%s,%zu,%.3f,%.1f,%d,%d,%d,%d", phase_.c_str(), r.sample, r.t_s, r.lateness_us, r.goal_tick[0],
                  r.goal_tick[1], r.goal_tick[2], r.goal_tick[3]);
     for (std::size_t k = 0; k < robot::kJointCount; ++k) {
-      if (r.read_joint == k) std::fprintf(csv_, ",%d", r.present_tick);
+      if (r.present[k]) std::fprintf(csv_, ",%d", *r.present[k]);
       else std::fputs(",", csv_);
     }
     if (r.read_joint) {
@@ -92,13 +92,14 @@ void RunLog::on_cycle(const CycleRecord& r) {
   if (r.lateness_us > period_s_ * 1e6) ++summary_.late_cycles;
   summary_.max_bus_bytes = std::max(summary_.max_bus_bytes, r.bus_bytes);
   bus_bytes_total_ += static_cast<double>(r.bus_bytes);
-  if (r.read_joint) {
-    const std::size_t k = *r.read_joint;
-    summary_.max_following_error[k] = std::max(summary_.max_following_error[k], r.following_error);
+  for (std::size_t k = 0; k < robot::kJointCount; ++k) {
+    if (!r.present[k]) continue;
+    const double error = r.joint_following_error[k];
+    summary_.max_following_error[k] = std::max(summary_.max_following_error[k], error);
     std::array<double, robot::kJointCount> q{};
     for (std::size_t j = 0; j < robot::kJointCount; ++j) q[j] = robot::tick_to_joint(robot_.joints[j], r.goal_tick[j]);
     const robot::ToolPose at_goal = robot::forward_kinematics(robot_.links, robot::JointVector::from_array(q));
-    q[k] += r.following_error;
+    q[k] += error;
     const robot::ToolPose displaced = robot::forward_kinematics(robot_.links, robot::JointVector::from_array(q));
     const double mm = std::hypot(displaced.x_mm - at_goal.x_mm, displaced.y_mm - at_goal.y_mm, displaced.z_mm - at_goal.z_mm);
     summary_.max_following_error_tool_mm[k] = std::max(summary_.max_following_error_tool_mm[k], mm);

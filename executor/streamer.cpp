@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -49,13 +50,28 @@ void StallStats::add(const StallStats& other) {
 std::vector<SyncWriteEntry> goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
                                          const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active) {
   std::vector<SyncWriteEntry> entries;
+  const bool v2 = robot.bus.protocol == robot::Protocol::v2;
   for (std::size_t k = 0; k < robot::kJointCount; ++k) {
     if (!active[k]) continue;
+    const auto id = static_cast<std::uint8_t>(robot.joints[k].servo.id);
+    if (v2) {
+      const auto goal = static_cast<std::uint32_t>(goal_tick[k]);
+      const std::uint32_t speed = moving_speed[k];
+      entries.push_back({id, {low_byte(static_cast<std::uint16_t>(speed)), high_byte(static_cast<std::uint16_t>(speed)), 0, 0,
+                              static_cast<std::uint8_t>(goal), static_cast<std::uint8_t>(goal >> 8),
+                              static_cast<std::uint8_t>(goal >> 16), static_cast<std::uint8_t>(goal >> 24)}});
+      continue;
+    }
     const auto goal = static_cast<std::uint16_t>(static_cast<std::int16_t>(goal_tick[k]));
-    entries.push_back({static_cast<std::uint8_t>(robot.joints[k].servo.id),
-                       {low_byte(goal), high_byte(goal), low_byte(moving_speed[k]), high_byte(moving_speed[k])}});
+    entries.push_back({id, {low_byte(goal), high_byte(goal), low_byte(moving_speed[k]), high_byte(moving_speed[k])}});
   }
   return entries;
+}
+
+bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
+                const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active) {
+  const MotionRegisters& regs = motion_registers(robot.bus.protocol);
+  return bus.sync_write(regs.goal_write, regs.goal_write_bytes, goal_entries(robot, goal_tick, moving_speed, active));
 }
 
 namespace {
@@ -144,18 +160,33 @@ class StreamRun {
     const robot::JointDescription& joint = robot_.joints[k];
     note_on_time_reply();
     if (reply.error != 0) {
-      stop(i, StopReason::Kind::servo_error, k, servo_name(robot_, k) + " reports " + describe_status_error(reply.error));
+      stop(i, StopReason::Kind::servo_error, k, servo_name(robot_, k) + " reports " + error_text(k, reply.error));
       return;
     }
-    record.read_joint = k;
-    record.present_tick = decode_position(joint.servo, make_word(reply.data[0], reply.data[1]));
-    record.following_error = following_error(i, k, record.present_tick);
+    const std::int32_t present = decode_position(joint.servo, reply.data);
+    const double error = following_error(i, k, present);
+    record.present[k] = present;
+    record.joint_following_error[k] = error;
+    if (!record.read_joint) {
+      record.read_joint = k;
+      record.present_tick = present;
+      record.following_error = error;
+    }
     silent_[k] = corrupt_[k] = 0;
-    if (options_.check_following_error && record.following_error > joint.limits.following_error)
+    if (options_.check_following_error && error > joint.limits.following_error)
       stop(i, StopReason::Kind::following_error, k,
-           servo_name(robot_, k) + " following error " + display_value(joint, record.following_error) + " is over its limit " +
+           servo_name(robot_, k) + " following error " + display_value(joint, error) + " is over its limit " +
                display_value(joint, joint.limits.following_error));
-    advance_read();
+  }
+
+  // A status error as text; a Protocol 2.0 Alert is explained by the servo's Hardware Error Status.
+  std::string error_text(std::size_t k, std::uint8_t error) {
+    std::string text = describe_status_error(bus_.protocol(), error);
+    if (bus_.protocol() == robot::Protocol::v2 && (error & protocol2::kAlertBit)) {
+      if (auto hw = bus_.read(servo_id(k), reg2::kHardwareErrorStatus, 1); hw && !hw->data.empty())
+        text += ": " + describe_hardware_error(hw->data[0]);
+    }
+    return text;
   }
 
   void note_on_time_reply() {
@@ -179,7 +210,7 @@ class StreamRun {
     const std::string silent_text = name + " stopped answering (" + std::to_string(silent_[k]) + " reads unanswered)";
     const std::optional<std::size_t> j = witness_for(k);
     std::optional<Expected<StatusReply, BusFailure>> witness;
-    if (j) witness = bus_.read(servo_id(*j), reg::kPresentPosition, 2);
+    if (j) witness = bus_.read(servo_id(*j), regs_.present_position, regs_.position_bytes);
     if (witness && !*witness && witness->error().kind == BusFailure::Kind::io)
       return stop(i, StopReason::Kind::io, std::nullopt, "serial port I/O error (" + witness->error().port_error + ")");
     const bool answered_late = bus_.late_replies(servo_id(k)) > late_replies_before_[k];
@@ -223,34 +254,82 @@ class StreamRun {
     const std::size_t bytes_before = bus_.traffic().bytes_out + bus_.traffic().bytes_in;
     const robot::ProgramSample& sample = samples_[i];
     record.goal_tick = sample.goal_tick;
-    if (!bus_.sync_write(reg::kGoalPosition, reg::kGoalAndSpeedBytes,
-                         goal_entries(robot_, sample.goal_tick, sample.moving_speed, options_.active))) {
+    if (!send_goals(bus_, robot_, sample.goal_tick, sample.moving_speed, options_.active)) {
       stop(i, StopReason::Kind::io, std::nullopt, "serial port I/O error (" + bus_.port_error() + ") sending the goals");
       return record;
     }
     ++result_.samples_sent;
     result_.last_goal_tick = sample.goal_tick;
 
-    const std::size_t k = next_read_;
-    auto reply = bus_.read(servo_id(k), reg::kPresentPosition, 2);
-    if (reply) {
-      on_reply(i, k, *reply, record);
-    } else if (reply.error().kind == BusFailure::Kind::io) {
-      stop(i, StopReason::Kind::io, std::nullopt, "serial port I/O error (" + reply.error().port_error + ") reading " +
-                                                    servo_name(robot_, k));
-    } else if (reply.error().kind == BusFailure::Kind::timeout) {
-      if (silent_[k]++ == 0) late_replies_before_[k] = bus_.late_replies(servo_id(k));
-      if (silent_[k] >= options_.silent_reads_limit) on_read_limit(i, k);
-      if (!result_.stop) check_feedback_age(i);
-    } else if (++corrupt_[k] >= options_.corrupt_reads_limit) {
-      stop(i, StopReason::Kind::corrupt_replies, k, servo_name(robot_, k) + " sent " + std::to_string(corrupt_[k]) + " corrupt replies in a row");
-    }
+    if (bus_.protocol() == robot::Protocol::v2) read_all(i, record);
+    else read_one(i, record);
     record.bus_bytes = bus_.traffic().bytes_out + bus_.traffic().bytes_in - bytes_before;
     return record;
   }
 
+  // Protocol 1.0: one READ of the next servo in turn.
+  void read_one(std::size_t i, CycleRecord& record) {
+    const std::size_t k = next_read_;
+    auto reply = bus_.read(servo_id(k), regs_.present_position, regs_.position_bytes);
+    if (reply) {
+      on_reply(i, k, *reply, record);
+      advance_read();
+    } else {
+      on_failed_read(i, k, reply.error(), false);
+    }
+  }
+
+  // Protocol 2.0: one SYNC_READ of every active servo, starting with the next in turn (so a
+  // silent servo, which holds back those listed after it, does not always hide the same ones).
+  void read_all(std::size_t i, CycleRecord& record) {
+    std::array<std::uint8_t, robot::kJointCount> ids{};
+    std::array<std::size_t, robot::kJointCount> joints{};
+    std::size_t n = 0;
+    for (std::size_t step = 0; step < robot::kJointCount; ++step) {
+      const std::size_t k = (next_read_ + step) % robot::kJointCount;
+      if (!options_.active[k]) continue;
+      ids[n] = servo_id(k);
+      joints[n++] = k;
+    }
+    advance_read();
+    const auto results = bus_.sync_read(regs_.present_position, regs_.position_bytes, std::span(ids.data(), n));
+    const bool any_answered = std::any_of(results.begin(), results.end(), [](const auto& r) { return r.has_value(); });
+    bool failure_seen = false;
+    for (std::size_t idx = 0; idx < n && !result_.stop; ++idx) {
+      const std::size_t k = joints[idx];
+      if (results[idx]) on_reply(i, k, *results[idx], record);
+      else if (!failure_seen) {
+        // Only the first servo without an answer is counted: the ones after it may only be held back.
+        failure_seen = true;
+        on_failed_read(i, k, results[idx].error(), any_answered);
+      }
+    }
+  }
+
+  // A read of servo k that got no valid status. witnessed: another servo answered in this cycle.
+  void on_failed_read(std::size_t i, std::size_t k, const BusFailure& failure, bool witnessed) {
+    if (failure.kind == BusFailure::Kind::io) {
+      stop(i, StopReason::Kind::io, std::nullopt, "serial port I/O error (" + failure.port_error + ") reading " + servo_name(robot_, k));
+    } else if (failure.kind == BusFailure::Kind::timeout) {
+      if (silent_[k]++ == 0) late_replies_before_[k] = bus_.late_replies(servo_id(k));
+      if (silent_[k] >= options_.silent_reads_limit) {
+        if (witnessed && bus_.late_replies(servo_id(k)) == late_replies_before_[k])
+          stop(i, StopReason::Kind::servo_silent, k,
+               servo_name(robot_, k) + " stopped answering (" + std::to_string(silent_[k]) + " reads unanswered); the other servos answer");
+        else if (witnessed)
+          silent_[k] = 0;  // its late replies came: alive, only slow
+        else
+          on_read_limit(i, k);
+      }
+      if (!result_.stop) check_feedback_age(i);
+    } else if (++corrupt_[k] >= options_.corrupt_reads_limit) {
+      stop(i, StopReason::Kind::corrupt_replies, k, servo_name(robot_, k) + " sent " + std::to_string(corrupt_[k]) + " corrupt replies in a row");
+    }
+  }
+
   Bus& bus_;
   const robot::RobotDescription& robot_;
+  const MotionRegisters& regs_ = motion_registers(robot_.bus.protocol);
   std::span<const robot::ProgramSample> samples_;
   const StreamOptions& options_;
   const std::int64_t period_ns_;

@@ -1,7 +1,8 @@
 #pragma once
-// The streaming loop: one SYNC_WRITE of Goal Position + Moving Speed per sample on absolute
-// CLOCK_MONOTONIC deadlines, one present-position READ per cycle in turn, and the faults that
-// stop it (silent servo, repeated corrupt replies, error bits, following error, a stop request).
+// The streaming loop: one SYNC_WRITE of the goals per sample on absolute CLOCK_MONOTONIC
+// deadlines, then the present positions: one READ per cycle in turn (Protocol 1.0) or one
+// SYNC_READ of every servo (2.0); and the faults that stop it (silent servo, repeated corrupt
+// replies, error bits, following error, a stop request).
 //
 // Stalls (README "Stalls"): the host may stop this thread, and the kernel's tty layer may hold
 // received bytes, for tens of ms. A cycle that wakes more than a period late shifts the rest of
@@ -40,10 +41,13 @@ struct CycleRecord {
   double t_s = 0;                   //!< planned time of the sample within its stream
   double lateness_us = 0;           //!< wake-up time minus the deadline
   std::array<std::int32_t, 4> goal_tick{};
-  std::optional<std::size_t> read_joint;   //!< the joint read this cycle, if the read succeeded
-  std::int32_t present_tick = 0;
+  std::optional<std::size_t> read_joint;   //!< the (first) joint read this cycle, if a read succeeded
+  std::int32_t present_tick = 0;           //!< of read_joint
   double following_error = 0;       //!< |present - previous goal| of read_joint, mm or rad
   std::size_t bus_bytes = 0;        //!< bytes out and in during the cycle
+  //! Every joint read this cycle (1.0: read_joint only; 2.0: each servo the SYNC_READ answered for).
+  std::array<std::optional<std::int32_t>, 4> present{};
+  std::array<double, 4> joint_following_error{};
 };
 
 //! Receives every cycle (log, progress); called outside the time-critical part of the cycle.
@@ -89,8 +93,12 @@ StreamResult stream_samples(Bus& bus, const robot::RobotDescription& robot,
                             std::span<const robot::ProgramSample> samples, const StreamOptions& options,
                             CycleObserver* observer);
 
-//! The SYNC_WRITE entries of one sample (Goal Position, Moving Speed) for the active servos.
+//! The SYNC_WRITE entries of one sample for the active servos: Goal Position and Moving Speed
+//! (1.0), or Profile Velocity and Goal Position (2.0), as motion_registers() lays them out.
 std::vector<SyncWriteEntry> goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
                                          const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active);
+//! Sends them as the cycle's SYNC_WRITE; false on an I/O error.
+bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
+                const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active);
 
 }  // namespace scara::executor

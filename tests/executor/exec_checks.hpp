@@ -14,7 +14,8 @@ namespace scara::executor::testing {
 //! Every goal written to the servos (SYNC_WRITE of any phase: pre-torque, approach, program,
 //! hold, lift; and any WRITE) lies inside its joint's limits exactly: the tick's joint value,
 //! not the limit rounded to a tick (1e-12 is float rounding, as in robot::check_program). Every
-//! SYNC_WRITE that carries Moving Speed carries at least 1 (0 means "as fast as possible").
+//! SYNC_WRITE that carries Moving Speed (2.0: Profile Velocity) carries at least 1 (0 means "as
+//! fast as possible").
 inline void expect_safe_writes(const robot::RobotDescription& robot, const std::vector<LoggedInstruction>& log) {
   auto joint_of = [&](std::uint8_t id) -> const robot::JointDescription* {
     for (const robot::JointDescription& j : robot.joints)
@@ -30,12 +31,15 @@ inline void expect_safe_writes(const robot::RobotDescription& robot, const std::
   }
   for (const LoggedInstruction& e : log) {
     const std::vector<std::uint8_t>& p = e.packet.parameters;
-    if (static_cast<Instruction>(e.packet.code) != Instruction::sync_write || p.size() < 2) continue;
-    const std::size_t address = p[0], length = p[1];
-    if (address > reg::kMovingSpeed || address + length < reg::kMovingSpeed + 2u) continue;
-    for (std::size_t at = 2; at + 1 + length <= p.size(); at += 1 + length) {
-      const std::size_t speed_at = at + 1 + reg::kMovingSpeed - address;
-      EXPECT_GE(make_word(p[speed_at], p[speed_at + 1]) & 0x3FF, 1) << "servo " << int(p[at]) << " at t " << e.t_s;
+    const bool v2 = e.protocol == robot::Protocol::v2;
+    const std::size_t header = v2 ? 4 : 2;  // address and length, 2 bytes each in Protocol 2.0
+    if (static_cast<Instruction>(e.packet.code) != Instruction::sync_write || p.size() < header) continue;
+    const std::size_t address = v2 ? make_word(p[0], p[1]) : p[0], length = v2 ? make_word(p[2], p[3]) : p[1];
+    const std::size_t speed = v2 ? reg2::kProfileVelocity : reg::kMovingSpeed;  // 0 = no limit in both
+    if (address > speed || address + length < speed + 2u) continue;
+    for (std::size_t at = header; at + 1 + length <= p.size(); at += 1 + length) {
+      const std::size_t speed_at = at + 1 + speed - address;
+      EXPECT_GE(make_word(p[speed_at], p[speed_at + 1]) & (v2 ? 0xFFFF : 0x3FF), 1) << "servo " << int(p[at]) << " at t " << e.t_s;
     }
   }
 }

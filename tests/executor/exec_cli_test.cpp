@@ -49,7 +49,7 @@ TEST(ExecCli, DryRunPrintsScheduleBudgetAndChecks) {
   EXPECT_EQ(r.exit_code, kExitOk) << r.err;
   const std::size_t n = sample_program(sample_robot()).body.samples.size();
   EXPECT_NE(r.out.find("program: " + std::to_string(n) + " samples at 10.0 ms"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("bus per cycle at 1000000 bps: SYNC_WRITE 28 bytes 280 us"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bus per cycle at 1000000 bps (Protocol 1.0): SYNC_WRITE 28 bytes 280 us"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("check: fingerprint matches"), std::string::npos) << r.out;
 }
 

@@ -25,11 +25,12 @@ struct StreamFault {
   bool pen_lifted;
 };
 
-class ExecFault : public ::testing::TestWithParam<StreamFault> {};
+// Each fault on both arms: Protocol 1.0 (AX-12A, MX-28) and 2.0 (X series, one SYNC_READ a cycle).
+class ExecFault : public ::testing::TestWithParam<std::tuple<StreamFault, Arm>> {};
 
 TEST_P(ExecFault, StopsHoldsAndNamesTheServoAndSample) {
-  const StreamFault& f = GetParam();
-  const robot::RobotDescription robot = sample_robot();
+  const StreamFault& f = std::get<0>(GetParam());
+  const robot::RobotDescription robot = sample_robot(std::get<1>(GetParam()).path);
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {f.fault}));
   EXPECT_EQ(run.outcome.exit_code, f.exit_code) << run.outcome.reason;
@@ -47,7 +48,7 @@ TEST_P(ExecFault, StopsHoldsAndNamesTheServoAndSample) {
 
 INSTANTIATE_TEST_SUITE_P(
     Faults, ExecFault,
-    ::testing::Values(
+    ::testing::Combine(::testing::Values(
         StreamFault{"silent", "silent=3:0.4", kExitServoSilent, "servo 3 (theta3)", "stopped answering", true},
         StreamFault{"corrupt", "corrupt=2:1:0.4", kExitCorruptReplies, "servo 2 (theta2)", "corrupt replies", true},
         StreamFault{"overload", "overload=4:0.4", kExitServoError, "servo 4 (theta4)", "overload", true},
@@ -60,7 +61,8 @@ INSTANTIATE_TEST_SUITE_P(
         // A servo that rejects READ: its statuses (Instruction Error bit) carry no data, and the
         // bus takes only a status of the requested length, so they count as corrupt replies too.
         StreamFault{"rejects", "reject=3:0.4", kExitCorruptReplies, "servo 3 (theta3)", "corrupt replies", true}),
-    [](const auto& info) { return std::string(info.param.name); });
+                       ::testing::Values(kArmV1, kArmV2)),
+    [](const auto& info) { return std::string(std::get<0>(info.param).name) + "_" + std::get<1>(info.param).name; });
 
 TEST(ExecFault, ABabblingBusStopsWithinTheTimeouts) {
   // Garbage without pause from 0.4 s to 3 s: every read must still end at its deadline (a read
@@ -90,22 +92,27 @@ TEST(ExecFaultTolerance, AFewGarbledReadsAreRiddenThroughNotAServoFault) {
   EXPECT_GT(reads_after, 3) << "the three damaged READs were followed by good ones";
 }
 
-TEST(ExecFaultTolerance, ADamagedPingInPreflightIsTriedAgain) {
-  const robot::RobotDescription robot = sample_robot();
+class ExecFaultToleranceOnArm : public ::testing::TestWithParam<Arm> {};
+
+TEST_P(ExecFaultToleranceOnArm, ADamagedPingInPreflightIsTriedAgain) {
+  const robot::RobotDescription robot = sample_robot(GetParam().path);
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"garble=3:0:1"}));
   EXPECT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
 }
 
-TEST(ExecFaultTolerance, IsolatedDropsAndCorruptionsDoNotStopTheProgram) {
-  const robot::RobotDescription robot = sample_robot();
+TEST_P(ExecFaultToleranceOnArm, IsolatedDropsAndCorruptionsDoNotStopTheProgram) {
+  const robot::RobotDescription robot = sample_robot(GetParam().path);
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program,
                                 with_faults(servos_at(robot, program.body.samples.front()), {"drop=2:0.05:0.1", "corrupt=3:0.05:0.1"}));
   EXPECT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
 }
+
+INSTANTIATE_TEST_SUITE_P(Arms, ExecFaultToleranceOnArm, ::testing::Values(kArmV1, kArmV2),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ExecFaultApproach, AFaultDuringTheApproachNamesTheApproachStep) {
   const robot::RobotDescription robot = sample_robot();
@@ -124,18 +131,19 @@ struct PreflightCase {
   const char* name;
   const char* fault;
   const char* words;
+  Arm arm = kArmV1;
 };
 
 class ExecPreflight : public ::testing::TestWithParam<PreflightCase> {};
 
 TEST_P(ExecPreflight, RefusesWithoutTorqueOrGoal) {
   const PreflightCase& c = GetParam();
-  const robot::RobotDescription robot = sample_robot();
+  const robot::RobotDescription robot = sample_robot(c.arm.path);
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {c.fault}));
   EXPECT_EQ(run.outcome.exit_code, kExitPreflight) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find(c.words), std::string::npos) << run.outcome.reason;
-  EXPECT_FALSE(wrote_address(run.log, reg::kTorqueEnable));
+  EXPECT_FALSE(wrote_address(run.log, motion_registers(robot.bus.protocol).torque_enable));
   EXPECT_TRUE(goals_written(run.log).empty());
   for (const LoggedInstruction& e : run.log) {
     const auto code = static_cast<Instruction>(e.packet.code);
@@ -188,6 +196,37 @@ TEST(ExecTorque, AChecksumErrorBitInTheTorqueEnableStatusIsTriedAgain) {
   for (const LoggedInstruction& e : run.log)
     if (e.packet.id == 2 && e.packet.code == static_cast<std::uint8_t>(Instruction::write)) ++torque_writes;
   EXPECT_EQ(torque_writes, 3u) << "three tries";
+}
+
+// The same refusals on an X-series arm (Protocol 2.0), in its registers' terms.
+INSTANTIATE_TEST_SUITE_P(
+    RefusalsProtocol2, ExecPreflight,
+    ::testing::Values(
+        PreflightCase{"absent", "absent=3", "servo 3 (theta3) does not answer PING", kArmV2},
+        PreflightCase{"wrong_model", "model=2:1060", "is model 1060 (XL430-W250), the description says 1020 (XM430-W350)", kArmV2},
+        PreflightCase{"d1_not_extended", "opmode=1:3",
+                      "servo 1 (d1) has Operating Mode (address 11) 3 (Position Control), the description says multi-turn", kArmV2},
+        PreflightCase{"theta2_extended", "opmode=2:4", "the description says joint mode: needs 3", kArmV2},
+        PreflightCase{"narrow_limits", "limits=2:2100:2200", "is outside its position limits 2100..2200", kArmV2},
+        PreflightCase{"low_voltage", "voltage=2:50", "supply is 5.0 V, outside its limits 9.5..16.0 V", kArmV2},
+        PreflightCase{"hot", "temperature=3:85", "servo 3 (theta3) is at 85 C", kArmV2},
+        PreflightCase{"homing_offset", "offset=2:-100", "servo 2 (theta2) has Homing Offset (address 20) = -100, needs 0", kArmV2},
+        PreflightCase{"reverse", "drive=3:1", "with the reverse bit", kArmV2},
+        PreflightCase{"time_based", "drive=4:4", "servo 4 (theta4) has Drive Mode (address 10) 4 with the time-based profile bit", kArmV2},
+        PreflightCase{"overloaded", "overload=2:0", "servo 2 (theta2) has Hardware Error Status (address 70) overload", kArmV2},
+        PreflightCase{"silent_replies", "corrupt=4:1", "servo 4 (theta4)", kArmV2},
+        PreflightCase{"garbled", "garble=3:0:100", "servo 3 (theta3) received our PING damaged 3 times (CRC error)", kArmV2},
+        PreflightCase{"rejects", "reject=2:0", "rejects PING as an undefined instruction (instruction error): not a Protocol 2.0 servo", kArmV2}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// Protocol 2.0: a data range error on the Torque Enable WRITE refuses, naming the servo and the error.
+TEST(ExecTorque, AnErrorInTheProtocol2TorqueEnableStatusRefuses) {
+  const robot::RobotDescription robot = sample_robot(kArmV2.path);
+  const formats::Program program = sample_program(robot);
+  const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"write-error=2:4"}));
+  EXPECT_EQ(run.outcome.exit_code, kExitServoError) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("enabling torque: servo 2 (theta2) reports data range error"), std::string::npos)
+      << run.outcome.reason;
 }
 
 TEST(ExecPreflightProgram, AReturnDelayTooLongForThePeriodIsRefused) {

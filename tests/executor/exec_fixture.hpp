@@ -17,8 +17,16 @@
 
 namespace scara::executor::testing {
 
-inline robot::RobotDescription sample_robot() {
-  auto r = robot::load_robot_description(SCARA_SAMPLES_DIR "/robot/scara.yaml");
+//! The sample arms the pty tests run on: AX-12A and MX-28 (Protocol 1.0), X series (2.0).
+struct Arm {
+  const char* name;
+  const char* path;
+};
+inline constexpr Arm kArmV1{"protocol1", SCARA_SAMPLES_DIR "/robot/scara.yaml"};
+inline constexpr Arm kArmV2{"protocol2", SCARA_SAMPLES_DIR "/robot/scara-x.yaml"};
+
+inline robot::RobotDescription sample_robot(const char* path = kArmV1.path) {
+  auto r = robot::load_robot_description(path);
   if (!r) throw std::runtime_error(r.error().describe());
   return *r;
 }

@@ -27,8 +27,10 @@ std::vector<std::int32_t> goals_of(const std::vector<LoggedInstruction>& log, in
   return out;
 }
 
-TEST(ExecStream, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
-  const robot::RobotDescription robot = sample_robot();
+class ExecStreamOnArm : public ::testing::TestWithParam<Arm> {};
+
+TEST_P(ExecStreamOnArm, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
+  const robot::RobotDescription robot = sample_robot(GetParam().path);
   const formats::Program program = sample_program(robot);
   const std::string csv = ::testing::TempDir() + "exec_full.csv";
   ExecuteOptions options;
@@ -49,7 +51,7 @@ TEST(ExecStream, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
     EXPECT_NEAR(run.final_position_tick[k], program.body.samples.back().goal_tick[k], limit_ticks) << "joint " << k;
   }
   // Torque was enabled once per servo, after pre-flight.
-  EXPECT_TRUE(wrote_address(run.log, reg::kTorqueEnable));
+  EXPECT_TRUE(wrote_address(run.log, motion_registers(robot.bus.protocol).torque_enable));
   // The CSV has a header and one row per cycle, the program's rows numbered in order.
   std::ifstream in(csv);
   std::string line;
@@ -64,6 +66,9 @@ TEST(ExecStream, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
   EXPECT_EQ(program_rows, n);
   EXPECT_NE(run.outcome.summary.find("max following error theta2"), std::string::npos);
 }
+
+INSTANTIATE_TEST_SUITE_P(Arms, ExecStreamOnArm, ::testing::Values(kArmV1, kArmV2),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ExecStream, ApproachLiftsFirstThenTravelsThenLowers) {
   const robot::RobotDescription robot = sample_robot();

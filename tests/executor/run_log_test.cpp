@@ -35,7 +35,10 @@ TEST(RunLog, WritesOneFlushedRowPerCycleAndSummarisesTheProgramPhase) {
   log.set_phase("approach");
   log.on_cycle({0, 0.0, 50, {0, 2048, 2048, 512}, std::nullopt, 0, 0, 44});
   log.set_phase("program");
-  log.on_cycle({7, 0.07, 120, {8192, 2048, 2048, 512}, 1, 2060, 12 / 4096.0 * 2 * 3.14159265358979, 44});
+  CycleRecord read{7, 0.07, 120, {8192, 2048, 2048, 512}, 1, 2060, 12 / 4096.0 * 2 * 3.14159265358979, 44};
+  read.present[1] = read.present_tick;
+  read.joint_following_error[1] = read.following_error;
+  log.on_cycle(read);
   log.on_cycle({8, 0.08, 15000, {8192, 2048, 2048, 512}, std::nullopt, 0, 0, 28});
   EXPECT_EQ(read_all(f),
             "phase,sample,t_s,lateness_us,goal_d1,goal_theta2,goal_theta3,goal_theta4,present_d1,present_theta2,"
