@@ -218,6 +218,15 @@ std::vector<Expected<StatusReply, BusFailure>> Bus::sync_read(std::uint16_t addr
     }
     if (MonotonicClock::now() >= deadline) break;
   }
+  // A servo that did not answer holds back those listed after it: they answer only after it, if
+  // at all. Its entry waits for a late reply; theirs are forgotten, or a later READ's answer
+  // would be taken for their late one (a late reply of theirs then has no entry of its own).
+  bool held_back = false;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (answers[i] || wrong_length[i]) continue;
+    if (held_back) std::erase_if(waiting_, [&](const Waiting& w) { return w.seq == seqs[i]; });
+    held_back = true;
+  }
   const bool damaged = damage_count() != corrupt_before;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (answers[i]) results.push_back(std::move(*answers[i]));

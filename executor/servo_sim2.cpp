@@ -273,7 +273,13 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
         if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
         seen.push_back(static_cast<std::uint8_t>(id));
         SimServo2* s = servo(static_cast<std::uint8_t>(id));
-        if (!s || !listening(*s, t_s, line_bps) || !s->answers(code)) break;
+        // A damaged broadcast is not answered (its ID cannot be trusted): it holds back the rest too.
+        if (!s || !listening(*s, t_s, line_bps) || !s->answers(code) || s->take_garbled(t_s)) break;
+        const SimFaults& f = s->spec().faults;
+        if (f.rejects_from_s && t_s >= *f.rejects_from_s) {
+          if (auto r = status(*s, number(ErrorNumber::instruction), {}, t_s)) replies.push_back(std::move(*r));
+          continue;
+        }
         std::vector<std::uint8_t> data;
         const std::uint8_t error = s->read(address, length, data);
         if (auto r = status(*s, error, error ? std::vector<std::uint8_t>{} : data, t_s)) replies.push_back(std::move(*r));

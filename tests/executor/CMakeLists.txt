@@ -11,6 +11,7 @@ add_executable(executor_tests
   run_log_test.cpp
   serial_port_test.cpp
   servo_sim_test.cpp
+  servo_sim2_test.cpp
   sim_faults_test.cpp
   sim_pty_test.cpp)
 target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main scara_warnings)

@@ -23,6 +23,8 @@ struct StreamFault {
   const char* servo;      //!< expected in the reason
   const char* words;      //!< expected in the reason
   bool pen_lifted;
+  int exit_code_v2 = 0;          //!< Protocol 2.0, when it differs
+  const char* words_v2 = nullptr;
 };
 
 // Each fault on both arms: Protocol 1.0 (AX-12A, MX-28) and 2.0 (X series, one SYNC_READ a cycle).
@@ -31,12 +33,13 @@ class ExecFault : public ::testing::TestWithParam<std::tuple<StreamFault, Arm>> 
 TEST_P(ExecFault, StopsHoldsAndNamesTheServoAndSample) {
   const StreamFault& f = std::get<0>(GetParam());
   const robot::RobotDescription robot = sample_robot(std::get<1>(GetParam()).path);
+  const bool v2 = robot.bus.protocol == robot::Protocol::v2;
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {f.fault}));
-  EXPECT_EQ(run.outcome.exit_code, f.exit_code) << run.outcome.reason;
+  EXPECT_EQ(run.outcome.exit_code, v2 && f.exit_code_v2 ? f.exit_code_v2 : f.exit_code) << run.outcome.reason;
   const std::string& reason = run.outcome.reason;
   EXPECT_NE(reason.find(f.servo), std::string::npos) << reason;
-  EXPECT_NE(reason.find(f.words), std::string::npos) << reason;
+  EXPECT_NE(reason.find(v2 && f.words_v2 ? f.words_v2 : f.words), std::string::npos) << reason;
   EXPECT_NE(reason.find(" at sample "), std::string::npos) << reason;
   EXPECT_NE(reason.find("arm held"), std::string::npos) << reason;
   EXPECT_EQ(reason.find('\n'), std::string::npos) << "one line";
@@ -57,7 +60,9 @@ INSTANTIATE_TEST_SUITE_P(
         StreamFault{"d1_overload", "overload=1:0.4", kExitServoError, "servo 1 (d1)", "pen not lifted", false},
         // Our READs reach the servo damaged: statuses with the Checksum Error bit, counted with
         // the corrupt replies (a wire fault, not a servo fault), so the stop is theirs, not exit 13.
-        StreamFault{"garbled", "garble=2:0.4:1000", kExitCorruptReplies, "servo 2 (theta2)", "corrupt replies", true},
+        // Protocol 2.0 reads are one broadcast SYNC_READ: a damaged broadcast gets no status at all.
+        StreamFault{"garbled", "garble=2:0.4:1000", kExitCorruptReplies, "servo 2 (theta2)", "corrupt replies", true,
+                    kExitServoSilent, "stopped answering"},
         // A servo that rejects READ: its statuses (Instruction Error bit) carry no data, and the
         // bus takes only a status of the requested length, so they count as corrupt replies too.
         StreamFault{"rejects", "reject=3:0.4", kExitCorruptReplies, "servo 3 (theta3)", "corrupt replies", true}),
