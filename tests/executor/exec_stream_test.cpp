@@ -1,6 +1,7 @@
 // scara-exec's run against the simulator over a real pty: a full program, resume, Ctrl-C.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -32,7 +33,8 @@ class ExecStreamOnArm : public ::testing::TestWithParam<Arm> {};
 TEST_P(ExecStreamOnArm, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
   const robot::RobotDescription robot = sample_robot(GetParam().path);
   const formats::Program program = sample_program(robot);
-  const std::string csv = ::testing::TempDir() + "exec_full.csv";
+  // Per arm and process: other test processes (and worktrees) share the temp directory.
+  const std::string csv = ::testing::TempDir() + "exec_full_" + GetParam().name + "_" + std::to_string(::getpid()) + ".csv";
   ExecuteOptions options;
   options.log_path = csv;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
