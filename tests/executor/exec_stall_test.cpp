@@ -5,6 +5,7 @@
 // really silent is still caught after exactly the failed-read limit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "exec_checks.hpp"
@@ -26,30 +27,58 @@ ExecuteOptions cli_defaults() {
   return options;
 }
 
-SimRun run_with_defaults(const char* fault) {
-  const robot::RobotDescription robot = sample_robot();
+SimRun run_with_defaults(const char* fault, const Arm& arm = kArmV1) {
+  const robot::RobotDescription robot = sample_robot(arm.path);
   const formats::Program program = sample_program(robot);
   return run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {fault}), cli_defaults(),
                     [](PtySimulator&) {}, /*test_allowances=*/false);
 }
 
-TEST(ExecStall, RepliesHeldForEightPeriodsAreRiddenThrough) {
-  const SimRun run = run_with_defaults("stall=1:0.5:80");
+// On both arms: Protocol 1.0 (one READ a cycle) and 2.0 (one SYNC_READ of every servo).
+class ExecStallOnArm : public ::testing::TestWithParam<Arm> {};
+
+TEST_P(ExecStallOnArm, RepliesHeldForEightPeriodsAreRiddenThrough) {
+  const SimRun run = run_with_defaults("stall=1:0.5:80", GetParam());
   EXPECT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
-  EXPECT_EQ(run.outcome.samples_streamed, sample_program(sample_robot()).body.samples.size());
+  EXPECT_EQ(run.outcome.samples_streamed, sample_program(sample_robot(GetParam().path)).body.samples.size());
   EXPECT_NE(run.outcome.summary.find("stalls ridden through"), std::string::npos) << run.outcome.summary;
   EXPECT_EQ(run.outcome.summary.find("bus silent 0 "), std::string::npos) << run.outcome.summary;
-  expect_safe_writes(sample_robot(), run.log);
+  expect_safe_writes(sample_robot(GetParam().path), run.log);
 }
 
-TEST(ExecStall, RepliesHeldPastTheLimitStopAsAStallNotASilentServo) {
-  const SimRun run = run_with_defaults("stall=1:0.5:600");
+TEST_P(ExecStallOnArm, RepliesHeldPastTheLimitStopAsAStallNotASilentServo) {
+  const SimRun run = run_with_defaults("stall=1:0.5:600", GetParam());
   EXPECT_EQ(run.outcome.exit_code, kExitStalled) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("no servo answered in time for"), std::string::npos) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("ridden through up to 250.0 ms"), std::string::npos) << run.outcome.reason;
   EXPECT_EQ(run.outcome.reason.find("stopped answering"), std::string::npos) << run.outcome.reason;
-  expect_safe_writes(sample_robot(), run.log);
+  expect_safe_writes(sample_robot(GetParam().path), run.log);
 }
+
+// Protocol 2.0: servo 3's unanswered SYNC_READs come in consecutive cycles, three of them.
+TEST(ExecStall, ASilentProtocol2ServoIsCaughtAfterExactlyTheFailedReadLimit) {
+  const SimRun run = run_with_defaults("silent=3:0.5", kArmV2);
+  ASSERT_EQ(run.outcome.exit_code, kExitServoSilent) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("servo 3 (theta3) stopped answering (3 reads unanswered)"), std::string::npos)
+      << run.outcome.reason;
+  std::vector<std::size_t> reads;
+  for (std::size_t n = 0; n < run.log.size(); ++n) {
+    const Packet& p = run.log[n].packet;  // a SYNC_READ that lists servo 3 (the lift after the stop does not)
+    if (run.log[n].t_s >= 0.5 && p.code == static_cast<std::uint8_t>(protocol2::Instruction::sync_read) &&
+        std::find(p.parameters.begin() + 4, p.parameters.end(), 3) != p.parameters.end())
+      reads.push_back(n);
+  }
+  ASSERT_EQ(reads.size(), 3u);
+  for (std::size_t r = 1; r < reads.size(); ++r) {
+    int sync_writes = 0;
+    for (std::size_t n = reads[r - 1]; n < reads[r]; ++n)
+      sync_writes += run.log[n].packet.code == static_cast<std::uint8_t>(Instruction::sync_write);
+    EXPECT_EQ(sync_writes, 1) << "read " << r << " is not in the next cycle";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Arms, ExecStallOnArm, ::testing::Values(kArmV1, kArmV2),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ExecStall, ASilentServoIsStillCaughtAfterExactlyTheFailedReadLimit) {
   const SimRun run = run_with_defaults("silent=3:0.5");
