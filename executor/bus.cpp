@@ -76,28 +76,48 @@ void Bus::expect_reply(std::uint8_t id, std::uint64_t seq) {
 
 Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
                                                 std::size_t reply_parameters, bool error_without_data) {
-  // Protocol 1.0 replies carry no sequence number; the bus's order stands in for one. Every
-  // instruction that expects a status waits in waiting_; each status that arrives is matched to
-  // the oldest waiting instruction of its servo (match()). A reply after its timeout is thus
-  // counted as that instruction's late reply, never taken for a newer instruction's answer.
-  std::array<std::uint8_t, 256> buffer{};
-  if (!take_late_replies(buffer)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
+  const std::array<std::uint8_t, 1> ids{id};
+  return std::move(exchange(packet, ids, reply_parameters, error_without_data).front());
+}
+
+std::vector<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std::uint8_t>& packet,
+                                                             std::span<const std::uint8_t> ids, std::size_t reply_parameters,
+                                                             bool error_without_data) {
+  // Replies carry no sequence number (1.0) or none we could use; the bus's order stands in for
+  // one. Every instruction that expects a status waits in waiting_ (a SYNC_READ once per listed
+  // servo); each status that arrives is matched to the oldest waiting instruction of its servo
+  // (match()). A reply after its timeout is thus counted as that instruction's late reply, never
+  // taken for a newer instruction's answer.
+  std::vector<Expected<StatusReply, BusFailure>> results;
+  const auto fail_all = [&](BusFailure::Kind kind) {
+    results.clear();
+    for (std::uint8_t id : ids) results.push_back(Unexpected(BusFailure{kind, id, kind == BusFailure::Kind::io ? port_.last_error() : ""}));
+    return results;
+  };
+  std::array<std::uint8_t, 512> buffer{};
+  if (!take_late_replies(buffer)) return fail_all(BusFailure::Kind::io);
   const std::size_t corrupt_before = damage_count();
-  const std::size_t reply_bytes = status_bytes(reply_parameters);
-  if (!send(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
-  const std::uint64_t seq = next_seq_++;
-  expect_reply(id, seq);
+  if (!send(packet)) return fail_all(BusFailure::Kind::io);
+  std::vector<std::uint64_t> seqs;
+  for (std::uint8_t id : ids) {
+    seqs.push_back(next_seq_++);
+    expect_reply(id, seqs.back());
+  }
   // The instruction leaves the wire at wire_free_at_ (after whatever was still queued, e.g. this
-  // cycle's SYNC_WRITE), or later if this thread was preempted inside write(); then the servo's
-  // return delay, its reply, and the turnaround allowance.
+  // cycle's SYNC_WRITE), or later if this thread was preempted inside write(); then each servo's
+  // return delay and reply, and the turnaround allowance.
+  const double replies_us =
+      static_cast<double>(ids.size()) * (wire_time_us(status_bytes(reply_parameters), timing_.baud_rate) + timing_.return_delay_us);
   const auto turnaround = std::chrono::microseconds(timing_.turnaround_us);
-  auto deadline = std::max(wire_free_at_, MonotonicClock::now()) +
-                  std::chrono::microseconds(std::lround(reply_timeout_us(0, reply_bytes, timing_)));
+  auto deadline = std::max(wire_free_at_, MonotonicClock::now()) + turnaround +
+                  std::chrono::microseconds(std::lround(replies_us));
+  std::vector<std::optional<StatusReply>> answers(ids.size());
+  std::vector<bool> wrong_length(ids.size(), false);
   bool extended = false;
-  bool wrong_length = false;
-  for (;;) {
+  std::size_t settled = 0;
+  while (settled < ids.size()) {
     const auto n = port_.read_some(buffer, deadline);
-    if (!n) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
+    if (!n) return fail_all(BusFailure::Kind::io);
     if (*n == 0) {
       // Woken long past the deadline: this thread was stalled, and the reply may be only now on
       // its way through the kernel. One more turnaround, so our own stall is not the servo's fault.
@@ -110,20 +130,38 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
     traffic_.bytes_in += *n;
     feed(std::span(buffer.data(), *n));
     while (auto p = next_status()) {
-      const std::optional<std::uint64_t> answers = match(*p);
-      if (answers != seq) {
-        if (answers) ++late_replies_[p->id];
+      const std::optional<std::uint64_t> answers_seq = match(*p);
+      const auto it = answers_seq ? std::find(seqs.begin(), seqs.end(), *answers_seq) : seqs.end();
+      if (it == seqs.end()) {
+        if (answers_seq) ++late_replies_[p->id];
         continue;
       }
+      const auto i = static_cast<std::size_t>(it - seqs.begin());
+      if (answers[i] || wrong_length[i]) continue;
+      ++settled;
       if (p->parameters.size() == reply_parameters || (error_without_data && p->code != 0 && p->parameters.empty()))
-        return StatusReply{p->code, std::move(p->parameters)};
-      wrong_length = true;  // e.g. a Checksum Error status without data: our instruction was damaged
+        answers[i] = StatusReply{p->code, std::move(p->parameters)};
+      else
+        wrong_length[i] = true;  // e.g. a Checksum Error status without data: our instruction was damaged
     }
-    if (wrong_length || MonotonicClock::now() >= deadline) break;  // a babbling device must not keep us here
+    if (MonotonicClock::now() >= deadline) break;  // a babbling device must not keep us here
+  }
+  // A servo that did not answer holds back those listed after it: they answer only after it, if
+  // at all. Its entry waits for a late reply; theirs are forgotten, or a later READ's answer
+  // would be taken for their late one (a late reply of theirs then has no entry of its own).
+  bool held_back = false;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (answers[i] || wrong_length[i]) continue;
+    if (held_back) std::erase_if(waiting_, [&](const Waiting& w) { return w.seq == seqs[i]; });
+    held_back = true;
   }
   const bool damaged = damage_count() != corrupt_before;
-  if (wrong_length || damaged) return Unexpected(BusFailure{BusFailure::Kind::corrupt, id, {}});
-  return Unexpected(BusFailure{BusFailure::Kind::timeout, id, {}});
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (answers[i]) results.push_back(std::move(*answers[i]));
+    else if (wrong_length[i] || damaged) results.push_back(Unexpected(BusFailure{BusFailure::Kind::corrupt, ids[i], {}}));
+    else results.push_back(Unexpected(BusFailure{BusFailure::Kind::timeout, ids[i], {}}));
+  }
+  return results;
 }
 
 bool Bus::take_late_replies(std::span<std::uint8_t> buffer) {
@@ -166,74 +204,7 @@ bool Bus::sync_write(std::uint16_t address, std::uint16_t data_length, std::span
 
 std::vector<Expected<StatusReply, BusFailure>> Bus::sync_read(std::uint16_t address, std::uint16_t length,
                                                               std::span<const std::uint8_t> ids) {
-  // As transact(), for several statuses: each listed servo's answer is matched by the bus's
-  // order to its own entry in waiting_, so a late answer is counted late, never taken for the next.
-  std::vector<Expected<StatusReply, BusFailure>> results;
-  const auto fail_all = [&](BusFailure::Kind kind) {
-    results.clear();
-    for (std::uint8_t id : ids) results.push_back(Unexpected(BusFailure{kind, id, kind == BusFailure::Kind::io ? port_.last_error() : ""}));
-    return results;
-  };
-  std::array<std::uint8_t, 512> buffer{};
-  if (!take_late_replies(buffer)) return fail_all(BusFailure::Kind::io);
-  const std::size_t corrupt_before = damage_count();
-  if (!send(protocol2::encode_sync_read(address, length, ids))) return fail_all(BusFailure::Kind::io);
-  std::vector<std::uint64_t> seqs;
-  for (std::uint8_t id : ids) {
-    seqs.push_back(next_seq_++);
-    expect_reply(id, seqs.back());
-  }
-  std::vector<std::optional<StatusReply>> answers(ids.size());
-  std::vector<bool> wrong_length(ids.size(), false);
-  const double replies_us = static_cast<double>(ids.size()) * (wire_time_us(status_bytes(length), timing_.baud_rate) + timing_.return_delay_us);
-  const auto turnaround = std::chrono::microseconds(timing_.turnaround_us);
-  auto deadline = std::max(wire_free_at_, MonotonicClock::now()) + turnaround +
-                  std::chrono::microseconds(std::lround(replies_us));
-  bool extended = false;
-  std::size_t settled = 0;
-  while (settled < ids.size()) {
-    const auto n = port_.read_some(buffer, deadline);
-    if (!n) return fail_all(BusFailure::Kind::io);
-    if (*n == 0) {
-      const auto now = MonotonicClock::now();  // as in transact(): our own stall is not the servos' fault
-      if (extended || now - deadline < turnaround / 2) break;
-      extended = true;
-      deadline = now + turnaround;
-      continue;
-    }
-    traffic_.bytes_in += *n;
-    feed(std::span(buffer.data(), *n));
-    while (auto p = next_status()) {
-      const std::optional<std::uint64_t> answers_seq = match(*p);
-      const auto it = answers_seq ? std::find(seqs.begin(), seqs.end(), *answers_seq) : seqs.end();
-      if (it == seqs.end()) {
-        if (answers_seq) ++late_replies_[p->id];
-        continue;
-      }
-      const auto i = static_cast<std::size_t>(it - seqs.begin());
-      if (answers[i] || wrong_length[i]) continue;
-      ++settled;
-      if (p->parameters.size() == length) answers[i] = StatusReply{p->code, std::move(p->parameters)};
-      else wrong_length[i] = true;
-    }
-    if (MonotonicClock::now() >= deadline) break;
-  }
-  // A servo that did not answer holds back those listed after it: they answer only after it, if
-  // at all. Its entry waits for a late reply; theirs are forgotten, or a later READ's answer
-  // would be taken for their late one (a late reply of theirs then has no entry of its own).
-  bool held_back = false;
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (answers[i] || wrong_length[i]) continue;
-    if (held_back) std::erase_if(waiting_, [&](const Waiting& w) { return w.seq == seqs[i]; });
-    held_back = true;
-  }
-  const bool damaged = damage_count() != corrupt_before;
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (answers[i]) results.push_back(std::move(*answers[i]));
-    else if (wrong_length[i] || damaged) results.push_back(Unexpected(BusFailure{BusFailure::Kind::corrupt, ids[i], {}}));
-    else results.push_back(Unexpected(BusFailure{BusFailure::Kind::timeout, ids[i], {}}));
-  }
-  return results;
+  return exchange(protocol2::encode_sync_read(address, length, ids), ids, length);
 }
 
 }  // namespace scara::executor

@@ -85,6 +85,11 @@ class Bus {
   //! failed carries no model number), not a reply of the wrong length.
   Expected<StatusReply, BusFailure> transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
                                              std::size_t reply_parameters, bool error_without_data = false);
+  //! Sends packet and collects the statuses of the listed servos, in the bus's order, each with
+  //! reply_parameters data bytes; one result per ID.
+  std::vector<Expected<StatusReply, BusFailure>> exchange(const std::vector<std::uint8_t>& packet,
+                                                          std::span<const std::uint8_t> ids, std::size_t reply_parameters,
+                                                          bool error_without_data = false);
   //! Feeds received bytes to the protocol's parser.
   void feed(std::span<const std::uint8_t> bytes);
   //! The next valid status packet (code = its error byte or field), whatever the protocol.

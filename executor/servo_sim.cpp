@@ -269,6 +269,19 @@ std::uint8_t SimServo::status_error() const {
   return error;
 }
 
+bool drops_reply(const SimFaults& faults, double t_s, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  return t_s >= faults.rates_from_s && faults.drop_rate > 0 && uniform(random) < faults.drop_rate;
+}
+
+void corrupt_reply(std::vector<std::uint8_t>& bytes, std::size_t first, const SimFaults& faults, double t_s,
+                   std::mt19937_64& random) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  if (t_s < faults.rates_from_s || faults.corrupt_rate <= 0 || !(uniform(random) < faults.corrupt_rate)) return;
+  std::uniform_int_distribution<std::size_t> pick(first, bytes.size() - 1);
+  bytes[pick(random)] ^= 0x5A;
+}
+
 ServoChain::ServoChain(std::vector<SimServoSpec> servos, std::uint64_t seed) : random_(seed) {
   for (const SimServoSpec& s : servos) servos_.emplace_back(s);
 }
@@ -289,16 +302,11 @@ bool ServoChain::listening(const SimServo& servo, double t_s, std::optional<int>
 
 std::optional<SimReply> ServoChain::status(SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,
                                            std::vector<std::uint8_t> data, double t_s) {
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const SimFaults& f = servo.spec().faults;
-  const bool rates_apply = t_s >= f.rates_from_s;
-  if (rates_apply && f.drop_rate > 0 && uniform(random_) < f.drop_rate) return std::nullopt;
+  if (drops_reply(f, t_s, random_)) return std::nullopt;
   std::vector<std::uint8_t> bytes =
       encode_packet({reply_id, static_cast<std::uint8_t>(servo.status_error() | extra_error), std::move(data)});
-  if (rates_apply && f.corrupt_rate > 0 && uniform(random_) < f.corrupt_rate) {
-    std::uniform_int_distribution<std::size_t> pick(2, bytes.size() - 1);
-    bytes[pick(random_)] ^= 0x5A;
-  }
+  corrupt_reply(bytes, 2, f, t_s, random_);  // never the FF FF header
   return SimReply{reply_id, std::move(bytes), servo.return_delay_us()};
 }
 

@@ -129,6 +129,12 @@ class SimServo {
   int garbled_taken_ = 0;                 //!< instructions the garble fault has damaged
 };
 
+//! The drop fault: whether a reply sent at t_s is lost (one draw of random).
+bool drops_reply(const SimFaults& faults, double t_s, std::mt19937_64& random);
+//! The corrupt fault: damages one byte at or after first (past the header) of a reply sent at t_s.
+void corrupt_reply(std::vector<std::uint8_t>& bytes, std::size_t first, const SimFaults& faults, double t_s,
+                   std::mt19937_64& random);
+
 //! A status packet the chain sends, and the servo that sends it.
 struct SimReply {
   std::uint8_t id = 0;

@@ -236,15 +236,10 @@ bool ServoChain2::listening(const SimServo2& servo, double t_s, std::optional<in
 }
 
 std::optional<SimReply> ServoChain2::status(SimServo2& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s) {
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const SimFaults& f = servo.spec().faults;
-  const bool rates_apply = t_s >= f.rates_from_s;
-  if (rates_apply && f.drop_rate > 0 && uniform(random_) < f.drop_rate) return std::nullopt;
+  if (drops_reply(f, t_s, random_)) return std::nullopt;
   std::vector<std::uint8_t> bytes = protocol2::encode_status(servo.id(), static_cast<std::uint8_t>(servo.status_alert() | error), data);
-  if (rates_apply && f.corrupt_rate > 0 && uniform(random_) < f.corrupt_rate) {
-    std::uniform_int_distribution<std::size_t> pick(4, bytes.size() - 1);
-    bytes[pick(random_)] ^= 0x5A;
-  }
+  corrupt_reply(bytes, 4, f, t_s, random_);  // never the FF FF FD 00 header
   return SimReply{servo.id(), std::move(bytes), servo.return_delay_us()};
 }
 

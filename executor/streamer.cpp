@@ -17,6 +17,9 @@
 namespace scara::executor {
 namespace {
 
+// Tries to read why a Protocol 2.0 servo raised its Alert, before the stop.
+constexpr int kHardwareStatusAttempts = 3;
+
 std::string display_value(const robot::JointDescription& joint, double value) {
   char text[48];
   if (joint.type == robot::JointType::prismatic) std::snprintf(text, sizeof text, "%.3f mm", value);
@@ -182,11 +185,11 @@ class StreamRun {
   // A status error as text; a Protocol 2.0 Alert is explained by the servo's Hardware Error Status.
   std::string error_text(std::size_t k, std::uint8_t error) {
     std::string text = describe_status_error(bus_.protocol(), error);
-    if (bus_.protocol() == robot::Protocol::v2 && (error & protocol2::kAlertBit)) {
-      if (auto hw = bus_.read(servo_id(k), reg2::kHardwareErrorStatus, 1); hw && !hw->data.empty())
-        text += ": " + describe_hardware_error(hw->data[0]);
-    }
-    return text;
+    if (bus_.protocol() != robot::Protocol::v2 || !(error & protocol2::kAlertBit)) return text;
+    for (int attempt = 0; attempt < kHardwareStatusAttempts; ++attempt)  // the stop waits for it: no cycle is due
+      if (auto hw = bus_.read(servo_id(k), reg2::kHardwareErrorStatus, 1); hw && hw->data.size() == 1)
+        return text + ": " + describe_hardware_error(hw->data[0]);
+    return text + " (Hardware Error Status (address 70) unread)";
   }
 
   void note_on_time_reply() {

@@ -34,6 +34,16 @@ SimRun run_with_defaults(const char* fault, const Arm& arm = kArmV1) {
                     [](PtySimulator&) {}, /*test_allowances=*/false);
 }
 
+// The log entries at reads come in consecutive cycles: one SYNC_WRITE between each two.
+void expect_consecutive_cycles(const std::vector<LoggedInstruction>& log, const std::vector<std::size_t>& reads) {
+  for (std::size_t r = 1; r < reads.size(); ++r) {
+    int sync_writes = 0;
+    for (std::size_t n = reads[r - 1]; n < reads[r]; ++n)
+      sync_writes += log[n].packet.code == static_cast<std::uint8_t>(Instruction::sync_write);
+    EXPECT_EQ(sync_writes, 1) << "read " << r << " is not in the next cycle";
+  }
+}
+
 // On both arms: Protocol 1.0 (one READ a cycle) and 2.0 (one SYNC_READ of every servo).
 class ExecStallOnArm : public ::testing::TestWithParam<Arm> {};
 
@@ -69,12 +79,7 @@ TEST(ExecStall, ASilentProtocol2ServoIsCaughtAfterExactlyTheFailedReadLimit) {
       reads.push_back(n);
   }
   ASSERT_EQ(reads.size(), 3u);
-  for (std::size_t r = 1; r < reads.size(); ++r) {
-    int sync_writes = 0;
-    for (std::size_t n = reads[r - 1]; n < reads[r]; ++n)
-      sync_writes += run.log[n].packet.code == static_cast<std::uint8_t>(Instruction::sync_write);
-    EXPECT_EQ(sync_writes, 1) << "read " << r << " is not in the next cycle";
-  }
+  expect_consecutive_cycles(run.log, reads);
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, ExecStallOnArm, ::testing::Values(kArmV1, kArmV2),
@@ -93,12 +98,7 @@ TEST(ExecStall, ASilentServoIsStillCaughtAfterExactlyTheFailedReadLimit) {
     if (run.log[n].t_s >= 0.5 && p.id == 3 && p.code == static_cast<std::uint8_t>(Instruction::read)) reads.push_back(n);
   }
   ASSERT_EQ(reads.size(), 3u);
-  for (std::size_t r = 1; r < reads.size(); ++r) {
-    int sync_writes = 0;
-    for (std::size_t n = reads[r - 1]; n < reads[r]; ++n)
-      sync_writes += run.log[n].packet.code == static_cast<std::uint8_t>(Instruction::sync_write);
-    EXPECT_EQ(sync_writes, 1) << "read " << r << " is not in the next cycle";
-  }
+  expect_consecutive_cycles(run.log, reads);
 }
 
 // Protocol 1.0 replies carry no sequence number: after a READ of voltage and temperature timed
