@@ -32,6 +32,7 @@ struct SimFaults {
   int garbled_count = 0;
   std::optional<double> rejects_from_s;     //!< from this time on answers every instruction to it with the Instruction Error bit and executes none
   std::optional<std::uint8_t> write_error;  //!< answers every WRITE to it with these error bits and executes none (reads stay clean)
+  bool eeprom_writes_lost = false;          //!< a WRITE to the EEPROM is answered without error but not kept (a worn EEPROM)
 };
 
 struct SimServoSpec {
@@ -51,6 +52,9 @@ struct SimServoSpec {
   //! Homing Offset, multi_turn selects Operating Mode 4 unless operating_mode says otherwise.
   std::optional<std::uint8_t> operating_mode;
   std::uint8_t drive_mode = 0;              //!< Drive Mode register (2.0)
+  //! Starts as from the factory (ID 1, the model's factory baud rate and angle limits); id then
+  //! only names the servo (for faults), the ID register reads 1.
+  bool factory_default = false;
   SimFaults faults;
 };
 
@@ -92,8 +96,10 @@ class SimServo {
   int baud_rate_bps() const;
   //! Whether a line at this bit rate is within a UART's tolerance (3 %) of the servo's.
   bool hears(int line_bps) const;
-  //! Answers nothing at time t_s (absent, or gone silent).
+  //! Answers nothing at time t_s (absent, disconnected, or gone silent).
   bool silent_at(double t_s) const;
+  //! Plugs the servo into the bus or takes it off (it keeps its state meanwhile).
+  void set_connected(bool connected) { connected_ = connected; }
   //! FACTORY_RESET: every item to the table's factory value (ID 1, the factory baud rate, the
   //! factory angle limits...); torque off, the shaft where it is.
   void factory_reset();
@@ -127,6 +133,7 @@ class SimServo {
   std::uint8_t angle_limit_error_ = 0;  //!< latched until a goal inside the limits arrives
   std::vector<std::uint8_t> registered_;  //!< REG_WRITE parameters waiting for ACTION
   int garbled_taken_ = 0;                 //!< instructions the garble fault has damaged
+  bool connected_ = true;
 };
 
 //! The drop fault: whether a reply sent at t_s is lost (one draw of random).
@@ -148,7 +155,8 @@ class ServoChain {
   ServoChain(std::vector<SimServoSpec> servos, std::uint64_t seed = 1);
 
   //! Executes one instruction at time t_s; returns the status packets to send, in order. With a
-  //! line bit rate, only the servos whose baud rate matches it hear the instruction.
+  //! line bit rate, only the servos whose baud rate matches it hear the instruction. Servos that
+  //! share the addressed ID all execute it, and their statuses collide: one damaged reply.
   std::vector<SimReply> execute(const Packet& instruction, double t_s, std::optional<int> line_bps = std::nullopt);
   //! A packet that arrived with a bad checksum: the servo its ID byte names answers with the
   //! Checksum Error bit (and no data); nobody answers a broadcast.
@@ -164,6 +172,7 @@ class ServoChain {
   std::optional<SimReply> status(SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,
                                  std::vector<std::uint8_t> data, double t_s);
   bool listening(const SimServo& servo, double t_s, std::optional<int> line_bps) const;
+  std::vector<SimReply> execute_unicast(SimServo& s, const Packet& instruction, double t_s, std::optional<int> line_bps);
   std::vector<SimServo> servos_;
   std::mt19937_64 random_;
 };

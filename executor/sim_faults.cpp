@@ -104,6 +104,12 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
   } else if (kind == "write-error") {
     if (auto e = whole(1, 255, "the error bits")) return e;
     servo->faults.write_error = static_cast<std::uint8_t>(values[0]);
+  } else if (kind == "eeprom_lost") {
+    if (auto e = need(0)) return e;
+    servo->faults.eeprom_writes_lost = true;
+  } else if (kind == "factory") {
+    if (auto e = need(0)) return e;
+    servo->factory_default = true;
   } else if (kind == "baud") {
     if (auto e = need(1)) return e;
     if (values[0] < 0 || values[0] > 254) return "fault '" + option + "': the Baud Rate register is 0..254";
@@ -141,7 +147,7 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
       if (v != std::floor(v) || v < 0 || v > 4095) return "fault '" + option + "': angle limits must be whole numbers within 0..4095";
     servo->angle_limits = std::array<std::uint16_t, 2>{static_cast<std::uint16_t>(values[0]), static_cast<std::uint16_t>(values[1])};
   } else {
-    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, garble, reject, write-error, silent, overload, overheat, stuck, position, delay, baud, voltage, temperature, model, limits, offset, divider, opmode, drive)";
+    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, garble, reject, write-error, silent, overload, overheat, stuck, position, delay, baud, factory, eeprom_lost, voltage, temperature, model, limits, offset, divider, opmode, drive)";
   }
   return std::nullopt;
 }

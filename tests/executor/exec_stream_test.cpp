@@ -12,6 +12,7 @@
 
 #include "exec_checks.hpp"
 #include "exec_fixture.hpp"
+#include "exec_process.hpp"
 #include "executor/control_table.hpp"
 #include "robot/exit_codes.hpp"
 
@@ -33,8 +34,7 @@ class ExecStreamOnArm : public ::testing::TestWithParam<Arm> {};
 TEST_P(ExecStreamOnArm, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
   const robot::RobotDescription robot = sample_robot(GetParam().path);
   const formats::Program program = sample_program(robot);
-  // Per arm and process: other test processes (and worktrees) share the temp directory.
-  const std::string csv = ::testing::TempDir() + "exec_full_" + GetParam().name + "_" + std::to_string(::getpid()) + ".csv";
+  const std::string csv = temp("full.csv");
   ExecuteOptions options;
   options.log_path = csv;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
@@ -115,7 +115,7 @@ TEST(ExecStream, LowBaudRateStreamsTheWholeProgram) {
   robot::RobotDescription robot = sample_robot();
   robot.bus.baud_rate = 38400;
   const formats::Program program = sample_program(robot, 0.6, 0.02);
-  const std::string csv = ::testing::TempDir() + "exec_low_baud.csv";
+  const std::string csv = temp("low_baud.csv");
   ExecuteOptions options;
   options.log_path = csv;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
