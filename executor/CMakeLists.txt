@@ -6,13 +6,16 @@ add_library(scara_executor STATIC
   executor.cpp
   joint_move.cpp
   preflight.cpp
+  preflight2.cpp
   protocol.cpp
+  protocol2.cpp
   pty_sim.cpp
   realtime.cpp
   run_log.cpp
   sim_faults.cpp
   serial_port.cpp
   servo_sim.cpp
+  servo_sim2.cpp
   setup_apply.cpp
   setup_bus.cpp
   setup_plan.cpp

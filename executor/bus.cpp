@@ -17,6 +17,38 @@ std::string BusFailure::describe() const {
   return servo + ": unknown bus failure";
 }
 
+std::string describe_status_error(robot::Protocol protocol, std::uint8_t error) {
+  return protocol == robot::Protocol::v2 ? protocol2::describe_status_error(error) : describe_status_error(error);
+}
+
+bool instruction_damaged(robot::Protocol protocol, std::uint8_t error) {
+  if (protocol == robot::Protocol::v2) return protocol2::error_number(error) == protocol2::ErrorNumber::crc;
+  return (error & kErrorChecksum) != 0;
+}
+
+void Bus::feed(std::span<const std::uint8_t> bytes) {
+  if (protocol_ == robot::Protocol::v2) framer_.feed(bytes);
+  else parser_.feed(bytes);
+}
+
+std::optional<Packet> Bus::next_status() {
+  if (protocol_ == robot::Protocol::v1) return parser_.next();
+  while (auto f = framer_.next()) {
+    if (!f->packet.is_status()) continue;  // an instruction (an echo, another master): not an answer
+    return Packet{f->packet.id, f->packet.error, std::move(f->packet.parameters)};
+  }
+  return std::nullopt;
+}
+
+std::size_t Bus::damage_count() const {
+  if (protocol_ == robot::Protocol::v2) return framer_.corrupt_count() + framer_.discarded_bytes();
+  return parser_.corrupt_count() + parser_.discarded_bytes();
+}
+
+std::size_t Bus::status_bytes(std::size_t data) const {
+  return (protocol_ == robot::Protocol::v2 ? protocol2::kStatusOverhead : kPacketOverhead + 1) + data;
+}
+
 bool Bus::send(const std::vector<std::uint8_t>& packet) {
   const auto start = std::max(MonotonicClock::now(), wire_free_at_);
   if (!port_.write_all(packet)) return false;
@@ -43,29 +75,49 @@ void Bus::expect_reply(std::uint8_t id, std::uint64_t seq) {
 }
 
 Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
-                                                std::size_t reply_parameters) {
-  // Protocol 1.0 replies carry no sequence number; the bus's order stands in for one. Every
-  // instruction that expects a status waits in waiting_; each status that arrives is matched to
-  // the oldest waiting instruction of its servo (match()). A reply after its timeout is thus
-  // counted as that instruction's late reply, never taken for a newer instruction's answer.
-  std::array<std::uint8_t, 256> buffer{};
-  if (!take_late_replies(buffer)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
-  const std::size_t corrupt_before = parser_.corrupt_count() + parser_.discarded_bytes();
-  const std::size_t reply_bytes = kPacketOverhead + 1 + reply_parameters;
-  if (!send(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
-  const std::uint64_t seq = next_seq_++;
-  expect_reply(id, seq);
+                                                std::size_t reply_parameters, bool error_without_data) {
+  const std::array<std::uint8_t, 1> ids{id};
+  return std::move(exchange(packet, ids, reply_parameters, error_without_data).front());
+}
+
+std::vector<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std::uint8_t>& packet,
+                                                             std::span<const std::uint8_t> ids, std::size_t reply_parameters,
+                                                             bool error_without_data) {
+  // Replies carry no sequence number (1.0) or none we could use; the bus's order stands in for
+  // one. Every instruction that expects a status waits in waiting_ (a SYNC_READ once per listed
+  // servo); each status that arrives is matched to the oldest waiting instruction of its servo
+  // (match()). A reply after its timeout is thus counted as that instruction's late reply, never
+  // taken for a newer instruction's answer.
+  std::vector<Expected<StatusReply, BusFailure>> results;
+  const auto fail_all = [&](BusFailure::Kind kind) {
+    results.clear();
+    for (std::uint8_t id : ids) results.push_back(Unexpected(BusFailure{kind, id, kind == BusFailure::Kind::io ? port_.last_error() : ""}));
+    return results;
+  };
+  std::array<std::uint8_t, 512> buffer{};
+  if (!take_late_replies(buffer)) return fail_all(BusFailure::Kind::io);
+  const std::size_t corrupt_before = damage_count();
+  if (!send(packet)) return fail_all(BusFailure::Kind::io);
+  std::vector<std::uint64_t> seqs;
+  for (std::uint8_t id : ids) {
+    seqs.push_back(next_seq_++);
+    expect_reply(id, seqs.back());
+  }
   // The instruction leaves the wire at wire_free_at_ (after whatever was still queued, e.g. this
-  // cycle's SYNC_WRITE), or later if this thread was preempted inside write(); then the servo's
-  // return delay, its reply, and the turnaround allowance.
+  // cycle's SYNC_WRITE), or later if this thread was preempted inside write(); then each servo's
+  // return delay and reply, and the turnaround allowance.
+  const double replies_us =
+      static_cast<double>(ids.size()) * (wire_time_us(status_bytes(reply_parameters), timing_.baud_rate) + timing_.return_delay_us);
   const auto turnaround = std::chrono::microseconds(timing_.turnaround_us);
-  auto deadline = std::max(wire_free_at_, MonotonicClock::now()) +
-                  std::chrono::microseconds(std::lround(reply_timeout_us(0, reply_bytes, timing_)));
+  auto deadline = std::max(wire_free_at_, MonotonicClock::now()) + turnaround +
+                  std::chrono::microseconds(std::lround(replies_us));
+  std::vector<std::optional<StatusReply>> answers(ids.size());
+  std::vector<bool> wrong_length(ids.size(), false);
   bool extended = false;
-  bool wrong_length = false;
-  for (;;) {
+  std::size_t settled = 0;
+  while (settled < ids.size()) {
     const auto n = port_.read_some(buffer, deadline);
-    if (!n) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
+    if (!n) return fail_all(BusFailure::Kind::io);
     if (*n == 0) {
       // Woken long past the deadline: this thread was stalled, and the reply may be only now on
       // its way through the kernel. One more turnaround, so our own stall is not the servo's fault.
@@ -76,21 +128,40 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
       continue;
     }
     traffic_.bytes_in += *n;
-    parser_.feed(std::span(buffer.data(), *n));
-    while (auto p = parser_.next()) {
-      const std::optional<std::uint64_t> answers = match(*p);
-      if (answers != seq) {
-        if (answers) ++late_replies_[p->id];
+    feed(std::span(buffer.data(), *n));
+    while (auto p = next_status()) {
+      const std::optional<std::uint64_t> answers_seq = match(*p);
+      const auto it = answers_seq ? std::find(seqs.begin(), seqs.end(), *answers_seq) : seqs.end();
+      if (it == seqs.end()) {
+        if (answers_seq) ++late_replies_[p->id];
         continue;
       }
-      if (p->parameters.size() == reply_parameters) return StatusReply{p->code, std::move(p->parameters)};
-      wrong_length = true;  // e.g. a Checksum Error status without data: our instruction was damaged
+      const auto i = static_cast<std::size_t>(it - seqs.begin());
+      if (answers[i] || wrong_length[i]) continue;
+      ++settled;
+      if (p->parameters.size() == reply_parameters || (error_without_data && p->code != 0 && p->parameters.empty()))
+        answers[i] = StatusReply{p->code, std::move(p->parameters)};
+      else
+        wrong_length[i] = true;  // e.g. a Checksum Error status without data: our instruction was damaged
     }
-    if (wrong_length || MonotonicClock::now() >= deadline) break;  // a babbling device must not keep us here
+    if (MonotonicClock::now() >= deadline) break;  // a babbling device must not keep us here
   }
-  const bool damaged = parser_.corrupt_count() + parser_.discarded_bytes() != corrupt_before;
-  if (wrong_length || damaged) return Unexpected(BusFailure{BusFailure::Kind::corrupt, id, {}});
-  return Unexpected(BusFailure{BusFailure::Kind::timeout, id, {}});
+  // A servo that did not answer holds back those listed after it: they answer only after it, if
+  // at all. Its entry waits for a late reply; theirs are forgotten, or a later READ's answer
+  // would be taken for their late one (a late reply of theirs then has no entry of its own).
+  bool held_back = false;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (answers[i] || wrong_length[i]) continue;
+    if (held_back) std::erase_if(waiting_, [&](const Waiting& w) { return w.seq == seqs[i]; });
+    held_back = true;
+  }
+  const bool damaged = damage_count() != corrupt_before;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (answers[i]) results.push_back(std::move(*answers[i]));
+    else if (wrong_length[i] || damaged) results.push_back(Unexpected(BusFailure{BusFailure::Kind::corrupt, ids[i], {}}));
+    else results.push_back(Unexpected(BusFailure{BusFailure::Kind::timeout, ids[i], {}}));
+  }
+  return results;
 }
 
 bool Bus::take_late_replies(std::span<std::uint8_t> buffer) {
@@ -99,30 +170,41 @@ bool Bus::take_late_replies(std::span<std::uint8_t> buffer) {
     if (!n) return false;
     if (*n == 0) break;
     traffic_.bytes_in += *n;
-    parser_.feed(buffer.first(*n));
+    feed(buffer.first(*n));
   }
-  while (auto p = parser_.next())  // a partial packet stays: its rest comes first (the bus is in order)
+  while (auto p = next_status())  // a partial packet stays: its rest comes first (the bus is in order)
     if (match(*p)) ++late_replies_[p->id];
   return true;
 }
 
-Expected<StatusReply, BusFailure> Bus::ping(std::uint8_t id) { return transact(id, encode_ping(id), 0); }
-
-Expected<StatusReply, BusFailure> Bus::read(std::uint8_t id, std::uint8_t address, std::uint8_t length) {
-  return transact(id, encode_read(id, address, length), length);
+Expected<StatusReply, BusFailure> Bus::ping(std::uint8_t id) {
+  if (protocol_ == robot::Protocol::v2) return transact(id, protocol2::encode_ping(id), kPing2DataBytes, true);
+  return transact(id, encode_ping(id), 0);
 }
 
-Expected<StatusReply, BusFailure> Bus::write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data,
+Expected<StatusReply, BusFailure> Bus::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) {
+  if (protocol_ == robot::Protocol::v2) return transact(id, protocol2::encode_read(id, address, length), length);
+  return transact(id, encode_read(id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(length)), length);
+}
+
+Expected<StatusReply, BusFailure> Bus::write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data,
                                              bool expect_reply) {
-  const std::vector<std::uint8_t> packet = encode_write(id, address, data);
+  const std::vector<std::uint8_t> packet = protocol_ == robot::Protocol::v2
+                                               ? protocol2::encode_write(id, address, data)
+                                               : encode_write(id, static_cast<std::uint8_t>(address), data);
   if (expect_reply) return transact(id, packet, 0);
   if (!send(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
   return StatusReply{};
 }
 
-bool Bus::sync_write(std::uint8_t address, std::uint8_t data_length, std::span<const SyncWriteEntry> entries) {
-  const std::vector<std::uint8_t> packet = encode_sync_write(address, data_length, entries);
-  return send(packet);
+bool Bus::sync_write(std::uint16_t address, std::uint16_t data_length, std::span<const SyncWriteEntry> entries) {
+  if (protocol_ == robot::Protocol::v2) return send(protocol2::encode_sync_write(address, data_length, entries));
+  return send(encode_sync_write(static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(data_length), entries));
+}
+
+std::vector<Expected<StatusReply, BusFailure>> Bus::sync_read(std::uint16_t address, std::uint16_t length,
+                                                              std::span<const std::uint8_t> ids) {
+  return exchange(protocol2::encode_sync_read(address, length, ids), ids, length);
 }
 
 }  // namespace scara::executor

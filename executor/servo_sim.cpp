@@ -31,7 +31,7 @@ constexpr std::uint16_t kCwDirectionBit = 0x400;
 // Goal Position range in multi-turn mode (signed).
 constexpr std::int32_t kMultiTurnGoalLimit = 28672;
 
-bool answers_bulk_read(const robot::ServoModel& model) { return model.model_number == 29; }  // MX only
+bool answers_bulk_read(const robot::ServoModel& model) { return model.model_number == robot::model_number::kMx28; }  // MX only
 
 }  // namespace
 
@@ -274,6 +274,19 @@ std::uint8_t SimServo::status_error() const {
   return error;
 }
 
+bool drops_reply(const SimFaults& faults, double t_s, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  return t_s >= faults.rates_from_s && faults.drop_rate > 0 && uniform(random) < faults.drop_rate;
+}
+
+void corrupt_reply(std::vector<std::uint8_t>& bytes, std::size_t first, const SimFaults& faults, double t_s,
+                   std::mt19937_64& random) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  if (t_s < faults.rates_from_s || faults.corrupt_rate <= 0 || !(uniform(random) < faults.corrupt_rate)) return;
+  std::uniform_int_distribution<std::size_t> pick(first, bytes.size() - 1);
+  bytes[pick(random)] ^= 0x5A;
+}
+
 ServoChain::ServoChain(std::vector<SimServoSpec> servos, std::uint64_t seed) : random_(seed) {
   for (const SimServoSpec& s : servos) servos_.emplace_back(s);
 }
@@ -294,16 +307,11 @@ bool ServoChain::listening(const SimServo& servo, double t_s, std::optional<int>
 
 std::optional<SimReply> ServoChain::status(SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,
                                            std::vector<std::uint8_t> data, double t_s) {
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const SimFaults& f = servo.spec().faults;
-  const bool rates_apply = t_s >= f.rates_from_s;
-  if (rates_apply && f.drop_rate > 0 && uniform(random_) < f.drop_rate) return std::nullopt;
+  if (drops_reply(f, t_s, random_)) return std::nullopt;
   std::vector<std::uint8_t> bytes =
       encode_packet({reply_id, static_cast<std::uint8_t>(servo.status_error() | extra_error), std::move(data)});
-  if (rates_apply && f.corrupt_rate > 0 && uniform(random_) < f.corrupt_rate) {
-    std::uniform_int_distribution<std::size_t> pick(2, bytes.size() - 1);
-    bytes[pick(random_)] ^= 0x5A;
-  }
+  corrupt_reply(bytes, 2, f, t_s, random_);  // never the FF FF header
   return SimReply{reply_id, std::move(bytes), servo.return_delay_us()};
 }
 
@@ -396,7 +404,8 @@ std::vector<SimReply> ServoChain::execute_unicast(SimServo& servo, const Packet&
         else if (!s->read(p[0], p[1], data)) error = kErrorRange;
         break;
       case Instruction::write:
-        error = p.size() >= 2 ? s->write(p[0], std::span(p).subspan(1)) : std::uint8_t{kErrorInstruction};
+        if (f.write_error) error = *f.write_error;
+        else error = p.size() >= 2 ? s->write(p[0], std::span(p).subspan(1)) : std::uint8_t{kErrorInstruction};
         break;
       case Instruction::reg_write:
         if (p.size() >= 2) s->register_write(p);

@@ -31,6 +31,7 @@ struct SimFaults {
   std::optional<double> garbled_from_s;     //!< from this time on, the next garbled_count instructions to this servo arrive with a bad checksum (it answers with the Checksum Error bit)
   int garbled_count = 0;
   std::optional<double> rejects_from_s;     //!< from this time on answers every instruction to it with the Instruction Error bit and executes none
+  std::optional<std::uint8_t> write_error;  //!< answers every WRITE to it with these error bits and executes none (reads stay clean)
   bool eeprom_writes_lost = false;          //!< a WRITE to the EEPROM is answered without error but not kept (a worn EEPROM)
 };
 
@@ -47,6 +48,10 @@ struct SimServoSpec {
   std::optional<std::array<std::uint16_t, 2>> angle_limits;  //!< CW, CCW instead of the mode's
   std::int16_t multi_turn_offset = 0;       //!< Multi Turn Offset register (MX), ticks
   std::uint8_t resolution_divider = 1;      //!< Resolution Divider register (MX), 1..4
+  //! Protocol 2.0 servos: angle_limits are the Min/Max Position Limit, multi_turn_offset the
+  //! Homing Offset, multi_turn selects Operating Mode 4 unless operating_mode says otherwise.
+  std::optional<std::uint8_t> operating_mode;
+  std::uint8_t drive_mode = 0;              //!< Drive Mode register (2.0)
   //! Starts as from the factory (ID 1, the model's factory baud rate and angle limits); id then
   //! only names the servo (for faults), the ID register reads 1.
   bool factory_default = false;
@@ -81,12 +86,12 @@ class SimServo {
 
   const SimServoSpec& spec() const { return spec_; }
   double position_tick() const { return position_tick_; }
-  bool torque_enabled() const { return memory_[24] != 0; }
+  bool torque_enabled() const { return memory_[reg::kTorqueEnable] != 0; }
   //! Return Delay Time in µs (register 5 × 2).
-  int return_delay_us() const { return memory_[5] * 2; }
-  std::uint8_t status_return_level() const { return memory_[16]; }
+  int return_delay_us() const { return memory_[reg::kReturnDelayTime] * 2; }
+  std::uint8_t status_return_level() const { return memory_[reg::kStatusReturnLevel]; }
   //! The ID register.
-  std::uint8_t id() const { return memory_[3]; }
+  std::uint8_t id() const { return memory_[reg::kId]; }
   //! The bit rate the Baud Rate register selects.
   int baud_rate_bps() const;
   //! Whether a line at this bit rate is within a UART's tolerance (3 %) of the servo's.
@@ -130,6 +135,12 @@ class SimServo {
   int garbled_taken_ = 0;                 //!< instructions the garble fault has damaged
   bool connected_ = true;
 };
+
+//! The drop fault: whether a reply sent at t_s is lost (one draw of random).
+bool drops_reply(const SimFaults& faults, double t_s, std::mt19937_64& random);
+//! The corrupt fault: damages one byte at or after first (past the header) of a reply sent at t_s.
+void corrupt_reply(std::vector<std::uint8_t>& bytes, std::size_t first, const SimFaults& faults, double t_s,
+                   std::mt19937_64& random);
 
 //! A status packet the chain sends, and the servo that sends it.
 struct SimReply {

@@ -10,9 +10,32 @@ namespace {
 
 constexpr double kRpmToRadS = 2.0 * std::numbers::pi / 60.0;
 
-constexpr std::array<ServoModel, 2> kModels{{
+// What the X series and MX (2.0) share; the rest from each model's e-Manual page.
+constexpr ServoModel protocol2_model(std::string_view name, std::uint16_t number, std::uint16_t velocity_limit,
+                                     double no_load_rpm, std::uint8_t temperature_limit_c, std::uint8_t min_dv,
+                                     std::uint8_t max_dv) {
+  return {.name = name,
+          .model_number = number,
+          .protocol = Protocol::v2,
+          .ticks_per_range = 4096,
+          .range_deg = 360.0,
+          .joint_min_tick = 0,
+          .joint_max_tick = 4095,
+          .has_multi_turn = true,
+          .multi_turn_min_tick = -1048575,
+          .multi_turn_max_tick = 1048575,
+          .moving_speed_unit_rpm = 0.229,
+          .moving_speed_max = velocity_limit,
+          .no_load_speed_rpm = no_load_rpm,
+          .temperature_limit_c = temperature_limit_c,
+          .min_voltage_limit_dv = min_dv,
+          .max_voltage_limit_dv = max_dv};
+}
+
+constexpr std::array<ServoModel, 5> kModels{{
     {.name = "AX-12A",
-     .model_number = 12,
+     .model_number = model_number::kAx12a,
+     .protocol = Protocol::v1,
      .ticks_per_range = 1024,
      .range_deg = 300.0,
      .joint_min_tick = 0,
@@ -27,7 +50,8 @@ constexpr std::array<ServoModel, 2> kModels{{
      .min_voltage_limit_dv = 60,
      .max_voltage_limit_dv = 140},
     {.name = "MX-28",
-     .model_number = 29,
+     .model_number = model_number::kMx28,
+     .protocol = Protocol::v1,
      .ticks_per_range = 4096,
      .range_deg = 360.0,
      .joint_min_tick = 0,
@@ -41,6 +65,11 @@ constexpr std::array<ServoModel, 2> kModels{{
      .temperature_limit_c = 80,
      .min_voltage_limit_dv = 60,
      .max_voltage_limit_dv = 160},
+    // Protocol 2.0 servos: 4096 ticks per turn, Extended Position Control mode for multi-turn,
+    // Profile Velocity in 0.229 rpm (docs/dynamixel.md, Protocol 2.0 servos).
+    protocol2_model("MX-28(2.0)", model_number::kMx28Protocol2, 380, 55.0, 80, 95, 160),
+    protocol2_model("XL430-W250", model_number::kXl430W250, 265, 61.0, 72, 60, 140),
+    protocol2_model("XM430-W350", model_number::kXm430W350, 350, 46.0, 80, 95, 160),
 }};
 
 }  // namespace

@@ -1,5 +1,6 @@
 # Tests of scara::executor; the pty tests run the simulator and the executor over a real openpty.
 add_executable(executor_tests
+  control_table_test.cpp
   exec_cli_test.cpp
   exec_fault_test.cpp
   exec_setup_test.cpp
@@ -7,9 +8,11 @@ add_executable(executor_tests
   exec_stream_test.cpp
   joint_move_test.cpp
   protocol_test.cpp
+  protocol2_test.cpp
   run_log_test.cpp
   serial_port_test.cpp
   servo_sim_test.cpp
+  servo_sim2_test.cpp
   sim_faults_test.cpp
   sim_pty_test.cpp)
 target_link_libraries(executor_tests PRIVATE scara::executor GTest::gtest_main scara_warnings)
