@@ -13,6 +13,7 @@
 #include "exec_process.hpp"
 #include "executor/bus.hpp"
 #include "executor/control_table.hpp"
+#include "executor/preflight.hpp"
 #include "executor/protocol.hpp"
 #include "robot/exit_codes.hpp"
 
@@ -124,6 +125,37 @@ TEST(ExecStall, ALateReplyIsNeverTakenForTheNextReadsAnswer) {
   const auto position = bus.read(2, reg::kPresentPosition, 2);
   ASSERT_TRUE(position) << position.error().describe();
   EXPECT_EQ(make_word(position->data[0], position->data[1]), 1234);
+  EXPECT_EQ(bus.late_replies(2), 1u);
+  (*sim)->stop();
+}
+
+// Protocol 2.0: after a SYNC_READ whose statuses were all held back, a READ of the first listed
+// servo gets its own reply, not the SYNC_READ's late one that arrives first.
+TEST(ExecStall, ALateSyncReadReplyIsNeverTakenForTheNextReadsAnswer) {
+  const robot::RobotDescription robot = sample_robot(kArmV2.path);
+  std::vector<SimServoSpec> servos = with_faults(sim_servos_for(robot), {"stall=2:0.3:50", "position=2:1234"});
+  PtySimOptions sim_options;
+  sim_options.baud_rate = robot.bus.baud_rate;
+  auto sim = PtySimulator::start(servos, sim_options);
+  ASSERT_TRUE(sim) << sim.error();
+  auto port = SerialPort::open((*sim)->device_path(), robot.bus.baud_rate);
+  ASSERT_TRUE(port) << port.error().describe();
+  Bus bus(*port, ReplyTiming{robot.bus.baud_rate, 500, 3000}, robot.bus.protocol);
+  while ((*sim)->now_s() < 0.3) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const std::array<std::uint8_t, 2> ids{2, 3};
+  // Present Velocity: 4 bytes like the position, 0 at rest; answered, but held back 50 ms.
+  const auto held = bus.sync_read(reg2::kPresentVelocity, 4, ids);
+  ASSERT_EQ(held.size(), 2u);
+  for (const auto& r : held) {
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind, BusFailure::Kind::timeout);
+  }
+  while ((*sim)->now_s() < 0.33) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  bus.set_turnaround_us(60000);
+  const auto position = bus.read(2, reg2::kPresentPosition, reg2::kPositionBytes);
+  ASSERT_TRUE(position) << position.error().describe();
+  ASSERT_EQ(position->data.size(), 4u);
+  EXPECT_EQ(decode_position(robot.joints[1].servo, position->data), 1234);
   EXPECT_EQ(bus.late_replies(2), 1u);
   (*sim)->stop();
 }
