@@ -71,6 +71,18 @@ std::optional<std::string> check_servo_registers_v2(const robot::RobotDescriptio
     }
   }
 
+  // The e-Manual gives Velocity Limit as the largest Goal Velocity and does not say whether it
+  // caps Profile Velocity too; a servo that capped it would lag the program, so none may exceed it.
+  auto velocity_limit = read(reg2::kVelocityLimit, 4);
+  if (!velocity_limit) return read_failure;
+  const std::int32_t limit = int32_at(*velocity_limit, 0);
+  for (std::size_t i = 0; i < program.samples.size(); ++i) {
+    const std::uint16_t speed = program.samples[i].moving_speed[k];
+    if (speed > limit)
+      return name + " has Velocity Limit (address 44) " + std::to_string(limit) + ", below sample " + std::to_string(i) +
+             "'s Profile Velocity " + std::to_string(speed) + " (0.229 rpm units)";
+  }
+
   auto temperature_limit = read(reg2::kTemperatureLimit, 1);
   auto voltage_limits = temperature_limit ? read(reg2::kMaxVoltageLimit, 4) : std::nullopt;
   auto present = voltage_limits ? read(reg2::kPresentInputVoltage, 3) : std::nullopt;

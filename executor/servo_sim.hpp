@@ -51,6 +51,7 @@ struct SimServoSpec {
   //! Homing Offset, multi_turn selects Operating Mode 4 unless operating_mode says otherwise.
   std::optional<std::uint8_t> operating_mode;
   std::uint8_t drive_mode = 0;              //!< Drive Mode register (2.0)
+  std::optional<std::int32_t> velocity_limit;  //!< Velocity Limit register (2.0) instead of the factory value
   SimFaults faults;
 };
 

@@ -30,6 +30,7 @@ SimServo2::SimServo2(const SimServoSpec& spec)
   memory_[reg2::kOperatingMode] =
       spec_.operating_mode.value_or(spec_.multi_turn ? reg2::kExtendedPositionMode : reg2::kPositionMode);
   memory_[reg2::kDriveMode] = spec_.drive_mode;
+  if (spec_.velocity_limit) set_value(reg2::kVelocityLimit, 4, *spec_.velocity_limit);
   set_value(reg2::kHomingOffset, 4, spec_.multi_turn_offset);
   if (spec_.angle_limits) {
     set_value(reg2::kMinPositionLimit, 4, (*spec_.angle_limits)[0]);

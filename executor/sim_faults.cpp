@@ -98,6 +98,9 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
   } else if (kind == "opmode") {
     if (auto e = whole(0, 255, "the Operating Mode (Protocol 2.0)")) return e;
     servo->operating_mode = static_cast<std::uint8_t>(values[0]);
+  } else if (kind == "vlimit") {
+    if (auto e = whole(0, 1023, "the Velocity Limit (Protocol 2.0)")) return e;
+    servo->velocity_limit = static_cast<std::int32_t>(values[0]);
   } else if (kind == "drive") {
     if (auto e = whole(0, 255, "the Drive Mode (Protocol 2.0)")) return e;
     servo->drive_mode = static_cast<std::uint8_t>(values[0]);
@@ -141,7 +144,7 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
       if (v != std::floor(v) || v < 0 || v > 4095) return "fault '" + option + "': angle limits must be whole numbers within 0..4095";
     servo->angle_limits = std::array<std::uint16_t, 2>{static_cast<std::uint16_t>(values[0]), static_cast<std::uint16_t>(values[1])};
   } else {
-    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, garble, reject, write-error, silent, overload, overheat, stuck, position, delay, baud, voltage, temperature, model, limits, offset, divider, opmode, drive)";
+    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, garble, reject, write-error, silent, overload, overheat, stuck, position, delay, baud, voltage, temperature, model, limits, offset, divider, opmode, drive, vlimit)";
   }
   return std::nullopt;
 }

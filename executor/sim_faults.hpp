@@ -7,7 +7,7 @@
 //   reject=ID:FROM_S (from then on it answers every instruction with the Instruction Error bit)
 //   write-error=ID:BITS (answers every WRITE with these status error bits and executes none)
 //   Protocol 2.0 servos: limits=ID:MIN:MAX are the Min/Max Position Limit, offset=ID:TICKS the
-//   Homing Offset; opmode=ID:N (Operating Mode), drive=ID:BITS (Drive Mode)
+//   Homing Offset; opmode=ID:N (Operating Mode), drive=ID:BITS (Drive Mode), vlimit=ID:N (Velocity Limit)
 //   baud=ID:RAW (Baud Rate register; default: the bus's rate)
 //   voltage=ID:DV (0.1 V)  temperature=ID:C  model=ID:NUMBER  limits=ID:CW:CCW
 //   offset=ID:TICKS (Multi Turn Offset, MX)  divider=ID:N (Resolution Divider, MX)

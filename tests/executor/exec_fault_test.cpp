@@ -218,6 +218,7 @@ INSTANTIATE_TEST_SUITE_P(
         PreflightCase{"homing_offset", "offset=2:-100", "servo 2 (theta2) has Homing Offset (address 20) = -100, needs 0", kArmV2},
         PreflightCase{"reverse", "drive=3:1", "with the reverse bit", kArmV2},
         PreflightCase{"time_based", "drive=4:4", "servo 4 (theta4) has Drive Mode (address 10) 4 with the time-based profile bit", kArmV2},
+        PreflightCase{"slow_velocity_limit", "vlimit=3:10", "servo 3 (theta3) has Velocity Limit (address 44) 10, below sample", kArmV2},
         PreflightCase{"overloaded", "overload=2:0", "servo 2 (theta2) has Hardware Error Status (address 70) overload", kArmV2},
         PreflightCase{"silent_replies", "corrupt=4:1", "servo 4 (theta4)", kArmV2},
         PreflightCase{"garbled", "garble=3:0:100", "servo 3 (theta3) received our PING damaged 3 times (CRC error)", kArmV2},
