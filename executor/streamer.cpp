@@ -295,10 +295,11 @@ class StreamRun {
       joints[n++] = k;
     }
     advance_read();
+    if (n == 0) return;
     const auto results = bus_.sync_read(regs_.present_position, regs_.position_bytes, std::span(ids.data(), n));
     const bool any_answered = std::any_of(results.begin(), results.end(), [](const auto& r) { return r.has_value(); });
     // No servo answered: the bus is silent in this cycle (or its first servo is, holding back the rest).
-    if (!any_answered && n > 0 && !bus_silent_) {
+    if (!any_answered && !bus_silent_) {
       bus_silent_ = true;
       ++result_.stalls.bus_silences;
     }
