@@ -55,6 +55,7 @@ struct SimServoSpec {
   //! Starts as from the factory (ID 1, the model's factory baud rate and angle limits); id then
   //! only names the servo (for faults), the ID register reads 1.
   bool factory_default = false;
+  std::optional<std::int32_t> velocity_limit;  //!< Velocity Limit register (2.0) instead of the factory value
   SimFaults faults;
 };
 
