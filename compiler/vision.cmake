@@ -17,6 +17,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_target.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/subpixel_edges.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/edge_crossing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_sharpening.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_model.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mid_level_mask.cpp

@@ -4,14 +4,16 @@
 // {x > 0, |y| < x tan(β/2)}. Blurred with a Gaussian of σ, the level at (x0, 0) is
 //   ∫ φσ(x - x0) (2 Φ(x tan(β/2) / σ) - 1) dx   over x > 0
 // (the y integral of the Gaussian across the wedge is exact). The refinement's crossing is
-// then found on that profile by the refinement's own rule, so the model includes what the
-// local levels do near a tip.
+// then found on that profile by the refinement's own rule (edge_crossing.hpp), so the model
+// includes what the local levels and the balance of areas do near a tip.
 #include "compiler/vision/corner_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
+
+#include "compiler/vision/edge_crossing.hpp"
 
 namespace scara::compiler::vision {
 namespace {
@@ -48,33 +50,16 @@ double sharp_corner_recession_px(double wedge_rad, double sigma_px) {
   // sampled every 0.05 px from 12 px inside to 6 px outside.
   constexpr double kStep = 0.05, kFrom = -12, kTo = 6;
   constexpr int kSamples = static_cast<int>((kTo - kFrom) / kStep) + 1;
-  double profile[kSamples];
-  for (int i = 0; i < kSamples; ++i) profile[i] = 1 - blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep);
-  auto index_of = [&](double s) { return std::clamp(static_cast<int>(std::lround((s - kFrom) / kStep)), 0, kSamples - 1); };
-  auto level = [&](double a, double b) {
-    double sum = 0;
-    int count = 0;
-    for (int i = index_of(a); i <= index_of(b); ++i, ++count) sum += profile[i];
-    return sum / count;
-  };
-  auto crossing = [&](double centre) -> std::optional<double> {
-    const double mid = (level(centre - 3, centre - 2) + level(centre + 2, centre + 3)) / 2;
-    std::optional<double> best;
-    for (int i = index_of(centre - 2); i < index_of(centre + 2); ++i) {
-      const double a = profile[i] - mid, b = profile[i + 1] - mid;
-      if ((a <= 0 && b > 0) || (a >= 0 && b < 0)) {
-        const double s = kFrom + (i + a / (a - b)) * kStep;
-        if (!best || std::abs(s - centre) < std::abs(*best - centre)) best = s;
-      }
-    }
-    return best;
-  };
+  float profile[kSamples];
+  for (int i = 0; i < kSamples; ++i)
+    profile[i] = static_cast<float>(1 - blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
   // Start where the global half level lies (where a mask at mid contrast ends).
   double s = 0;
   for (int i = 0; i + 1 < kSamples; ++i)
     if (profile[i] < 0.5 && profile[i + 1] >= 0.5) s = kFrom + (i + (0.5 - profile[i]) / (profile[i + 1] - profile[i])) * kStep;
+  const EdgeProfile along{profile, kSamples, kFrom, kStep};
   for (int pass = 0; pass < 2; ++pass)
-    if (const auto next = crossing(s)) s = *next;
+    if (const auto next = edge_crossing(along, s, s, 0.0)) s = next->s_px;
   return -s;
 }
 

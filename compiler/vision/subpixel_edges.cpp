@@ -6,9 +6,9 @@
 // trace of findContours lies about 0.5 px inside). Levels are taken locally (2-3 px either
 // side), which also cancels slowly varying lighting. Stages: outward normal from the
 // gradient of the Gaussian-blurred mask (over each object's bounding box only); grey
-// profile sampled bilinearly every 0.1 px over ±5 px; crossing nearest to the expected
-// 0.5 px by linear interpolation, then again with the levels re-centred on that crossing;
-// loops cut; corners rebuilt (corner_sharpening).
+// profile sampled bicubically every 0.1 px over ±5 px; the crossing nearest to the expected
+// 0.5 px (edge_crossing.hpp: half level, then the balance of areas), then again with the
+// levels re-centred on that crossing; loops cut; corners rebuilt (corner_sharpening).
 // Corners are rounded by the blur itself (by ~0.77 σ on a 90° corner); see harris_outline.
 #include "compiler/vision/subpixel_edges.hpp"
 
@@ -20,20 +20,41 @@
 #include <numbers>
 #include <optional>
 
+#include "compiler/vision/edge_crossing.hpp"
+
 namespace scara::compiler::vision {
 namespace {
 
-float bilinear(const cv::Mat& m, double x, double y) {
+// Keys' cubic convolution kernel (a = -0.5) at offset t.
+double cubic_weight(double t) {
+  t = std::abs(t);
+  if (t < 1) return (1.5 * t - 2.5) * t * t + 1;
+  if (t < 2) return ((-0.5 * t + 2.5) * t - 4) * t + 2;
+  return 0;
+}
+
+// Bicubic interpolation (Keys 1981) of an 8-bit image, clamped at its border: on a steep
+// edge (σ under 1 px) bilinear interpolation moves the half-level crossing by up to ~0.03 px
+// with the edge's phase against the pixel grid, which along a nearly axis-parallel edge does
+// not average out and tilts its fitted line.
+float bicubic(const cv::Mat& m, double x, double y) {
   x = std::clamp(x, 0.0, static_cast<double>(m.cols - 1));
   y = std::clamp(y, 0.0, static_cast<double>(m.rows - 1));
-  const int x0 = std::min(static_cast<int>(x), m.cols - 2 < 0 ? 0 : m.cols - 2);
-  const int y0 = std::min(static_cast<int>(y), m.rows - 2 < 0 ? 0 : m.rows - 2);
-  const int x1 = std::min(x0 + 1, m.cols - 1);
-  const int y1 = std::min(y0 + 1, m.rows - 1);
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const double fx = x - x0, fy = y - y0;
-  const std::uint8_t* r0 = m.ptr<std::uint8_t>(y0);
-  const std::uint8_t* r1 = m.ptr<std::uint8_t>(y1);
-  return static_cast<float>((1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x1]));
+  double wx[4], wy[4];
+  int cols[4];
+  for (int k = 0; k < 4; ++k) {
+    wx[k] = cubic_weight(fx - (k - 1));
+    wy[k] = cubic_weight(fy - (k - 1));
+    cols[k] = std::clamp(x0 + k - 1, 0, m.cols - 1);
+  }
+  double sum = 0;
+  for (int j = 0; j < 4; ++j) {
+    const std::uint8_t* row = m.ptr<std::uint8_t>(std::clamp(y0 + j - 1, 0, m.rows - 1));
+    sum += wy[j] * (wx[0] * row[cols[0]] + wx[1] * row[cols[1]] + wx[2] * row[cols[2]] + wx[3] * row[cols[3]]);
+  }
+  return static_cast<float>(sum);
 }
 
 double cross(PointPx o, PointPx a, PointPx b) {
@@ -124,31 +145,8 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   shares.reserve(contour.size());
   float profile[kSamples];
   auto index_of = [&](double s) { return std::clamp(static_cast<int>(std::lround((s + kReach) / kStep)), 0, kSamples - 1); };
-  // Mean of the profile over [a, b] (px along the normal).
-  auto level = [&](double a, double b) {
-    double sum = 0;
-    int count = 0;
-    for (int i = index_of(a); i <= index_of(b); ++i, ++count) sum += profile[i];
-    return count ? sum / count : 0.0;
-  };
-  // The mid-level crossing nearest to `expected`, with levels 2-3 px either side of `centre`.
-  double contrast = 0;  // outside - inside of the last crossing found
-  auto crossing = [&](double centre, double expected) -> std::optional<double> {
-    const double inside = level(centre - 3, centre - 2);
-    const double outside = level(centre + 2, centre + 3);
-    if (std::abs(outside - inside) < 8) return std::nullopt;
-    contrast = outside - inside;
-    const double mid = (inside + outside) / 2;
-    std::optional<double> best;
-    for (int i = index_of(centre - 2); i < index_of(centre + 2); ++i) {
-      const double a = profile[i] - mid, b = profile[i + 1] - mid;
-      if ((a <= 0 && b > 0) || (a >= 0 && b < 0)) {
-        const double s = -kReach + (i + a / (a - b)) * kStep;
-        if (!best || std::abs(s - expected) < std::abs(*best - expected)) best = s;
-      }
-    }
-    return best;
-  };
+  const EdgeProfile along{profile, kSamples, -kReach, kStep};
+  constexpr double kMinContrast = 8;  // grey levels
   for (const cv::Point& c : contour) {
     double nx = f.outward_x.at<float>(c.y - f.origin.y, c.x - f.origin.x);
     double ny = f.outward_y.at<float>(c.y - f.origin.y, c.x - f.origin.x);
@@ -161,24 +159,24 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
     ny /= norm;
     for (int i = 0; i < kSamples; ++i) {
       const double s = -kReach + i * kStep;
-      profile[i] = bilinear(f.grey, c.x + s * nx, c.y + s * ny);
+      profile[i] = bicubic(f.grey, c.x + s * nx, c.y + s * ny);
     }
     // Pass 1 around the pixel centre; pass 2 re-centred on the first estimate, so a mask
     // boundary that sits off the edge (tight fixed thresholds) does not bias the levels.
-    std::optional<double> s = crossing(0.0, 0.5);
+    std::optional<EdgeCrossing> s = edge_crossing(along, 0.0, 0.5, kMinContrast);
     if (s) {
-      const double first = std::clamp(*s, -2.0, 2.0);
-      if (auto second = crossing(first, first)) s = second;
+      const double first = std::clamp(s->s_px, -2.0, 2.0);
+      if (auto second = edge_crossing(along, first, first, kMinContrast)) s = second;
     }
     if (!s) {
       // No edge across this point (e.g. a notch of mask noise inside the part): drop it.
       ++stats.low_contrast;
       continue;
     }
-    const double best_s = std::clamp(*s, -2.5, 2.5);
+    const double best_s = std::clamp(s->s_px, -2.5, 2.5);
     ring.points.push_back({c.x + best_s * nx, c.y + best_s * ny});
     const double rise = profile[index_of(best_s + 0.5)] - profile[index_of(best_s - 0.5)];
-    shares.push_back(std::clamp(rise / contrast, 0.0, 1.0));
+    shares.push_back(std::clamp(rise / s->contrast, 0.0, 1.0));
   }
   if (ring.points.size() < 3) {
     ring.points.clear();
