@@ -225,8 +225,29 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
     const auto vertex = intersect(*rough[e], *rough[next]);
     if (!vertex) continue;
     const double reach = std::max(2.0, corner_reach_px(std::numbers::pi - turn, sigma));
-    if (gap_px > 2 * std::max(t.trim_px, reach)) continue;  // a real edge between them, not a rounding
-    if (distance(*vertex, p[corners[(e + 1) % k]]) > 3 * reach) continue;
+    // Between the two fitted edges, a rounding departs from both lines only near the vertex
+    // (however noise split it into candidates) and passes close to it; a real edge between
+    // them (a chamfer) departs farther out. Departing: farther from both lines than 3 rms,
+    // along the run of such points through the stretch's point nearest the vertex.
+    const EdgeLine& before = *rough[e];
+    const EdgeLine& after = *rough[next];
+    const double noise_px = 3 * std::max(before.rms_px, after.rms_px);
+    auto departs = [&](PointPx q) {
+      auto off = [&](const EdgeLine& l) { return std::abs((q.x_px - l.cx_px) * l.dy - (q.y_px - l.cy_px) * l.dx); };
+      return off(before) > noise_px && off(after) > noise_px;
+    };
+    const std::size_t first = corners[(e + 1) % k];
+    const std::size_t span = (corners[next] + n - first) % n;
+    std::size_t closest = 0;
+    for (std::size_t j = 1; j <= span; ++j)
+      if (distance(p[(first + j) % n], *vertex) < distance(p[(first + closest) % n], *vertex)) closest = j;
+    const double nearest_px = distance(p[(first + closest) % n], *vertex);
+    double departure_px = nearest_px;
+    for (std::size_t j = closest; j <= span && departs(p[(first + j) % n]); ++j)
+      departure_px = std::max(departure_px, distance(p[(first + j) % n], *vertex));
+    for (std::size_t j = closest; j-- > 0 && departs(p[(first + j) % n]);)
+      departure_px = std::max(departure_px, distance(p[(first + j) % n], *vertex));
+    if (departure_px > 2 * std::max(t.trim_px, reach) || nearest_px > 3 * reach) continue;
     found.push_back({e, next, *vertex, reach});
   }
   if (found.empty()) return 0;
