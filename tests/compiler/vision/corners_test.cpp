@@ -59,16 +59,16 @@ int corners_rebuilt(const ContourResult& r) {
 }
 
 // The goals at blur <= 1 px: max <= 0.3 mm both directions, rms <= 0.08 mm, for every class
-// that has no feature under the corner model's resolution (slots and spikes) and no tip under
-// 25° (star12-20), in the default mode and in the paper's; the 28° star only without the strong
-// tilt and lens (the bench measures up to 0.44 mm there: see the vision README's limits).
+// that has no feature under the corner model's resolution (slots and spikes), in the default
+// mode and in the paper's; the 20° and 28° stars and the gear only without the strong tilt and
+// lens (the bench measures up to 0.41 mm there: see the vision README's limits).
 class PartClasses : public ::testing::TestWithParam<std::tuple<std::string, const char*>> {};
 
 TEST_P(PartClasses, MeetTheGoalsInBothDirections) {
   const auto& [name, threshold] = GetParam();
   for (const Imaging& imaging : {kMild, kTiltedLens})
     for (int seed = 11; seed <= 13; ++seed) {
-      if (name == "star11-28" && imaging.lens) continue;
+      if ((name == "star11-28" || name == "star12-20" || name == "gear8") && imaging.lens) continue;
       std::vector<geometry::ShapeMm> shapes;
       for (const auto& c : testing::shape_classes(0.29 * seed))
         if (c.name == name) shapes = c.shapes;
@@ -88,7 +88,7 @@ TEST_P(PartClasses, MeetTheGoalsInBothDirections) {
 
 INSTANTIATE_TEST_SUITE_P(Classes, PartClasses,
                          ::testing::Combine(::testing::Values("rectangle", "L-shape", "star5-36", "star6-60",
-                                                              "star7-45", "star11-28", "fillets"),
+                                                              "star7-45", "star11-28", "star12-20", "gear8", "fillets"),
                                             ::testing::Values("auto", "paper")),
                          [](const auto& info) {
                            std::string n = std::get<0>(info.param) + "_" + std::get<1>(info.param);
