@@ -146,11 +146,11 @@ SkeletonGraph trace_skeleton(const cv::Mat& skeleton) {
       }
   for (const cv::Point& e : ends)
     if (!visited.at<unsigned char>(e)) graph.chains.push_back(trace(e, -1));
-  // What is left are loops without ends or junctions.
+  // What is left are loops without ends or junctions (a junction's own pixels are no chain).
   for (int y = 0; y < skeleton.rows; ++y)
     for (int x = 0; x < skeleton.cols; ++x) {
       const cv::Point p{x, y};
-      if (!set_at(skeleton, p) || visited.at<unsigned char>(p)) continue;
+      if (!set_at(skeleton, p) || set_at(junction, p) || visited.at<unsigned char>(p)) continue;
       SkeletonChain loop = trace(p, -1);
       const cv::Point gap = loop.pixels.back() - loop.pixels.front();
       loop.closed = loop.pixels.size() >= 3 && std::abs(gap.x) <= 1 && std::abs(gap.y) <= 1;
