@@ -14,7 +14,7 @@ struct StrokeCornerTuning {
   //! How far across the stroke the blurred ink reaches, px (about half the width plus the blur):
   //! a corner turning by a is rounded over rounding_px / tan(a / 2) along each run, which is trimmed too.
   double rounding_px = 2;
-  double fit_px = 6;            //!< length of each run fitted beyond the trim, px
+  double fit_px = 10;           //!< length of each run fitted beyond the trim, px
   double straight_rms_px = 0.25;//!< a run counts as straight when its line fit rms is below this, px
   double max_shift_px = 2.5;    //!< the rebuilt corner is at most this far from the nearest centerline point, px
 };
