@@ -4,9 +4,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <string>
 
 #include "compiler/vision/pipeline.hpp"
+#include "geometry/ring_ops.hpp"
 #include "synthetic_photo.hpp"
 
 namespace scara::compiler {
@@ -99,6 +101,33 @@ TEST(RealPhoto, StuffOnAWoodenTable) {
   ASSERT_FALSE(paper);
   EXPECT_EQ(paper.error().kind, VisionFailure::Kind::kEmptyMask);
   EXPECT_NE(paper.error().message.find("--threshold auto"), std::string::npos);
+}
+
+// A real photo (opencv-doc's smarties.png, samples/photos): fifteen sugar-coated sweets, red,
+// orange, brown, green and blue, on a white ground with soft shadows, four cut by the border.
+// The default keeps the eleven inside (two that touch as one object, about two sweets' area)
+// and says which four it skipped; the paper's fixed luminance finds none.
+TEST(RealPhoto, SweetsOnWhite) {
+  const cv::Mat photo = cv::imread(kSamples + "/photos/smarties.png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(photo.empty());
+  auto calibration = load_calibration(kSamples + "/calib/pca_test1.yaml");
+  ASSERT_TRUE(calibration);
+  auto found = extract_outlines(photo, *calibration, std::nullopt, VisionOptions{});
+  ASSERT_TRUE(found) << found.error().message;
+  EXPECT_EQ(found->report.skipped_at_border, 4);
+  ASSERT_EQ(found->shapes_mm.size(), 9u);
+  // One sweet is about 53 px = 12.2 mm across at 0.23 mm/px: 117 mm².
+  int single = 0, pair = 0;
+  for (const auto& shape : found->shapes_mm) {
+    const double outer = std::abs(geometry::signed_area_mm2(shape.outer));
+    single += outer > 100 && outer < 135;
+    pair += outer > 200 && outer < 270;
+  }
+  EXPECT_EQ(single, 8);
+  EXPECT_EQ(pair, 1);
+  auto paper = extract_outlines(photo, *calibration, std::nullopt, threshold("paper"));
+  ASSERT_FALSE(paper);
+  EXPECT_EQ(paper.error().kind, VisionFailure::Kind::kNoObject);
 }
 
 }  // namespace
