@@ -26,6 +26,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/harris_outline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/pipeline.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/vision_failure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_options.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/rings_csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/skeleton_graph.cpp

@@ -115,6 +115,13 @@ struct VisionFailure {
   Kind kind = Kind::kNoObject;
   std::string message;  //!< says what and where, e.g. "object 2 touches the image border"
   int object = -1;      //!< the object concerned, numbered from 1 in found order, or -1
+
+  //! One line for people: what failed and where, e.g. "object 2 (31.0 mm², bounding box at x
+  //! 0..40 px, y 12..60 px) touches the image border" (the message names the object).
+  std::string describe() const;
+  //! The scara::ExitCode for this failure (robot/exit_codes.hpp): bad photo or mapping 3,
+  //! bad options 2, nothing found 4.
+  int exit_code() const;
 };
 
 //! Counts and notes of what the stage did (for the report and the program header).

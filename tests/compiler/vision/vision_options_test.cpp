@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
 #include <set>
+#include <string>
 
 #include "compiler/vision/pipeline.hpp"
+#include "robot/exit_codes.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -74,6 +78,31 @@ TEST(VisionOptions, SetOptionErrors) {
   EXPECT_FALSE(set_vision_option("adaptive_block_px", "30", d));
   EXPECT_FALSE(set_vision_option("harris_quality", "1", d));
   EXPECT_TRUE(set_vision_option("simplify_tolerance_mm", "0", d));
+}
+
+// A failure says what and where in one line and carries its documented exit code.
+TEST(VisionFailures, DescribeAndExitCodes) {
+  const cv::Mat blank(120, 160, CV_8UC3, cv::Scalar(200, 200, 200));
+  Calibration calibration;
+  calibration.px_to_mm = {0.5, 0, 0, 0, 0.5, 100, 0, 0, 1};
+  auto empty = extract_outlines(blank, calibration, std::nullopt, VisionOptions{});
+  ASSERT_FALSE(empty);
+  EXPECT_EQ(empty.error().kind, VisionFailure::Kind::kEmptyMask);
+  EXPECT_EQ(empty.error().exit_code(), kExitNothingFound);
+  EXPECT_NE(empty.error().describe().find("selected no pixel"), std::string::npos) << empty.error().describe();
+  auto tiny = extract_outlines(cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 0)), calibration, std::nullopt, VisionOptions{});
+  ASSERT_FALSE(tiny);
+  EXPECT_EQ(tiny.error().exit_code(), kExitBadInput);
+  VisionOptions bad;
+  bad.open_px = 99;
+  auto options = extract_outlines(blank, calibration, std::nullopt, bad);
+  ASSERT_FALSE(options);
+  EXPECT_EQ(options.error().exit_code(), kExitUsage);
+  EXPECT_NE(options.error().describe().find("open_px"), std::string::npos);
+  using Kind = VisionFailure::Kind;
+  for (Kind kind : {Kind::kEmptyMask, Kind::kFullMask, Kind::kNoObject, Kind::kBorderObject, Kind::kOutlineFailed})
+    EXPECT_EQ((VisionFailure{kind, "m", -1}.exit_code()), kExitNothingFound);
+  EXPECT_EQ((VisionFailure{Kind::kBadMapping, "m", -1}.exit_code()), kExitBadInput);
 }
 
 }  // namespace
