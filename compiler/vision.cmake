@@ -18,6 +18,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_options.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/subpixel_edges.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/edge_crossing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_sharpening.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_model.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mid_level_mask.cpp
@@ -26,6 +27,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/harris_outline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/pipeline.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/vision_failure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_options.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/rings_csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/skeleton_graph.cpp

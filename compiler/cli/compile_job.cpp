@@ -64,7 +64,7 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
   auto contours = extract_outlines(photo, settings.calibration, settings.camera, settings.vision);
   outcome.timings.vision_ms = ms_since(start);
   if (!contours)
-    return failed(std::move(outcome), exit_code(contours.error()), concat(photo_path, ": ", contours.error().message));
+    return failed(std::move(outcome), exit_code(contours.error()), concat(photo_path, ": ", contours.error().describe()));
   outcome.warnings.insert(outcome.warnings.end(), contours->report.notes.begin(), contours->report.notes.end());
 
   PreviewInput preview{&photo, bytes->size() < 64 * 1024 * 1024 ? &*bytes : nullptr, &*contours, nullptr, &settings.robot};

@@ -8,9 +8,11 @@ add_executable(vision_tests
   calibration_fit_test.cpp
   calibration_files_test.cpp
   corners_test.cpp
+  end_to_end_test.cpp
   mask_modes_test.cpp
   outlines_test.cpp
   region_equivalence_test.cpp
+  skeleton_graph_test.cpp
   threshold_warnings_test.cpp
   vision_options_test.cpp)
 target_link_libraries(vision_tests PRIVATE scara_vision_testkit GTest::gtest_main scara_warnings)

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
 #include <set>
+#include <string>
 
 #include "compiler/vision/pipeline.hpp"
 
@@ -74,6 +77,27 @@ TEST(VisionOptions, SetOptionErrors) {
   EXPECT_FALSE(set_vision_option("adaptive_block_px", "30", d));
   EXPECT_FALSE(set_vision_option("harris_quality", "1", d));
   EXPECT_TRUE(set_vision_option("simplify_tolerance_mm", "0", d));
+}
+
+// A failure says what and where in one line (the CLI gives it its exit code).
+TEST(VisionFailures, DescribeSaysWhatFailed) {
+  const cv::Mat blank(120, 160, CV_8UC3, cv::Scalar(200, 200, 200));
+  Calibration calibration;
+  calibration.px_to_mm = {0.5, 0, 0, 0, 0.5, 100, 0, 0, 1};
+  auto empty = extract_outlines(blank, calibration, std::nullopt, VisionOptions{});
+  ASSERT_FALSE(empty);
+  EXPECT_EQ(empty.error().kind, VisionFailure::Kind::kEmptyMask);
+  EXPECT_NE(empty.error().describe().find("selected no pixel"), std::string::npos) << empty.error().describe();
+  auto tiny = extract_outlines(cv::Mat(8, 8, CV_8UC3, cv::Scalar(0, 0, 0)), calibration, std::nullopt, VisionOptions{});
+  ASSERT_FALSE(tiny);
+  EXPECT_EQ(tiny.error().kind, VisionFailure::Kind::kBadImage);
+  EXPECT_NE(tiny.error().describe().find("16x16"), std::string::npos) << tiny.error().describe();
+  VisionOptions bad;
+  bad.open_px = 99;
+  auto options = extract_outlines(blank, calibration, std::nullopt, bad);
+  ASSERT_FALSE(options);
+  EXPECT_EQ(options.error().kind, VisionFailure::Kind::kBadOptions);
+  EXPECT_NE(options.error().describe().find("open_px"), std::string::npos);
 }
 
 }  // namespace
