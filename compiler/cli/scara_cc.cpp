@@ -131,12 +131,6 @@ std::string vision_keys_help() {
   return text + "\n";
 }
 
-template <class T>
-T load_or_throw(Expected<T, std::string> value, const std::string& what) {
-  if (!value) throw Usage{concat(what, ": ", value.error())};
-  return std::move(*value);
-}
-
 struct Run {
   std::vector<std::string> photos;
   std::string output, output_dir;
@@ -337,14 +331,17 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
     for (const auto& note : r.settings.notes)
       if (auto e = formats::header_text_problem("note", note)) throw Usage{concat("--", *e)};
     if (vm.count("threshold"))
-      r.settings.vision = load_or_throw(parse_threshold(vm["threshold"].as<std::string>(), r.settings.vision), "--threshold");
+      if (auto e = set_vision_option(r.settings.vision, "threshold", vm["threshold"].as<std::string>()))
+        throw Usage{concat("--", e->describe())};
     if (vm.count("outline"))
-      r.settings.vision = load_or_throw(set_vision_option("outline", vm["outline"].as<std::string>(), r.settings.vision), "--outline");
+      if (auto e = set_vision_option(r.settings.vision, "outline", vm["outline"].as<std::string>()))
+        throw Usage{concat("--", e->describe())};
     if (vm.count("vision"))
       for (const auto& kv : vm["vision"].as<std::vector<std::string>>()) {
         const auto eq = kv.find('=');
         if (eq == std::string::npos) throw Usage{concat("--vision: '", kv, "' is not KEY=VALUE")};
-        r.settings.vision = load_or_throw(set_vision_option(kv.substr(0, eq), kv.substr(eq + 1), r.settings.vision), "--vision");
+        if (auto e = set_vision_option(r.settings.vision, kv.substr(0, eq), kv.substr(eq + 1)))
+          throw Usage{concat("--vision ", e->describe())};
       }
     for (const auto& key : plan_option_keys())
       if (vm.count(key))

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "compiler/option_error.hpp"
 #include "compiler/toolpath/toolpath.hpp"
 #include "formats/program.hpp"
 #include "geometry/polygon.hpp"
@@ -65,13 +66,6 @@ struct PlanOptions {
   //! (planning/tick_choice), rad (text: deg); default 0.1 deg; 0 turns it off (every goal the
   //! nearest tick). A pen's orientation does not matter, and the choice halves the quantization error.
   double phi_tolerance_rad = robot::deg_to_rad(0.1);
-};
-
-//! A bad option key or value: "phi: 'abc' is not a number or 'auto'".
-struct OptionError {
-  std::string key;
-  std::string message;
-  std::string describe() const { return key + ": " + message; }
 };
 
 //! Sets one option from its text form (key without "--", e.g. "place", "10,20,30"; "phi", "auto").

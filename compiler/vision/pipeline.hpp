@@ -14,6 +14,7 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/pixel_point.hpp"
+#include "compiler/option_error.hpp"
 #include "geometry/polygon.hpp"
 #include "robot/expected.hpp"
 
@@ -92,10 +93,10 @@ Expected<VisionOptions, std::string> parse_threshold(std::string_view text, Visi
 //! The mode's name as --threshold spells it: "hls", "grey", "otsu", "auto" or "adaptive".
 const char* threshold_name(ThresholdMode mode);
 
-//! Sets one option by its key in vision_options_text() (e.g. "min_area_mm2", "20"); the
-//! CLI forwards `--vision KEY=VALUE` here. Errors name the key and the allowed values.
-Expected<VisionOptions, std::string> set_vision_option(std::string_view key, std::string_view value,
-                                                       VisionOptions options);
+//! Sets one option by its key in vision_options_text() (e.g. "min_area_mm2", "20"; "threshold"
+//! takes parse_threshold's text); the CLI forwards `--threshold`, `--outline` and `--vision
+//! KEY=VALUE` here. Leaves options unchanged on error, which names the allowed values.
+std::optional<OptionError> set_vision_option(VisionOptions& options, std::string_view key, std::string_view value);
 
 //! Canonical key/value pairs of all options, in a fixed order (for the program header).
 std::vector<std::pair<std::string, std::string>> vision_options_text(const VisionOptions& options);

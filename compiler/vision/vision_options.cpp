@@ -1,32 +1,19 @@
 // Text forms of the vision options: --threshold, --vision KEY=VALUE, and the header list.
-#include <charconv>
 #include <cmath>
 #include <functional>
 #include <map>
 
 #include "compiler/vision/pipeline.hpp"
+#include "formats/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
 
 using Result = Expected<VisionOptions, std::string>;
 
-std::string shortest(double v) {
-  if (v == 0) v = 0;
-  char buffer[64];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, end);
-}
+using formats::format_shortest;
 
-std::optional<double> to_number(std::string_view text) {
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  if (first != last && *first == '+') ++first;
-  double v = 0;
-  auto [ptr, ec] = std::from_chars(first, last, v);
-  if (text.empty() || ec != std::errc() || ptr != last || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
+std::optional<double> to_number(std::string_view text) { return formats::parse_number(text); }
 
 std::optional<int> to_int(std::string_view text) {
   const auto v = to_number(text);
@@ -80,7 +67,7 @@ constexpr const char* kThresholdSyntax =
 
 Result parse_threshold(std::string_view text, VisionOptions o) {
   auto bad = [&](const std::string& why) {
-    return Result(Unexpected("--threshold '" + std::string(text) + "': " + why + " (expected " + kThresholdSyntax + ")"));
+    return Result(Unexpected(formats::concat("'", text, "': ", why, " (expected ", kThresholdSyntax, ")")));
   };
   std::string_view spec = text;
   o.dark_objects = true;
@@ -140,10 +127,13 @@ Result parse_threshold(std::string_view text, VisionOptions o) {
   return bad("unknown mode");
 }
 
-Result set_vision_option(std::string_view key, std::string_view value, VisionOptions o) {
+namespace {
+
+// The options with one more set, or why not (without the key: OptionError adds it).
+Result with_option(std::string_view key, std::string_view value, VisionOptions o) {
   const std::string k(key);
   auto bad = [&](const std::string& allowed) {
-    return Result(Unexpected("vision option " + k + "='" + std::string(value) + "': expected " + allowed));
+    return Result(Unexpected(formats::concat("'", value, "': expected ", allowed)));
   };
   auto set_int = [&](int& field, int lo, int hi) -> Result {
     const auto v = to_int(value);
@@ -153,7 +143,7 @@ Result set_vision_option(std::string_view key, std::string_view value, VisionOpt
   };
   auto set_double = [&](double& field, double lo, double hi) -> Result {
     const auto v = to_number(value);
-    if (!v || *v < lo || *v > hi) return bad("a number " + shortest(lo) + "-" + shortest(hi));
+    if (!v || *v < lo || *v > hi) return bad("a number " + format_shortest(lo) + "-" + format_shortest(hi));
     field = *v;
     return o;
   };
@@ -225,7 +215,16 @@ Result set_vision_option(std::string_view key, std::string_view value, VisionOpt
     if (!keys.empty()) keys += ", ";
     keys += name;
   }
-  return Result(Unexpected("unknown vision option '" + k + "' (known: " + keys + ")"));
+  return Result(Unexpected("unknown vision option (known: " + keys + ")"));
+}
+
+}  // namespace
+
+std::optional<OptionError> set_vision_option(VisionOptions& options, std::string_view key, std::string_view value) {
+  Result changed = with_option(key, value, options);
+  if (!changed) return OptionError{std::string(key), std::move(changed.error())};
+  options = std::move(*changed);
+  return std::nullopt;
 }
 
 std::vector<std::pair<std::string, std::string>> vision_options_text(const VisionOptions& o) {
@@ -244,18 +243,18 @@ std::vector<std::pair<std::string, std::string>> vision_options_text(const Visio
       {"open_px", std::to_string(o.open_px)},
       {"close_px", std::to_string(o.close_px)},
       {"fill_holes", o.fill_holes ? "true" : "false"},
-      {"min_area_mm2", shortest(o.min_area_mm2)},
-      {"min_hole_area_mm2", shortest(o.min_hole_area_mm2)},
+      {"min_area_mm2", format_shortest(o.min_area_mm2)},
+      {"min_hole_area_mm2", format_shortest(o.min_hole_area_mm2)},
       {"border", border_name(o.border)},
       {"outline", o.outline == OutlineMode::kHarris ? "harris" : o.outline == OutlineMode::kCenterline ? "centerline" : "subpixel"},
       {"refine_edges", o.refine_edges ? "true" : "false"},
       {"sharpen_corners", o.sharpen_corners ? "true" : "false"},
-      {"corner_min_turn_deg", shortest(o.corner_min_turn_deg)},
-      {"harris_quality", shortest(o.harris_quality)},
-      {"harris_min_distance_px", shortest(o.harris_min_distance_px)},
-      {"harris_max_offset_px", shortest(o.harris_max_offset_px)},
-      {"harris_max_deviation_px", shortest(o.harris_max_deviation_px)},
-      {"simplify_tolerance_mm", shortest(o.simplify_tolerance_mm)},
+      {"corner_min_turn_deg", format_shortest(o.corner_min_turn_deg)},
+      {"harris_quality", format_shortest(o.harris_quality)},
+      {"harris_min_distance_px", format_shortest(o.harris_min_distance_px)},
+      {"harris_max_offset_px", format_shortest(o.harris_max_offset_px)},
+      {"harris_max_deviation_px", format_shortest(o.harris_max_deviation_px)},
+      {"simplify_tolerance_mm", format_shortest(o.simplify_tolerance_mm)},
   };
 }
 

@@ -161,11 +161,7 @@ int main(int argc, char** argv) {
           auto options = compiler::parse_threshold(mode.threshold, compiler::VisionOptions{});
           options->outline = mode.outline;
           options->simplify_tolerance_mm = mode.simplify_mm < 0 ? 0 : mode.simplify_mm;
-          if (mode.simplify_mm < 0) options = compiler::set_vision_option("refine_edges", "false", *options);
-          if (!options) {
-            failure = options.error();
-            break;
-          }
+          if (mode.simplify_mm < 0) options->refine_edges = false;
           auto result = compiler::extract_outlines(photo, testing::truth_calibration(scene), std::nullopt, *options);
           if (!result) {
             failure = result.error().message;

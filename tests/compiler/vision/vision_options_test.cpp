@@ -40,7 +40,8 @@ TEST(VisionOptions, ParseThresholdErrors) {
     auto r = parse_threshold(bad, d);
     EXPECT_FALSE(r) << bad;
     if (!r) {
-      EXPECT_NE(r.error().find("--threshold"), std::string::npos);
+      EXPECT_NE(r.error().find(std::string("'") + bad + "'"), std::string::npos) << r.error();
+      EXPECT_NE(r.error().find("expected"), std::string::npos) << r.error();
     }
   }
 }
@@ -58,25 +59,31 @@ TEST(VisionOptions, TextRoundTripsThroughSetOption) {
   VisionOptions rebuilt;
   for (const auto& [key, value] : text) {
     EXPECT_TRUE(keys.insert(key).second) << "duplicate key " << key;
-    auto next = set_vision_option(key, value, rebuilt);
-    ASSERT_TRUE(next) << next.error();
-    rebuilt = *next;
+    const auto error = set_vision_option(rebuilt, key, value);
+    ASSERT_FALSE(error) << error->describe();
   }
   EXPECT_EQ(vision_options_text(rebuilt), text);
 }
 
 TEST(VisionOptions, SetOptionErrors) {
-  const VisionOptions d;
-  auto unknown = set_vision_option("colour", "red", d);
-  ASSERT_FALSE(unknown);
-  EXPECT_NE(unknown.error().find("unknown vision option 'colour'"), std::string::npos);
-  EXPECT_FALSE(set_vision_option("min_area_mm2", "-1", d));
-  EXPECT_FALSE(set_vision_option("min_area_mm2", "12mm", d));
-  EXPECT_FALSE(set_vision_option("fill_holes", "maybe", d));
-  EXPECT_FALSE(set_vision_option("border", "wrap", d));
-  EXPECT_FALSE(set_vision_option("adaptive_block_px", "30", d));
-  EXPECT_FALSE(set_vision_option("harris_quality", "1", d));
-  EXPECT_TRUE(set_vision_option("simplify_tolerance_mm", "0", d));
+  VisionOptions d;
+  const auto unknown = set_vision_option(d, "colour", "red");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->key, "colour");
+  EXPECT_NE(unknown->describe().find("colour: unknown vision option"), std::string::npos) << unknown->describe();
+  const std::pair<const char*, const char*> bad[] = {{"min_area_mm2", "-1"},     {"min_area_mm2", "12mm"},
+                                                     {"fill_holes", "maybe"},    {"border", "wrap"},
+                                                     {"adaptive_block_px", "30"}, {"harris_quality", "1"},
+                                                     {"threshold", "grey:300"}};
+  for (const auto& [key, value] : bad) {
+    const auto error = set_vision_option(d, key, value);
+    ASSERT_TRUE(error) << key << "=" << value;
+    EXPECT_EQ(error->key, key);
+    EXPECT_NE(error->message.find(value), std::string::npos) << error->describe();
+  }
+  EXPECT_EQ(vision_options_text(d), vision_options_text(VisionOptions{})) << "a refused value changed the options";
+  EXPECT_FALSE(set_vision_option(d, "simplify_tolerance_mm", "0"));
+  EXPECT_EQ(d.simplify_tolerance_mm, 0.0);
 }
 
 // A failure says what and where in one line (the CLI gives it its exit code).
