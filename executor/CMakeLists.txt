@@ -18,6 +18,7 @@ add_library(scara_executor STATIC
   servo_sim2.cpp
   setup_apply.cpp
   setup_bus.cpp
+  setup_bus2.cpp
   setup_plan.cpp
   streamer.cpp)
 add_library(scara::executor ALIAS scara_executor)

@@ -24,6 +24,10 @@ constexpr std::uint8_t kResetAllButId = 0x01;
 SimServo2::SimServo2(const SimServoSpec& spec)
     : spec_(spec), position_tick_(spec.initial_position_tick), goal_tick_(spec.initial_position_tick) {
   load_factory_table(false, false);
+  if (spec_.factory_default) {  // ID 1, 57 600 bps, Position mode, the factory limits
+    load_ram_power_on();
+    return;
+  }
   memory_[reg2::kId] = spec_.id;
   memory_[reg2::kReturnDelayTime] = spec_.return_delay;
   if (spec_.baud_register) memory_[reg2::kBaudRate] = *spec_.baud_register;
@@ -106,7 +110,7 @@ bool SimServo2::hears(int line_bps) const {
 }
 
 bool SimServo2::silent_at(double t_s) const {
-  return spec_.faults.absent || (spec_.faults.silent_after_s && t_s >= *spec_.faults.silent_after_s);
+  return !connected_ || spec_.faults.absent || (spec_.faults.silent_after_s && t_s >= *spec_.faults.silent_after_s);
 }
 
 bool SimServo2::take_garbled(double t_s) {
@@ -182,6 +186,7 @@ std::uint8_t SimServo2::write(std::uint16_t address, std::span<const std::uint8_
   }
   // Whole items only: a write that starts or ends inside an item is a data length error.
   if (!item_start_[address] || (end < kMemoryBytes && defined_[end] && !item_start_[end])) return number(ErrorNumber::data_length);
+  if (spec_.faults.eeprom_writes_lost && address < reg2::kEepromEnd) return 0;  // answered, not kept
   std::array<std::uint8_t, kMemoryBytes> next = memory_;
   std::copy(data.begin(), data.end(), next.begin() + address);
   for (const RegisterInfo& r : control_table(*spec_.model)) {
@@ -222,6 +227,7 @@ ServoChain2::ServoChain2(std::vector<SimServoSpec> servos, std::uint64_t seed) :
 }
 
 SimServo2* ServoChain2::servo(std::uint8_t id) {
+  if (alone_ && alone_->id() == id) return alone_;
   for (SimServo2& s : servos_)
     if (s.id() == id) return &s;
   return nullptr;
@@ -295,9 +301,21 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
       for (std::size_t at = 0; at + 5 <= p.size(); at += 5) list.push_back({p[at], word(at + 1), word(at + 3)});
       answer_in_turn(list);
     } else if (code == Instruction2::ping) {
-      for (SimServo2& s : servos_) {
-        if (!listening(s, t_s, line_bps)) continue;
-        if (auto r = status(s, 0, s.ping_data(), t_s)) replies.push_back(std::move(*r));
+      // Every servo answers in ID order [P2: "according to their arranged order"]; servos that
+      // share an ID answer in the same turn, so their statuses overlap.
+      std::vector<SimServo2*> in_order;
+      for (SimServo2& s : servos_)
+        if (listening(s, t_s, line_bps)) in_order.push_back(&s);
+      std::stable_sort(in_order.begin(), in_order.end(), [](const SimServo2* a, const SimServo2* b) { return a->id() < b->id(); });
+      for (std::size_t i = 0; i < in_order.size(); ++i) {
+        if (i > 0 && in_order[i - 1]->id() == in_order[i]->id()) continue;
+        const std::uint8_t id = in_order[i]->id();
+        const std::size_t sharing = static_cast<std::size_t>(std::count_if(in_order.begin(), in_order.end(), [&](const SimServo2* s) { return s->id() == id; }));
+        if (sharing > 1) {
+          for (SimReply& r : execute_colliding(protocol2::Packet{id, instruction.instruction, 0, {}}, t_s, line_bps)) replies.push_back(std::move(r));
+        } else if (auto r = status(*in_order[i], 0, in_order[i]->ping_data(), t_s)) {
+          replies.push_back(std::move(*r));
+        }
       }
     } else if (code == Instruction2::write && p.size() >= 3) {
       for (SimServo2& s : servos_)
@@ -309,7 +327,14 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
     return replies;
   }
 
-  SimServo2* s = servo(instruction.id);
+  if (!alone_ && std::count_if(servos_.begin(), servos_.end(), [&](const SimServo2& x) {
+        return x.id() == instruction.id && listening(x, t_s, line_bps);
+      }) > 1)
+    return execute_colliding(instruction, t_s, line_bps);
+  // The one with the ID that hears the line (another may hold the ID at another rate).
+  SimServo2* s = alone_;
+  for (SimServo2& x : servos_)
+    if (!s && x.id() == instruction.id && listening(x, t_s, line_bps)) s = &x;
   if (!s || !listening(*s, t_s, line_bps)) return replies;
   const SimFaults& f = s->spec().faults;
   if (s->take_garbled(t_s)) return answer_bad_crc(instruction, t_s, line_bps);
@@ -353,6 +378,29 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
   if (!s->answers(reads ? code : Instruction2::write)) return replies;
   if (auto r = status(*s, error, std::move(data), t_s)) replies.push_back(std::move(*r));
   return replies;
+}
+
+std::vector<SimReply> ServoChain2::execute_colliding(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps) {
+  // Each executes it as if alone; the statuses, sent at the same time, reach the host as one
+  // damaged packet (a 0 bit wins the line, so the bytewise AND) whose CRC never matches, as the
+  // Protocol 1.0 chain models it (servo_sim.hpp).
+  std::vector<SimServo2*> sharing;
+  for (SimServo2& x : servos_)
+    if (x.id() == instruction.id && listening(x, t_s, line_bps)) sharing.push_back(&x);
+  std::vector<std::uint8_t> collided;
+  for (SimServo2* x : sharing) {
+    alone_ = x;
+    for (const SimReply& r : execute(instruction, t_s, line_bps)) {
+      collided.resize(std::max(collided.size(), r.bytes.size()), 0xFF);
+      for (std::size_t i = 0; i < r.bytes.size(); ++i) collided[i] &= r.bytes[i];
+    }
+  }
+  alone_ = nullptr;
+  if (collided.size() < protocol2::kStatusOverhead) return {};
+  const std::uint16_t crc = static_cast<std::uint16_t>(~protocol2::crc16(std::span(collided).first(collided.size() - 2)));
+  collided[collided.size() - 2] = static_cast<std::uint8_t>(crc & 0xFF);
+  collided[collided.size() - 1] = static_cast<std::uint8_t>(crc >> 8);
+  return {SimReply{instruction.id, std::move(collided), sharing.front()->return_delay_us()}};
 }
 
 }  // namespace scara::executor

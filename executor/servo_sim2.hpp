@@ -47,6 +47,8 @@ class SimServo2 {
   int baud_rate_bps() const;
   bool hears(int line_bps) const;
   bool silent_at(double t_s) const;
+  //! Plugs the servo into the bus or takes it off (it keeps its state meanwhile).
+  void set_connected(bool connected) { connected_ = connected; }
 
  private:
   static constexpr std::size_t kMemoryBytes = 148;
@@ -67,6 +69,7 @@ class SimServo2 {
   double last_t_s_ = 0;
   std::vector<std::uint8_t> registered_;
   int garbled_taken_ = 0;
+  bool connected_ = true;
 };
 
 //! The Protocol 2.0 chain on one bus.
@@ -85,7 +88,10 @@ class ServoChain2 {
  private:
   std::optional<SimReply> status(SimServo2& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s);
   bool listening(const SimServo2& servo, double t_s, std::optional<int> line_bps) const;
+  //! Servos that share an instruction's ID all execute it; their statuses overlap on the wire.
+  std::vector<SimReply> execute_colliding(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps);
   std::vector<SimServo2> servos_;
+  SimServo2* alone_ = nullptr;  //!< while set, servo(id) finds this one (execute_colliding)
   std::mt19937_64 random_;
 };
 

@@ -33,11 +33,54 @@ std::string_view setting_name(Setting s) {
     case Setting::status_return_level: return "Status Return Level";
     case Setting::multi_turn_offset: return "Multi Turn Offset";
     case Setting::resolution_divider: return "Resolution Divider";
+    case Setting::operating_mode: return "Operating Mode";
+    case Setting::drive_mode: return "Drive Mode";
+    case Setting::homing_offset: return "Homing Offset";
+    case Setting::min_position_limit: return "Min Position Limit";
+    case Setting::max_position_limit: return "Max Position Limit";
   }
   return "?";
 }
 
+Expected<std::array<std::int32_t, 2>, std::string> joint_tick_limits(const robot::JointDescription& joint) {
+  const robot::ServoModel& model = *joint.servo.model;
+  // Rounded outward, so that a goal at a limit stays inside.
+  const double a = robot::joint_to_tick(joint, joint.limits.min).exact_tick;
+  const double b = robot::joint_to_tick(joint, joint.limits.max).exact_tick;
+  const auto low = static_cast<std::int32_t>(std::floor(std::min(a, b) + 1e-9));
+  const auto high = static_cast<std::int32_t>(std::ceil(std::max(a, b) - 1e-9));
+  if (low < model.joint_min_tick || high > model.joint_max_tick)
+    return Unexpected(concat("the joint limits are ticks ", format_int(low), "..", format_int(high), ", beyond the ", model.name,
+                             "'s ", format_int(model.joint_min_tick), "..", format_int(model.joint_max_tick)));
+  return std::array<std::int32_t, 2>{low, high};
+}
+
+std::string describe_plain_value(Setting setting, std::int32_t value) {
+  switch (setting) {
+    case Setting::return_delay: return concat(format_int(value), " (", format_int(2 * value), " us)");
+    case Setting::status_return_level:
+      return concat(format_int(value), value == 0 ? " (PING only)" : value == 1 ? " (PING and READ)" : " (every instruction)");
+    default: return format_int(value);
+  }
+}
+
 bool same_rate(int a_bps, int b_bps) { return std::abs(a_bps - b_bps) <= 0.03 * std::max(a_bps, b_bps); }
+
+std::optional<std::string> set_line_rate(SerialPort& port, int bps) {
+  if (auto e = configure_raw_8n1(port.fd(), bps)) return concat(port.device(), ": cannot set ", format_int(bps), " bps: ", *e);
+  ioctl(port.fd(), TCFLSH, TCIFLUSH);  // what came at the old rate; every instruction sent has left the wire
+  return std::nullopt;
+}
+
+std::string model_text(std::uint16_t number) {
+  const robot::ServoModel* m = robot::find_servo_model(number);
+  return m ? concat(m->name, " (model number ", format_int(number), ")") : concat("model number ", format_int(number));
+}
+
+const robot::ServoModel* model_on(robot::Protocol protocol, std::uint16_t model_number) {
+  const robot::ServoModel* m = robot::find_servo_model(model_number);
+  return m && m->protocol == protocol ? m : nullptr;
+}
 
 namespace {
 
@@ -70,6 +113,7 @@ Place place_of(Setting s) {
     case Setting::status_return_level: return {reg::kStatusReturnLevel, 1, false};
     case Setting::multi_turn_offset: return {reg::kMultiTurnOffset, 2, true};
     case Setting::resolution_divider: return {reg::kResolutionDivider, 1, false};
+    default: break;  // Protocol 2.0 settings: no Protocol 1.0 servo has them
   }
   return {0, 1, false};
 }
@@ -84,11 +128,6 @@ std::vector<Setting> settings_of(const robot::ServoModel& model) {
   return s;
 }
 
-std::string model_text(std::uint16_t number) {
-  const robot::ServoModel* m = robot::find_servo_model(number);
-  return m ? concat(m->name, " (model number ", format_int(number), ")") : concat("model number ", format_int(number));
-}
-
 }  // namespace
 
 std::vector<int> Protocol1SetupBus::baud_rates() const {
@@ -97,8 +136,7 @@ std::vector<int> Protocol1SetupBus::baud_rates() const {
 }
 
 std::optional<std::string> Protocol1SetupBus::use_baud(int bps) {
-  if (auto e = configure_raw_8n1(port_.fd(), bps)) return concat(port_.device(), ": cannot set ", format_int(bps), " bps: ", *e);
-  ioctl(port_.fd(), TCFLSH, TCIFLUSH);  // what came at the old rate; every instruction sent has left the wire
+  if (auto e = set_line_rate(port_, bps)) return e;
   bps_ = bps;
   // A new Bus: no instruction at the old rate is waited for any more.
   bus_.emplace(port_, ReplyTiming{bps, kLongestReturnDelayUs, turnaround_us_});
@@ -157,7 +195,7 @@ Expected<FoundServo, std::string> Protocol1SetupBus::read_servo(std::uint8_t id)
   const std::vector<std::uint8_t>& e = *eeprom;
   s.model_number = make_word(e[reg::kModelNumber], e[reg::kModelNumber + 1]);
   s.firmware = e[reg::kFirmwareVersion];
-  s.model = robot::find_servo_model(s.model_number);
+  s.model = model_on(robot::Protocol::v1, s.model_number);
   if (!s.model) return s;
   for (Setting setting : settings_of(*s.model)) {
     const Place p = place_of(setting);
@@ -206,15 +244,11 @@ Expected<std::vector<SettingValue>, std::string> Protocol1SetupBus::targets(cons
   if (joint.servo.mode == robot::ServoMode::multi_turn) {
     if (!model.has_multi_turn) return Unexpected(concat("an ", model.name, " has no multi-turn mode"));
   } else {
-    // The joint's limits, rounded outward so that a goal at a limit stays inside: the servo itself
-    // then refuses a goal beyond them (Angle Limit error bit).
-    const double a = robot::joint_to_tick(joint, joint.limits.min).exact_tick;
-    const double b = robot::joint_to_tick(joint, joint.limits.max).exact_tick;
-    cw = static_cast<std::int32_t>(std::floor(std::min(a, b) + 1e-9));
-    ccw = static_cast<std::int32_t>(std::ceil(std::max(a, b) - 1e-9));
-    if (cw < model.joint_min_tick || ccw > model.joint_max_tick)
-      return Unexpected(concat("the joint limits are ticks ", format_int(cw), "..", format_int(ccw), ", beyond the ", model.name,
-                               "'s ", format_int(model.joint_min_tick), "..", format_int(model.joint_max_tick)));
+    // The servo itself then refuses a goal beyond the joint's limits (Angle Limit error bit).
+    const auto ticks = joint_tick_limits(joint);
+    if (!ticks) return Unexpected(ticks.error());
+    cw = (*ticks)[0];
+    ccw = (*ticks)[1];
   }
   std::vector<SettingValue> t{{Setting::id, joint.servo.id},
                               {Setting::baud_rate, baud_raw},
@@ -249,14 +283,9 @@ std::string Protocol1SetupBus::describe_mode(const FoundServo& servo) const {
 }
 
 std::string Protocol1SetupBus::describe_value(Setting setting, std::int32_t value, const robot::ServoModel& model) const {
-  switch (setting) {
-    case Setting::baud_rate:
-      return concat(format_int(value), " (", format_int(executor::baud_rate_bps(static_cast<std::uint8_t>(value), model)), " bps)");
-    case Setting::return_delay: return concat(format_int(value), " (", format_int(2 * value), " us)");
-    case Setting::status_return_level:
-      return concat(format_int(value), value == 0 ? " (PING only)" : value == 1 ? " (PING and READ)" : " (every instruction)");
-    default: return format_int(value);
-  }
+  if (setting == Setting::baud_rate)
+    return concat(format_int(value), " (", format_int(executor::baud_rate_bps(static_cast<std::uint8_t>(value), model)), " bps)");
+  return describe_plain_value(setting, value);
 }
 
 }  // namespace scara::executor

@@ -2,9 +2,9 @@
 // What `scara-exec setup` needs from a bus, whatever its protocol: the standard rates, finding
 // the servos at one rate, reading a servo's settings, writing one setting. Settings are named,
 // not addressed, so the planner (setup_plan.hpp) never sees a control table; each protocol maps
-// them to its own registers. Protocol1SetupBus is the Protocol 1.0 one (AX-12A, MX-28); a
-// Protocol 2.0 one would add its settings (its mode is a register of its own, not the angle
-// limits) and find servos with one broadcast PING per rate.
+// them to its own registers. Protocol1SetupBus is the Protocol 1.0 one (AX-12A, MX-28);
+// Protocol2SetupBus (setup_bus2.hpp) the Protocol 2.0 one.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -29,6 +29,12 @@ enum class Setting {
   status_return_level,
   multi_turn_offset,    //!< ticks (MX)
   resolution_divider,   //!< (MX)
+  // Protocol 2.0: the mode is a register of its own, the limits are position limits.
+  operating_mode,       //!< 3 Position, 4 Extended Position, ...
+  drive_mode,           //!< bits: reverse direction, time-based profile, ...
+  homing_offset,        //!< ticks, added to the present position
+  min_position_limit,   //!< ticks (Position mode)
+  max_position_limit,   //!< ticks (Position mode)
 };
 
 struct SettingValue {
@@ -88,9 +94,25 @@ class SetupBus {
 };
 
 std::string_view setting_name(Setting s);
+//! A value whose meaning is the same in both protocols: "250 (500 us)", "2 (every instruction)", else the number.
+std::string describe_plain_value(Setting setting, std::int32_t value);
 
 //! Whether two bit rates are within a UART's tolerance of each other (3 %, ROBOTIS e-Manual).
 bool same_rate(int a_bps, int b_bps);
+
+//! A joint's limits in its servo's ticks, lowest first, rounded outward (a goal at a limit stays
+//! inside); or why they do not fit the model's range.
+Expected<std::array<std::int32_t, 2>, std::string> joint_tick_limits(const robot::JointDescription& joint);
+
+//! Sets the host's side of the line to bps and drops what came at the old rate; the error text on failure.
+std::optional<std::string> set_line_rate(SerialPort& port, int bps);
+
+//! "XL430-W250 (model number 1060)", or "model number 30" for a model scara-exec does not know.
+std::string model_text(std::uint16_t model_number);
+
+//! The model of a model number when it speaks this protocol (an MX-28 with 2.0 firmware is not
+//! a Protocol 1.0 servo), else nothing.
+const robot::ServoModel* model_on(robot::Protocol protocol, std::uint16_t model_number);
 
 //! Protocol 1.0 through the Bus (executor/bus.hpp) on an open serial port.
 class Protocol1SetupBus final : public SetupBus {

@@ -10,6 +10,7 @@
 
 #include "executor/setup_apply.hpp"
 #include "executor/setup_bus.hpp"
+#include "executor/setup_bus2.hpp"
 #include "executor/setup_plan.hpp"
 #include "formats/number_text.hpp"
 #include "robot/description_yaml.hpp"
@@ -19,15 +20,20 @@
 namespace po = boost::program_options;
 
 namespace scara::executor {
+
+using formats::concat;
+
 namespace {
 
 const char* kSetupUsage =
     "usage: scara-exec setup --robot R.yaml --port DEV [--apply [--yes]] [--baud-rates BPS,BPS...]\n"
     "                        [--turnaround-us N]\n"
-    "Scans the bus at every standard rate for IDs 0-252, lists the servos found, and shows what must\n"
-    "change for the chain to match R.yaml (ID, baud rate, return delay, angle limits and mode, status\n"
-    "return level). Writes nothing unless --apply; then it asks first (unless --yes) and reads every\n"
-    "write back. Torque stays off and no goal is written.\n"
+    "Scans the bus at every standard rate for IDs 0-252 in both protocols (1.0: a PING per ID; 2.0: one\n"
+    "broadcast PING), lists the servos found, and shows what must change for the chain to match R.yaml\n"
+    "(ID, baud rate, return delay, mode and limits: angle limits in 1.0, Operating Mode and position\n"
+    "limits in 2.0, status return level). Servos of the protocol R.yaml does not use are listed, never\n"
+    "written. Writes nothing unless --apply; then it asks first (unless --yes) and reads every write\n"
+    "back. Torque stays off and no goal is written.\n"
     "  --apply             make the changes (servos whose IDs collide are set up one at a time: it says\n"
     "                      which servo to connect and waits for Enter)\n"
     "  --yes               do not ask before applying (one-at-a-time set-up still needs a terminal)\n"
@@ -134,15 +140,34 @@ int run_setup_command(int argc, char** argv) {
     std::cerr << "scara-exec setup: " << port.error().describe() << "\n";
     return kExitBadInput;
   }
-  Protocol1SetupBus bus(*port, turnaround_us);
-  ScanScope scope{bus.baud_rates(), scan_ids(*robot)};
-  if (rates) scope.rates = std::move(*rates);
+  // The description's protocol is set up; the other one's servos are looked for too, listed and
+  // left alone (a bus may hold both; the description cannot).
+  Protocol1SetupBus bus1(*port, turnaround_us);
+  Protocol2SetupBus bus2(*port, turnaround_us);
+  const bool v2 = robot->bus.protocol == robot::Protocol::v2;
+  SetupBus& bus = v2 ? static_cast<SetupBus&>(bus2) : bus1;
+  SetupBus& other_bus = v2 ? static_cast<SetupBus&>(bus1) : bus2;
+  ScanScope scope{rates.value_or(bus.baud_rates()), scan_ids(*robot)};
+  const ScanScope other_scope{rates.value_or(other_bus.baud_rates()), scan_ids(*robot)};
 
   auto scan = scan_bus(bus, scope);
   if (!scan) return report(scan.error());
   std::cout << format_scan(bus, *scan);
+  auto other = scan_bus(other_bus, other_scope);
+  if (!other) return report(other.error());
+  std::cout << format_scan(other_bus, *other);
+  const std::size_t others = other->servos.size() + other->garbled.size() + other->unreadable.size();
+  if (others > 0)
+    std::cout << "the " << other_bus.protocol() << " servos above are not the description's protocol (" << bus.protocol()
+              << "): listed and left alone\n";
   auto plan = plan_setup(bus, *robot, *scan);
-  if (!plan) return report(plan.error());
+  if (!plan) {
+    SetupFailure failure = plan.error();
+    if (failure.exit_code == kExitServoSilent && others > 0)
+      failure.message += concat(" (", other_bus.protocol(), " servos answered, but the description's models speak ",
+                                bus.protocol(), ")");
+    return report(failure);
+  }
   std::cout << format_plan(bus, *robot, *scan, *plan) << std::flush;
   if (plan->nothing_to_do()) return kExitOk;
   const bool alone = !plan->one_at_a_time_reasons.empty();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
@@ -69,7 +70,7 @@ std::string format_scan(const SetupBus& bus, const ScanResult& scan) {
     }
     out += concat(s.model->name, ", firmware ", format_int(s.firmware), ", ", bus.describe_mode(s));
     for (Setting setting : {Setting::return_delay, Setting::status_return_level, Setting::multi_turn_offset,
-                            Setting::resolution_divider})
+                            Setting::resolution_divider, Setting::drive_mode, Setting::homing_offset})
       if (auto v = s.get(setting)) out += concat(", ", setting_name(setting), " ", bus.describe_value(setting, *v, *s.model));
     out += concat(s.torque_on ? ", torque ON" : ", torque off", s.eeprom_locked ? ", EEPROM LOCKED" : "", "\n");
   }
@@ -94,10 +95,15 @@ std::vector<Change> changes_to(const FoundServo& servo, const std::vector<Settin
   // Rate last, so that the rate changes once.
   std::stable_partition(changes.begin(), changes.end(), [](const Change& c) { return c.setting == Setting::id; });
   std::stable_partition(changes.begin(), changes.end(), [](const Change& c) { return c.setting != Setting::baud_rate; });
-  // CW above the old CCW would make CW > CCW between the two writes: then CCW goes first.
-  const auto cw = std::find_if(changes.begin(), changes.end(), [](const Change& c) { return c.setting == Setting::cw_angle_limit; });
-  const auto ccw = std::find_if(changes.begin(), changes.end(), [](const Change& c) { return c.setting == Setting::ccw_angle_limit; });
-  if (cw != changes.end() && ccw != changes.end() && cw < ccw && cw->to > ccw->from) std::iter_swap(cw, ccw);
+  // A lower limit above the old upper one would leave low > high between the two writes: then
+  // the upper one goes first (CW/CCW Angle Limit, Min/Max Position Limit).
+  const auto find = [&](Setting s) { return std::find_if(changes.begin(), changes.end(), [&](const Change& c) { return c.setting == s; }); };
+  for (const auto& [low_setting, high_setting] : {std::pair{Setting::cw_angle_limit, Setting::ccw_angle_limit},
+                                                  std::pair{Setting::min_position_limit, Setting::max_position_limit}}) {
+    const auto low = find(low_setting);
+    const auto high = find(high_setting);
+    if (low != changes.end() && high != changes.end() && low < high && low->to > high->from) std::iter_swap(low, high);
+  }
   return changes;
 }
 
