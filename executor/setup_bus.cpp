@@ -72,8 +72,8 @@ std::optional<std::string> set_line_rate(SerialPort& port, int bps) {
   return std::nullopt;
 }
 
-std::string model_text(std::uint16_t number) {
-  const robot::ServoModel* m = robot::find_servo_model(number);
+std::string model_text(robot::Protocol protocol, std::uint16_t number) {
+  const robot::ServoModel* m = model_on(protocol, number);
   return m ? concat(m->name, " (model number ", format_int(number), ")") : concat("model number ", format_int(number));
 }
 
@@ -272,7 +272,7 @@ int Protocol1SetupBus::baud_bps(std::int32_t baud_raw, const robot::ServoModel& 
 }
 
 std::string Protocol1SetupBus::describe_mode(const FoundServo& servo) const {
-  if (!servo.model) return concat(model_text(servo.model_number), ", not a model scara-exec drives");
+  if (!servo.model) return concat(model_text(robot::Protocol::v1, servo.model_number), ", not a model scara-exec drives");
   const std::int32_t cw = servo.get(Setting::cw_angle_limit).value_or(0);
   const std::int32_t ccw = servo.get(Setting::ccw_angle_limit).value_or(0);
   const std::string limits = concat("CW ", format_int(cw), ", CCW ", format_int(ccw));

@@ -107,8 +107,9 @@ Expected<std::array<std::int32_t, 2>, std::string> joint_tick_limits(const robot
 //! Sets the host's side of the line to bps and drops what came at the old rate; the error text on failure.
 std::optional<std::string> set_line_rate(SerialPort& port, int bps);
 
-//! "XL430-W250 (model number 1060)", or "model number 30" for a model scara-exec does not know.
-std::string model_text(std::uint16_t model_number);
+//! "XL430-W250 (model number 1060)", or "model number 30" for a model scara-exec does not drive
+//! on this protocol.
+std::string model_text(robot::Protocol protocol, std::uint16_t model_number);
 
 //! The model of a model number when it speaks this protocol (an MX-28 with 2.0 firmware is not
 //! a Protocol 1.0 servo), else nothing.

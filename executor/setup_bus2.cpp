@@ -266,7 +266,7 @@ int Protocol2SetupBus::baud_bps(std::int32_t baud_raw, const robot::ServoModel& 
 }
 
 std::string Protocol2SetupBus::describe_mode(const FoundServo& servo) const {
-  if (!servo.model) return concat(model_text(servo.model_number), ", not a model scara-exec drives");
+  if (!servo.model) return concat(model_text(robot::Protocol::v2, servo.model_number), ", not a model scara-exec drives");
   const std::int32_t mode = servo.get(Setting::operating_mode).value_or(-1);
   std::string text = concat(operating_mode_name(mode), " mode (Operating Mode ", format_int(mode));
   if (mode == reg2::kPositionMode)

@@ -4,6 +4,7 @@ add_executable(executor_tests
   exec_cli_test.cpp
   exec_fault_test.cpp
   exec_setup_test.cpp
+  exec_setup2_test.cpp
   exec_stall_test.cpp
   exec_stream_test.cpp
   joint_move_test.cpp

@@ -2,14 +2,8 @@
 // needs: factory-default servos (ID 1 at the model's factory rate), colliding IDs (damaged
 // replies), servos plugged in and out, replies timed at the rate the line is set to.
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <pty.h>
 
-#include <chrono>
-#include <thread>
-
-#include "exec_fixture.hpp"
-#include "exec_process.hpp"
+#include "exec_setup_kit.hpp"
 #include "executor/bus.hpp"
 #include "executor/control_table.hpp"
 #include "executor/preflight.hpp"
@@ -21,15 +15,6 @@ namespace {
 
 using namespace testing;
 using namespace std::chrono_literals;
-
-std::unique_ptr<PtySimulator> start_sim(std::vector<SimServoSpec> servos) {
-  PtySimOptions o;
-  o.baud_rate = 1000000;
-  o.realtime_priority = kTestRealtimePriority + 1;
-  auto sim = PtySimulator::start(std::move(servos), o);
-  if (!sim) throw std::runtime_error(sim.error());
-  return std::move(*sim);
-}
 
 SimServoSpec mx(std::uint8_t id) {
   SimServoSpec s;
@@ -51,36 +36,6 @@ std::vector<std::string> setup_args(const PtySimulator& sim, std::initializer_li
                                 "--baud-rates", rates, "--turnaround-us", std::to_string(kTestTurnaroundUs)};
   args.insert(args.end(), extra);
   return args;
-}
-
-// Runs the CLI with stdin from stdin_fd (a pty slave) or /dev/null (-1).
-pid_t spawn_with_stdin(const std::vector<std::string>& args, int stdin_fd, const std::string& out, const std::string& err) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (stdin_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stdin_fd, STDIN_FILENO);
-  else posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-Result run_setup(const std::vector<std::string>& args) {
-  const std::string out = temp("setup_out.txt"), err = temp("setup_err.txt");
-  return wait_for(spawn_with_stdin(args, -1, out, err), out, err);
-}
-
-bool wrote_anything(const std::vector<LoggedInstruction>& log, std::size_t from = 0) {
-  for (std::size_t i = from; i < log.size(); ++i) {
-    const auto code = static_cast<Instruction>(log[i].packet.code);
-    if (code != Instruction::ping && code != Instruction::read) return true;
-  }
-  return false;
 }
 
 // Nothing moved: no goal, no torque, no speed ever written.
@@ -250,47 +205,6 @@ TEST(SetupCli, AppliesInPlaceReadsEveryWriteBackAndASecondRunChangesNothing) {
   EXPECT_FALSE(wrote_anything(sim->instructions(), before));
 }
 
-// Runs setup --apply on a terminal: answers each prompt by calling on_prompt(text seen so far)
-// after the servos were (dis)connected by it, then Enter; returns the result.
-template <class OnPrompt>
-Result run_setup_on_terminal(PtySimulator& sim, OnPrompt on_prompt, int max_prompts) {
-  int master = -1, slave = -1;
-  if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
-  const std::string out = temp("tty_out.txt"), err = temp("tty_err.txt");
-  const pid_t pid = spawn_with_stdin(setup_args(sim, {"--apply"}), slave, out, err);
-  std::size_t seen = 0;
-  int prompts = 0;
-  int status = 0;
-  const auto give_up = std::chrono::steady_clock::now() + 120s;
-  bool exited = false;
-  while (!(exited = waitpid(pid, &status, WNOHANG) == pid) && std::chrono::steady_clock::now() < give_up) {
-    std::this_thread::sleep_for(20ms);
-    const std::string text = slurp(out);
-    std::size_t at = std::string::npos;
-    for (const char* prompt : {"[y/N] ", "(q to stop): "})
-      if (const std::size_t p = text.rfind(prompt); p != std::string::npos && (at == std::string::npos || p > at)) at = p;
-    if (at == std::string::npos || at < seen) continue;
-    seen = at + 1;
-    if (++prompts > max_prompts) {
-      ADD_FAILURE() << "more than " << max_prompts << " prompts: " << text;
-      break;
-    }
-    const std::string answer = on_prompt(text.substr(0, at)) + "\n";
-    EXPECT_EQ(::write(master, answer.data(), answer.size()), static_cast<ssize_t>(answer.size()));
-  }
-  if (!exited) {
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-  }
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  ::close(master);
-  ::close(slave);
-  return r;
-}
-
 void connect_only(PtySimulator& sim, std::initializer_list<std::size_t> joints) {
   sim.with_chain([&](ServoChain& chain) {
     for (std::size_t k = 0; k < chain.servos().size(); ++k)
@@ -303,8 +217,8 @@ TEST(SetupCli, FactoryServosWithOneIdAreSetUpOneAtATimeAtTheTerminal) {
   // All four as from the factory: the three MX-28 all answer as ID 1 at 57 600 bps.
   auto sim = start_sim(arm({"factory=1", "factory=2", "factory=3", "factory=4"}));
   std::vector<std::string> steps;
-  const Result r = run_setup_on_terminal(
-      *sim,
+  const Result r = run_on_terminal(
+      setup_args(*sim, {"--apply"}),
       [&](const std::string& text) -> std::string {
         const std::string last = text.substr(text.rfind('\n') + 1);
         steps.push_back(last);
@@ -352,8 +266,8 @@ TEST(SetupCli, FactoryServosWithOneIdAreSetUpOneAtATimeAtTheTerminal) {
 
 TEST(SetupCli, StoppingAtAPromptExitsInterrupted) {
   auto sim = start_sim(arm({"factory=1", "factory=2", "factory=3", "factory=4"}));
-  const Result r = run_setup_on_terminal(
-      *sim, [](const std::string& text) -> std::string { return text.find("[y/N]") == std::string::npos ? "y" : "q"; }, 2);
+  const Result r = run_on_terminal(
+      setup_args(*sim, {"--apply"}), [](const std::string& text) -> std::string { return text.find("[y/N]") == std::string::npos ? "y" : "q"; }, 2);
   EXPECT_EQ(r.exit_code, kExitInterrupted) << r.err << r.out;
   EXPECT_NE(r.err.find("stopped before d1 was set up"), std::string::npos) << r.err;
   EXPECT_FALSE(wrote_anything(sim->instructions()));
@@ -361,7 +275,7 @@ TEST(SetupCli, StoppingAtAPromptExitsInterrupted) {
 
 TEST(SetupCli, DecliningAtThePromptWritesNothing) {
   auto sim = start_sim(arm({"factory=1", "factory=4"}));
-  const Result r = run_setup_on_terminal(*sim, [](const std::string&) -> std::string { return "n"; }, 1);
+  const Result r = run_on_terminal(setup_args(*sim, {"--apply"}), [](const std::string&) -> std::string { return "n"; }, 1);
   EXPECT_EQ(r.exit_code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("Write these changes to the servos? [y/N] nothing written"), std::string::npos) << r.out;
   EXPECT_FALSE(wrote_anything(sim->instructions()));
