@@ -94,11 +94,16 @@ bool SerialPort::write_all(std::span<const std::uint8_t> bytes) {
 }
 
 std::optional<std::size_t> SerialPort::read_some(std::span<std::uint8_t> buffer, MonotonicClock::time_point deadline) {
+  bool hung_up = false;  // poll said POLLHUP with POLLIN: a read of 0 bytes then is the hang-up, not "no data yet"
   for (;;) {
     const ssize_t n = ::read(fd_, buffer.data(), buffer.size());
     if (n > 0) return static_cast<std::size_t>(n);
     if (n < 0 && errno != EAGAIN && errno != EINTR) {
       last_error_ = std::string("read: ") + std::strerror(errno);
+      return std::nullopt;
+    }
+    if (n == 0 && hung_up) {
+      last_error_ = "read: the port hung up (device gone)";
       return std::nullopt;
     }
     const auto now = MonotonicClock::now();
@@ -107,7 +112,11 @@ std::optional<std::size_t> SerialPort::read_some(std::span<std::uint8_t> buffer,
     const timespec ts{static_cast<time_t>(wait.count() / 1000000), static_cast<long>(wait.count() % 1000000) * 1000};
     pollfd p{fd_, POLLIN, 0};
     // A hung-up tty reads 0 bytes at once, forever: without this it would pass for a silent servo.
-    if (::ppoll(&p, 1, &ts, nullptr) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL)) && !(p.revents & POLLIN)) {
+    if (::ppoll(&p, 1, &ts, nullptr) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL))) {
+      if (p.revents & POLLIN) {
+        hung_up = true;  // what is still buffered comes first
+        continue;
+      }
       last_error_ = "read: the port hung up (device gone)";
       return std::nullopt;
     }

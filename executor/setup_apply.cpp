@@ -64,7 +64,9 @@ std::optional<SetupFailure> verify_chain(SetupBus& bus, const robot::RobotDescri
     const robot::ServoConfig& want = robot.joints[j.joint].servo;
     const std::string name = joint_label(robot, j.joint);
     const auto id = static_cast<std::uint8_t>(want.id);
-    const std::vector<PingHit> hits = bus.discover(std::span(&id, 1));
+    const auto found = bus.discover(std::span(&id, 1));
+    if (!found) return failure(kExitBadInput, found.error());
+    const std::vector<PingHit>& hits = *found;
     if (hits.empty()) return failure(kExitServoSilent, concat(name, " does not answer at ", where(id, bps)));
     if (hits[0].outcome == PingOutcome::garbled)
       return failure(kExitPreflight, concat("more than one servo answers as ", where(id, bps), ": ", name,

@@ -147,10 +147,10 @@ std::string_view Protocol1SetupBus::discovery_method() const {
   return "one PING per ID (Protocol 1.0 has no broadcast PING)";
 }
 
-std::vector<PingHit> Protocol1SetupBus::discover(std::span<const std::uint8_t> ids) {
+Expected<std::vector<PingHit>, std::string> Protocol1SetupBus::discover(std::span<const std::uint8_t> ids) {
   // One pass at the usual timeouts; `late` says bytes came after their PING's timeout (a slow
   // host or USB link), so that an answer may have been missed.
-  const auto pass = [&](Bus& bus, bool& late) {
+  const auto pass = [&](Bus& bus, bool& late) -> Expected<std::vector<PingHit>, std::string> {
     std::vector<PingHit> hits;
     for (std::uint8_t id : ids) {
       const std::size_t bytes_before = bus.traffic().bytes_in;
@@ -158,13 +158,14 @@ std::vector<PingHit> Protocol1SetupBus::discover(std::span<const std::uint8_t> i
       for (int attempt = 1; !r && r.error().kind == BusFailure::Kind::corrupt && attempt < kAttempts; ++attempt) r = bus.ping(id);
       if (r) hits.push_back({id, PingOutcome::answered});
       else if (r.error().kind == BusFailure::Kind::corrupt) hits.push_back({id, PingOutcome::garbled});
+      else if (r.error().kind == BusFailure::Kind::io) return Unexpected(r.error().describe());
       else if (bus.traffic().bytes_in > bytes_before || bus.late_replies(id) > 0) late = true;
     }
     return hits;
   };
   bool late = false;
-  std::vector<PingHit> hits = pass(*bus_, late);
-  if (!late) return hits;
+  auto hits = pass(*bus_, late);
+  if (!hits || !late) return hits;
   // The pass again, waiting longer: slower, and only when the first one met a late reply.
   bus_.emplace(port_, ReplyTiming{bps_, kLongestReturnDelayUs, kPatientTurnaroundUs + 4 * turnaround_us_});
   hits = pass(*bus_, late);

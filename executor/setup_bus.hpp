@@ -51,6 +51,7 @@ struct FoundServo {
   std::uint8_t firmware = 0;
   bool torque_on = false;
   bool eeprom_locked = false;
+  std::string alarm;                       //!< a latched hardware error as text (2.0 Hardware Error Status), or empty
   std::vector<SettingValue> settings;      //!< the settings its model has (empty for an unknown model)
 
   std::optional<std::int32_t> get(Setting s) const;
@@ -73,8 +74,9 @@ class SetupBus {
   //! Switches the host's side of the line (nothing is sent); the error text on failure.
   virtual std::optional<std::string> use_baud(int bps) = 0;
   //! Every ID of ids that answers at the present rate, and every ID whose reply came damaged
-  //! (two servos answering at once). Protocol 2.0 can do this with one broadcast PING.
-  virtual std::vector<PingHit> discover(std::span<const std::uint8_t> ids) = 0;
+  //! (two servos answering at once); or the port's failure as text. Protocol 2.0 can do this
+  //! with one broadcast PING.
+  virtual Expected<std::vector<PingHit>, std::string> discover(std::span<const std::uint8_t> ids) = 0;
   //! How discover() finds servos, for the listing ("one PING per ID").
   virtual std::string_view discovery_method() const = 0;
   //! Model, firmware, torque, lock and settings of the servo id at the present rate.
@@ -123,7 +125,7 @@ class Protocol1SetupBus final : public SetupBus {
   std::string_view protocol() const override { return "Protocol 1.0"; }
   std::vector<int> baud_rates() const override;
   std::optional<std::string> use_baud(int bps) override;
-  std::vector<PingHit> discover(std::span<const std::uint8_t> ids) override;
+  Expected<std::vector<PingHit>, std::string> discover(std::span<const std::uint8_t> ids) override;
   std::string_view discovery_method() const override;
   Expected<FoundServo, std::string> read_servo(std::uint8_t id) override;
   std::optional<std::string> write(std::uint8_t id, Setting setting, std::int32_t value,

@@ -138,24 +138,28 @@ std::optional<std::vector<PingHit>> Protocol2SetupBus::broadcast_ping() {
   return hits;
 }
 
-std::vector<PingHit> Protocol2SetupBus::discover(std::span<const std::uint8_t> ids) {
+Expected<std::vector<PingHit>, std::string> Protocol2SetupBus::discover(std::span<const std::uint8_t> ids) {
   const auto wanted = [&](std::uint8_t id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); };
+  std::string port_failure;
+  // Nothing: no answer (or the port failed, port_failure says so).
   const auto unicast = [&](std::uint8_t id) -> std::optional<PingOutcome> {
     auto r = bus_->ping(id);
     for (int attempt = 1; !r && r.error().kind == BusFailure::Kind::corrupt && attempt < kAttempts; ++attempt) r = bus_->ping(id);
     if (r) return PingOutcome::answered;
     if (r.error().kind == BusFailure::Kind::corrupt) return PingOutcome::garbled;
+    if (r.error().kind == BusFailure::Kind::io) port_failure = r.error().describe();
     return std::nullopt;
   };
   std::vector<PingHit> hits;
-  if (ids.size() == 1) {  // one servo asked for: its own PING is quicker than every ID's slot
+  if (ids.size() == 1) {  // one servo asked for: its own PING is quicker than every ID's turn
     if (auto outcome = unicast(ids[0])) hits.push_back({ids[0], *outcome});
+    if (!port_failure.empty()) return Unexpected(port_failure);
     return hits;
   }
   const auto heard = broadcast_ping();
   // A new Bus: the broadcast's statuses went past the old one.
   bus_.emplace(port_, ReplyTiming{bps_, kLongestReturnDelayUs, turnaround_us_}, robot::Protocol::v2);
-  if (!heard) return hits;
+  if (!heard) return Unexpected(concat("serial port I/O error (", port_.last_error(), ") during the broadcast PING"));
   for (const PingHit& h : *heard) {
     if (!wanted(h.id)) continue;
     if (h.outcome == PingOutcome::answered) {
@@ -164,6 +168,7 @@ std::vector<PingHit> Protocol2SetupBus::discover(std::span<const std::uint8_t> i
     }
     // A damaged status: two servos at once stay damaged when asked alone; noise does not.
     if (auto outcome = unicast(h.id)) hits.push_back({h.id, *outcome});
+    if (!port_failure.empty()) return Unexpected(port_failure);
   }
   std::sort(hits.begin(), hits.end(), [](const PingHit& a, const PingHit& b) { return a.id < b.id; });
   return hits;
@@ -198,11 +203,14 @@ Expected<FoundServo, std::string> Protocol2SetupBus::read_servo(std::uint8_t id)
     const Place p = place_of(setting);
     s.settings.push_back({setting, value_at(e, p.address, p.size)});
   }
-  // Torque Enable (64) to Status Return Level (68). No Lock: the EEPROM is writable whenever torque is off.
-  const auto ram = read(reg2::kTorqueEnable, reg2::kStatusReturnLevel - reg2::kTorqueEnable + 1);
+  // Torque Enable (64) to Hardware Error Status (70). No Lock: the EEPROM is writable whenever torque is off.
+  const auto ram = read(reg2::kTorqueEnable, reg2::kHardwareErrorStatus - reg2::kTorqueEnable + 1);
   if (!ram) return Unexpected(failure);
-  s.torque_on = (*ram)[0] != 0;
-  s.settings.push_back({Setting::status_return_level, (*ram)[reg2::kStatusReturnLevel - reg2::kTorqueEnable]});
+  const auto at = [&](std::uint16_t address) { return (*ram)[address - reg2::kTorqueEnable]; };
+  s.torque_on = at(reg2::kTorqueEnable) != 0;
+  s.settings.push_back({Setting::status_return_level, at(reg2::kStatusReturnLevel)});
+  if (const std::uint8_t bits = at(reg2::kHardwareErrorStatus))
+    s.alarm = concat("hardware error ", describe_hardware_error(bits), " (pre-flight refuses it; a REBOOT or power cycle clears it)");
   return s;
 }
 

@@ -16,7 +16,7 @@ class Protocol2SetupBus final : public SetupBus {
   std::string_view protocol() const override { return "Protocol 2.0"; }
   std::vector<int> baud_rates() const override;
   std::optional<std::string> use_baud(int bps) override;
-  std::vector<PingHit> discover(std::span<const std::uint8_t> ids) override;
+  Expected<std::vector<PingHit>, std::string> discover(std::span<const std::uint8_t> ids) override;
   std::string_view discovery_method() const override;
   Expected<FoundServo, std::string> read_servo(std::uint8_t id) override;
   std::optional<std::string> write(std::uint8_t id, Setting setting, std::int32_t value,

@@ -36,7 +36,9 @@ Expected<ScanResult, SetupFailure> scan_bus(SetupBus& bus, const ScanScope& scop
   for (int bps : scope.rates) {
     const auto start = std::chrono::steady_clock::now();
     if (auto e = bus.use_baud(bps)) return Unexpected(SetupFailure{kExitBadInput, *e});
-    for (const PingHit& hit : bus.discover(scope.ids)) {
+    auto hits = bus.discover(scope.ids);
+    if (!hits) return Unexpected(SetupFailure{kExitBadInput, concat(hits.error(), " at ", rate_text(bps))});
+    for (const PingHit& hit : *hits) {
       if (hit.outcome == PingOutcome::garbled) {
         scan.garbled.push_back({bps, hit.id});
         continue;
@@ -72,7 +74,8 @@ std::string format_scan(const SetupBus& bus, const ScanResult& scan) {
     for (Setting setting : {Setting::return_delay, Setting::status_return_level, Setting::multi_turn_offset,
                             Setting::resolution_divider, Setting::drive_mode, Setting::homing_offset})
       if (auto v = s.get(setting)) out += concat(", ", setting_name(setting), " ", bus.describe_value(setting, *v, *s.model));
-    out += concat(s.torque_on ? ", torque ON" : ", torque off", s.eeprom_locked ? ", EEPROM LOCKED" : "", "\n");
+    out += concat(s.torque_on ? ", torque ON" : ", torque off", s.eeprom_locked ? ", EEPROM LOCKED" : "",
+                  s.alarm.empty() ? "" : ", ", s.alarm, "\n");
   }
   for (const ScanResult::Garbled& g : scan.garbled)
     out += concat("found: ID ", format_int(g.id), " at ", rate_text(g.bps),

@@ -100,7 +100,8 @@ TEST(SetupPlan2, TargetsAreTheModeLimitsAndTheFactoryDriveMode) {
   Protocol2SetupBus bus(*port, 0);
   auto d1 = bus.targets(robot.joints[0], 1000000);
   ASSERT_TRUE(d1) << d1.error();
-  const FoundServo want{.settings = *d1};
+  FoundServo want;
+  want.settings = *d1;
   EXPECT_EQ(want.get(Setting::operating_mode), 4) << "Extended Position for the multi-turn d1";
   EXPECT_FALSE(want.get(Setting::min_position_limit)) << "Extended Position does not use the limits";
   EXPECT_EQ(want.get(Setting::baud_rate), 3);
@@ -108,7 +109,8 @@ TEST(SetupPlan2, TargetsAreTheModeLimitsAndTheFactoryDriveMode) {
   EXPECT_EQ(want.get(Setting::drive_mode), 0);
   auto theta4 = bus.targets(robot.joints[3], 1000000);
   ASSERT_TRUE(theta4);
-  const FoundServo t4{.settings = *theta4};
+  FoundServo t4;
+  t4.settings = *theta4;
   EXPECT_EQ(t4.get(Setting::operating_mode), 3);
   EXPECT_EQ(t4.get(Setting::min_position_limit), 398) << "-145 deg from 2048, 4096 a turn, rounded outward";
   EXPECT_EQ(t4.get(Setting::max_position_limit), 3698);
@@ -162,7 +164,9 @@ TEST(SetupSim2, TheDiscoveryFindsEveryServoAtARateAndTellsACollisionFromNoise) {
   Protocol2SetupBus bus(*port, kTestTurnaroundUs);
   ASSERT_FALSE(bus.use_baud(57600));
   const std::vector<std::uint8_t> ids = scan_ids(sample_robot(kArmV2.path));
-  const std::vector<PingHit> hits = bus.discover(ids);
+  const auto found = bus.discover(ids);
+  ASSERT_TRUE(found) << found.error();
+  const std::vector<PingHit>& hits = *found;
   ASSERT_EQ(hits.size(), 2u);
   EXPECT_EQ(hits[0].id, 1);
   EXPECT_EQ(hits[0].outcome, PingOutcome::garbled) << "two servos answer as ID 1";
@@ -283,6 +287,30 @@ TEST(SetupCli2, ServosOfTheOtherProtocolAreListedAndLeftAlone) {
       << r.out;
   EXPECT_NE(r.err.find("(Protocol 2.0 servos answered, but the description's models speak Protocol 1.0)"), std::string::npos) << r.err;
   EXPECT_FALSE(wrote_anything(sim->instructions()));
+}
+
+TEST(SetupCli2, ALatchedHardwareErrorIsListed) {
+  auto sim = start_sim(arm_x({"overload=2:0"}));
+  const Result r = run_setup(setup_x_args(*sim, {}, "1000000"));
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
+  EXPECT_NE(r.out.find("found: ID 2 at 1000000 bps: XM430-W350, firmware 46, Position mode (Operating Mode 3, position limits "
+                       "0..4095), Return Delay Time 250 (500 us), Status Return Level 2 (every instruction), Drive Mode 0 (normal, "
+                       "velocity-based profile), Homing Offset 0, torque off, hardware error overload (pre-flight refuses it"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(SetupCli2, APortThatFailsDuringTheScanIsAnErrorNotAnEmptyBus) {
+  auto sim = start_sim(arm_x({}));
+  const std::string out = temp("setup_out.txt"), err = temp("setup_err.txt");
+  // At 9600 bps the broadcast PING's window is 4.5 s: the simulator's pty closes within it.
+  const pid_t pid = spawn_with_stdin(setup_x_args(*sim, {}, "9600"), -1, out, err);
+  std::this_thread::sleep_for(1s);
+  sim.reset();
+  const Result r = wait_for(pid, out, err);
+  EXPECT_EQ(r.exit_code, kExitBadInput) << r.err << r.out;
+  EXPECT_NE(r.err.find("serial port I/O error"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("at 9600 bps"), std::string::npos) << r.err;
 }
 
 struct Refusal2 {
