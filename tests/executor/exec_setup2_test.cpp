@@ -289,6 +289,18 @@ TEST(SetupCli2, ServosOfTheOtherProtocolAreListedAndLeftAlone) {
   EXPECT_FALSE(wrote_anything(sim->instructions()));
 }
 
+TEST(SetupCli2, ProtocolOneServosOnAnXSeriesDescriptionAreListedAndLeftAlone) {
+  auto sim = start_sim(sim_servos_for(sample_robot()));  // the AX-12A/MX-28 arm
+  const Result r = run_setup(setup_x_args(*sim, {"--apply", "--yes"}, "1000000"));
+  EXPECT_EQ(r.exit_code, kExitServoSilent) << r.err << r.out;
+  EXPECT_NE(r.out.find("found: ID 4 at 1000000 bps: AX-12A, firmware 24, joint mode"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the Protocol 1.0 servos above are not the description's protocol (Protocol 2.0): listed and left alone"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.err.find("(Protocol 1.0 servos answered, but the description's models speak Protocol 2.0)"), std::string::npos) << r.err;
+  EXPECT_FALSE(wrote_anything(sim->instructions()));
+}
+
 TEST(SetupCli2, ALatchedHardwareErrorIsListed) {
   auto sim = start_sim(arm_x({"overload=2:0"}));
   const Result r = run_setup(setup_x_args(*sim, {}, "1000000"));
