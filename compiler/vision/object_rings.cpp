@@ -1,0 +1,63 @@
+#include "compiler/vision/object_rings.hpp"
+
+#include "compiler/vision/corner_sharpening.hpp"
+
+namespace scara::compiler::vision {
+namespace {
+
+// A mask boundary this far from the refined outline (px) is a feature the outline cut across
+// (the two agree within about 1 px elsewhere).
+constexpr double kLostGapPx = 2.5;
+
+std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
+  std::vector<PointPx> out;
+  out.reserve(contour.size());
+  for (const cv::Point& p : contour) out.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+  return out;
+}
+
+// Refined in the image, then undistorted: corners are rebuilt where straight edges are
+// straight (ideal pinhole pixels).
+RingPx refined_ring(const EdgeField& field, const std::vector<cv::Point>& contour, const std::optional<CameraModel>& camera,
+                    const VisionOptions& options, RefineTotals& totals, std::vector<LostFeature>& lost) {
+  RefinedRing refined = refine_ring(field, contour, totals.stats);
+  RingPx ring = std::move(refined.ring);
+  if (camera) ring.points = undistort(*camera, ring.points);
+  if (options.sharpen_corners && options.outline == OutlineMode::kSubpixel && refined.blur_sigma_px > 0) {
+    CornerSharpening tuning;
+    tuning.min_turn_deg = options.corner_min_turn_deg;
+    tuning.blur_sigma_px = refined.blur_sigma_px;
+    totals.corners_rebuilt += sharpen_corners(ring, tuning);
+  }
+  if (options.outline == OutlineMode::kSubpixel)
+    for (const LostFeature& f : lost_features(ideal_ring(contour, camera).points, ring, kLostGapPx)) lost.push_back(f);
+  return ring;
+}
+
+}  // namespace
+
+RingPx ideal_ring(const std::vector<cv::Point>& contour, const std::optional<CameraModel>& camera) {
+  RingPx ring{to_px(contour)};
+  if (camera) ring.points = undistort(*camera, ring.points);
+  return ring;
+}
+
+ObjectRings object_rings(const ObjectContours& object, const cv::Mat& grey, const cv::Mat& mask,
+                         const std::optional<CameraModel>& camera, const VisionOptions& options, RefineTotals& totals) {
+  ObjectRings rings;
+  if (!options.refine_edges) {
+    rings.outer = ideal_ring(*object.outer, camera);
+    if (!options.fill_holes)
+      for (const auto* hole : object.holes) rings.holes.push_back(ideal_ring(*hole, camera));
+    return rings;
+  }
+  // The outward directions over the object's bounding box (its holes lie inside it).
+  const EdgeField field = edge_field(grey, mask, object.box);
+  rings.outer = refined_ring(field, *object.outer, camera, options, totals, rings.lost);
+  if (!options.fill_holes)
+    for (const auto* hole : object.holes)
+      rings.holes.push_back(refined_ring(field, *hole, camera, options, totals, rings.lost));
+  return rings;
+}
+
+}  // namespace scara::compiler::vision

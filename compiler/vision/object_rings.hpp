@@ -1,0 +1,44 @@
+#pragma once
+// One object's rings in ideal (undistorted) px: the mask's contours moved to the grey-level
+// edge, corners rebuilt from their straight edges, and the features that cut away.
+#include <opencv2/core/mat.hpp>
+
+#include <optional>
+#include <vector>
+
+#include "compiler/calibration/calibration.hpp"
+#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/vision/lost_features.hpp"
+#include "compiler/vision/pipeline.hpp"
+#include "compiler/vision/subpixel_edges.hpp"
+
+namespace scara::compiler::vision {
+
+//! An object as the mask's contour hierarchy gives it.
+struct ObjectContours {
+  const std::vector<cv::Point>* outer = nullptr;
+  std::vector<const std::vector<cv::Point>*> holes;  //!< every hole, in hierarchy order
+  cv::Rect box;                                      //!< the outer contour's bounding box, px
+};
+
+//! The rings of one object, ideal px, in the order of ObjectContours.
+struct ObjectRings {
+  RingPx outer;
+  std::vector<RingPx> holes;          //!< empty when options.fill_holes
+  std::vector<LostFeature> lost;      //!< features narrower than the refinement resolves, cut from its rings
+};
+
+//! What the refinement did over every object (for the stage's notes).
+struct RefineTotals {
+  RefineStats stats;
+  int corners_rebuilt = 0;
+};
+
+//! The contour itself as ideal px (undistorted when there is a camera model).
+RingPx ideal_ring(const std::vector<cv::Point>& contour, const std::optional<CameraModel>& camera);
+
+//! The object's rings as options ask (refined, sharpened, or the pixel-centre trace).
+ObjectRings object_rings(const ObjectContours& object, const cv::Mat& grey, const cv::Mat& mask,
+                         const std::optional<CameraModel>& camera, const VisionOptions& options, RefineTotals& totals);
+
+}  // namespace scara::compiler::vision
