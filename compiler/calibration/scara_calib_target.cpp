@@ -5,7 +5,6 @@
 #include <boost/program_options.hpp>
 
 #include <iostream>
-#include <numbers>
 #include <sstream>
 
 #include "compiler/calibration/scara_calib_marks.hpp"
@@ -14,6 +13,7 @@
 #include "formats/atomic_file.hpp"
 #include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
+#include "robot/units.hpp"
 
 namespace po = boost::program_options;
 
@@ -55,7 +55,7 @@ int run_target_photo(const po::variables_map& vm) {
     double rot_deg = 0;
     if (!(in >> place.origin_mm.x_mm >> c1 >> place.origin_mm.y_mm >> c2 >> rot_deg) || c1 != ',' || c2 != ',' || !in.eof())
       return calib_failure(kExitUsage, "--target-origin must be X_MM,Y_MM,ROT_DEG");
-    place.rot_rad = rot_deg * std::numbers::pi / 180;
+    place.rot_rad = robot::deg_to_rad(rot_deg);
   }
   const auto model = photo_model(vm);
   if (!model) return calib_failure(kExitUsage, "--model must be affine or homography with a photo");

@@ -13,10 +13,11 @@
 #include <vector>
 
 #include "geometry/polygon.hpp"
+#include "robot/units.hpp"
 
 namespace scara::compiler {
 
-inline constexpr double kMaxBlendTurnRad = 170.0 * 3.14159265358979323846 / 180.0;
+inline constexpr double kMaxBlendTurnRad = robot::deg_to_rad(170.0);
 //! A blend arc smaller than this (a tiny tol or a very short edge) is a stop instead, mm: the
 //! tool would all but stop on it anyway, and the timing grid's derivatives (finite differences a
 //! thousandth of the radius apart) would lose their digits below it.

@@ -8,9 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "compiler/vision/corner_sharpening.hpp"
+#include "robot/units.hpp"
 
 namespace scara::compiler::vision {
 
@@ -69,7 +69,7 @@ std::optional<RingPx> harris_polygon(const RingPx& refined, const std::vector<cv
     edges[e] = fit_edge_line(ring, on_ring[e].first, on_ring[(e + 1) % k].first, 4.0);
     if (edges[e] && edges[e]->rms_px > 0.25) edges[e].reset();
   }
-  constexpr double kMinTurnRad = 10 * std::numbers::pi / 180;
+  constexpr double kMinTurnRad = robot::deg_to_rad(10);
   RingPx polygon;
   for (std::size_t c = 0; c < k; ++c) {
     PointPx vertex{on_ring[c].second.x, on_ring[c].second.y};

@@ -1,8 +1,8 @@
 #include "compiler/vision/stroke_corners.hpp"
+#include "robot/units.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <optional>
 
 namespace scara::compiler::vision {
@@ -53,7 +53,7 @@ int sharpen_stroke_corners(std::vector<PointPx>& points, std::vector<double>& wi
     const double bx = at(i + k).x_px - at(i).x_px, by = at(i + k).y_px - at(i).y_px;
     turn[static_cast<std::size_t>(i)] = std::abs(std::atan2(ax * by - ay * bx, ax * bx + ay * by));
   }
-  const double min_turn = t.min_turn_deg * std::numbers::pi / 180;
+  const double min_turn = robot::deg_to_rad(t.min_turn_deg);
   struct Corner {
     long centre;
     long trim;
