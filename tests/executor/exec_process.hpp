@@ -47,9 +47,16 @@ inline std::string temp(const std::string& name) {
   return ::testing::TempDir() + "exec_" + std::to_string(::getpid()) + "_" + test + "_" + name;
 }
 
-inline pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {
+// A spawned CLI's stdin: the test's own, /dev/null, or a file descriptor such as a pty slave.
+inline constexpr int kInheritStdin = -2;
+inline constexpr int kNullStdin = -1;
+
+inline pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err,
+                   int stdin_fd = kInheritStdin) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  if (stdin_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stdin_fd, STDIN_FILENO);
+  else if (stdin_fd == kNullStdin) posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::vector<char*> argv;

@@ -316,7 +316,7 @@ TEST(SetupCli2, APortThatFailsDuringTheScanIsAnErrorNotAnEmptyBus) {
   auto sim = start_sim(arm_x({}));
   const std::string out = temp("setup_out.txt"), err = temp("setup_err.txt");
   // At 9600 bps the broadcast PING's window is 4.5 s: the simulator's pty closes within it.
-  const pid_t pid = spawn_with_stdin(setup_x_args(*sim, {}, "9600"), -1, out, err);
+  const pid_t pid = spawn(setup_x_args(*sim, {}, "9600"), out, err, kNullStdin);
   std::this_thread::sleep_for(1s);
   sim.reset();
   const Result r = wait_for(pid, out, err);

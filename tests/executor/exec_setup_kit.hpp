@@ -24,26 +24,9 @@ inline std::unique_ptr<PtySimulator> start_sim(std::vector<SimServoSpec> servos)
   return std::move(*sim);
 }
 
-// Runs the CLI with stdin from stdin_fd (a pty slave) or /dev/null (-1).
-inline pid_t spawn_with_stdin(const std::vector<std::string>& args, int stdin_fd, const std::string& out, const std::string& err) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (stdin_fd >= 0) posix_spawn_file_actions_adddup2(&actions, stdin_fd, STDIN_FILENO);
-  else posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
 inline Result run_setup(const std::vector<std::string>& args) {
   const std::string out = temp("setup_out.txt"), err = temp("setup_err.txt");
-  return wait_for(spawn_with_stdin(args, -1, out, err), out, err);
+  return wait_for(spawn(args, out, err, kNullStdin), out, err);
 }
 
 // Whether the log holds an instruction other than PING and READ (from index from on).
@@ -62,7 +45,7 @@ Result run_on_terminal(const std::vector<std::string>& args, OnPrompt on_prompt,
   int master = -1, slave = -1;
   if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
   const std::string out = temp("tty_out.txt"), err = temp("tty_err.txt");
-  const pid_t pid = spawn_with_stdin(args, slave, out, err);
+  const pid_t pid = spawn(args, out, err, slave);
   std::size_t seen = 0;
   int prompts = 0;
   int status = 0;
