@@ -100,6 +100,13 @@ std::optional<EdgeLine> line_through(const std::vector<PointPx>& p, const std::v
     sum2 += d * d;
   }
   line.rms_px = std::sqrt(sum2 / static_cast<double>(used.size()));
+  line.count = used.size();
+  double along2 = 0;
+  for (std::size_t i : used) {
+    const double t = (p[i].x_px - mx) * line.dx + (p[i].y_px - my) * line.dy;
+    along2 += t * t;
+  }
+  line.spread_px = std::sqrt(along2 / static_cast<double>(used.size()));
   return line;
 }
 
@@ -128,6 +135,12 @@ std::optional<EdgeLine> fit_edge_line(const std::vector<PointPx>& p, std::size_t
   for (std::size_t k = 0; k < arc.size(); ++k)
     if (arc[k] > trim && length - arc[k] > trim) used.push_back((a + k) % p.size());
   return line_through(p, used, p[a], p[b]);
+}
+
+double lateral_error_px(const EdgeLine& line, double along_px) {
+  if (line.count == 0 || line.spread_px <= 0) return 0;
+  const double t = along_px / line.spread_px;
+  return line.rms_px * std::sqrt((1 + t * t) / static_cast<double>(line.count));
 }
 
 std::optional<PointPx> intersect(const EdgeLine& in, const EdgeLine& out) {
@@ -307,12 +320,19 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
       }
     }
     const double wedge = std::numbers::pi - turn;
-    const double limit =
-        (sharp_corner_recession_px(wedge, sigma) + fillet_recession_px(wedge, t.kept_fillet_px, sigma)) / 2;
+    const double sharp = sharp_corner_recession_px(wedge, sigma);
+    const double fillet = fillet_recession_px(wedge, t.kept_fillet_px, sigma);
     // Allowances: the outline's own scatter (twice the edges' rms) and the sag of its chords
     // across the rounded tip (spacing² / 8 radius).
     const double scatter = 2 * std::max(in.rms_px, out.rms_px);
-    if (nearest > limit + scatter + sag) continue;
+    // The intersection is uncertain too: each line's standard error across it at the
+    // intersection moves it along the bisector by 1/(2 sin(wedge/2)) of that; a recession
+    // within two such errors of the limit is not evidence of a fillet.
+    auto along = [&](const EdgeLine& l) { return (corner.x_px - l.cx_px) * l.dx + (corner.y_px - l.cy_px) * l.dy; };
+    const double vertex_error = std::hypot(lateral_error_px(in, along(in)), lateral_error_px(out, along(out))) /
+                                (2 * std::sin(wedge / 2));
+    const double limit = (sharp + fillet) / 2 + scatter + sag + 2 * vertex_error;
+    if (nearest > limit) continue;
     for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
     replacement[from] = corner;
     ++rebuilt;

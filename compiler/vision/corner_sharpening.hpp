@@ -28,12 +28,18 @@ struct EdgeLine {
   double rms_px = 0;            //!< rms distance of the fitted points from the line, px
   std::size_t first_used = 0;   //!< ring index of the first fitted point
   std::size_t last_used = 0;    //!< ring index of the last fitted point
+  std::size_t count = 0;        //!< number of fitted points
+  double spread_px = 0;         //!< rms distance of the fitted points from the centroid along the line, px
 };
 
 //! Fits the points of ring[a..b] (indices modulo the size, along the ring) that are more
 //! than trim_px of arc length from both ends; nothing if fewer than 4 such points or they span
 //! less than 2.5 px.
 std::optional<EdgeLine> fit_edge_line(const std::vector<PointPx>& ring, std::size_t a, std::size_t b, double trim_px);
+
+//! Standard error (px) of line's position, across it, at the point at along_px from its centroid:
+//! the fit's scatter over its points, in its offset and in its angle.
+double lateral_error_px(const EdgeLine& line, double along_px);
 
 //! The intersection of two lines; nothing when they are (nearly) parallel.
 std::optional<PointPx> intersect(const EdgeLine& a, const EdgeLine& b);

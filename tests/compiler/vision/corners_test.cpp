@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 
 #include "compiler/vision/corner_model.hpp"
+#include "compiler/vision/corner_sharpening.hpp"
 #include "compiler/vision/pipeline.hpp"
 #include "geometry/ring_ops.hpp"
 #include "shape_classes.hpp"
@@ -97,6 +99,35 @@ INSTANTIATE_TEST_SUITE_P(Classes, PartClasses,
                            return n;
                          });
 
+// The goal on the hard photo (blur 1.2, noise 5, light -40 %, JPEG 75): max <= 0.45 mm both
+// directions, for every class but the 20° star and the slots and spikes (see the vision README).
+class HardPhoto : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HardPhoto, MeetsTheGoalInBothDirections) {
+  const std::string& name = GetParam();
+  const Imaging hard{1.2, 5, 75, 6, false};
+  for (int seed = 11; seed <= 13; ++seed) {
+    std::vector<geometry::ShapeMm> shapes;
+    for (const auto& c : testing::shape_classes(0.29 * seed))
+      if (c.name == name) shapes = c.shapes;
+    ASSERT_FALSE(shapes.empty()) << name;
+    const Photo r = run(shapes, hard, seed);
+    ASSERT_EQ(r.result.shapes_mm.size(), shapes.size()) << name << " seed " << seed;
+    EXPECT_LE(geometry::boundary_distance(r.result.shapes_mm, r.truth, 0.05).max_mm, 0.45) << name << " seed " << seed;
+    EXPECT_LE(geometry::boundary_distance(r.truth, r.result.shapes_mm, 0.05).max_mm, 0.45) << name << " seed " << seed;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Classes, HardPhoto,
+                         ::testing::Values("rectangle", "L-shape", "star5-36", "star6-60", "star7-45", "star11-28",
+                                           "gear8", "fillets"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
 // A fillet of 3 px or more is the part's shape, not blur: no corner is rebuilt, and the outline
 // stays on the arc (a rebuilt 3 px fillet would sit r(√2 - 1) = 0.70 mm out).
 TEST(Fillets, ThreePixelsAndMoreStayRound) {
@@ -174,6 +205,29 @@ TEST(CornerModel, LevelsOfBlurredWedges) {
     previous = d;
     // A 3 px fillet recedes farther than the blur alone, so the two can be told apart.
     EXPECT_GT(vision::fillet_recession_px(wedge_deg * kPi / 180, 3.0, 1.0), d) << wedge_deg;
+  }
+}
+
+// The standard error a fitted edge line reports is its real scatter, at its centroid and where
+// the line is extrapolated to a corner (fixed seed, 2000 fits of 30 points, 0.1 px noise).
+TEST(EdgeLines, StandardErrorAcrossTheLineMatchesItsScatter) {
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  for (double beyond_px : {0.0, 25.0}) {
+    double sum2 = 0, predicted2 = 0;
+    constexpr int kFits = 2000;
+    for (int fit = 0; fit < kFits; ++fit) {
+      std::vector<PointPx> points;
+      for (int i = 0; i < 32; ++i) points.push_back({static_cast<double>(i), noise(random)});
+      const auto line = vision::fit_edge_line(points, 0, points.size() - 1, 0.5);
+      ASSERT_TRUE(line);
+      const double x = line->cx_px + beyond_px;  // along the line from its centroid
+      const double y = line->cy_px + (x - line->cx_px) * line->dy / line->dx;
+      sum2 += y * y;
+      const double e = vision::lateral_error_px(*line, beyond_px);
+      predicted2 += e * e;
+    }
+    EXPECT_NEAR(std::sqrt(predicted2 / kFits), std::sqrt(sum2 / kFits), 0.08 * std::sqrt(sum2 / kFits)) << beyond_px;
   }
 }
 

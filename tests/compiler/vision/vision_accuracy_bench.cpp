@@ -7,7 +7,8 @@
 // Then the real photo samples/photos/pca_test1.jpg (six nominally identical parts): no
 // truth, so it prints the spread of area and perimeter across the six parts and the
 // distance between the outlines of two threshold modes.
-//   vision_accuracy_bench [SEEDS] [--classes]   (default 5 seeds per condition; --classes: the class table only)
+//   vision_accuracy_bench [SEEDS] [--classes [NAME]]   (default 5 seeds per condition; --classes: the class
+//   table only, NAME: only that class)
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -54,7 +55,7 @@ struct ClassCondition {
 
 // One row per class, condition and threshold mode: the worst case over the seeds and the
 // rms over all of them, both directions.
-void class_table(int seeds) {
+void class_table(int seeds, const std::string& only) {
   const ClassCondition conditions[] = {
       {"blur 0.7, noise 2, light -25%, JPEG 92", 0.7, 2.0, 0.25, 92, 6, false},
       {"blur 1.0, noise 3, JPEG 85, tilt, lens", 1.0, 3.0, 0.25, 85, 40, true},
@@ -70,6 +71,7 @@ void class_table(int seeds) {
   for (std::size_t c = 0; c < names.size(); ++c)
     for (const ClassCondition& cond : conditions)
       for (const char* mode : modes) {
+        if (!only.empty() && names[c].name != only) continue;
         double ot_rms2 = 0, ot_max = 0, to_rms2 = 0, to_max = 0;
         int runs = 0;
         std::string failure;
@@ -115,8 +117,9 @@ void class_table(int seeds) {
 
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
-  class_table(seeds);
-  if (argc > 2 && std::string(argv[2]) == "--classes") return 0;
+  const bool classes_only = argc > 2 && std::string(argv[2]) == "--classes";
+  class_table(seeds, classes_only && argc > 3 ? argv[3] : "");
+  if (classes_only) return 0;
   const Condition conditions[] = {
       {"ideal (no blur, no noise)", 0.0, 0.0, 0.0, 0, false},
       {"blur 0.8 px", 0.8, 0.0, 0.0, 0, false},
