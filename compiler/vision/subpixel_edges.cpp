@@ -8,7 +8,9 @@
 // gradient of the Gaussian-blurred mask (over each object's bounding box only); grey
 // profile sampled bicubically every 0.1 px over ±5 px; the crossing nearest to the expected
 // 0.5 px (edge_crossing.hpp: half level, then the balance of areas), then again with the
-// levels re-centred on that crossing; loops cut; corners rebuilt (corner_sharpening).
+// levels re-centred on that crossing; across a part or gap thinner than the blur, where those
+// levels are not its plateaus, the edge of the bar that has the dip's area and centroid
+// (thin_bar_edge); loops cut; corners rebuilt (corner_sharpening).
 // Corners are rounded by the blur itself (by ~0.77 σ on a 90° corner); see harris_outline.
 #include "compiler/vision/subpixel_edges.hpp"
 
@@ -21,6 +23,7 @@
 #include <optional>
 
 #include "compiler/vision/edge_crossing.hpp"
+#include "compiler/vision/mid_level_mask.hpp"
 
 namespace scara::compiler::vision {
 namespace {
@@ -88,6 +91,12 @@ EdgeField edge_field(const cv::Mat& grey, const cv::Mat& mask, cv::Rect region) 
   cv::GaussianBlur(soft, soft, cv::Size(ksize, ksize), kSigma);
   cv::Sobel(soft, f.outward_x, CV_32F, 1, 0, 3, -1.0);
   cv::Sobel(soft, f.outward_y, CV_32F, 0, 1, 3, -1.0);
+  constexpr int kLevelRoom = 9;  // object_levels' ground ring reaches 8 px out
+  const cv::Rect room = cv::Rect(region.x - kLevelRoom, region.y - kLevelRoom, region.width + 2 * kLevelRoom,
+                                 region.height + 2 * kLevelRoom) & image;
+  const ObjectLevels levels = object_levels(grey(room), mask(room) != 0);
+  f.object_level = levels.object_level;
+  f.ground_level = levels.ground_level;
   return f;
 }
 
@@ -133,6 +142,48 @@ double sigma_of_share(double share) {
   return (lo + hi) / 2;
 }
 
+// A part (or a gap) thinner than the blur never reaches its full level, so the levels 2-3 px
+// either side of its edge are not the two plateaus. Its width does not need them: across a bar
+// of width w the blurred dip's area is w times the full contrast, whatever the blur, and the
+// bar's centre is the dip's centroid. On the profile `level` (inward to outward, samples at
+// first + i step), the dip towards bar_level (the object's for a thin part, inward of the
+// point; the ground's for a gap, outward), against its surround read where the profile ends;
+// the near edge's offset, or nothing when the dip is not a bar under max_width_px within it.
+std::optional<double> thin_bar_edge(const float* level, int samples, double first, double step, double bar_level,
+                                    bool inward, double max_width_px) {
+  auto at = [&](int i) { return first + i * step; };
+  const int zero = static_cast<int>(std::lround(-first / step));
+  const int reach = static_cast<int>(4 / step);
+  const int from = inward ? std::max(0, zero - reach) : zero;
+  const int to = inward ? zero : std::min(samples - 1, zero + reach);
+  const double surround = 0.5 * (level[0] + level[samples - 1]);
+  const double contrast = bar_level - surround;
+  if (std::abs(contrast) < 8) return std::nullopt;
+  auto depth = [&](int i) { return (level[i] - surround) / contrast; };  // 1 at the bar's full level
+  int deepest = from;
+  for (int i = from; i <= to; ++i)
+    if (depth(i) > depth(deepest)) deepest = i;
+  // A bar whose blurred dip reaches under 3/4 of its full level has its end's half level
+  // σ Φ⁻¹(1 - 1/(2 · depth)) > 0.43 σ short of the end (the blur is separable along and across
+  // it), where the iso-line cuts it without a trace in the mask: left to the usual rule, which
+  // drops such points, so the cut is reported (lost_features.hpp).
+  if (depth(deepest) < 0.75) return std::nullopt;
+  constexpr double kEnd = 0.03;
+  int lo = deepest, hi = deepest;
+  while (lo > 0 && depth(lo - 1) > kEnd) --lo;
+  while (hi + 1 < samples && depth(hi + 1) > kEnd) ++hi;
+  if (lo == 0 || hi == samples - 1) return std::nullopt;  // not a bar within the profile
+  double area = 0, moment = 0;
+  for (int i = lo; i <= hi; ++i) {
+    const double d = std::max(0.0, depth(i));
+    area += d * step;
+    moment += d * step * at(i);
+  }
+  if (area <= 0 || area > max_width_px) return std::nullopt;
+  const double centre = moment / area;
+  return inward ? centre + area / 2 : centre - area / 2;
+}
+
 }  // namespace
 
 RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, RefineStats& stats) {
@@ -147,9 +198,32 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   auto index_of = [&](double s) { return std::clamp(static_cast<int>(std::lround((s + kReach) / kStep)), 0, kSamples - 1); };
   const EdgeProfile along{profile, kSamples, -kReach, kStep};
   constexpr double kMinContrast = 8;  // grey levels
-  for (const cv::Point& c : contour) {
-    double nx = f.outward_x.at<float>(c.y - f.origin.y, c.x - f.origin.x);
-    double ny = f.outward_y.at<float>(c.y - f.origin.y, c.x - f.origin.x);
+  constexpr double kThinShare = 0.25;  // local level this far from its plateau: a thin part or gap
+  constexpr double kThinWidthPx = 4.5;  // wider parts reach their level 2-3 px inside at σ <= 1.2
+  // The contour's own normal, turned to the side the outward directions mostly point to: on a
+  // part one pixel wide the contour passes each pixel once per side, while the blurred mask
+  // gives that pixel one direction.
+  const std::size_t count = contour.size();
+  auto across = [&](std::size_t i) {
+    const cv::Point& a = contour[(i + count - 1) % count];
+    const cv::Point& b = contour[(i + 1) % count];
+    return cv::Point2d(b.y - a.y, -(b.x - a.x));
+  };
+  auto outward_at = [&](const cv::Point& c) {
+    return cv::Point2d(f.outward_x.at<float>(c.y - f.origin.y, c.x - f.origin.x),
+                       f.outward_y.at<float>(c.y - f.origin.y, c.x - f.origin.x));
+  };
+  double vote = 0;
+  for (std::size_t i = 0; i < count; ++i) vote += across(i).dot(outward_at(contour[i]));
+  const double side = vote < 0 ? -1.0 : 1.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const cv::Point& c = contour[i];
+    double nx = outward_at(c).x, ny = outward_at(c).y;
+    const cv::Point2d own = side * across(i);
+    if (nx * own.x + ny * own.y < 0) {  // this pass is on the pixel's other side
+      nx = own.x;
+      ny = own.y;
+    }
     const double norm = std::hypot(nx, ny);
     if (norm < 1e-6) {
       ring.points.push_back({static_cast<double>(c.x), static_cast<double>(c.y)});
@@ -167,6 +241,21 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
     if (s) {
       const double first = std::clamp(s->s_px, -2.0, 2.0);
       if (auto second = edge_crossing(along, first, first, kMinContrast)) s = second;
+    }
+    // A part or gap thinner than the blur: the local levels are not its plateaus.
+    if (f.object_level >= 0 && f.ground_level >= 0 && std::abs(f.ground_level - f.object_level) >= kMinContrast) {
+      const double centre = s ? std::clamp(s->s_px, -2.0, 2.0) : 0.0;
+      const double inside = along.mean(centre - 3, centre - 2), outside = along.mean(centre + 2, centre + 3);
+      const double full = f.ground_level - f.object_level;
+      // Thin: the local level is off its plateau, and the profile's far end is back on the
+      // other side of the mid level (the bar's other edge lies within it).
+      auto share = [&](double level) { return (level - f.object_level) / full; };  // 0 object, 1 ground
+      const bool thin_part = share(inside) > kThinShare && share(profile[0]) > 0.5;
+      const bool thin_gap = 1 - share(outside) > kThinShare && share(profile[kSamples - 1]) < 0.5;
+      if (thin_part != thin_gap)
+        if (const auto e = thin_bar_edge(profile, kSamples, -kReach, kStep, thin_part ? f.object_level : f.ground_level,
+                                         thin_part, kThinWidthPx))
+          s = EdgeCrossing{*e, full};
     }
     if (!s) {
       // No edge across this point (e.g. a notch of mask noise inside the part): drop it.

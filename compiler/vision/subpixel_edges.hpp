@@ -16,6 +16,8 @@ struct EdgeField {
   cv::Point origin;   //!< photo px of outward_x(0, 0)
   cv::Mat outward_x;  //!< CV_32F x component of the direction from object to ground, over the region
   cv::Mat outward_y;  //!< CV_32F y component
+  int object_level = -1;  //!< the object's median grey 3 px inside (mid_level_mask.hpp), -1 if unknown
+  int ground_level = -1;  //!< its ground's median grey 4-8 px outside, -1 if unknown
 };
 
 //! The outward directions (gradient of the mask blurred with σ 2 px) over `region` (photo px,

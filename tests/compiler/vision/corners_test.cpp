@@ -179,6 +179,11 @@ TEST(ThinFeatures, AreKeptOrReported) {
       for (const auto& note : r.result.report.notes)
         cut_reported |= note.find("object 1: ") == 0 && note.find("cut from the outline") != std::string::npos;
       reported += cut_reported;
+      // The sides of parts and gaps thinner than the blur lie on their edges (their dips'
+      // areas), not where the local levels across them put them (rms 0.11 mm before).
+      if (imaging.blur_sigma_px == kMild.blur_sigma_px) {
+        EXPECT_LE(geometry::boundary_distance(r.result.shapes_mm, r.truth, 0.05).rms_mm, 0.09) << "seed " << seed;
+      }
       if (!cut_reported) {
         EXPECT_LE(geometry::boundary_distance(r.truth, r.result.shapes_mm, 0.05).max_mm, 2 * 0.565)
             << "seed " << seed << " blur " << imaging.blur_sigma_px;
