@@ -326,13 +326,15 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
     // across the rounded tip (spacing² / 8 radius).
     const double scatter = 2 * std::max(in.rms_px, out.rms_px);
     // The intersection is uncertain too: each line's standard error across it at the
-    // intersection moves it along the bisector by 1/(2 sin(wedge/2)) of that; a recession
-    // within one such error of the limit is not evidence of a fillet (two rebuilt a rounded
-    // part of the several-objects scene: 0.31 mm at blur 0.8).
+    // intersection moves it along the bisector by 1/(2 sin(wedge/2)) of that. Where the lines
+    // pin the vertex to a quarter of the two recessions' separation, a recession within two
+    // such errors of the limit is not evidence of a fillet; where they do not (a few points
+    // per edge, e.g. the chords of a small circle), they are not trusted with an allowance.
     auto along = [&](const EdgeLine& l) { return (corner.x_px - l.cx_px) * l.dx + (corner.y_px - l.cy_px) * l.dy; };
     const double vertex_error = std::hypot(lateral_error_px(in, along(in)), lateral_error_px(out, along(out))) /
                                 (2 * std::sin(wedge / 2));
-    const double limit = (sharp + fillet) / 2 + scatter + sag + vertex_error;
+    const double allowance = vertex_error < (fillet - sharp) / 4 ? 2 * vertex_error : 0.0;
+    const double limit = (sharp + fillet) / 2 + scatter + sag + allowance;
     if (nearest > limit) continue;
     for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
     replacement[from] = corner;
