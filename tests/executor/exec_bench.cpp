@@ -1,10 +1,13 @@
 // Streaming benchmark: a long program at a fixed period against the simulator on a pty,
 // through execute_program with its CSV log. Prints the period median, lateness percentiles,
 // bus bytes per cycle against the baud rate's budget, the age of each joint's freshest measured
-// position, and the round trip of each transaction type against its wire time.
+// position, the streaming thread's CPU time per cycle, and the round trip of each transaction
+// type against its wire time.
 //   exec_bench [--duration S] [--period-ms MS] [--realtime-priority P] [--failed-reads N] [--robot R.yaml]
 // A pty's bytes are moved by a kernel worker at normal priority: on a loaded machine it can
 // stall for tens of ms, which the default 3 failed reads take for a silent servo.
+#include <time.h>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -26,6 +29,13 @@ using namespace scara;
 using namespace scara::executor;
 
 namespace {
+
+// CPU time this thread has used, in seconds.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
 
 struct RoundTrip {
   std::string name;
@@ -129,7 +139,9 @@ int main(int argc, char** argv) {
   options.realtime_priority = priority;
   options.silent_reads_limit = failed_reads;
   options.corrupt_reads_limit = failed_reads;
+  const double cpu_before_s = thread_cpu_s();
   const ExecuteOutcome outcome = execute_program(*port, robot, program, options);
+  const double run_cpu_s = thread_cpu_s() - cpu_before_s;
   const std::vector<RoundTrip> trips = outcome.exit_code == 0 ? time_transactions(*port, robot) : std::vector<RoundTrip>{};
   (*sim)->stop();
   if (outcome.exit_code != 0) {
@@ -147,7 +159,9 @@ int main(int argc, char** argv) {
   std::array<std::size_t, robot::kJointCount> worst_age{};
   std::array<double, robot::kJointCount> age_sum{};
   std::size_t rows = 0;
+  std::size_t all_rows = 0;  // every cycle of the run: approach and program
   while (std::getline(csv, line)) {
+    ++all_rows;
     if (line.rfind("program,", 0) != 0) continue;
     std::vector<std::string> f;
     std::stringstream in(line);
@@ -178,6 +192,9 @@ int main(int argc, char** argv) {
               static_cast<double>(wake_s.size()) * period_s, robot.bus.baud_rate, outcome.note.empty() && priority > 0 ? "on" : "off");
   std::printf("period median %.4f ms (%+.3f %% of the period)\n", median_ms, 100.0 * (median_ms - period_ms) / period_ms);
   std::printf("lateness p50 %.0f us, p99 %.0f us, max %.0f us\n", late.p50_us, late.p99_us, late.max_us);
+  // Pre-flight, torque and the CSV rows are in it too: an upper bound on the loop's own cost.
+  std::printf("CPU time of the streaming thread per cycle %.1f us (%.3f s over %zu cycles, pre-flight and log included)\n",
+              run_cpu_s * 1e6 / static_cast<double>(all_rows), run_cpu_s, all_rows);
   std::printf("bus bytes per cycle mean %.1f, max %.0f; budget at %d bps: %.0f bytes per period (%.1f %% used)\n",
               mean_bytes, max_bytes, robot.bus.baud_rate, budget_bytes, 100.0 * mean_bytes / budget_bytes);
   // A position read in this cycle is as old as the time from the cycle's start to its reply;
