@@ -1,25 +1,21 @@
 #include "executor/preflight.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <sstream>
 
 #include "executor/control_table.hpp"
+#include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/program_check.hpp"
 #include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
+
+std::string volts_text(int decivolts) { return formats::format_fixed(decivolts / kDecivoltsPerVolt, 1); }
+
 namespace {
 
 constexpr int kPreflightAttempts = 3;
 constexpr int kPreflightTurnaroundUs = 20000;
-
-std::string volts(std::uint8_t dv) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.1f", dv / 10.0);
-  return text;
-}
 
 std::string model_text(std::uint16_t number) {
   const robot::ServoModel* m = robot::find_servo_model(number);
@@ -90,11 +86,13 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
   }
   const double cycle_us = cycle_worst_case_us(timing, robot.bus.protocol);
   if (cycle_us > program.body.period_s * 1e6) {
-    std::ostringstream m;
-    m << (robot.bus.protocol == robot::Protocol::v2 ? "one cycle (SYNC_WRITE and a SYNC_READ of every servo with its timeout) needs "
-                                                   : "one cycle (SYNC_WRITE and one READ with its timeout) needs ") << cycle_us << " us at " << timing.baud_rate
-      << " bps, more than the period of " << program.body.period_s * 1e6 << " us";
-    return PreflightFailure{kExitValidation, m.str()};
+    const char* cycle = robot.bus.protocol == robot::Protocol::v2
+                            ? "one cycle (SYNC_WRITE and a SYNC_READ of every servo with its timeout) needs "
+                            : "one cycle (SYNC_WRITE and one READ with its timeout) needs ";
+    return PreflightFailure{kExitValidation,
+                            formats::concat(cycle, formats::format_fixed(cycle_us, 0), " us at ", formats::format_int(timing.baud_rate),
+                                            " bps, more than the period of ",
+                                            formats::format_fixed(program.body.period_s * 1e6, 0), " us")};
   }
   return std::nullopt;
 }
@@ -220,8 +218,8 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     s.voltage_dv = (*present)[0];
     s.temperature_c = (*present)[1];
     if (s.voltage_dv < s.min_voltage_dv || s.voltage_dv > s.max_voltage_dv)
-      return fail(name + " supply is " + volts(s.voltage_dv) + " V, outside its limits " + volts(s.min_voltage_dv) + ".." +
-                  volts(s.max_voltage_dv) + " V");
+      return fail(name + " supply is " + volts_text(s.voltage_dv) + " V, outside its limits " + volts_text(s.min_voltage_dv) + ".." +
+                  volts_text(s.max_voltage_dv) + " V");
     if (s.temperature_c >= s.temperature_limit_c)
       return fail(name + " is at " + std::to_string(s.temperature_c) + " C, at or above its limit " +
                   std::to_string(s.temperature_limit_c) + " C");

@@ -74,6 +74,11 @@ struct PreflightReport {
 //! "servo ID (joint name)" of joint k, as every message names a servo.
 std::string servo_name(const robot::RobotDescription& robot, std::size_t k);
 
+//! Voltage registers count 0.1 V.
+inline constexpr double kDecivoltsPerVolt = 10.0;
+//! A voltage register's value as volts, "11.9".
+std::string volts_text(int decivolts);
+
 //! Reads a present position register (its bytes as read) as the servo's mode and protocol mean it.
 std::int32_t decode_position(const robot::ServoConfig& servo, std::span<const std::uint8_t> data);
 

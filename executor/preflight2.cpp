@@ -1,6 +1,5 @@
 // Pre-flight's register checks of a Protocol 2.0 servo (docs/dynamixel.md, Protocol 2.0
 // servos): the 1.0 checks in their 2.0 form, reads only.
-#include <cstdio>
 
 #include "executor/control_table.hpp"
 #include "executor/preflight.hpp"
@@ -11,12 +10,6 @@ namespace {
 
 std::int32_t int32_at(const std::vector<std::uint8_t>& d, std::size_t at) {
   return static_cast<std::int32_t>(d[at] | (d[at + 1] << 8) | (d[at + 2] << 16) | (static_cast<std::uint32_t>(d[at + 3]) << 24));
-}
-
-std::string volts(int dv) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.1f", dv / 10.0);
-  return text;
 }
 
 const char* mode_name(std::uint8_t mode) {
@@ -96,7 +89,7 @@ std::optional<std::string> check_servo_registers_v2(const robot::RobotDescriptio
   s.voltage_dv = static_cast<std::uint8_t>(std::min(voltage_dv, 255));
   s.temperature_c = (*present)[2];
   if (voltage_dv < min_dv || voltage_dv > max_dv)
-    return name + " supply is " + volts(voltage_dv) + " V, outside its limits " + volts(min_dv) + ".." + volts(max_dv) + " V";
+    return name + " supply is " + volts_text(voltage_dv) + " V, outside its limits " + volts_text(min_dv) + ".." + volts_text(max_dv) + " V";
   if (s.temperature_c >= s.temperature_limit_c)
     return name + " is at " + std::to_string(s.temperature_c) + " C, at or above its limit " + std::to_string(s.temperature_limit_c) + " C";
 

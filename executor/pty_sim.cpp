@@ -16,10 +16,14 @@
 #include "executor/control_table.hpp"
 #include "executor/realtime.hpp"
 #include "executor/serial_port.hpp"
+#include "formats/number_text.hpp"
 
 namespace scara::executor {
 
 namespace {
+
+// The sim log's time stamp: seconds since the start, to the microsecond.
+std::string log_time(double t_s) { return formats::format_fixed(t_s, 6); }
 
 // A Protocol 2.0 parameter word.
 std::uint16_t word_at(const std::vector<std::uint8_t>& p, std::size_t at) { return make_word(p[at], p[at + 1]); }
@@ -72,14 +76,14 @@ bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint16_t addr
 }
 
 std::string format_instruction(const LoggedInstruction& entry) {
-  char head[64];
-  std::snprintf(head, sizeof head, "%.6f id=%u ", entry.t_s, entry.packet.id);
-  std::string line = head + (entry.protocol == robot::Protocol::v2 ? protocol2::instruction_name(entry.packet.code)
-                                                                   : instruction_name(entry.packet.code));
+  constexpr std::string_view kHexDigits = "0123456789ABCDEF";
+  std::string line = formats::concat(log_time(entry.t_s), " id=", formats::format_int(entry.packet.id), " ",
+                                     entry.protocol == robot::Protocol::v2 ? protocol2::instruction_name(entry.packet.code)
+                                                                           : instruction_name(entry.packet.code));
   for (std::uint8_t b : entry.packet.parameters) {
-    char hex[4];
-    std::snprintf(hex, sizeof hex, " %02X", b);
-    line += hex;
+    line += ' ';
+    line += kHexDigits[b >> 4];
+    line += kHexDigits[b & 0xF];
   }
   return line;
 }
@@ -249,15 +253,17 @@ void PtySimulator::serve_chain(Chain& chain, Receiver receiver) {
       if (!heard || !frame_ok(*frame)) {
         if (log_file_) {
           const double t_s = static_cast<double>(received_ns - start_ns_) * 1e-9;
-          if (!heard) std::fprintf(log_file_, "%.6f ignored: the port is at %d bps, no servo is\n", t_s, line_bps);
-          else std::fprintf(log_file_, "%.6f bad checksum: %s\n", t_s, format_instruction(logged(t_s, *packet)).c_str());
+          const std::string line =
+              heard ? formats::concat(log_time(t_s), " bad checksum: ", format_instruction(logged(t_s, *packet)), "\n")
+                    : formats::concat(log_time(t_s), " ignored: the port is at ", formats::format_int(line_bps), " bps, no servo is\n");
+          std::fputs(line.c_str(), log_file_);
           std::fflush(log_file_);
         }
         if (!heard) continue;
       } else {
         const LoggedInstruction entry = logged(static_cast<double>(received_ns - start_ns_) * 1e-9, *packet);
         if (log_file_) {
-          std::fprintf(log_file_, "%s\n", format_instruction(entry).c_str());
+          std::fputs((format_instruction(entry) + "\n").c_str(), log_file_);
           std::fflush(log_file_);
         }
         std::lock_guard lock(log_mutex_);

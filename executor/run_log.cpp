@@ -4,11 +4,26 @@
 #include <cmath>
 #include <cstring>
 
+#include "formats/number_text.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
 #include "robot/units.hpp"
 
 namespace scara::executor {
+namespace {
+
+using formats::concat;
+using formats::format_fixed;
+using formats::format_int;
+using formats::left_aligned;
+
+constexpr double kMsPerS = 1e3;
+constexpr std::size_t kJointNameWidth = 6;  // "theta2": the summary's values in one column
+// The bar on a terminal: its width in characters, redrawn every so many cycles.
+constexpr std::size_t kBarWidth = 30;
+constexpr std::size_t kTerminalEveryCycles = 10;
+
+}  // namespace
 
 LatenessStats lateness_stats(std::vector<double> values_us) {
   LatenessStats s;
@@ -24,34 +39,28 @@ LatenessStats lateness_stats(std::vector<double> values_us) {
   return s;
 }
 
-std::string format_summary(const robot::RobotDescription& robot, const RunSummary& summary) {
-  std::string out;
-  char line[200];
-  std::snprintf(line, sizeof line, "lateness over %zu cycles: p50 %.0f us, p99 %.0f us, max %.0f us; %zu cycles over one period late\n",
-                summary.cycles, summary.lateness.p50_us, summary.lateness.p99_us, summary.lateness.max_us, summary.late_cycles);
-  out += line;
-  for (std::size_t k = 0; k < robot::kJointCount; ++k) {
-    const bool prismatic = robot.joints[k].type == robot::JointType::prismatic;
-    const double value = summary.max_following_error[k] * (prismatic ? 1.0 : robot::kDegPerRad);
-    std::snprintf(line, sizeof line, "max following error %-6s %.3f %s (%.3f mm at the tool)\n",
-                  std::string(robot::kJointNames[k]).c_str(), value, prismatic ? "mm" : "deg",
-                  summary.max_following_error_tool_mm[k]);
-    out += line;
-  }
-  std::snprintf(line, sizeof line, "bus bytes per cycle: mean %.1f, max %zu\n", summary.mean_bus_bytes, summary.max_bus_bytes);
-  out += line;
+std::string format_summary(const RunSummary& summary) {
+  std::string out = concat("lateness over ", format_int(summary.cycles), " cycles: p50 ", format_fixed(summary.lateness.p50_us, 0),
+                           " us, p99 ", format_fixed(summary.lateness.p99_us, 0), " us, max ",
+                           format_fixed(summary.lateness.max_us, 0), " us; ", format_int(summary.late_cycles),
+                           " cycles over one period late\n");
+  for (std::size_t k = 0; k < robot::kJointCount; ++k)
+    out += concat("max following error ", left_aligned(robot::kJointNames[k], kJointNameWidth), " ",
+                  format_fixed(robot::joint_display_value(k, summary.max_following_error[k]), 3), " ",
+                  robot::joint_display_unit(k), " (", format_fixed(summary.max_following_error_tool_mm[k], 3),
+                  " mm at the tool)\n");
+  out += concat("bus bytes per cycle: mean ", format_fixed(summary.mean_bus_bytes, 1), ", max ",
+                format_int(summary.max_bus_bytes), "\n");
   return out;
 }
 
 std::string format_stalls(const StallStats& stalls) {
   if (stalls.host_stalls == 0 && stalls.bus_silences == 0) return "stalls: none\n";
-  char line[200];
-  std::snprintf(line, sizeof line,
-                "stalls ridden through: host %zu (longest %.1f ms, the run ended %.1f ms later than planned), "
-                "bus silent %zu (longest %.1f ms)\n",
-                stalls.host_stalls, stalls.longest_host_stall_s * 1e3, stalls.timeline_shift_s * 1e3, stalls.bus_silences,
-                stalls.longest_bus_silence_s * 1e3);
-  return line;
+  return concat("stalls ridden through: host ", format_int(stalls.host_stalls), " (longest ",
+                format_fixed(stalls.longest_host_stall_s * kMsPerS, 1), " ms, the run ended ",
+                format_fixed(stalls.timeline_shift_s * kMsPerS, 1), " ms later than planned), bus silent ",
+                format_int(stalls.bus_silences), " (longest ", format_fixed(stalls.longest_bus_silence_s * kMsPerS, 1),
+                " ms)\n");
 }
 
 RunLog::RunLog(const robot::RobotDescription& robot, std::FILE* csv, double period_s)
@@ -71,19 +80,18 @@ void RunLog::check_written(std::size_t row) {
 
 void RunLog::on_cycle(const CycleRecord& r) {
   if (csv_) {
-    std::fprintf(csv_, "%s,%zu,%.3f,%.1f,%d,%d,%d,%d", phase_.c_str(), r.sample, r.t_s, r.lateness_us, r.goal_tick[0],
-                 r.goal_tick[1], r.goal_tick[2], r.goal_tick[3]);
-    for (std::size_t k = 0; k < robot::kJointCount; ++k) {
-      if (r.present[k]) std::fprintf(csv_, ",%d", *r.present[k]);
-      else std::fputs(",", csv_);
-    }
-    if (r.read_joint) {
-      const bool prismatic = robot_.joints[*r.read_joint].type == robot::JointType::prismatic;
-      std::fprintf(csv_, ",%.4f", r.following_error * (prismatic ? 1.0 : robot::kDegPerRad));
-    } else {
-      std::fputs(",", csv_);
-    }
-    std::fprintf(csv_, ",%zu\n", r.bus_bytes);
+    row_.clear();  // keeps its capacity: no allocation per row
+    const auto field = [this](std::string_view text) { row_.append(",").append(text); };
+    row_.append(phase_);
+    field(format_int(r.sample));
+    field(format_fixed(r.t_s, 3));
+    field(format_fixed(r.lateness_us, 1));
+    for (std::int32_t goal : r.goal_tick) field(format_int(goal));
+    for (const std::optional<std::int32_t>& present : r.present) field(present ? format_int(*present) : std::string());
+    field(r.read_joint ? format_fixed(robot::joint_display_value(*r.read_joint, r.following_error), 4) : std::string());
+    field(format_int(r.bus_bytes));
+    row_.append("\n");
+    std::fwrite(row_.data(), 1, row_.size(), csv_);
     check_written(rows_++);
   }
   if (phase_ != "program") return;
@@ -123,16 +131,16 @@ void ProgressDisplay::on_cycle(const CycleRecord& r) {
   const std::size_t done = r.sample + 1 - first_;
   const double elapsed = static_cast<double>(done) * period_s_;
   const double left = static_cast<double>(count_ - std::min(done, count_)) * period_s_;
+  const auto per_line = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / period_s_)));
+  if (done != count_ && (terminal_ ? cycles_ % kTerminalEveryCycles != 0 : done % per_line != 0)) return;
+  const std::string counts = concat(format_int(r.sample + 1), "/", format_int(first_ + count_), "  ", format_fixed(elapsed, 1),
+                                    " s elapsed, ", format_fixed(left, 1), " s left");
   if (terminal_) {
-    if (cycles_ % 10 != 0 && done != count_) return;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(kWidth * static_cast<double>(done) / static_cast<double>(count_));
-    std::fprintf(out_, "\r[%.*s%*s] %zu/%zu  %.1f s elapsed, %.1f s left ", filled,
-                 "##############################", kWidth - filled, "", r.sample + 1, first_ + count_, elapsed, left);
+    const std::size_t filled =
+        std::min(kBarWidth, static_cast<std::size_t>(static_cast<double>(kBarWidth * done) / static_cast<double>(count_)));
+    std::fputs(concat("\r[", std::string(filled, '#'), std::string(kBarWidth - filled, ' '), "] ", counts, " ").c_str(), out_);
   } else {
-    const auto per_line = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / period_s_)));
-    if (done % per_line != 0 && done != count_) return;
-    std::fprintf(out_, "sample %zu/%zu  %.1f s elapsed, %.1f s left\n", r.sample + 1, first_ + count_, elapsed, left);
+    std::fputs(concat("sample ", counts, "\n").c_str(), out_);
   }
   // A reader gone (EPIPE) or a full disk: progress is not worth a failing write per cycle.
   if (std::fflush(out_) != 0 || std::ferror(out_)) failed_ = true;

@@ -31,7 +31,7 @@ struct RunSummary {
 };
 
 //! One line per joint and one for lateness, degrees for revolute joints.
-std::string format_summary(const robot::RobotDescription& robot, const RunSummary& summary);
+std::string format_summary(const RunSummary& summary);
 
 //! One line: the host stalls and bus silences ridden through ("stalls: none" without any).
 std::string format_stalls(const StallStats& stalls);
@@ -55,6 +55,7 @@ class RunLog : public CycleObserver {
   const robot::RobotDescription& robot_;
   std::FILE* csv_;
   std::size_t rows_ = 0;
+  std::string row_;  //!< the row being written, reused
   std::optional<std::string> write_failure_;
   double period_s_;
   std::string phase_ = "program";

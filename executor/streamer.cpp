@@ -5,14 +5,14 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <numbers>
 
 #include "executor/control_table.hpp"
 #include "executor/preflight.hpp"
 #include "executor/realtime.hpp"
+#include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/servo_conversion.hpp"
+#include "robot/units.hpp"
 
 namespace scara::executor {
 namespace {
@@ -20,11 +20,11 @@ namespace {
 // Tries to read why a Protocol 2.0 servo raised its Alert, before the stop.
 constexpr int kHardwareStatusAttempts = 3;
 
-std::string display_value(const robot::JointDescription& joint, double value) {
-  char text[48];
-  if (joint.type == robot::JointType::prismatic) std::snprintf(text, sizeof text, "%.3f mm", value);
-  else std::snprintf(text, sizeof text, "%.2f deg", value * 180.0 / std::numbers::pi);
-  return text;
+// A following error in its display unit: mm to 3 decimals, deg to 2.
+std::string display_value(std::size_t joint, double value) {
+  const int decimals = joint == 0 ? 3 : 2;
+  return formats::concat(formats::format_fixed(robot::joint_display_value(joint, value), decimals), " ",
+                         robot::joint_display_unit(joint));
 }
 
 }  // namespace
@@ -79,11 +79,7 @@ bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array
 
 namespace {
 
-std::string milliseconds_text(double s) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f ms", s * 1e3);
-  return text;
-}
+std::string milliseconds_text(double s) { return formats::concat(formats::format_fixed(s * 1e3, 1), " ms"); }
 
 // One stream: the timeline, the read rotation, the per-servo failure counts and the stop.
 class StreamRun {
@@ -178,8 +174,8 @@ class StreamRun {
     silent_[k] = corrupt_[k] = 0;
     if (options_.check_following_error && error > joint.limits.following_error)
       stop(i, StopReason::Kind::following_error, k,
-           servo_name(robot_, k) + " following error " + display_value(joint, error) + " is over its limit " +
-               display_value(joint, joint.limits.following_error));
+           servo_name(robot_, k) + " following error " + display_value(k, error) + " is over its limit " +
+               display_value(k, joint.limits.following_error));
   }
 
   // A status error as text; a Protocol 2.0 Alert is explained by the servo's Hardware Error Status.

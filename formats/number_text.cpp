@@ -29,6 +29,12 @@ std::string right_aligned(std::string_view text, std::size_t width) {
   return out;
 }
 
+std::string left_aligned(std::string_view text, std::size_t width) {
+  std::string out(text);
+  if (out.size() < width) out.append(width - out.size(), ' ');
+  return out;
+}
+
 std::string format_int(std::int64_t value) {
   std::array<char, 24> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);

@@ -26,6 +26,9 @@ std::string format_shortest(double value);
 //! `text` right-aligned in `width` columns (unchanged when it is wider): table columns.
 std::string right_aligned(std::string_view text, std::size_t width);
 
+//! `text` left-aligned in `width` columns (unchanged when it is wider): table columns.
+std::string left_aligned(std::string_view text, std::size_t width);
+
 //! A decimal integer.
 std::string format_int(std::int64_t value);
 

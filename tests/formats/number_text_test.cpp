@@ -31,9 +31,11 @@ TEST(NumberText, ShortestTextReadsBackExactly) {
     EXPECT_EQ(parse_number(format_shortest(v)), v) << format_shortest(v);
 }
 
-TEST(NumberText, RightAlignedPadsNarrowTextOnly) {
+TEST(NumberText, AlignedPadsNarrowTextOnly) {
   EXPECT_EQ(right_aligned("1.50", 7), "   1.50");
   EXPECT_EQ(right_aligned("12345678", 3), "12345678");
+  EXPECT_EQ(left_aligned("lift", 8), "lift    ");
+  EXPECT_EQ(left_aligned("12345678", 3), "12345678");
 }
 
 TEST(NumberText, ParseNumberTakesAnyFiniteDecimal) {
