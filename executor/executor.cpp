@@ -13,6 +13,7 @@
 #include "executor/realtime.hpp"
 #include "executor/run_log.hpp"
 #include "executor/streamer.hpp"
+#include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/program_check.hpp"
 #include "robot/servo_conversion.hpp"
@@ -20,11 +21,24 @@
 namespace scara::executor {
 namespace {
 
+using formats::concat;
+using formats::format_fixed;
+using formats::format_int;
+using formats::left_aligned;
 using robot::kJointCount;
+
+constexpr double kUsPerS = 1e6;
+constexpr double kMsPerS = 1e3;
+// The dry run's segment list: the longest kind name ("approach") fits.
+constexpr std::size_t kSegmentNameWidth = 8;
 
 // Torque Enable: tries and reply allowance, pre-flight's (executor/preflight.cpp).
 constexpr int kTorqueAttempts = 3;
 constexpr int kTorqueTurnaroundUs = 20000;
+// Status Return Level 2: every instruction is answered (1 or below: a WRITE gets no status).
+constexpr std::uint8_t kStatusReturnAll = 2;
+
+constexpr std::array<bool, kJointCount> kAllServos{true, true, true, true};
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -70,219 +84,267 @@ std::string hold_text(const HoldResult& hold) {
   return hold.sent ? "; arm held" : "; hold NOT sent (" + hold.reason + ")";
 }
 
-}  // namespace
+// Why a run ended before streaming (pre-flight, torque), with the exit code the CLI uses.
+struct Refusal {
+  int exit_code = kExitOk;
+  std::string reason;
+};
 
-ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& robot, const formats::Program& program,
-                               const ExecuteOptions& options) {
+ExecuteOutcome refused(Refusal refusal, std::string note = {}) {
   ExecuteOutcome outcome;
-  const auto refused = [&outcome](int exit_code, std::string reason) {
-    ExecuteOutcome o;
-    o.exit_code = exit_code;
-    o.reason = std::move(reason);
-    o.note = outcome.note;
-    return o;
-  };
-  ReplyTiming timing{robot.bus.baud_rate, 0, options.turnaround_us};
-  if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing))
-    return refused(failure->exit_code, failure->message);
+  outcome.exit_code = refusal.exit_code;
+  outcome.reason = std::move(refusal.reason);
+  outcome.note = std::move(note);
+  return outcome;
+}
 
-  std::unique_ptr<std::FILE, FileCloser> csv;
-  if (!options.log_path.empty()) {
-    csv.reset(std::fopen(options.log_path.c_str(), "w"));
-    if (!csv) return refused(kExitOutput, "cannot write " + options.log_path + ": " + std::strerror(errno));
-  }
+// One streaming cycle at the servos' measured return delay must fit the period.
+std::optional<Refusal> check_cycle_budget(const robot::RobotDescription& robot, const robot::SampledProgram& body,
+                                          int max_return_delay_us, int turnaround_us) {
+  const ReplyTiming measured{robot.bus.baud_rate, max_return_delay_us, turnaround_us};
+  const double cycle_us = cycle_worst_case_us(measured, robot.bus.protocol);
+  if (cycle_us <= body.period_s * kUsPerS) return std::nullopt;
+  const int address = robot.bus.protocol == robot::Protocol::v2 ? reg2::kReturnDelayTime : reg::kReturnDelayTime;
+  return Refusal{kExitPreflight,
+                 concat("pre-flight: with the servos' return delay of ", format_int(max_return_delay_us), " us one cycle needs ",
+                        format_fixed(cycle_us, 0), " us, more than the ", format_fixed(body.period_s * kUsPerS, 0),
+                        " us period; lower Return Delay Time (address ", format_int(address), ")")};
+}
 
-  const RealtimeScope realtime(options.realtime_priority);
-  outcome.note = realtime.note();
-  Bus bus(port, timing, robot.bus.protocol);
-  auto report = check_servos(bus, robot, program.body);
-  if (!report) return refused(report.error().exit_code, "pre-flight: " + report.error().message);
+// What pre-flight clears the run with: the servos' report and the approach from their pose.
+struct Cleared {
+  PreflightReport report;
+  robot::SampledProgram approach;
+};
 
-  const robot::SampledProgram& body = program.body;
-  const ReplyTiming measured{timing.baud_rate, report->max_return_delay_us, options.turnaround_us};
-  if (cycle_worst_case_us(measured, robot.bus.protocol) > body.period_s * 1e6) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "pre-flight: with the servos' return delay of %d us one cycle needs %.0f us, more than the %.0f us "
-                  "period; lower Return Delay Time (address %d)",
-                  report->max_return_delay_us, cycle_worst_case_us(measured, robot.bus.protocol), body.period_s * 1e6,
-                  robot.bus.protocol == robot::Protocol::v2 ? reg2::kReturnDelayTime : reg::kReturnDelayTime);
-    return refused(kExitPreflight, text);
-  }
+// Pre-flight on the bus (reads only): the servos, the cycle budget at their return delay, a safe
+// approach from the present pose, no stop requested meanwhile.
+Expected<Cleared, Refusal> preflight(Bus& bus, const robot::RobotDescription& robot, const robot::SampledProgram& body,
+                                     const ExecuteOptions& options) {
+  auto report = check_servos(bus, robot, body);
+  if (!report) return Unexpected(Refusal{report.error().exit_code, "pre-flight: " + report.error().message});
+  if (auto over = check_cycle_budget(robot, body, report->max_return_delay_us, options.turnaround_us))
+    return Unexpected(std::move(*over));
   const robot::ProgramSample& first = body.samples[options.from_sample];
   const double lift_d1 = pen_up_d1_mm(robot, body, report->present.d1_mm);
-  const robot::SampledProgram approach =
+  robot::SampledProgram approach =
       plan_approach(robot, report->present, first.q, lift_d1, options.approach_fraction, body.period_s);
   if (auto v = robot::check_program(robot, approach))
-    return refused(kExitPreflight, "pre-flight: no safe approach from the present pose: " + v->describe());
-
+    return Unexpected(Refusal{kExitPreflight, "pre-flight: no safe approach from the present pose: " + v->describe()});
   if (options.stop_requested && options.stop_requested->load())
-    return refused(kExitInterrupted, "stopped by signal during pre-flight; nothing was written");
+    return Unexpected(Refusal{kExitInterrupted, "stopped by signal during pre-flight; nothing was written"});
+  return Cleared{std::move(*report), std::move(approach)};
+}
 
-  // Torque on, holding the present pose.
-  const std::array<bool, kJointCount> all{true, true, true, true};
+// Torque Enable of joint k's servo. It is idempotent: tried again, with pre-flight's patience,
+// also when the status says our WRITE arrived damaged; any other error refuses.
+std::optional<Refusal> enable_torque(Bus& bus, const robot::RobotDescription& robot, const PreflightReport& report,
+                                     std::size_t k) {
+  const robot::Protocol protocol = robot.bus.protocol;
+  const std::uint8_t on = 1;
+  const auto id = static_cast<std::uint8_t>(robot.joints[k].servo.id);
+  const bool reply = report.servos[k].status_return_level >= kStatusReturnAll;
+  const std::uint16_t torque = motion_registers(protocol).torque_enable;
+  const auto retry = [&](const auto& r) { return !r || instruction_damaged(protocol, r->error); };
+  auto r = bus.write(id, torque, std::span(&on, 1), reply);
+  for (int attempt = 1; retry(r) && attempt < kTorqueAttempts; ++attempt) r = bus.write(id, torque, std::span(&on, 1), reply);
+  if (!r) return Refusal{kExitServoSilent, "enabling torque: " + r.error().describe()};
+  if (r->error == 0) return std::nullopt;
+  return Refusal{kExitServoError, "enabling torque: " + servo_name(robot, k) + " reports " +
+                                      describe_status_error(protocol, r->error) +
+                                      (k > 0 ? "; torque is on for the servos before it, holding their present pose" : "")};
+}
+
+// Torque on, holding the present pose: that pose as the goal first, then Torque Enable servo by servo.
+std::optional<Refusal> torque_on(Bus& bus, const robot::RobotDescription& robot, const PreflightReport& report,
+                                 const std::array<std::uint16_t, kJointCount>& moving_speed, int turnaround_us) {
   std::array<std::int32_t, kJointCount> present{};
-  for (std::size_t k = 0; k < kJointCount; ++k) present[k] = report->servos[k].present_tick;
-  if (!send_goals(bus, robot, present, approach.samples.front().moving_speed, all))
-    return refused(kExitServoSilent, "writing the present pose as goal before torque: serial port I/O error (" +
-                                         bus.port_error() + "); torque not enabled");
-  // Torque Enable is idempotent: tried three times with pre-flight's patience, also when the
-  // status says our WRITE arrived damaged (Checksum Error bit); any other error bit refuses.
-  bus.set_turnaround_us(std::max(options.turnaround_us, kTorqueTurnaroundUs));
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    const std::uint8_t on = 1;
-    const auto id = static_cast<std::uint8_t>(robot.joints[k].servo.id);
-    const bool reply = report->servos[k].status_return_level >= 2;
-    const auto retry = [&](const auto& r) { return !r || instruction_damaged(robot.bus.protocol, r->error); };
-    const std::uint16_t torque = motion_registers(robot.bus.protocol).torque_enable;
-    auto r = bus.write(id, torque, std::span(&on, 1), reply);
-    for (int attempt = 1; retry(r) && attempt < kTorqueAttempts; ++attempt) r = bus.write(id, torque, std::span(&on, 1), reply);
-    if (!r) return refused(kExitServoSilent, "enabling torque: " + r.error().describe());
-    if (r->error != 0)
-      return refused(kExitServoError, "enabling torque: " + servo_name(robot, k) + " reports " +
-                                           describe_status_error(robot.bus.protocol, r->error) +
-                                           (k > 0 ? "; torque is on for the servos before it, holding their present pose" : ""));
-  }
-  bus.set_turnaround_us(options.turnaround_us);
+  for (std::size_t k = 0; k < kJointCount; ++k) present[k] = report.servos[k].present_tick;
+  if (!send_goals(bus, robot, present, moving_speed, kAllServos))
+    return Refusal{kExitServoSilent, "writing the present pose as goal before torque: serial port I/O error (" +
+                                         bus.port_error() + "); torque not enabled"};
+  bus.set_turnaround_us(std::max(turnaround_us, kTorqueTurnaroundUs));
+  for (std::size_t k = 0; k < kJointCount; ++k)
+    if (auto refusal = enable_torque(bus, robot, report, k)) return refusal;
+  bus.set_turnaround_us(turnaround_us);
+  return std::nullopt;
+}
 
-  RunLog log(robot, csv.get(), body.period_s);
-  CycleFanout observers;
-  observers.add(&log);
-  std::unique_ptr<ProgressDisplay> progress;
-
+StreamOptions stream_options(const ExecuteOptions& options, double period_s) {
   StreamOptions stream;
-  stream.period_s = body.period_s;
+  stream.period_s = period_s;
   stream.stop_requested = options.stop_requested;
   stream.silent_reads_limit = options.silent_reads_limit;
   stream.corrupt_reads_limit = options.corrupt_reads_limit;
   stream.max_stall_s = options.max_stall_s;
+  return stream;
+}
 
+// What streaming the approach and then the program left.
+struct Streamed {
+  StreamResult last;                 //!< the approach's, if it stopped; else the program's
+  StallStats stalls;                 //!< of both
+  std::size_t samples_streamed = 0;  //!< of the program
+};
+
+// The approach, then (unless it stopped) the program from options.from_sample, with the progress display.
+Streamed stream_approach_and_program(Bus& bus, const robot::RobotDescription& robot, const robot::SampledProgram& body,
+                                     const robot::SampledProgram& approach, const ExecuteOptions& options, RunLog& log) {
+  StreamOptions stream = stream_options(options, body.period_s);
   log.set_phase("approach");
   stream.sample_label = "approach step";
-  StreamResult result = stream_samples(bus, robot, approach.samples, stream, &log);
-  StallStats stalls = result.stalls;
+  Streamed streamed;
+  streamed.last = stream_samples(bus, robot, approach.samples, stream, &log);
+  streamed.stalls = streamed.last.stalls;
+  if (streamed.last.stop) return streamed;
+
+  log.set_phase("program");
+  CycleFanout observers;
+  observers.add(&log);
+  std::optional<ProgressDisplay> progress;
+  if (options.progress) {
+    progress.emplace(options.progress, options.progress_is_terminal, options.from_sample,
+                     body.samples.size() - options.from_sample, body.period_s);
+    observers.add(&*progress);
+  }
   stream.sample_label = "sample";
-  if (!result.stop) {
-    log.set_phase("program");
-    if (options.progress) {
-      progress = std::make_unique<ProgressDisplay>(options.progress, options.progress_is_terminal, options.from_sample,
-                                                   body.samples.size() - options.from_sample, body.period_s);
-      observers.add(progress.get());
-    }
-    stream.first_sample_index = options.from_sample;
-    result = stream_samples(bus, robot, std::span(body.samples).subspan(options.from_sample), stream, &observers);
-    stalls.add(result.stalls);
-    outcome.samples_streamed = result.samples_sent;
-    if (progress) progress->finish();
+  stream.first_sample_index = options.from_sample;
+  streamed.last = stream_samples(bus, robot, std::span(body.samples).subspan(options.from_sample), stream, &observers);
+  streamed.stalls.add(streamed.last.stalls);
+  streamed.samples_streamed = streamed.last.samples_sent;
+  if (progress) progress->finish();
+  return streamed;
+}
+
+// After a stop with the arm held: d1 up to the pen-up height, the faulty servo (if any) left
+// where it is; a second signal stops the lift and holds again. The reason's continuation.
+std::string lift_pen(Bus& bus, const robot::RobotDescription& robot, const robot::SampledProgram& body,
+                     const StopReason& stop, const HoldResult& hold, const std::array<std::int32_t, kJointCount>& last_goal_tick,
+                     const std::array<bool, kJointCount>& active, const ExecuteOptions& options, RunLog& log) {
+  if (stop.joint == std::size_t{0}) return "; pen not lifted (d1 servo is the faulty one)";
+  if (!hold.held[0]) return "; pen not lifted (d1 servo did not answer)";
+  std::array<double, kJointCount> q{};
+  for (std::size_t k = 0; k < kJointCount; ++k)
+    q[k] = robot::tick_to_joint(robot.joints[k], hold.held[k] ? *hold.held[k] : last_goal_tick[k]);
+  const robot::JointVector from = robot::JointVector::from_array(q);
+  robot::JointVector to = from;
+  to.d1_mm = pen_up_d1_mm(robot, body, from.d1_mm);
+  robot::SampledProgram lift;
+  lift.period_s = body.period_s;
+  lift.samples = plan_joint_move(robot, from, to, options.approach_fraction, body.period_s);
+  lift.segments.push_back({robot::SegmentKind::lift, -1, 0, lift.samples.size()});
+  if (auto v = robot::check_program(robot, lift)) return "; pen not lifted (" + v->describe() + ")";
+  if (to.d1_mm <= from.d1_mm) return "; pen already up";
+
+  StreamOptions lift_stream = stream_options(options, body.period_s);
+  lift_stream.stop_requested = options.abort_lift;
+  lift_stream.sample_label = "lift step";
+  lift_stream.active = active;
+  if (stop.joint) lift_stream.active[*stop.joint] = false;  // holds where it is
+  log.set_phase("lift");
+  const StreamResult lifted = stream_samples(bus, robot, lift.samples, lift_stream, &log);
+  if (lifted.stop) {
+    std::array<bool, kJointCount> still = lift_stream.active;
+    const HoldResult again = hold_present(bus, robot, still);
+    return "; pen lift stopped: " + lifted.stop->message + (again.sent ? "; held again" : hold_text(again));
+  }
+  return concat("; pen lifted to d1 = ", format_fixed(to.d1_mm, 2), " mm");
+}
+
+// The controlled stop: every servo still answering holds its present position (a servo that
+// stopped answering or sent garbage is left out), then the pen is lifted. The reason's continuation.
+std::string stop_safely(Bus& bus, const robot::RobotDescription& robot, const robot::SampledProgram& body,
+                        const StreamResult& stopped, const ExecuteOptions& options, RunLog& log) {
+  const StopReason& stop = *stopped.stop;
+  std::array<bool, kJointCount> active = kAllServos;
+  const bool servo_unreliable = stop.kind == StopReason::Kind::servo_silent ||
+                                stop.kind == StopReason::Kind::corrupt_replies || stop.kind == StopReason::Kind::io;
+  if (servo_unreliable && stop.joint) active[*stop.joint] = false;
+  const HoldResult hold = hold_present(bus, robot, active);
+  return hold_text(hold) + lift_pen(bus, robot, body, stop, hold, stopped.last_goal_tick, active, options, log);
+}
+
+}  // namespace
+
+ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& robot, const formats::Program& program,
+                               const ExecuteOptions& options) {
+  const robot::SampledProgram& body = program.body;
+  const ReplyTiming timing{robot.bus.baud_rate, 0, options.turnaround_us};
+  if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing))
+    return refused({failure->exit_code, failure->message});
+  std::unique_ptr<std::FILE, FileCloser> csv;
+  if (!options.log_path.empty()) {
+    csv.reset(std::fopen(options.log_path.c_str(), "w"));
+    if (!csv) return refused({kExitOutput, "cannot write " + options.log_path + ": " + std::strerror(errno)});
   }
 
-  if (result.stop) {
-    const StopReason& stop = *result.stop;
-    outcome.exit_code = stop.exit_code();
-    outcome.reason = stop.message;
-    std::array<bool, kJointCount> active = all;
-    const bool servo_unreliable = stop.kind == StopReason::Kind::servo_silent ||
-                                  stop.kind == StopReason::Kind::corrupt_replies || stop.kind == StopReason::Kind::io;
-    if (servo_unreliable && stop.joint) active[*stop.joint] = false;
-    const HoldResult hold = hold_present(bus, robot, active);
-    const auto& held = hold.held;
-    outcome.reason += hold_text(hold);
-    const bool d1_faulty = stop.joint == std::size_t{0};
-    if (d1_faulty) {
-      outcome.reason += "; pen not lifted (d1 servo is the faulty one)";
-    } else if (!held[0]) {
-      outcome.reason += "; pen not lifted (d1 servo did not answer)";
-    } else {
-      std::array<double, kJointCount> q{};
-      for (std::size_t k = 0; k < kJointCount; ++k)
-        q[k] = robot::tick_to_joint(robot.joints[k], held[k] ? *held[k] : result.last_goal_tick[k]);
-      const robot::JointVector from = robot::JointVector::from_array(q);
-      robot::JointVector to = from;
-      to.d1_mm = pen_up_d1_mm(robot, body, from.d1_mm);
-      robot::SampledProgram lift;
-      lift.period_s = body.period_s;
-      lift.samples = plan_joint_move(robot, from, to, options.approach_fraction, body.period_s);
-      lift.segments.push_back({robot::SegmentKind::lift, -1, 0, lift.samples.size()});
-      if (auto v = robot::check_program(robot, lift)) {
-        outcome.reason += "; pen not lifted (" + v->describe() + ")";
-      } else if (to.d1_mm <= from.d1_mm) {
-        outcome.reason += "; pen already up";
-      } else {
-        StreamOptions lift_stream = stream;
-        lift_stream.stop_requested = options.abort_lift;
-        lift_stream.first_sample_index = 0;
-        lift_stream.sample_label = "lift step";
-        lift_stream.active = active;
-        if (stop.joint) lift_stream.active[*stop.joint] = false;  // holds where it is
-        log.set_phase("lift");
-        const StreamResult lifted = stream_samples(bus, robot, lift.samples, lift_stream, &log);
-        char text[64];
-        std::snprintf(text, sizeof text, "; pen lifted to d1 = %.2f mm", to.d1_mm);
-        if (lifted.stop) {
-          std::array<bool, kJointCount> still = lift_stream.active;
-          const HoldResult again = hold_present(bus, robot, still);
-          outcome.reason += "; pen lift stopped: " + lifted.stop->message + (again.sent ? "; held again" : hold_text(again));
-        } else {
-          outcome.reason += text;
-        }
-      }
-    }
-  }
+  const RealtimeScope realtime(options.realtime_priority);
+  Bus bus(port, timing, robot.bus.protocol);
+  auto cleared = preflight(bus, robot, body, options);
+  if (!cleared) return refused(cleared.error(), realtime.note());
+  if (auto refusal = torque_on(bus, robot, cleared->report, cleared->approach.samples.front().moving_speed, options.turnaround_us))
+    return refused(std::move(*refusal), realtime.note());
+
+  RunLog log(robot, csv.get(), body.period_s);
+  const Streamed streamed = stream_approach_and_program(bus, robot, body, cleared->approach, options, log);
+  const std::optional<StopReason>& stop = streamed.last.stop;
+  int exit_code = stop ? stop->exit_code() : kExitOk;
+  std::string reason = stop ? stop->message + stop_safely(bus, robot, body, streamed.last, options, log) : std::string();
   if (const auto& failure = log.write_failure()) {
     const std::string text = "the log " + options.log_path + " could not be written from " + *failure;
-    if (outcome.exit_code == kExitOk) {
-      outcome.exit_code = kExitOutput;
-      outcome.reason = text + " (the run itself finished)";
+    if (exit_code == kExitOk) {
+      exit_code = kExitOutput;
+      reason = text + " (the run itself finished)";
     } else {
-      outcome.reason += "; " + text;
+      reason += "; " + text;
     }
   }
-  outcome.stalls = stalls;
-  outcome.max_lateness_us = log.summary().lateness.max_us;
-  if (log.summary().cycles > 0) outcome.summary = format_summary(robot, log.summary()) + format_stalls(stalls);
-  return outcome;
+  const RunSummary summary = log.summary();
+  return ExecuteOutcome{
+      .exit_code = exit_code,
+      .reason = std::move(reason),
+      .summary = summary.cycles > 0 ? format_summary(summary) + format_stalls(streamed.stalls) : std::string(),
+      .samples_streamed = streamed.samples_streamed,
+      .stalls = streamed.stalls,
+      .max_lateness_us = summary.lateness.max_us,
+      .note = realtime.note(),
+  };
 }
 
 ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Program& program,
                        const ExecuteOptions& options, int baud_rate, std::string& report) {
   const ReplyTiming timing{baud_rate, 0, options.turnaround_us};
   const robot::SampledProgram& body = program.body;
-  char line[256];
-  std::snprintf(line, sizeof line, "program: %zu samples at %.1f ms (%.2f s), robot '%s'\n", body.samples.size(),
-                body.period_s * 1e3, static_cast<double>(body.samples.size()) * body.period_s,
-                program.header.robot_name.c_str());
-  report += line;
+  const auto at_s = [&](std::size_t sample) { return format_fixed(static_cast<double>(sample) * body.period_s, 2); };
+  report += concat("program: ", format_int(body.samples.size()), " samples at ", format_fixed(body.period_s * kMsPerS, 1),
+                   " ms (", at_s(body.samples.size()), " s), robot '", program.header.robot_name, "'\n");
   for (const robot::ProgramSegment& s : body.segments) {
-    std::snprintf(line, sizeof line, "  %-8s samples %zu..%zu  t %.2f..%.2f s\n",
-                  std::string(robot::segment_kind_name(s.kind)).c_str(), s.first_sample,
-                  s.first_sample + s.sample_count - 1, static_cast<double>(s.first_sample) * body.period_s,
-                  static_cast<double>(s.first_sample + s.sample_count - 1) * body.period_s);
-    report += line;
+    const std::size_t last = s.first_sample + s.sample_count - 1;
+    report += concat("  ", left_aligned(robot::segment_kind_name(s.kind), kSegmentNameWidth), " samples ",
+                     format_int(s.first_sample), "..", format_int(last), "  t ", at_s(s.first_sample), "..", at_s(last), " s\n");
   }
   const robot::Protocol protocol = robot.bus.protocol;
+  const bool v2 = protocol == robot::Protocol::v2;
   const std::size_t sync_bytes = goal_sync_write_bytes(protocol);
   const std::size_t read_bytes = cycle_read_bytes(protocol);
   const double sync_us = wire_time_us(sync_bytes, baud_rate);
   const double read_us = wire_time_us(read_bytes, baud_rate);
+  const double period_us = body.period_s * kUsPerS;
   const double worst_us = cycle_worst_case_us(timing, protocol);
-  std::snprintf(line, sizeof line,
-                "bus per cycle at %d bps (Protocol %s): SYNC_WRITE %zu bytes %.0f us + %s %zu bytes %.0f us + return delay%s; "
-                "wire %.1f%% of the %.0f us period; worst case with the %d us turnaround %.1f%%\n",
-                baud_rate, robot::protocol_name(protocol), sync_bytes, sync_us,
-                protocol == robot::Protocol::v2 ? "SYNC_READ of every servo" : "one READ", read_bytes, read_us,
-                protocol == robot::Protocol::v2 ? "s" : "", 100.0 * (sync_us + read_us) / (body.period_s * 1e6),
-                body.period_s * 1e6, options.turnaround_us, 100.0 * worst_us / (body.period_s * 1e6));
-  report += line;
+  report += concat("bus per cycle at ", format_int(baud_rate), " bps (Protocol ", robot::protocol_name(protocol),
+                   "): SYNC_WRITE ", format_int(sync_bytes), " bytes ", format_fixed(sync_us, 0), " us + ",
+                   v2 ? "SYNC_READ of every servo" : "one READ", " ", format_int(read_bytes), " bytes ", format_fixed(read_us, 0),
+                   " us + return delay", v2 ? "s" : "", "; wire ", format_fixed(100.0 * (sync_us + read_us) / period_us, 1),
+                   "% of the ", format_fixed(period_us, 0), " us period; worst case with the ", format_int(options.turnaround_us),
+                   " us turnaround ", format_fixed(100.0 * worst_us / period_us, 1), "%\n");
   if (options.from_sample > 0 && options.from_sample < body.samples.size()) {
-    std::snprintf(line, sizeof line, "resume at sample %zu (t = %.2f s), approached pen up\n", options.from_sample,
-                  static_cast<double>(options.from_sample) * body.period_s);
-    report += line;
+    report += concat("resume at sample ", format_int(options.from_sample), " (t = ", at_s(options.from_sample),
+                     " s), approached pen up\n");
     for (const robot::ProgramSegment& seg : body.segments) {
       if (options.from_sample < seg.first_sample || options.from_sample >= seg.first_sample + seg.sample_count) continue;
-      std::snprintf(line, sizeof line, "  inside the %s segment starting at sample %zu; %s\n",
-                    std::string(robot::segment_kind_name(seg.kind)).c_str(), seg.first_sample,
-                    is_rest_sample(body, options.from_sample) ? "at rest there" : "in motion there: refused");
-      report += line;
+      report += concat("  inside the ", robot::segment_kind_name(seg.kind), " segment starting at sample ",
+                       format_int(seg.first_sample), "; ",
+                       is_rest_sample(body, options.from_sample) ? "at rest there" : "in motion there: refused", "\n");
     }
   }
   if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing)) {
