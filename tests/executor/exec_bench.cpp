@@ -1,7 +1,7 @@
 // Streaming benchmark: a long program at a fixed period against the simulator on a pty,
 // through execute_program with its CSV log. Prints the period median, lateness percentiles,
 // bus bytes per cycle against the baud rate's budget, the age of each joint's freshest measured
-// position, the streaming thread's CPU time per cycle, and the round trip of each transaction
+// position, the streaming thread's CPU time and heap allocations per cycle, and the round trip of each transaction
 // type against its wire time.
 //   exec_bench [--duration S] [--period-ms MS] [--realtime-priority P] [--failed-reads N] [--robot R.yaml]
 // A pty's bytes are moved by a kernel worker at normal priority: on a loaded machine it can
@@ -10,10 +10,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <cstdlib>
+#include <new>
 #include <chrono>
 #include <functional>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -27,6 +29,22 @@
 
 using namespace scara;
 using namespace scara::executor;
+
+namespace {
+
+// Heap allocations made by the thread that runs the program (counted while t_count_allocations).
+std::atomic<std::size_t> g_allocations{0};
+thread_local bool t_count_allocations = false;
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (t_count_allocations) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -140,7 +158,9 @@ int main(int argc, char** argv) {
   options.silent_reads_limit = failed_reads;
   options.corrupt_reads_limit = failed_reads;
   const double cpu_before_s = thread_cpu_s();
+  t_count_allocations = true;
   const ExecuteOutcome outcome = execute_program(*port, robot, program, options);
+  t_count_allocations = false;
   const double run_cpu_s = thread_cpu_s() - cpu_before_s;
   const std::vector<RoundTrip> trips = outcome.exit_code == 0 ? time_transactions(*port, robot) : std::vector<RoundTrip>{};
   (*sim)->stop();
@@ -195,6 +215,8 @@ int main(int argc, char** argv) {
   // Pre-flight, torque and the CSV rows are in it too: an upper bound on the loop's own cost.
   std::printf("CPU time of the streaming thread per cycle %.1f us (%.3f s over %zu cycles, pre-flight and log included)\n",
               run_cpu_s * 1e6 / static_cast<double>(all_rows), run_cpu_s, all_rows);
+  std::printf("heap allocations of the streaming thread per cycle %.1f (%zu, pre-flight and log included)\n",
+              static_cast<double>(g_allocations.load()) / static_cast<double>(all_rows), g_allocations.load());
   std::printf("bus bytes per cycle mean %.1f, max %.0f; budget at %d bps: %.0f bytes per period (%.1f %% used)\n",
               mean_bytes, max_bytes, robot.bus.baud_rate, budget_bytes, 100.0 * mean_bytes / budget_bytes);
   // A position read in this cycle is as old as the time from the cycle's start to its reply;
