@@ -80,7 +80,7 @@ Expected<StatusReply, BusFailure> Bus::transact(std::uint8_t id, const std::vect
   return std::move(exchange(packet, ids, reply_parameters, error_without_data).front());
 }
 
-std::vector<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std::uint8_t>& packet,
+std::span<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std::uint8_t>& packet,
                                                              std::span<const std::uint8_t> ids, std::size_t reply_parameters,
                                                              bool error_without_data) {
   // Replies carry no sequence number (1.0) or none we could use; the bus's order stands in for
@@ -88,17 +88,19 @@ std::vector<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<s
   // servo); each status that arrives is matched to the oldest waiting instruction of its servo
   // (match()). A reply after its timeout is thus counted as that instruction's late reply, never
   // taken for a newer instruction's answer.
-  std::vector<Expected<StatusReply, BusFailure>> results;
+  std::vector<Expected<StatusReply, BusFailure>>& results = results_;
+  results.clear();
   const auto fail_all = [&](BusFailure::Kind kind) {
     results.clear();
     for (std::uint8_t id : ids) results.push_back(Unexpected(BusFailure{kind, id, kind == BusFailure::Kind::io ? port_.last_error() : ""}));
-    return results;
+    return std::span(results);
   };
   std::array<std::uint8_t, 512> buffer{};
   if (!take_late_replies(buffer)) return fail_all(BusFailure::Kind::io);
   const std::size_t corrupt_before = damage_count();
   if (!send(packet)) return fail_all(BusFailure::Kind::io);
-  std::vector<std::uint64_t> seqs;
+  std::vector<std::uint64_t>& seqs = seqs_;
+  seqs.clear();
   for (std::uint8_t id : ids) {
     seqs.push_back(next_seq_++);
     expect_reply(id, seqs.back());
@@ -111,8 +113,10 @@ std::vector<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<s
   const auto turnaround = std::chrono::microseconds(timing_.turnaround_us);
   auto deadline = std::max(wire_free_at_, MonotonicClock::now()) + turnaround +
                   std::chrono::microseconds(std::lround(replies_us));
-  std::vector<std::optional<StatusReply>> answers(ids.size());
-  std::vector<bool> wrong_length(ids.size(), false);
+  std::vector<std::optional<StatusReply>>& answers = answers_;
+  answers.assign(ids.size(), std::nullopt);
+  std::vector<bool>& wrong_length = wrong_length_;
+  wrong_length.assign(ids.size(), false);
   bool extended = false;
   std::size_t settled = 0;
   while (settled < ids.size()) {
@@ -183,8 +187,9 @@ Expected<StatusReply, BusFailure> Bus::ping(std::uint8_t id) {
 }
 
 Expected<StatusReply, BusFailure> Bus::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) {
-  if (protocol_ == robot::Protocol::v2) return transact(id, protocol2::encode_read(id, address, length), length);
-  return transact(id, encode_read(id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(length)), length);
+  if (protocol_ == robot::Protocol::v2) protocol2::encode_read(packet_, id, address, length);
+  else encode_read(packet_, id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(length));
+  return transact(id, packet_, length);
 }
 
 Expected<StatusReply, BusFailure> Bus::write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data,
@@ -198,13 +203,15 @@ Expected<StatusReply, BusFailure> Bus::write(std::uint8_t id, std::uint16_t addr
 }
 
 bool Bus::sync_write(std::uint16_t address, std::uint16_t data_length, std::span<const SyncWriteEntry> entries) {
-  if (protocol_ == robot::Protocol::v2) return send(protocol2::encode_sync_write(address, data_length, entries));
-  return send(encode_sync_write(static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(data_length), entries));
+  if (protocol_ == robot::Protocol::v2) protocol2::encode_sync_write(packet_, address, data_length, entries);
+  else encode_sync_write(packet_, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(data_length), entries);
+  return send(packet_);
 }
 
-std::vector<Expected<StatusReply, BusFailure>> Bus::sync_read(std::uint16_t address, std::uint16_t length,
-                                                              std::span<const std::uint8_t> ids) {
-  return exchange(protocol2::encode_sync_read(address, length, ids), ids, length);
+std::span<Expected<StatusReply, BusFailure>> Bus::sync_read(std::uint16_t address, std::uint16_t length,
+                                                            std::span<const std::uint8_t> ids) {
+  protocol2::encode_sync_read(packet_, address, length, ids);
+  return exchange(packet_, ids, length);
 }
 
 }  // namespace scara::executor

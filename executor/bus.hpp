@@ -65,9 +65,10 @@ class Bus {
   //! SYNC_WRITE to the broadcast ID: no reply. False on an I/O error (port_error() says which).
   bool sync_write(std::uint16_t address, std::uint16_t data_length, std::span<const SyncWriteEntry> entries);
   //! Protocol 2.0 SYNC_READ: each listed servo answers in the listed order; one result per ID,
-  //! in that order. A servo that does not answer can hold back those listed after it.
-  std::vector<Expected<StatusReply, BusFailure>> sync_read(std::uint16_t address, std::uint16_t length,
-                                                           std::span<const std::uint8_t> ids);
+  //! in that order, valid until the next transaction. A servo that does not answer can hold
+  //! back those listed after it.
+  std::span<Expected<StatusReply, BusFailure>> sync_read(std::uint16_t address, std::uint16_t length,
+                                                         std::span<const std::uint8_t> ids);
 
   //! Bytes written and read since construction.
   const BusTraffic& traffic() const { return traffic_; }
@@ -86,10 +87,10 @@ class Bus {
   Expected<StatusReply, BusFailure> transact(std::uint8_t id, const std::vector<std::uint8_t>& packet,
                                              std::size_t reply_parameters, bool error_without_data = false);
   //! Sends packet and collects the statuses of the listed servos, in the bus's order, each with
-  //! reply_parameters data bytes; one result per ID.
-  std::vector<Expected<StatusReply, BusFailure>> exchange(const std::vector<std::uint8_t>& packet,
-                                                          std::span<const std::uint8_t> ids, std::size_t reply_parameters,
-                                                          bool error_without_data = false);
+  //! reply_parameters data bytes; one result per ID, in results_.
+  std::span<Expected<StatusReply, BusFailure>> exchange(const std::vector<std::uint8_t>& packet,
+                                                        std::span<const std::uint8_t> ids, std::size_t reply_parameters,
+                                                        bool error_without_data = false);
   //! Feeds received bytes to the protocol's parser.
   void feed(std::span<const std::uint8_t> bytes);
   //! The next valid status packet (code = its error byte or field), whatever the protocol.
@@ -128,6 +129,12 @@ class Bus {
   std::array<std::size_t, 256> late_replies_{};
   std::deque<Waiting> waiting_;  //!< instructions sent and not yet answered, oldest first
   std::uint64_t next_seq_ = 0;
+  // Reused by every transaction, so that a cycle allocates (almost) nothing.
+  std::vector<std::uint8_t> packet_;                       //!< the instruction being sent
+  std::vector<std::uint64_t> seqs_;                        //!< exchange(): its instructions' sequence numbers
+  std::vector<std::optional<StatusReply>> answers_;        //!< exchange(): the statuses matched so far
+  std::vector<bool> wrong_length_;                         //!< exchange(): a status without the data asked for
+  std::vector<Expected<StatusReply, BusFailure>> results_;  //!< exchange()'s results
   //! When the bytes written so far will have left the wire: write() returns as soon as the
   //! driver has them, so a reply's timeout starts here, not at the return of write().
   MonotonicClock::time_point wire_free_at_{};

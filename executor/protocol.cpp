@@ -47,17 +47,30 @@ std::uint8_t packet_checksum(std::span<const std::uint8_t> id_to_last_parameter)
   return static_cast<std::uint8_t>(~sum & 0xFF);
 }
 
+namespace {
+
+// Header, ID, LEN and the code: the bytes before the parameters.
+constexpr std::size_t kPrefixBytes = 5;
+
+// Starts a packet in out (its contents replaced, its capacity kept); end_packet fills in LEN.
+void begin_packet(std::vector<std::uint8_t>& out, std::uint8_t id, std::uint8_t code) {
+  out.assign({0xFF, 0xFF, id, 0, code});
+}
+
+void end_packet(std::vector<std::uint8_t>& out) {
+  assert(out.size() - kPrefixBytes <= kMaxParameters);
+  out[3] = static_cast<std::uint8_t>(out.size() - kPrefixBytes + 2);  // parameters, code and checksum
+  out.push_back(packet_checksum(std::span(out).subspan(2)));
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> encode_packet(const Packet& packet) {
-  assert(packet.parameters.size() <= 253);
   std::vector<std::uint8_t> bytes;
   bytes.reserve(packet.wire_size());
-  bytes.push_back(0xFF);
-  bytes.push_back(0xFF);
-  bytes.push_back(packet.id);
-  bytes.push_back(static_cast<std::uint8_t>(packet.parameters.size() + 2));
-  bytes.push_back(packet.code);
+  begin_packet(bytes, packet.id, packet.code);
   bytes.insert(bytes.end(), packet.parameters.begin(), packet.parameters.end());
-  bytes.push_back(packet_checksum(std::span(bytes).subspan(2)));
+  end_packet(bytes);
   return bytes;
 }
 
@@ -65,8 +78,17 @@ std::vector<std::uint8_t> encode_ping(std::uint8_t id) {
   return encode_packet({id, static_cast<std::uint8_t>(Instruction::ping), {}});
 }
 
+void encode_read(std::vector<std::uint8_t>& out, std::uint8_t id, std::uint8_t address, std::uint8_t length) {
+  begin_packet(out, id, static_cast<std::uint8_t>(Instruction::read));
+  out.push_back(address);
+  out.push_back(length);
+  end_packet(out);
+}
+
 std::vector<std::uint8_t> encode_read(std::uint8_t id, std::uint8_t address, std::uint8_t length) {
-  return encode_packet({id, static_cast<std::uint8_t>(Instruction::read), {address, length}});
+  std::vector<std::uint8_t> out;
+  encode_read(out, id, address, length);
+  return out;
 }
 
 std::vector<std::uint8_t> encode_write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data) {
@@ -75,15 +97,24 @@ std::vector<std::uint8_t> encode_write(std::uint8_t id, std::uint8_t address, st
   return encode_packet(p);
 }
 
-std::vector<std::uint8_t> encode_sync_write(std::uint8_t address, std::uint8_t data_length,
-                                            std::span<const SyncWriteEntry> entries) {
-  Packet p{kBroadcastId, static_cast<std::uint8_t>(Instruction::sync_write), {address, data_length}};
+void encode_sync_write(std::vector<std::uint8_t>& out, std::uint8_t address, std::uint8_t data_length,
+                       std::span<const SyncWriteEntry> entries) {
+  begin_packet(out, kBroadcastId, static_cast<std::uint8_t>(Instruction::sync_write));
+  out.push_back(address);
+  out.push_back(data_length);
   for (const SyncWriteEntry& e : entries) {
     assert(e.data.size() == data_length);
-    p.parameters.push_back(e.id);
-    p.parameters.insert(p.parameters.end(), e.data.begin(), e.data.end());
+    out.push_back(e.id);
+    out.insert(out.end(), e.data.begin(), e.data.end());
   }
-  return encode_packet(p);
+  end_packet(out);
+}
+
+std::vector<std::uint8_t> encode_sync_write(std::uint8_t address, std::uint8_t data_length,
+                                            std::span<const SyncWriteEntry> entries) {
+  std::vector<std::uint8_t> out;
+  encode_sync_write(out, address, data_length, entries);
+  return out;
 }
 
 std::vector<std::uint8_t> encode_bulk_read(std::span<const BulkReadEntry> entries) {

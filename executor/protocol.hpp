@@ -59,7 +59,10 @@ struct Packet {
   std::size_t wire_size() const { return kPacketOverhead + 1 + parameters.size(); }
 };
 
-//! Precondition: parameters.size() <= 253.
+//! The most parameters a packet's one-byte LEN (parameters + 2) can count.
+inline constexpr std::size_t kMaxParameters = 253;
+
+//! Precondition: parameters.size() <= kMaxParameters.
 std::vector<std::uint8_t> encode_packet(const Packet& packet);
 
 std::vector<std::uint8_t> encode_ping(std::uint8_t id);
@@ -82,6 +85,12 @@ struct BulkReadEntry {
   std::uint8_t length = 0;
 };
 std::vector<std::uint8_t> encode_bulk_read(std::span<const BulkReadEntry> entries);
+
+//! The encoders of every cycle writing into out (its contents replaced, its capacity kept), so
+//! that the streaming loop reuses one buffer.
+void encode_read(std::vector<std::uint8_t>& out, std::uint8_t id, std::uint8_t address, std::uint8_t length);
+void encode_sync_write(std::vector<std::uint8_t>& out, std::uint8_t address, std::uint8_t data_length,
+                       std::span<const SyncWriteEntry> entries);
 
 //! Little-endian 16-bit words as the control table stores them.
 inline std::uint8_t low_byte(std::uint16_t v) { return static_cast<std::uint8_t>(v & 0xFF); }

@@ -16,23 +16,43 @@ void put_word(std::vector<std::uint8_t>& out, std::uint16_t v) {
   out.push_back(static_cast<std::uint8_t>(v >> 8));
 }
 
-std::vector<std::uint8_t> frame(std::uint8_t id, std::span<const std::uint8_t> unstuffed_body) {
-  const std::vector<std::uint8_t> body = stuff(unstuffed_body);
-  std::vector<std::uint8_t> bytes(kHeader.begin(), kHeader.end());
-  bytes.reserve(kPrefixBytes + body.size() + 2);
-  bytes.push_back(id);
-  put_word(bytes, static_cast<std::uint16_t>(body.size() + 2));
-  bytes.insert(bytes.end(), body.begin(), body.end());
-  put_word(bytes, crc16(bytes));
-  return bytes;
+// Starts a packet in out (its contents replaced, its capacity kept): header, ID, LEN to be
+// filled in by end_frame, the instruction.
+void begin_frame(std::vector<std::uint8_t>& out, std::uint8_t id, std::uint8_t instruction) {
+  out.assign(kHeader.begin(), kHeader.end());
+  out.push_back(id);
+  out.push_back(0);
+  out.push_back(0);
+  out.push_back(instruction);
 }
 
-std::vector<std::uint8_t> instruction_body(Instruction instruction, std::span<const std::uint8_t> parameters) {
-  std::vector<std::uint8_t> body;
-  body.reserve(1 + parameters.size());
-  body.push_back(static_cast<std::uint8_t>(instruction));
-  for (std::uint8_t b : parameters) body.push_back(b);  // (insert() trips GCC 12's -Warray-bounds here)
-  return body;
+// Stuffs instruction..parameters (only when an FF FF FD is among them), fills in LEN, appends the CRC.
+void end_frame(std::vector<std::uint8_t>& out) {
+  constexpr std::array<std::uint8_t, 3> kStuffedPattern{0xFF, 0xFF, 0xFD};
+  const auto body = std::span(out).subspan(kPrefixBytes);
+  if (std::search(body.begin(), body.end(), kStuffedPattern.begin(), kStuffedPattern.end()) != body.end()) {
+    const std::vector<std::uint8_t> stuffed = stuff(body);
+    out.resize(kPrefixBytes);
+    out.insert(out.end(), stuffed.begin(), stuffed.end());
+  }
+  const auto length = static_cast<std::uint16_t>(out.size() - kPrefixBytes + 2);
+  out[kPrefixBytes - 2] = static_cast<std::uint8_t>(length & 0xFF);
+  out[kPrefixBytes - 1] = static_cast<std::uint8_t>(length >> 8);
+  put_word(out, crc16(out));
+}
+
+void append(std::vector<std::uint8_t>& out, std::span<const std::uint8_t> bytes) {
+  for (std::uint8_t b : bytes) out.push_back(b);  // (insert() trips GCC 12's -Warray-bounds here)
+}
+
+// A packet built by fill(out) between begin_frame and end_frame, in a new buffer.
+template <class Fill>
+std::vector<std::uint8_t> framed(std::uint8_t id, std::uint8_t instruction, Fill&& fill) {
+  std::vector<std::uint8_t> out;
+  begin_frame(out, id, instruction);
+  fill(out);
+  end_frame(out);
+  return out;
 }
 
 }  // namespace
@@ -89,6 +109,12 @@ std::vector<std::uint8_t> stuff(std::span<const std::uint8_t> bytes) {
 
 std::vector<std::uint8_t> unstuff(std::span<const std::uint8_t> bytes) {
   std::vector<std::uint8_t> out;
+  unstuff(bytes, out);
+  return out;
+}
+
+void unstuff(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out) {
+  out.clear();
   out.reserve(bytes.size());
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     out.push_back(bytes[i]);
@@ -97,73 +123,90 @@ std::vector<std::uint8_t> unstuff(std::span<const std::uint8_t> bytes) {
         bytes[i + 1] == 0xFD)
       ++i;  // the stuffed FD
   }
-  return out;
 }
 
 std::vector<std::uint8_t> encode_packet(const Packet& packet) {
-  std::vector<std::uint8_t> body;
-  body.reserve(2 + packet.parameters.size());
-  body.push_back(packet.instruction);
-  if (packet.is_status()) body.push_back(packet.error);
-  for (std::uint8_t b : packet.parameters) body.push_back(b);
-  return frame(packet.id, body);
+  return framed(packet.id, packet.instruction, [&](std::vector<std::uint8_t>& out) {
+    if (packet.is_status()) out.push_back(packet.error);
+    append(out, packet.parameters);
+  });
 }
 
-std::vector<std::uint8_t> encode_ping(std::uint8_t id) { return frame(id, instruction_body(Instruction::ping, {})); }
+std::vector<std::uint8_t> encode_ping(std::uint8_t id) {
+  return framed(id, static_cast<std::uint8_t>(Instruction::ping), [](std::vector<std::uint8_t>&) {});
+}
+
+void encode_read(std::vector<std::uint8_t>& out, std::uint8_t id, std::uint16_t address, std::uint16_t length) {
+  begin_frame(out, id, static_cast<std::uint8_t>(Instruction::read));
+  put_word(out, address);
+  put_word(out, length);
+  end_frame(out);
+}
 
 std::vector<std::uint8_t> encode_read(std::uint8_t id, std::uint16_t address, std::uint16_t length) {
-  std::vector<std::uint8_t> p;
-  put_word(p, address);
-  put_word(p, length);
-  return frame(id, instruction_body(Instruction::read, p));
+  std::vector<std::uint8_t> out;
+  encode_read(out, id, address, length);
+  return out;
 }
 
 std::vector<std::uint8_t> encode_write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data) {
-  std::vector<std::uint8_t> p;
-  put_word(p, address);
-  p.insert(p.end(), data.begin(), data.end());
-  return frame(id, instruction_body(Instruction::write, p));
+  return framed(id, static_cast<std::uint8_t>(Instruction::write), [&](std::vector<std::uint8_t>& out) {
+    put_word(out, address);
+    append(out, data);
+  });
 }
 
 std::vector<std::uint8_t> encode_status(std::uint8_t id, std::uint8_t error, std::span<const std::uint8_t> data) {
-  std::vector<std::uint8_t> body;
-  body.reserve(2 + data.size());
-  body.push_back(kStatusInstruction);
-  body.push_back(error);
-  for (std::uint8_t b : data) body.push_back(b);
-  return frame(id, body);
+  return framed(id, kStatusInstruction, [&](std::vector<std::uint8_t>& out) {
+    out.push_back(error);
+    append(out, data);
+  });
+}
+
+void encode_sync_write(std::vector<std::uint8_t>& out, std::uint16_t address, std::uint16_t data_length,
+                       std::span<const SyncWriteEntry> entries) {
+  begin_frame(out, kBroadcastId, static_cast<std::uint8_t>(Instruction::sync_write));
+  put_word(out, address);
+  put_word(out, data_length);
+  for (const SyncWriteEntry& e : entries) {
+    assert(e.data.size() == data_length);
+    out.push_back(e.id);
+    append(out, e.data);
+  }
+  end_frame(out);
 }
 
 std::vector<std::uint8_t> encode_sync_write(std::uint16_t address, std::uint16_t data_length,
                                             std::span<const SyncWriteEntry> entries) {
-  std::vector<std::uint8_t> p;
-  put_word(p, address);
-  put_word(p, data_length);
-  for (const SyncWriteEntry& e : entries) {
-    assert(e.data.size() == data_length);
-    p.push_back(e.id);
-    p.insert(p.end(), e.data.begin(), e.data.end());
-  }
-  return frame(kBroadcastId, instruction_body(Instruction::sync_write, p));
+  std::vector<std::uint8_t> out;
+  encode_sync_write(out, address, data_length, entries);
+  return out;
+}
+
+void encode_sync_read(std::vector<std::uint8_t>& out, std::uint16_t address, std::uint16_t data_length,
+                      std::span<const std::uint8_t> ids) {
+  begin_frame(out, kBroadcastId, static_cast<std::uint8_t>(Instruction::sync_read));
+  put_word(out, address);
+  put_word(out, data_length);
+  append(out, ids);
+  end_frame(out);
 }
 
 std::vector<std::uint8_t> encode_sync_read(std::uint16_t address, std::uint16_t data_length,
                                            std::span<const std::uint8_t> ids) {
-  std::vector<std::uint8_t> p;
-  put_word(p, address);
-  put_word(p, data_length);
-  p.insert(p.end(), ids.begin(), ids.end());
-  return frame(kBroadcastId, instruction_body(Instruction::sync_read, p));
+  std::vector<std::uint8_t> out;
+  encode_sync_read(out, address, data_length, ids);
+  return out;
 }
 
 std::vector<std::uint8_t> encode_bulk_read(std::span<const BulkReadEntry> entries) {
-  std::vector<std::uint8_t> p;
-  for (const BulkReadEntry& e : entries) {
-    p.push_back(e.id);
-    put_word(p, e.address);
-    put_word(p, e.length);
-  }
-  return frame(kBroadcastId, instruction_body(Instruction::bulk_read, p));
+  return framed(kBroadcastId, static_cast<std::uint8_t>(Instruction::bulk_read), [&](std::vector<std::uint8_t>& out) {
+    for (const BulkReadEntry& e : entries) {
+      out.push_back(e.id);
+      put_word(out, e.address);
+      put_word(out, e.length);
+    }
+  });
 }
 
 void PacketFramer::feed(std::span<const std::uint8_t> bytes, double t_s) {
@@ -214,7 +257,8 @@ std::optional<PacketFramer::Frame> PacketFramer::next() {
       drop(1);
       continue;
     }
-    const std::vector<std::uint8_t> body = unstuff(std::span(buffer_.data() + kPrefixBytes, length - 2));
+    unstuff(std::span(buffer_.data() + kPrefixBytes, length - 2), body_);
+    const std::vector<std::uint8_t>& body = body_;
     Frame f;
     f.crc_ok = crc_ok;
     f.packet.id = id;

@@ -68,6 +68,8 @@ std::uint16_t crc16(std::span<const std::uint8_t> bytes);
 std::vector<std::uint8_t> stuff(std::span<const std::uint8_t> bytes);
 //! The inverse: FF FF FD FD becomes FF FF FD.
 std::vector<std::uint8_t> unstuff(std::span<const std::uint8_t> bytes);
+//! The same into out (its contents replaced, its capacity kept).
+void unstuff(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out);
 
 //! One packet: an instruction, or a status (instruction = kStatusInstruction, with error).
 struct Packet {
@@ -98,6 +100,14 @@ struct BulkReadEntry {
   std::uint16_t length = 0;
 };
 std::vector<std::uint8_t> encode_bulk_read(std::span<const BulkReadEntry> entries);
+
+//! The encoders of every cycle writing into out (its contents replaced, its capacity kept), so
+//! that the streaming loop reuses one buffer.
+void encode_read(std::vector<std::uint8_t>& out, std::uint8_t id, std::uint16_t address, std::uint16_t length);
+void encode_sync_write(std::vector<std::uint8_t>& out, std::uint16_t address, std::uint16_t data_length,
+                       std::span<const SyncWriteEntry> entries);
+void encode_sync_read(std::vector<std::uint8_t>& out, std::uint16_t address, std::uint16_t data_length,
+                      std::span<const std::uint8_t> ids);
 
 //! Byte-stream framing of Protocol 2.0 packets.
 //!
@@ -131,6 +141,7 @@ class PacketFramer {
   void drop(std::size_t n);
   Mode mode_;
   std::vector<std::uint8_t> buffer_;
+  std::vector<std::uint8_t> body_;  //!< the packet being unstuffed, reused
   double last_byte_s_ = 0;
   std::size_t corrupt_ = 0;
   std::size_t discarded_ = 0;

@@ -50,31 +50,41 @@ void StallStats::add(const StallStats& other) {
   longest_bus_silence_s = std::max(longest_bus_silence_s, other.longest_bus_silence_s);
 }
 
-std::vector<SyncWriteEntry> goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
-                                         const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active) {
-  std::vector<SyncWriteEntry> entries;
+void goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
+                  const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active,
+                  std::vector<SyncWriteEntry>& entries) {
   const bool v2 = robot.bus.protocol == robot::Protocol::v2;
+  entries.resize(static_cast<std::size_t>(std::count(active.begin(), active.end(), true)));
+  auto entry = entries.begin();
   for (std::size_t k = 0; k < robot::kJointCount; ++k) {
     if (!active[k]) continue;
-    const auto id = static_cast<std::uint8_t>(robot.joints[k].servo.id);
+    entry->id = static_cast<std::uint8_t>(robot.joints[k].servo.id);
+    const auto speed = moving_speed[k];
     if (v2) {
       const auto goal = static_cast<std::uint32_t>(goal_tick[k]);
-      const std::uint32_t speed = moving_speed[k];
-      entries.push_back({id, {low_byte(static_cast<std::uint16_t>(speed)), high_byte(static_cast<std::uint16_t>(speed)), 0, 0,
-                              static_cast<std::uint8_t>(goal), static_cast<std::uint8_t>(goal >> 8),
-                              static_cast<std::uint8_t>(goal >> 16), static_cast<std::uint8_t>(goal >> 24)}});
-      continue;
+      entry->data.assign({low_byte(speed), high_byte(speed), 0, 0, static_cast<std::uint8_t>(goal),
+                          static_cast<std::uint8_t>(goal >> 8), static_cast<std::uint8_t>(goal >> 16),
+                          static_cast<std::uint8_t>(goal >> 24)});
+    } else {
+      const auto goal = static_cast<std::uint16_t>(static_cast<std::int16_t>(goal_tick[k]));
+      entry->data.assign({low_byte(goal), high_byte(goal), low_byte(speed), high_byte(speed)});
     }
-    const auto goal = static_cast<std::uint16_t>(static_cast<std::int16_t>(goal_tick[k]));
-    entries.push_back({id, {low_byte(goal), high_byte(goal), low_byte(moving_speed[k]), high_byte(moving_speed[k])}});
+    ++entry;
   }
-  return entries;
+}
+
+bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
+                const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active,
+                std::vector<SyncWriteEntry>& entries) {
+  const MotionRegisters& regs = motion_registers(robot.bus.protocol);
+  goal_entries(robot, goal_tick, moving_speed, active, entries);
+  return bus.sync_write(regs.goal_write, regs.goal_write_bytes, entries);
 }
 
 bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
                 const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active) {
-  const MotionRegisters& regs = motion_registers(robot.bus.protocol);
-  return bus.sync_write(regs.goal_write, regs.goal_write_bytes, goal_entries(robot, goal_tick, moving_speed, active));
+  std::vector<SyncWriteEntry> entries;
+  return send_goals(bus, robot, goal_tick, moving_speed, active, entries);
 }
 
 namespace {
@@ -253,7 +263,7 @@ class StreamRun {
     const std::size_t bytes_before = bus_.traffic().bytes_out + bus_.traffic().bytes_in;
     const robot::ProgramSample& sample = samples_[i];
     record.goal_tick = sample.goal_tick;
-    if (!send_goals(bus_, robot_, sample.goal_tick, sample.moving_speed, options_.active)) {
+    if (!send_goals(bus_, robot_, sample.goal_tick, sample.moving_speed, options_.active, entries_)) {
       stop(i, StopReason::Kind::io, std::nullopt, "serial port I/O error (" + bus_.port_error() + ") sending the goals");
       return record;
     }
@@ -292,7 +302,11 @@ class StreamRun {
     }
     advance_read();
     if (n == 0) return;
-    const auto results = bus_.sync_read(regs_.present_position, regs_.position_bytes, std::span(ids.data(), n));
+    // Moved out of the bus: a witness or Hardware Error Status read below is a new transaction.
+    replies_.clear();
+    for (auto& r : bus_.sync_read(regs_.present_position, regs_.position_bytes, std::span(ids.data(), n)))
+      replies_.push_back(std::move(r));
+    const auto& results = replies_;
     const bool any_answered = std::any_of(results.begin(), results.end(), [](const auto& r) { return r.has_value(); });
     // No servo answered: the bus is silent in this cycle (or its first servo is, holding back the rest).
     if (!any_answered && !bus_silent_) {
@@ -348,6 +362,9 @@ class StreamRun {
   std::array<std::size_t, 4> late_replies_before_{};  // the bus's late-reply count of the servo then
   std::array<int, 4> corrupt_{};
   std::size_t next_read_ = 0;
+  // Reused every cycle: the SYNC_WRITE's entries, the SYNC_READ's results.
+  std::vector<SyncWriteEntry> entries_;
+  std::vector<Expected<StatusReply, BusFailure>> replies_;
 };
 
 }  // namespace

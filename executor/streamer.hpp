@@ -17,6 +17,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "executor/bus.hpp"
 #include "robot/description.hpp"
@@ -93,11 +94,17 @@ StreamResult stream_samples(Bus& bus, const robot::RobotDescription& robot,
                             std::span<const robot::ProgramSample> samples, const StreamOptions& options,
                             CycleObserver* observer);
 
-//! The SYNC_WRITE entries of one sample for the active servos: Goal Position and Moving Speed
-//! (1.0), or Profile Velocity and Goal Position (2.0), as motion_registers() lays them out.
-std::vector<SyncWriteEntry> goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
-                                         const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active);
-//! Sends them as the cycle's SYNC_WRITE; false on an I/O error.
+//! The SYNC_WRITE entries of one sample for the active servos, into entries (reusing its
+//! storage): Goal Position and Moving Speed (1.0), or Profile Velocity and Goal Position (2.0),
+//! as motion_registers() lays them out.
+void goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
+                  const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active,
+                  std::vector<SyncWriteEntry>& entries);
+//! Sends them as the cycle's SYNC_WRITE, built in entries; false on an I/O error.
+bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
+                const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active,
+                std::vector<SyncWriteEntry>& entries);
+//! The same with entries of its own (the hold and the goal before torque: once a run).
 bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
                 const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active);
 
