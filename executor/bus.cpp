@@ -95,7 +95,7 @@ std::span<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std
     for (std::uint8_t id : ids) results.push_back(Unexpected(BusFailure{kind, id, kind == BusFailure::Kind::io ? port_.last_error() : ""}));
     return std::span(results);
   };
-  std::array<std::uint8_t, 512> buffer{};
+  std::array<std::uint8_t, kReadChunkBytes> buffer{};
   if (!take_late_replies(buffer)) return fail_all(BusFailure::Kind::io);
   const std::size_t corrupt_before = damage_count();
   if (!send(packet)) return fail_all(BusFailure::Kind::io);

@@ -103,6 +103,8 @@ class Bus {
   //! an I/O error.
   bool take_late_replies(std::span<std::uint8_t> buffer);
   static constexpr int kMaxLateChunks = 16;
+  //! Bytes taken from the port per read: more than a cycle's replies.
+  static constexpr std::size_t kReadChunkBytes = 512;
   //! A Protocol 2.0 PING status carries the model number (2 bytes) and the firmware version.
   static constexpr std::size_t kPing2DataBytes = 3;
   //! The instruction a status answers (see transact), or none when no instruction of its servo waits.

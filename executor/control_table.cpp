@@ -247,10 +247,4 @@ std::uint8_t baud_register_for(int bps, const robot::ServoModel& model) {
   return best;
 }
 
-std::uint8_t control_table_end(std::span<const RegisterInfo> table) {
-  std::uint8_t end = 0;
-  for (const RegisterInfo& r : table) end = std::max<std::uint8_t>(end, static_cast<std::uint8_t>(r.address + r.size));
-  return end;
-}
-
 }  // namespace scara::executor

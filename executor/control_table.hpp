@@ -144,7 +144,4 @@ std::uint8_t baud_register_for(int bps);
 //! The same for a model: Protocol 1.0 as above, 2.0 the nearest rate of its table.
 std::uint8_t baud_register_for(int bps, const robot::ServoModel& model);
 
-//! One past the last address of the table.
-std::uint8_t control_table_end(std::span<const RegisterInfo> table);
-
 }  // namespace scara::executor

@@ -1,10 +1,12 @@
 #include "executor/executor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <optional>
 
 #include "executor/bus.hpp"
 #include "executor/control_table.hpp"
@@ -39,6 +41,9 @@ constexpr int kTorqueTurnaroundUs = 20000;
 constexpr std::uint8_t kStatusReturnAll = 2;
 
 constexpr std::array<bool, kJointCount> kAllServos{true, true, true, true};
+// The hold's Moving Speed, as a fraction of the joint's velocity limit: a servo already near its
+// present position gets there gently.
+constexpr double kHoldSpeedFraction = 0.1;
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -67,7 +72,7 @@ HoldResult hold_present(Bus& bus, const robot::RobotDescription& robot, std::arr
     }
     goal[k] = decode_position(joint.servo, r->data);
     result.held[k] = goal[k];
-    speed[k] = static_cast<std::uint16_t>(std::max(1.0, std::ceil(robot::joint_speed_to_moving_speed(joint, 0.1 * joint.limits.velocity))));
+    speed[k] = static_cast<std::uint16_t>(std::max(1.0, std::ceil(robot::joint_speed_to_moving_speed(joint, kHoldSpeedFraction * joint.limits.velocity))));
   }
   if (std::none_of(active.begin(), active.end(), [](bool a) { return a; })) {
     result.reason = "no servo answered a read of its present position";

@@ -36,17 +36,27 @@ std::int32_t decode_position(const robot::ServoConfig& servo, std::span<const st
   return raw;
 }
 
+namespace {
+// The parameters before the per-servo part of a SYNC_WRITE or SYNC_READ: address and data
+// length, a byte each in Protocol 1.0, two each in 2.0.
+constexpr std::size_t kSyncHeadBytes1 = 2;
+constexpr std::size_t kSyncHeadBytes2 = 4;
+// A Protocol 1.0 READ's parameters: address and length.
+constexpr std::size_t kReadParameterBytes1 = 2;
+}  // namespace
+
 std::size_t goal_sync_write_bytes(robot::Protocol protocol) {
   const std::size_t per_servo = 1 + motion_registers(protocol).goal_write_bytes;
-  if (protocol == robot::Protocol::v2) return protocol2::kInstructionOverhead + 4 + robot::kJointCount * per_servo;
-  return kPacketOverhead + 1 + 2 + robot::kJointCount * per_servo;
+  if (protocol == robot::Protocol::v2) return protocol2::kInstructionOverhead + kSyncHeadBytes2 + robot::kJointCount * per_servo;
+  return kPacketOverhead + 1 + kSyncHeadBytes1 + robot::kJointCount * per_servo;
 }
 
 std::size_t cycle_read_bytes(robot::Protocol protocol) {
   const std::size_t position = motion_registers(protocol).position_bytes;
   if (protocol == robot::Protocol::v2)
-    return protocol2::kInstructionOverhead + 4 + robot::kJointCount + robot::kJointCount * (protocol2::kStatusOverhead + position);
-  return (kPacketOverhead + 1 + 2) + (kPacketOverhead + 1 + position);
+    return protocol2::kInstructionOverhead + kSyncHeadBytes2 + robot::kJointCount +
+           robot::kJointCount * (protocol2::kStatusOverhead + position);
+  return (kPacketOverhead + 1 + kReadParameterBytes1) + (kPacketOverhead + 1 + position);
 }
 
 double cycle_worst_case_us(const ReplyTiming& timing, robot::Protocol protocol) {
@@ -203,9 +213,9 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
       s.multi_turn_offset = static_cast<std::int16_t>(make_word((*scaling)[0], (*scaling)[1]));
       s.resolution_divider = (*scaling)[2];
       if (s.multi_turn_offset != 0)
-        return fail(name + " has Multi Turn Offset (address 20) = " + std::to_string(s.multi_turn_offset) + ", needs 0");
+        return fail(name + " has Multi Turn Offset (address " + formats::format_int(reg::kMultiTurnOffset) + ") = " + std::to_string(s.multi_turn_offset) + ", needs 0");
       if (s.resolution_divider != 1)
-        return fail(name + " has Resolution Divider (address 22) = " + std::to_string(s.resolution_divider) + ", needs 1");
+        return fail(name + " has Resolution Divider (address " + formats::format_int(reg::kResolutionDivider) + ") = " + std::to_string(s.resolution_divider) + ", needs 1");
     }
 
     auto eeprom = read(reg::kTemperatureLimit, 3);

@@ -210,7 +210,9 @@ std::optional<InstructionReceiver::Frame> InstructionReceiver::next() {
 }
 
 double wire_time_us(std::size_t bytes, int baud_rate) {
-  return static_cast<double>(bytes) * 10.0 * 1e6 / baud_rate;
+  constexpr double kBitsPerByte = 10;  // 8N1: start bit, 8 data bits, stop bit
+  constexpr double kUsPerS = 1e6;
+  return static_cast<double>(bytes) * kBitsPerByte * kUsPerS / baud_rate;
 }
 
 double reply_timeout_us(std::size_t instruction_bytes, std::size_t reply_bytes, const ReplyTiming& timing) {

@@ -19,10 +19,19 @@ namespace {
 
 // Tries to read why a Protocol 2.0 servo raised its Alert, before the stop.
 constexpr int kHardwareStatusAttempts = 3;
+// Sample 0's deadline this long after the stream starts, so that it is not late by the setup.
+constexpr std::int64_t kStartLeadNs = 1'000'000;
+constexpr double kSPerNs = 1e-9;
+constexpr double kUsPerNs = 1e-3;
+constexpr double kNsPerS = 1e9;
+constexpr double kMsPerS = 1e3;
+// A following error shown in mm to the µm, in deg to the hundredth.
+constexpr int kMmDecimals = 3;
+constexpr int kDegDecimals = 2;
 
-// A following error in its display unit: mm to 3 decimals, deg to 2.
+// A following error in its display unit.
 std::string display_value(std::size_t joint, double value) {
-  const int decimals = joint == 0 ? 3 : 2;
+  const int decimals = joint == 0 ? kMmDecimals : kDegDecimals;
   return formats::concat(formats::format_fixed(robot::joint_display_value(joint, value), decimals), " ",
                          robot::joint_display_unit(joint));
 }
@@ -50,8 +59,8 @@ void StallStats::add(const StallStats& other) {
   longest_bus_silence_s = std::max(longest_bus_silence_s, other.longest_bus_silence_s);
 }
 
-void goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
-                  const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active,
+void goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, robot::kJointCount>& goal_tick,
+                  const std::array<std::uint16_t, robot::kJointCount>& moving_speed, const std::array<bool, robot::kJointCount>& active,
                   std::vector<SyncWriteEntry>& entries) {
   const bool v2 = robot.bus.protocol == robot::Protocol::v2;
   entries.resize(static_cast<std::size_t>(std::count(active.begin(), active.end(), true)));
@@ -73,23 +82,23 @@ void goal_entries(const robot::RobotDescription& robot, const std::array<std::in
   }
 }
 
-bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
-                const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active,
+bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, robot::kJointCount>& goal_tick,
+                const std::array<std::uint16_t, robot::kJointCount>& moving_speed, const std::array<bool, robot::kJointCount>& active,
                 std::vector<SyncWriteEntry>& entries) {
   const MotionRegisters& regs = motion_registers(robot.bus.protocol);
   goal_entries(robot, goal_tick, moving_speed, active, entries);
   return bus.sync_write(regs.goal_write, regs.goal_write_bytes, entries);
 }
 
-bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
-                const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active) {
+bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, robot::kJointCount>& goal_tick,
+                const std::array<std::uint16_t, robot::kJointCount>& moving_speed, const std::array<bool, robot::kJointCount>& active) {
   std::vector<SyncWriteEntry> entries;
   return send_goals(bus, robot, goal_tick, moving_speed, active, entries);
 }
 
 namespace {
 
-std::string milliseconds_text(double s) { return formats::concat(formats::format_fixed(s * 1e3, 1), " ms"); }
+std::string milliseconds_text(double s) { return formats::concat(formats::format_fixed(s * kMsPerS, 1), " ms"); }
 
 // One stream: the timeline, the read rotation, the per-servo failure counts and the stop.
 class StreamRun {
@@ -97,19 +106,19 @@ class StreamRun {
   StreamRun(Bus& bus, const robot::RobotDescription& robot, std::span<const robot::ProgramSample> samples,
             const StreamOptions& options)
       : bus_(bus), robot_(robot), samples_(samples), options_(options),
-        period_ns_(static_cast<std::int64_t>(std::llround(options.period_s * 1e9))),
-        max_stall_ns_(static_cast<std::int64_t>(std::llround(options.max_stall_s * 1e9))) {
+        period_ns_(static_cast<std::int64_t>(std::llround(options.period_s * kNsPerS))),
+        max_stall_ns_(static_cast<std::int64_t>(std::llround(options.max_stall_s * kNsPerS))) {
     if (!options_.active[next_read_]) advance_read();
   }
 
   StreamResult run(CycleObserver* observer) {
-    t0_ns_ = monotonic_ns() + 1000000;  // 1 ms lead so sample 0 is not late by setup
+    t0_ns_ = monotonic_ns() + kStartLeadNs;
     last_reply_ns_ = t0_ns_;
     for (std::size_t i = 0; i < samples_.size() && !result_.stop; ++i) {
       CycleRecord record = cycle(i);
       if (observer) observer->on_cycle(record);
     }
-    result_.stalls.timeline_shift_s = static_cast<double>(shift_ns_) * 1e-9;
+    result_.stalls.timeline_shift_s = static_cast<double>(shift_ns_) * kSPerNs;
     return std::move(result_);
   }
 
@@ -140,9 +149,9 @@ class StreamRun {
     const std::int64_t deadline_ns = t0_ns_ + shift_ns_ + static_cast<std::int64_t>(i) * period_ns_;
     sleep_until_ns(deadline_ns);
     const std::int64_t late_ns = monotonic_ns() - deadline_ns;
-    record.lateness_us = static_cast<double>(late_ns) * 1e-3;
+    record.lateness_us = static_cast<double>(late_ns) * kUsPerNs;
     if (late_ns <= period_ns_) return true;
-    const double late_s = static_cast<double>(late_ns) * 1e-9;
+    const double late_s = static_cast<double>(late_ns) * kSPerNs;
     StallStats& stalls = result_.stalls;
     ++stalls.host_stalls;
     stalls.longest_host_stall_s = std::max(stalls.longest_host_stall_s, late_s);
@@ -195,7 +204,7 @@ class StreamRun {
     for (int attempt = 0; attempt < kHardwareStatusAttempts; ++attempt)  // the stop waits for it: no cycle is due
       if (auto hw = bus_.read(servo_id(k), reg2::kHardwareErrorStatus, 1); hw && hw->data.size() == 1)
         return text + ": " + describe_hardware_error(hw->data[0]);
-    return text + " (Hardware Error Status (address 70) unread)";
+    return formats::concat(text, " (Hardware Error Status (address ", formats::format_int(reg2::kHardwareErrorStatus), ") unread)");
   }
 
   void note_on_time_reply() {
@@ -203,7 +212,7 @@ class StreamRun {
     if (bus_silent_) {
       bus_silent_ = false;
       result_.stalls.longest_bus_silence_s =
-          std::max(result_.stalls.longest_bus_silence_s, static_cast<double>(now_ns - last_reply_ns_) * 1e-9);
+          std::max(result_.stalls.longest_bus_silence_s, static_cast<double>(now_ns - last_reply_ns_) * kSPerNs);
     }
     last_reply_ns_ = now_ns;
   }
@@ -240,7 +249,7 @@ class StreamRun {
 
   // No on-time reply from any servo for longer than the stall limit: the stream is blind.
   void check_feedback_age(std::size_t i) {
-    const double age_s = static_cast<double>(monotonic_ns() - last_reply_ns_) * 1e-9;
+    const double age_s = static_cast<double>(monotonic_ns() - last_reply_ns_) * kSPerNs;
     if (bus_silent_) result_.stalls.longest_bus_silence_s = std::max(result_.stalls.longest_bus_silence_s, age_s);
     if (age_s > options_.max_stall_s) {
       result_.stalls.longest_bus_silence_s = std::max(result_.stalls.longest_bus_silence_s, age_s);
@@ -358,9 +367,9 @@ class StreamRun {
   std::int64_t shift_ns_ = 0;          // the timeline's delay after host stalls
   std::int64_t last_reply_ns_ = 0;     // when any servo last answered
   bool bus_silent_ = false;            // a witness read failed too, and no servo has answered since
-  std::array<int, 4> silent_{};        // consecutive unanswered reads per servo
-  std::array<std::size_t, 4> late_replies_before_{};  // the bus's late-reply count of the servo then
-  std::array<int, 4> corrupt_{};
+  std::array<int, robot::kJointCount> silent_{};        // consecutive unanswered reads per servo
+  std::array<std::size_t, robot::kJointCount> late_replies_before_{};  // the bus's late-reply count of the servo then
+  std::array<int, robot::kJointCount> corrupt_{};
   std::size_t next_read_ = 0;
   // Reused every cycle: the SYNC_WRITE's entries, the SYNC_READ's results.
   std::vector<SyncWriteEntry> entries_;

@@ -41,14 +41,14 @@ struct CycleRecord {
   std::size_t sample = 0;           //!< program sample index
   double t_s = 0;                   //!< planned time of the sample within its stream
   double lateness_us = 0;           //!< wake-up time minus the deadline
-  std::array<std::int32_t, 4> goal_tick{};
+  std::array<std::int32_t, robot::kJointCount> goal_tick{};
   std::optional<std::size_t> read_joint;   //!< the (first) joint read this cycle, if a read succeeded
   std::int32_t present_tick = 0;           //!< of read_joint
   double following_error = 0;       //!< |present - previous goal| of read_joint, mm or rad
   std::size_t bus_bytes = 0;        //!< bytes out and in during the cycle
   //! Every joint read this cycle (1.0: read_joint only; 2.0: each servo the SYNC_READ answered for).
-  std::array<std::optional<std::int32_t>, 4> present{};
-  std::array<double, 4> joint_following_error{};
+  std::array<std::optional<std::int32_t>, robot::kJointCount> present{};
+  std::array<double, robot::kJointCount> joint_following_error{};
 };
 
 //! Receives every cycle (log, progress); called outside the time-critical part of the cycle.
@@ -67,7 +67,7 @@ struct StreamOptions {
   int corrupt_reads_limit = 3;                 //!< consecutive corrupt replies of one servo
   double max_stall_s = 0.25;                   //!< longest host stall or whole-bus silence ridden through
   bool check_following_error = true;
-  std::array<bool, 4> active{true, true, true, true};  //!< servos written and read
+  std::array<bool, robot::kJointCount> active{true, true, true, true};  //!< servos written and read
 };
 
 //! The stalls a stream rode through.
@@ -85,7 +85,7 @@ struct StallStats {
 struct StreamResult {
   std::size_t samples_sent = 0;
   std::optional<StopReason> stop;
-  std::array<std::int32_t, 4> last_goal_tick{};
+  std::array<std::int32_t, robot::kJointCount> last_goal_tick{};
   StallStats stalls;
 };
 
@@ -97,15 +97,15 @@ StreamResult stream_samples(Bus& bus, const robot::RobotDescription& robot,
 //! The SYNC_WRITE entries of one sample for the active servos, into entries (reusing its
 //! storage): Goal Position and Moving Speed (1.0), or Profile Velocity and Goal Position (2.0),
 //! as motion_registers() lays them out.
-void goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
-                  const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active,
+void goal_entries(const robot::RobotDescription& robot, const std::array<std::int32_t, robot::kJointCount>& goal_tick,
+                  const std::array<std::uint16_t, robot::kJointCount>& moving_speed, const std::array<bool, robot::kJointCount>& active,
                   std::vector<SyncWriteEntry>& entries);
 //! Sends them as the cycle's SYNC_WRITE, built in entries; false on an I/O error.
-bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
-                const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active,
+bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, robot::kJointCount>& goal_tick,
+                const std::array<std::uint16_t, robot::kJointCount>& moving_speed, const std::array<bool, robot::kJointCount>& active,
                 std::vector<SyncWriteEntry>& entries);
 //! The same with entries of its own (the hold and the goal before torque: once a run).
-bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, 4>& goal_tick,
-                const std::array<std::uint16_t, 4>& moving_speed, const std::array<bool, 4>& active);
+bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array<std::int32_t, robot::kJointCount>& goal_tick,
+                const std::array<std::uint16_t, robot::kJointCount>& moving_speed, const std::array<bool, robot::kJointCount>& active);
 
 }  // namespace scara::executor
