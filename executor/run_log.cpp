@@ -66,8 +66,9 @@ std::string format_stalls(const StallStats& stalls) {
 RunLog::RunLog(const robot::RobotDescription& robot, std::FILE* csv, double period_s)
     : robot_(robot), csv_(csv), period_s_(period_s) {
   if (csv_) {
-    std::fprintf(csv_, "phase,sample,t_s,lateness_us,goal_d1,goal_theta2,goal_theta3,goal_theta4,"
-                       "present_d1,present_theta2,present_theta3,present_theta4,following_error,bus_bytes\n");
+    std::fputs("phase,sample,t_s,lateness_us,goal_d1,goal_theta2,goal_theta3,goal_theta4,"
+               "present_d1,present_theta2,present_theta3,present_theta4,following_error,bus_bytes\n",
+               csv_);
     check_written(rows_++);
   }
 }

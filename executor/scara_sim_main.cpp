@@ -9,6 +9,7 @@
 #include "executor/pty_sim.hpp"
 #include "executor/serial_port.hpp"
 #include "executor/sim_faults.hpp"
+#include "formats/number_text.hpp"
 #include "robot/description_yaml.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/option_placeholders.hpp"
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   (*sim)->stop();
-  std::fprintf(stderr, "scara-sim: %zu instructions received\n", (*sim)->instructions().size());
+  std::fputs(formats::concat("scara-sim: ", formats::format_int((*sim)->instructions().size()), " instructions received\n").c_str(),
+             stderr);
   return kExitOk;
 }
