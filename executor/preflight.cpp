@@ -185,7 +185,7 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     report.max_return_delay_us = std::max(report.max_return_delay_us, 2 * s.return_delay_raw);
     bus.set_return_delay_us(report.max_return_delay_us);
 
-    auto limits = read(reg::kCwAngleLimit, 4);
+    auto limits = read(reg::kCwAngleLimit, 4);  // CW and CCW Angle Limit
     if (!limits) return fail(failure);
     s.cw_angle_limit = make_word((*limits)[0], (*limits)[1]);
     s.ccw_angle_limit = make_word((*limits)[2], (*limits)[3]);
@@ -208,7 +208,7 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     if (joint.servo.model->has_multi_turn) {
       // A divider or an offset left by another tool scales or shifts every goal and every present
       // position alike, so nothing downstream could notice: the tick conversion assumes 1 and 0.
-      auto scaling = read(reg::kMultiTurnOffset, 3);
+      auto scaling = read(reg::kMultiTurnOffset, 3);  // Multi Turn Offset (2 bytes), Resolution Divider
       if (!scaling) return fail(failure);
       s.multi_turn_offset = static_cast<std::int16_t>(make_word((*scaling)[0], (*scaling)[1]));
       s.resolution_divider = (*scaling)[2];
@@ -218,12 +218,12 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
         return fail(name + " has Resolution Divider (address " + formats::format_int(reg::kResolutionDivider) + ") = " + std::to_string(s.resolution_divider) + ", needs 1");
     }
 
-    auto eeprom = read(reg::kTemperatureLimit, 3);
+    auto eeprom = read(reg::kTemperatureLimit, 3);  // Temperature Limit, Min and Max Voltage Limit
     if (!eeprom) return fail(failure);
     s.temperature_limit_c = (*eeprom)[0];
     s.min_voltage_dv = (*eeprom)[1];
     s.max_voltage_dv = (*eeprom)[2];
-    auto present = read(reg::kPresentVoltage, 2);
+    auto present = read(reg::kPresentVoltage, 2);  // Present Voltage and Temperature
     if (!present) return fail(failure);
     s.voltage_dv = (*present)[0];
     s.temperature_c = (*present)[1];
