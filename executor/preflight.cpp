@@ -1,25 +1,21 @@
 #include "executor/preflight.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <sstream>
 
 #include "executor/control_table.hpp"
+#include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/program_check.hpp"
 #include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
+
+std::string volts_text(int decivolts) { return formats::format_fixed(decivolts / kDecivoltsPerVolt, 1); }
+
 namespace {
 
 constexpr int kPreflightAttempts = 3;
 constexpr int kPreflightTurnaroundUs = 20000;
-
-std::string volts(std::uint8_t dv) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.1f", dv / 10.0);
-  return text;
-}
 
 std::string model_text(std::uint16_t number) {
   const robot::ServoModel* m = robot::find_servo_model(number);
@@ -40,17 +36,27 @@ std::int32_t decode_position(const robot::ServoConfig& servo, std::span<const st
   return raw;
 }
 
+namespace {
+// The parameters before the per-servo part of a SYNC_WRITE or SYNC_READ: address and data
+// length, a byte each in Protocol 1.0, two each in 2.0.
+constexpr std::size_t kSyncHeadBytes1 = 2;
+constexpr std::size_t kSyncHeadBytes2 = 4;
+// A Protocol 1.0 READ's parameters: address and length.
+constexpr std::size_t kReadParameterBytes1 = 2;
+}  // namespace
+
 std::size_t goal_sync_write_bytes(robot::Protocol protocol) {
   const std::size_t per_servo = 1 + motion_registers(protocol).goal_write_bytes;
-  if (protocol == robot::Protocol::v2) return protocol2::kInstructionOverhead + 4 + robot::kJointCount * per_servo;
-  return kPacketOverhead + 1 + 2 + robot::kJointCount * per_servo;
+  if (protocol == robot::Protocol::v2) return protocol2::kInstructionOverhead + kSyncHeadBytes2 + robot::kJointCount * per_servo;
+  return kPacketOverhead + 1 + kSyncHeadBytes1 + robot::kJointCount * per_servo;
 }
 
 std::size_t cycle_read_bytes(robot::Protocol protocol) {
   const std::size_t position = motion_registers(protocol).position_bytes;
   if (protocol == robot::Protocol::v2)
-    return protocol2::kInstructionOverhead + 4 + robot::kJointCount + robot::kJointCount * (protocol2::kStatusOverhead + position);
-  return (kPacketOverhead + 1 + 2) + (kPacketOverhead + 1 + position);
+    return protocol2::kInstructionOverhead + kSyncHeadBytes2 + robot::kJointCount +
+           robot::kJointCount * (protocol2::kStatusOverhead + position);
+  return (kPacketOverhead + 1 + kReadParameterBytes1) + (kPacketOverhead + 1 + position);
 }
 
 double cycle_worst_case_us(const ReplyTiming& timing, robot::Protocol protocol) {
@@ -90,11 +96,13 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
   }
   const double cycle_us = cycle_worst_case_us(timing, robot.bus.protocol);
   if (cycle_us > program.body.period_s * 1e6) {
-    std::ostringstream m;
-    m << (robot.bus.protocol == robot::Protocol::v2 ? "one cycle (SYNC_WRITE and a SYNC_READ of every servo with its timeout) needs "
-                                                   : "one cycle (SYNC_WRITE and one READ with its timeout) needs ") << cycle_us << " us at " << timing.baud_rate
-      << " bps, more than the period of " << program.body.period_s * 1e6 << " us";
-    return PreflightFailure{kExitValidation, m.str()};
+    const char* cycle = robot.bus.protocol == robot::Protocol::v2
+                            ? "one cycle (SYNC_WRITE and a SYNC_READ of every servo with its timeout) needs "
+                            : "one cycle (SYNC_WRITE and one READ with its timeout) needs ";
+    return PreflightFailure{kExitValidation,
+                            formats::concat(cycle, formats::format_fixed(cycle_us, 0), " us at ", formats::format_int(timing.baud_rate),
+                                            " bps, more than the period of ",
+                                            formats::format_fixed(program.body.period_s * 1e6, 0), " us")};
   }
   return std::nullopt;
 }
@@ -177,7 +185,7 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     report.max_return_delay_us = std::max(report.max_return_delay_us, 2 * s.return_delay_raw);
     bus.set_return_delay_us(report.max_return_delay_us);
 
-    auto limits = read(reg::kCwAngleLimit, 4);
+    auto limits = read(reg::kCwAngleLimit, 4);  // CW and CCW Angle Limit
     if (!limits) return fail(failure);
     s.cw_angle_limit = make_word((*limits)[0], (*limits)[1]);
     s.ccw_angle_limit = make_word((*limits)[2], (*limits)[3]);
@@ -200,28 +208,28 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     if (joint.servo.model->has_multi_turn) {
       // A divider or an offset left by another tool scales or shifts every goal and every present
       // position alike, so nothing downstream could notice: the tick conversion assumes 1 and 0.
-      auto scaling = read(reg::kMultiTurnOffset, 3);
+      auto scaling = read(reg::kMultiTurnOffset, 3);  // Multi Turn Offset (2 bytes), Resolution Divider
       if (!scaling) return fail(failure);
       s.multi_turn_offset = static_cast<std::int16_t>(make_word((*scaling)[0], (*scaling)[1]));
       s.resolution_divider = (*scaling)[2];
       if (s.multi_turn_offset != 0)
-        return fail(name + " has Multi Turn Offset (address 20) = " + std::to_string(s.multi_turn_offset) + ", needs 0");
+        return fail(name + " has Multi Turn Offset (address " + formats::format_int(reg::kMultiTurnOffset) + ") = " + std::to_string(s.multi_turn_offset) + ", needs 0");
       if (s.resolution_divider != 1)
-        return fail(name + " has Resolution Divider (address 22) = " + std::to_string(s.resolution_divider) + ", needs 1");
+        return fail(name + " has Resolution Divider (address " + formats::format_int(reg::kResolutionDivider) + ") = " + std::to_string(s.resolution_divider) + ", needs 1");
     }
 
-    auto eeprom = read(reg::kTemperatureLimit, 3);
+    auto eeprom = read(reg::kTemperatureLimit, 3);  // Temperature Limit, Min and Max Voltage Limit
     if (!eeprom) return fail(failure);
     s.temperature_limit_c = (*eeprom)[0];
     s.min_voltage_dv = (*eeprom)[1];
     s.max_voltage_dv = (*eeprom)[2];
-    auto present = read(reg::kPresentVoltage, 2);
+    auto present = read(reg::kPresentVoltage, 2);  // Present Voltage and Temperature
     if (!present) return fail(failure);
     s.voltage_dv = (*present)[0];
     s.temperature_c = (*present)[1];
     if (s.voltage_dv < s.min_voltage_dv || s.voltage_dv > s.max_voltage_dv)
-      return fail(name + " supply is " + volts(s.voltage_dv) + " V, outside its limits " + volts(s.min_voltage_dv) + ".." +
-                  volts(s.max_voltage_dv) + " V");
+      return fail(name + " supply is " + volts_text(s.voltage_dv) + " V, outside its limits " + volts_text(s.min_voltage_dv) + ".." +
+                  volts_text(s.max_voltage_dv) + " V");
     if (s.temperature_c >= s.temperature_limit_c)
       return fail(name + " is at " + std::to_string(s.temperature_c) + " C, at or above its limit " +
                   std::to_string(s.temperature_limit_c) + " C");
