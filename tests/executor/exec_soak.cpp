@@ -3,7 +3,8 @@
 // beside them (busy threads at normal priority, one per core by default). Every stop is a
 // spurious one. Prints runs, stops and their reasons, the stalls ridden through and the worst
 // lateness.
-//   exec_soak [--runs N] [--hog-threads N] [--sim-priority P]
+//   exec_soak [--runs N] [--hog-threads N] [--sim-priority P] [--arm protocol1|protocol2]
+// --arm protocol2 runs the X-series arm (samples/robot/scara-x.yaml) on Protocol 2.0.
 // --sim-priority 0 runs the simulator at normal priority, like a separate scara-sim process:
 // its replies then come late more often, which is what the late-reply rules are for.
 #include <algorithm>
@@ -24,12 +25,19 @@ int main(int argc, char** argv) {
   int runs = 200;
   int hog_threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int sim_priority = 51;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  testing::Arm arm = testing::kArmV1;
+  for (int i = 1; i < argc; i += 2) {
     const std::string key = argv[i];
-    if (key == "--runs") runs = std::max(1, std::atoi(argv[i + 1]));
-    else if (key == "--hog-threads") hog_threads = std::max(0, std::atoi(argv[i + 1]));
-    else if (key == "--sim-priority") sim_priority = std::max(0, std::atoi(argv[i + 1]));
-    else return std::fprintf(stderr, "usage: exec_soak [--runs N] [--hog-threads N] [--sim-priority P]\n"), 2;
+    const std::string value = i + 1 < argc ? argv[i + 1] : "";
+    if (key == "--runs" && !value.empty()) runs = std::max(1, std::atoi(value.c_str()));
+    else if (key == "--hog-threads" && !value.empty()) hog_threads = std::max(0, std::atoi(value.c_str()));
+    else if (key == "--sim-priority" && !value.empty()) sim_priority = std::max(0, std::atoi(value.c_str()));
+    else if (key == "--arm" && (value == testing::kArmV1.name || value == testing::kArmV2.name))
+      arm = value == testing::kArmV1.name ? testing::kArmV1 : testing::kArmV2;
+    else
+      return std::fprintf(stderr,
+                          "usage: exec_soak [--runs N] [--hog-threads N] [--sim-priority P] [--arm protocol1|protocol2]\n"),
+             2;
   }
   std::atomic<bool> done{false};
   std::vector<std::thread> hogs;
@@ -39,7 +47,7 @@ int main(int argc, char** argv) {
       while (!done.load(std::memory_order_relaxed)) x = x + 1;
     });
 
-  const robot::RobotDescription robot = testing::sample_robot();
+  const robot::RobotDescription robot = testing::sample_robot(arm.path);
   const formats::Program program = testing::sample_program(robot);
   ExecuteOptions options;  // the CLI's defaults
   options.realtime_priority = 50;
@@ -62,7 +70,7 @@ int main(int argc, char** argv) {
 
   int stop_count = 0;
   for (const auto& [reason, n] : stops) stop_count += n;
-  std::printf("runs %d of %.2f s (%.1f s streamed), %d hog threads, simulator priority %d\n", runs,
+  std::printf("arm %s: runs %d of %.2f s (%.1f s streamed), %d hog threads, simulator priority %d\n", arm.name, runs,
               static_cast<double>(program.body.samples.size()) * program.body.period_s, streamed_s, hog_threads,
               sim_priority);
   std::printf("spurious stops %d\n", stop_count);
