@@ -260,8 +260,11 @@ void PtySimulator::serve_chain(Chain& chain, Receiver receiver) {
           std::fflush(log_file_);
         }
         if (!heard) continue;
-      } else {
-        const LoggedInstruction entry = logged(static_cast<double>(received_ns - start_ns_) * 1e-9, *packet);
+      }
+      std::int64_t t_ns = std::max(received_ns, bus_free_ns) + wire_ns(packet_wire_size(*packet), line_bps);
+      if (frame_ok(*frame)) {
+        LoggedInstruction entry = logged(static_cast<double>(received_ns - start_ns_) * 1e-9, *packet);
+        entry.acted_t_s = static_cast<double>(t_ns - start_ns_) * 1e-9;
         if (log_file_) {
           std::fputs((format_instruction(entry) + "\n").c_str(), log_file_);
           std::fflush(log_file_);
@@ -269,7 +272,6 @@ void PtySimulator::serve_chain(Chain& chain, Receiver receiver) {
         std::lock_guard lock(log_mutex_);
         log_.push_back(entry);
       }
-      std::int64_t t_ns = std::max(received_ns, bus_free_ns) + wire_ns(packet_wire_size(*packet), line_bps);
       std::vector<SimReply> replies;
       {
         std::lock_guard lock(chain_mutex_);

@@ -22,9 +22,12 @@ namespace scara::executor {
 
 //! One instruction as the simulated bus received it.
 struct LoggedInstruction {
-  double t_s = 0;  //!< since the simulator started, CLOCK_MONOTONIC
+  double t_s = 0;  //!< since the simulator started, CLOCK_MONOTONIC: when it was read from the pty
   Packet packet;   //!< code = the instruction; Protocol 2.0 parameters as sent (16-bit addresses)
   robot::Protocol protocol = robot::Protocol::v1;
+  //! When the servos act on it: after the bus is free and its last byte is on the wire. A fault
+  //! that starts at a time (silent=ID:FROM_S) is judged at this time, not at t_s.
+  double acted_t_s = 0;
 };
 
 //! One goal position a servo was told, decoded from WRITE or SYNC_WRITE.

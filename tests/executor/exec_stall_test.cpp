@@ -75,7 +75,8 @@ TEST(ExecStall, ASilentProtocol2ServoIsCaughtAfterExactlyTheFailedReadLimit) {
   std::vector<std::size_t> reads;
   for (std::size_t n = 0; n < run.log.size(); ++n) {
     const Packet& p = run.log[n].packet;  // a SYNC_READ that lists servo 3 (the lift after the stop does not)
-    if (run.log[n].t_s >= 0.5 && p.code == static_cast<std::uint8_t>(protocol2::Instruction::sync_read) &&
+    // acted_t_s: a SYNC_READ read from the pty just before 0.5 s may reach the servo after it.
+    if (run.log[n].acted_t_s >= 0.5 && p.code == static_cast<std::uint8_t>(protocol2::Instruction::sync_read) &&
         std::find(p.parameters.begin() + 4, p.parameters.end(), 3) != p.parameters.end())
       reads.push_back(n);
   }
@@ -96,7 +97,7 @@ TEST(ExecStall, ASilentServoIsStillCaughtAfterExactlyTheFailedReadLimit) {
   std::vector<std::size_t> reads;
   for (std::size_t n = 0; n < run.log.size(); ++n) {
     const Packet& p = run.log[n].packet;
-    if (run.log[n].t_s >= 0.5 && p.id == 3 && p.code == static_cast<std::uint8_t>(Instruction::read)) reads.push_back(n);
+    if (run.log[n].acted_t_s >= 0.5 && p.id == 3 && p.code == static_cast<std::uint8_t>(Instruction::read)) reads.push_back(n);
   }
   ASSERT_EQ(reads.size(), 3u);
   expect_consecutive_cycles(run.log, reads);
