@@ -74,15 +74,16 @@ double mm2_per_px2(const Calibration& calibration, cv::Size size) {
 }
 
 // The threshold's mask with each object's boundary at its own mid level, or why there is none.
-struct ObjectMask {
+struct MidLevelMask {
   cv::Mat mask;
   vision::MidLevelStats mid_level;
 };
 
-Expected<ObjectMask, Failure> objects_mask(const cv::Mat& photo, const cv::Mat& grey, const VisionOptions& options,
+Expected<MidLevelMask, Failure> mid_level_objects_mask(const cv::Mat& photo, const cv::Mat& grey,
+                                                       const VisionOptions& options,
                                            VisionReport& report) {
   vision::ObjectMask thresholded = vision::object_mask(photo, grey, options);
-  ObjectMask out{std::move(thresholded.mask), {}};
+  MidLevelMask out{std::move(thresholded.mask), {}};
   report.threshold_level = thresholded.threshold_level;
   const double selected = cv::countNonZero(out.mask);
   report.mask_fraction = selected / static_cast<double>(out.mask.total());
@@ -291,7 +292,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   ContourResult result;
   VisionReport& report = result.report;
   const cv::Mat grey = vision::to_grey(photo);
-  auto mask = objects_mask(photo, grey, options, report);
+  auto mask = mid_level_objects_mask(photo, grey, options, report);
   if (!mask) return Unexpected(std::move(mask.error()));
   const Objects found = find_objects(mask->mask);
   report.objects_found = static_cast<int>(found.objects.size());

@@ -13,10 +13,8 @@ using Result = Expected<VisionOptions, std::string>;
 
 using formats::format_shortest;
 
-std::optional<double> to_number(std::string_view text) { return formats::parse_number(text); }
-
 std::optional<int> to_int(std::string_view text) {
-  const auto v = to_number(text);
+  const auto v = formats::parse_number(text);
   if (!v || *v != std::floor(*v) || std::abs(*v) > 1e6) return std::nullopt;
   return static_cast<int>(*v);
 }
@@ -142,7 +140,7 @@ Result with_option(std::string_view key, std::string_view value, VisionOptions o
     return o;
   };
   auto set_double = [&](double& field, double lo, double hi) -> Result {
-    const auto v = to_number(value);
+    const auto v = formats::parse_number(value);
     if (!v || *v < lo || *v > hi) return bad("a number " + format_shortest(lo) + "-" + format_shortest(hi));
     field = *v;
     return o;
