@@ -81,7 +81,7 @@ struct MidLevelMask {
 
 Expected<MidLevelMask, Failure> mid_level_objects_mask(const cv::Mat& photo, const cv::Mat& grey,
                                                        const VisionOptions& options,
-                                           VisionReport& report) {
+                                                       VisionReport& report) {
   vision::ObjectMask thresholded = vision::object_mask(photo, grey, options);
   MidLevelMask out{std::move(thresholded.mask), {}};
   report.threshold_level = thresholded.threshold_level;
