@@ -3,16 +3,7 @@
 # usage: scara_robot_cli_test.sh SCARA_ROBOT ROBOT_YAML
 set -u
 bin="$1"; robot="$2"
-failures=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_code() {  # expected-code description command...
-  local want="$1" what="$2"; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "$what: exit $got, expected $want ($(cat "$tmp/err"))"
-}
+source "$(dirname "$0")/../expect.sh"
 
 expect_code 0 "info" "$bin" info "$robot"
 grep -Eq '^fingerprint  [0-9a-f]{64}$' "$tmp/out" || fail "info prints no fingerprint"
@@ -45,5 +36,4 @@ expect_code 3 "missing file" "$bin" info /nonexistent.yaml
 expect_code 0 "help" "$bin" --help
 grep -q 'degrees' "$tmp/out" || fail "--help does not give units"
 
-echo "$failures failed"
-[ "$failures" -eq 0 ]
+finish "$failures failed"

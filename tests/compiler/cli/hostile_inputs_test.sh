@@ -4,17 +4,7 @@
 # usage: hostile_inputs_test.sh BIN_DIR ROBOT_BIN_DIR SAMPLES_DIR
 set -u
 bin="$1"; robot_bin="$2"; samples="$3"
-failures=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_code() {  # expected-code description command...
-  local want="$1" what="$2"; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  local got=$?
-  [ "$got" -eq "$want" ] || fail "$what: exit $got, expected $want ($(head -c 400 "$tmp/err"))"
-}
-expect_err() { grep -q -- "$1" "$tmp/err" || fail "$2: stderr lacks '$1' ($(head -c 400 "$tmp/err"))"; }
+source "$(dirname "$0")/../../expect.sh"
 
 robot="$samples/robot/scara.yaml"
 calib="$samples/calib/reference-camera.yaml"
@@ -179,5 +169,4 @@ code=$?
 [ "$code" -eq 3 ] || fail "out of memory: exit $code, expected 3 ($(tail -c 300 "$tmp/err"))"
 expect_err "out of memory" "out of memory"
 
-[ "$failures" -eq 0 ] && echo "all hostile-input checks passed"
-exit $((failures > 0))
+finish "hostile-input checks: $failures failed"

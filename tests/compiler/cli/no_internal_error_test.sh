@@ -5,10 +5,8 @@
 # usage: no_internal_error_test.sh BIN_DIR ROBOT_BIN_DIR SAMPLES_DIR
 set -u
 bin="$1"; robot_bin="$2"; samples="$3"
-failures=0; runs=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/../../expect.sh"
+runs=0
 run() {  # description command...
   local what="$1"; shift
   runs=$((runs + 1))
@@ -81,5 +79,4 @@ for value in "${bad_values[@]}"; do
   run "scara-robot ik '${value:0:20}'" "$robot_bin/scara-robot" ik "$robot" "$value" 100 5 0
 done
 
-echo "$runs runs, $failures failures"
-exit $((failures > 0))
+finish "$runs runs, $failures failures"
