@@ -93,6 +93,16 @@ PtySimulator::PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions
   else chain_.emplace(std::move(servos), options.seed);
 }
 
+void PtySimulator::connect_only(std::span<const std::size_t> servos) {
+  std::lock_guard lock(chain_mutex_);
+  const auto plug = [&](auto& chain) {
+    for (std::size_t k = 0; k < chain.size(); ++k)
+      chain[k].set_connected(std::find(servos.begin(), servos.end(), k) != servos.end());
+  };
+  if (chain_) plug(chain_->servos());
+  else plug(chain2_->servos());
+}
+
 std::vector<double> PtySimulator::position_ticks(double t_s) {
   std::lock_guard lock(chain_mutex_);
   std::vector<double> ticks;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -80,6 +81,8 @@ class PtySimulator {
   }
   //! Every servo's shaft position at t_s, in ticks, in chain order (either protocol).
   std::vector<double> position_ticks(double t_s);
+  //! Plugs the servos at these chain indices into the bus and every other one out (either protocol).
+  void connect_only(std::span<const std::size_t> servos);
   //! Seconds since start on the simulator's clock.
   double now_s() const;
 

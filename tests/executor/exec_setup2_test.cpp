@@ -70,14 +70,6 @@ std::int64_t reg_of(PtySimulator& sim, std::size_t k, std::uint16_t address, std
   });
 }
 
-void connect_only(PtySimulator& sim, std::initializer_list<std::size_t> joints) {
-  sim.with_chain2([&](ServoChain2& chain) {
-    for (std::size_t k = 0; k < chain.servos().size(); ++k)
-      chain.servos()[k].set_connected(std::find(joints.begin(), joints.end(), k) != joints.end());
-    return 0;
-  });
-}
-
 // ---- the plan ----
 
 TEST(SetupPlan2, TheMaxPositionLimitGoesFirstWhenTheNewMinIsAboveTheOldMax) {
@@ -221,44 +213,14 @@ TEST(SetupCli2, AppliesInPlaceReadsEveryWriteBackAndASecondRunChangesNothing) {
   expect_nothing_moved(*sim);
   expect_preflight_passes(*sim);
 
-  const std::size_t before = sim->instructions().size();
-  const Result again = run_setup(setup_x_args(*sim, {"--apply", "--yes"}));
-  ASSERT_EQ(again.exit_code, kExitOk) << again.err << again.out;
-  EXPECT_NE(again.out.find("the chain matches the description: nothing to change"), std::string::npos) << again.out;
-  EXPECT_FALSE(wrote_anything(sim->instructions(), before));
+  expect_second_run_changes_nothing(*sim, setup_x_args(*sim, {"--apply", "--yes"}));
 }
 
 TEST(SetupCli2, AFactoryXChainIsSetUpOneAtATimeAtTheTerminal) {
   // All four as from the factory: every one answers as ID 1 at 57 600 bps.
   auto sim = start_sim(arm_x({"factory=1", "factory=2", "factory=3", "factory=4"}));
-  std::vector<std::string> steps;
-  const Result r = run_on_terminal(
-      setup_x_args(*sim, {"--apply"}),
-      [&](const std::string& text) -> std::string {
-        const std::string last = text.substr(text.rfind('\n') + 1);
-        steps.push_back(last);
-        if (last.find("Set up the servos one at a time") != std::string::npos) return "y";
-        if (last.find("Connect ONLY theta2's servo") != std::string::npos) {
-          // First the XL430 of theta4 (the wrong model), then theta2's alone.
-          const auto tries = std::count_if(steps.begin(), steps.end(), [](const std::string& s) {
-            return s.find("Connect ONLY theta2's") != std::string::npos;
-          });
-          connect_only(*sim, {tries == 1 ? 3u : 1u});
-          return "";
-        }
-        for (std::size_t k : {0u, 2u, 3u})
-          if (last.find("Connect ONLY " + std::string(robot::kJointNames[k]) + "'s servo") != std::string::npos) {
-            connect_only(*sim, {k});
-            return "";
-          }
-        if (last.find("Connect every servo") != std::string::npos) {
-          connect_only(*sim, {0, 1, 2, 3});
-          return "";
-        }
-        ADD_FAILURE() << "unexpected prompt: " << last;
-        return "q";
-      },
-      8);
+  // theta2's prompt first gets the XL430 of theta4 (the wrong model), then theta2's alone.
+  const Result r = run_on_terminal(setup_x_args(*sim, {"--apply"}), OneAtATimePerson(*sim, {{1, {{3}}}}), 8);
   ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
   EXPECT_NE(r.out.find("Connect ONLY d1's servo (XL430-W250; it becomes ID 1 at 1000000 bps); every other servo off the bus."),
             std::string::npos)
@@ -269,11 +231,7 @@ TEST(SetupCli2, AFactoryXChainIsSetUpOneAtATimeAtTheTerminal) {
   expect_nothing_moved(*sim);
   expect_preflight_passes(*sim);
 
-  const std::size_t before = sim->instructions().size();
-  const Result again = run_setup(setup_x_args(*sim, {"--apply", "--yes"}));
-  ASSERT_EQ(again.exit_code, kExitOk) << again.err << again.out;
-  EXPECT_NE(again.out.find("nothing to change"), std::string::npos) << again.out;
-  EXPECT_FALSE(wrote_anything(sim->instructions(), before));
+  expect_second_run_changes_nothing(*sim, setup_x_args(*sim, {"--apply", "--yes"}));
 }
 
 TEST(SetupCli2, ServosOfTheOtherProtocolAreListedAndLeftAlone) {

@@ -6,10 +6,13 @@
 #include <pty.h>
 
 #include <chrono>
+#include <map>
 #include <thread>
 
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
+#include "robot/exit_codes.hpp"
+#include "robot/joints.hpp"
 
 namespace scara::executor::testing {
 
@@ -77,6 +80,49 @@ Result run_on_terminal(const std::vector<std::string>& args, OnPrompt on_prompt,
   ::close(master);
   ::close(slave);
   return r;
+}
+
+// Answers `scara-exec setup`'s prompts as a person who sets the servos up one at a time: yes to
+// doing so; at "Connect ONLY J's servo" the servos of wrong_first[J] in turn, then J's alone;
+// every servo at "Connect every servo".
+class OneAtATimePerson {
+ public:
+  OneAtATimePerson(PtySimulator& sim, std::map<std::size_t, std::vector<std::vector<std::size_t>>> wrong_first)
+      : sim_(sim), wrong_first_(std::move(wrong_first)) {}
+
+  std::string operator()(const std::string& text) {
+    // The answer to a prompt is not echoed into the output, so the next prompt ends the same line.
+    const std::string last = text.substr(text.rfind('\n') + 1);
+    for (std::size_t k = 0; k < robot::kJointCount; ++k) {
+      if (last.find("Connect ONLY " + std::string(robot::kJointNames[k]) + "'s servo") == std::string::npos) continue;
+      const std::vector<std::vector<std::size_t>>& wrong = wrong_first_[k];
+      const std::size_t n = asked_[k]++;
+      if (n < wrong.size()) sim_.connect_only(wrong[n]);
+      else sim_.connect_only(std::vector<std::size_t>{k});
+      return "";
+    }
+    if (last.find("Set up the servos one at a time") != std::string::npos) return "y";
+    if (last.find("Connect every servo") != std::string::npos) {
+      sim_.connect_only(std::vector<std::size_t>{0, 1, 2, 3});
+      return "";
+    }
+    ADD_FAILURE() << "unexpected prompt: " << last;
+    return "q";
+  }
+
+ private:
+  PtySimulator& sim_;
+  std::map<std::size_t, std::vector<std::vector<std::size_t>>> wrong_first_;
+  std::map<std::size_t, std::size_t> asked_;
+};
+
+// A second run with the same arguments finds nothing to change and writes nothing.
+inline void expect_second_run_changes_nothing(const PtySimulator& sim, const std::vector<std::string>& args) {
+  const std::size_t before = sim.instructions().size();
+  const Result again = run_setup(args);
+  ASSERT_EQ(again.exit_code, scara::kExitOk) << again.err << again.out;
+  EXPECT_NE(again.out.find("the chain matches the description: nothing to change"), std::string::npos) << again.out;
+  EXPECT_FALSE(wrote_anything(sim.instructions(), before));
 }
 
 }  // namespace scara::executor::testing

@@ -198,54 +198,14 @@ TEST(SetupCli, AppliesInPlaceReadsEveryWriteBackAndASecondRunChangesNothing) {
   expect_nothing_moved(*sim);
   expect_preflight_passes(*sim);
 
-  const std::size_t before = sim->instructions().size();
-  const Result again = run_setup(setup_args(*sim, {"--apply", "--yes"}));
-  ASSERT_EQ(again.exit_code, kExitOk) << again.err << again.out;
-  EXPECT_NE(again.out.find("the chain matches the description: nothing to change"), std::string::npos) << again.out;
-  EXPECT_FALSE(wrote_anything(sim->instructions(), before));
-}
-
-void connect_only(PtySimulator& sim, std::initializer_list<std::size_t> joints) {
-  sim.with_chain([&](ServoChain& chain) {
-    for (std::size_t k = 0; k < chain.servos().size(); ++k)
-      chain.servos()[k].set_connected(std::find(joints.begin(), joints.end(), k) != joints.end());
-    return 0;
-  });
+  expect_second_run_changes_nothing(*sim, setup_args(*sim, {"--apply", "--yes"}));
 }
 
 TEST(SetupCli, FactoryServosWithOneIdAreSetUpOneAtATimeAtTheTerminal) {
   // All four as from the factory: the three MX-28 all answer as ID 1 at 57 600 bps.
   auto sim = start_sim(arm({"factory=1", "factory=2", "factory=3", "factory=4"}));
-  std::vector<std::string> steps;
-  const Result r = run_on_terminal(
-      setup_args(*sim, {"--apply"}),
-      [&](const std::string& text) -> std::string {
-        const std::string last = text.substr(text.rfind('\n') + 1);
-        steps.push_back(last);
-        if (last.find("Set up the servos one at a time") != std::string::npos) return "y";
-        if (last.find("Connect ONLY d1's servo") != std::string::npos) {
-          // First two servos, then the AX (the wrong model), then d1's alone.
-          const std::size_t tries = std::count_if(steps.begin(), steps.end(), [](const std::string& s) {
-            return s.find("Connect ONLY d1's") != std::string::npos;
-          });
-          if (tries == 1) connect_only(*sim, {0, 1});
-          else if (tries == 2) connect_only(*sim, {3});
-          else connect_only(*sim, {0});
-          return "";
-        }
-        for (std::size_t k : {1u, 2u, 3u})
-          if (last.find("Connect ONLY " + std::string(robot::kJointNames[k]) + "'s servo") != std::string::npos) {
-            connect_only(*sim, {k});
-            return "";
-          }
-        if (last.find("Connect every servo") != std::string::npos) {
-          connect_only(*sim, {0, 1, 2, 3});
-          return "";
-        }
-        ADD_FAILURE() << "unexpected prompt: " << last;
-        return "q";
-      },
-      8);
+  // d1's prompt first gets two servos, then the AX (the wrong model), then d1's alone.
+  const Result r = run_on_terminal(setup_args(*sim, {"--apply"}), OneAtATimePerson(*sim, {{0, {{0, 1}, {3}}}}), 8);
   ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
   EXPECT_NE(r.out.find("more than one servo answers: only d1's servo may be on the bus"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("that is an AX-12A; d1 needs an MX-28"), std::string::npos) << r.out;
@@ -257,11 +217,7 @@ TEST(SetupCli, FactoryServosWithOneIdAreSetUpOneAtATimeAtTheTerminal) {
   expect_nothing_moved(*sim);
   expect_preflight_passes(*sim);
 
-  const std::size_t before = sim->instructions().size();
-  const Result again = run_setup(setup_args(*sim, {"--apply", "--yes"}));
-  ASSERT_EQ(again.exit_code, kExitOk) << again.err << again.out;
-  EXPECT_NE(again.out.find("nothing to change"), std::string::npos) << again.out;
-  EXPECT_FALSE(wrote_anything(sim->instructions(), before));
+  expect_second_run_changes_nothing(*sim, setup_args(*sim, {"--apply", "--yes"}));
 }
 
 TEST(SetupCli, StoppingAtAPromptExitsInterrupted) {
