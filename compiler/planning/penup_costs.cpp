@@ -1,6 +1,8 @@
 #include "compiler/planning/penup_costs.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <utility>
 
 namespace scara::compiler {
@@ -9,7 +11,12 @@ PenUpCosts::PenUpCosts(const robot::RobotDescription& robot, std::vector<RingEnd
                        const PenUpHeights& heights, bool to_ceiling, const MotionLimits& limits, double margin_mm)
     : robot_(robot), ends_(std::move(ends)), lines_(std::move(lines)), heights_(heights), to_ceiling_(to_ceiling),
       limits_(limits), margin_mm_(margin_mm) {
-  for (const RingEnds& e : ends_) max_candidates_ = std::max(max_candidates_, e.entry.size());
+  for (const RingEnds& e : ends_) {
+    max_candidates_ = std::max(max_candidates_, e.entry.size());
+    first_candidate_.push_back(candidate_total_);
+    candidate_total_ += e.entry.size();
+  }
+  clear_.assign(candidate_total_ * candidate_total_, std::numeric_limits<double>::quiet_NaN());
 }
 
 double PenUpCosts::move_time(std::size_t a, std::size_t i, std::size_t b, std::size_t j,
@@ -20,12 +27,15 @@ double PenUpCosts::move_time(std::size_t a, std::size_t i, std::size_t b, std::s
   return plan_penup_move(*q0, *q1, heights_, over, to_ceiling_, limits_).duration_s;
 }
 
-double PenUpCosts::clear(std::size_t a, std::size_t i, std::size_t b, std::size_t j) const {
-  return move_time(a, i, b, j, std::nullopt);
+double PenUpCosts::clear(std::size_t a, std::size_t i, std::size_t b, std::size_t j) {
+  double& kept = clear_[(first_candidate_[a] + i) * candidate_total_ + first_candidate_[b] + j];
+  if (std::isnan(kept)) kept = move_time(a, i, b, j, std::nullopt);
+  return kept;
 }
 
 double PenUpCosts::after(std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {
-  return move_time(a, i, b, j, over_drawn_part(crossings(a, i, b, j), drawn));
+  const std::optional<OverDrawn> over = over_drawn_part(crossings(a, i, b, j), drawn);
+  return over ? move_time(a, i, b, j, over) : clear(a, i, b, j);
 }
 
 const std::vector<RingCrossing>& PenUpCosts::crossings(std::size_t a, std::size_t i, std::size_t b, std::size_t j) {

@@ -2,7 +2,8 @@
 // The ring ordering's costs: the time of the blended pen-up move from one ring's seam candidate
 // to another's, as the planner will build it (plan_penup_move with the same heights and limits,
 // over the same crossings), either over clear paper (a lower bound) or given the rings drawn
-// before it. The crossings of each pair of candidates are found once and kept.
+// before it. The clear-paper time and the crossings of each pair of candidates are found once
+// and kept (the time in a dense table: candidates² doubles).
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -31,7 +32,7 @@ class PenUpCosts {
              const PenUpHeights& heights, bool to_ceiling, const MotionLimits& limits, double margin_mm);
 
   //! The move from ring a's candidate i to ring b's candidate j over clear paper, s.
-  double clear(std::size_t a, std::size_t i, std::size_t b, std::size_t j) const;
+  double clear(std::size_t a, std::size_t i, std::size_t b, std::size_t j);
   //! The same move when drawn[r] marks the rings drawn before it (a among them), s.
   double after(std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn);
   //! Where the move passes near each ring (empty when a candidate is out of reach).
@@ -48,6 +49,9 @@ class PenUpCosts {
   MotionLimits limits_;
   double margin_mm_;
   std::size_t max_candidates_ = 0;
+  std::vector<std::size_t> first_candidate_;  // per ring: the index of its candidate 0 among all candidates
+  std::size_t candidate_total_ = 0;
+  std::vector<double> clear_;                 // per (exit, entry) pair of candidates; NaN until computed
   std::unordered_map<std::uint64_t, std::vector<RingCrossing>> crossings_;
 };
 
