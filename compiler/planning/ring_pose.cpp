@@ -56,12 +56,17 @@ struct Scored {
   std::size_t worst = 0;  // index into the samples
 };
 
-Scored score(const robot::RobotDescription& robot, const std::vector<RingSample>& samples, double phi, Elbow elbow) {
+// Stops once the margin is at most `to_beat` (that pose cannot win); `first`: a sample tried
+// before the others (the worst of the best pose so far, most often the worst here too).
+Scored score(const robot::RobotDescription& robot, const std::vector<RingSample>& samples, double phi, Elbow elbow,
+             double to_beat, std::size_t first) {
   Scored s;
+  if (first < samples.size() && pose_margin_mm(robot, samples[first].p, phi, elbow) <= to_beat) return s;
   s.margin = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const double m = pose_margin_mm(robot, samples[i].p, phi, elbow);
     if (m < s.margin) s.margin = m, s.worst = i;
+    if (s.margin <= to_beat) break;
   }
   return s;
 }
@@ -95,7 +100,7 @@ Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& 
   RingPose best;
   Scored best_score;
   auto consider = [&](double phi, Elbow e) {
-    const Scored s = score(robot, samples, phi, e);
+    const Scored s = score(robot, samples, phi, e, best_score.margin, best_score.worst);
     if (s.margin > best_score.margin) best_score = s, best = {wrap_pi(phi), e, s.margin};
   };
   if (options.phi_mode == PhiMode::constant) {
