@@ -43,10 +43,29 @@ URange u_range(const std::vector<Inequality>& ineq, double x) {
   return r;
 }
 
+// Whether the u range at x is empty, as u_range(ineq, x).empty(), stopping at the first proof.
+bool u_range_empty(const std::vector<Inequality>& ineq, double x) {
+  URange r;
+  for (const Inequality& c : ineq) {
+    const double rhs = c.w - c.r * x;
+    if (std::abs(c.p) < kZeroCoefficient) {
+      if (rhs < 0) return true;
+    } else if (c.p > 0) {
+      r.hi = std::min(r.hi, rhs / c.p);
+    } else {
+      r.lo = std::max(r.lo, rhs / c.p);
+    }
+    if (r.empty()) return true;  // lo only rises, hi only falls
+  }
+  return false;
+}
+
 // -a <= dq u + ddq X <= a with X = x + k u (k = 0 at the interval's start, 2 ds at its end).
 void add_acceleration(std::vector<Inequality>& ineq, const PathGridPoint& g, const MotionLimits& lim, double k) {
   for (std::size_t j = 0; j < kJoints; ++j) {
     const double p = g.dq[j] + g.ddq[j] * k;
+    // 0 u + 0 x <= a bounds nothing (d1 while drawing).
+    if (std::abs(p) < kZeroCoefficient && g.ddq[j] == 0 && lim.acceleration[j] >= 0) continue;
     ineq.push_back({p, g.ddq[j], lim.acceleration[j]});
     ineq.push_back({-p, -g.ddq[j], lim.acceleration[j]});
   }
@@ -54,11 +73,11 @@ void add_acceleration(std::vector<Inequality>& ineq, const PathGridPoint& g, con
 
 // Largest x in [0, x_hi] with a nonempty u range; the feasible set is an interval containing 0.
 double largest_feasible_x(const std::vector<Inequality>& ineq, double x_hi) {
-  if (!u_range(ineq, x_hi).empty()) return x_hi;
+  if (!u_range_empty(ineq, x_hi)) return x_hi;
   double lo = 0, hi = x_hi;
   for (int it = 0; it < kMaxBisections && hi - lo > kRelativeWidth * std::max(1.0, hi); ++it) {
     const double mid = 0.5 * (lo + hi);
-    (u_range(ineq, mid).empty() ? hi : lo) = mid;
+    (u_range_empty(ineq, mid) ? hi : lo) = mid;
   }
   return lo;
 }
