@@ -87,14 +87,24 @@ std::string IkFailure::describe() const {
   return out.str();
 }
 
-Expected<JointVector, IkFailure> inverse_kinematics_unlimited(const Links& l, const ToolPose& pose, Elbow elbow) {
-  if (!std::isfinite(pose.x_mm) || !std::isfinite(pose.y_mm) || !std::isfinite(pose.z_mm) ||
-      !std::isfinite(pose.phi_rad))
-    return Unexpected(IkFailure{});
-  // Eq. 8-9: wrist point B, origin moved to axis 2.
-  const double xb = pose.x_mm - l.l1_mm - l.l4_mm * std::cos(pose.phi_rad);
-  const double yb = pose.y_mm - l.l4_mm * std::sin(pose.phi_rad);
-  const double r = std::hypot(xb, yb);
+namespace {
+
+bool finite_pose(const ToolPose& pose) {
+  return std::isfinite(pose.x_mm) && std::isfinite(pose.y_mm) && std::isfinite(pose.z_mm) && std::isfinite(pose.phi_rad);
+}
+
+// Eq. 8-9: wrist point B, origin moved to axis 2, and its distance from axis 2.
+struct Wrist {
+  double x_mm, y_mm, r_mm;
+};
+Wrist wrist_point(const Links& l, const ToolPose& pose, const WristOffset& offset) {
+  const double xb = pose.x_mm - l.l1_mm - offset.x_mm;
+  const double yb = pose.y_mm - offset.y_mm;
+  return {xb, yb, std::hypot(xb, yb)};
+}
+
+Expected<JointVector, IkFailure> ik_from_wrist(const Links& l, const ToolPose& pose, Elbow elbow, const Wrist& w) {
+  const double xb = w.x_mm, yb = w.y_mm, r = w.r_mm;
   const double outer = l.l2_mm + l.l3_mm;
   const double inner = std::abs(l.l2_mm - l.l3_mm);
   if (r > outer) return Unexpected(IkFailure{.kind = IkFailure::Kind::beyond_outer_reach, .wrist_radius_mm = r, .reach_bound_mm = outer});
@@ -112,6 +122,23 @@ Expected<JointVector, IkFailure> inverse_kinematics_unlimited(const Links& l, co
   // Eq. 16.
   const double theta4 = pose.phi_rad - theta2 - theta3;
   return JointVector{.d1_mm = pose.z_mm, .theta2_rad = wrap_pi(theta2), .theta3_rad = theta3, .theta4_rad = wrap_pi(theta4)};
+}
+
+}  // namespace
+
+WristOffset wrist_offset(const Links& l, double phi_rad) {
+  return {.x_mm = l.l4_mm * std::cos(phi_rad), .y_mm = l.l4_mm * std::sin(phi_rad)};
+}
+
+Expected<JointVector, IkFailure> inverse_kinematics_unlimited(const Links& l, const ToolPose& pose, Elbow elbow) {
+  if (!finite_pose(pose)) return Unexpected(IkFailure{});
+  return ik_from_wrist(l, pose, elbow, wrist_point(l, pose, wrist_offset(l, pose.phi_rad)));
+}
+
+Expected<JointVector, IkFailure> inverse_kinematics_unlimited(const Links& l, const ToolPose& pose, Elbow elbow,
+                                                              const WristOffset& offset) {
+  if (!finite_pose(pose)) return Unexpected(IkFailure{});
+  return ik_from_wrist(l, pose, elbow, wrist_point(l, pose, offset));
 }
 
 std::optional<IkFailure> check_joint_limits(const RobotDescription& robot, const JointVector& q) {
@@ -141,14 +168,17 @@ Expected<JointVector, IkFailure> inverse_kinematics(const RobotDescription& robo
 }
 
 ReachMargin reach_margin(const RobotDescription& robot, const ToolPose& pose, Elbow elbow) {
+  return reach_margin(robot, pose, elbow, wrist_offset(robot.links, pose.phi_rad));
+}
+
+ReachMargin reach_margin(const RobotDescription& robot, const ToolPose& pose, Elbow elbow, const WristOffset& offset) {
   const Links& l = robot.links;
   ReachMargin m;
-  const double xb = pose.x_mm - l.l1_mm - l.l4_mm * std::cos(pose.phi_rad);
-  const double yb = pose.y_mm - l.l4_mm * std::sin(pose.phi_rad);
-  const double r = std::hypot(xb, yb);
-  m.outer_mm = l.l2_mm + l.l3_mm - r;
-  m.inner_mm = r - std::abs(l.l2_mm - l.l3_mm);
-  auto solution = inverse_kinematics_unlimited(l, pose, elbow);
+  const Wrist w = wrist_point(l, pose, offset);
+  m.outer_mm = l.l2_mm + l.l3_mm - w.r_mm;
+  m.inner_mm = w.r_mm - std::abs(l.l2_mm - l.l3_mm);
+  if (!finite_pose(pose)) return m;
+  auto solution = ik_from_wrist(l, pose, elbow, w);
   if (!solution) return m;
   std::array<double, kJointCount> q = solution->as_array();
   for (std::size_t i = 0; i < kJointCount; ++i) {

@@ -50,6 +50,18 @@ struct IkFailure {
 Expected<JointVector, IkFailure> inverse_kinematics_unlimited(const Links& links, const ToolPose& pose,
                                                               Elbow elbow);
 
+//! The wrist point's offset from the tool point, l4 (cos phi, sin phi): made once for the many
+//! poses of one phi, it spares the IK and reach margins below their sine and cosine.
+struct WristOffset {
+  double x_mm = 0;
+  double y_mm = 0;
+};
+WristOffset wrist_offset(const Links& links, double phi_rad);
+
+//! The same as above for `offset` = wrist_offset(links, pose.phi_rad).
+Expected<JointVector, IkFailure> inverse_kinematics_unlimited(const Links& links, const ToolPose& pose, Elbow elbow,
+                                                              const WristOffset& offset);
+
 //! Joint values for a tool pose on one elbow branch within every joint limit, or why not.
 //! A revolute angle is shifted by a whole turn when that brings it inside its limits. Never clamps.
 Expected<JointVector, IkFailure> inverse_kinematics(const RobotDescription& robot, const ToolPose& pose,
@@ -70,6 +82,8 @@ struct ReachMargin {
 //! Reach margin of a pose on a branch. When the wrist is out of reach, radial_mm() is negative
 //! and the joint margins are left at 0.
 ReachMargin reach_margin(const RobotDescription& robot, const ToolPose& pose, Elbow elbow);
+//! The same for `offset` = wrist_offset(robot.links, pose.phi_rad).
+ReachMargin reach_margin(const RobotDescription& robot, const ToolPose& pose, Elbow elbow, const WristOffset& offset);
 
 //! Radii (mm, about axis 2) the tool point can reach with a free phi, ignoring joint limits.
 struct ReachAnnulus {

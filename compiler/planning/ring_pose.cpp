@@ -58,13 +58,26 @@ struct Scored {
 
 // Stops once the margin is at most `to_beat` (that pose cannot win); `first`: a sample tried
 // before the others (the worst of the best pose so far, most often the worst here too).
+// pose_margin_mm with the wrist offset of phi made once.
+double margin_mm(const robot::RobotDescription& robot, PointMm p, double phi, Elbow elbow, const robot::WristOffset& offset) {
+  const robot::ToolPose pose{.x_mm = p.x_mm, .y_mm = p.y_mm, .z_mm = 0, .phi_rad = phi};
+  const robot::ReachMargin m = robot::reach_margin(robot, pose, elbow, offset);
+  double margin = m.radial_mm();
+  if (margin < 0) return margin;
+  const robot::Links& l = robot.links;
+  const double levers[] = {0, l.l2_mm + l.l3_mm + l.l4_mm, l.l3_mm + l.l4_mm, l.l4_mm};
+  for (std::size_t j = 1; j < robot::kJointCount; ++j) margin = std::min(margin, m.joint[j] * levers[j]);
+  return margin;
+}
+
 Scored score(const robot::RobotDescription& robot, const std::vector<RingSample>& samples, double phi, Elbow elbow,
              double to_beat, std::size_t first) {
   Scored s;
-  if (first < samples.size() && pose_margin_mm(robot, samples[first].p, phi, elbow) <= to_beat) return s;
+  const robot::WristOffset offset = robot::wrist_offset(robot.links, phi);
+  if (first < samples.size() && margin_mm(robot, samples[first].p, phi, elbow, offset) <= to_beat) return s;
   s.margin = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double m = pose_margin_mm(robot, samples[i].p, phi, elbow);
+    const double m = margin_mm(robot, samples[i].p, phi, elbow, offset);
     if (m < s.margin) s.margin = m, s.worst = i;
     if (s.margin <= to_beat) break;
   }
@@ -80,14 +93,7 @@ double wrap_pi(double a) {
 }  // namespace
 
 double pose_margin_mm(const robot::RobotDescription& robot, PointMm p, double phi, Elbow elbow) {
-  const robot::ToolPose pose{.x_mm = p.x_mm, .y_mm = p.y_mm, .z_mm = 0, .phi_rad = phi};
-  const robot::ReachMargin m = robot::reach_margin(robot, pose, elbow);
-  double margin = m.radial_mm();
-  if (margin < 0) return margin;
-  const robot::Links& l = robot.links;
-  const double levers[] = {0, l.l2_mm + l.l3_mm + l.l4_mm, l.l3_mm + l.l4_mm, l.l4_mm};
-  for (std::size_t j = 1; j < robot::kJointCount; ++j) margin = std::min(margin, m.joint[j] * levers[j]);
-  return margin;
+  return margin_mm(robot, p, phi, elbow, robot::wrist_offset(robot.links, phi));
 }
 
 Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& robot, const std::vector<PointMm>& pts,
@@ -133,7 +139,13 @@ Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& 
 
 Expected<robot::JointVector, robot::IkFailure> ik_near(const robot::RobotDescription& robot, const robot::ToolPose& pose,
                                                        Elbow elbow, const robot::JointVector& near) {
-  auto q = robot::inverse_kinematics_unlimited(robot.links, pose, elbow);
+  return ik_near(robot, pose, elbow, near, robot::wrist_offset(robot.links, pose.phi_rad));
+}
+
+Expected<robot::JointVector, robot::IkFailure> ik_near(const robot::RobotDescription& robot, const robot::ToolPose& pose,
+                                                       Elbow elbow, const robot::JointVector& near,
+                                                       const robot::WristOffset& offset) {
+  auto q = robot::inverse_kinematics_unlimited(robot.links, pose, elbow, offset);
   if (!q) return q;
   auto a = q->as_array();
   const auto ref = near.as_array();

@@ -37,5 +37,9 @@ Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& 
 //! then the joint limits; never clamps.
 Expected<robot::JointVector, robot::IkFailure> ik_near(const robot::RobotDescription& robot, const robot::ToolPose& pose,
                                                        robot::Elbow elbow, const robot::JointVector& near);
+//! The same for `offset` = robot::wrist_offset(robot.links, pose.phi_rad).
+Expected<robot::JointVector, robot::IkFailure> ik_near(const robot::RobotDescription& robot, const robot::ToolPose& pose,
+                                                       robot::Elbow elbow, const robot::JointVector& near,
+                                                       const robot::WristOffset& offset);
 
 }  // namespace scara::compiler

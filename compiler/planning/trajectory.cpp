@@ -100,9 +100,10 @@ Expected<Motion, PlanFailure> draw_run_motion(const robot::RobotDescription& rob
   m.z_mm = z_mm;
   JointVector q_prev = q_near;
   double s0 = 0;
+  const robot::WristOffset offset = robot::wrist_offset(robot.links, phi_rad);
   auto ik_at = [&](const PathPiece& piece, double s_local, const JointVector& near) {
     const PointMm p = piece.at(s_local);
-    return ik_near(robot, {p.x_mm, p.y_mm, z_mm, phi_rad}, elbow, near);
+    return ik_near(robot, {p.x_mm, p.y_mm, z_mm, phi_rad}, elbow, near, offset);
   };
   for (std::size_t k = 0; k < run.size(); ++k) {
     const PathPiece& piece = run[k];

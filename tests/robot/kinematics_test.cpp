@@ -192,6 +192,39 @@ TEST(ReachMargin, MeasuresDistanceToTheAnnulusAndLimits) {
   EXPECT_LT(out.radial_mm(), 0);
 }
 
+// The planner makes one wrist offset per phi and reuses it: the same bits as the per-pose calls.
+TEST(WristOffset, GivesExactlyThePerPoseIkAndReachMargin) {
+  const RobotDescription& robot = reference_robot();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> xy(-320, 320), phi(-4, 4);
+  int solved = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const ToolPose pose{xy(rng), xy(rng), 5, phi(rng)};
+    const WristOffset offset = wrist_offset(robot.links, pose.phi_rad);
+    for (Elbow e : {Elbow::positive, Elbow::negative}) {
+      const auto plain = inverse_kinematics_unlimited(robot.links, pose, e);
+      const auto reused = inverse_kinematics_unlimited(robot.links, pose, e, offset);
+      ASSERT_EQ(plain.has_value(), reused.has_value());
+      if (plain) {
+        ++solved;
+        EXPECT_EQ(plain->as_array(), reused->as_array());
+        const ToolPose back = forward_kinematics(robot.links, *reused);
+        EXPECT_NEAR(back.x_mm, pose.x_mm, 1e-9);
+        EXPECT_NEAR(back.y_mm, pose.y_mm, 1e-9);
+      } else {
+        EXPECT_EQ(plain.error().kind, reused.error().kind);
+        EXPECT_EQ(plain.error().wrist_radius_mm, reused.error().wrist_radius_mm);
+      }
+      const ReachMargin a = reach_margin(robot, pose, e), b = reach_margin(robot, pose, e, offset);
+      EXPECT_EQ(a.outer_mm, b.outer_mm);
+      EXPECT_EQ(a.inner_mm, b.inner_mm);
+      EXPECT_EQ(a.joint, b.joint);
+    }
+  }
+  EXPECT_GT(solved, 500);  // both outcomes are exercised
+  EXPECT_LT(solved, 3500);
+}
+
 TEST(ReachAnnulus, FromLinkLengths) {
   const Links& l = reference_robot().links;
   EXPECT_DOUBLE_EQ(wrist_reach_annulus(l).inner_mm, 20);
