@@ -28,56 +28,40 @@ struct URange {
   bool empty() const { return lo > hi; }
 };
 
-URange u_range(const std::vector<Inequality>& ineq, double x) {
+// The inequalities by what they bound: u from above (p > 0), u from below (p < 0), x alone.
+struct Inequalities {
+  std::vector<Inequality> upper, lower, x_only;
+  void clear() { upper.clear(), lower.clear(), x_only.clear(); }
+  void add(const Inequality& c) { (std::abs(c.p) < kZeroCoefficient ? x_only : c.p > 0 ? upper : lower).push_back(c); }
+};
+
+URange u_range(const Inequalities& ineq, double x) {
+  for (const Inequality& c : ineq.x_only)
+    if (c.w - c.r * x < 0) return {1, 0};
   URange r;
-  for (const Inequality& c : ineq) {
-    const double rhs = c.w - c.r * x;
-    if (std::abs(c.p) < kZeroCoefficient) {
-      if (rhs < 0) return {1, 0};
-    } else if (c.p > 0) {
-      r.hi = std::min(r.hi, rhs / c.p);
-    } else {
-      r.lo = std::max(r.lo, rhs / c.p);
-    }
-  }
+  for (const Inequality& c : ineq.upper) r.hi = std::min(r.hi, (c.w - c.r * x) / c.p);
+  for (const Inequality& c : ineq.lower) r.lo = std::max(r.lo, (c.w - c.r * x) / c.p);
   return r;
 }
 
-// Whether the u range at x is empty, as u_range(ineq, x).empty(), stopping at the first proof.
-bool u_range_empty(const std::vector<Inequality>& ineq, double x) {
-  URange r;
-  for (const Inequality& c : ineq) {
-    const double rhs = c.w - c.r * x;
-    if (std::abs(c.p) < kZeroCoefficient) {
-      if (rhs < 0) return true;
-    } else if (c.p > 0) {
-      r.hi = std::min(r.hi, rhs / c.p);
-    } else {
-      r.lo = std::max(r.lo, rhs / c.p);
-    }
-    if (r.empty()) return true;  // lo only rises, hi only falls
-  }
-  return false;
-}
-
 // -a <= dq u + ddq X <= a with X = x + k u (k = 0 at the interval's start, 2 ds at its end).
-void add_acceleration(std::vector<Inequality>& ineq, const PathGridPoint& g, const MotionLimits& lim, double k) {
+void add_acceleration(Inequalities& ineq, const PathGridPoint& g, const MotionLimits& lim, double k) {
   for (std::size_t j = 0; j < kJoints; ++j) {
     const double p = g.dq[j] + g.ddq[j] * k;
     // 0 u + 0 x <= a bounds nothing (d1 while drawing).
     if (std::abs(p) < kZeroCoefficient && g.ddq[j] == 0 && lim.acceleration[j] >= 0) continue;
-    ineq.push_back({p, g.ddq[j], lim.acceleration[j]});
-    ineq.push_back({-p, -g.ddq[j], lim.acceleration[j]});
+    ineq.add({p, g.ddq[j], lim.acceleration[j]});
+    ineq.add({-p, -g.ddq[j], lim.acceleration[j]});
   }
 }
 
 // Largest x in [0, x_hi] with a nonempty u range; the feasible set is an interval containing 0.
-double largest_feasible_x(const std::vector<Inequality>& ineq, double x_hi) {
-  if (!u_range_empty(ineq, x_hi)) return x_hi;
+double largest_feasible_x(const Inequalities& ineq, double x_hi) {
+  if (!u_range(ineq, x_hi).empty()) return x_hi;
   double lo = 0, hi = x_hi;
   for (int it = 0; it < kMaxBisections && hi - lo > kRelativeWidth * std::max(1.0, hi); ++it) {
     const double mid = 0.5 * (lo + hi);
-    (u_range_empty(ineq, mid) ? hi : lo) = mid;
+    (u_range(ineq, mid).empty() ? hi : lo) = mid;
   }
   return lo;
 }
@@ -95,7 +79,7 @@ std::optional<PathTiming> time_optimal_timing(const std::vector<PathGridPoint>& 
   }
   // Velocity bound per point (and the speed limit of the path parameter).
   std::vector<double> x_max(n);
-  std::vector<Inequality> ineq;
+  Inequalities ineq;
   for (std::size_t i = 0; i < n; ++i) {
     double v = path_speed_max;
     for (std::size_t j = 0; j < kJoints; ++j)
@@ -114,8 +98,8 @@ std::optional<PathTiming> time_optimal_timing(const std::vector<PathGridPoint>& 
     ineq.clear();
     add_acceleration(ineq, grid[i], lim, 0);
     add_acceleration(ineq, grid[i + 1], lim, 2 * ds);
-    ineq.push_back({2 * ds, 1, b[i + 1]});  // x_{i+1} <= b_{i+1}
-    ineq.push_back({-2 * ds, -1, 0});       // x_{i+1} >= 0
+    ineq.add({2 * ds, 1, b[i + 1]});  // x_{i+1} <= b_{i+1}
+    ineq.add({-2 * ds, -1, 0});       // x_{i+1} >= 0
     b[i] = largest_feasible_x(ineq, x_max[i]);
   }
   // Forward pass: from x_0 = 0, the largest acceleration that stays controllable.
@@ -126,8 +110,8 @@ std::optional<PathTiming> time_optimal_timing(const std::vector<PathGridPoint>& 
     ineq.clear();
     add_acceleration(ineq, grid[i], lim, 0);
     add_acceleration(ineq, grid[i + 1], lim, 2 * ds);
-    ineq.push_back({2 * ds, 1, b[i + 1]});
-    ineq.push_back({-2 * ds, -1, 0});
+    ineq.add({2 * ds, 1, b[i + 1]});
+    ineq.add({-2 * ds, -1, 0});
     const double x = timing.x[i];
     const URange u = u_range(ineq, x);
     double x_next = x;
