@@ -16,7 +16,8 @@ PenUpCosts::PenUpCosts(const robot::RobotDescription& robot, std::vector<RingEnd
     first_candidate_.push_back(candidate_total_);
     candidate_total_ += e.entry.size();
   }
-  clear_.assign(candidate_total_ * candidate_total_, std::numeric_limits<double>::quiet_NaN());
+  if (candidate_total_ * candidate_total_ <= kMaxKeptTimes)
+    clear_.assign(candidate_total_ * candidate_total_, std::numeric_limits<double>::quiet_NaN());
 }
 
 double PenUpCosts::move_time(std::size_t a, std::size_t i, std::size_t b, std::size_t j,
@@ -28,6 +29,7 @@ double PenUpCosts::move_time(std::size_t a, std::size_t i, std::size_t b, std::s
 }
 
 double PenUpCosts::clear(std::size_t a, std::size_t i, std::size_t b, std::size_t j) {
+  if (clear_.empty()) return move_time(a, i, b, j, std::nullopt);
   double& kept = clear_[(first_candidate_[a] + i) * candidate_total_ + first_candidate_[b] + j];
   if (std::isnan(kept)) kept = move_time(a, i, b, j, std::nullopt);
   return kept;

@@ -5,6 +5,7 @@ add_executable(planning_tests
   over_drawn_test.cpp
   plan_options_test.cpp
   plan_test.cpp
+  penup_costs_test.cpp
   penup_move_test.cpp
   tick_choice_test.cpp
   time_optimal_test.cpp
