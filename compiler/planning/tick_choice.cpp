@@ -15,6 +15,7 @@ namespace {
 // One revolute joint's tick candidates at one sample: nearest first, then the other neighbour.
 struct TickCandidates {
   std::array<std::int64_t, 2> tick{};
+  std::array<double, 2> value{};  // the joint value at each tick
   int count = 0;
 };
 
@@ -55,6 +56,7 @@ void choose_draw_ticks(const robot::RobotDescription& robot, robot::SampledProgr
       const robot::JointDescription& joint = robot.joints[j];
       const std::int64_t nearest = s.goal_tick[j];
       cand[j].tick[0] = nearest;
+      cand[j].value[0] = robot::tick_to_joint(joint, nearest);
       cand[j].count = 1;
       const double exact = robot::joint_to_tick(joint, q[j]).exact_tick;
       const auto lo = static_cast<std::int64_t>(std::floor(exact)), hi = static_cast<std::int64_t>(std::ceil(exact));
@@ -63,6 +65,7 @@ void choose_draw_ticks(const robot::RobotDescription& robot, robot::SampledProgr
       if (!transition_ok(joint, samples[k - 1].goal_tick[j], other, dt)) continue;
       if (k + 1 < samples.size() && !transition_ok(joint, other, samples[k + 1].goal_tick[j], dt)) continue;
       cand[j].tick[1] = other;
+      cand[j].value[1] = robot::tick_to_joint(joint, other);
       cand[j].count = 2;
     }
     const geometry::PointMm planned = fk_xy(robot, s.q);
@@ -73,12 +76,11 @@ void choose_draw_ticks(const robot::RobotDescription& robot, robot::SampledProgr
       for (int i3 = 0; i3 < cand[2].count; ++i3)
         for (int i4 = 0; i4 < cand[3].count; ++i4) {
           const std::array<std::int64_t, robot::kJointCount> t{s.goal_tick[0], cand[1].tick[i2], cand[2].tick[i3], cand[3].tick[i4]};
-          std::array<double, robot::kJointCount> a{};
-          for (std::size_t j = 0; j < robot::kJointCount; ++j) a[j] = robot::tick_to_joint(robot.joints[j], t[j]);
+          const double theta2 = cand[1].value[i2], theta3 = cand[2].value[i3], theta4 = cand[3].value[i4];
           const bool nearest = i2 == 0 && i3 == 0 && i4 == 0;
           // Nearest rounding is always admissible; a neighbour must keep phi within the window.
-          if (!nearest && std::abs(a[1] + a[2] + a[3] - phi_plan) > phi_window) continue;
-          const geometry::PointMm p = fk_xy(robot, {s.q.d1_mm, a[1], a[2], a[3]});
+          if (!nearest && std::abs(theta2 + theta3 + theta4 - phi_plan) > phi_window) continue;
+          const geometry::PointMm p = fk_xy(robot, {s.q.d1_mm, theta2, theta3, theta4});
           const double e = std::hypot(p.x_mm - planned.x_mm, p.y_mm - planned.y_mm);
           if (e < best) best = e, best_ticks = t;
         }
