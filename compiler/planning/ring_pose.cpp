@@ -56,9 +56,7 @@ struct Scored {
   std::size_t worst = 0;  // index into the samples
 };
 
-// Stops once the margin is at most `to_beat` (that pose cannot win); `first`: a sample tried
-// before the others (the worst of the best pose so far, most often the worst here too).
-// pose_margin_mm with the wrist offset of phi made once.
+// Margin score (mm) of one tool point, negative when it cannot be reached; `offset`: phi's.
 double margin_mm(const robot::RobotDescription& robot, PointMm p, double phi, Elbow elbow, const robot::WristOffset& offset) {
   const robot::ToolPose pose{.x_mm = p.x_mm, .y_mm = p.y_mm, .z_mm = 0, .phi_rad = phi};
   const robot::ReachMargin m = robot::reach_margin(robot, pose, elbow, offset);
@@ -70,6 +68,8 @@ double margin_mm(const robot::RobotDescription& robot, PointMm p, double phi, El
   return margin;
 }
 
+// Stops once the margin is at most `to_beat` (that pose cannot win); `first`: a sample tried
+// before the others (the worst of the best pose so far, most often the worst here too).
 Scored score(const robot::RobotDescription& robot, const std::vector<RingSample>& samples, double phi, Elbow elbow,
              double to_beat, std::size_t first) {
   Scored s;
@@ -91,10 +91,6 @@ double wrap_pi(double a) {
 }
 
 }  // namespace
-
-double pose_margin_mm(const robot::RobotDescription& robot, PointMm p, double phi, Elbow elbow) {
-  return margin_mm(robot, p, phi, elbow, robot::wrist_offset(robot.links, phi));
-}
 
 Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& robot, const std::vector<PointMm>& pts,
                                                  int ring, const PlanOptions& options) {

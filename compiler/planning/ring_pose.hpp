@@ -24,9 +24,6 @@ struct RingPose {
   double worst_margin_mm = 0;  //!< the score above at the chosen pose
 };
 
-//! Margin score (mm) of one tool point; negative when it cannot be reached.
-double pose_margin_mm(const robot::RobotDescription& robot, geometry::PointMm p, double phi_rad, robot::Elbow elbow);
-
 //! phi and elbow for the closed ring `points` (input ring number `ring`) under the options,
 //! or where and why it cannot be reached.
 Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& robot,
