@@ -155,7 +155,7 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b) {
   return std::atan2(a.dx * b.dy - a.dy * b.dx, a.dx * b.dx + a.dy * b.dy);
 }
 
-int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
+int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner& refine_vertex) {
   std::vector<PointPx>& p = ring.points;
   const std::size_t n = p.size();
   if (n < 12) return 0;
@@ -338,6 +338,8 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
     if (nearest > limit) continue;
     for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
     replacement[from] = corner;
+    if (refine_vertex && wedge < t.refine_opening_below_deg * std::numbers::pi / 180)
+      if (const auto vertex = refine_vertex({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px})) replacement[from] = vertex;
     ++rebuilt;
   }
   if (rebuilt == 0) return 0;

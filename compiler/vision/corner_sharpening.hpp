@@ -1,6 +1,7 @@
 #pragma once
 // Rebuilds sharp corners that blur and edge refinement rounded (internal).
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -19,7 +20,21 @@ struct CornerSharpening {
   //! (corner_model.hpp) predicts for a sharp corner and for a fillet of this radius.
   double kept_fillet_px = 3;
   double dp_tolerance_px = 0.7;   //!< Douglas-Peucker tolerance that finds corner candidates, px
+  //! Rebuilt corners of an opening below this are handed to the vertex refiner, degrees (the
+  //! lines' intersection multiplies their lateral error by 1/(2 sin(opening/2))).
+  double refine_opening_below_deg = 50;
 };
+
+//! A rebuilt corner as its edge lines give it, ideal px.
+struct CornerVertex {
+  PointPx vertex_px;          //!< the lines' intersection
+  double a_dx = 1, a_dy = 0;  //!< unit direction of one edge, away from the vertex
+  double b_dx = 0, b_dy = 1;  //!< of the other
+  double reach_px = 0;        //!< how far from the vertex the corner disturbs its edges (left out of the lines)
+};
+
+//! Locates a rebuilt corner's vertex anew (from the photo's grey levels); nothing keeps the lines'.
+using VertexRefiner = std::function<std::optional<PointPx>(const CornerVertex&)>;
 
 //! A total-least-squares line through part of a ring.
 struct EdgeLine {
@@ -51,7 +66,9 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b);
 //! total-least-squares line through its points away from the corners), replaces the
 //! rounded points near the corner by the intersection of the two lines when the corner
 //! model says the rounding is the blur's, not a fillet's. Curves, short edges, shallow
-//! corners and fillets are left untouched. Returns the number of corners rebuilt.
-int sharpen_corners(RingPx& ring, const CornerSharpening& tuning);
+//! corners and fillets are left untouched. A rebuilt corner of an opening below
+//! tuning.refine_opening_below_deg takes its vertex from refine_vertex when that gives one.
+//! Returns the number of corners rebuilt.
+int sharpen_corners(RingPx& ring, const CornerSharpening& tuning, const VertexRefiner& refine_vertex = {});
 
 }  // namespace scara::compiler::vision

@@ -1,6 +1,9 @@
 #include "compiler/vision/object_rings.hpp"
 
 #include "compiler/vision/corner_sharpening.hpp"
+#include "compiler/vision/wedge_fit.hpp"
+
+#include <cmath>
 
 namespace scara::compiler::vision {
 namespace {
@@ -27,7 +30,24 @@ RingPx refined_ring(const EdgeField& field, const std::vector<cv::Point>& contou
     CornerSharpening tuning;
     tuning.min_turn_deg = options.corner_min_turn_deg;
     tuning.blur_sigma_px = refined.blur_sigma_px;
-    totals.corners_rebuilt += sharpen_corners(ring, tuning);
+    // An acute corner's vertex from the blurred wedge fitted to the photo's pixels around it
+    // (a wedge stays a wedge under the lens and the tilt, locally), back to ideal px.
+    auto refine = [&](const CornerVertex& c) -> std::optional<PointPx> {
+      const PointPx& v = c.vertex_px;
+      std::vector<PointPx> seed_px{v, {v.x_px + 8 * c.a_dx, v.y_px + 8 * c.a_dy}, {v.x_px + 8 * c.b_dx, v.y_px + 8 * c.b_dy}};
+      if (camera) seed_px = distort(*camera, seed_px);
+      auto unit = [&](const PointPx& q) {
+        const double dx = q.x_px - seed_px[0].x_px, dy = q.y_px - seed_px[0].y_px, length = std::hypot(dx, dy);
+        return std::pair{dx / length, dy / length};
+      };
+      const auto [a_dx, a_dy] = unit(seed_px[1]);
+      const auto [b_dx, b_dy] = unit(seed_px[2]);
+      const double sigma = refined.blur_sigma_px;
+      const auto fit = fit_wedge(field.grey, {seed_px[0], a_dx, a_dy, b_dx, b_dy, sigma, c.reach_px + 2 * sigma});
+      if (!fit) return std::nullopt;
+      return camera ? undistort(*camera, {fit->vertex_px})[0] : fit->vertex_px;
+    };
+    totals.corners_rebuilt += sharpen_corners(ring, tuning, refine);
   }
   if (options.outline == OutlineMode::kSubpixel)
     for (const LostFeature& f : lost_features(ideal_ring(contour, camera).points, ring, kLostGapPx)) lost.push_back(f);

@@ -1,0 +1,214 @@
+// The blurred-wedge fit (see wedge_fit.hpp).
+//
+// A wedge of opening β with its vertex at the origin and its bisector along +x covers
+// {x > 0, |y| < x tan(β/2)}; blurred with a Gaussian of σ its share at (x, y) is
+//   ∫ φσ(u - x) (Φ((u tan(β/2) - y)/σ) + Φ((u tan(β/2) + y)/σ) - 1) du   over u > 0
+// (the Gaussian's integral across the wedge is exact at each u), here by 24-point
+// Gauss-Legendre over u within 6σ of x. A pixel's grey level is B + (A - B) share, the pixel's
+// box folded into σ. The parameters: the vertex, the two edges' angles, σ, A and B.
+#include "compiler/vision/wedge_fit.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace scara::compiler::vision {
+namespace {
+
+constexpr int kNodes = 24;
+
+struct Quadrature {
+  std::array<double, kNodes> x{}, w{};  // on [-1, 1]
+};
+
+// Gauss-Legendre nodes and weights by Newton's method on the Legendre polynomial.
+const Quadrature& gauss_legendre() {
+  static const Quadrature q = [] {
+    Quadrature r;
+    for (int i = 0; i < kNodes; ++i) {
+      double z = std::cos(std::numbers::pi * (i + 0.75) / (kNodes + 0.5));
+      double derivative = 1;
+      for (int iteration = 0; iteration < 100; ++iteration) {
+        double p0 = 1, p1 = z;
+        for (int k = 2; k <= kNodes; ++k) {
+          const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        derivative = kNodes * (z * p1 - p0) / (z * z - 1);
+        const double step = p1 / derivative;
+        z -= step;
+        if (std::abs(step) < 1e-15) break;
+      }
+      r.x[static_cast<std::size_t>(i)] = z;
+      r.w[static_cast<std::size_t>(i)] = 2 / ((1 - z * z) * derivative * derivative);
+    }
+    return r;
+  }();
+  return q;
+}
+
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+
+constexpr std::size_t kParams = 7;  // vx, vy, angle of edge a, angle of edge b, σ, A, B
+using Params = Eigen::Matrix<double, kParams, 1>;
+
+struct Pixel {
+  double x, y, level;
+};
+
+// Share of the wedge of parameters p seen at pixel (x, y).
+double share_at(const Params& p, double x, double y) {
+  const double opening = p[3] - p[2];
+  const double bisector = p[2] + opening / 2;
+  const double c = std::cos(bisector), s = std::sin(bisector);
+  const double dx = x - p[0], dy = y - p[1];
+  return blurred_wedge_share(opening, p[4], dx * c + dy * s, -dx * s + dy * c);
+}
+
+double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2 * std::numbers::pi)); }
+
+}  // namespace
+
+double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px) {
+  const double hi = x_px + 6 * sigma_px;
+  if (hi <= 0) return 0;
+  const double lo = std::max(0.0, x_px - 6 * sigma_px);
+  const double slope = std::tan(wedge_rad / 2);
+  if (std::abs(y_px) - hi * slope > 6 * sigma_px) return 0;
+  const Quadrature& q = gauss_legendre();
+  const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
+  double sum = 0;
+  for (int i = 0; i < kNodes; ++i) {
+    const double u = mid + half * q.x[static_cast<std::size_t>(i)];
+    const double z = (u - x_px) / sigma_px;
+    const double across = normal_cdf((u * slope - y_px) / sigma_px) + normal_cdf((u * slope + y_px) / sigma_px) - 1;
+    sum += q.w[static_cast<std::size_t>(i)] * std::exp(-0.5 * z * z) * across;
+  }
+  return sum * half / (sigma_px * std::sqrt(2 * std::numbers::pi));
+}
+
+std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
+  // Order the edges so that the wedge runs counter-clockwise from a to b (image axes).
+  double angle_a = std::atan2(seed.a_dy, seed.a_dx), angle_b = std::atan2(seed.b_dy, seed.b_dx);
+  double opening = std::remainder(angle_b - angle_a, 2 * std::numbers::pi);
+  if (opening < 0) {
+    std::swap(angle_a, angle_b);
+    opening = -opening;
+  }
+  if (opening < 0.05 || opening > std::numbers::pi - 0.05) return std::nullopt;
+  Params p;
+  p << seed.vertex_px.x_px, seed.vertex_px.y_px, angle_a, angle_a + opening, seed.sigma_px, 0, 0;
+  // The window: pixels within the reach of the vertex and within 3σ + 1.5 px of an edge.
+  const double band = 3 * seed.sigma_px + 1.5;
+  auto distance_to_ray = [&](double x, double y, double angle) {
+    const double dx = x - seed.vertex_px.x_px, dy = y - seed.vertex_px.y_px;
+    const double along = dx * std::cos(angle) + dy * std::sin(angle);
+    return along <= 0 ? std::hypot(dx, dy) : std::abs(-dx * std::sin(angle) + dy * std::cos(angle));
+  };
+  std::vector<Pixel> pixels;
+  const int r = static_cast<int>(std::ceil(seed.reach_px));
+  const int cx = static_cast<int>(std::lround(seed.vertex_px.x_px)), cy = static_cast<int>(std::lround(seed.vertex_px.y_px));
+  for (int y = cy - r; y <= cy + r; ++y) {
+    if (y < 0 || y >= grey.rows) continue;
+    const auto* row = grey.ptr<unsigned char>(y);
+    for (int x = cx - r; x <= cx + r; ++x) {
+      if (x < 0 || x >= grey.cols) continue;
+      if (std::hypot(x - seed.vertex_px.x_px, y - seed.vertex_px.y_px) > seed.reach_px) continue;
+      if (std::min(distance_to_ray(x, y, p[2]), distance_to_ray(x, y, p[3])) > band) continue;
+      pixels.push_back({static_cast<double>(x), static_cast<double>(y), static_cast<double>(row[x])});
+    }
+  }
+  if (pixels.size() < 20) return std::nullopt;
+  // The levels: means of the pixels the seed puts well inside and well outside.
+  double inside = 0, outside = 0;
+  int n_in = 0, n_out = 0;
+  for (const Pixel& px : pixels) {
+    const double share = share_at(p, px.x, px.y);
+    if (share > 0.9) inside += px.level, ++n_in;
+    if (share < 0.1) outside += px.level, ++n_out;
+  }
+  if (n_in == 0 || n_out == 0) return std::nullopt;
+  p[5] = inside / n_in;
+  p[6] = outside / n_out;
+  const std::size_t m = pixels.size();
+  Eigen::VectorXd residual(static_cast<Eigen::Index>(m));
+  Eigen::VectorXd shares(static_cast<Eigen::Index>(m));
+  auto evaluate = [&](const Params& q, Eigen::VectorXd& share, Eigen::VectorXd& res) {
+    double cost = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      share[k] = share_at(q, pixels[i].x, pixels[i].y);
+      res[k] = pixels[i].level - (q[6] + (q[5] - q[6]) * share[k]);
+      cost += res[k] * res[k];
+    }
+    return cost;
+  };
+  double cost = evaluate(p, shares, residual);
+  const double steps[5] = {1e-4, 1e-4, 1e-5, 1e-5, 1e-4};
+  Eigen::MatrixXd jacobian(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(kParams));
+  Eigen::VectorXd shifted_share(static_cast<Eigen::Index>(m)), shifted_residual(static_cast<Eigen::Index>(m));
+  double lambda = 1e-3;
+  bool converged = false;
+  for (int iteration = 0; iteration < 60 && !converged; ++iteration) {
+    for (std::size_t j = 0; j < 5; ++j) {
+      Params q = p;
+      q[static_cast<Eigen::Index>(j)] += steps[j];
+      for (std::size_t i = 0; i < m; ++i) {
+        const auto k = static_cast<Eigen::Index>(i);
+        jacobian(k, static_cast<Eigen::Index>(j)) =
+            (p[5] - p[6]) * (share_at(q, pixels[i].x, pixels[i].y) - shares[k]) / steps[j];
+      }
+    }
+    jacobian.col(5) = shares;
+    jacobian.col(6) = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(m)) - shares;
+    const Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
+    const Eigen::VectorXd gradient = jacobian.transpose() * residual;
+    for (bool accepted = false; !accepted;) {
+      Eigen::MatrixXd damped = normal;
+      damped.diagonal() += lambda * normal.diagonal();
+      const Params delta = damped.ldlt().solve(gradient);
+      Params q = p + delta;
+      q[4] = std::clamp(q[4], 0.3, 4.0);
+      if (q[3] - q[2] < 0.02 || q[3] - q[2] > std::numbers::pi - 0.02) {
+        lambda *= 10;
+      } else {
+        const double next = evaluate(q, shifted_share, shifted_residual);
+        if (next < cost) {
+          accepted = true;
+          converged = std::hypot(delta[0], delta[1]) < 1e-5 && std::abs(cost - next) < 1e-9 * cost + 1e-12;
+          p = q;
+          cost = next;
+          shares = shifted_share;
+          residual = shifted_residual;
+          lambda = std::max(lambda / 10, 1e-9);
+          continue;
+        }
+        lambda *= 10;
+      }
+      if (lambda > 1e8) {
+        converged = true;  // no step lowers the cost: at the minimum (to the steps' resolution)
+        break;
+      }
+    }
+  }
+  if (!converged) return std::nullopt;
+  WedgeFit fit;
+  fit.vertex_px = {p[0], p[1]};
+  fit.opening_rad = p[3] - p[2];
+  fit.sigma_px = p[4];
+  fit.inside_level = p[5];
+  fit.outside_level = p[6];
+  fit.rms_level = std::sqrt(cost / static_cast<double>(m));
+  fit.pixels = static_cast<int>(m);
+  constexpr double kTurn = 10 * std::numbers::pi / 180;
+  if (angle_between(p[2], angle_a) > kTurn || angle_between(p[3], angle_a + opening) > kTurn) return std::nullopt;
+  if (fit.sigma_px < seed.sigma_px / 2 || fit.sigma_px > 2 * seed.sigma_px + 0.5) return std::nullopt;
+  return fit;
+}
+
+}  // namespace scara::compiler::vision

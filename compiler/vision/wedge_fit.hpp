@@ -1,0 +1,44 @@
+#pragma once
+// A corner's vertex from the grey levels around it (internal): a Gaussian-blurred wedge fitted
+// to the photo's pixels near the vertex, where the edge lines' fits leave them out.
+#include <opencv2/core/mat.hpp>
+
+#include <optional>
+
+#include "compiler/calibration/pixel_point.hpp"
+
+namespace scara::compiler::vision {
+
+//! Where to start, photo px: the vertex and the unit directions of the wedge's two edges away
+//! from it (the wedge is the smaller angle between them), the blur, and the window's reach.
+struct WedgeSeed {
+  PointPx vertex_px;
+  double a_dx = 1, a_dy = 0;  //!< first edge, away from the vertex
+  double b_dx = 0, b_dy = 1;  //!< second edge, away from the vertex
+  double sigma_px = 1;        //!< the edges' blur (σ of a Gaussian), px
+  double reach_px = 10;       //!< pixels up to this far from the vertex are fitted, px
+};
+
+//! The fitted wedge, photo px.
+struct WedgeFit {
+  PointPx vertex_px;
+  double opening_rad = 0;     //!< angle between the two edges
+  double sigma_px = 0;        //!< fitted blur, including the pixel's box
+  double inside_level = 0;    //!< grey level inside the wedge
+  double outside_level = 0;   //!< grey level outside it
+  double rms_level = 0;       //!< rms residual of the fitted pixels, grey levels
+  int pixels = 0;             //!< pixels fitted
+};
+
+//! Grey level share (0 outside, 1 inside) of a wedge of opening wedge_rad with its vertex at the
+//! origin and its bisector along +x, blurred with a Gaussian of σ sigma_px, at (x_px, y_px).
+double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px);
+
+//! Fits the blurred wedge (vertex, both edge directions, σ, two levels) to the CV_8U grey
+//! pixels within seed.reach_px of the seed's vertex and within about 3σ of its edges, by
+//! Levenberg-Marquardt from the seed (K. Rohr, "Recognizing corners by fitting parametric
+//! models", IJCV 9(3), 1992). Nothing when the window leaves the photo, the fit does not
+//! converge or the wedge it finds is not the seed's (edges turned by over 10°, σ off by 2×).
+std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed);
+
+}  // namespace scara::compiler::vision
