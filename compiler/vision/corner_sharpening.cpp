@@ -217,9 +217,11 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
   }
   k = corners.size();
   if (k < 3) return 0;
-  // A rounded corner often yields two or three candidates joined by short unfitted edges:
+  // A rounded corner often yields several candidates joined by short unfitted edges:
   // pair each fitted edge with the next fitted edge if only short edges lie between them
-  // (an acute tip's rounding reaches up to the model's reach at the sharpest turn).
+  // (an acute tip's rounding reaches up to the model's reach at the sharpest turn). The gap's
+  // length bounds it, not the number of pieces: noise split a 20° tip cut 6 px short on the
+  // hard photo into five.
   const double max_gap_px = 2 * std::max(t.trim_px, corner_reach_px(std::numbers::pi - 160 * std::numbers::pi / 180, sigma));
   std::vector<Corner> found;
   for (std::size_t e = 0; e < k; ++e) {
@@ -227,7 +229,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
     std::size_t next = (e + 1) % k;
     double gap_px = 0;
     int skipped = 0;
-    while (!rough[next] && skipped < 3) {
+    while (!rough[next] && skipped < 8 && next != e) {
       gap_px += distance(p[corners[next]], p[corners[(next + 1) % k]]);
       next = (next + 1) % k;
       ++skipped;
@@ -285,6 +287,11 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
       if (clear_of_start && clear_of_end) used.push_back(i);
     }
     fine[e] = line_through(p, used, p[a], p[b]);
+    // A short edge between two wide corners can lose all but a few points to their reach (a
+    // gear tooth's flank of 11 px, its corners' candidates 2 px off): its rough line stands in
+    // when it has 6 points or more (fewer: a curve's chord, e.g. a piece of a 12 px fillet).
+    const auto wide = [&](const Corner* c) { return !c || c->reach_px <= std::max(2.0, 3 * sigma) + 1e-9; };
+    if (!fine[e] && rough[e]->count >= 6 && wide(at_start[e]) && wide(at_end[e])) fine[e] = rough[e];
     if (fine[e] && fine[e]->rms_px > t.straight_rms_px) fine[e].reset();
   }
   // For each ring index, the corner point that replaces it (if any).

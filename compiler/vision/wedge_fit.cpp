@@ -20,6 +20,7 @@ namespace scara::compiler::vision {
 namespace {
 
 constexpr int kNodes = 24;
+constexpr double kMinContrast = 8;  // grey levels, as the refinement's edges (subpixel_edges.hpp)
 
 struct Quadrature {
   std::array<double, kNodes> x{}, w{};  // on [-1, 1]
@@ -196,7 +197,7 @@ std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
       }
     }
   }
-  if (!converged) return std::nullopt;
+  if (!converged || std::abs(p[5] - p[6]) < kMinContrast) return std::nullopt;
   WedgeFit fit;
   fit.vertex_px = {p[0], p[1]};
   fit.opening_rad = p[3] - p[2];

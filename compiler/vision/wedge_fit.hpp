@@ -37,8 +37,9 @@ double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, doubl
 //! Fits the blurred wedge (vertex, both edge directions, σ, two levels) to the CV_8U grey
 //! pixels within seed.reach_px of the seed's vertex and within about 3σ of its edges, by
 //! Levenberg-Marquardt from the seed (K. Rohr, "Recognizing corners by fitting parametric
-//! models", IJCV 9(3), 1992). Nothing when the window leaves the photo, the fit does not
-//! converge or the wedge it finds is not the seed's (edges turned by over 10°, σ off by 2×).
+//! models", IJCV 9(3), 1992). Pixels outside the photo are left out. Nothing when the fit does
+//! not converge, its two levels differ by under 8 grey levels, or the wedge it finds is not the
+//! seed's (an edge turned by over 10°, σ off by over 2×).
 std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed);
 
 }  // namespace scara::compiler::vision

@@ -62,15 +62,17 @@ int corners_rebuilt(const ContourResult& r) {
 
 // The goals at blur <= 1 px: max <= 0.3 mm both directions, rms <= 0.08 mm, for every class
 // that has no feature under the corner model's resolution (slots and spikes), in the default
-// mode and in the paper's; the 20° and 28° stars and the gear only without the strong tilt and
-// lens (the bench measures up to 0.41 mm there: see the vision README's limits).
+// mode and in the paper's; under the strong tilt and lens too (the 20° and 28° stars measured
+// up to 0.41 mm there before their tips' vertices came from the wedge fit), but for the gear
+// (0.35-0.39 mm on two of these seeds: a short flank split by noise loses its line, see the
+// vision README's limits).
 class PartClasses : public ::testing::TestWithParam<std::tuple<std::string, const char*>> {};
 
 TEST_P(PartClasses, MeetTheGoalsInBothDirections) {
   const auto& [name, threshold] = GetParam();
   for (const Imaging& imaging : {kMild, kTiltedLens})
     for (int seed = 11; seed <= 13; ++seed) {
-      if ((name == "star11-28" || name == "star12-20" || name == "gear8") && imaging.lens) continue;
+      if (name == "gear8" && imaging.lens) continue;
       std::vector<geometry::ShapeMm> shapes;
       for (const auto& c : testing::shape_classes(0.29 * seed))
         if (c.name == name) shapes = c.shapes;
@@ -100,7 +102,8 @@ INSTANTIATE_TEST_SUITE_P(Classes, PartClasses,
                          });
 
 // The goal on the hard photo (blur 1.2, noise 5, light -40 %, JPEG 75): max <= 0.45 mm both
-// directions, for every class but the 20° star and the slots and spikes (see the vision README).
+// directions, for every class but the slots and spikes (see the vision README); the 20° star
+// measured 0.54 mm before its tips' vertices came from the wedge fit.
 class HardPhoto : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HardPhoto, MeetsTheGoalInBothDirections) {
@@ -120,7 +123,7 @@ TEST_P(HardPhoto, MeetsTheGoalInBothDirections) {
 
 INSTANTIATE_TEST_SUITE_P(Classes, HardPhoto,
                          ::testing::Values("rectangle", "L-shape", "star5-36", "star6-60", "star7-45", "star11-28",
-                                           "gear8", "fillets"),
+                                           "star12-20", "gear8", "fillets"),
                          [](const auto& info) {
                            std::string n = info.param;
                            for (char& c : n)

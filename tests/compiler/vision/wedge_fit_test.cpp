@@ -1,0 +1,108 @@
+// The blurred-wedge vertex fit: its model against the corner model's independent integral, and
+// its vertex on rendered tips of known position (fixed seeds).
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "compiler/vision/corner_model.hpp"
+#include "compiler/vision/wedge_fit.hpp"
+#include "shape_classes.hpp"
+#include "synthetic_photo.hpp"
+
+namespace scara::compiler {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// On the bisector the wedge's share is the corner model's level (a Simpson integral there).
+TEST(CornerWedgeFit, ShareOnTheBisectorIsTheCornerModelsLevel) {
+  for (double wedge_deg : {20.0, 45.0, 90.0, 140.0})
+    for (double sigma : {0.7, 1.2})
+      for (double x : {-3.0, -0.5, 0.0, 0.8, 2.5, 9.0})
+        EXPECT_NEAR(vision::blurred_wedge_share(wedge_deg * kPi / 180, sigma, x, 0.0),
+                    vision::blurred_wedge_level(wedge_deg * kPi / 180, sigma, -x), 2e-4)
+            << wedge_deg << "° σ " << sigma << " x " << x;
+  // Far along an edge the share is a straight edge's Φ(d/σ).
+  const double half = 10 * kPi / 180;
+  const double d = 0.6;  // px outside the edge y = x tan(half), 40 px from the vertex
+  const double x = 40 * std::cos(half) - d * std::sin(half), y = 40 * std::sin(half) + d * std::cos(half);
+  EXPECT_NEAR(vision::blurred_wedge_share(2 * half, 1.0, x, y), 0.5 * std::erfc(d / std::numbers::sqrt2), 1e-4);
+}
+
+struct Tip {
+  PointPx vertex_px;
+  double a_dx, a_dy, b_dx, b_dy;
+};
+
+// The tips of a rendered star in px (the renderer's homography, no lens), with their edges.
+std::vector<Tip> star_tips(const testing::SyntheticScene& scene, const geometry::RingMm& star) {
+  auto px = [&](const geometry::PointMm& p) {
+    const auto& h = scene.mm_to_px;
+    const double w = h[6] * p.x_mm + h[7] * p.y_mm + h[8];
+    return PointPx{(h[0] * p.x_mm + h[1] * p.y_mm + h[2]) / w, (h[3] * p.x_mm + h[4] * p.y_mm + h[5]) / w};
+  };
+  std::vector<Tip> tips;
+  const std::size_t n = star.points.size();
+  for (std::size_t i = 0; i < n; i += 2) {
+    const PointPx v = px(star.points[i]), a = px(star.points[(i + n - 1) % n]), b = px(star.points[(i + 1) % n]);
+    const double la = std::hypot(a.x_px - v.x_px, a.y_px - v.y_px), lb = std::hypot(b.x_px - v.x_px, b.y_px - v.y_px);
+    tips.push_back({v, (a.x_px - v.x_px) / la, (a.y_px - v.y_px) / la, (b.x_px - v.x_px) / lb, (b.y_px - v.y_px) / lb});
+  }
+  return tips;
+}
+
+// Seeded 0.8 px and 2° off (about what the edge lines give on the hard photo), the fit finds
+// every 20° tip: within 0.08 px noise-free (most within 0.015: the pixel's box is not quite a
+// Gaussian), within 0.25 px on the hard photo (blur 1.2, noise 5, JPEG 75; measured up to
+// 0.19), where the lines' intersection put them up to 0.9 px off (0.54 mm on the bench).
+TEST(CornerWedgeFit, FindsTheVertexOfAcuteTips) {
+  struct Case {
+    double blur, noise;
+    int jpeg;
+    double bound_px;
+  };
+  for (const Case& c : {Case{1.0, 0, 0, 0.08}, Case{1.2, 5, 75, 0.25}})
+    for (int seed = 1; seed <= 2; ++seed) {
+      testing::SyntheticScene scene;
+      const geometry::RingMm star = testing::star(62, 165, 36, 12, 20, 0.37 * seed);
+      scene.shapes_mm = {{star, {}}};
+      scene.mm_to_px = testing::reference_mm_to_px();
+      scene.object_level = 10;
+      scene.blur_sigma_px = c.blur;
+      scene.noise_sigma = c.noise;
+      scene.jpeg_quality = c.jpeg;
+      scene.seed = static_cast<std::uint64_t>(seed);
+      const cv::Mat grey = testing::render(scene);
+      int tip_index = 0;
+      for (const Tip& tip : star_tips(scene, star)) {
+        const double turn = 2 * kPi / 180 * (tip_index % 2 ? 1 : -1);
+        auto rotate = [&](double dx, double dy, double angle) {
+          return std::pair{dx * std::cos(angle) - dy * std::sin(angle), dx * std::sin(angle) + dy * std::cos(angle)};
+        };
+        const auto [a_dx, a_dy] = rotate(tip.a_dx, tip.a_dy, turn);
+        const auto [b_dx, b_dy] = rotate(tip.b_dx, tip.b_dy, -turn);
+        const vision::WedgeSeed seed_wedge{{tip.vertex_px.x_px + 0.64, tip.vertex_px.y_px - 0.48}, a_dx, a_dy, b_dx, b_dy,
+                                           c.blur, 17};
+        const auto fit = vision::fit_wedge(grey, seed_wedge);
+        ASSERT_TRUE(fit) << "tip " << tip_index << " seed " << seed;
+        EXPECT_LE(std::hypot(fit->vertex_px.x_px - tip.vertex_px.x_px, fit->vertex_px.y_px - tip.vertex_px.y_px),
+                  c.bound_px)
+            << "tip " << tip_index << " seed " << seed << " blur " << c.blur;
+        const double opening = std::acos(tip.a_dx * tip.b_dx + tip.a_dy * tip.b_dy);  // in px (the mapping is not conformal)
+        EXPECT_NEAR(fit->opening_rad, opening, c.noise > 0 ? 3 * kPi / 180 : 0.5 * kPi / 180) << "tip " << tip_index;
+        ++tip_index;
+      }
+    }
+}
+
+// A window that holds no wedge (the seed on a flat ground) gives no fit.
+TEST(CornerWedgeFit, NoWedgeNoFit) {
+  cv::Mat flat(64, 64, CV_8U, cv::Scalar(200));
+  EXPECT_FALSE(vision::fit_wedge(flat, {{32, 32}, 1, 0, std::cos(0.35), std::sin(0.35), 1.0, 15}));
+}
+
+}  // namespace
+}  // namespace scara::compiler
