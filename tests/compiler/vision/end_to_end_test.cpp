@@ -49,8 +49,9 @@ struct Imaging {
 class EndToEnd : public ::testing::TestWithParam<std::string> {};
 
 // The goal: FK of the written ticks within 0.45 mm of the true outline both ways at blur <= 1 px,
-// with a mild keystone and under the strong tilt and lens (40 px keystone, k1 -0.25). These
-// seeds measure 0.11-0.23 mm (mild) and 0.13-0.42 mm (tilt and lens, the 20° star the worst).
+// with a mild keystone and under the strong tilt and lens (40 px keystone, k1 -0.25); held here
+// to the outlines' own 0.3 mm. These seeds measure 0.12-0.21 mm (mild) and 0.13-0.20 mm (tilt
+// and lens; 0.42 mm, the 20° star, before its tips' vertices came from the wedge fit).
 TEST_P(EndToEnd, TicksDrawTheTrueOutlineInBothDirections) {
   const std::string& name = GetParam();
   const Imaging mild{"mild", 0.7, 2, 92, 6, false};
@@ -78,8 +79,8 @@ TEST_P(EndToEnd, TicksDrawTheTrueOutlineInBothDirections) {
       const auto drawn = drawn_rings(compiler::testing::reference_robot(), plan->program);
       ASSERT_EQ(drawn.size(), scene.shapes_mm.size()) << name;
       const std::string where = name + " " + imaging.name + " seed " + std::to_string(seed);
-      EXPECT_LE(geometry::boundary_distance(drawn, scene.shapes_mm, 0.05).max_mm, 0.45) << where << ": drawn -> truth";
-      EXPECT_LE(geometry::boundary_distance(scene.shapes_mm, drawn, 0.05).max_mm, 0.45) << where << ": truth -> drawn";
+      EXPECT_LE(geometry::boundary_distance(drawn, scene.shapes_mm, 0.05).max_mm, 0.3) << where << ": drawn -> truth";
+      EXPECT_LE(geometry::boundary_distance(scene.shapes_mm, drawn, 0.05).max_mm, 0.3) << where << ": truth -> drawn";
     }
   }
 }
