@@ -169,30 +169,27 @@ std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
     jacobian.col(6) = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(m)) - shares;
     const Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
     const Eigen::VectorXd gradient = jacobian.transpose() * residual;
-    for (bool accepted = false; !accepted;) {
+    // Levenberg-Marquardt: raise the damping until a step lowers the cost; none does at the minimum.
+    for (;;) {
       Eigen::MatrixXd damped = normal;
       damped.diagonal() += lambda * normal.diagonal();
       const Params delta = damped.ldlt().solve(gradient);
       Params q = p + delta;
       q[4] = std::clamp(q[4], 0.3, 4.0);
-      if (q[3] - q[2] < 0.02 || q[3] - q[2] > std::numbers::pi - 0.02) {
-        lambda *= 10;
-      } else {
-        const double next = evaluate(q, shifted_share, shifted_residual);
-        if (next < cost) {
-          accepted = true;
-          converged = std::hypot(delta[0], delta[1]) < 1e-5 && std::abs(cost - next) < 1e-9 * cost + 1e-12;
-          p = q;
-          cost = next;
-          shares = shifted_share;
-          residual = shifted_residual;
-          lambda = std::max(lambda / 10, 1e-9);
-          continue;
-        }
-        lambda *= 10;
+      const bool wedge = q[3] - q[2] > 0.02 && q[3] - q[2] < std::numbers::pi - 0.02;
+      const double next = wedge ? evaluate(q, shifted_share, shifted_residual) : cost;
+      if (next < cost) {
+        converged = std::hypot(delta[0], delta[1]) < 1e-5 && cost - next < 1e-9 * cost + 1e-12;
+        p = q;
+        cost = next;
+        shares = shifted_share;
+        residual = shifted_residual;
+        lambda = std::max(lambda / 10, 1e-9);
+        break;
       }
+      lambda *= 10;
       if (lambda > 1e8) {
-        converged = true;  // no step lowers the cost: at the minimum (to the steps' resolution)
+        converged = true;
         break;
       }
     }
