@@ -206,6 +206,7 @@ std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
   constexpr double kTurn = 10 * std::numbers::pi / 180;
   if (angle_between(p[2], angle_a) > kTurn || angle_between(p[3], angle_a + opening) > kTurn) return std::nullopt;
   if (fit.sigma_px < seed.sigma_px / 2 || fit.sigma_px > 2 * seed.sigma_px + 0.5) return std::nullopt;
+  if (std::hypot(p[0] - seed.vertex_px.x_px, p[1] - seed.vertex_px.y_px) > 3 * seed.sigma_px) return std::nullopt;
   return fit;
 }
 

@@ -39,7 +39,8 @@ double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, doubl
 //! Levenberg-Marquardt from the seed (K. Rohr, "Recognizing corners by fitting parametric
 //! models", IJCV 9(3), 1992). Pixels outside the photo are left out. Nothing when the fit does
 //! not converge, its two levels differ by under 8 grey levels, or the wedge it finds is not the
-//! seed's (an edge turned by over 10°, σ off by over 2×).
+//! seed's (an edge turned by over 10°, σ off by over 2×, the vertex moved by over 3σ: on the
+//! hard photo the edge lines put acute vertices up to 1 px off).
 std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed);
 
 }  // namespace scara::compiler::vision
