@@ -9,7 +9,8 @@
 // its corners (an acute tip disturbs its edges farther out); where both edges are straight
 // and turn by at least min_turn_deg, and the outline recedes from their intersection no more
 // than halfway between a sharp corner's and a kept fillet's recession, the points between
-// the two fits are replaced by the intersection.
+// the two fits are replaced by the intersection, or for an acute corner by the vertex the
+// refiner finds (object_rings.cpp: a blurred wedge fitted to the photo, wedge_fit.hpp).
 #include "compiler/vision/corner_sharpening.hpp"
 
 #include <algorithm>
