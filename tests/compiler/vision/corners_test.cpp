@@ -64,8 +64,8 @@ int corners_rebuilt(const ContourResult& r) {
 // that has no feature under the corner model's resolution (slots and spikes), in the default
 // mode and in the paper's; under the strong tilt and lens too (the 20° and 28° stars measured
 // up to 0.41 mm there before their tips' vertices came from the wedge fit), but for the gear
-// (0.35-0.39 mm on two of these seeds: a short flank split by noise loses its line, see the
-// vision README's limits).
+// (0.35-0.39 mm on two of these seeds: a short flank split by noise loses its line, and a wide
+// corner recedes just past the decision limit; see the vision README's limits).
 class PartClasses : public ::testing::TestWithParam<std::tuple<std::string, const char*>> {};
 
 TEST_P(PartClasses, MeetTheGoalsInBothDirections) {
