@@ -9,7 +9,8 @@
 // its corners (an acute tip disturbs its edges farther out); where both edges are straight
 // and turn by at least min_turn_deg, and the outline recedes from their intersection no more
 // than halfway between a sharp corner's and a kept fillet's recession, the points between
-// the two fits are replaced by the intersection.
+// the two fits are replaced by the intersection, or for an acute corner by the vertex the
+// refiner finds (object_rings.cpp: a blurred wedge fitted to the photo, wedge_fit.hpp).
 #include "compiler/vision/corner_sharpening.hpp"
 
 #include <algorithm>
@@ -155,7 +156,7 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b) {
   return std::atan2(a.dx * b.dy - a.dy * b.dx, a.dx * b.dx + a.dy * b.dy);
 }
 
-int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
+int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner& refine_vertex) {
   std::vector<PointPx>& p = ring.points;
   const std::size_t n = p.size();
   if (n < 12) return 0;
@@ -217,9 +218,11 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
   }
   k = corners.size();
   if (k < 3) return 0;
-  // A rounded corner often yields two or three candidates joined by short unfitted edges:
+  // A rounded corner often yields several candidates joined by short unfitted edges:
   // pair each fitted edge with the next fitted edge if only short edges lie between them
-  // (an acute tip's rounding reaches up to the model's reach at the sharpest turn).
+  // (an acute tip's rounding reaches up to the model's reach at the sharpest turn). The gap's
+  // length bounds it, not the number of pieces: noise split a 20° tip cut 6 px short on the
+  // hard photo into five.
   const double max_gap_px = 2 * std::max(t.trim_px, corner_reach_px(std::numbers::pi - 160 * std::numbers::pi / 180, sigma));
   std::vector<Corner> found;
   for (std::size_t e = 0; e < k; ++e) {
@@ -227,7 +230,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
     std::size_t next = (e + 1) % k;
     double gap_px = 0;
     int skipped = 0;
-    while (!rough[next] && skipped < 3) {
+    while (!rough[next] && skipped < 8 && next != e) {
       gap_px += distance(p[corners[next]], p[corners[(next + 1) % k]]);
       next = (next + 1) % k;
       ++skipped;
@@ -285,6 +288,11 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
       if (clear_of_start && clear_of_end) used.push_back(i);
     }
     fine[e] = line_through(p, used, p[a], p[b]);
+    // A short edge between two wide corners can lose all but a few points to their reach (a
+    // gear tooth's flank of 11 px, its corners' candidates 2 px off): its rough line stands in
+    // when it has 6 points or more (fewer: a curve's chord, e.g. a piece of a 12 px fillet).
+    const auto wide = [&](const Corner* c) { return !c || c->reach_px <= std::max(2.0, 3 * sigma) + 1e-9; };
+    if (!fine[e] && rough[e]->count >= 6 && wide(at_start[e]) && wide(at_end[e])) fine[e] = rough[e];
     if (fine[e] && fine[e]->rms_px > t.straight_rms_px) fine[e].reset();
   }
   // For each ring index, the corner point that replaces it (if any).
@@ -338,6 +346,8 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t) {
     if (nearest > limit) continue;
     for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
     replacement[from] = corner;
+    if (refine_vertex && wedge < t.refine_opening_below_deg * std::numbers::pi / 180)
+      if (const auto vertex = refine_vertex({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px})) replacement[from] = vertex;
     ++rebuilt;
   }
   if (rebuilt == 0) return 0;
