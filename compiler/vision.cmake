@@ -18,6 +18,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_options.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/subpixel_edges.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/thin_bars.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/edge_crossing.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_sharpening.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_model.cpp

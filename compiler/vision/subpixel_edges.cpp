@@ -24,6 +24,9 @@
 
 #include "compiler/vision/edge_crossing.hpp"
 #include "compiler/vision/mid_level_mask.hpp"
+#include "compiler/vision/thin_bars.hpp"
+#include <cstdio>
+#include <cstdlib>
 
 namespace scara::compiler::vision {
 namespace {
@@ -192,6 +195,8 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   constexpr int kSamples = static_cast<int>(2 * kReach / kStep) + 1;
   RingPx ring;
   ring.points.reserve(contour.size());
+  std::vector<std::size_t> contour_index;  // of each ring point
+  contour_index.reserve(contour.size());
   std::vector<double> shares;  // of the contrast within ±0.5 px of each crossing
   shares.reserve(contour.size());
   float profile[kSamples];
@@ -227,6 +232,7 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
     const double norm = std::hypot(nx, ny);
     if (norm < 1e-6) {
       ring.points.push_back({static_cast<double>(c.x), static_cast<double>(c.y)});
+      contour_index.push_back(i);
       continue;
     }
     nx /= norm;
@@ -264,6 +270,7 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
     }
     const double best_s = std::clamp(s->s_px, -2.5, 2.5);
     ring.points.push_back({c.x + best_s * nx, c.y + best_s * ny});
+    contour_index.push_back(i);
     const double rise = profile[index_of(best_s + 0.5)] - profile[index_of(best_s - 0.5)];
     shares.push_back(std::clamp(rise / s->contrast, 0.0, 1.0));
   }
@@ -275,6 +282,24 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   }
   std::nth_element(shares.begin(), shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2), shares.end());
   const double blur_sigma_px = sigma_of_share(shares[shares.size() / 2]);
+  if (f.object_level >= 0 && f.ground_level >= 0 && std::abs(f.ground_level - f.object_level) >= kMinContrast)
+    for (const Hairpin& h : find_hairpins(contour, kThinWidthPx + 1)) {
+      const BlurredBar frame = guess_bar(contour, h, true, f.object_level, f.ground_level);
+      const cv::Point2d out = outward_at(contour[h.apex]);
+      const bool spike = out.x * frame.axis_x + out.y * frame.axis_y > 0;
+      BlurredBar guess = guess_bar(contour, h, spike, f.object_level, f.ground_level);
+      guess.sigma_px = blur_sigma_px;
+      const auto bar = fit_blurred_bar(f.grey, guess);
+      if (std::getenv("THIN_DEBUG")) {
+        if (bar)
+          std::fprintf(stderr, "bar %d apex %d,%d spike %d: w %.3f+-%.3f c %.3f base %.2f end %.2f s %.3f levels %.1f %.1f rms %.2f (guess w %.2f base %.2f)\n",
+                       fits_a_bar(*bar, guess, kThinWidthPx + 1.5, kMinContrast), contour[h.apex].x, contour[h.apex].y, spike, bar->width_px, bar->width_error_px, bar->centre_px, bar->base_px, bar->end_px, bar->sigma_px,
+                       bar->bar_level, bar->surround_level, bar->rms, guess.width_px, guess.base_px);
+        else std::fprintf(stderr, "bar apex %d,%d: no fit reach %zu axis %.2f %.2f w %.2f base %.2f end %.2f\n", contour[h.apex].x, contour[h.apex].y, h.reach, guess.axis_x, guess.axis_y, guess.width_px, guess.base_px, guess.end_px);
+      }
+      if (!bar || !fits_a_bar(*bar, guess, kThinWidthPx + 1.5, kMinContrast)) continue;
+      replace_bar_outline(ring, contour_index, contour.size(), h, *bar);
+    }
   // Drop points that landed on their predecessor.
   RingPx clean;
   for (const PointPx& p : ring.points)
