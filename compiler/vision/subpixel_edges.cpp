@@ -10,7 +10,9 @@
 // 0.5 px (edge_crossing.hpp: half level, then the balance of areas), then again with the
 // levels re-centred on that crossing; across a part or gap thinner than the blur, where those
 // levels are not its plateaus, the edge of the bar that has the dip's area and centroid
-// (thin_bar_edge); loops cut; corners rebuilt (corner_sharpening).
+// (thin_bar_edge); spikes and slots standing on a straight edge (hairpins of the mask) rebuilt
+// as the rectangle of a blurred-bar model fitted to the photo (thin_bars.hpp); loops cut;
+// corners rebuilt (corner_sharpening).
 // Corners are rounded by the blur itself (by ~0.77 σ on a 90° corner); see harris_outline.
 #include "compiler/vision/subpixel_edges.hpp"
 
@@ -25,8 +27,6 @@
 #include "compiler/vision/edge_crossing.hpp"
 #include "compiler/vision/mid_level_mask.hpp"
 #include "compiler/vision/thin_bars.hpp"
-#include <cstdio>
-#include <cstdlib>
 
 namespace scara::compiler::vision {
 namespace {
@@ -187,6 +187,36 @@ std::optional<double> thin_bar_edge(const float* level, int samples, double firs
   return inward ? centre + area / 2 : centre - area / 2;
 }
 
+// The bar of a hairpin of the mask, fitted to the photo (thin_bars.hpp), if it is one. A short
+// hairpin (a slot the mask closed but for its mouth) gives its axis poorly: turned guesses too.
+std::optional<BlurredBar> thin_bar(const EdgeField& f, const std::vector<cv::Point>& contour, const Hairpin& h,
+                                   double sigma_px, double max_width_px, double min_contrast) {
+  // A spike when the grey between the hairpin's sides is nearer the object's level than the
+  // ground's (the outward directions cannot tell on a spike one pixel wide in the mask).
+  const std::size_t n = contour.size();
+  double between = 0;
+  int count = 0;
+  for (std::size_t k = h.reach / 3; k <= 2 * h.reach / 3; ++k, ++count) {
+    const cv::Point& a = contour[(h.apex + k) % n];
+    const cv::Point& b = contour[(h.apex + n - k) % n];
+    between += bicubic(f.grey, 0.5 * (a.x + b.x), 0.5 * (a.y + b.y));
+  }
+  const bool spike = std::abs(between / count - f.object_level) < std::abs(between / count - f.ground_level);
+  const BlurredBar guess = guess_bar(contour, h, spike, f.object_level, f.ground_level);
+  constexpr std::size_t kShortReach = 10;
+  std::optional<BlurredBar> best;
+  for (const double turn : {0.0, 0.3, -0.3, 0.6, -0.6}) {
+    if (turn != 0 && h.reach >= kShortReach) break;
+    BlurredBar g = guess;
+    g.axis_x = std::cos(turn) * guess.axis_x - std::sin(turn) * guess.axis_y;
+    g.axis_y = std::sin(turn) * guess.axis_x + std::cos(turn) * guess.axis_y;
+    g.sigma_px = sigma_px;
+    const auto bar = fit_blurred_bar(f.grey, g);
+    if (bar && fits_a_bar(*bar, g, max_width_px, min_contrast) && (!best || bar->rms < best->rms)) best = bar;
+  }
+  return best;
+}
+
 }  // namespace
 
 RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, RefineStats& stats) {
@@ -283,23 +313,9 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   std::nth_element(shares.begin(), shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2), shares.end());
   const double blur_sigma_px = sigma_of_share(shares[shares.size() / 2]);
   if (f.object_level >= 0 && f.ground_level >= 0 && std::abs(f.ground_level - f.object_level) >= kMinContrast)
-    for (const Hairpin& h : find_hairpins(contour, kThinWidthPx + 1)) {
-      const BlurredBar frame = guess_bar(contour, h, true, f.object_level, f.ground_level);
-      const cv::Point2d out = outward_at(contour[h.apex]);
-      const bool spike = out.x * frame.axis_x + out.y * frame.axis_y > 0;
-      BlurredBar guess = guess_bar(contour, h, spike, f.object_level, f.ground_level);
-      guess.sigma_px = blur_sigma_px;
-      const auto bar = fit_blurred_bar(f.grey, guess);
-      if (std::getenv("THIN_DEBUG")) {
-        if (bar)
-          std::fprintf(stderr, "bar %d apex %d,%d spike %d: w %.3f+-%.3f c %.3f base %.2f end %.2f s %.3f levels %.1f %.1f rms %.2f (guess w %.2f base %.2f)\n",
-                       fits_a_bar(*bar, guess, kThinWidthPx + 1.5, kMinContrast), contour[h.apex].x, contour[h.apex].y, spike, bar->width_px, bar->width_error_px, bar->centre_px, bar->base_px, bar->end_px, bar->sigma_px,
-                       bar->bar_level, bar->surround_level, bar->rms, guess.width_px, guess.base_px);
-        else std::fprintf(stderr, "bar apex %d,%d: no fit reach %zu axis %.2f %.2f w %.2f base %.2f end %.2f\n", contour[h.apex].x, contour[h.apex].y, h.reach, guess.axis_x, guess.axis_y, guess.width_px, guess.base_px, guess.end_px);
-      }
-      if (!bar || !fits_a_bar(*bar, guess, kThinWidthPx + 1.5, kMinContrast)) continue;
-      replace_bar_outline(ring, contour_index, contour.size(), h, *bar);
-    }
+    for (const Hairpin& h : find_hairpins(contour, kThinWidthPx + 2))
+      if (const auto bar = thin_bar(f, contour, h, blur_sigma_px, kThinWidthPx + 1.5, kMinContrast))
+        replace_bar_outline(ring, contour_index, contour.size(), h, *bar);
   // Drop points that landed on their predecessor.
   RingPx clean;
   for (const PointPx& p : ring.points)

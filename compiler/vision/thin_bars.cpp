@@ -14,13 +14,12 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <cstdio>
-#include <cstdlib>
 
 namespace scara::compiler::vision {
 namespace {
 
 constexpr double kParallelPx = 1.8;  // sides' spacing may vary this much along a hairpin
+constexpr double kGrowthPerStep = 0.1;  // px per contour step
 constexpr std::size_t kMinSteps = 6;
 constexpr double kWindowPx = 4;      // pixels this far around the guessed bar are fitted
 constexpr double kBaseSidePx = 7;    // and the base edge this far either side of it
@@ -29,7 +28,7 @@ constexpr double kEndBeyondPx = 6;   // the mask stops short of a thin bar's end
 double phi(double t) { return 0.5 * std::erfc(-t / std::numbers::sqrt2); }
 
 // The contour steps over which a hairpin's sides are compared: clear of its end and its base.
-std::size_t first_side_step(std::size_t reach) { return std::min<std::size_t>(4, reach / 2); }
+std::size_t first_side_step(std::size_t reach) { return std::min<std::size_t>(6, reach / 2); }
 std::size_t last_side_step(std::size_t reach) { return reach - std::min<std::size_t>(3, reach / 3); }
 
 double chord(const std::vector<cv::Point>& c, std::size_t apex, std::size_t k) {
@@ -84,12 +83,17 @@ std::vector<Hairpin> find_hairpins(const std::vector<cv::Point>& contour, double
     std::size_t reach = 1;
     while (reach < max_reach && chord(contour, apex, reach) <= max_width_px) ++reach;
     if (reach < kMinSteps || reach == max_reach) continue;
-    double lo = 1e9, hi = -1e9;
-    for (std::size_t k = first_side_step(reach); k <= last_side_step(reach); ++k) {
-      lo = std::min(lo, chord(contour, apex, k));
-      hi = std::max(hi, chord(contour, apex, k));
+    // Parallel: the spacing neither spreads (within kParallelPx) nor grows along the sides (a
+    // 20° tip's grows by 0.35 px a step, wherever its apex is taken).
+    double lo = 1e9, hi = -1e9, sk = 0, sc = 0, skk = 0, skc = 0, m = 0;
+    for (std::size_t k = first_side_step(reach); k <= last_side_step(reach); ++k, ++m) {
+      const double c = chord(contour, apex, k), kk = static_cast<double>(k);
+      lo = std::min(lo, c);
+      hi = std::max(hi, c);
+      sk += kk, sc += c, skk += kk * kk, skc += kk * c;
     }
-    if (hi - lo <= kParallelPx) candidates.push_back({apex, reach});
+    const double growth = (m * skc - sk * sc) / std::max(1e-9, m * skk - sk * sk);
+    if (hi - lo <= kParallelPx && growth <= kGrowthPerStep) candidates.push_back({apex, reach});
   }
   // The longest hairpin of each group: its apex is the bar's end, symmetric between its sides.
   std::stable_sort(candidates.begin(), candidates.end(), [](const Hairpin& a, const Hairpin& b) { return a.reach > b.reach; });
@@ -228,13 +232,6 @@ std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess)
   }
   BlurredBar bar = with(guess, p);
   bar.rms = std::sqrt(cost / m);
-  if (std::getenv("THIN_RES")) {
-    std::fprintf(stderr, "  turn %.4f lambda %g cost %g\n", p[0], lambda, cost);
-    for (int j = 0; j < m; ++j) if (std::abs(r[j]) > 3 * bar.rms) {
-      const Frame f = frame_of(bar, pixels[j].x, pixels[j].y);
-      std::fprintf(stderr, "  res u %.1f v %.1f: %.1f (grey %.0f)\n", f.u - bar.centre_px, f.v, r[j], grey_at[j]);
-    }
-  }
   const Eigen::Matrix<double, kParams, kParams> normal = jacobian.transpose() * jacobian;
   const double variance = cost / std::max(1, m - kParams);
   const Eigen::Matrix<double, kParams, kParams> covariance = normal.inverse() * variance;
@@ -247,20 +244,27 @@ std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess)
 
 std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess) {
   std::optional<BlurredBar> bar = fit_once(grey, guess);
-  // A mask that closed part of a thin slot (or lost part of a spike) stops short of its end:
-  // the fit finds the dip going on, and is repeated from farther on.
-  for (int again = 0; again < 3 && bar && bar->end_px > guess.end_px + 3; ++again) {
-    guess.end_px = std::min(bar->end_px, guess.end_px + kEndBeyondPx);
+  // A mask that closed part of a thin slot (or lost part of a spike) stops short of its end,
+  // and a hairpin cut short by the mask's corners short of its base: the fit finds the bar
+  // going on, and is repeated from farther on.
+  auto beyond = [&] { return bar->end_px > guess.end_px + 3 || bar->base_px < guess.base_px - 3; };
+  for (int again = 0; again < 3 && bar && beyond(); ++again) {
+    const double end = std::min(bar->end_px, guess.end_px + kEndBeyondPx);
+    const double base = std::max(bar->base_px, guess.base_px - kEndBeyondPx);
+    guess = *bar;  // its axis too: the next window follows the bar
+    guess.end_px = end;
+    guess.base_px = base;
     bar = fit_once(grey, guess);
   }
-  if (bar && !(bar->end_px <= guess.end_px + kEndBeyondPx)) return std::nullopt;  // no end found
+  if (bar && !(bar->end_px <= guess.end_px + kEndBeyondPx && bar->base_px >= guess.base_px - kEndBeyondPx))
+    return std::nullopt;  // no end or no base found
   return bar;
 }
 
 bool fits_a_bar(const BlurredBar& fit, const BlurredBar& guess, double max_width_px, double min_contrast) {
   const double contrast = fit.bar_level - fit.surround_level;
   const bool same_sign = (contrast > 0) == (guess.bar_level > guess.surround_level);
-  return fit.end_px - guess.end_px >= -3 && std::abs(fit.base_px - guess.base_px) <= 3 &&
+  return fit.end_px - guess.end_px >= -3 && fit.base_px - guess.base_px <= 3 &&
          fit.end_px - fit.base_px >= 3 && fit.width_px >= 0.5 && fit.width_px <= max_width_px &&
          fit.width_px >= 4 * fit.width_error_px && fit.width_error_px > 0 && fit.sigma_px >= 0.3 &&
          fit.sigma_px <= 2.5 && std::abs(fit.base_slope) <= 0.2 && std::abs(fit.end_slope) <= 0.2 && same_sign &&

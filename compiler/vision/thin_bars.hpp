@@ -18,8 +18,9 @@ struct Hairpin {
   std::size_t reach = 0;  //!< contour[apex ± reach] are the first points off the bar, on its base
 };
 
-//! Every hairpin of a closed contour whose sides stay parallel (within 1.8 px) for at least
-//! 10 contour steps from the end, at most max_width_px apart.
+//! Every hairpin of a closed contour whose sides stay parallel (their spacing within 1.8 px,
+//! growing by under 0.1 px a step) for at least 6 contour steps from the end, at most
+//! max_width_px apart.
 std::vector<Hairpin> find_hairpins(const std::vector<cv::Point>& contour, double max_width_px);
 
 //! A rectangular bar of width_px on a straight edge perpendicular to it, in the frame of
@@ -48,9 +49,10 @@ double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px);
 //! Least-squares fit (Levenberg-Marquardt) of every parameter of `guess` but its frame (its
 //! axis may turn) to the grey levels of the pixels within 4 px of the guessed bar extended by
 //! 6 px beyond its end, and of its base's edge 7 px either side; nothing when it does not converge or leaves the guess.
-//! Where the fitted end lies more than 3 px beyond the guess's, the fit is repeated from there
-//! (up to 6 px farther each time, three times): a mask that closed part of a thin slot stops
-//! short of its end. Nothing when no end is found within 6 px of the last guess's.
+//! Where the fitted end (or base) lies more than 3 px beyond the guess's, the fit is repeated
+//! from there (up to 6 px farther each time, three times): a mask that closed part of a thin
+//! slot stops short of its end. Nothing when no end or base is found within 6 px of the last
+//! guess's.
 std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess);
 
 //! The first guess of a hairpin's bar: its frame from the contour (pixel centres), its width
@@ -59,8 +61,7 @@ std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess)
 BlurredBar guess_bar(const std::vector<cv::Point>& contour, const Hairpin& hairpin, bool bar_is_object,
                      double object_level, double ground_level);
 
-//! A fit that describes a bar near its guess: base within 3 px of the guess's, end at most 3 px
-//! short of the guess's, width
+//! A fit that describes a bar near its guess: end and base at most 3 px inside the guess's, width
 //! 0.5 px to max_width_px and at least 4 of its standard errors (resolved against the photo's
 //! noise), σ 0.3-2.5 px, slopes under 0.2, the guess's contrast sign and at least min_contrast,
 //! residual rms under 8 % of the contrast.

@@ -13,6 +13,7 @@ add_executable(vision_tests
   outlines_test.cpp
   region_equivalence_test.cpp
   skeleton_graph_test.cpp
+  thin_features_test.cpp
   threshold_warnings_test.cpp
   vision_options_test.cpp)
 target_link_libraries(vision_tests PRIVATE scara_vision_testkit GTest::gtest_main scara_warnings)

@@ -162,36 +162,6 @@ TEST(StarTips, SurviveSimplificationAtTheDefaultTolerance) {
     }
 }
 
-// Slots and spikes 2-4 px wide (10 mm long): each is kept or the stage says which object lost
-// one, never cut silently. Kept: the truth lies within 2 px of the outline (the end of a 2 px
-// spike is two corners 2 px apart, too close for edge lines, and recedes by about 1 px).
-TEST(ThinFeatures, AreKeptOrReported) {
-  const Imaging hard{1.2, 5, 75, 6, false};
-  int reported = 0;
-  for (const Imaging& imaging : {kMild, kTiltedLens, hard})
-    for (int seed = 1; seed <= 3; ++seed) {
-      std::vector<geometry::ShapeMm> shapes;
-      for (const auto& c : testing::shape_classes(0.37 * seed))
-        if (c.name == "slots-spikes") shapes = c.shapes;
-      const Photo r = run(shapes, imaging, seed);
-      ASSERT_EQ(r.result.shapes_mm.size(), 1u);
-      bool cut_reported = false;
-      for (const auto& note : r.result.report.notes)
-        cut_reported |= note.find("object 1: ") == 0 && note.find("cut from the outline") != std::string::npos;
-      reported += cut_reported;
-      // The sides of parts and gaps thinner than the blur lie on their edges (their dips'
-      // areas), not where the local levels across them put them (rms 0.11 mm before).
-      if (imaging.blur_sigma_px == kMild.blur_sigma_px) {
-        EXPECT_LE(geometry::boundary_distance(r.result.shapes_mm, r.truth, 0.05).rms_mm, 0.09) << "seed " << seed;
-      }
-      if (!cut_reported) {
-        EXPECT_LE(geometry::boundary_distance(r.truth, r.result.shapes_mm, 0.05).max_mm, 2 * 0.565)
-            << "seed " << seed << " blur " << imaging.blur_sigma_px;
-      }
-    }
-  EXPECT_GT(reported, 0);  // the hard photos lose the 2 px spike, and say so
-}
-
 // The model against what can be worked out by hand.
 TEST(CornerModel, LevelsOfBlurredWedges) {
   EXPECT_NEAR(vision::blurred_wedge_level(kPi / 2, 1.0, 0.0), 0.25, 1e-4);    // a quarter plane at its vertex
