@@ -33,6 +33,82 @@ int median_of(const cv::Mat& grey, const cv::Mat& where, int centre = -1) {
 
 cv::Mat disc(int radius) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)); }
 
+// Pixels on the crest of a dip towards `towards` (a level) across a bar a few px wide: nearer
+// that level than both pixels 2 px away on one of the four axes, by `margin` grey levels, and
+// at least `share` of the contrast from `from` (the other level).
+cv::Mat crest(const cv::Mat& grey, double towards, double from, double margin, double share) {
+  cv::Mat out = cv::Mat::zeros(grey.size(), CV_8U);
+  const double sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
+  const double floor = sign * (from + share * (towards - from));
+  const int steps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
+  for (int y = 2; y + 2 < grey.rows; ++y)
+    for (int x = 2; x + 2 < grey.cols; ++x) {
+      const double g = sign * grey.at<std::uint8_t>(y, x);
+      if (g < floor) continue;
+      for (const auto& d : steps) {
+        const double a = sign * grey.at<std::uint8_t>(y - d[1], x - d[0]);
+        const double b = sign * grey.at<std::uint8_t>(y + d[1], x + d[0]);
+        if (g >= std::max(a, b) + margin) {
+          out.at<std::uint8_t>(y, x) = 255;
+          break;
+        }
+      }
+    }
+  return out;
+}
+
+// Where a bar thinner than the blur dips to within the noise of the mid level, its pixel centres
+// fall either side of it and the bar breaks into pieces (a 2 px spike cut off, a 2 px slot
+// closed into holes); where it dips less (a 2 px spike running diagonally, whose pixel centres
+// straddle its crest) it is missing. The crest pixels that join two pieces of `pieces`, or that
+// run on from one for at least kCrestRunPx `deep` pixels outside them, are given to them (a
+// blurred acute tip's crest runs on for 1-2 px beyond its mid level; the corners beside a
+// narrow gap make a crest around it, but a shallow one).
+void join_pieces_along_crests(cv::Mat& pieces, const cv::Mat& crests, const cv::Mat& deep) {
+  constexpr int kCrestRunPx = 6;
+  cv::Mat piece_labels, crest_labels;
+  cv::connectedComponents(pieces, piece_labels, 8, CV_32S);
+  const int crest_count = cv::connectedComponents(crests, crest_labels, 8, CV_32S);
+  std::vector<int> first(static_cast<std::size_t>(crest_count), 0), outside(static_cast<std::size_t>(crest_count), 0);
+  std::vector<bool> joins(static_cast<std::size_t>(crest_count), false);
+  for (int y = 0; y < pieces.rows; ++y)
+    for (int x = 0; x < pieces.cols; ++x) {
+      const int c = crest_labels.at<int>(y, x), p = piece_labels.at<int>(y, x);
+      if (c == 0) continue;
+      if (p == 0) {
+        if (deep.at<std::uint8_t>(y, x)) ++outside[static_cast<std::size_t>(c)];
+        continue;
+      }
+      int& f = first[static_cast<std::size_t>(c)];
+      if (f == 0) f = p;
+      else if (f != p) joins[static_cast<std::size_t>(c)] = true;
+    }
+  for (std::size_t c = 1; c < joins.size(); ++c) joins[c] = joins[c] || (first[c] != 0 && outside[c] >= kCrestRunPx);
+  for (int y = 0; y < pieces.rows; ++y)
+    for (int x = 0; x < pieces.cols; ++x)
+      if (joins[static_cast<std::size_t>(crest_labels.at<int>(y, x))]) pieces.at<std::uint8_t>(y, x) = 255;
+}
+
+// The contours trace parts 8-connected and gaps 4-connected: a gap whose crest steps diagonally
+// would be closed where it steps. The pixel across each such step nearer the gap's level joins
+// it, unless it lies on a part's crest (`keep`: where a thin part's crest dips, it is a crest of
+// the gap's level along the part).
+void open_diagonal_steps(cv::Mat& gap, const cv::Mat& crests, const cv::Mat& keep, const cv::Mat& grey, bool gap_is_dark) {
+  auto nearer = [&](cv::Point a, cv::Point b) {
+    return (grey.at<std::uint8_t>(a) < grey.at<std::uint8_t>(b)) == gap_is_dark ? a : b;
+  };
+  for (int y = 0; y + 1 < gap.rows; ++y)
+    for (int x = 0; x + 1 < gap.cols; ++x)
+      for (const int dx : {1, -1}) {
+        const cv::Point p(x, y), q(x + dx, y + 1), across1(x + dx, y), across2(x, y + 1);
+        if (q.x < 0 || q.x >= gap.cols || !gap.at<std::uint8_t>(p) || !gap.at<std::uint8_t>(q)) continue;
+        if (!crests.at<std::uint8_t>(p) && !crests.at<std::uint8_t>(q)) continue;
+        if (gap.at<std::uint8_t>(across1) || gap.at<std::uint8_t>(across2)) continue;
+        const cv::Point opened = nearer(across1, across2);
+        if (!keep.at<std::uint8_t>(opened)) gap.at<std::uint8_t>(opened) = 255;
+      }
+}
+
 }  // namespace
 
 bool ObjectLevels::stands_out() const {
@@ -72,6 +148,16 @@ cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int 
     const double mid = (levels.object_level + levels.ground_level) / 2.0;
     cv::Mat side;  // pixels on the object's side of the mid level
     cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+    // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
+    const double margin = std::max(8.0, 3 * levels.ground_noise);
+    constexpr double kCrestShare = 0.25, kDeepShare = 0.4;  // of the contrast from the other level
+    const cv::Mat spike_crests = crest(g, levels.object_level, levels.ground_level, margin, kCrestShare);
+    const cv::Mat slot_crests = crest(g, levels.ground_level, levels.object_level, margin, kCrestShare);
+    cv::Mat ground_side = ~side;
+    join_pieces_along_crests(ground_side, slot_crests, crest(g, levels.ground_level, levels.object_level, margin, kDeepShare));
+    open_diagonal_steps(ground_side, slot_crests, spike_crests, g, levels.ground_level < levels.object_level);
+    side = ~ground_side;
+    join_pieces_along_crests(side, spike_crests, crest(g, levels.object_level, levels.ground_level, margin, kDeepShare));
     cv::Mat within;
     cv::dilate(object, within, disc(reach_px));
     side &= within;

@@ -207,12 +207,16 @@ std::optional<BlurredBar> thin_bar(const EdgeField& f, const std::vector<cv::Poi
   std::optional<BlurredBar> best;
   for (const double turn : {0.0, 0.3, -0.3, 0.6, -0.6}) {
     if (turn != 0 && h.reach >= kShortReach) break;
-    BlurredBar g = guess;
-    g.axis_x = std::cos(turn) * guess.axis_x - std::sin(turn) * guess.axis_y;
-    g.axis_y = std::sin(turn) * guess.axis_x + std::cos(turn) * guess.axis_y;
-    g.sigma_px = sigma_px;
-    const auto bar = fit_blurred_bar(f.grey, g);
-    if (bar && fits_a_bar(*bar, g, max_width_px, min_contrast) && (!best || bar->rms < best->rms)) best = bar;
+    for (const int flush_side : {0, -1, 1}) {  // standing on an edge, or else flush with one of its sides
+      if (flush_side != 0 && best) break;
+      BlurredBar g = guess;
+      g.axis_x = std::cos(turn) * guess.axis_x - std::sin(turn) * guess.axis_y;
+      g.axis_y = std::sin(turn) * guess.axis_x + std::cos(turn) * guess.axis_y;
+      g.sigma_px = sigma_px;
+      g.flush_side = flush_side;
+      const auto bar = fit_blurred_bar(f.grey, g);
+      if (bar && fits_a_bar(*bar, g, max_width_px, min_contrast) && (!best || bar->rms < best->rms)) best = bar;
+    }
   }
   return best;
 }

@@ -116,7 +116,10 @@ double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px) {
   const double base_distance = (f.v - base) / std::sqrt(1 + bar.base_slope * bar.base_slope);
   const double end_distance = (end - f.v) / std::sqrt(1 + bar.end_slope * bar.end_slope);
   const double along = phi(base_distance / s) - phi(-end_distance / s);
-  const double share = phi(-base_distance / s) + across * along;
+  const double beside = bar.flush_side < 0   ? phi((u + half) / s)
+                        : bar.flush_side > 0 ? phi((half - u) / s)
+                                             : 1.0;
+  const double share = phi(-base_distance / s) * beside + across * along;
   return bar.surround_level + (bar.bar_level - bar.surround_level) * share;
 }
 
@@ -147,7 +150,8 @@ BlurredBar guess_bar(const std::vector<cv::Point>& contour, const Hairpin& h, bo
   // Pixel centres of a spike lie half a pixel inside its sides; those of a slot half outside.
   bar.width_px = std::max(1.0, bar_is_object ? spacing + 1 : spacing - 1);
   bar.end_px = bar_is_object ? 0.5 : -0.5;
-  bar.base_px = 0.5 * (frame_of(bar, at(-r).x, at(-r).y).v + frame_of(bar, at(r).x, at(r).y).v);
+  // The side that turns first onto the base (the other may go on straight: flush with a side).
+  bar.base_px = std::max(frame_of(bar, at(-r).x, at(-r).y).v, frame_of(bar, at(r).x, at(r).y).v);
   bar.sigma_px = 1;
   bar.bar_level = bar_is_object ? object_level : ground_level;
   bar.surround_level = bar_is_object ? ground_level : object_level;
@@ -219,7 +223,7 @@ std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess)
       const Eigen::VectorXd tr = residuals(trial);
       const double trial_cost = tr.squaredNorm();
       if (trial_cost < cost) {
-        converged = cost - trial_cost < 1e-9 * cost + 1e-12;
+        converged = cost - trial_cost < 1e-6 * cost;
         p = trial;
         r = tr;
         cost = trial_cost;

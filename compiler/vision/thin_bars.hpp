@@ -36,6 +36,9 @@ struct BlurredBar {
   //! the end: a rectangle's image through a camera that scales x and y differently, or tilts,
   //! is a parallelogram.
   double base_slope = 0, end_slope = 0;
+  //! What it stands on ends flush with the bar's side at u_c - w/2 (-1) or u_c + w/2 (+1), or
+  //! reaches past both sides (0).
+  int flush_side = 0;
   double bar_level = 0, surround_level = 255;
   double rms = 0;             //!< fit: rms residual over its pixels, grey levels
   double width_error_px = 0;  //!< fit: standard error of width_px
@@ -43,7 +46,8 @@ struct BlurredBar {
 
 //! The model's grey level at the photo point (x_px, y_px). Separable (the slopes are small): across
 //! the bar Φ((u - u_c + w/2)/σ) - Φ((u - u_c - w/2)/σ), along it Φ((v - base)/σ) - Φ((v - end)/σ),
-//! plus Φ((base - v)/σ) for what it stands on (base and end on their lines at u).
+//! plus Φ((base - v)/σ) for what it stands on (base and end on their lines at u), times
+//! Φ(±(u - u_c ± w/2)/σ) when that is flush with a side.
 double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px);
 
 //! Least-squares fit (Levenberg-Marquardt) of every parameter of `guess` but its frame (its
