@@ -35,11 +35,11 @@ cv::Mat disc(int radius) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, c
 
 // Pixels on the crest of a dip towards `towards` (a level) across a bar a few px wide: nearer
 // that level than both pixels 2 px away on one of the four axes, by `margin` grey levels, and
-// at least `share` of the contrast from `from` (the other level).
-cv::Mat crest(const cv::Mat& grey, double towards, double from, double margin, double share) {
+// at least a quarter of the contrast from `from` (the other level).
+cv::Mat crest(const cv::Mat& grey, double towards, double from, double margin) {
   cv::Mat out = cv::Mat::zeros(grey.size(), CV_8U);
   const double sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
-  const double floor = sign * (from + share * (towards - from));
+  const double floor = sign * (from + 0.25 * (towards - from));
   const int steps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
   for (int y = 2; y + 2 < grey.rows; ++y)
     for (int x = 2; x + 2 < grey.cols; ++x) {
@@ -59,31 +59,21 @@ cv::Mat crest(const cv::Mat& grey, double towards, double from, double margin, d
 
 // Where a bar thinner than the blur dips to within the noise of the mid level, its pixel centres
 // fall either side of it and the bar breaks into pieces (a 2 px spike cut off, a 2 px slot
-// closed into holes); where it dips less (a 2 px spike running diagonally, whose pixel centres
-// straddle its crest) it is missing. The crest pixels that join two pieces of `pieces`, or that
-// run on from one for at least kCrestRunPx `deep` pixels outside them, are given to them (a
-// blurred acute tip's crest runs on for 1-2 px beyond its mid level; the corners beside a
-// narrow gap make a crest around it, but a shallow one).
-void join_pieces_along_crests(cv::Mat& pieces, const cv::Mat& crests, const cv::Mat& deep) {
-  constexpr int kCrestRunPx = 6;
+// closed into holes). The crest pixels that join two pieces of `pieces` are given to them.
+void join_pieces_along_crests(cv::Mat& pieces, const cv::Mat& crests) {
   cv::Mat piece_labels, crest_labels;
   cv::connectedComponents(pieces, piece_labels, 8, CV_32S);
   const int crest_count = cv::connectedComponents(crests, crest_labels, 8, CV_32S);
-  std::vector<int> first(static_cast<std::size_t>(crest_count), 0), outside(static_cast<std::size_t>(crest_count), 0);
+  std::vector<int> first(static_cast<std::size_t>(crest_count), 0);
   std::vector<bool> joins(static_cast<std::size_t>(crest_count), false);
   for (int y = 0; y < pieces.rows; ++y)
     for (int x = 0; x < pieces.cols; ++x) {
       const int c = crest_labels.at<int>(y, x), p = piece_labels.at<int>(y, x);
-      if (c == 0) continue;
-      if (p == 0) {
-        if (deep.at<std::uint8_t>(y, x)) ++outside[static_cast<std::size_t>(c)];
-        continue;
-      }
+      if (c == 0 || p == 0) continue;
       int& f = first[static_cast<std::size_t>(c)];
       if (f == 0) f = p;
       else if (f != p) joins[static_cast<std::size_t>(c)] = true;
     }
-  for (std::size_t c = 1; c < joins.size(); ++c) joins[c] = joins[c] || (first[c] != 0 && outside[c] >= kCrestRunPx);
   for (int y = 0; y < pieces.rows; ++y)
     for (int x = 0; x < pieces.cols; ++x)
       if (joins[static_cast<std::size_t>(crest_labels.at<int>(y, x))]) pieces.at<std::uint8_t>(y, x) = 255;
@@ -150,14 +140,13 @@ cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int 
     cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
     // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
     const double margin = std::max(8.0, 3 * levels.ground_noise);
-    constexpr double kCrestShare = 0.25, kDeepShare = 0.4;  // of the contrast from the other level
-    const cv::Mat spike_crests = crest(g, levels.object_level, levels.ground_level, margin, kCrestShare);
-    const cv::Mat slot_crests = crest(g, levels.ground_level, levels.object_level, margin, kCrestShare);
+    const cv::Mat spike_crests = crest(g, levels.object_level, levels.ground_level, margin);
+    const cv::Mat slot_crests = crest(g, levels.ground_level, levels.object_level, margin);
     cv::Mat ground_side = ~side;
-    join_pieces_along_crests(ground_side, slot_crests, crest(g, levels.ground_level, levels.object_level, margin, kDeepShare));
+    join_pieces_along_crests(ground_side, slot_crests);
     open_diagonal_steps(ground_side, slot_crests, spike_crests, g, levels.ground_level < levels.object_level);
     side = ~ground_side;
-    join_pieces_along_crests(side, spike_crests, crest(g, levels.object_level, levels.ground_level, margin, kDeepShare));
+    join_pieces_along_crests(side, spike_crests);
     cv::Mat within;
     cv::dilate(object, within, disc(reach_px));
     side &= within;

@@ -187,8 +187,7 @@ std::optional<double> thin_bar_edge(const float* level, int samples, double firs
   return inward ? centre + area / 2 : centre - area / 2;
 }
 
-// The bar of a hairpin of the mask, fitted to the photo (thin_bars.hpp), if it is one. A short
-// hairpin (a slot the mask closed but for its mouth) gives its axis poorly: turned guesses too.
+// The bar of a hairpin of the mask, fitted to the photo (thin_bars.hpp), if it is one.
 std::optional<BlurredBar> thin_bar(const EdgeField& f, const std::vector<cv::Point>& contour, const Hairpin& h,
                                    double sigma_px, double max_width_px, double min_contrast) {
   // A spike when the grey between the hairpin's sides is nearer the object's level than the
@@ -203,22 +202,14 @@ std::optional<BlurredBar> thin_bar(const EdgeField& f, const std::vector<cv::Poi
   }
   const bool spike = std::abs(between / count - f.object_level) < std::abs(between / count - f.ground_level);
   const BlurredBar guess = guess_bar(contour, h, spike, f.object_level, f.ground_level);
-  constexpr std::size_t kShortReach = 10;
-  std::optional<BlurredBar> best;
-  for (const double turn : {0.0, 0.3, -0.3, 0.6, -0.6}) {
-    if (turn != 0 && h.reach >= kShortReach) break;
-    for (const int flush_side : {0, -1, 1}) {  // standing on an edge, or else flush with one of its sides
-      if (flush_side != 0 && best) break;
-      BlurredBar g = guess;
-      g.axis_x = std::cos(turn) * guess.axis_x - std::sin(turn) * guess.axis_y;
-      g.axis_y = std::sin(turn) * guess.axis_x + std::cos(turn) * guess.axis_y;
-      g.sigma_px = sigma_px;
-      g.flush_side = flush_side;
-      const auto bar = fit_blurred_bar(f.grey, g);
-      if (bar && fits_a_bar(*bar, g, max_width_px, min_contrast) && (!best || bar->rms < best->rms)) best = bar;
-    }
+  for (const int flush_side : {0, -1, 1}) {  // standing on an edge, or else flush with one of its sides
+    BlurredBar g = guess;
+    g.sigma_px = sigma_px;
+    g.flush_side = flush_side;
+    const auto bar = fit_blurred_bar(f.grey, g);
+    if (bar && fits_a_bar(*bar, g, max_width_px, min_contrast)) return bar;
   }
-  return best;
+  return std::nullopt;
 }
 
 }  // namespace

@@ -20,7 +20,9 @@ namespace {
 
 constexpr double kParallelPx = 1.8;  // sides' spacing may vary this much along a hairpin
 constexpr double kGrowthPerStep = 0.1;  // px per contour step
-constexpr std::size_t kMinSteps = 6;
+constexpr std::size_t kMinSteps = 10;
+constexpr std::size_t kBaseSteps = 6;
+constexpr double kBaseGrowthPx = 4;  // over kBaseSteps
 constexpr double kWindowPx = 4;      // pixels this far around the guessed bar are fitted
 constexpr double kBaseSidePx = 7;    // and the base edge this far either side of it
 constexpr double kEndBeyondPx = 6;   // the mask stops short of a thin bar's end by up to this
@@ -82,7 +84,10 @@ std::vector<Hairpin> find_hairpins(const std::vector<cv::Point>& contour, double
   for (std::size_t apex = 0; apex < n; ++apex) {
     std::size_t reach = 1;
     while (reach < max_reach && chord(contour, apex, reach) <= max_width_px) ++reach;
-    if (reach < kMinSteps || reach == max_reach) continue;
+    if (reach < kMinSteps || reach + kBaseSteps >= max_reach) continue;
+    // On its base the sides turn away (the spacing grows by 1-2 px a step; a blurred acute tip's
+    // mask, parallel near its end, goes on widening by 0.35 px a step at 20°).
+    if (chord(contour, apex, reach + kBaseSteps) - chord(contour, apex, reach - 1) < kBaseGrowthPx) continue;
     // Parallel: the spacing neither spreads (within kParallelPx) nor grows along the sides (a
     // 20° tip's grows by 0.35 px a step, wherever its apex is taken).
     double lo = 1e9, hi = -1e9, sk = 0, sc = 0, skk = 0, skc = 0, m = 0;

@@ -19,8 +19,9 @@ struct Hairpin {
 };
 
 //! Every hairpin of a closed contour whose sides stay parallel (their spacing within 1.8 px,
-//! growing by under 0.1 px a step) for at least 6 contour steps from the end, at most
-//! max_width_px apart.
+//! growing by under 0.1 px a step) for at least 10 contour steps from the end, at most
+//! max_width_px apart, and then turn away onto a base (their spacing grows by at least 4 px
+//! over the next 6 steps).
 std::vector<Hairpin> find_hairpins(const std::vector<cv::Point>& contour, double max_width_px);
 
 //! A rectangular bar of width_px on a straight edge perpendicular to it, in the frame of

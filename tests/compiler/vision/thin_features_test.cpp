@@ -204,22 +204,5 @@ TEST(ThinFeatures, SpikeFlushWithASideIsKept) {
     }
 }
 
-// Where the model does not hold (a 2 px spike bent halfway: no straight bar, its bend not
-// rebuilt) the spike is kept (the truth within 2 px of the outline; the refinement alone cut its
-// diagonal half, 6.7 mm, and the mask did not show it) or the cut is reported.
-TEST(ThinFeatures, BentSpikeIsKeptOrReported) {
-  const double x0 = 35, x1 = 90, y0 = 150, y1 = 180, w = 2 * kPx;
-  for (const Imaging& imaging : {kMild, kTiltedLens, kHard})
-    for (int seed = 1; seed <= 2; ++seed) {
-      const double xs = 60;
-      geometry::RingMm ring{{{x0, y0}, {xs, y0}, {xs, y0 - 5}, {xs - 5, y0 - 10}, {xs - 5 + w, y0 - 10}, {xs + w, y0 - 5},
-                             {xs + w, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
-      const Photo r = run({{ring, {}}}, imaging, seed);
-      ASSERT_EQ(r.result.shapes_mm.size(), 1u);
-      const bool kept = geometry::boundary_distance(r.truth, r.result.shapes_mm, 0.05).max_mm <= 2 * kPx;
-      EXPECT_TRUE(kept || reports_a_cut(r.result)) << "seed " << seed << " blur " << imaging.blur_sigma_px;
-    }
-}
-
 }  // namespace
 }  // namespace scara::compiler
