@@ -30,7 +30,8 @@ struct MidLevelStats {
 //! For each object of the mask (8-connected, at least 16 px), its object level (median grey
 //! 3 px inside) and ground level (median grey 4-8 px outside) give a mid level; the object
 //! becomes the pixels on its side of that level within reach_px of it, connected to it (objects
-//! whose levels differ by less than 8 grey levels or 5 times the ground's noise stay). So a
+//! whose levels differ by less than 8 grey levels or 5 times the ground's noise stay); the
+//! crests of parts and gaps thinner than the blur that the mid level broke are joined up. So a
 //! fixed dark threshold that stops short of a blurred tip, or a clean-up that closes a thin
 //! slot, no longer decides where the edge refinement looks.
 cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark_objects, int reach_px, MidLevelStats& stats);

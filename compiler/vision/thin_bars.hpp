@@ -26,9 +26,9 @@ std::vector<Hairpin> find_hairpins(const std::vector<cv::Point>& contour, double
 
 //! A rectangular bar of width_px on a straight edge perpendicular to it, in the frame of
 //! `origin` and unit `axis` (v along the axis, from the base towards the end; u across, the
-//! axis turned +90°): the bar level over u_c ± w/2, between the base and the end, and beyond the base
-//! (the part it stands on: the object for a spike, the ground for a slot), the surround level
-//! elsewhere, blurred with a Gaussian of sigma_px.
+//! axis turned +90°): the bar level over u_c ± w/2 between the base and the end, and beyond the
+//! base (the part it stands on: the object for a spike, the ground for a slot), the surround
+//! level elsewhere, blurred with a Gaussian of sigma_px.
 struct BlurredBar {
   PointPx origin;
   double axis_x = 1, axis_y = 0;
@@ -45,19 +45,19 @@ struct BlurredBar {
   double width_error_px = 0;  //!< fit: standard error of width_px
 };
 
-//! The model's grey level at the photo point (x_px, y_px). Separable (the slopes are small): across
-//! the bar Φ((u - u_c + w/2)/σ) - Φ((u - u_c - w/2)/σ), along it Φ((v - base)/σ) - Φ((v - end)/σ),
+//! The model's grey level at the photo point (x_px, y_px). Separable (the slopes are small):
+//! across the bar Φ((u - u_c + w/2)/σ) - Φ((u - u_c - w/2)/σ), along it Φ((v - base)/σ) - Φ((v - end)/σ),
 //! plus Φ((base - v)/σ) for what it stands on (base and end on their lines at u), times
 //! Φ(±(u - u_c ± w/2)/σ) when that is flush with a side.
 double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px);
 
-//! Least-squares fit (Levenberg-Marquardt) of every parameter of `guess` but its frame (its
-//! axis may turn) to the grey levels of the pixels within 4 px of the guessed bar extended by
-//! 6 px beyond its end, and of its base's edge 7 px either side; nothing when it does not converge or leaves the guess.
-//! Where the fitted end (or base) lies more than 3 px beyond the guess's, the fit is repeated
-//! from there (up to 6 px farther each time, three times): a mask that closed part of a thin
-//! slot stops short of its end. Nothing when no end or base is found within 6 px of the last
-//! guess's.
+//! Least-squares fit (Levenberg-Marquardt) of every parameter of `guess` but its frame origin
+//! and flush_side (its axis may turn) to the grey levels of the pixels within 4 px of the
+//! guessed bar extended by 6 px beyond its end, and of its base's edge 7 px either side. Where
+//! the fitted end (or base) lies more than 3 px beyond the guess's, the fit is repeated from
+//! there (up to 6 px farther each time, three times): the mask stops short of a thin bar's end.
+//! Nothing when the guess leaves the photo, the fit is not finite, or no end or base is found
+//! within 6 px of the last guess's.
 std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess);
 
 //! The first guess of a hairpin's bar: its frame from the contour (pixel centres), its width
