@@ -82,7 +82,8 @@ void join_pieces_along_crests(cv::Mat& pieces, const cv::Mat& crests) {
 // The contours trace parts 8-connected and gaps 4-connected: a gap whose crest steps diagonally
 // would be closed where it steps. The pixel across each such step nearer the gap's level joins
 // it, unless it lies on a part's crest (`keep`: where a thin part's crest dips, it is a crest of
-// the gap's level along the part).
+// the gap's level along the part; a pixel beside a gap stepping diagonally is a weak crest of the
+// part's level along the gap, kept out by a stronger margin).
 void open_diagonal_steps(cv::Mat& gap, const cv::Mat& crests, const cv::Mat& keep, const cv::Mat& grey, bool gap_is_dark) {
   auto nearer = [&](cv::Point a, cv::Point b) {
     return (grey.at<std::uint8_t>(a) < grey.at<std::uint8_t>(b)) == gap_is_dark ? a : b;
@@ -144,7 +145,9 @@ cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int 
     const cv::Mat slot_crests = crest(g, levels.ground_level, levels.object_level, margin);
     cv::Mat ground_side = ~side;
     join_pieces_along_crests(ground_side, slot_crests);
-    open_diagonal_steps(ground_side, slot_crests, spike_crests, g, levels.ground_level < levels.object_level);
+    const double strong = std::max(margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
+    open_diagonal_steps(ground_side, slot_crests, crest(g, levels.object_level, levels.ground_level, strong), g,
+                        levels.ground_level < levels.object_level);
     side = ~ground_side;
     join_pieces_along_crests(side, spike_crests);
     cv::Mat within;
