@@ -10,7 +10,9 @@
 // 0.5 px (edge_crossing.hpp: half level, then the balance of areas), then again with the
 // levels re-centred on that crossing; across a part or gap thinner than the blur, where those
 // levels are not its plateaus, the edge of the bar that has the dip's area and centroid
-// (thin_bar_edge); loops cut; corners rebuilt (corner_sharpening).
+// (thin_bar_edge); spikes and slots standing on a straight edge (hairpins of the mask) rebuilt
+// as the rectangle of a blurred-bar model fitted to the photo (thin_bars.hpp); loops cut;
+// corners rebuilt (corner_sharpening).
 // Corners are rounded by the blur itself (by ~0.77 σ on a 90° corner); see harris_outline.
 #include "compiler/vision/subpixel_edges.hpp"
 
@@ -24,6 +26,7 @@
 
 #include "compiler/vision/edge_crossing.hpp"
 #include "compiler/vision/mid_level_mask.hpp"
+#include "compiler/vision/thin_bars.hpp"
 
 namespace scara::compiler::vision {
 namespace {
@@ -184,6 +187,31 @@ std::optional<double> thin_bar_edge(const float* level, int samples, double firs
   return inward ? centre + area / 2 : centre - area / 2;
 }
 
+// The bar of a hairpin of the mask, fitted to the photo (thin_bars.hpp), if it is one.
+std::optional<BlurredBar> thin_bar(const EdgeField& f, const std::vector<cv::Point>& contour, const Hairpin& h,
+                                   double sigma_px, double max_width_px, double min_contrast) {
+  // A spike when the grey between the hairpin's sides is nearer the object's level than the
+  // ground's (the outward directions cannot tell on a spike one pixel wide in the mask).
+  const std::size_t n = contour.size();
+  double between = 0;
+  int count = 0;
+  for (std::size_t k = h.reach / 3; k <= 2 * h.reach / 3; ++k, ++count) {
+    const cv::Point& a = contour[(h.apex + k) % n];
+    const cv::Point& b = contour[(h.apex + n - k) % n];
+    between += bicubic(f.grey, 0.5 * (a.x + b.x), 0.5 * (a.y + b.y));
+  }
+  const bool spike = std::abs(between / count - f.object_level) < std::abs(between / count - f.ground_level);
+  const BlurredBar guess = guess_bar(contour, h, spike, f.object_level, f.ground_level);
+  for (const int flush_side : {0, -1, 1}) {  // standing on an edge, or else flush with one of its sides
+    BlurredBar g = guess;
+    g.sigma_px = sigma_px;
+    g.flush_side = flush_side;
+    const auto bar = fit_blurred_bar(f.grey, g);
+    if (bar && fits_a_bar(*bar, g, max_width_px, min_contrast)) return bar;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contour, RefineStats& stats) {
@@ -192,6 +220,8 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   constexpr int kSamples = static_cast<int>(2 * kReach / kStep) + 1;
   RingPx ring;
   ring.points.reserve(contour.size());
+  std::vector<std::size_t> contour_index;  // of each ring point
+  contour_index.reserve(contour.size());
   std::vector<double> shares;  // of the contrast within ±0.5 px of each crossing
   shares.reserve(contour.size());
   float profile[kSamples];
@@ -227,6 +257,7 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
     const double norm = std::hypot(nx, ny);
     if (norm < 1e-6) {
       ring.points.push_back({static_cast<double>(c.x), static_cast<double>(c.y)});
+      contour_index.push_back(i);
       continue;
     }
     nx /= norm;
@@ -264,6 +295,7 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
     }
     const double best_s = std::clamp(s->s_px, -2.5, 2.5);
     ring.points.push_back({c.x + best_s * nx, c.y + best_s * ny});
+    contour_index.push_back(i);
     const double rise = profile[index_of(best_s + 0.5)] - profile[index_of(best_s - 0.5)];
     shares.push_back(std::clamp(rise / s->contrast, 0.0, 1.0));
   }
@@ -275,6 +307,10 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   }
   std::nth_element(shares.begin(), shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2), shares.end());
   const double blur_sigma_px = sigma_of_share(shares[shares.size() / 2]);
+  if (f.object_level >= 0 && f.ground_level >= 0 && std::abs(f.ground_level - f.object_level) >= kMinContrast)
+    for (const Hairpin& h : find_hairpins(contour, kThinWidthPx + 2))
+      if (const auto bar = thin_bar(f, contour, h, blur_sigma_px, kThinWidthPx + 1.5, kMinContrast))
+        replace_bar_outline(ring, contour_index, contour.size(), h, *bar);
   // Drop points that landed on their predecessor.
   RingPx clean;
   for (const PointPx& p : ring.points)
