@@ -14,11 +14,10 @@
 #include <optional>
 
 #include "compiler/vision/edge_crossing.hpp"
+#include "compiler/vision/normal_cdf.hpp"
 
 namespace scara::compiler::vision {
 namespace {
-
-double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
 
 // Level of the blurred wedge along its bisector, 1 inside, 0 outside, at inward distance x0.
 double level_inside(double wedge, double sigma, double x0) {

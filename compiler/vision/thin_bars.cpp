@@ -15,6 +15,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "compiler/vision/normal_cdf.hpp"
+
 namespace scara::compiler::vision {
 namespace {
 
@@ -26,8 +28,6 @@ constexpr double kBaseGrowthPx = 4;  // over kBaseSteps
 constexpr double kWindowPx = 4;      // pixels this far around the guessed bar are fitted
 constexpr double kBaseSidePx = 7;    // and the base edge this far either side of it
 constexpr double kEndBeyondPx = 6;   // the mask stops short of a thin bar's end by up to this
-
-double phi(double t) { return 0.5 * std::erfc(-t / std::numbers::sqrt2); }
 
 // The contour steps over which a hairpin's sides are compared: clear of its end and its base.
 std::size_t first_side_step(std::size_t reach) { return std::min<std::size_t>(6, reach / 2); }
@@ -116,15 +116,15 @@ std::vector<Hairpin> find_hairpins(const std::vector<cv::Point>& contour, double
 double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px) {
   const Frame f = frame_of(bar, x_px, y_px);
   const double s = bar.sigma_px, half = bar.width_px / 2, u = f.u - bar.centre_px;
-  const double across = phi((u + half) / s) - phi((u - half) / s);
+  const double across = normal_cdf((u + half) / s) - normal_cdf((u - half) / s);
   const double base = bar.base_px + bar.base_slope * u, end = bar.end_px + bar.end_slope * u;
   const double base_distance = (f.v - base) / std::sqrt(1 + bar.base_slope * bar.base_slope);
   const double end_distance = (end - f.v) / std::sqrt(1 + bar.end_slope * bar.end_slope);
-  const double along = phi(base_distance / s) - phi(-end_distance / s);
-  const double beside = bar.flush_side < 0   ? phi((u + half) / s)
-                        : bar.flush_side > 0 ? phi((half - u) / s)
+  const double along = normal_cdf(base_distance / s) - normal_cdf(-end_distance / s);
+  const double beside = bar.flush_side < 0   ? normal_cdf((u + half) / s)
+                        : bar.flush_side > 0 ? normal_cdf((half - u) / s)
                                              : 1.0;
-  const double share = phi(-base_distance / s) * beside + across * along;
+  const double share = normal_cdf(-base_distance / s) * beside + across * along;
   return bar.surround_level + (bar.bar_level - bar.surround_level) * share;
 }
 

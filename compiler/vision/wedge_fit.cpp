@@ -16,6 +16,8 @@
 #include <numbers>
 #include <vector>
 
+#include "compiler/vision/normal_cdf.hpp"
+
 namespace scara::compiler::vision {
 namespace {
 
@@ -52,8 +54,6 @@ const Quadrature& gauss_legendre() {
   }();
   return q;
 }
-
-double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
 
 constexpr std::size_t kParams = 7;  // vx, vy, angle of edge a, angle of edge b, σ, A, B
 using Params = Eigen::Matrix<double, kParams, 1>;

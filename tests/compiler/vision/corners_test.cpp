@@ -11,6 +11,7 @@
 #include "compiler/vision/corner_sharpening.hpp"
 #include "compiler/vision/pipeline.hpp"
 #include "geometry/ring_ops.hpp"
+#include "class_photo.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
 
@@ -19,40 +20,12 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-struct Imaging {
-  double blur_sigma_px;
-  double noise_sigma;
-  int jpeg_quality;
-  double keystone_px;
-  bool lens;
-};
+using testing::Imaging;
+constexpr const Imaging& kMild = testing::kMildImaging;
+constexpr const Imaging& kTiltedLens = testing::kTiltedLensImaging;
 
-// The bench's two conditions at blur <= 1 px (seeds differ from the bench's).
-const Imaging kMild{0.7, 2, 92, 6, false};
-const Imaging kTiltedLens{1.0, 3, 85, 40, true};
-
-struct Photo {
-  ContourResult result;
-  std::vector<geometry::ShapeMm> truth;
-};
-
-Photo run(std::vector<geometry::ShapeMm> shapes, const Imaging& imaging, int seed, VisionOptions options = {}) {
-  testing::SyntheticScene scene;
-  scene.shapes_mm = std::move(shapes);
-  scene.mm_to_px = testing::reference_mm_to_px(imaging.keystone_px);
-  scene.object_level = 10;
-  scene.blur_sigma_px = imaging.blur_sigma_px;
-  scene.noise_sigma = imaging.noise_sigma;
-  scene.lighting_falloff = 0.25;
-  scene.jpeg_quality = imaging.jpeg_quality;
-  scene.colour = true;
-  scene.seed = static_cast<std::uint64_t>(seed);
-  std::optional<CameraModel> camera;
-  if (imaging.lens) camera = scene.lens = testing::wide_angle_lens();
-  auto r = extract_outlines(testing::render(scene), testing::truth_calibration(scene), camera, options);
-  EXPECT_TRUE(r) << (r ? "" : r.error().message);
-  return {r ? *r : ContourResult{}, scene.shapes_mm};
-}
+using testing_kit::Photo;
+using testing_kit::run;
 
 int corners_rebuilt(const ContourResult& r) {
   for (const auto& note : r.report.notes)
@@ -108,7 +81,7 @@ class HardPhoto : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HardPhoto, MeetsTheGoalInBothDirections) {
   const std::string& name = GetParam();
-  const Imaging hard{1.2, 5, 75, 6, false};
+  const Imaging& hard = testing::kHardImaging;
   for (int seed = 11; seed <= 13; ++seed) {
     std::vector<geometry::ShapeMm> shapes;
     for (const auto& c : testing::shape_classes(0.29 * seed))

@@ -37,15 +37,6 @@ std::vector<geometry::ShapeMm> drawn_rings(const robot::RobotDescription& robot,
   return rings;
 }
 
-struct Imaging {
-  const char* name;
-  double blur_sigma_px;
-  double noise_sigma;
-  int jpeg_quality;
-  double keystone_px;
-  bool lens;
-};
-
 class EndToEnd : public ::testing::TestWithParam<std::string> {};
 
 // The goal: FK of the written ticks within 0.45 mm of the true outline both ways at blur <= 1 px,
@@ -54,31 +45,20 @@ class EndToEnd : public ::testing::TestWithParam<std::string> {};
 // and lens; 0.42 mm, the 20° star, before its tips' vertices came from the wedge fit).
 TEST_P(EndToEnd, TicksDrawTheTrueOutlineInBothDirections) {
   const std::string& name = GetParam();
-  const Imaging mild{"mild", 0.7, 2, 92, 6, false};
-  const Imaging tilted_lens{"tilt+lens", 1.0, 3, 85, 40, true};
-  for (const Imaging& imaging : {mild, tilted_lens}) {
+  for (const scara::testing::Imaging* imaging : {&scara::testing::kMildImaging, &scara::testing::kTiltedLensImaging}) {
     for (int seed = 21; seed <= 22; ++seed) {
-      scara::testing::SyntheticScene scene;
+      std::vector<geometry::ShapeMm> shapes;
       for (const auto& c : scara::testing::shape_classes(0.31 * seed))
-        if (c.name == name) scene.shapes_mm = c.shapes;
-      ASSERT_FALSE(scene.shapes_mm.empty()) << name;
-      scene.mm_to_px = scara::testing::reference_mm_to_px(imaging.keystone_px);
-      scene.object_level = 10;
-      scene.blur_sigma_px = imaging.blur_sigma_px;
-      scene.noise_sigma = imaging.noise_sigma;
-      scene.lighting_falloff = 0.25;
-      scene.jpeg_quality = imaging.jpeg_quality;
-      scene.colour = true;
-      scene.seed = static_cast<std::uint64_t>(seed);
-      std::optional<CameraModel> camera;
-      if (imaging.lens) camera = scene.lens = scara::testing::wide_angle_lens();
-      const auto outlines = extract_outlines(scara::testing::render(scene), scara::testing::truth_calibration(scene), camera, {});
+        if (c.name == name) shapes = c.shapes;
+      ASSERT_FALSE(shapes.empty()) << name;
+      const auto scene = scara::testing::class_scene(std::move(shapes), *imaging, seed);
+      const auto outlines = extract_outlines(scara::testing::render(scene), scara::testing::truth_calibration(scene), scene.lens, {});
       ASSERT_TRUE(outlines) << outlines.error().message;
       const auto plan = plan_program(compiler::testing::reference_robot(), outlines->shapes_mm, PlanOptions{});
       ASSERT_TRUE(plan) << plan.error().describe();
       const auto drawn = drawn_rings(compiler::testing::reference_robot(), plan->program);
       ASSERT_EQ(drawn.size(), scene.shapes_mm.size()) << name;
-      const std::string where = name + " " + imaging.name + " seed " + std::to_string(seed);
+      const std::string where = name + ", " + imaging->name + ", seed " + std::to_string(seed);
       EXPECT_LE(geometry::boundary_distance(drawn, scene.shapes_mm, 0.05).max_mm, 0.3) << where << ": drawn -> truth";
       EXPECT_LE(geometry::boundary_distance(scene.shapes_mm, drawn, 0.05).max_mm, 0.3) << where << ": truth -> drawn";
     }

@@ -147,4 +147,19 @@ compiler::CameraModel wide_angle_lens() {
   return lens;
 }
 
+SyntheticScene class_scene(std::vector<geometry::ShapeMm> shapes, const Imaging& imaging, int seed) {
+  SyntheticScene scene;
+  scene.shapes_mm = std::move(shapes);
+  scene.mm_to_px = reference_mm_to_px(imaging.keystone_px);
+  scene.object_level = 10;
+  scene.blur_sigma_px = imaging.blur_sigma_px;
+  scene.noise_sigma = imaging.noise_sigma;
+  scene.lighting_falloff = imaging.lighting_falloff;
+  scene.jpeg_quality = imaging.jpeg_quality;
+  scene.colour = true;
+  scene.seed = static_cast<std::uint64_t>(seed);
+  if (imaging.lens) scene.lens = wide_angle_lens();
+  return scene;
+}
+
 }  // namespace scara::testing

@@ -7,6 +7,7 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "geometry/polygon.hpp"
+#include "synthetic_photo.hpp"
 
 namespace scara::testing {
 
@@ -33,5 +34,25 @@ compiler::CameraModel wide_angle_lens();
 
 //! The reference camera with a mild lens (k1 -0.12): 1280x720.
 compiler::CameraModel reference_lens();
+
+//! How a class's photo is taken.
+struct Imaging {
+  const char* name;
+  double blur_sigma_px;
+  double noise_sigma;
+  double lighting_falloff;
+  int jpeg_quality;
+  double keystone_px;  //!< of the reference camera's mapping (reference_mm_to_px)
+  bool lens;           //!< through wide_angle_lens()
+};
+
+//! The accuracy bench's three conditions (the tests use them with other seeds).
+inline constexpr Imaging kMildImaging{"blur 0.7, noise 2, light -25%, JPEG 92", 0.7, 2, 0.25, 92, 6, false};
+inline constexpr Imaging kTiltedLensImaging{"blur 1.0, noise 3, JPEG 85, tilt, lens", 1.0, 3, 0.25, 85, 40, true};
+inline constexpr Imaging kHardImaging{"hard: blur 1.2, noise 5, light -40%, JPEG 75", 1.2, 5, 0.40, 75, 6, false};
+
+//! The shapes as dark parts (grey level 10) in a colour photo taken so; the scene's lens is set
+//! when the imaging has one.
+SyntheticScene class_scene(std::vector<geometry::ShapeMm> shapes, const Imaging& imaging, int seed);
 
 }  // namespace scara::testing

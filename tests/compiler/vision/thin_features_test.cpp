@@ -7,9 +7,11 @@
 #include <random>
 #include <string>
 
+#include "compiler/vision/normal_cdf.hpp"
 #include "compiler/vision/pipeline.hpp"
 #include "compiler/vision/thin_bars.hpp"
 #include "geometry/ring_ops.hpp"
+#include "class_photo.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
 
@@ -18,44 +20,14 @@ namespace {
 
 constexpr double kPx = 0.565;  // mm per px
 
-double phi(double t) { return 0.5 * std::erfc(-t / std::numbers::sqrt2); }
-
-struct Imaging {
-  double blur_sigma_px;
-  double noise_sigma;
-  double lighting_falloff;
-  int jpeg_quality;
-  double keystone_px;
-  bool lens;
-};
-
+using testing::Imaging;
 // The bench's three conditions (seeds differ from the bench's).
-const Imaging kMild{0.7, 2, 0.25, 92, 6, false};
-const Imaging kTiltedLens{1.0, 3, 0.25, 85, 40, true};
-const Imaging kHard{1.2, 5, 0.40, 75, 6, false};
+constexpr const Imaging& kMild = testing::kMildImaging;
+constexpr const Imaging& kTiltedLens = testing::kTiltedLensImaging;
+constexpr const Imaging& kHard = testing::kHardImaging;
 
-struct Photo {
-  ContourResult result;
-  std::vector<geometry::ShapeMm> truth;
-};
-
-Photo run(std::vector<geometry::ShapeMm> shapes, const Imaging& imaging, int seed, VisionOptions options = {}) {
-  testing::SyntheticScene scene;
-  scene.shapes_mm = std::move(shapes);
-  scene.mm_to_px = testing::reference_mm_to_px(imaging.keystone_px);
-  scene.object_level = 10;
-  scene.blur_sigma_px = imaging.blur_sigma_px;
-  scene.noise_sigma = imaging.noise_sigma;
-  scene.lighting_falloff = imaging.lighting_falloff;
-  scene.jpeg_quality = imaging.jpeg_quality;
-  scene.colour = true;
-  scene.seed = static_cast<std::uint64_t>(seed);
-  std::optional<CameraModel> camera;
-  if (imaging.lens) camera = scene.lens = testing::wide_angle_lens();
-  auto r = extract_outlines(testing::render(scene), testing::truth_calibration(scene), camera, options);
-  EXPECT_TRUE(r) << (r ? "" : r.error().message);
-  return {r ? *r : ContourResult{}, scene.shapes_mm};
-}
+using testing_kit::Photo;
+using testing_kit::run;
 
 bool reports_a_cut(const ContourResult& r) {
   for (const auto& note : r.report.notes)
@@ -78,9 +50,9 @@ TEST(ThinBars, ModelLevels) {
   EXPECT_NEAR(vision::blurred_bar_level(bar, -30, 0), 0, 1e-6);   // deep in what it stands on
   EXPECT_NEAR(vision::blurred_bar_level(bar, -5, 20), 100, 1e-3);  // far beside it
   // Across the bar's middle the dip reaches 2 Φ(w / 2σ) - 1 of the contrast.
-  EXPECT_NEAR(vision::blurred_bar_level(bar, -5, 0), 100 * (1 - (2 * phi(1) - 1)), 1e-3);
+  EXPECT_NEAR(vision::blurred_bar_level(bar, -5, 0), 100 * (1 - (2 * vision::normal_cdf(1) - 1)), 1e-3);
   // At the end, on the centre line, half of that: the end's half level recedes.
-  EXPECT_NEAR(vision::blurred_bar_level(bar, 0, 0), 100 * (1 - 0.5 * (2 * phi(1) - 1)), 1e-3);
+  EXPECT_NEAR(vision::blurred_bar_level(bar, 0, 0), 100 * (1 - 0.5 * (2 * vision::normal_cdf(1) - 1)), 1e-3);
   // A wide bar's side: half the contrast.
   bar.width_px = 40;
   EXPECT_NEAR(vision::blurred_bar_level(bar, -5, 20), 50, 1e-3);
@@ -133,7 +105,7 @@ TEST(ThinBars, FitRecoversTheBar) {
       const double u = (y - 30.6) * std::cos(0.6) - (x - 40.3) * std::sin(0.6);
       const double v = (x - 40.3) * std::cos(0.6) + (y - 30.6) * std::sin(0.6);
       const double half = (0.4 - v) * std::tan(10 * std::numbers::pi / 180);
-      const double inside = v < 0.4 ? phi((half - std::abs(u)) / 1.1) : 0.0;
+      const double inside = v < 0.4 ? vision::normal_cdf((half - std::abs(u)) / 1.1) : 0.0;
       wedge.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(180 - 168 * inside + noise(random));
     }
   const auto wedge_fit = vision::fit_blurred_bar(wedge, guess);

@@ -43,24 +43,10 @@ struct Mode {
   double simplify_mm;
 };
 
-struct ClassCondition {
-  const char* name;
-  double blur_sigma_px;
-  double noise_sigma;
-  double lighting_falloff;
-  int jpeg_quality;
-  double keystone_px;
-  bool lens;
-};
-
 // One row per class, condition and threshold mode: the worst case over the seeds and the
 // rms over all of them, both directions.
 void class_table(int seeds, const std::string& only) {
-  const ClassCondition conditions[] = {
-      {"blur 0.7, noise 2, light -25%, JPEG 92", 0.7, 2.0, 0.25, 92, 6, false},
-      {"blur 1.0, noise 3, JPEG 85, tilt, lens", 1.0, 3.0, 0.25, 85, 40, true},
-      {"hard: blur 1.2, noise 5, light -40%, JPEG 75", 1.2, 5.0, 0.40, 75, 6, false},
-  };
+  const testing::Imaging conditions[] = {testing::kMildImaging, testing::kTiltedLensImaging, testing::kHardImaging};
   const char* modes[] = {"auto", "paper"};
   std::printf("part classes: %d seeds per row (rotation 0.37 rad x seed); default threshold %s;"
               " o->t = outline to truth, t->o = truth to outline\n",
@@ -69,27 +55,16 @@ void class_table(int seeds, const std::string& only) {
               "t->o max");
   const auto names = testing::shape_classes(0);
   for (std::size_t c = 0; c < names.size(); ++c)
-    for (const ClassCondition& cond : conditions)
+    for (const testing::Imaging& cond : conditions)
       for (const char* mode : modes) {
         if (!only.empty() && names[c].name != only) continue;
         double ot_rms2 = 0, ot_max = 0, to_rms2 = 0, to_max = 0;
         int runs = 0;
         std::string failure;
         for (int seed = 1; seed <= seeds; ++seed) {
-          testing::SyntheticScene scene;
-          scene.shapes_mm = testing::shape_classes(0.37 * seed)[c].shapes;
-          scene.mm_to_px = testing::reference_mm_to_px(cond.keystone_px);
-          scene.object_level = 10;
-          scene.blur_sigma_px = cond.blur_sigma_px;
-          scene.noise_sigma = cond.noise_sigma;
-          scene.lighting_falloff = cond.lighting_falloff;
-          scene.jpeg_quality = cond.jpeg_quality;
-          scene.colour = true;
-          scene.seed = static_cast<std::uint64_t>(seed);
-          std::optional<compiler::CameraModel> camera;
-          if (cond.lens) camera = scene.lens = testing::wide_angle_lens();
+          const testing::SyntheticScene scene = testing::class_scene(testing::shape_classes(0.37 * seed)[c].shapes, cond, seed);
           const compiler::VisionOptions options = *compiler::parse_threshold(mode, compiler::VisionOptions{});
-          auto result = compiler::extract_outlines(testing::render(scene), testing::truth_calibration(scene), camera,
+          auto result = compiler::extract_outlines(testing::render(scene), testing::truth_calibration(scene), scene.lens,
                                                    options);
           if (!result) {
             failure = result.error().message;
