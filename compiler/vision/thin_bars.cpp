@@ -9,6 +9,7 @@
 #include "compiler/vision/thin_bars.hpp"
 
 #include <Eigen/Dense>
+#include <unsupported/Eigen/LevenbergMarquardt>
 
 #include <algorithm>
 #include <array>
@@ -191,54 +192,54 @@ std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess)
   if (m < 4 * kParams) return std::nullopt;
   Eigen::VectorXd grey_at(m);
   for (int j = 0; j < m; ++j) grey_at[j] = grey.at<std::uint8_t>(pixels[static_cast<std::size_t>(j)]);
-  auto residuals = [&](const Params& p) {
-    const BlurredBar b = with(guess, p);
-    Eigen::VectorXd r(m);
-    for (int j = 0; j < m; ++j) {
-      const cv::Point& q = pixels[static_cast<std::size_t>(j)];
-      r[j] = blurred_bar_level(b, q.x, q.y) - grey_at[j];
+  // The model's levels minus the photo's at the pixels; σ and the width kept positive.
+  struct Residuals : Eigen::DenseFunctor<double> {
+    const BlurredBar& guess;
+    const std::vector<cv::Point>& pixels;
+    const Eigen::VectorXd& grey_at;
+    Residuals(const BlurredBar& g, const std::vector<cv::Point>& px, const Eigen::VectorXd& levels)
+        : Eigen::DenseFunctor<double>(kParams, static_cast<int>(px.size())), guess(g), pixels(px), grey_at(levels) {}
+    static Params kept_positive(Params p) {
+      p[5] = std::max(p[5], 0.2);
+      p[2] = std::max(p[2], 0.1);
+      return p;
     }
-    return r;
-  };
-  Params p;
-  p << 0, guess.centre_px, guess.width_px, guess.base_px, guess.end_px, guess.sigma_px, guess.bar_level,
-      guess.surround_level, guess.base_slope, guess.end_slope;
-  const std::array<double, kParams> steps{1e-4, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-4, 1e-4};
-  Eigen::VectorXd r = residuals(p);
-  double cost = r.squaredNorm();
-  double lambda = 1e-3;
-  Eigen::MatrixXd jacobian(m, kParams);
-  bool converged = false;
-  for (int iteration = 0; iteration < 60 && !converged; ++iteration) {
-    for (int k = 0; k < kParams; ++k) {
-      Params a = p, b = p;
-      a[k] += steps[static_cast<std::size_t>(k)];
-      b[k] -= steps[static_cast<std::size_t>(k)];
-      jacobian.col(k) = (residuals(a) - residuals(b)) / (2 * steps[static_cast<std::size_t>(k)]);
-    }
-    const Eigen::Matrix<double, kParams, kParams> normal = jacobian.transpose() * jacobian;
-    const Params gradient = jacobian.transpose() * r;
-    for (int attempt = 0; attempt < 10; ++attempt) {
-      Eigen::Matrix<double, kParams, kParams> damped = normal;
-      damped.diagonal() += lambda * normal.diagonal().cwiseMax(1e-9);
-      const Params step = damped.ldlt().solve(-gradient);
-      Params trial = p + step;
-      trial[5] = std::max(trial[5], 0.2);
-      trial[2] = std::max(trial[2], 0.1);
-      const Eigen::VectorXd tr = residuals(trial);
-      const double trial_cost = tr.squaredNorm();
-      if (trial_cost < cost) {
-        converged = cost - trial_cost < 1e-6 * cost;
-        p = trial;
-        r = tr;
-        cost = trial_cost;
-        lambda = std::max(lambda / 3, 1e-7);
-        break;
+    int operator()(const Eigen::VectorXd& p, Eigen::VectorXd& r) const {
+      const BlurredBar b = with(guess, kept_positive(p));
+      for (int j = 0; j < values(); ++j) {
+        const cv::Point& q = pixels[static_cast<std::size_t>(j)];
+        r[j] = blurred_bar_level(b, q.x, q.y) - grey_at[j];
       }
-      lambda *= 4;
-      if (attempt == 9) converged = true;  // no step lowers the cost: at the minimum
+      return 0;
     }
-  }
+    // Central differences, each parameter with a step of its own scale.
+    int df(const Eigen::VectorXd& p, Eigen::MatrixXd& jacobian) const {
+      static constexpr std::array<double, kParams> kSteps{1e-4, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-4, 1e-4};
+      Eigen::VectorXd ra(values()), rb(values());
+      for (int k = 0; k < kParams; ++k) {
+        Eigen::VectorXd a = p, b = p;
+        a[k] += kSteps[static_cast<std::size_t>(k)];
+        b[k] -= kSteps[static_cast<std::size_t>(k)];
+        (*this)(a, ra);
+        (*this)(b, rb);
+        jacobian.col(k) = (ra - rb) / (2 * kSteps[static_cast<std::size_t>(k)]);
+      }
+      return 0;
+    }
+  };
+  Residuals residuals(guess, pixels, grey_at);
+  Eigen::VectorXd fitted(kParams);
+  fitted << 0, guess.centre_px, guess.width_px, guess.base_px, guess.end_px, guess.sigma_px, guess.bar_level,
+      guess.surround_level, guess.base_slope, guess.end_slope;
+  Eigen::LevenbergMarquardt<Residuals> solver(residuals);
+  solver.setMaxfev(60 * kParams);
+  solver.minimize(fitted);
+  const Params p = Residuals::kept_positive(fitted);
+  Eigen::VectorXd r(m);
+  residuals(p, r);
+  const double cost = r.squaredNorm();
+  Eigen::MatrixXd jacobian(m, kParams);
+  residuals.df(p, jacobian);
   BlurredBar bar = with(guess, p);
   bar.rms = std::sqrt(cost / m);
   const Eigen::Matrix<double, kParams, kParams> normal = jacobian.transpose() * jacobian;
