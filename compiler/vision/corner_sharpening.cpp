@@ -218,6 +218,51 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
   }
   k = corners.size();
   if (k < 3) return 0;
+  // A run of pieces too short to fit between two fitted edges may still hold a straight edge
+  // whose rounded ends took its candidates (a gear tooth's 11 px flank split by noise into
+  // three): its line, fitted to the run's points beyond the corner model's reach of the
+  // vertices it makes with its neighbours (found with the line, twice), stands for the run.
+  {
+    const auto reach_of = [&](const EdgeLine& a, const EdgeLine& b) {
+      return std::max(2.0, corner_reach_px(std::numbers::pi - std::abs(turn_rad(a, b)), sigma));
+    };
+    for (std::size_t e = 0; e < corners.size() && corners.size() > 3; ++e) {
+      const std::size_t before = (e + corners.size() - 1) % corners.size();
+      if (rough[e] || !rough[before]) continue;
+      std::size_t last = e;
+      while (!rough[(last + 1) % corners.size()] && (last + 1) % corners.size() != before) last = (last + 1) % corners.size();
+      const std::size_t after = (last + 1) % corners.size();
+      if (!rough[after] || after == before || last == e) continue;
+      const std::size_t a = corners[e], b = corners[after];
+      auto line = fit_edge_line(p, a, b, 3.0);
+      for (int pass = 0; line && pass < 2; ++pass) {
+        const auto v1 = intersect(*rough[before], *line), v2 = intersect(*line, *rough[after]);
+        if (!v1 || !v2) {
+          line.reset();
+          break;
+        }
+        const double reach1 = reach_of(*rough[before], *line), reach2 = reach_of(*line, *rough[after]);
+        std::vector<std::size_t> used;
+        for (std::size_t j = 0, span = (b + n - a) % n; j <= span; ++j) {
+          const std::size_t i = (a + j) % n;
+          if (distance(p[i], *v1) > reach1 && distance(p[i], *v2) > reach2) used.push_back(i);
+        }
+        line = line_through(p, used, p[a], p[b]);
+      }
+      if (!line || line->rms_px > t.straight_rms_px) continue;
+      if (std::abs(turn_rad(*rough[before], *line)) < min_turn || std::abs(turn_rad(*line, *rough[after])) < min_turn) continue;
+      rough[e] = line;
+      const std::size_t pieces = (last + corners.size() - e) % corners.size();
+      for (std::size_t m = 0; m < pieces; ++m) {
+        const std::size_t drop = (e + 1) % corners.size();
+        corners.erase(corners.begin() + static_cast<std::ptrdiff_t>(drop));
+        rough.erase(rough.begin() + static_cast<std::ptrdiff_t>(drop));
+        if (drop < e) --e;
+      }
+    }
+  }
+  k = corners.size();
+  if (k < 3) return 0;
   // A rounded corner often yields several candidates joined by short unfitted edges:
   // pair each fitted edge with the next fitted edge if only short edges lie between them
   // (an acute tip's rounding reaches up to the model's reach at the sharpest turn). The gap's
