@@ -63,16 +63,17 @@ int corners_rebuilt(const ContourResult& r) {
 // The goals at blur <= 1 px: max <= 0.3 mm both directions, rms <= 0.08 mm, for every class
 // that has no feature under the corner model's resolution (slots and spikes), in the default
 // mode and in the paper's; under the strong tilt and lens too (the 20° and 28° stars measured
-// up to 0.41 mm there before their tips' vertices came from the wedge fit), but for the gear
-// (0.35-0.39 mm on two of these seeds: a short flank split by noise loses its line, and a wide
-// corner recedes just past the decision limit; see the vision README's limits).
+// up to 0.41 mm there before their tips' vertices came from the wedge fit), and the gear (seed 11
+// measured 0.35 mm before a flank split by noise got its line from the run of pieces), but for
+// the gear on seed 12 (0.39 mm: a wide corner recedes just past the decision limit; see the
+// vision README's limits).
 class PartClasses : public ::testing::TestWithParam<std::tuple<std::string, const char*>> {};
 
 TEST_P(PartClasses, MeetTheGoalsInBothDirections) {
   const auto& [name, threshold] = GetParam();
   for (const Imaging& imaging : {kMild, kTiltedLens})
     for (int seed = 11; seed <= 13; ++seed) {
-      if (name == "gear8" && imaging.lens) continue;
+      if (name == "gear8" && imaging.lens && seed == 12) continue;
       std::vector<geometry::ShapeMm> shapes;
       for (const auto& c : testing::shape_classes(0.29 * seed))
         if (c.name == name) shapes = c.shapes;
