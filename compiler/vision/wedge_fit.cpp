@@ -9,6 +9,7 @@
 #include "compiler/vision/wedge_fit.hpp"
 
 #include <Eigen/Dense>
+#include <unsupported/Eigen/LevenbergMarquardt>
 
 #include <algorithm>
 #include <array>
@@ -72,6 +73,43 @@ double share_at(const Params& p, double x, double y) {
 }
 
 double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2 * std::numbers::pi)); }
+
+// The photo's levels minus the wedge's at the pixels, for Eigen's Levenberg-Marquardt; σ and
+// the opening kept within what is still a blurred wedge.
+struct Residuals : Eigen::DenseFunctor<double> {
+  const std::vector<Pixel>& pixels;
+  explicit Residuals(const std::vector<Pixel>& px)
+      : Eigen::DenseFunctor<double>(static_cast<int>(kParams), static_cast<int>(px.size())), pixels(px) {}
+  static Params kept_a_wedge(Params p) {
+    p[4] = std::clamp(p[4], 0.3, 4.0);
+    p[3] = std::clamp(p[3], p[2] + 0.02, p[2] + std::numbers::pi - 0.02);
+    return p;
+  }
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
+    const Params q = kept_a_wedge(x);
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+      r[static_cast<Eigen::Index>(i)] = pixels[i].level - (q[6] + (q[5] - q[6]) * share_at(q, pixels[i].x, pixels[i].y));
+    return 0;
+  }
+  // Forward differences in the vertex, the angles and σ; the levels enter linearly.
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian) const {
+    static constexpr std::array<double, 5> kSteps{1e-4, 1e-4, 1e-5, 1e-5, 1e-4};
+    const Params q = kept_a_wedge(x);
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      const double share = share_at(q, pixels[i].x, pixels[i].y);
+      for (std::size_t j = 0; j < kSteps.size(); ++j) {
+        Params shifted = q;
+        shifted[static_cast<Eigen::Index>(j)] += kSteps[j];
+        jacobian(k, static_cast<Eigen::Index>(j)) =
+            -(q[5] - q[6]) * (share_at(shifted, pixels[i].x, pixels[i].y) - share) / kSteps[j];
+      }
+      jacobian(k, 5) = -share;
+      jacobian(k, 6) = share - 1;
+    }
+    return 0;
+  }
+};
 
 }  // namespace
 
@@ -137,63 +175,19 @@ std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
   p[5] = inside / n_in;
   p[6] = outside / n_out;
   const std::size_t m = pixels.size();
+  Residuals residuals(pixels);
+  Eigen::VectorXd fitted = p;
+  Eigen::LevenbergMarquardt<Residuals> solver(residuals);
+  solver.setMaxfev(60 * static_cast<Eigen::Index>(kParams));
+  const Eigen::LevenbergMarquardtSpace::Status status = solver.minimize(fitted);
+  const bool converged = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall;
+  p = Residuals::kept_a_wedge(fitted);
   Eigen::VectorXd residual(static_cast<Eigen::Index>(m));
-  Eigen::VectorXd shares(static_cast<Eigen::Index>(m));
-  auto evaluate = [&](const Params& q, Eigen::VectorXd& share, Eigen::VectorXd& res) {
-    double cost = 0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const auto k = static_cast<Eigen::Index>(i);
-      share[k] = share_at(q, pixels[i].x, pixels[i].y);
-      res[k] = pixels[i].level - (q[6] + (q[5] - q[6]) * share[k]);
-      cost += res[k] * res[k];
-    }
-    return cost;
-  };
-  double cost = evaluate(p, shares, residual);
-  const double steps[5] = {1e-4, 1e-4, 1e-5, 1e-5, 1e-4};
-  Eigen::MatrixXd jacobian(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(kParams));
-  Eigen::VectorXd shifted_share(static_cast<Eigen::Index>(m)), shifted_residual(static_cast<Eigen::Index>(m));
-  double lambda = 1e-3;
-  bool converged = false;
-  for (int iteration = 0; iteration < 60 && !converged; ++iteration) {
-    for (std::size_t j = 0; j < 5; ++j) {
-      Params q = p;
-      q[static_cast<Eigen::Index>(j)] += steps[j];
-      for (std::size_t i = 0; i < m; ++i) {
-        const auto k = static_cast<Eigen::Index>(i);
-        jacobian(k, static_cast<Eigen::Index>(j)) =
-            (p[5] - p[6]) * (share_at(q, pixels[i].x, pixels[i].y) - shares[k]) / steps[j];
-      }
-    }
-    jacobian.col(5) = shares;
-    jacobian.col(6) = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(m)) - shares;
-    const Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
-    const Eigen::VectorXd gradient = jacobian.transpose() * residual;
-    // Levenberg-Marquardt: raise the damping until a step lowers the cost; none does at the minimum.
-    for (;;) {
-      Eigen::MatrixXd damped = normal;
-      damped.diagonal() += lambda * normal.diagonal();
-      const Params delta = damped.ldlt().solve(gradient);
-      Params q = p + delta;
-      q[4] = std::clamp(q[4], 0.3, 4.0);
-      const bool wedge = q[3] - q[2] > 0.02 && q[3] - q[2] < std::numbers::pi - 0.02;
-      const double next = wedge ? evaluate(q, shifted_share, shifted_residual) : cost;
-      if (next < cost) {
-        converged = std::hypot(delta[0], delta[1]) < 1e-5 && cost - next < 1e-9 * cost + 1e-12;
-        p = q;
-        cost = next;
-        shares = shifted_share;
-        residual = shifted_residual;
-        lambda = std::max(lambda / 10, 1e-9);
-        break;
-      }
-      lambda *= 10;
-      if (lambda > 1e8) {
-        converged = true;
-        break;
-      }
-    }
-  }
+  residuals(p, residual);
+  const double cost = residual.squaredNorm();
   if (!converged || std::abs(p[5] - p[6]) < kMinContrast) return std::nullopt;
   WedgeFit fit;
   fit.vertex_px = {p[0], p[1]};
