@@ -104,6 +104,28 @@ geometry::RingMm rounded_rectangle(double x0, double y0, double x1, double y1, c
   return ring;
 }
 
+geometry::RingMm rounded_polygon(double cx, double cy, double r, const std::vector<double>& radii) {
+  const auto n = static_cast<int>(radii.size());
+  const double turn = 2 * kPi / n;
+  geometry::RingMm ring;
+  for (int c = 0; c < n; ++c) {
+    const double a = c * turn;  // the corner's direction from the centre
+    const double f = radii[static_cast<std::size_t>(c)];
+    if (f <= 0) {
+      ring.points.push_back({cx + r * std::cos(a), cy + r * std::sin(a)});
+      continue;
+    }
+    // The arc's centre lies on the corner's bisector, f / cos(turn / 2) inside the vertex.
+    const double d = r - f / std::cos(turn / 2);
+    const double ox = cx + d * std::cos(a), oy = cy + d * std::sin(a);
+    for (int i = 0; i <= 30; ++i) {
+      const double b = a - turn / 2 + i * turn / 30;
+      ring.points.push_back({ox + f * std::cos(b), oy + f * std::sin(b)});
+    }
+  }
+  return ring;
+}
+
 std::vector<ShapeClass> shape_classes(double angle) {
   auto one = [&](std::string name, geometry::RingMm outer) {
     return ShapeClass{std::move(name), {rotated(geometry::ShapeMm{std::move(outer), {}}, angle)}};
@@ -121,6 +143,8 @@ std::vector<ShapeClass> shape_classes(double angle) {
   // Fillets of 3, 5, 8 and 12 px.
   classes.push_back(one("fillets", rounded_rectangle(kCx - 28, kCy - 20, kCx + 28, kCy + 20,
                                                      {3 * kPx, 5 * kPx, 8 * kPx, 12 * kPx})));
+  // A hexagon (60° turns): one sharp corner and fillets of 2, 3, 4, 5 and 8 px.
+  classes.push_back(one("hexagon-fillets", rounded_polygon(kCx, kCy, 32, {0, 2 * kPx, 3 * kPx, 4 * kPx, 5 * kPx, 8 * kPx})));
   classes.push_back(one("slots-spikes", slots_and_spikes()));
   return classes;
 }

@@ -19,6 +19,10 @@ geometry::RingMm star(double cx_mm, double cy_mm, double r_mm, int points, doubl
 geometry::RingMm rounded_rectangle(double x0_mm, double y0_mm, double x1_mm, double y1_mm,
                                    const std::vector<double>& radii_mm);
 
+//! A regular polygon of circumradius r_mm with one corner per entry of radii_mm, each that
+//! fillet's radius (0 = sharp), the first corner on +x, arcs in 30 steps (CCW).
+geometry::RingMm rounded_polygon(double cx_mm, double cy_mm, double r_mm, const std::vector<double>& radii_mm);
+
 //! One class of part: a name and its shapes (about 60 mm across, centred in the reference
 //! camera's view), rotated by angle_rad about the centre.
 struct ShapeClass {
