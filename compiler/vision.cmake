@@ -27,6 +27,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/object_rings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/threshold_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/lost_features.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/missed_features.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/harris_outline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/pipeline.cpp

@@ -1,6 +1,7 @@
 #include "compiler/vision/object_rings.hpp"
 
 #include "compiler/vision/corner_sharpening.hpp"
+#include "compiler/vision/missed_features.hpp"
 #include "compiler/vision/wedge_fit.hpp"
 
 #include <cmath>
@@ -22,8 +23,9 @@ std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
 // Refined in the image, then undistorted: corners are rebuilt where straight edges are
 // straight (ideal pinhole pixels).
 RingPx refined_ring(const EdgeField& field, const std::vector<cv::Point>& contour, const std::optional<CameraModel>& camera,
-                    const VisionOptions& options, RefineTotals& totals, std::vector<LostFeature>& lost) {
+                    const VisionOptions& options, RefineTotals& totals, std::vector<LostFeature>& lost, double* blur_sigma_px = nullptr) {
   RefinedRing refined = refine_ring(field, contour, totals.stats);
+  if (blur_sigma_px) *blur_sigma_px = refined.blur_sigma_px;
   RingPx ring = std::move(refined.ring);
   if (camera) ring.points = undistort(*camera, ring.points);
   if (options.sharpen_corners && options.outline == OutlineMode::kSubpixel && refined.blur_sigma_px > 0) {
@@ -73,10 +75,18 @@ ObjectRings object_rings(const ObjectContours& object, const cv::Mat& grey, cons
   }
   // The outward directions over the object's bounding box (its holes lie inside it).
   const EdgeField field = edge_field(grey, mask, object.box);
-  rings.outer = refined_ring(field, *object.outer, camera, options, totals, rings.lost);
+  double blur_sigma_px = 0;
+  rings.outer = refined_ring(field, *object.outer, camera, options, totals, rings.lost, &blur_sigma_px);
   if (!options.fill_holes)
     for (const auto* hole : object.holes)
       rings.holes.push_back(refined_ring(field, *hole, camera, options, totals, rings.lost));
+  if (options.outline == OutlineMode::kSubpixel) {  // the final outline against the photo, in its px
+    std::vector<std::vector<PointPx>> photo_px{rings.outer.points};
+    for (const RingPx& hole : rings.holes) photo_px.push_back(hole.points);
+    if (camera)
+      for (auto& ring : photo_px) ring = distort(*camera, ring);
+    rings.missed = missed_features(grey, mask, object.outer->front(), object.box, photo_px, blur_sigma_px);
+  }
   return rings;
 }
 

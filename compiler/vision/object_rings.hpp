@@ -9,6 +9,7 @@
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/pixel_point.hpp"
 #include "compiler/vision/lost_features.hpp"
+#include "compiler/vision/missed_features.hpp"
 #include "compiler/vision/pipeline.hpp"
 #include "compiler/vision/subpixel_edges.hpp"
 
@@ -26,6 +27,7 @@ struct ObjectRings {
   RingPx outer;
   std::vector<RingPx> holes;          //!< empty when options.fill_holes
   std::vector<LostFeature> lost;      //!< features narrower than the refinement resolves, cut from its rings
+  std::vector<MissedFeature> missed;  //!< features the photo shows beside its rings that they do not follow
 };
 
 //! What the refinement did over every object (for the stage's notes).

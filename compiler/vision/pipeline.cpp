@@ -146,6 +146,15 @@ std::string lost_features_note(int number, const std::vector<vision::LostFeature
          format_fixed(deepest.deepest.y_px, 0);
 }
 
+std::string missed_features_note(int number, const std::vector<vision::MissedFeature>& missed) {
+  const auto largest = *std::max_element(missed.begin(), missed.end(),
+                                         [](const auto& a, const auto& b) { return a.area_px2 < b.area_px2; });
+  return "object " + std::to_string(number) + ": " + std::to_string(missed.size()) + " feature" +
+         (missed.size() > 1 ? "s" : "") + " the photo shows not followed by the outline (below the photo's resolution?), the largest " +
+         format_fixed(largest.area_px2, 1) + " px² of " + (largest.object_side ? "part outside" : "ground inside") +
+         " it near px " + format_fixed(largest.where_px.x_px, 0) + "," + format_fixed(largest.where_px.y_px, 0);
+}
+
 // Object `number` kept (with its holes above the minimum area), or nothing when it is too small
 // or skipped at the border (counted and noted in report), or a failure.
 Expected<std::optional<Kept>, Failure> keep_object(int number, const vision::ObjectContours& object,
@@ -193,6 +202,7 @@ Expected<std::optional<Kept>, Failure> keep_object(int number, const vision::Obj
     report.notes.push_back(where + ": kept");
   }
   if (!rings.lost.empty()) report.notes.push_back(lost_features_note(number, rings.lost));
+  if (!rings.missed.empty()) report.notes.push_back(missed_features_note(number, rings.missed));
   return std::optional<Kept>(std::move(k));
 }
 

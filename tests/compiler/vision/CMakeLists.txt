@@ -8,6 +8,7 @@ add_executable(vision_tests
   calibration_fit_test.cpp
   calibration_files_test.cpp
   corners_test.cpp
+  missed_features_test.cpp
   wedge_fit_test.cpp
   end_to_end_test.cpp
   mask_modes_test.cpp
