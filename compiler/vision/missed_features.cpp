@@ -43,27 +43,31 @@ cv::Mat coverage(const std::vector<std::vector<PointPx>>& rings_px, cv::Rect are
 }
 
 // A plane a + b x + c y fitted to grey where `where` is set, refitted once without the pixels
-// over 3 noise from the first (a missed feature's pixels among the ground's); std::nullopt-like
-// empty when under 12 pixels.
+// over 3 noise σ from the first (a missed feature's pixels among the ground's); empty when
+// under 12 pixels.
 cv::Mat plane(const cv::Mat& grey, const cv::Mat& where, double noise) {
-  cv::Mat use = where.clone(), fit;
+  cv::Mat use = where.clone();
+  cv::Vec3d fit;
   for (int pass = 0; pass < 2; ++pass) {
-    cv::Mat a(0, 3, CV_64F), b(0, 1, CV_64F);
+    cv::Matx33d normal = cv::Matx33d::zeros();  // least squares by its normal equations
+    cv::Vec3d right(0, 0, 0);
+    int count = 0;
     for (int y = 0; y < grey.rows; ++y)
       for (int x = 0; x < grey.cols; ++x)
         if (use.at<std::uint8_t>(y, x)) {
-          a.push_back(cv::Mat(cv::Matx13d(1, x, y)));
-          b.push_back(static_cast<double>(grey.at<std::uint8_t>(y, x)));
+          const cv::Vec3d row(1, x, y);
+          normal += row * row.t();
+          right += row * static_cast<double>(grey.at<std::uint8_t>(y, x));
+          ++count;
         }
-    if (a.rows < 12) return {};
-    cv::solve(a, b, fit, cv::DECOMP_SVD);
+    if (count < 12) return {};
+    cv::solve(normal, right, fit, cv::DECOMP_SVD);
     for (int y = 0; y < grey.rows; ++y)
-      for (int x = 0; x < grey.cols; ++x) {
-        const double p = fit.at<double>(0) + fit.at<double>(1) * x + fit.at<double>(2) * y;
-        if (std::abs(grey.at<std::uint8_t>(y, x) - p) > 3 * std::max(noise, 1.0)) use.at<std::uint8_t>(y, x) = 0;
-      }
+      for (int x = 0; x < grey.cols; ++x)
+        if (std::abs(grey.at<std::uint8_t>(y, x) - (fit[0] + fit[1] * x + fit[2] * y)) > 3 * std::max(noise, 1.0))
+          use.at<std::uint8_t>(y, x) = 0;
   }
-  return fit;
+  return cv::Mat(fit, true);
 }
 
 double at(const cv::Mat& fit, int x, int y, double fallback) {
@@ -75,8 +79,10 @@ double at(const cv::Mat& fit, int x, int y, double fallback) {
 std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& mask, cv::Point inside_px, cv::Rect box,
                                            const std::vector<std::vector<PointPx>>& rings_px, double blur_sigma_px) {
   std::vector<MissedFeature> missed;
-  if (blur_sigma_px <= 0 || rings_px.empty() || rings_px[0].size() < 3) return missed;
   const cv::Rect photo(0, 0, grey.cols, grey.rows);
+  // An object the photo's border cuts is skipped, or kept with a note that says so.
+  const bool at_border = box.x <= 0 || box.y <= 0 || box.br().x >= photo.width || box.br().y >= photo.height;
+  if (blur_sigma_px <= 0 || rings_px.empty() || rings_px[0].size() < 3 || at_border) return missed;
   const cv::Rect area =
       cv::Rect(box.x - kMarginPx, box.y - kMarginPx, box.width + 2 * kMarginPx, box.height + 2 * kMarginPx) & photo;
   const cv::Mat g = grey(area);
