@@ -143,44 +143,65 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
   const double pixel_off = normal_cdf(1 / blur_sigma_px) - 0.5;
   const double spike = normal_cdf(1.5 / blur_sigma_px) - normal_cdf(-0.5 / blur_sigma_px);
   const double least = std::max(pixel_off / 2, noise), beyond = 1.25 + noise;
-  // An edge that moved (a highlight or a shadow on it) leaves regions of both signs side by
-  // side, within the blur's reach 2σ + 1 px; a feature gained or lost leaves one sign.
-  const cv::Mat off[2] = {difference > least, difference < -least};
-  const int pair_px = static_cast<int>(std::ceil(2 * blur_sigma_px + 1));
-  const cv::Mat reach = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * pair_px + 1, 2 * pair_px + 1));
+  // Each sign's regions: their summed difference, farthest pixel, half-width, contact.
+  struct Region {
+    MissedFeature feature;
+    double farthest = 0, half_width = 0;
+    bool touches = false;
+  };
+  cv::Mat regions[2];
+  std::vector<Region> found[2];
   for (const int side : {0, 1}) {
-    cv::Mat regions, inscribed, opposite;
-    const int count = cv::connectedComponents(off[side], regions, 8, CV_32S);
-    cv::distanceTransform(off[side], inscribed, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    cv::dilate(off[1 - side], opposite, reach);
-    const auto n = static_cast<std::size_t>(count);
-    std::vector<MissedFeature> found(n);
-    std::vector<bool> touches(n, false), paired(n, false);
-    std::vector<double> farthest(n, 0), half_width(n, 0);
+    const cv::Mat off = side == 0 ? difference > least : difference < -least;
+    cv::Mat inscribed;
+    const int count = cv::connectedComponents(off, regions[side], 8, CV_32S);
+    cv::distanceTransform(off, inscribed, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    found[side].resize(static_cast<std::size_t>(count));
     for (int y = 0; y < area.height; ++y)
       for (int x = 0; x < area.width; ++x) {
-        const auto r = static_cast<std::size_t>(regions.at<int>(y, x));
+        const auto r = static_cast<std::size_t>(regions[side].at<int>(y, x));
         if (r == 0) continue;
+        Region& f = found[side][r];
         const double d = std::abs(difference.at<float>(y, x));
-        found[r].area_px2 += d;
-        if (d > farthest[r]) {
-          farthest[r] = d;
-          found[r].where_px = {static_cast<double>(x + area.x), static_cast<double>(y + area.y)};
+        f.feature.area_px2 += d;
+        if (d > f.farthest) {
+          f.farthest = d;
+          f.feature.where_px = {static_cast<double>(x + area.x), static_cast<double>(y + area.y)};
         }
-        half_width[r] = std::max(half_width[r], static_cast<double>(inscribed.at<float>(y, x)));
-        touches[r] = touches[r] || edge.at<std::uint8_t>(y, x);
-        paired[r] = paired[r] || opposite.at<std::uint8_t>(y, x);
+        f.half_width = std::max(f.half_width, static_cast<double>(inscribed.at<float>(y, x)));
+        f.touches = f.touches || edge.at<std::uint8_t>(y, x);
       }
+  }
+  auto large = [&](const Region& f) { return f.feature.area_px2 >= kMinAreaPx2 && f.farthest >= pixel_off; };
+  // An edge that a highlight or a shadow moved leaves both signs side by side, of like size,
+  // within the blur's reach 2σ + 1 px; a feature gained or lost leaves the other sign under half
+  // its own there. `opposite[s]`: the largest difference of the other sign within that reach.
+  const int pair_px = static_cast<int>(std::ceil(2 * blur_sigma_px + 1));
+  const cv::Mat reach = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * pair_px + 1, 2 * pair_px + 1));
+  cv::Mat opposite[2];
+  for (const int side : {0, 1}) {
+    cv::Mat other_sign;
+    cv::max(side == 0 ? -difference : difference, 0, other_sign);
+    cv::dilate(other_sign, opposite[side], reach);
+  }
+  for (const int side : {0, 1}) {
     const bool object_side = side == 0;
-    for (std::size_t r = 1; r < n; ++r) {
-      found[r].object_side = object_side;
+    std::vector<double> other(found[side].size(), 0);
+    for (int y = 0; y < area.height; ++y)
+      for (int x = 0; x < area.width; ++x) {
+        double& o = other[static_cast<std::size_t>(regions[side].at<int>(y, x))];
+        o = std::max(o, static_cast<double>(opposite[side].at<float>(y, x)));
+      }
+    for (std::size_t r = 1; r < found[side].size(); ++r) {
+      Region& f = found[side][r];
+      f.feature.object_side = object_side;
       // Thin: half as wide as the widest thin feature (4 px) and the blur's reach 2σ either side;
       // wider regions are a level the threshold stage speaks for (a shadow, a lighter area).
-      const bool thin = half_width[r] <= 2 + 2 * blur_sigma_px;
+      const bool thin = f.half_width <= 2 + 2 * blur_sigma_px;
       const double needed = object_side ? spike : pixel_off;
-      if (touches[r] && !paired[r] && thin && found[r].area_px2 >= kMinAreaPx2 && farthest[r] >= needed &&
-          farthest[r] <= beyond)
-        missed.push_back(found[r]);
+      const bool moved_edge = other[r] >= f.farthest / 2;
+      if (f.touches && !moved_edge && thin && large(f) && f.farthest >= needed && f.farthest <= beyond)
+        missed.push_back(f.feature);
     }
   }
   return missed;

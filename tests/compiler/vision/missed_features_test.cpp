@@ -63,7 +63,7 @@ geometry::RingMm plate_with_bent_spike() {
 // silently lost, at the blurs where the mask loses its diagonal leg.
 TEST(MissedFeatures, BentSpikeIsKeptOrReported) {
   for (const double blur : {1.0, 1.2})
-    for (int seed = 1; seed <= 3; ++seed) {
+    for (int seed = 1; seed <= 10; ++seed) {
       const testing::Imaging imaging{"bent spike", blur, 3, 0.25, 85, 6, false};
       const auto r = testing_kit::run({{plate_with_bent_spike(), {}}}, imaging, seed);
       const double to = geometry::boundary_distance(r.truth, r.result.shapes_mm, 0.05).max_mm;
