@@ -105,6 +105,22 @@ INSTANTIATE_TEST_SUITE_P(Classes, HardPhoto,
                            return n;
                          });
 
+// The 20° star on the bench's hard photo of seed 10: noise split one of its 130° reflex corners
+// into two pieces too short to fit, whose middle points made a "straight edge" nearly along one
+// neighbour; merged as an edge, it left the corner unpaired and round (1.05 mm). Two such pieces
+// make an edge only if it turns like one from both fitted neighbours.
+TEST(StarTips, ReflexCornerSplitInTwoPiecesIsRebuiltOnTheHardPhoto) {
+  constexpr int kSeed = 10;
+  std::vector<geometry::ShapeMm> shapes;
+  for (const auto& c : testing::shape_classes(0.37 * kSeed))
+    if (c.name == "star12-20") shapes = c.shapes;
+  ASSERT_FALSE(shapes.empty());
+  const Photo r = run(shapes, testing::kHardImaging, kSeed);
+  ASSERT_EQ(r.result.shapes_mm.size(), shapes.size());
+  EXPECT_LE(geometry::boundary_distance(r.result.shapes_mm, r.truth, 0.05).max_mm, 0.45);
+  EXPECT_LE(geometry::boundary_distance(r.truth, r.result.shapes_mm, 0.05).max_mm, 0.45);
+}
+
 // A fillet of 3 px or more is the part's shape, not blur: no corner is rebuilt, and the outline
 // stays on the arc (a rebuilt 3 px fillet would sit r(√2 - 1) = 0.70 mm out).
 TEST(Fillets, ThreePixelsAndMoreStayRound) {
