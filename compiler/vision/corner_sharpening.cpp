@@ -210,13 +210,14 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
       const std::size_t after = (next + 1) % corners.size();
       auto whole = fit_edge_line(p, corners[e], corners[after], 3.0);
       if (!whole || whole->rms_px > t.straight_rms_px) continue;
-      // Two unfitted pieces make an edge only if it turns from its fitted neighbours as an
-      // edge between two corners does; a line nearly along one of them is a corner's rounding
-      // (a 130° reflex corner split in two: its middle 4 points in a line about 14° off one edge).
-      const auto turns_from = [&](std::size_t neighbour) {
-        return !rough[neighbour] || std::abs(turn_rad(*rough[neighbour], *whole)) >= min_turn;
-      };
-      if (!rough[e] && (!turns_from((e + corners.size() - 1) % corners.size()) || !turns_from(after))) continue;
+      // Between two fitted edges, two unfitted pieces make an edge on the terms of a run of
+      // pieces (below): it turns by the minimum turn from both; a line nearly along one of them
+      // is their corner's rounding (a 130° reflex corner split in two: its middle 4 points in a
+      // line about 14° off one edge), which the pairing then spans.
+      const std::size_t before = (e + corners.size() - 1) % corners.size();
+      if (!rough[e] && rough[before] && rough[after] &&
+          (std::abs(turn_rad(*rough[before], *whole)) < min_turn || std::abs(turn_rad(*whole, *rough[after])) < min_turn))
+        continue;
       rough[e] = whole;
       corners.erase(corners.begin() + static_cast<std::ptrdiff_t>(next));
       rough.erase(rough.begin() + static_cast<std::ptrdiff_t>(next));
