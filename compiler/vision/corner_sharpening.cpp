@@ -213,7 +213,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
       // Between two fitted edges, two unfitted pieces make an edge on the terms of a run of
       // pieces (below): it turns by the minimum turn from both; a line nearly along one of them
       // is their corner's rounding (a 130° reflex corner split in two: its middle 4 points in a
-      // line about 14° off one edge), which the pairing then spans.
+      // line about 13° off one edge), which the pairing then spans.
       const std::size_t before = (e + corners.size() - 1) % corners.size();
       if (!rough[e] && rough[before] && rough[after] &&
           (std::abs(turn_rad(*rough[before], *whole)) < min_turn || std::abs(turn_rad(*whole, *rough[after])) < min_turn))
