@@ -20,40 +20,42 @@ std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
   return out;
 }
 
+// A rebuilt acute corner's vertex from the blurred wedge fitted to the photo's pixels around it
+// (a wedge stays a wedge under the lens and the tilt, locally), back to ideal px.
+std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
+                                         double sigma_px) {
+  const PointPx& v = c.vertex_px;
+  std::vector<PointPx> seed_px{v, {v.x_px + 8 * c.a_dx, v.y_px + 8 * c.a_dy}, {v.x_px + 8 * c.b_dx, v.y_px + 8 * c.b_dy}};
+  if (camera) seed_px = distort(*camera, seed_px);
+  auto unit = [&](const PointPx& q) {
+    const double dx = q.x_px - seed_px[0].x_px, dy = q.y_px - seed_px[0].y_px, length = std::hypot(dx, dy);
+    return std::pair{dx / length, dy / length};
+  };
+  const auto [a_dx, a_dy] = unit(seed_px[1]);
+  const auto [b_dx, b_dy] = unit(seed_px[2]);
+  const auto fit = fit_wedge(grey, {seed_px[0], a_dx, a_dy, b_dx, b_dy, sigma_px, c.reach_px + 2 * sigma_px});
+  if (!fit) return std::nullopt;
+  return camera ? undistort(*camera, {fit->vertex_px})[0] : fit->vertex_px;
+}
+
 // Refined in the image, then undistorted: corners are rebuilt where straight edges are
-// straight (ideal pinhole pixels).
-RingPx refined_ring(const EdgeField& field, const std::vector<cv::Point>& contour, const std::optional<CameraModel>& camera,
-                    const VisionOptions& options, RefineTotals& totals, std::vector<LostFeature>& lost, double* blur_sigma_px = nullptr) {
+// straight (ideal pinhole pixels). Also gives the ring's measured blur.
+RefinedRing refined_ring(const EdgeField& field, const std::vector<cv::Point>& contour,
+                         const std::optional<CameraModel>& camera, const VisionOptions& options, RefineTotals& totals,
+                         std::vector<LostFeature>& lost) {
   RefinedRing refined = refine_ring(field, contour, totals.stats);
-  if (blur_sigma_px) *blur_sigma_px = refined.blur_sigma_px;
-  RingPx ring = std::move(refined.ring);
+  RingPx& ring = refined.ring;
   if (camera) ring.points = undistort(*camera, ring.points);
   if (options.sharpen_corners && options.outline == OutlineMode::kSubpixel && refined.blur_sigma_px > 0) {
     CornerSharpening tuning;
     tuning.min_turn_deg = options.corner_min_turn_deg;
     tuning.blur_sigma_px = refined.blur_sigma_px;
-    // An acute corner's vertex from the blurred wedge fitted to the photo's pixels around it
-    // (a wedge stays a wedge under the lens and the tilt, locally), back to ideal px.
-    auto refine = [&](const CornerVertex& c) -> std::optional<PointPx> {
-      const PointPx& v = c.vertex_px;
-      std::vector<PointPx> seed_px{v, {v.x_px + 8 * c.a_dx, v.y_px + 8 * c.a_dy}, {v.x_px + 8 * c.b_dx, v.y_px + 8 * c.b_dy}};
-      if (camera) seed_px = distort(*camera, seed_px);
-      auto unit = [&](const PointPx& q) {
-        const double dx = q.x_px - seed_px[0].x_px, dy = q.y_px - seed_px[0].y_px, length = std::hypot(dx, dy);
-        return std::pair{dx / length, dy / length};
-      };
-      const auto [a_dx, a_dy] = unit(seed_px[1]);
-      const auto [b_dx, b_dy] = unit(seed_px[2]);
-      const double sigma = refined.blur_sigma_px;
-      const auto fit = fit_wedge(field.grey, {seed_px[0], a_dx, a_dy, b_dx, b_dy, sigma, c.reach_px + 2 * sigma});
-      if (!fit) return std::nullopt;
-      return camera ? undistort(*camera, {fit->vertex_px})[0] : fit->vertex_px;
-    };
+    const auto refine = [&](const CornerVertex& c) { return vertex_from_photo(c, field.grey, camera, refined.blur_sigma_px); };
     totals.corners_rebuilt += sharpen_corners(ring, tuning, refine);
   }
   if (options.outline == OutlineMode::kSubpixel)
     for (const LostFeature& f : lost_features(ideal_ring(contour, camera).points, ring, kLostGapPx)) lost.push_back(f);
-  return ring;
+  return refined;
 }
 
 }  // namespace
@@ -75,17 +77,17 @@ ObjectRings object_rings(const ObjectContours& object, const cv::Mat& grey, cons
   }
   // The outward directions over the object's bounding box (its holes lie inside it).
   const EdgeField field = edge_field(grey, mask, object.box);
-  double blur_sigma_px = 0;
-  rings.outer = refined_ring(field, *object.outer, camera, options, totals, rings.lost, &blur_sigma_px);
+  RefinedRing outer = refined_ring(field, *object.outer, camera, options, totals, rings.lost);
+  rings.outer = std::move(outer.ring);
   if (!options.fill_holes)
     for (const auto* hole : object.holes)
-      rings.holes.push_back(refined_ring(field, *hole, camera, options, totals, rings.lost));
+      rings.holes.push_back(refined_ring(field, *hole, camera, options, totals, rings.lost).ring);
   if (options.outline == OutlineMode::kSubpixel) {  // the final outline against the photo, in its px
     std::vector<std::vector<PointPx>> photo_px{rings.outer.points};
     for (const RingPx& hole : rings.holes) photo_px.push_back(hole.points);
     if (camera)
       for (auto& ring : photo_px) ring = distort(*camera, ring);
-    rings.missed = missed_features(grey, mask, object.outer->front(), object.box, photo_px, blur_sigma_px);
+    rings.missed = missed_features(grey, mask, object.outer->front(), object.box, photo_px, outer.blur_sigma_px);
   }
   return rings;
 }
