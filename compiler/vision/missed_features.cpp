@@ -172,7 +172,6 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
         f.touches = f.touches || edge.at<std::uint8_t>(y, x);
       }
   }
-  auto large = [&](const Region& f) { return f.feature.area_px2 >= kMinAreaPx2 && f.farthest >= pixel_off; };
   // An edge that a highlight or a shadow moved leaves both signs side by side, of like size,
   // within the blur's reach 2σ + 1 px; a feature gained or lost leaves the other sign under half
   // its own there. `opposite[s]`: the largest difference of the other sign within that reach.
@@ -200,7 +199,8 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
       const bool thin = f.half_width <= 2 + 2 * blur_sigma_px;
       const double needed = object_side ? spike : pixel_off;
       const bool moved_edge = other[r] >= f.farthest / 2;
-      if (f.touches && !moved_edge && thin && large(f) && f.farthest >= needed && f.farthest <= beyond)
+      if (f.touches && !moved_edge && thin && f.feature.area_px2 >= kMinAreaPx2 && f.farthest >= needed &&
+          f.farthest <= beyond)
         missed.push_back(f.feature);
     }
   }

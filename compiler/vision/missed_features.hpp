@@ -1,7 +1,8 @@
 #pragma once
 // Features the photo shows that an object's outline does not follow (internal): the photo
 // predicted from the outline, the object's and its ground's levels and the measured blur, and
-// where it differs from the photo by over half the contrast next to the outline. This sees what
+// thin regions next to the outline where the photo differs from it by more than an outline a
+// pixel off would leave (missed_features.cpp derives the levels from σ). This sees what
 // the mask itself never had (a thin spike bent off the pixel grid, a slot the clean-up closed),
 // which lost_features cannot: it compares the outline with the mask.
 #include <opencv2/core/mat.hpp>
