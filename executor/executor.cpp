@@ -25,7 +25,6 @@ namespace {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 using formats::left_aligned;
 using robot::kJointCount;
 
@@ -111,9 +110,9 @@ std::optional<Refusal> check_cycle_budget(const robot::RobotDescription& robot, 
   if (cycle_us <= body.period_s * kUsPerS) return std::nullopt;
   const int address = robot.bus.protocol == robot::Protocol::v2 ? reg2::kReturnDelayTime : reg::kReturnDelayTime;
   return Refusal{kExitPreflight,
-                 concat("pre-flight: with the servos' return delay of ", format_int(max_return_delay_us), " us one cycle needs ",
+                 concat("pre-flight: with the servos' return delay of ", std::to_string(max_return_delay_us), " us one cycle needs ",
                         format_fixed(cycle_us, 0), " us, more than the ", format_fixed(body.period_s * kUsPerS, 0),
-                        " us period; lower Return Delay Time (address ", format_int(address), ")")};
+                        " us period; lower Return Delay Time (address ", std::to_string(address), ")")};
 }
 
 // What pre-flight clears the run with: the servos' report and the approach from their pose.
@@ -321,12 +320,12 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
   const ReplyTiming timing{baud_rate, 0, options.turnaround_us};
   const robot::SampledProgram& body = program.body;
   const auto at_s = [&](std::size_t sample) { return format_fixed(static_cast<double>(sample) * body.period_s, 2); };
-  report += concat("program: ", format_int(body.samples.size()), " samples at ", format_fixed(body.period_s * kMsPerS, 1),
+  report += concat("program: ", std::to_string(body.samples.size()), " samples at ", format_fixed(body.period_s * kMsPerS, 1),
                    " ms (", at_s(body.samples.size()), " s), robot '", program.header.robot_name, "'\n");
   for (const robot::ProgramSegment& s : body.segments) {
     const std::size_t last = s.first_sample + s.sample_count - 1;
     report += concat("  ", left_aligned(robot::segment_kind_name(s.kind), kSegmentNameWidth), " samples ",
-                     format_int(s.first_sample), "..", format_int(last), "  t ", at_s(s.first_sample), "..", at_s(last), " s\n");
+                     std::to_string(s.first_sample), "..", std::to_string(last), "  t ", at_s(s.first_sample), "..", at_s(last), " s\n");
   }
   const robot::Protocol protocol = robot.bus.protocol;
   const bool v2 = protocol == robot::Protocol::v2;
@@ -336,19 +335,19 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
   const double read_us = wire_time_us(read_bytes, baud_rate);
   const double period_us = body.period_s * kUsPerS;
   const double worst_us = cycle_worst_case_us(timing, protocol);
-  report += concat("bus per cycle at ", format_int(baud_rate), " bps (Protocol ", robot::protocol_name(protocol),
-                   "): SYNC_WRITE ", format_int(sync_bytes), " bytes ", format_fixed(sync_us, 0), " us + ",
-                   v2 ? "SYNC_READ of every servo" : "one READ", " ", format_int(read_bytes), " bytes ", format_fixed(read_us, 0),
+  report += concat("bus per cycle at ", std::to_string(baud_rate), " bps (Protocol ", robot::protocol_name(protocol),
+                   "): SYNC_WRITE ", std::to_string(sync_bytes), " bytes ", format_fixed(sync_us, 0), " us + ",
+                   v2 ? "SYNC_READ of every servo" : "one READ", " ", std::to_string(read_bytes), " bytes ", format_fixed(read_us, 0),
                    " us + return delay", v2 ? "s" : "", "; wire ", format_fixed(100.0 * (sync_us + read_us) / period_us, 1),
-                   "% of the ", format_fixed(period_us, 0), " us period; worst case with the ", format_int(options.turnaround_us),
+                   "% of the ", format_fixed(period_us, 0), " us period; worst case with the ", std::to_string(options.turnaround_us),
                    " us turnaround ", format_fixed(100.0 * worst_us / period_us, 1), "%\n");
   if (options.from_sample > 0 && options.from_sample < body.samples.size()) {
-    report += concat("resume at sample ", format_int(options.from_sample), " (t = ", at_s(options.from_sample),
+    report += concat("resume at sample ", std::to_string(options.from_sample), " (t = ", at_s(options.from_sample),
                      " s), approached pen up\n");
     for (const robot::ProgramSegment& seg : body.segments) {
       if (options.from_sample < seg.first_sample || options.from_sample >= seg.first_sample + seg.sample_count) continue;
       report += concat("  inside the ", robot::segment_kind_name(seg.kind), " segment starting at sample ",
-                       format_int(seg.first_sample), "; ",
+                       std::to_string(seg.first_sample), "; ",
                        is_rest_sample(body, options.from_sample) ? "at rest there" : "in motion there: refused", "\n");
     }
   }

@@ -100,7 +100,7 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
                             ? "one cycle (SYNC_WRITE and a SYNC_READ of every servo with its timeout) needs "
                             : "one cycle (SYNC_WRITE and one READ with its timeout) needs ";
     return PreflightFailure{kExitValidation,
-                            formats::concat(cycle, formats::format_fixed(cycle_us, 0), " us at ", formats::format_int(timing.baud_rate),
+                            formats::concat(cycle, formats::format_fixed(cycle_us, 0), " us at ", std::to_string(timing.baud_rate),
                                             " bps, more than the period of ",
                                             formats::format_fixed(program.body.period_s * 1e6, 0), " us")};
   }
@@ -213,9 +213,9 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
       s.multi_turn_offset = static_cast<std::int16_t>(make_word((*scaling)[0], (*scaling)[1]));
       s.resolution_divider = (*scaling)[2];
       if (s.multi_turn_offset != 0)
-        return fail(name + " has Multi Turn Offset (address " + formats::format_int(reg::kMultiTurnOffset) + ") = " + std::to_string(s.multi_turn_offset) + ", needs 0");
+        return fail(name + " has Multi Turn Offset (address " + std::to_string(reg::kMultiTurnOffset) + ") = " + std::to_string(s.multi_turn_offset) + ", needs 0");
       if (s.resolution_divider != 1)
-        return fail(name + " has Resolution Divider (address " + formats::format_int(reg::kResolutionDivider) + ") = " + std::to_string(s.resolution_divider) + ", needs 1");
+        return fail(name + " has Resolution Divider (address " + std::to_string(reg::kResolutionDivider) + ") = " + std::to_string(s.resolution_divider) + ", needs 1");
     }
 
     auto eeprom = read(reg::kTemperatureLimit, 3);  // Temperature Limit, Min and Max Voltage Limit

@@ -77,7 +77,7 @@ bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint16_t addr
 
 std::string format_instruction(const LoggedInstruction& entry) {
   constexpr std::string_view kHexDigits = "0123456789ABCDEF";
-  std::string line = formats::concat(log_time(entry.t_s), " id=", formats::format_int(entry.packet.id), " ",
+  std::string line = formats::concat(log_time(entry.t_s), " id=", std::to_string(entry.packet.id), " ",
                                      entry.protocol == robot::Protocol::v2 ? protocol2::instruction_name(entry.packet.code)
                                                                            : instruction_name(entry.packet.code));
   for (std::uint8_t b : entry.packet.parameters) {
@@ -265,7 +265,7 @@ void PtySimulator::serve_chain(Chain& chain, Receiver receiver) {
           const double t_s = static_cast<double>(received_ns - start_ns_) * 1e-9;
           const std::string line =
               heard ? formats::concat(log_time(t_s), " bad checksum: ", format_instruction(logged(t_s, *packet)), "\n")
-                    : formats::concat(log_time(t_s), " ignored: the port is at ", formats::format_int(line_bps), " bps, no servo is\n");
+                    : formats::concat(log_time(t_s), " ignored: the port is at ", std::to_string(line_bps), " bps, no servo is\n");
           std::fputs(line.c_str(), log_file_);
           std::fflush(log_file_);
         }

@@ -14,7 +14,6 @@ namespace {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 using formats::left_aligned;
 
 constexpr double kMsPerS = 1e3;
@@ -40,9 +39,9 @@ LatenessStats lateness_stats(std::vector<double> values_us) {
 }
 
 std::string format_summary(const RunSummary& summary) {
-  std::string out = concat("lateness over ", format_int(summary.cycles), " cycles: p50 ", format_fixed(summary.lateness.p50_us, 0),
+  std::string out = concat("lateness over ", std::to_string(summary.cycles), " cycles: p50 ", format_fixed(summary.lateness.p50_us, 0),
                            " us, p99 ", format_fixed(summary.lateness.p99_us, 0), " us, max ",
-                           format_fixed(summary.lateness.max_us, 0), " us; ", format_int(summary.late_cycles),
+                           format_fixed(summary.lateness.max_us, 0), " us; ", std::to_string(summary.late_cycles),
                            " cycles over one period late\n");
   for (std::size_t k = 0; k < robot::kJointCount; ++k)
     out += concat("max following error ", left_aligned(robot::kJointNames[k], kJointNameWidth), " ",
@@ -50,16 +49,16 @@ std::string format_summary(const RunSummary& summary) {
                   robot::joint_display_unit(k), " (", format_fixed(summary.max_following_error_tool_mm[k], 3),
                   " mm at the tool)\n");
   out += concat("bus bytes per cycle: mean ", format_fixed(summary.mean_bus_bytes, 1), ", max ",
-                format_int(summary.max_bus_bytes), "\n");
+                std::to_string(summary.max_bus_bytes), "\n");
   return out;
 }
 
 std::string format_stalls(const StallStats& stalls) {
   if (stalls.host_stalls == 0 && stalls.bus_silences == 0) return "stalls: none\n";
-  return concat("stalls ridden through: host ", format_int(stalls.host_stalls), " (longest ",
+  return concat("stalls ridden through: host ", std::to_string(stalls.host_stalls), " (longest ",
                 format_fixed(stalls.longest_host_stall_s * kMsPerS, 1), " ms, the run ended ",
                 format_fixed(stalls.timeline_shift_s * kMsPerS, 1), " ms later than planned), bus silent ",
-                format_int(stalls.bus_silences), " (longest ", format_fixed(stalls.longest_bus_silence_s * kMsPerS, 1),
+                std::to_string(stalls.bus_silences), " (longest ", format_fixed(stalls.longest_bus_silence_s * kMsPerS, 1),
                 " ms)\n");
 }
 
@@ -84,13 +83,13 @@ void RunLog::on_cycle(const CycleRecord& r) {
     row_.clear();  // keeps its capacity: no allocation per row
     const auto field = [this](std::string_view text) { row_.append(",").append(text); };
     row_.append(phase_);
-    field(format_int(r.sample));
+    field(std::to_string(r.sample));
     field(format_fixed(r.t_s, 3));
     field(format_fixed(r.lateness_us, 1));
-    for (std::int32_t goal : r.goal_tick) field(format_int(goal));
-    for (const std::optional<std::int32_t>& present : r.present) field(present ? format_int(*present) : std::string());
+    for (std::int32_t goal : r.goal_tick) field(std::to_string(goal));
+    for (const std::optional<std::int32_t>& present : r.present) field(present ? std::to_string(*present) : std::string());
     field(r.read_joint ? format_fixed(robot::joint_display_value(*r.read_joint, r.following_error), 4) : std::string());
-    field(format_int(r.bus_bytes));
+    field(std::to_string(r.bus_bytes));
     row_.append("\n");
     std::fwrite(row_.data(), 1, row_.size(), csv_);
     check_written(rows_++);
@@ -134,7 +133,7 @@ void ProgressDisplay::on_cycle(const CycleRecord& r) {
   const double left = static_cast<double>(count_ - std::min(done, count_)) * period_s_;
   const auto per_line = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / period_s_)));
   if (done != count_ && (terminal_ ? cycles_ % kTerminalEveryCycles != 0 : done % per_line != 0)) return;
-  const std::string counts = concat(format_int(r.sample + 1), "/", format_int(first_ + count_), "  ", format_fixed(elapsed, 1),
+  const std::string counts = concat(std::to_string(r.sample + 1), "/", std::to_string(first_ + count_), "  ", format_fixed(elapsed, 1),
                                     " s elapsed, ", format_fixed(left, 1), " s left");
   if (terminal_) {
     const std::size_t filled =

@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   (*sim)->stop();
-  std::fputs(formats::concat("scara-sim: ", formats::format_int((*sim)->instructions().size()), " instructions received\n").c_str(),
+  std::fputs(formats::concat("scara-sim: ", std::to_string((*sim)->instructions().size()), " instructions received\n").c_str(),
              stderr);
   return kExitOk;
 }

@@ -9,13 +9,12 @@
 namespace scara::executor {
 
 using formats::concat;
-using formats::format_int;
 
 namespace {
 
 SetupFailure failure(int code, std::string message) { return SetupFailure{code, std::move(message)}; }
 
-std::string where(int id, int bps) { return concat("ID ", format_int(id), " at ", rate_text(bps)); }
+std::string where(int id, int bps) { return concat("ID ", std::to_string(id), " at ", rate_text(bps)); }
 
 // "theta2's servo (MX-28; it becomes ID 2 at 1000000 bps)"
 std::string servo_to_connect(const robot::RobotDescription& robot, std::size_t joint) {

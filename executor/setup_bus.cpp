@@ -15,7 +15,6 @@
 namespace scara::executor {
 
 using formats::concat;
-using formats::format_int;
 
 std::optional<std::int32_t> FoundServo::get(Setting s) const {
   for (const SettingValue& v : settings)
@@ -50,31 +49,31 @@ Expected<std::array<std::int32_t, 2>, std::string> joint_tick_limits(const robot
   const auto low = static_cast<std::int32_t>(std::floor(std::min(a, b) + 1e-9));
   const auto high = static_cast<std::int32_t>(std::ceil(std::max(a, b) - 1e-9));
   if (low < model.joint_min_tick || high > model.joint_max_tick)
-    return Unexpected(concat("the joint limits are ticks ", format_int(low), "..", format_int(high), ", beyond the ", model.name,
-                             "'s ", format_int(model.joint_min_tick), "..", format_int(model.joint_max_tick)));
+    return Unexpected(concat("the joint limits are ticks ", std::to_string(low), "..", std::to_string(high), ", beyond the ", model.name,
+                             "'s ", std::to_string(model.joint_min_tick), "..", std::to_string(model.joint_max_tick)));
   return std::array<std::int32_t, 2>{low, high};
 }
 
 std::string describe_plain_value(Setting setting, std::int32_t value) {
   switch (setting) {
-    case Setting::return_delay: return concat(format_int(value), " (", format_int(2 * value), " us)");
+    case Setting::return_delay: return concat(std::to_string(value), " (", std::to_string(2 * value), " us)");
     case Setting::status_return_level:
-      return concat(format_int(value), value == 0 ? " (PING only)" : value == 1 ? " (PING and READ)" : " (every instruction)");
-    default: return format_int(value);
+      return concat(std::to_string(value), value == 0 ? " (PING only)" : value == 1 ? " (PING and READ)" : " (every instruction)");
+    default: return std::to_string(value);
   }
 }
 
 bool same_rate(int a_bps, int b_bps) { return std::abs(a_bps - b_bps) <= 0.03 * std::max(a_bps, b_bps); }
 
 std::optional<std::string> set_line_rate(SerialPort& port, int bps) {
-  if (auto e = configure_raw_8n1(port.fd(), bps)) return concat(port.device(), ": cannot set ", format_int(bps), " bps: ", *e);
+  if (auto e = configure_raw_8n1(port.fd(), bps)) return concat(port.device(), ": cannot set ", std::to_string(bps), " bps: ", *e);
   ioctl(port.fd(), TCFLSH, TCIFLUSH);  // what came at the old rate; every instruction sent has left the wire
   return std::nullopt;
 }
 
 std::string model_text(robot::Protocol protocol, std::uint16_t number) {
   const robot::ServoModel* m = model_on(protocol, number);
-  return m ? concat(m->name, " (model number ", format_int(number), ")") : concat("model number ", format_int(number));
+  return m ? concat(m->name, " (model number ", std::to_string(number), ")") : concat("model number ", std::to_string(number));
 }
 
 const robot::ServoModel* model_on(robot::Protocol protocol, std::uint16_t model_number) {
@@ -181,7 +180,7 @@ Expected<FoundServo, std::string> Protocol1SetupBus::read_servo(std::uint8_t id)
       auto r = bus.read(id, address, length);
       if (r && !(r->error & (kErrorChecksum | kErrorInstruction | kErrorRange))) return std::move(r->data);
       if (attempt == kAttempts) {
-        failure = concat("ID ", format_int(id), ": READ of address ", format_int(address), " failed ", format_int(kAttempts),
+        failure = concat("ID ", std::to_string(id), ": READ of address ", std::to_string(address), " failed ", std::to_string(kAttempts),
                          " times (", r ? "error bits " + describe_status_error(r->error) : r.error().describe(), ")");
         return std::nullopt;
       }
@@ -239,7 +238,7 @@ Expected<std::vector<SettingValue>, std::string> Protocol1SetupBus::targets(cons
   const robot::ServoModel& model = *joint.servo.model;
   const std::uint8_t baud_raw = baud_register_for(bus_bps);
   if (!same_rate(executor::baud_rate_bps(baud_raw, model), bus_bps))
-    return Unexpected(concat("bus.baud_rate ", format_int(bus_bps), " bps is not a rate an ", model.name,
+    return Unexpected(concat("bus.baud_rate ", std::to_string(bus_bps), " bps is not a rate an ", model.name,
                              " can be set to (its Baud Rate register selects 2 000 000 / (value + 1) bps)"));
   std::int32_t cw = reg::kMultiTurnAngleLimit, ccw = reg::kMultiTurnAngleLimit;
   if (joint.servo.mode == robot::ServoMode::multi_turn) {
@@ -276,7 +275,7 @@ std::string Protocol1SetupBus::describe_mode(const FoundServo& servo) const {
   if (!servo.model) return concat(model_text(robot::Protocol::v1, servo.model_number), ", not a model scara-exec drives");
   const std::int32_t cw = servo.get(Setting::cw_angle_limit).value_or(0);
   const std::int32_t ccw = servo.get(Setting::ccw_angle_limit).value_or(0);
-  const std::string limits = concat("CW ", format_int(cw), ", CCW ", format_int(ccw));
+  const std::string limits = concat("CW ", std::to_string(cw), ", CCW ", std::to_string(ccw));
   if (cw == 0 && ccw == 0) return concat("wheel mode (", limits, ")");
   if (servo.model->has_multi_turn && cw == reg::kMultiTurnAngleLimit && ccw == reg::kMultiTurnAngleLimit)
     return concat("multi-turn mode (", limits, ")");
@@ -285,7 +284,7 @@ std::string Protocol1SetupBus::describe_mode(const FoundServo& servo) const {
 
 std::string Protocol1SetupBus::describe_value(Setting setting, std::int32_t value, const robot::ServoModel& model) const {
   if (setting == Setting::baud_rate)
-    return concat(format_int(value), " (", format_int(executor::baud_rate_bps(static_cast<std::uint8_t>(value), model)), " bps)");
+    return concat(std::to_string(value), " (", std::to_string(executor::baud_rate_bps(static_cast<std::uint8_t>(value), model)), " bps)");
   return describe_plain_value(setting, value);
 }
 

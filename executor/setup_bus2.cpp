@@ -11,7 +11,6 @@
 namespace scara::executor {
 
 using formats::concat;
-using formats::format_int;
 
 namespace {
 
@@ -183,7 +182,7 @@ Expected<FoundServo, std::string> Protocol2SetupBus::read_servo(std::uint8_t id)
       // The Alert bit only says a hardware error is latched; the data is good.
       if (r && protocol2::error_number(r->error) == protocol2::ErrorNumber::none) return std::move(r->data);
       if (attempt == kAttempts) {
-        failure = concat("ID ", format_int(id), ": READ of address ", format_int(address), " failed ", format_int(kAttempts),
+        failure = concat("ID ", std::to_string(id), ": READ of address ", std::to_string(address), " failed ", std::to_string(kAttempts),
                          " times (", r ? describe_status_error(robot::Protocol::v2, r->error) : r.error().describe(), ")");
         return std::nullopt;
       }
@@ -242,7 +241,7 @@ Expected<std::vector<SettingValue>, std::string> Protocol2SetupBus::targets(cons
   const robot::ServoModel& model = *joint.servo.model;
   const std::uint8_t baud_raw = baud_register_for(bus_bps, model);
   if (!same_rate(executor::baud_rate_bps(baud_raw, model), bus_bps))
-    return Unexpected(concat("bus.baud_rate ", format_int(bus_bps), " bps is not a rate an ", model.name,
+    return Unexpected(concat("bus.baud_rate ", std::to_string(bus_bps), " bps is not a rate an ", model.name,
                              " can be set to (its Baud Rate register selects 9600, 57600, 115200, 1000000, 2000000, 3000000, "
                              "4000000 or 4500000 bps)"));
   std::vector<SettingValue> t{{Setting::id, joint.servo.id},
@@ -276,19 +275,19 @@ int Protocol2SetupBus::baud_bps(std::int32_t baud_raw, const robot::ServoModel& 
 std::string Protocol2SetupBus::describe_mode(const FoundServo& servo) const {
   if (!servo.model) return concat(model_text(robot::Protocol::v2, servo.model_number), ", not a model scara-exec drives");
   const std::int32_t mode = servo.get(Setting::operating_mode).value_or(-1);
-  std::string text = concat(operating_mode_name(mode), " mode (Operating Mode ", format_int(mode));
+  std::string text = concat(operating_mode_name(mode), " mode (Operating Mode ", std::to_string(mode));
   if (mode == reg2::kPositionMode)
-    text += concat(", position limits ", format_int(servo.get(Setting::min_position_limit).value_or(0)), "..",
-                   format_int(servo.get(Setting::max_position_limit).value_or(0)));
+    text += concat(", position limits ", std::to_string(servo.get(Setting::min_position_limit).value_or(0)), "..",
+                   std::to_string(servo.get(Setting::max_position_limit).value_or(0)));
   return text + ")";
 }
 
 std::string Protocol2SetupBus::describe_value(Setting setting, std::int32_t value, const robot::ServoModel& model) const {
   switch (setting) {
     case Setting::baud_rate:
-      return concat(format_int(value), " (", format_int(executor::baud_rate_bps(static_cast<std::uint8_t>(value), model)), " bps)");
-    case Setting::operating_mode: return concat(format_int(value), " (", operating_mode_name(value), ")");
-    case Setting::drive_mode: return concat(format_int(value), " (", drive_mode_text(value), ")");
+      return concat(std::to_string(value), " (", std::to_string(executor::baud_rate_bps(static_cast<std::uint8_t>(value), model)), " bps)");
+    case Setting::operating_mode: return concat(std::to_string(value), " (", operating_mode_name(value), ")");
+    case Setting::drive_mode: return concat(std::to_string(value), " (", drive_mode_text(value), ")");
     default: return describe_plain_value(setting, value);
   }
 }

@@ -12,13 +12,12 @@ namespace scara::executor {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 
-std::string rate_text(int bps) { return concat(format_int(bps), " bps"); }
+std::string rate_text(int bps) { return concat(std::to_string(bps), " bps"); }
 
 std::string joint_label(const robot::RobotDescription& robot, std::size_t joint) {
   const robot::ServoConfig& s = robot.joints[joint].servo;
-  return concat(robot::kJointNames[joint], " (", s.model->name, ", ID ", format_int(s.id), ")");
+  return concat(robot::kJointNames[joint], " (", s.model->name, ", ID ", std::to_string(s.id), ")");
 }
 
 std::vector<std::uint8_t> scan_ids(const robot::RobotDescription& robot) {
@@ -54,23 +53,23 @@ Expected<ScanResult, SetupFailure> scan_bus(SetupBus& bus, const ScanScope& scop
 
 std::string format_scan(const SetupBus& bus, const ScanResult& scan) {
   std::string out = concat("scan (", bus.protocol(), ", ", bus.discovery_method(), "), ",
-                           format_int(static_cast<std::int64_t>(scan.ids_per_rate)), " IDs per rate:\n");
+                           std::to_string(scan.ids_per_rate), " IDs per rate:\n");
   double total_s = 0;
   for (const ScanResult::Rate& r : scan.rates) {
     std::size_t found = 0;
     for (const FoundServo& s : scan.servos) found += s.baud_bps == r.bps;
-    out += concat("  ", rate_text(r.bps), ": ", format_fixed(r.seconds, 2), " s, ", format_int(static_cast<std::int64_t>(found)), " servo(s)\n");
+    out += concat("  ", rate_text(r.bps), ": ", format_fixed(r.seconds, 2), " s, ", std::to_string(found), " servo(s)\n");
     total_s += r.seconds;
   }
   out += concat("  all rates: ", format_fixed(total_s, 2), " s\n");
   if (scan.servos.empty() && scan.garbled.empty()) out += "found: no servo\n";
   for (const FoundServo& s : scan.servos) {
-    out += concat("found: ID ", format_int(s.id), " at ", rate_text(s.baud_bps), ": ");
+    out += concat("found: ID ", std::to_string(s.id), " at ", rate_text(s.baud_bps), ": ");
     if (!s.model) {
       out += concat(bus.describe_mode(s), "\n");
       continue;
     }
-    out += concat(s.model->name, ", firmware ", format_int(s.firmware), ", ", bus.describe_mode(s));
+    out += concat(s.model->name, ", firmware ", std::to_string(s.firmware), ", ", bus.describe_mode(s));
     for (Setting setting : {Setting::return_delay, Setting::status_return_level, Setting::multi_turn_offset,
                             Setting::resolution_divider, Setting::drive_mode, Setting::homing_offset})
       if (auto v = s.get(setting)) out += concat(", ", setting_name(setting), " ", bus.describe_value(setting, *v, *s.model));
@@ -78,7 +77,7 @@ std::string format_scan(const SetupBus& bus, const ScanResult& scan) {
                   s.alarm.empty() ? "" : ", ", s.alarm, "\n");
   }
   for (const ScanResult::Garbled& g : scan.garbled)
-    out += concat("found: ID ", format_int(g.id), " at ", rate_text(g.bps),
+    out += concat("found: ID ", std::to_string(g.id), " at ", rate_text(g.bps),
                   ": damaged replies only (more than one servo answers as this ID)\n");
   for (const std::string& u : scan.unreadable) out += concat("found: ", u, "\n");
   return out;
@@ -160,14 +159,14 @@ std::optional<std::vector<std::size_t>> collision_free_order(const SetupBus& bus
 std::string ids_text(const std::vector<const FoundServo*>& servos) {
   std::string out;
   for (const FoundServo* s : servos)
-    out += concat(out.empty() ? "" : ", ", "ID ", format_int(s->id), " at ", rate_text(s->baud_bps));
+    out += concat(out.empty() ? "" : ", ", "ID ", std::to_string(s->id), " at ", rate_text(s->baud_bps));
   return out;
 }
 
 }  // namespace
 
 std::optional<SetupFailure> refuse_to_change(const SetupBus& bus, const FoundServo& s, const std::string& who) {
-  const std::string at = concat(who, ", answering as ID ", format_int(s.id), " at ", rate_text(s.baud_bps));
+  const std::string at = concat(who, ", answering as ID ", std::to_string(s.id), " at ", rate_text(s.baud_bps));
   if (!s.model)
     return SetupFailure{kExitPreflight, concat(at, ", is ", bus.describe_mode(s), " (", bus.protocol(), "): take it off the bus")};
   if (s.torque_on)
@@ -187,7 +186,7 @@ Expected<SetupPlan, SetupFailure> plan_setup(const SetupBus& bus, const robot::R
     return fail(kExitPreflight, concat(scan.unreadable.front(), ": it answers PING but its settings cannot be read "
                                                                 "(Status Return Level 0 answers PING only)"));
   if (scan.servos.empty() && scan.garbled.empty())
-    return fail(kExitServoSilent, concat("no servo answered at any of the ", format_int(static_cast<std::int64_t>(scan.rates.size())),
+    return fail(kExitServoSilent, concat("no servo answered at any of the ", std::to_string(scan.rates.size()),
                                          " rates scanned: check the power supply, the cable and the port"));
 
   SetupPlan plan;
@@ -202,7 +201,7 @@ Expected<SetupPlan, SetupFailure> plan_setup(const SetupBus& bus, const robot::R
   };
   for (const ScanResult::Garbled& g : scan.garbled)
     plan.one_at_a_time_reasons.push_back(
-        concat("more than one servo answers as ID ", format_int(g.id), " at ", rate_text(g.bps)));
+        concat("more than one servo answers as ID ", std::to_string(g.id), " at ", rate_text(g.bps)));
   // The servo with the joint's ID and model, when there is exactly one.
   for (JointPlan& j : plan.joints) {
     const robot::ServoConfig& want = robot.joints[j.joint].servo;
@@ -228,7 +227,7 @@ Expected<SetupPlan, SetupFailure> plan_setup(const SetupBus& bus, const robot::R
       std::string names;
       for (const JointPlan* j : joints) names += concat(names.empty() ? "" : ", ", joint_label(robot, j->joint));
       return fail(kExitServoSilent, concat("no ", model.name, " servo on the bus for ", names, " (",
-                                           format_int(static_cast<std::int64_t>(servos.size())), " ", model.name,
+                                           std::to_string(servos.size()), " ", model.name,
                                            " found that no other joint has): connect it and run setup again"));
     }
     if (joints.size() == 1 && servos.size() == 1 && scan.garbled.empty()) {
@@ -270,7 +269,7 @@ std::string format_plan(const SetupBus& bus, const robot::RobotDescription& robo
       continue;
     }
     const FoundServo& s = scan.servos[*j.servo];
-    out += concat("the ", model.name, " answering as ID ", format_int(s.id), " at ", rate_text(s.baud_bps));
+    out += concat("the ", model.name, " answering as ID ", std::to_string(s.id), " at ", rate_text(s.baud_bps));
     if (j.changes.empty()) {
       out += ": matches the description\n";
       continue;
@@ -284,7 +283,7 @@ std::string format_plan(const SetupBus& bus, const robot::RobotDescription& robo
     const bool someones = std::any_of(plan.joints.begin(), plan.joints.end(), [&](const JointPlan& j) { return j.servo == i; });
     const FoundServo& s = scan.servos[i];
     if (!someones && plan.one_at_a_time_reasons.empty())
-      out += concat("  not in the description: the ", s.model->name, " answering as ID ", format_int(s.id), " at ",
+      out += concat("  not in the description: the ", s.model->name, " answering as ID ", std::to_string(s.id), " at ",
                     rate_text(s.baud_bps), " (left as it is)\n");
   }
   for (const std::string& r : plan.one_at_a_time_reasons) out += concat("  one servo at a time: ", r, "\n");

@@ -204,7 +204,7 @@ class StreamRun {
     for (int attempt = 0; attempt < kHardwareStatusAttempts; ++attempt)  // the stop waits for it: no cycle is due
       if (auto hw = bus_.read(servo_id(k), reg2::kHardwareErrorStatus, 1); hw && hw->data.size() == 1)
         return text + ": " + describe_hardware_error(hw->data[0]);
-    return formats::concat(text, " (Hardware Error Status (address ", formats::format_int(reg2::kHardwareErrorStatus), ") unread)");
+    return formats::concat(text, " (Hardware Error Status (address ", std::to_string(reg2::kHardwareErrorStatus), ") unread)");
   }
 
   void note_on_time_reply() {

@@ -150,7 +150,7 @@ std::optional<std::string> Reader::read_header(ProgramHeader& h, double& period_
                                               std::optional<robot::PenClearance>& clearance) {
   std::string_view value;
   if (auto e = take(jprog::kMagic, value)) return "not a JPROG file: the first line must be 'JPROG 1'";
-  if (value != format_int(kJprogVersion)) {
+  if (value != std::to_string(kJprogVersion)) {
     --next_;
     return concat("unsupported JPROG version '", std::string(value), "' (this reader knows version 1)");
   }
@@ -245,7 +245,7 @@ std::optional<std::string> Reader::read_sample(std::string_view text, robot::Pro
   const auto fields = split_fields(text);
   if (!fields) return "sample: fields must be separated by single spaces";
   if (fields->size() != jprog::kSampleFields)
-    return concat("sample: expected 14 fields, found ", format_int(static_cast<std::int64_t>(fields->size())));
+    return concat("sample: expected 14 fields, found ", std::to_string(fields->size()));
   const auto& f = *fields;
   const auto t = parse_fixed(f[0], jprog::kTimeDecimals);
   if (!t) return "sample t_s: expected a number with 6 decimals";
@@ -258,12 +258,12 @@ std::optional<std::string> Reader::read_sample(std::string_view text, robot::Pro
   }
   for (std::size_t j = 0; j < robot::kJointCount; ++j) {
     const auto v = parse_int(f[6 + j], std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max());
-    if (!v) return concat("sample goal", format_int(static_cast<std::int64_t>(j + 1)), ": expected an integer tick");
+    if (!v) return concat("sample goal", std::to_string(j + 1), ": expected an integer tick");
     sample.goal_tick[j] = static_cast<std::int32_t>(*v);
   }
   for (std::size_t j = 0; j < robot::kJointCount; ++j) {
     const auto v = parse_int(f[10 + j], 0, std::numeric_limits<std::uint16_t>::max());
-    if (!v) return concat("sample speed", format_int(static_cast<std::int64_t>(j + 1)), ": expected an integer 0..65535");
+    if (!v) return concat("sample speed", std::to_string(j + 1), ": expected an integer 0..65535");
     sample.moving_speed[j] = static_cast<std::uint16_t>(*v);
   }
   sample.t_s = *t;
@@ -335,7 +335,7 @@ Expected<Program, JprogError> Reader::run() {
   const auto count = parse_int((*end_fields)[1], 0, std::numeric_limits<std::int64_t>::max());
   if (!count) return fail_here("end: sample count must be a non-negative integer");
   if (static_cast<std::size_t>(*count) != body.samples.size())
-    return fail_integrity(next_, concat("end: says ", format_int(*count), " samples but the body holds ", format_int(static_cast<std::int64_t>(body.samples.size())), " (lines lost or added)"));
+    return fail_integrity(next_, concat("end: says ", std::to_string(*count), " samples but the body holds ", std::to_string(body.samples.size()), " (lines lost or added)"));
   const auto digest = sha256_hex(text_.substr(0, lines_[next_].offset));
   if (digest != (*end_fields)[2])
     return fail_integrity(next_, "end: SHA-256 of the lines before does not match (the file was edited or corrupted)");

@@ -10,7 +10,7 @@ namespace scara::formats {
 
 std::string JprogError::describe() const {
   std::string text = source;
-  if (line > 0) text += concat(":", format_int(line));
+  if (line > 0) text += concat(":", std::to_string(line));
   return concat(text, ": ", message);
 }
 
@@ -19,7 +19,7 @@ std::optional<std::string> header_text_problem(std::string_view key, std::string
   if (!jprog::is_line_text(text)) return concat(key, ": has a control character (tab, line break, ...) or an edge space");
   constexpr std::size_t kMaxLineBytes = 4096;  // the reader's limit for one line
   if (key.size() + 1 + text.size() > kMaxLineBytes)
-    return concat(key, ": longer than ", format_int(static_cast<std::int64_t>(kMaxLineBytes - key.size() - 1)), " bytes");
+    return concat(key, ": longer than ", std::to_string(kMaxLineBytes - key.size() - 1), " bytes");
   return std::nullopt;
 }
 
@@ -67,18 +67,18 @@ std::optional<std::string> body_problem(const robot::SampledProgram& body) {
   for (std::size_t i = 0; i < body.segments.size(); ++i) {
     const auto& seg = body.segments[i];
     if (seg.first_sample != next)
-      return concat("segment ", format_int(static_cast<std::int64_t>(i)), " does not start where the previous one ends");
+      return concat("segment ", std::to_string(i), " does not start where the previous one ends");
     if ((seg.kind == robot::SegmentKind::draw) != (seg.ring >= 0))
-      return concat("segment ", format_int(static_cast<std::int64_t>(i)), ": a draw segment needs a ring, others none");
+      return concat("segment ", std::to_string(i), ": a draw segment needs a ring, others none");
     next += seg.sample_count;
   }
   if (next != body.samples.size()) return "segments do not cover the samples";
   for (std::size_t i = 0; i < body.samples.size(); ++i) {
     const auto& s = body.samples[i];
     if (!std::isfinite(s.t_s))
-      return concat("sample ", format_int(static_cast<std::int64_t>(i)), " has a non-finite time");
+      return concat("sample ", std::to_string(i), " has a non-finite time");
     for (double q : s.q.as_array())
-      if (!std::isfinite(q)) return concat("sample ", format_int(static_cast<std::int64_t>(i)), " has a non-finite joint");
+      if (!std::isfinite(q)) return concat("sample ", std::to_string(i), " has a non-finite joint");
   }
   return std::nullopt;
 }
@@ -93,11 +93,11 @@ void append_sample(std::string& out, const robot::ProgramSample& s) {
   }
   for (auto tick : s.goal_tick) {
     out += ' ';
-    out += format_int(tick);
+    out += std::to_string(tick);
   }
   for (auto speed : s.moving_speed) {
     out += ' ';
-    out += format_int(speed);
+    out += std::to_string(speed);
   }
   out += '\n';
 }
@@ -119,7 +119,7 @@ Expected<std::string, JprogError> write_jprog(const Program& program) {
     }
     out += '\n';
   };
-  line(jprog::kMagic, format_int(kJprogVersion));
+  line(jprog::kMagic, std::to_string(kJprogVersion));
   for (const auto& note : h.notes) line("note", note);
   line("generator", h.generator);
   line("photo_sha256", h.photo_sha256);
@@ -144,7 +144,7 @@ Expected<std::string, JprogError> write_jprog(const Program& program) {
   line("summary", concat("drawn_length_mm ", f(s.drawn_length_mm)));
   line("summary", concat("penup_length_mm ", f(s.penup_length_mm)));
   line("summary", concat("penup_time_s ", f(s.penup_time_s)));
-  line("summary", concat("lifts ", format_int(s.lifts)));
+  line("summary", concat("lifts ", std::to_string(s.lifts)));
   line("summary", concat("peak_velocity_fraction ", four(s.peak_velocity_fraction)));
   line("summary", concat("peak_acceleration_fraction ", four(s.peak_acceleration_fraction)));
   line("summary", concat("quantization_error_max_mm ", f(s.quantization_error_max_mm)));
@@ -155,13 +155,13 @@ Expected<std::string, JprogError> write_jprog(const Program& program) {
   const auto& body = program.body;
   for (const auto& seg : body.segments) {
     std::string marker(robot::segment_kind_name(seg.kind));
-    if (seg.kind == robot::SegmentKind::draw) marker += concat(" ", format_int(seg.ring));
+    if (seg.kind == robot::SegmentKind::draw) marker += concat(" ", std::to_string(seg.ring));
     line("segment", marker);
     for (std::size_t i = seg.first_sample; i < seg.first_sample + seg.sample_count; ++i)
       append_sample(out, body.samples[i]);
   }
   const std::string digest = sha256_hex(out);
-  line("end", concat(format_int(static_cast<std::int64_t>(body.samples.size())), " ", digest));
+  line("end", concat(std::to_string(body.samples.size()), " ", digest));
   return out;
 }
 

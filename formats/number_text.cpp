@@ -16,13 +16,6 @@ std::string format_fixed(double value, int decimals) {
   return text;
 }
 
-std::string format_shortest(double value) {
-  if (value == 0) value = 0;  // no "-0"
-  std::array<char, 32> buffer{};  // the longest shortest form of a double has 24 characters
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
-}
-
 std::string right_aligned(std::string_view text, std::size_t width) {
   std::string out(text.size() < width ? width - text.size() : 0, ' ');
   out.append(text);
@@ -33,12 +26,6 @@ std::string left_aligned(std::string_view text, std::size_t width) {
   std::string out(text);
   if (out.size() < width) out.append(width - out.size(), ' ');
   return out;
-}
-
-std::string format_int(std::int64_t value) {
-  std::array<char, 24> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
 }
 
 namespace {

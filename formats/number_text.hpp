@@ -1,10 +1,13 @@
 #pragma once
-// Numbers as text independent of the global locale: std::to_chars / std::from_chars only.
+// Numbers as text independent of the global locale: std::to_chars / std::from_chars only. Integers
+// are written with std::to_string (its "%d" has no locale-dependent form).
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "robot/shortest_text.hpp"
 
 namespace scara::formats {
 
@@ -19,18 +22,15 @@ std::string concat(const Parts&... parts) {
 //! value with exactly `decimals` places ("-0.000" is written "0.000"). Precondition: finite.
 std::string format_fixed(double value, int decimals);
 
-//! The shortest text that reads back as exactly `value` ("0.1", "1e+300"; "-0" is written "0"), for
-//! canonical files and fingerprints. Precondition: finite.
-std::string format_shortest(double value);
+//! The shortest text that reads back exactly: robot's, which needs it below formats for the
+//! description's canonical text (robot/shortest_text.hpp).
+using robot::format_shortest;
 
 //! `text` right-aligned in `width` columns (unchanged when it is wider): table columns.
 std::string right_aligned(std::string_view text, std::size_t width);
 
 //! `text` left-aligned in `width` columns (unchanged when it is wider): table columns.
 std::string left_aligned(std::string_view text, std::size_t width);
-
-//! A decimal integer.
-std::string format_int(std::int64_t value);
 
 //! Parses `-?[0-9]{1,8}\.[0-9]{decimals}` exactly as format_fixed writes it (no '+', no exponent,
 //! no leading zeros, no "-0.000"), or nothing. At most 8 whole digits keep 15 significant digits,

@@ -17,11 +17,11 @@ std::string program_csv(const robot::SampledProgram& program) {
     }
     for (auto tick : s.goal_tick) {
       out += ',';
-      out += format_int(tick);
+      out += std::to_string(tick);
     }
     for (auto speed : s.moving_speed) {
       out += ',';
-      out += format_int(speed);
+      out += std::to_string(speed);
     }
     out += '\n';
   }

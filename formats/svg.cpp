@@ -110,7 +110,7 @@ void SvgBuilder::image(SvgPoint corner, double width, double height, std::string
 }
 
 void SvgBuilder::begin_clip(SvgPoint corner, double width, double height) {
-  const std::string id = concat(id_prefix_, "clip", format_int(++clip_count_));
+  const std::string id = concat(id_prefix_, "clip", std::to_string(++clip_count_));
   body_ += concat("<clipPath id=\"", id, "\"><rect x=\"", num(corner.x), "\" y=\"", num(corner.y), "\" width=\"", num(width),
                   "\" height=\"", num(height), "\"/></clipPath>\n<g clip-path=\"url(#", id, ")\">\n");
 }

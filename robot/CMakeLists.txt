@@ -5,6 +5,7 @@ add_library(scara_robot STATIC
   servo_conversion.cpp
   servo_model.cpp
   sha256.cpp
+  shortest_text.cpp
   yaml_document.cpp)
 add_library(scara::robot ALIAS scara_robot)
 target_include_directories(scara_robot PUBLIC ${PROJECT_SOURCE_DIR})

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "robot/servo_conversion.hpp"
+#include "robot/shortest_text.hpp"
 #include "robot/sha256.hpp"
 #include "robot/units.hpp"
 #include "robot/yaml_document.hpp"
@@ -46,12 +47,6 @@ int line_of(const YAML::Node& node) {
 
 std::string join(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
-}
-
-std::string shortest(double value) {
-  char buffer[64];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, end);
 }
 
 // Reads one description, remembering every effective leaf for the canonical form.
@@ -101,7 +96,7 @@ class Reader {
     if (ec != std::errc() || end != text.data() + text.size())
       fail(node, path, "must be a number, got '" + text + "'");
     if (!std::isfinite(value)) fail(node, path, "must be finite, got '" + text + "'");
-    canonical[path] = shortest(value);
+    canonical[path] = format_shortest(value);
     return value;
   }
 
@@ -164,7 +159,7 @@ void read_limits(Reader& r, const YAML::Node& node, const std::string& path, Joi
       r.fail(node[fol_key], join(path, fol_key), "must be greater than 0");
   } else {
     limits.following_error = scale * default_following;
-    r.record_default(join(path, fol_key), shortest(default_following));
+    r.record_default(join(path, fol_key), format_shortest(default_following));
   }
 }
 
@@ -226,7 +221,7 @@ void check_joint_against_servo(Reader& r, const YAML::Node& node, const std::str
   if (needed > no_load) {
     const char* key = prismatic ? "velocity_mm_s" : "velocity_deg_s";
     r.fail(node["limits"][key], join(path, std::string("limits.") + key),
-           "is faster than the servo's no-load speed (" + shortest(joint.servo.model->no_load_speed_rpm) + " rpm)");
+           "is faster than the servo's no-load speed (" + format_shortest(joint.servo.model->no_load_speed_rpm) + " rpm)");
   }
 }
 

@@ -1,11 +1,11 @@
 #include "robot/program_check.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
+#include "robot/shortest_text.hpp"
 #include "robot/units.hpp"
 
 namespace scara::robot {
@@ -162,16 +162,6 @@ std::optional<ProgramViolation> check_program(const RobotDescription& robot, con
   return std::nullopt;
 }
 
-namespace {
-
-std::string round_trip(double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-
-}  // namespace
-
 std::string ProgramViolation::describe() const {
   const double to_display = joint_display_scale(joint);
   const std::string_view unit = joint_display_unit(joint);
@@ -183,7 +173,7 @@ std::string ProgramViolation::describe() const {
     case Kind::empty: out << "the program has no samples"; break;
     case Kind::bad_period: out << "the sample period " << value << " s is not a positive number"; break;
     case Kind::bad_time:  // shortest round-trip digits: two different times never print alike
-      out << "t = " << round_trip(value) << " s, expected " << round_trip(limit) << " s (index times period)";
+      out << "t = " << format_shortest(value) << " s, expected " << format_shortest(limit) << " s (index times period)";
       break;
     case Kind::not_finite: out << name << " is not a finite number"; break;
     case Kind::segments: out << "segments do not cover the samples in order from here"; break;

@@ -15,6 +15,7 @@
 #include "robot/option_placeholders.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
+#include "robot/shortest_text.hpp"
 #include "robot/units.hpp"
 
 namespace po = boost::program_options;
@@ -46,12 +47,6 @@ double parse_number(const std::string& text, const char* what) {
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
     throw UsageError{std::string(what) + " must be a finite number, got '" + text + "'"};
   return v;
-}
-
-std::string full(double v) {
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
 }
 
 int print_info(const RobotDescription& robot) {
@@ -96,7 +91,7 @@ int run_fk(const RobotDescription& robot, const std::vector<std::string>& args, 
   const double phi_deg = p.phi_rad * kDegPerRad;
   if (csv) {
     std::cout << "x_mm,y_mm,z_mm,phi_deg\n"
-              << full(p.x_mm) << ',' << full(p.y_mm) << ',' << full(p.z_mm) << ',' << full(phi_deg) << '\n';
+              << format_shortest(p.x_mm) << ',' << format_shortest(p.y_mm) << ',' << format_shortest(p.z_mm) << ',' << format_shortest(phi_deg) << '\n';
   } else {
     std::printf("x %.6f mm  y %.6f mm  z %.6f mm  phi %.6f deg\n", p.x_mm, p.y_mm, p.z_mm, phi_deg);
   }
@@ -130,8 +125,8 @@ int run_ik(const RobotDescription& robot, const std::vector<std::string>& args, 
   }
   if (csv) {
     std::cout << "d1_mm,theta2_deg,theta3_deg,theta4_deg,goal1,goal2,goal3,goal4\n"
-              << full(q->d1_mm) << ',' << full(q->theta2_rad * kDegPerRad) << ',' << full(q->theta3_rad * kDegPerRad)
-              << ',' << full(q->theta4_rad * kDegPerRad);
+              << format_shortest(q->d1_mm) << ',' << format_shortest(q->theta2_rad * kDegPerRad) << ',' << format_shortest(q->theta3_rad * kDegPerRad)
+              << ',' << format_shortest(q->theta4_rad * kDegPerRad);
     for (std::int64_t g : goals) std::cout << ',' << g;
     std::cout << '\n';
   } else {

@@ -76,7 +76,7 @@ std::vector<RejectedBlot> spots_without_strokes(const cv::Mat& photo, const Stro
   for (int c = 1; c < n; ++c)
     if (!has_stroke[static_cast<std::size_t>(c)] && stats.at<int>(c, cv::CC_STAT_AREA) >= kMinSpotPx)
       out.push_back({{centroids.at<double>(c, 0), centroids.at<double>(c, 1)},
-                     concat("a dark spot of ", formats::format_int(stats.at<int>(c, cv::CC_STAT_AREA)), " px with no stroke in it")});
+                     concat("a dark spot of ", std::to_string(stats.at<int>(c, cv::CC_STAT_AREA)), " px with no stroke in it")});
   return out;
 }
 

@@ -13,7 +13,6 @@ namespace {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 
 constexpr int kGridDecimals = 4;
 constexpr int kMarkDecimals = 6;
@@ -32,7 +31,7 @@ std::optional<std::pair<double, double>> parse_pair(const std::string& text, int
 
 }  // namespace
 
-std::string mark_name(int i, int j) { return concat(format_int(i), ",", format_int(j)); }
+std::string mark_name(int i, int j) { return concat(std::to_string(i), ",", std::to_string(j)); }
 
 std::vector<Mark> grid_marks(const MarkGrid& g) {
   std::vector<Mark> marks;
@@ -62,7 +61,7 @@ std::vector<geometry::PointMm> cross_ring(const MarkGrid& g, geometry::PointMm c
 
 std::optional<std::string> grid_problem(const MarkGrid& g) {
   if (g.count_x < 2 || g.count_y < 2 || g.count_x > kMaxCount || g.count_y > kMaxCount)
-    return concat("the grid needs 2 to ", format_int(kMaxCount), " marks along x and along y");
+    return concat("the grid needs 2 to ", std::to_string(kMaxCount), " marks along x and along y");
   if (!(g.pitch_mm > 0) || !std::isfinite(g.pitch_mm)) return std::string("the pitch must be a positive number of mm");
   if (!(g.mark_mm > 0) || !std::isfinite(g.mark_mm)) return std::string("the mark size must be a positive number of mm");
   if (!std::isfinite(g.centre_mm.x_mm) || !std::isfinite(g.centre_mm.y_mm)) return std::string("the centre must be finite");
@@ -76,7 +75,7 @@ std::optional<std::string> grid_problem(const MarkGrid& g) {
 std::vector<std::pair<std::string, std::string>> mark_options(const MarkSet& set) {
   const MarkGrid& g = set.grid;
   std::vector<std::pair<std::string, std::string>> out{
-      {"marks.grid", concat(format_int(g.count_x), "x", format_int(g.count_y))},
+      {"marks.grid", concat(std::to_string(g.count_x), "x", std::to_string(g.count_y))},
       {"marks.pitch_mm", format_fixed(g.pitch_mm, kGridDecimals)},
       {"marks.centre_mm", pair_text(g.centre_mm.x_mm, g.centre_mm.y_mm, kGridDecimals)},
       {"marks.mark_mm", format_fixed(g.mark_mm, kGridDecimals)}};
@@ -86,7 +85,7 @@ std::vector<std::pair<std::string, std::string>> mark_options(const MarkSet& set
   if (!not_drawn.empty()) out.emplace_back("marks.not_drawn", not_drawn);
   for (const Mark& m : set.marks)
     if (m.drawn)
-      out.emplace_back(concat("mark.", format_int(m.i), ".", format_int(m.j)),
+      out.emplace_back(concat("mark.", std::to_string(m.i), ".", std::to_string(m.j)),
                      pair_text(m.commanded_mm.x_mm, m.commanded_mm.y_mm, kMarkDecimals));
   return out;
 }
@@ -135,7 +134,7 @@ Expected<MarkSet, std::string> marks_from_options(const std::vector<std::pair<st
   for (Mark& m : set.marks) {
     if (!m.drawn) continue;
     ++drawn;
-    const std::string key = concat("mark.", format_int(m.i), ".", format_int(m.j));
+    const std::string key = concat("mark.", std::to_string(m.i), ".", std::to_string(m.j));
     const auto v = value(key);
     const auto p = v ? parse_pair(*v, kMarkDecimals) : std::nullopt;
     if (!p) return bad(key, v ? "not X_MM,Y_MM with 6 decimals" : "missing");
@@ -144,8 +143,8 @@ Expected<MarkSet, std::string> marks_from_options(const std::vector<std::pair<st
   std::size_t mark_lines = 0;
   for (const auto& kv : options) mark_lines += kv.first.rfind("mark.", 0) == 0;
   if (mark_lines != drawn)
-    return Unexpected(concat("the header lists ", format_int(static_cast<std::int64_t>(mark_lines)), " mark lines, the ",
-                             *grid, " grid has ", format_int(static_cast<std::int64_t>(drawn)), " drawn marks"));
+    return Unexpected(concat("the header lists ", std::to_string(mark_lines), " mark lines, the ",
+                             *grid, " grid has ", std::to_string(drawn), " drawn marks"));
   return set;
 }
 

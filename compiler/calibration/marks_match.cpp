@@ -14,7 +14,6 @@ namespace {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 
 // A neighbour is within this share of the pitch of where one grid step puts it.
 constexpr double kStepTolerance = 0.25;
@@ -50,7 +49,7 @@ MarkMatch finish(const std::vector<FoundCross>& crosses, const MarkSet& marks, s
 }  // namespace
 
 Expected<MarkMatch, std::string> match_by_grid(const std::vector<FoundCross>& crosses, const MarkSet& marks) {
-  if (crosses.size() < 2) return Unexpected(concat("found ", format_int(static_cast<std::int64_t>(crosses.size())), " crosses; a grid needs more"));
+  if (crosses.size() < 2) return Unexpected(concat("found ", std::to_string(crosses.size()), " crosses; a grid needs more"));
   // Bars 0 and 1 of every cross in the first cross's labelling and sense.
   const Xy ref = crosses.front().bars[0].line.direction;
   struct Axes {
@@ -167,8 +166,8 @@ Expected<MarkMatch, std::string> match_by_grid(const std::vector<FoundCross>& cr
     }
   const int drawn_x = drawn_hi[0] - drawn_lo[0] + 1, drawn_y = drawn_hi[1] - drawn_lo[1] + 1;
   if (span_x != drawn_x || span_y != drawn_y)
-    return Unexpected(concat("the crosses found span ", format_int(span_x), "x", format_int(span_y), " grid places, the program drew ",
-                             format_int(drawn_x), "x", format_int(drawn_y),
+    return Unexpected(concat("the crosses found span ", std::to_string(span_x), "x", std::to_string(span_y), " grid places, the program drew ",
+                             std::to_string(drawn_x), "x", std::to_string(drawn_y),
                              (span_x > drawn_x || span_y > drawn_y)
                                  ? ": a photo of another grid"
                                  : ": a whole edge row or column is missing (or a photo of another grid), so the match is ambiguous; give --calib"));

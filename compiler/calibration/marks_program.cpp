@@ -128,7 +128,7 @@ Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDesc
     mark_lines += concat(kv.first, " ", kv.second, "\n");
   }
   h.photo_sha256 = sha256_hex(mark_lines);
-  h.notes.push_back(concat("calibration marks: ", formats::format_int(grid.count_x), "x", formats::format_int(grid.count_y),
+  h.notes.push_back(concat("calibration marks: ", std::to_string(grid.count_x), "x", std::to_string(grid.count_y),
                            " crosses (+x arm the longest, +y 3/4, -x and -y 1/2); draw them, photograph them, then scara-calib --marks-photo"));
   h.summary = plan->summary;
   out.program.body = std::move(plan->program);

@@ -105,9 +105,9 @@ int run_marks_photo(const po::variables_map& vm) {
   const cv::Mat photo = cv::imread(photo_path, cv::IMREAD_GRAYSCALE);
   if (photo.empty()) return calib_failure(kExitBadInput, concat(photo_path, ": cannot read the photo"));
   if (camera && (photo.cols != camera->image_width_px || photo.rows != camera->image_height_px))
-    return calib_failure(kExitBadInput, concat(photo_path, ": the photo is ", formats::format_int(photo.cols), "x", formats::format_int(photo.rows),
-                                      " px, the camera model is for ", formats::format_int(camera->image_width_px), "x",
-                                      formats::format_int(camera->image_height_px)));
+    return calib_failure(kExitBadInput, concat(photo_path, ": the photo is ", std::to_string(photo.cols), "x", std::to_string(photo.rows),
+                                      " px, the camera model is for ", std::to_string(camera->image_width_px), "x",
+                                      std::to_string(camera->image_height_px)));
   auto finding = find_crosses(photo, camera);
   if (!finding) return calib_failure(kExitNothingFound, concat(photo_path, ": ", finding.error()));
   const auto at = [](PointPx p) { return concat("(", format_fixed(p.x_px, 1), ", ", format_fixed(p.y_px, 1), ") px"); };
@@ -126,8 +126,8 @@ int run_marks_photo(const po::variables_map& vm) {
     std::cout << "missing: mark " << mark_name(marks->marks[k].i, marks->marks[k].j) << " was not found\n";
   const int needed = minimum_points(model) + 2;
   if (static_cast<int>(match->pairs.size()) < needed)
-    return calib_failure(kExitBadInput, concat(photo_path, ": ", formats::format_int(static_cast<std::int64_t>(match->pairs.size())),
-                                      " marks found, ", to_string(model), " needs at least ", formats::format_int(needed),
+    return calib_failure(kExitBadInput, concat(photo_path, ": ", std::to_string(match->pairs.size()),
+                                      " marks found, ", to_string(model), " needs at least ", std::to_string(needed),
                                       " (its minimum and two to check it)"));
   std::vector<PointPair> pairs;
   std::vector<std::string> labels;

@@ -74,7 +74,7 @@ int run_target_photo(const po::variables_map& vm) {
   std::vector<std::string> labels;
   for (const TargetPoint& p : *points) {
     pairs.push_back({p.p_img_px, target_point_mm(*spec, place, p.c, p.r)});
-    labels.push_back(formats::concat(formats::format_int(p.c), ",", formats::format_int(p.r)));
+    labels.push_back(formats::concat(std::to_string(p.c), ",", std::to_string(p.r)));
   }
   return fit_report_and_write(pairs, labels, *model, vm["output"].as<std::string>());
 }

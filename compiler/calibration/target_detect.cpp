@@ -34,8 +34,8 @@ Expected<std::vector<TargetPoint>, std::string> find_target(const cv::Mat& grey,
                       ? cv::findCirclesGrid(grey, size, found, cv::CALIB_CB_SYMMETRIC_GRID)
                       : cv::findChessboardCornersSB(grey, size, found, cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE |
                                                                          cv::CALIB_CB_ACCURACY);
-  const std::string name = concat(spec.kind == TargetKind::circles ? "circles:" : "chessboard:", formats::format_int(spec.columns),
-                                  "x", formats::format_int(spec.rows));
+  const std::string name = concat(spec.kind == TargetKind::circles ? "circles:" : "chessboard:", std::to_string(spec.columns),
+                                  "x", std::to_string(spec.rows));
   if (!ok || found.size() != static_cast<std::size_t>(spec.columns * spec.rows))
     return Unexpected(concat("no ", name, " target found"));
   if (spec.kind == TargetKind::chessboard) {

@@ -94,7 +94,7 @@ std::string target_svg(const TargetSpec& s) {
   formats::SvgBuilder svg(x1 - x0, y1 - y0);
   svg.set_unit("mm");
   const std::string name = std::string(s.kind == TargetKind::circles ? "circles:" : "chessboard:") +
-                           formats::format_int(s.columns) + "x" + formats::format_int(s.rows);
+                           std::to_string(s.columns) + "x" + std::to_string(s.rows);
   svg.title("scara-calib target " + name + ", pitch " + formats::format_fixed(p, 3) + " mm");
   const auto page = [&](const Xy& q) { return formats::SvgPoint{q[0] - x0, y1 - q[1]}; };  // +y up the page
   formats::SvgStyle ink;

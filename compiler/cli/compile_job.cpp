@@ -56,7 +56,7 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
   if (!decoded) return failed(std::move(outcome), kExitBadInput, decoded.error());
   const cv::Mat photo = std::move(*decoded);
   if (const auto orientation = exif_orientation(*bytes); orientation && *orientation != 1)
-    outcome.warnings.push_back(concat("EXIF orientation ", formats::format_int(*orientation),
+    outcome.warnings.push_back(concat("EXIF orientation ", std::to_string(*orientation),
                                       " ignored: the calibration maps the sensor's pixels, as stored"));
   outcome.timings.read_ms = ms_since(start);
 
@@ -78,7 +78,7 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
     if (!contours->open_paths_mm.empty())
       return failed(std::move(outcome), kExitUsage,
                     concat(photo_path, ": --emit contours writes closed rings only, and the centerline mode found ",
-                           formats::format_int(static_cast<std::int64_t>(contours->open_paths_mm.size())),
+                           std::to_string(contours->open_paths_mm.size()),
                            " open strokes; use --emit toolpath"));
     outcome.output = rings_csv(contours->shapes_mm);
     make_previews();

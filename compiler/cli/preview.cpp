@@ -13,7 +13,6 @@
 namespace scara::compiler::cli {
 
 using formats::concat;
-using formats::format_int;
 using formats::SvgPoint;
 
 namespace {
@@ -112,7 +111,7 @@ void paint(const PreviewInput& in, const Layout& l, Painter& p) {
     if (!shape.outer.points.empty()) {
       const auto top = *std::min_element(shape.outer.points.begin(), shape.outer.points.end(),
                                          [](const PointPx& a, const PointPx& b) { return a.y_px < b.y_px; });
-      p.label({top.x_px, std::max(14.0, top.y_px - 6)}, concat("object ", format_int(object)), 14, kOuterColour);
+      p.label({top.x_px, std::max(14.0, top.y_px - 6)}, concat("object ", std::to_string(object)), 14, kOuterColour);
     }
   }
   for (const auto& path : in.contours->open_paths_px) p.poly(ring_px({path}), kOuterColour, 2, false, false);
@@ -145,7 +144,7 @@ void paint(const PreviewInput& in, const Layout& l, Painter& p) {
     if (ring.points.empty()) continue;
     const auto start = l.robot_px(ring.points.front().x_mm, ring.points.front().y_mm);
     p.disc(start, 4, kDrawColour, "#ffffff");
-    p.label({start.x + 6, start.y - 6}, format_int(ring.order + 1), 14, "#000000");
+    p.label({start.x + 6, start.y - 6}, std::to_string(ring.order + 1), 14, "#000000");
   }
   p.label({l.panel_x + 8, l.panel_size - 10}, "blue: drawn (dot = start, number = order), red dashed: pen-up travel", 13,
           "#333333");

@@ -11,7 +11,6 @@ namespace scara::compiler::cli {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 
 namespace {
 
@@ -29,7 +28,7 @@ std::vector<std::pair<std::string, std::string>> summary_fields(const formats::P
       {"drawn_length_mm", f(s.drawn_length_mm)},
       {"penup_length_mm", f(s.penup_length_mm)},
       {"penup_time_s", f(s.penup_time_s)},
-      {"lifts", format_int(s.lifts)}};
+      {"lifts", std::to_string(s.lifts)}};
   for (std::size_t j = 0; j < robot::kJointCount; ++j) {
     out.push_back({concat("peak_velocity_fraction.", robot::kJointNames[j]), f(s.peak_velocity_fraction[j])});
     out.push_back({concat("peak_acceleration_fraction.", robot::kJointNames[j]), f(s.peak_acceleration_fraction[j])});
@@ -59,7 +58,7 @@ void compare_header(ProgramDiff& d, const formats::ProgramHeader& a, const forma
     if (find(a.options, key) == "(none)") d.header.push_back({concat("option ", key), "(none)", value});
   const std::size_t notes = std::max(a.notes.size(), b.notes.size());
   for (std::size_t i = 0; i < notes; ++i)
-    compare(d.notes, concat("note ", format_int(static_cast<std::int64_t>(i + 1))),
+    compare(d.notes, concat("note ", std::to_string(i + 1)),
             i < a.notes.size() ? a.notes[i] : "(none)", i < b.notes.size() ? b.notes[i] : "(none)");
   const auto sa = summary_fields(a.summary);
   const auto sb = summary_fields(b.summary);
@@ -68,7 +67,7 @@ void compare_header(ProgramDiff& d, const formats::ProgramHeader& a, const forma
 
 std::string segment_label(const robot::ProgramSegment& seg) {
   std::string label(robot::segment_kind_name(seg.kind));
-  if (seg.kind == robot::SegmentKind::draw) label += concat(" ", format_int(seg.ring));
+  if (seg.kind == robot::SegmentKind::draw) label += concat(" ", std::to_string(seg.ring));
   return label;
 }
 
@@ -195,18 +194,18 @@ std::string diff_text(const ProgramDiff& d, const DiffTolerance& tol) {
   changes("summary (derived)", d.summary);
   out += concat("duration: ", format_fixed(d.duration_a_s, 3), " s -> ", format_fixed(d.duration_b_s, 3), " s (",
                 format_fixed(d.duration_b_s - d.duration_a_s, 3), " s)\n");
-  out += concat("segments: ", format_int(static_cast<std::int64_t>(d.segments_a)), " -> ",
-                format_int(static_cast<std::int64_t>(d.segments_b)),
+  out += concat("segments: ", std::to_string(d.segments_a), " -> ",
+                std::to_string(d.segments_b),
                 d.same_segment_structure ? "" : " (different kinds or order)", "\n");
   constexpr std::size_t kShown = 20;
   for (std::size_t i = 0; i < d.segment_times.size() && i < kShown; ++i) {
     const auto& c = d.segment_times[i];
-    out += concat("  segment ", format_int(static_cast<std::int64_t>(c.index)), " ", c.label, ": ",
+    out += concat("  segment ", std::to_string(c.index), " ", c.label, ": ",
                   format_fixed(c.a_s, 3), " s -> ", format_fixed(c.b_s, 3), " s (", format_fixed(c.b_s - c.a_s, 3), " s)\n");
   }
   if (d.segment_times.size() > kShown)
-    out += concat("  … and ", format_int(static_cast<std::int64_t>(d.segment_times.size() - kShown)), " more\n");
-  out += concat("path (", format_int(static_cast<std::int64_t>(d.path_points)),
+    out += concat("  … and ", std::to_string(d.segment_times.size() - kShown), " more\n");
+  out += concat("path (", std::to_string(d.path_points),
                 " points at equal fractions of the joint-space arc length):\n  max joint deviation: d1 ",
                 format_fixed(d.max_joint_deviation[0], 4), " mm");
   for (std::size_t j = 1; j < robot::kJointCount; ++j)
@@ -217,11 +216,11 @@ std::string diff_text(const ProgramDiff& d, const DiffTolerance& tol) {
                   format_fixed(d.max_tool_deviation_at * 100, 1), " % of the path\n");
   else
     out += "  max tool deviation: not computed (give --robot)\n";
-  out += concat("samples: ", format_int(static_cast<std::int64_t>(d.samples_a)), " -> ",
-                format_int(static_cast<std::int64_t>(d.samples_b)));
+  out += concat("samples: ", std::to_string(d.samples_a), " -> ",
+                std::to_string(d.samples_b));
   if (d.samples_a == d.samples_b)
-    out += concat("; goal ticks differ in ", format_int(static_cast<std::int64_t>(d.tick_differences)),
-                  ", Moving Speeds in ", format_int(static_cast<std::int64_t>(d.speed_differences)));
+    out += concat("; goal ticks differ in ", std::to_string(d.tick_differences),
+                  ", Moving Speeds in ", std::to_string(d.speed_differences));
   out += concat("\n", equal_within(d, tol) ? "equal" : "different", " (tolerance ", format_fixed(tol.mm, 4), " mm, ",
                 format_fixed(tol.deg, 4), " deg, ", format_fixed(tol.s, 4), " s)\n");
   return out;

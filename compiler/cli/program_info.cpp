@@ -8,7 +8,6 @@ namespace scara::compiler::cli {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 
 std::string program_info_text(const formats::Program& program) {
   const auto& h = program.header;
@@ -26,7 +25,7 @@ std::string program_info_text(const formats::Program& program) {
   if (body.clearance)
     row("pen clearance", concat("d1 ", format_fixed(body.clearance->d1_mm, 3), " mm, stretch ",
                                 format_fixed(body.clearance->stretch_mm, 3), " mm"));
-  row("samples", format_int(static_cast<std::int64_t>(body.samples.size())));
+  row("samples", std::to_string(body.samples.size()));
 
   std::map<std::string, std::pair<int, double>> by_kind;  // kind -> count, seconds
   int rings = 0;
@@ -36,16 +35,16 @@ std::string program_info_text(const formats::Program& program) {
     entry.second += static_cast<double>(seg.sample_count) * body.period_s;
     if (seg.kind == robot::SegmentKind::draw) ++rings;
   }
-  std::string segments = format_int(static_cast<std::int64_t>(body.segments.size()));
+  std::string segments = std::to_string(body.segments.size());
   for (const auto& [kind, entry] : by_kind)
-    segments += concat(", ", kind, " ", format_int(entry.first), " (", format_fixed(entry.second, 2), " s)");
+    segments += concat(", ", kind, " ", std::to_string(entry.first), " (", format_fixed(entry.second, 2), " s)");
   row("segments", segments);
-  row("rings drawn", format_int(rings));
+  row("rings drawn", std::to_string(rings));
   row("duration", concat(format_fixed(s.duration_s, 3), " s"));
   row("drawn length", concat(format_fixed(s.drawn_length_mm, 2), " mm"));
   row("pen-up length", concat(format_fixed(s.penup_length_mm, 2), " mm"));
   row("pen-up time", concat(format_fixed(s.penup_time_s, 3), " s"));
-  row("lifts", format_int(s.lifts));
+  row("lifts", std::to_string(s.lifts));
   const auto percent = [](const std::array<double, robot::kJointCount>& f) {
     std::string text;
     for (std::size_t j = 0; j < robot::kJointCount; ++j)

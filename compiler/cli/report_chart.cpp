@@ -12,7 +12,6 @@ namespace scara::compiler::cli {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 using formats::SvgData;
 using formats::SvgPoint;
 using formats::SvgStyle;
@@ -98,8 +97,8 @@ formats::SvgBuilder canvas(const std::string& id) {
 
 std::string element(const formats::SvgBuilder& svg, const std::string& id, std::size_t series, std::size_t limits) {
   const std::vector<SvgData> data = {{"chart", id},
-                                     {"series", format_int(static_cast<std::int64_t>(series))},
-                                     {"limits", format_int(static_cast<std::int64_t>(limits))}};
+                                     {"series", std::to_string(series)},
+                                     {"limits", std::to_string(limits)}};
   return svg.element("chart", data);
 }
 

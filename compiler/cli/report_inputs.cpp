@@ -7,10 +7,9 @@
 namespace scara::compiler::cli {
 
 using formats::concat;
-using formats::format_int;
 
 std::string CsvError::describe() const {
-  return line > 0 ? concat(source, ":", format_int(line), ": ", message) : concat(source, ": ", message);
+  return line > 0 ? concat(source, ":", std::to_string(line), ": ", message) : concat(source, ": ", message);
 }
 
 std::optional<double> parse_decimal(std::string_view text) {
@@ -57,8 +56,8 @@ std::optional<CsvError> for_each_row(std::string_view text, const std::string& s
     if (line.empty()) continue;
     const auto fields = split_fields(line);
     if (fields.size() != field_count)
-      fail(concat("expected ", format_int(static_cast<std::int64_t>(field_count)), " fields, found ",
-                  format_int(static_cast<std::int64_t>(fields.size()))));
+      fail(concat("expected ", std::to_string(field_count), " fields, found ",
+                  std::to_string(fields.size())));
     else
       row(fields, fail, line_number);
   }
@@ -104,20 +103,20 @@ Expected<std::vector<RunLogRow>, CsvError> parse_run_log(std::string_view text, 
 std::optional<CsvError> check_log_against_program(const std::vector<RunLogRow>& rows,
                                                   const robot::SampledProgram& program, const std::string& source) {
   const auto ticks = [](const auto& goal) {
-    return concat(format_int(goal[0]), " ", format_int(goal[1]), " ", format_int(goal[2]), " ", format_int(goal[3]));
+    return concat(std::to_string(goal[0]), " ", std::to_string(goal[1]), " ", std::to_string(goal[2]), " ", std::to_string(goal[3]));
   };
   for (const auto& r : rows) {
     if (r.phase != "program") continue;
     const auto sample = static_cast<std::size_t>(r.sample);
     if (sample >= program.samples.size())
       return CsvError{source, r.line,
-                      concat("sample ", format_int(r.sample), " is past the program's end (",
-                             format_int(static_cast<std::int64_t>(program.samples.size())),
+                      concat("sample ", std::to_string(r.sample), " is past the program's end (",
+                             std::to_string(program.samples.size()),
                              " samples): a log of another program?")};
     const auto& goal = program.samples[sample].goal_tick;
     if (!std::equal(goal.begin(), goal.end(), r.goal_tick.begin()))
       return CsvError{source, r.line,
-                      concat("sample ", format_int(r.sample), ": goal ticks ", ticks(r.goal_tick),
+                      concat("sample ", std::to_string(r.sample), ": goal ticks ", ticks(r.goal_tick),
                              " are not the program's ", ticks(goal), ": a log of another program?")};
   }
   return std::nullopt;

@@ -14,7 +14,6 @@ namespace scara::compiler::cli {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 
 namespace {
 
@@ -23,7 +22,7 @@ constexpr std::size_t kMaxSegmentRows = 400;
 
 std::string code(std::string_view text) { return concat("<code>", html_text(text), "</code>"); }
 
-std::string count(std::size_t n) { return format_int(static_cast<std::int64_t>(n)); }
+std::string count(std::size_t n) { return std::to_string(n); }
 
 }  // namespace
 
@@ -196,7 +195,7 @@ PageSection timeline_section(const formats::Program& program) {
   for (std::size_t i = 0; i < program.body.segments.size() && i < kMaxSegmentRows; ++i) {
     const auto& seg = program.body.segments[i];
     segments.push_back({count(i), html_text(robot::segment_kind_name(seg.kind)),
-                        seg.ring >= 0 ? format_int(seg.ring) : "",
+                        seg.ring >= 0 ? std::to_string(seg.ring) : "",
                         format_fixed(static_cast<double>(seg.first_sample) * dt, 2),
                         format_fixed(static_cast<double>(seg.sample_count) * dt, 3)});
   }

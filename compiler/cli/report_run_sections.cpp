@@ -13,13 +13,12 @@ namespace scara::compiler::cli {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 
 namespace {
 
 constexpr int kLatenessBins = 60;
 
-std::string count(std::size_t n) { return format_int(static_cast<std::int64_t>(n)); }
+std::string count(std::size_t n) { return std::to_string(n); }
 
 }  // namespace
 
@@ -96,7 +95,7 @@ PageSection verify_section(const std::vector<VerifyRow>& rows, const formats::Pr
   }
   std::vector<std::vector<std::string>> table;
   for (const auto& [ring_number, e] : per_ring)
-    table.push_back({format_int(ring_number), count(e.first), format_fixed(e.second.first, 3),
+    table.push_back({std::to_string(ring_number), count(e.first), format_fixed(e.second.first, 3),
                      format_fixed(e.second.second / static_cast<double>(e.first), 3)});
   const std::string body = concat(
       "<p>scara-verify's measured error of the drawn line against the intended path, along the path (rings one after "

@@ -13,7 +13,6 @@ namespace scara::compiler::cli {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 using formats::SvgData;
 using formats::SvgPoint;
 
@@ -72,8 +71,8 @@ void map_legend(formats::SvgBuilder& svg, double& x, const std::string& colour, 
 
 std::string map_element(const formats::SvgBuilder& svg, const std::string& id, std::size_t series, std::size_t limits) {
   const std::vector<SvgData> data = {{"chart", id},
-                                     {"series", format_int(static_cast<std::int64_t>(series))},
-                                     {"limits", format_int(static_cast<std::int64_t>(limits))}};
+                                     {"series", std::to_string(series)},
+                                     {"limits", std::to_string(limits)}};
   return svg.element("chart map", data);
 }
 
@@ -163,7 +162,7 @@ std::string toolpath_map_svg(const robot::SampledProgram& program, const Program
     const auto& p = signals.tool[seg.first_sample];
     svg.circle(f.at(p.x_mm, p.y_mm), 3, {"#000000", "#ffd400", 1, "", 1}, "start");
     if (++order <= kMaxStartLabels)
-      svg.text({f.at(p.x_mm, p.y_mm).x + 5, f.at(p.x_mm, p.y_mm).y - 5}, format_int(static_cast<std::int64_t>(order)),
+      svg.text({f.at(p.x_mm, p.y_mm).x + 5, f.at(p.x_mm, p.y_mm).y - 5}, std::to_string(order),
                10, "#000000");
   }
   svg.end_group();

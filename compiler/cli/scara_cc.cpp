@@ -25,7 +25,6 @@ namespace po = boost::program_options;
 namespace fs = std::filesystem;
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 
 namespace {
 
@@ -272,7 +271,7 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
       if (!text) return input_failure(err, concat(config, ": cannot read the config file"));
       if (text->size() > kMaxConfigBytes) return input_failure(err, concat(config, ": larger than 64 KiB, not a config file"));
       if (auto where = control_byte_line(*text))
-        return input_failure(err, concat(config, ":", format_int(*where), ": a control byte: not a text file (not echoed)"));
+        return input_failure(err, concat(config, ":", std::to_string(*where), ": a control byte: not a text file (not echoed)"));
       if (has_option_placeholder(*text))
         return input_failure(err, concat(config, ": holds a %name% sequence, which the option parser cannot report on"));
       std::istringstream in(*text);

@@ -132,8 +132,8 @@ std::optional<PlanFailure> check_sample_budget(const PlacedRings& rings, const P
   if (least_samples <= kMaxSamples) return std::nullopt;
   return failure(PlanFailure::Kind::bad_option,
                  "drawing " + formats::format_fixed(drawn_mm, 1) + " mm at feed " + formats::format_fixed(options.feed_mm_s, 3) +
-                     " mm/s needs over " + formats::format_int(static_cast<std::int64_t>(std::min(least_samples, kLargestShownCount))) +
-                     " samples; the limit is " + formats::format_int(kMaxSamples) + " (raise --feed or --period-ms)");
+                     " mm/s needs over " + std::to_string(std::min(least_samples, kLargestShownCount)) +
+                     " samples; the limit is " + std::to_string(kMaxSamples) + " (raise --feed or --period-ms)");
 }
 
 }  // namespace scara::compiler

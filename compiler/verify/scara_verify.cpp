@@ -57,9 +57,9 @@ std::optional<std::string> path_outside_photo(const std::vector<IntendedRing>& r
       auto px = mm_to_px(calibration, p);
       if (px && camera) px = distort(*camera, {*px}).front();
       if (!px || px->x_px < -0.5 || px->y_px < -0.5 || px->x_px > width - 0.5 || px->y_px > height - 0.5)
-        return concat("ring ", formats::format_int(r.ring), " point (", format_fixed(p.x_mm, 2), ", ", format_fixed(p.y_mm, 2),
+        return concat("ring ", std::to_string(r.ring), " point (", format_fixed(p.x_mm, 2), ", ", format_fixed(p.y_mm, 2),
                       ") mm maps to ", px ? concat("(", format_fixed(px->x_px, 1), ", ", format_fixed(px->y_px, 1), ") px") : "no pixel",
-                      ", outside the ", formats::format_int(width), "x", formats::format_int(height),
+                      ", outside the ", std::to_string(width), "x", std::to_string(height),
                       " photo: the photo does not show the whole drawing, or the calibration was made for another image size or camera");
     }
   return std::nullopt;
@@ -150,10 +150,10 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
     const cv::Mat photo = cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
     if (photo.empty()) return fail(err, kExitBadInput, concat(photo_path, ": not a readable image (JPEG, PNG, ...)"));
     if (camera && (camera->image_width_px != photo.cols || camera->image_height_px != photo.rows))
-      return fail(err, kExitBadInput, concat(photo_path, ": the photo is ", formats::format_int(photo.cols), "x",
-                                             formats::format_int(photo.rows), " px but the camera model was calibrated at ",
-                                             formats::format_int(camera->image_width_px), "x",
-                                             formats::format_int(camera->image_height_px)));
+      return fail(err, kExitBadInput, concat(photo_path, ": the photo is ", std::to_string(photo.cols), "x",
+                                             std::to_string(photo.rows), " px but the camera model was calibrated at ",
+                                             std::to_string(camera->image_width_px), "x",
+                                             std::to_string(camera->image_height_px)));
     if (auto outside = path_outside_photo(intended, *calibration, camera, photo.cols, photo.rows))
       return fail(err, kExitBadInput, concat(photo_path, ": ", *outside));
     StrokeOptions so;

@@ -11,13 +11,12 @@ namespace scara::compiler::verify {
 
 using formats::concat;
 using formats::format_fixed;
-using formats::format_int;
 using formats::SvgPoint;
 
 namespace {
 
 std::string figures_json(const ErrorFigures& f, const std::string& indent) {
-  return concat(indent, "\"points\": ", format_int(f.points), ",\n", indent, "\"length_mm\": ", format_fixed(f.length_mm, 4),
+  return concat(indent, "\"points\": ", std::to_string(f.points), ",\n", indent, "\"length_mm\": ", format_fixed(f.length_mm, 4),
                 ",\n", indent, "\"rms_mm\": ", format_fixed(f.rms_mm, 4), ",\n", indent, "\"p95_mm\": ", format_fixed(f.p95_mm, 4),
                 ",\n", indent, "\"max_mm\": ", format_fixed(f.max_mm, 4), ",\n", indent,
                 "\"covered_fraction\": ", format_fixed(f.covered_fraction, 4), ",\n", indent,
@@ -40,7 +39,7 @@ std::string colour_for(double error, double scale) {
 std::string error_csv(const Measurement& m) {
   std::string out = "ring,s_mm,x_mm,y_mm,error_mm\n";
   for (const PointError& p : m.points)
-    out += concat(format_int(p.ring), ",", format_fixed(p.s_mm, 4), ",", format_fixed(p.p_mm.x_mm, 4), ",",
+    out += concat(std::to_string(p.ring), ",", format_fixed(p.s_mm, 4), ",", format_fixed(p.p_mm.x_mm, 4), ",",
                   format_fixed(p.p_mm.y_mm, 4), ",", format_fixed(p.error_mm, 4), "\n");
   return out;
 }
@@ -50,7 +49,7 @@ std::string summary_json(const Measurement& m, const std::string& source) {
                            ",\n  \"covered_within_mm\": ", format_fixed(kCoveredMm, 4), ",\n", figures_json(m.total, "  "),
                            ",\n  \"rings\": [");
   for (std::size_t i = 0; i < m.rings.size(); ++i)
-    out += concat(i ? "," : "", "\n    {\n      \"ring\": ", format_int(m.rings[i].ring), ",\n",
+    out += concat(i ? "," : "", "\n    {\n      \"ring\": ", std::to_string(m.rings[i].ring), ",\n",
                   figures_json(m.rings[i].figures, "      "), "\n    }");
   out += m.rings.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return out;
@@ -86,7 +85,7 @@ std::string error_svg(const Measurement& m, const std::vector<PathMm>& drawn, co
       line.push_back(at(m.points[i].s_mm, m.points[i].error_mm));
     svg.polyline(line, {"#1f4e9c", "none", 1.2, "", 1});
     svg.text({x0, y0 - 4},
-             concat("ring ", format_int(m.rings[r].ring), ": rms ", format_fixed(m.rings[r].figures.rms_mm, 3), " mm, max ",
+             concat("ring ", std::to_string(m.rings[r].ring), ": rms ", format_fixed(m.rings[r].figures.rms_mm, 3), " mm, max ",
                     format_fixed(m.rings[r].figures.max_mm, 3), " mm"),
              11);
     svg.text({x0 - 4, y0 + 10}, concat(format_fixed(y_max, 2), " mm"), 10, "#444444", "end");

@@ -104,8 +104,8 @@ Expected<cv::Mat, std::string> decode_photo(std::string_view bytes, const std::s
     size = Size{be32(bytes, 16), be32(bytes, 20)};
   }
   if (size && size->width * size->height > kMaxPhotoPixels)
-    return Unexpected(concat(path, ": ", formats::format_int(size->width), "x", formats::format_int(size->height),
-                             " px is over the limit of ", formats::format_int(kMaxPhotoPixels), " pixels"));
+    return Unexpected(concat(path, ": ", std::to_string(size->width), "x", std::to_string(size->height),
+                             " px is over the limit of ", std::to_string(kMaxPhotoPixels), " pixels"));
   const int flags = (grey ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR) | cv::IMREAD_IGNORE_ORIENTATION;
   cv::Mat photo;
   try {
@@ -123,7 +123,7 @@ Expected<cv::Mat, std::string> decode_photo(std::string_view bytes, const std::s
 Expected<std::string, std::string> read_photo_bytes(const std::string& path) {
   if (auto why = formats::unreadable_reason(path)) return Unexpected(concat(path, ": cannot read the photo: ", *why));
   std::error_code ec;
-  const auto too_large = concat(path, ": larger than ", formats::format_int(kMaxPhotoFileBytes >> 20), " MiB, not a photo");
+  const auto too_large = concat(path, ": larger than ", std::to_string(kMaxPhotoFileBytes >> 20), " MiB, not a photo");
   if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > kMaxPhotoFileBytes)
     return Unexpected(too_large);
   auto bytes = formats::read_file(path, kMaxPhotoFileBytes);

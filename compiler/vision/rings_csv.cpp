@@ -1,17 +1,9 @@
 #include "compiler/vision/rings_csv.hpp"
 
-#include <charconv>
+#include "formats/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
-
-void append_fixed(std::string& out, double v) {
-  char buffer[64];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, 4);
-  std::string_view text(buffer, static_cast<std::size_t>(end - buffer));
-  if (text == "-0.0000") text = "0.0000";
-  out += text;
-}
 
 void append_ring(std::string& out, std::size_t index, const char* role, const geometry::RingMm& ring) {
   for (const geometry::PointMm& p : ring.points) {
@@ -19,9 +11,9 @@ void append_ring(std::string& out, std::size_t index, const char* role, const ge
     out += ',';
     out += role;
     out += ',';
-    append_fixed(out, p.x_mm);
+    out += formats::format_fixed(p.x_mm, 4);
     out += ',';
-    append_fixed(out, p.y_mm);
+    out += formats::format_fixed(p.y_mm, 4);
     out += '\n';
   }
 }

@@ -207,7 +207,7 @@ TEST_F(Browser, RunLogOfTheSimulatorAndVerifyErrors) {
       const auto p = robot::forward_kinematics(robot.links, parsed.body.samples[i].q);
       s_mm += std::hypot(p.x_mm - last.x_mm, p.y_mm - last.y_mm);
       last = p;
-      verify += formats::concat(formats::format_int(seg.ring), ",", formats::format_fixed(s_mm, 3), ",",
+      verify += formats::concat(std::to_string(seg.ring), ",", formats::format_fixed(s_mm, 3), ",",
                                 formats::format_fixed(p.x_mm, 3), ",", formats::format_fixed(p.y_mm, 3), ",",
                                 formats::format_fixed(0.05 + 0.04 * std::sin(s_mm / 15), 4), "\n");
     }
