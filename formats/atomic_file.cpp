@@ -109,6 +109,8 @@ std::optional<std::string> write_file_atomically(const std::string& path, std::s
   if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return write_through(path, bytes);
   if (S_ISDIR(st.st_mode)) return concat(path, ": is a folder");
   if (!S_ISREG(st.st_mode)) return concat(path, ": not a regular file, a character device or a FIFO; not replaced");
+  // No write bit for anyone marks a file kept, even from root, whom access() lets write anything.
+  if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0) return concat(path, ": is read-only (no write permission); not replaced");
   if (::access(path.c_str(), W_OK) != 0) return concat(path, ": is read-only (", std::strerror(errno), "); not replaced");
   // A symbolic link is followed: the file it names is replaced, the link stays.
   char resolved[PATH_MAX];

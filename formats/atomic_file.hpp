@@ -4,7 +4,8 @@
 // existing file's mode (and owner where allowed), and the temporary is renamed over the target. A
 // character device or FIFO (/dev/null, /dev/stdout, a pipe) is written through, never replaced. A
 // symbolic link is followed, so the link itself stays. Anything else (a folder, a block device, a
-// socket, a read-only file) is refused.
+// socket, a file we may not write or that grants no one write permission, even when run as root)
+// is refused.
 #include <optional>
 #include <ostream>
 #include <string>

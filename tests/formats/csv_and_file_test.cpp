@@ -131,11 +131,12 @@ TEST_F(AtomicFile, FollowsASymbolicLinkAndKeepsIt) {
 }
 
 TEST_F(AtomicFile, RefusesAReadOnlyFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root may write any file";
   const auto path = (dir / "locked.jprog").string();
   ASSERT_FALSE(write_file_atomically(path, "old\n").has_value());
   ASSERT_EQ(::chmod(path.c_str(), 0444), 0);
-  EXPECT_TRUE(write_file_atomically(path, "new\n").has_value());
+  const auto refusal = write_file_atomically(path, "new\n");
+  ASSERT_TRUE(refusal.has_value());
+  EXPECT_NE(refusal->find("read-only"), std::string::npos) << *refusal;
   EXPECT_EQ(read_file(path), "old\n");
 }
 
