@@ -23,6 +23,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_sharpening.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_model.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/wedge_fit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/fillet_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mid_level_mask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/object_rings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/threshold_check.cpp

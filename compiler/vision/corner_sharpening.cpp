@@ -7,10 +7,13 @@
 // refined ring; fit a total-least-squares line to each candidate edge; pair edges across
 // short unfitted stretches; refit each edge with only the points beyond the model's reach of
 // its corners (an acute tip disturbs its edges farther out); where both edges are straight
-// and turn by at least min_turn_deg, and the outline recedes from their intersection no more
-// than halfway between a sharp corner's and a kept fillet's recession, the points between
+// and turn by at least min_turn_deg, and the radius fitted to the photo's grey levels
+// (fillet_fit.hpp) does not show a fillet that a sharp corner would miss by more than keeping
+// it round (or, without such a radius, the outline recedes from their intersection no more
+// than halfway between a sharp corner's and a kept fillet's recession), the points between
 // the two fits are replaced by the intersection, or for an acute corner by the vertex the
-// refiner finds (object_rings.cpp: a blurred wedge fitted to the photo, wedge_fit.hpp).
+// refiner finds (object_rings.cpp: a blurred wedge fitted to the photo, wedge_fit.hpp); a
+// fillet kept round takes its fitted arc where that errs less than its outline.
 #include "compiler/vision/corner_sharpening.hpp"
 
 #include <algorithm>
@@ -156,7 +159,8 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b) {
   return std::atan2(a.dx * b.dy - a.dy * b.dx, a.dx * b.dx + a.dy * b.dy);
 }
 
-int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner& refine_vertex) {
+int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner& refine_vertex,
+                    const FilletEstimator& estimate_fillet) {
   std::vector<PointPx>& p = ring.points;
   const std::size_t n = p.size();
   if (n < 12) return 0;
@@ -349,9 +353,9 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
     if (fine[e] && fine[e]->rms_px > t.straight_rms_px) fine[e].reset();
   }
   // For each ring index, the corner point that replaces it (if any).
-  std::vector<std::optional<PointPx>> replacement(n);
+  std::vector<std::vector<PointPx>> replacement(n);
   std::vector<bool> removed(n, false);
-  int rebuilt = 0;
+  int rebuilt = 0, arcs = 0;
   for (const Corner& c : found) {
     if (!fine[c.in] || !fine[c.out]) continue;
     const EdgeLine& in = *fine[c.in];
@@ -396,18 +400,65 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
                                 (2 * std::sin(wedge / 2));
     const double allowance = vertex_error < (fillet - sharp) / 4 ? 2 * vertex_error : 0.0;
     const double limit = (sharp + fillet) / 2 + scatter + sag + allowance;
-    if (nearest > limit) continue;
+    const double clear = std::min(distance(corner, p[in.first_used]), distance(corner, p[out.last_used]));
+    // An outline within a sharp corner's recession and its allowances is rebuilt whatever the
+    // pixels say: they show "fillets" right at sharp vertices that no outline shows, up to 1.6 px
+    // at 80° turns and 2.7 px at 60° ones (JPEG's colour and the pixel's box against the
+    // model's Gaussian).
+    const bool outline_sharp = nearest <= sharp + scatter + sag + allowance;
+    std::optional<FilletFit> fit;
+    if (estimate_fillet && !outline_sharp) fit = estimate_fillet({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear});
+    bool rebuild = outline_sharp || nearest <= limit;
+    std::vector<PointPx> arc;
+    if (fit) {
+      // The photo's verdict: rebuilt sharp unless even the smallest radius the pixels allow (two
+      // standard errors) would put the sharp corner farther from its arc, R (1/sin(β/2) - 1), than
+      // keeping it round can err: as the outline, which lies inside that arc by at most its
+      // recession less the arc's, or as the arc of the fitted radius tangent to both lines, by
+      // half its interval (the blur's rounding of a small fillet lies well inside its arc: 0.4 px
+      // at 1.5 px and 90°).
+      const double grow = 1 / std::sin(wedge / 2) - 1;
+      const double sharp_error = fit->radius_low_px * grow;
+      const double outline_error = nearest - sharp_error;
+      const double tangent = fit->radius_px / std::tan(wedge / 2);
+      const bool arc_fits = fit->radius_high_px < fit->searched_to_px &&
+                            tangent < std::min(distance(corner, p[in.last_used]), distance(corner, p[out.first_used]));
+      const double arc_error = arc_fits ? (fit->radius_high_px - fit->radius_low_px) * grow / 2 : 1e18;
+      // A radius the search does not bound from above: a fillet beyond it (a large fillet's or a
+      // circle's chords) when its lower end is above 0; else the pixels cannot tell, and the
+      // outline's rule stands.
+      if (fit->radius_high_px < fit->searched_to_px) rebuild = sharp_error <= std::min(outline_error, arc_error);
+      else if (fit->radius_low_px > 0) rebuild = false;
+      if (!rebuild && arc_error < outline_error) {
+        const PointPx start{corner.x_px - tangent * in.dx, corner.y_px - tangent * in.dy};
+        const double side = in.dx * out.dy - in.dy * out.dx > 0 ? 1 : -1;  // the centre's side of the in edge
+        const PointPx centre{start.x_px - side * fit->radius_px * in.dy, start.y_px + side * fit->radius_px * in.dx};
+        const double from_angle = std::atan2(start.y_px - centre.y_px, start.x_px - centre.x_px);
+        const int steps = std::max(2, static_cast<int>(std::ceil(turn * fit->radius_px)));  // about 1 px apart
+        for (int k = 0; k <= steps; ++k) {
+          const double a = from_angle + side * turn * k / steps;
+          arc.push_back({centre.x_px + fit->radius_px * std::cos(a), centre.y_px + fit->radius_px * std::sin(a)});
+        }
+      }
+    }
+    if (!arc.empty()) {
+      for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
+      replacement[from] = std::move(arc);
+      ++arcs;
+      continue;
+    }
+    if (!rebuild) continue;
     for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
-    replacement[from] = corner;
+    replacement[from] = {corner};
     if (refine_vertex && wedge < t.refine_opening_below_deg * std::numbers::pi / 180)
-      if (const auto vertex = refine_vertex({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px})) replacement[from] = vertex;
+      if (const auto vertex = refine_vertex({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear})) replacement[from] = {*vertex};
     ++rebuilt;
   }
-  if (rebuilt == 0) return 0;
+  if (rebuilt == 0 && arcs == 0) return 0;
   std::vector<PointPx> out;
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (replacement[i]) out.push_back(*replacement[i]);
+    if (!replacement[i].empty()) out.insert(out.end(), replacement[i].begin(), replacement[i].end());
     else if (!removed[i]) out.push_back(p[i]);
   }
   p = std::move(out);

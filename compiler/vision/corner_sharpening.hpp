@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "compiler/calibration/pixel_point.hpp"
+#include "compiler/vision/fillet_fit.hpp"
 
 namespace scara::compiler::vision {
 
@@ -15,9 +16,10 @@ struct CornerSharpening {
   double trim_px = 5;             //!< points this close to a corner are never used to fit its edges, px
   double straight_rms_px = 0.2;   //!< an edge counts as straight when its line fit rms is below this, px
   double blur_sigma_px = 0.8;     //!< the blur of the ring's edges (σ of a Gaussian, px), from refine_ring
-  //! The smallest fillet radius that must stay round, px: a corner is rebuilt when its outline
-  //! recedes from the edges' intersection by less than halfway between what the corner model
-  //! (corner_model.hpp) predicts for a sharp corner and for a fillet of this radius.
+  //! The smallest fillet radius that must stay round, px: where the photo gives no radius, a
+  //! corner is rebuilt when its outline recedes from the edges' intersection by less than halfway
+  //! between what the corner model (corner_model.hpp) predicts for a sharp corner and for a
+  //! fillet of this radius.
   double kept_fillet_px = 3;
   double dp_tolerance_px = 0.7;   //!< Douglas-Peucker tolerance that finds corner candidates, px
   //! Rebuilt corners of an opening below this are handed to the vertex refiner, degrees (the
@@ -31,10 +33,14 @@ struct CornerVertex {
   double a_dx = 1, a_dy = 0;  //!< unit direction of one edge, away from the vertex
   double b_dx = 0, b_dy = 1;  //!< of the other
   double reach_px = 0;        //!< how far from the vertex the corner disturbs its edges (left out of the lines)
+  double clear_px = 0;        //!< how far from the vertex the nearer of its edges' fitted stretches ends
 };
 
 //! Locates a rebuilt corner's vertex anew (from the photo's grey levels); nothing keeps the lines'.
 using VertexRefiner = std::function<std::optional<PointPx>(const CornerVertex&)>;
+
+//! A corner's fillet radius from the photo's grey levels (fillet_fit.hpp), at the lines' vertex.
+using FilletEstimator = std::function<std::optional<FilletFit>(const CornerVertex&)>;
 
 //! A total-least-squares line through part of a ring.
 struct EdgeLine {
@@ -64,11 +70,14 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b);
 
 //! For every corner between two straight edges (found by Douglas-Peucker, each edge a
 //! total-least-squares line through its points away from the corners), replaces the
-//! rounded points near the corner by the intersection of the two lines when the corner
-//! model says the rounding is the blur's, not a fillet's. Curves, short edges, shallow
-//! corners and fillets are left untouched. A rebuilt corner of an opening below
+//! rounded points near the corner by the intersection of the two lines when the rounding is
+//! the blur's, not a fillet's: by the radius estimate_fillet fits to the photo where it gives
+//! one, else by the corner model's recession. Curves, short edges, shallow corners and fillets
+//! are left untouched, but a fillet whose fitted arc (tangent to both lines) errs less than its
+//! outline is replaced by that arc. A rebuilt corner of an opening below
 //! tuning.refine_opening_below_deg takes its vertex from refine_vertex when that gives one.
-//! Returns the number of corners rebuilt.
-int sharpen_corners(RingPx& ring, const CornerSharpening& tuning, const VertexRefiner& refine_vertex = {});
+//! Returns the number of corners rebuilt sharp.
+int sharpen_corners(RingPx& ring, const CornerSharpening& tuning, const VertexRefiner& refine_vertex = {},
+                    const FilletEstimator& estimate_fillet = {});
 
 }  // namespace scara::compiler::vision

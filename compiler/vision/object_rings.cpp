@@ -1,6 +1,7 @@
 #include "compiler/vision/object_rings.hpp"
 
 #include "compiler/vision/corner_sharpening.hpp"
+#include "compiler/vision/fillet_fit.hpp"
 #include "compiler/vision/missed_features.hpp"
 #include "compiler/vision/wedge_fit.hpp"
 
@@ -20,10 +21,14 @@ std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
   return out;
 }
 
-// A rebuilt acute corner's vertex from the blurred wedge fitted to the photo's pixels around it
-// (a wedge stays a wedge under the lens and the tilt, locally), back to ideal px.
-std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
-                                         double sigma_px) {
+// A corner's vertex and edge directions in the photo (a wedge stays a wedge under the lens and
+// the tilt, locally).
+struct PhotoCorner {
+  PointPx vertex_px;
+  double a_dx, a_dy, b_dx, b_dy;
+};
+
+PhotoCorner in_photo(const CornerVertex& c, const std::optional<CameraModel>& camera) {
   const PointPx& v = c.vertex_px;
   std::vector<PointPx> seed_px{v, {v.x_px + 8 * c.a_dx, v.y_px + 8 * c.a_dy}, {v.x_px + 8 * c.b_dx, v.y_px + 8 * c.b_dy}};
   if (camera) seed_px = distort(*camera, seed_px);
@@ -33,9 +38,24 @@ std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& g
   };
   const auto [a_dx, a_dy] = unit(seed_px[1]);
   const auto [b_dx, b_dy] = unit(seed_px[2]);
-  const auto fit = fit_wedge(grey, {seed_px[0], a_dx, a_dy, b_dx, b_dy, sigma_px, c.reach_px + 2 * sigma_px});
+  return {seed_px[0], a_dx, a_dy, b_dx, b_dy};
+}
+
+// A rebuilt acute corner's vertex from the blurred wedge fitted to the photo's pixels around it,
+// back to ideal px.
+std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
+                                         double sigma_px) {
+  const PhotoCorner p = in_photo(c, camera);
+  const auto fit = fit_wedge(grey, {p.vertex_px, p.a_dx, p.a_dy, p.b_dx, p.b_dy, sigma_px, c.reach_px + 2 * sigma_px});
   if (!fit) return std::nullopt;
   return camera ? undistort(*camera, {fit->vertex_px})[0] : fit->vertex_px;
+}
+
+// A corner's fillet radius from the photo's pixels around it, the edges held at the lines'.
+std::optional<FilletFit> fillet_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
+                                           double sigma_px, double max_radius_px) {
+  const PhotoCorner p = in_photo(c, camera);
+  return fit_fillet(grey, {p.vertex_px, p.a_dx, p.a_dy, p.b_dx, p.b_dy, sigma_px, c.clear_px, max_radius_px});
 }
 
 // Refined in the image, then undistorted: corners are rebuilt where straight edges are
@@ -51,7 +71,10 @@ RefinedRing refined_ring(const EdgeField& field, const std::vector<cv::Point>& c
     tuning.min_turn_deg = options.corner_min_turn_deg;
     tuning.blur_sigma_px = refined.blur_sigma_px;
     const auto refine = [&](const CornerVertex& c) { return vertex_from_photo(c, field.grey, camera, refined.blur_sigma_px); };
-    totals.corners_rebuilt += sharpen_corners(ring, tuning, refine);
+    const auto fillet = [&](const CornerVertex& c) {  // radii searched to 4 times the smallest kept round
+      return fillet_from_photo(c, field.grey, camera, refined.blur_sigma_px, 4 * tuning.kept_fillet_px);
+    };
+    totals.corners_rebuilt += sharpen_corners(ring, tuning, refine, fillet);
   }
   if (options.outline == OutlineMode::kSubpixel)
     for (const LostFeature& f : lost_features(ideal_ring(contour, camera).points, ring, kLostGapPx)) lost.push_back(f);

@@ -9,6 +9,7 @@
 
 #include "compiler/vision/corner_model.hpp"
 #include "compiler/vision/corner_sharpening.hpp"
+#include "compiler/vision/fillet_fit.hpp"
 #include "compiler/vision/pipeline.hpp"
 #include "geometry/ring_ops.hpp"
 #include "class_photo.hpp"
@@ -37,16 +38,15 @@ int corners_rebuilt(const ContourResult& r) {
 // that has no feature under the corner model's resolution (slots and spikes), in the default
 // mode and in the paper's; under the strong tilt and lens too (the 20° and 28° stars measured
 // up to 0.41 mm there before their tips' vertices came from the wedge fit), and the gear (seed 11
-// measured 0.35 mm before a flank split by noise got its line from the run of pieces), but for
-// the gear on seed 12 (0.39 mm: a wide corner recedes just past the decision limit; see the
-// vision README's limits).
+// measured 0.35 mm before a flank split by noise got its line from the run of pieces; on seed 12
+// 0.39 mm while the outline's recession alone decided: a 124° sharp corner receded past the limit
+// and stayed round).
 class PartClasses : public ::testing::TestWithParam<std::tuple<std::string, const char*>> {};
 
 TEST_P(PartClasses, MeetTheGoalsInBothDirections) {
   const auto& [name, threshold] = GetParam();
   for (const Imaging& imaging : {kMild, kTiltedLens})
     for (int seed = 11; seed <= 13; ++seed) {
-      if (name == "gear8" && imaging.lens && seed == 12) continue;
       std::vector<geometry::ShapeMm> shapes;
       for (const auto& c : testing::shape_classes(0.29 * seed))
         if (c.name == name) shapes = c.shapes;
@@ -138,6 +138,61 @@ TEST(Fillets, ThreePixelsAndMoreStayRound) {
       }
 }
 
+// The bench's rows that missed their goal over 20 seeds while the outline's recession alone
+// decided sharp or fillet (class table, rotation 0.37 rad x seed): the 60° star's reflex corner
+// that receded past the limit on the hard photo (0.524 mm), the gear's under the tilt and lens
+// (0.365), a piece of the 12 px fillet's arc rebuilt under the tilt and lens (0.337), the 3 px
+// fillet rebuilt on the hard photo (0.707). The fillet's radius fitted to the photo decides now.
+struct BenchCase {
+  const char* name;
+  const Imaging* imaging;
+  int seed;
+  double goal_mm;
+};
+
+class BenchRows : public ::testing::TestWithParam<BenchCase> {};
+
+TEST_P(BenchRows, MeetTheGoalWithTheFilletFittedToThePhoto) {
+  const BenchCase& c = GetParam();
+  std::vector<geometry::ShapeMm> shapes;
+  for (const auto& k : testing::shape_classes(0.37 * c.seed))
+    if (k.name == c.name) shapes = k.shapes;
+  ASSERT_FALSE(shapes.empty()) << c.name;
+  const Photo r = run(shapes, *c.imaging, c.seed);
+  ASSERT_EQ(r.result.shapes_mm.size(), shapes.size());
+  EXPECT_LE(geometry::boundary_distance(r.result.shapes_mm, r.truth, 0.05).max_mm, c.goal_mm);
+  EXPECT_LE(geometry::boundary_distance(r.truth, r.result.shapes_mm, 0.05).max_mm, c.goal_mm);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corners, BenchRows,
+                         ::testing::Values(BenchCase{"star6-60", &testing::kHardImaging, 11, 0.45},
+                                           BenchCase{"gear8", &kTiltedLens, 20, 0.3},
+                                           BenchCase{"fillets", &kTiltedLens, 16, 0.3},
+                                           BenchCase{"fillets", &testing::kHardImaging, 17, 0.45}),
+                         [](const auto& info) {
+                           std::string n = std::string(info.param.name) + "_seed" + std::to_string(info.param.seed);
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
+
+// Fillets of 2 and 2.5 px at 90° (blur 0.7 and 1.0): the outline alone rebuilt them sharp
+// (0.49 and 0.56 mm outside the arc), or kept the blur's rounding, which lies 0.4 px inside a
+// small arc; now each is kept as its arc, the radius fitted to the photo.
+TEST(Fillets, TwoToThreePixelsFollowTheirArc) {
+  constexpr double kPx = 0.565;
+  for (double radius_px : {2.0, 2.5})
+    for (const Imaging& imaging : {kMild, kTiltedLens})
+      for (int seed = 1; seed <= 2; ++seed) {
+        const double r = radius_px * kPx;
+        geometry::ShapeMm part{testing::rounded_rectangle(35, 145, 90, 185, {r, r, r, r}), {}};
+        const Photo run_result = run({part}, imaging, seed);
+        const std::string where = "r " + std::to_string(radius_px) + " px, seed " + std::to_string(seed);
+        EXPECT_LE(geometry::boundary_distance(run_result.result.shapes_mm, run_result.truth, 0.05).max_mm, 0.3) << where;
+        EXPECT_LE(geometry::boundary_distance(run_result.truth, run_result.result.shapes_mm, 0.05).max_mm, 0.3) << where;
+      }
+}
+
 // Every tip of a star comes through the default simplification as a vertex near the true tip.
 TEST(StarTips, SurviveSimplificationAtTheDefaultTolerance) {
   for (const auto& [points, tip_deg] : {std::pair{7, 45.0}, std::pair{11, 28.0}, std::pair{5, 36.0}})
@@ -174,6 +229,27 @@ TEST(CornerModel, LevelsOfBlurredWedges) {
     // A 3 px fillet recedes farther than the blur alone, so the two can be told apart.
     EXPECT_GT(vision::fillet_recession_px(wedge_deg * kPi / 180, 3.0, 1.0), d) << wedge_deg;
   }
+}
+
+// The blurred fillet cap against what can be worked out by hand: its share summed over the
+// plane is the cap's area, R² (cot(β/2) - (π - β)/2); deep inside the cap (between the vertex
+// and the arc) it is 1 at a small blur, and nothing beyond the arc or behind the vertex.
+TEST(CornerModel, BlurredFilletCap) {
+  for (double wedge_deg : {60.0, 90.0, 120.0})
+    for (double radius_px : {1.5, 3.0, 6.0}) {
+      const double wedge = wedge_deg * kPi / 180, h = wedge / 2;
+      const double area = radius_px * radius_px * (1 / std::tan(h) - (kPi / 2 - h));
+      double sum = 0;
+      constexpr double kStep = 0.1;
+      for (double x = -6; x <= 25; x += kStep)
+        for (double y = -15; y <= 15; y += kStep) sum += vision::blurred_fillet_cap_share(wedge, radius_px, 0.8, x, y);
+      EXPECT_NEAR(sum * kStep * kStep, area, 0.01 * area + 0.002) << wedge_deg << "° r " << radius_px;
+      const double apex = radius_px * (1 / std::sin(h) - 1);  // the arc on the bisector
+      EXPECT_NEAR(vision::blurred_fillet_cap_share(wedge, radius_px, 0.05, apex + 0.3, 0), 0.0, 1e-6);
+      EXPECT_NEAR(vision::blurred_fillet_cap_share(wedge, radius_px, 0.05, -0.3, 0), 0.0, 1e-6);
+    }
+  // 6 px at 90°: the arc 2.49 px from the vertex; halfway, 4σ from the arc and 2.9σ from the edges.
+  EXPECT_GT(vision::blurred_fillet_cap_share(kPi / 2, 6.0, 0.3, 1.24, 0), 0.99);
 }
 
 // The standard error a fitted edge line reports is its real scatter, at its centroid and where
