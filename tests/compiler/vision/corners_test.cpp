@@ -142,7 +142,8 @@ TEST(Fillets, ThreePixelsAndMoreStayRound) {
 // decided sharp or fillet (class table, rotation 0.37 rad x seed): the 60° star's reflex corner
 // that receded past the limit on the hard photo (0.524 mm), the gear's under the tilt and lens
 // (0.365), a piece of the 12 px fillet's arc rebuilt under the tilt and lens (0.337), the 3 px
-// fillet rebuilt on the hard photo (0.707). The fillet's radius fitted to the photo decides now.
+// fillet rebuilt on the hard photo (0.707), a 4 px fillet at a 60° turn rebuilt under the tilt
+// and lens (0.360). The fillet's radius fitted to the photo decides now.
 struct BenchCase {
   const char* name;
   const Imaging* imaging;
@@ -168,7 +169,8 @@ INSTANTIATE_TEST_SUITE_P(Corners, BenchRows,
                          ::testing::Values(BenchCase{"star6-60", &testing::kHardImaging, 11, 0.45},
                                            BenchCase{"gear8", &kTiltedLens, 20, 0.3},
                                            BenchCase{"fillets", &kTiltedLens, 16, 0.3},
-                                           BenchCase{"fillets", &testing::kHardImaging, 17, 0.45}),
+                                           BenchCase{"fillets", &testing::kHardImaging, 17, 0.45},
+                                           BenchCase{"hexagon-fillets", &kTiltedLens, 9, 0.3}),
                          [](const auto& info) {
                            std::string n = std::string(info.param.name) + "_seed" + std::to_string(info.param.seed);
                            for (char& ch : n)
