@@ -159,6 +159,28 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b) {
   return std::atan2(a.dx * b.dy - a.dy * b.dx, a.dx * b.dx + a.dy * b.dy);
 }
 
+namespace {
+
+// The arc of radius radius_px tangent to both lines (which meet at corner), from the in line to
+// the out line, its points about 1 px apart.
+std::vector<PointPx> tangent_arc(PointPx corner, const EdgeLine& in, const EdgeLine& out, double radius_px) {
+  const double turn = std::abs(turn_rad(in, out));
+  const double tangent = radius_px / std::tan((std::numbers::pi - turn) / 2);
+  const PointPx start{corner.x_px - tangent * in.dx, corner.y_px - tangent * in.dy};
+  const double side = in.dx * out.dy - in.dy * out.dx > 0 ? 1 : -1;  // the centre's side of the in line
+  const PointPx centre{start.x_px - side * radius_px * in.dy, start.y_px + side * radius_px * in.dx};
+  const double from_angle = std::atan2(start.y_px - centre.y_px, start.x_px - centre.x_px);
+  const int steps = std::max(2, static_cast<int>(std::ceil(turn * radius_px)));
+  std::vector<PointPx> arc;
+  for (int k = 0; k <= steps; ++k) {
+    const double a = from_angle + side * turn * k / steps;
+    arc.push_back({centre.x_px + radius_px * std::cos(a), centre.y_px + radius_px * std::sin(a)});
+  }
+  return arc;
+}
+
+}  // namespace
+
 int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner& refine_vertex,
                     const FilletEstimator& estimate_fillet) {
   std::vector<PointPx>& p = ring.points;
@@ -429,17 +451,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
       // outline's rule stands.
       if (fit->radius_high_px < fit->searched_to_px) rebuild = sharp_error <= std::min(outline_error, arc_error);
       else if (fit->radius_low_px > 0) rebuild = false;
-      if (!rebuild && arc_error < outline_error) {
-        const PointPx start{corner.x_px - tangent * in.dx, corner.y_px - tangent * in.dy};
-        const double side = in.dx * out.dy - in.dy * out.dx > 0 ? 1 : -1;  // the centre's side of the in edge
-        const PointPx centre{start.x_px - side * fit->radius_px * in.dy, start.y_px + side * fit->radius_px * in.dx};
-        const double from_angle = std::atan2(start.y_px - centre.y_px, start.x_px - centre.x_px);
-        const int steps = std::max(2, static_cast<int>(std::ceil(turn * fit->radius_px)));  // about 1 px apart
-        for (int k = 0; k <= steps; ++k) {
-          const double a = from_angle + side * turn * k / steps;
-          arc.push_back({centre.x_px + fit->radius_px * std::cos(a), centre.y_px + fit->radius_px * std::sin(a)});
-        }
-      }
+      if (!rebuild && arc_error < outline_error) arc = tangent_arc(corner, in, out, fit->radius_px);
     }
     if (!arc.empty()) {
       for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;

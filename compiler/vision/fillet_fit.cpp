@@ -47,6 +47,16 @@ struct Pixel {
   std::array<double, kMoves> moved{};  // its derivatives in the moves
 };
 
+// The model's terms at a pixel: 1 (for B), the filleted wedge's share (for A - B) and the sharp
+// wedge's derivatives in the moves.
+Basis model_basis(const Pixel& p, double opening, double sigma, double radius) {
+  Basis basis;
+  basis[0] = 1;
+  basis[1] = p.wedge - blurred_fillet_cap_share(opening, radius, sigma, p.x, p.y);
+  for (int k = 0; k < kMoves; ++k) basis[2 + k] = p.moved[static_cast<std::size_t>(k)];
+  return basis;
+}
+
 // The residual sum of squares of B + (A - B)(wedge - cap(R)) with the wedge moved, linearised in
 // the moves (the lines' own errors, a few hundredths of a px or a fraction of a degree, and the
 // ring's median σ against the corner's would read as a fillet at wide openings): A, B and the
@@ -61,10 +71,7 @@ Solved least_squares(const std::vector<Pixel>& pixels, double opening, double si
   Basis right = Basis::Zero();
   double sii = 0;
   for (const Pixel& p : pixels) {
-    Basis basis;
-    basis[0] = 1;
-    basis[1] = p.wedge - blurred_fillet_cap_share(opening, radius, sigma, p.x, p.y);
-    for (int k = 0; k < kMoves; ++k) basis[2 + k] = p.moved[static_cast<std::size_t>(k)];
+    const Basis basis = model_basis(p, opening, sigma, radius);
     normal += basis * basis.transpose();
     right += basis * p.level;
     sii += p.level * p.level;
@@ -91,11 +98,7 @@ double correlation_inflation(const std::vector<Pixel>& pixels, double opening, d
   std::vector<int> at(static_cast<std::size_t>(width * (bottom - top + 1)), -1);
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     const Pixel& p = pixels[i];
-    Basis basis;
-    basis[0] = 1;
-    basis[1] = p.wedge - blurred_fillet_cap_share(opening, radius, sigma, p.x, p.y);
-    for (int k = 0; k < kMoves; ++k) basis[2 + k] = p.moved[static_cast<std::size_t>(k)];
-    residual[i] = p.level - basis.dot(solution);
+    residual[i] = p.level - model_basis(p, opening, sigma, radius).dot(solution);
     at[static_cast<std::size_t>((p.row - top) * width + (p.column - left))] = static_cast<int>(i);
   }
   auto lag_one = [&](int dx, int dy) {
