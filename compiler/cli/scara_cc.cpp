@@ -357,12 +357,12 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
   r.settings.robot = std::move(*robot);
   const auto calib_path = path_option(vm, "calib", config_base);
   auto calibration = load_calibration(calib_path);
-  if (!calibration) return input_failure(err, concat(calib_path, ": ", calibration.error()));
+  if (!calibration) return input_failure(err, calibration.error());
   r.settings.calibration = std::move(*calibration);
   if (vm.count("camera")) {
     const auto camera_path = path_option(vm, "camera", config_base);
     auto camera = load_camera(camera_path);
-    if (!camera) return input_failure(err, concat(camera_path, ": ", camera.error()));
+    if (!camera) return input_failure(err, camera.error());
     r.settings.camera = std::move(*camera);
   }
   return run(r, out, err);

@@ -136,11 +136,11 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
     source = "photo";
     const std::string calib_path = vm["calib"].as<std::string>();
     const auto calibration = load_calibration(calib_path);
-    if (!calibration) return fail(err, kExitBadInput, concat(calib_path, ": ", calibration.error()));
+    if (!calibration) return fail(err, kExitBadInput, calibration.error());
     std::optional<CameraModel> camera;
     if (vm.count("camera")) {
       auto c = load_camera(vm["camera"].as<std::string>());
-      if (!c) return fail(err, kExitBadInput, concat(vm["camera"].as<std::string>(), ": ", c.error()));
+      if (!c) return fail(err, kExitBadInput, c.error());
       camera = std::move(*c);
     }
     const std::string photo_path = vm["photo"].as<std::string>();

@@ -105,6 +105,23 @@ TEST_F(ScaraCcTest, RobotAndCalibrationAreRequired) {
   EXPECT_FALSE(fs::exists(path("x.jprog")));
 }
 
+TEST_F(ScaraCcTest, ABadCalibrationOrCameraFileIsNamedOnce) {
+  ASSERT_FALSE(formats::write_file_atomically(path("bad.yaml"), "format: x\n"));
+  const auto times_named = [&](const std::string& name) {
+    std::size_t n = 0;
+    for (auto at = err_text.find(name); at != std::string::npos; at = err_text.find(name, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(run({path("washer.png"), "-o", path("x.jprog"), "--robot", robot_yaml, "--calib", path("bad.yaml")}, false),
+            kExitBadInput);
+  EXPECT_EQ(times_named(path("bad.yaml")), 1u) << err_text;
+  EXPECT_EQ(run({path("washer.png"), "-o", path("x.jprog"), "--camera", path("bad.yaml")}), kExitBadInput);
+  EXPECT_EQ(times_named(path("bad.yaml")), 1u) << err_text;
+  EXPECT_EQ(run({path("washer.png"), "-o", path("x.jprog"), "--robot", robot_yaml, "--calib", path("none.yaml")}, false),
+            kExitBadInput);
+  EXPECT_EQ(times_named(path("none.yaml")), 1u) << err_text;
+}
+
 TEST_F(ScaraCcTest, AFailedCompileLeavesTheOldOutputAndNoTemporary) {
   ASSERT_FALSE(formats::write_file_atomically(path("keep.jprog"), "old\n"));
   const auto before = entries();

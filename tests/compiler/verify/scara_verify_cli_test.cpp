@@ -114,6 +114,20 @@ TEST(ScaraVerify, CameraOfAnotherImageSizeIsRefused) {
   EXPECT_NE(r.err.find("calibrated at 640x480"), std::string::npos) << r.err;
 }
 
+TEST(ScaraVerify, ABadCalibrationOrCameraFileIsNamedOnce) {
+  const std::string bad = (files().dir / "bad.yaml").string();
+  formats::write_file_atomically(bad, "format: x\n");
+  for (const std::size_t slot : {std::size_t{4}, std::size_t{6}}) {
+    auto args = photo_args();
+    args[slot] = bad;
+    const Result r = run(args);
+    EXPECT_EQ(r.code, kExitBadInput);
+    const auto first = r.err.find(bad);
+    ASSERT_NE(first, std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find(bad, first + 1), std::string::npos) << r.err;
+  }
+}
+
 TEST(ScaraVerify, CalibrationThatPutsThePathOutsideThePhotoIsRefused) {
   auto calib = *compiler::load_calibration(files().calib);
   for (int i = 0; i < 6; ++i) calib.px_to_mm[static_cast<std::size_t>(i)] *= 0.5;  // made for an image twice the size
