@@ -10,3 +10,8 @@ add_library(scara::geometry ALIAS scara_geometry)
 target_include_directories(scara_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scara_geometry PRIVATE CGAL::CGAL scara_warnings)
 target_compile_features(scara_geometry PUBLIC cxx_std_20)
+# CGAL 5.5's arrangement iterators cast its faces down to a type they never are (reported to CGAL
+# upstream), which UBSan's vptr check stops on; the check stays on everywhere else.
+if(SCARA_SANITIZE)
+  set_source_files_properties(simplify.cpp offset.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

@@ -15,6 +15,7 @@ gtest_discover_tests(cli_cc_tests)
 add_test(NAME cli_hostile_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs_test.sh $<TARGET_FILE_DIR:scara-cc>
           $<TARGET_FILE_DIR:scara-robot> ${PROJECT_SOURCE_DIR}/samples)
+set_tests_properties(cli_hostile_inputs PROPERTIES ENVIRONMENT "SCARA_SANITIZED=$<BOOL:${SCARA_SANITIZE}>")
 
 # Property: no damaged input file and no out-of-range option value gives exit 70 (about 640 runs).
 add_test(NAME cli_no_internal_error

@@ -133,12 +133,15 @@ expect_code 3 "scara-prog info /dev/zero" "$bin/scara-prog" info /dev/zero
 expect_code 3 "scara-calib --points /dev/zero" "$bin/scara-calib" --points /dev/zero -o "$tmp/c.yaml"
 expect_code 3 "scara-robot info /dev/zero" "$robot_bin/scara-robot" info /dev/zero
 
-# A stray ',' made yaml-cpp's LoadAll produce empty documents until memory ran out.
+# A stray ',' made yaml-cpp's LoadAll produce empty documents until memory ran out. Under
+# AddressSanitizer (SCARA_SANITIZE) an address-space limit stops the sanitizer itself, so the
+# limit is left out there.
+limit_memory() { [ "${SCARA_SANITIZED:-0}" = 1 ] || ulimit -v "$1"; }
 printf ',\n' >"$tmp/comma.yaml"
-( ulimit -v 2000000; "$robot_bin/scara-robot" info "$tmp/comma.yaml" ) >"$tmp/out" 2>"$tmp/err"
+( limit_memory 2000000; "$robot_bin/scara-robot" info "$tmp/comma.yaml" ) >"$tmp/out" 2>"$tmp/err"
 [ $? -eq 3 ] || fail "a robot file of one ',': not exit 3"
 expect_err "second YAML document" "a robot file of one ','"
-( ulimit -v 2000000; "$bin/scara-cc" "$photo" --robot "$robot" --calib "$tmp/comma.yaml" -o "$tmp/x.jprog" ) >"$tmp/out" 2>"$tmp/err"
+( limit_memory 2000000; "$bin/scara-cc" "$photo" --robot "$robot" --calib "$tmp/comma.yaml" -o "$tmp/x.jprog" ) >"$tmp/out" 2>"$tmp/err"
 [ $? -eq 3 ] || fail "a calibration file of one ',': not exit 3"
 expect_err "second YAML document" "a calibration file of one ','"
 
@@ -164,9 +167,11 @@ expect_err "samples; the limit is" "--feed 0.001"
 expect_code 2 "--feed 1e-300" cc "$several" -o "$tmp/x.jprog" --feed 1e-300
 expect_code 2 "--tol 1e-12" cc "$several" -o "$tmp/x.jprog" --tol 1e-12
 expect_code 2 "--scale 1e-300" cc "$several" -o "$tmp/x.jprog" --scale 1e-300
-( ulimit -v 400000; cc "$several" -o "$tmp/x.jprog" --feed 0.04 ) >"$tmp/out" 2>"$tmp/err"
-code=$?
-[ "$code" -eq 3 ] || fail "out of memory: exit $code, expected 3 ($(tail -c 300 "$tmp/err"))"
-expect_err "out of memory" "out of memory"
+if [ "${SCARA_SANITIZED:-0}" != 1 ]; then  # needs the address-space limit
+  ( ulimit -v 400000; cc "$several" -o "$tmp/x.jprog" --feed 0.04 ) >"$tmp/out" 2>"$tmp/err"
+  code=$?
+  [ "$code" -eq 3 ] || fail "out of memory: exit $code, expected 3 ($(tail -c 300 "$tmp/err"))"
+  expect_err "out of memory" "out of memory"
+fi
 
 finish "hostile-input checks: $failures failed"
