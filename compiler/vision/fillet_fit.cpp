@@ -205,14 +205,10 @@ double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma
 }
 
 std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed) {
-  double angle_a = std::atan2(seed.a_dy, seed.a_dx), angle_b = std::atan2(seed.b_dy, seed.b_dx);
-  double opening = std::remainder(angle_b - angle_a, 2 * std::numbers::pi);
-  if (opening < 0) {
-    std::swap(angle_a, angle_b);
-    opening = -opening;
-  }
-  if (opening < 0.05 || opening > std::numbers::pi - 0.05) return std::nullopt;
-  Wedge wedge{seed.vertex_px.x_px, seed.vertex_px.y_px, angle_a, opening, seed.sigma_px};
+  const auto angles = wedge_angles(seed.a_dx, seed.a_dy, seed.b_dx, seed.b_dy);
+  if (!angles) return std::nullopt;
+  const double opening = angles->opening_rad;
+  Wedge wedge{seed.vertex_px.x_px, seed.vertex_px.y_px, angles->first_rad, opening, seed.sigma_px};
   const double band = 3 * seed.sigma_px + 1.5;
   // The window: within the clear stretch, and no farther than the tangent points of a fillet of
   // half the largest radius searched, plus the band (larger ones are told from the cap's start).

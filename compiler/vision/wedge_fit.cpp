@@ -131,15 +131,21 @@ double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, doubl
   return sum * half / (sigma_px * std::sqrt(2 * std::numbers::pi));
 }
 
-std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
-  // Order the edges so that the wedge runs counter-clockwise from a to b (image axes).
-  double angle_a = std::atan2(seed.a_dy, seed.a_dx), angle_b = std::atan2(seed.b_dy, seed.b_dx);
+std::optional<WedgeAngles> wedge_angles(double a_dx, double a_dy, double b_dx, double b_dy) {
+  double angle_a = std::atan2(a_dy, a_dx), angle_b = std::atan2(b_dy, b_dx);
   double opening = std::remainder(angle_b - angle_a, 2 * std::numbers::pi);
   if (opening < 0) {
     std::swap(angle_a, angle_b);
     opening = -opening;
   }
   if (opening < 0.05 || opening > std::numbers::pi - 0.05) return std::nullopt;
+  return WedgeAngles{angle_a, opening};
+}
+
+std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
+  const auto angles = wedge_angles(seed.a_dx, seed.a_dy, seed.b_dx, seed.b_dy);
+  if (!angles) return std::nullopt;
+  const double angle_a = angles->first_rad, opening = angles->opening_rad;
   Params p;
   p << seed.vertex_px.x_px, seed.vertex_px.y_px, angle_a, angle_a + opening, seed.sigma_px, 0, 0;
   // The window: pixels within the reach of the vertex and within 3σ + 1.5 px of an edge.

@@ -34,6 +34,16 @@ struct WedgeFit {
 //! origin and its bisector along +x, blurred with a Gaussian of σ sigma_px, at (x_px, y_px).
 double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px);
 
+//! A wedge between two edge directions (image axes), counter-clockwise from its first edge.
+struct WedgeAngles {
+  double first_rad = 0;    //!< the first edge's direction
+  double opening_rad = 0;  //!< from it to the other edge, in (0, π)
+};
+
+//! The wedge between the unit directions a and b (the smaller angle between them), or nothing
+//! when it opens within 0.05 rad of 0 or π (no corner to fit).
+std::optional<WedgeAngles> wedge_angles(double a_dx, double a_dy, double b_dx, double b_dy);
+
 //! Fits the blurred wedge (vertex, both edge directions, σ, two levels) to the CV_8U grey
 //! pixels within seed.reach_px of the seed's vertex and within about 3σ of its edges, by
 //! Levenberg-Marquardt from the seed (K. Rohr, "Recognizing corners by fitting parametric
