@@ -121,16 +121,19 @@ TEST(StarTips, ReflexCornerSplitInTwoPiecesIsRebuiltOnTheHardPhoto) {
   EXPECT_LE(geometry::boundary_distance(r.truth, r.result.shapes_mm, 0.05).max_mm, 0.45);
 }
 
+// A 55 × 40 mm rectangle with all four corners rounded with radius_px (at the bench's 0.565 mm/px).
+Photo rounded_rectangle_photo(double radius_px, const Imaging& imaging, int seed) {
+  const double r = radius_px * 0.565;
+  return run({geometry::ShapeMm{testing::rounded_rectangle(35, 145, 90, 185, {r, r, r, r}), {}}}, imaging, seed);
+}
+
 // A fillet of 3 px or more is the part's shape, not blur: no corner is rebuilt, and the outline
 // stays on the arc (a rebuilt 3 px fillet would sit r(√2 - 1) = 0.70 mm out).
 TEST(Fillets, ThreePixelsAndMoreStayRound) {
-  constexpr double kPx = 0.565;
   for (double radius_px : {3.0, 4.0, 6.0})
     for (const Imaging& imaging : {kMild, kTiltedLens})
       for (int seed = 1; seed <= 2; ++seed) {
-        const double r = radius_px * kPx;
-        geometry::ShapeMm part{testing::rounded_rectangle(35, 145, 90, 185, {r, r, r, r}), {}};
-        const Photo run_result = run({part}, imaging, seed);
+        const Photo run_result = rounded_rectangle_photo(radius_px, imaging, seed);
         const std::string where = "r " + std::to_string(radius_px) + " px, seed " + std::to_string(seed);
         EXPECT_EQ(corners_rebuilt(run_result.result), 0) << where;
         EXPECT_LE(geometry::boundary_distance(run_result.result.shapes_mm, run_result.truth, 0.05).max_mm, 0.3) << where;
@@ -182,13 +185,10 @@ INSTANTIATE_TEST_SUITE_P(Corners, BenchRows,
 // (0.49 and 0.56 mm outside the arc), or kept the blur's rounding, which lies 0.4 px inside a
 // small arc; now each is kept as its arc, the radius fitted to the photo.
 TEST(Fillets, TwoToThreePixelsFollowTheirArc) {
-  constexpr double kPx = 0.565;
   for (double radius_px : {2.0, 2.5})
     for (const Imaging& imaging : {kMild, kTiltedLens})
       for (int seed = 1; seed <= 2; ++seed) {
-        const double r = radius_px * kPx;
-        geometry::ShapeMm part{testing::rounded_rectangle(35, 145, 90, 185, {r, r, r, r}), {}};
-        const Photo run_result = run({part}, imaging, seed);
+        const Photo run_result = rounded_rectangle_photo(radius_px, imaging, seed);
         const std::string where = "r " + std::to_string(radius_px) + " px, seed " + std::to_string(seed);
         EXPECT_LE(geometry::boundary_distance(run_result.result.shapes_mm, run_result.truth, 0.05).max_mm, 0.3) << where;
         EXPECT_LE(geometry::boundary_distance(run_result.truth, run_result.result.shapes_mm, 0.05).max_mm, 0.3) << where;
