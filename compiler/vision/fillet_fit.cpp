@@ -205,16 +205,16 @@ double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma
 }
 
 std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed) {
-  const auto angles = wedge_angles(seed.a_dx, seed.a_dy, seed.b_dx, seed.b_dy);
+  const auto angles = wedge_angles(seed.corner);
   if (!angles) return std::nullopt;
   const double opening = angles->opening_rad;
-  Wedge wedge{seed.vertex_px.x_px, seed.vertex_px.y_px, angles->first_rad, opening, seed.sigma_px};
+  Wedge wedge{seed.corner.vertex_px.x_px, seed.corner.vertex_px.y_px, angles->first_rad, opening, seed.sigma_px};
   const double band = 3 * seed.sigma_px + 1.5;
   // The window: within the clear stretch, and no farther than the tangent points of a fillet of
   // half the largest radius searched, plus the band (larger ones are told from the cap's start).
   const double window = std::min(seed.clear_px, 0.5 * seed.max_radius_px / std::tan(opening / 2) + 3 * seed.sigma_px + band);
   const int steps = std::max(1, static_cast<int>(std::floor(seed.max_radius_px / kRadiusStep)));
-  std::vector<double> ssr(static_cast<std::size_t>(steps) + 1);
+  std::vector<Solved> grid(static_cast<std::size_t>(steps) + 1);
   std::vector<Pixel> pixels;
   std::size_t best = 0;
   // Twice: the second time about the wedge moved as the first fit's linearised moves say (the
@@ -223,12 +223,12 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
     pixels = window_pixels(grey, wedge, window, band);
     if (pixels.size() < 20 || std::abs(contrast(pixels)) < kMinContrast) return std::nullopt;
     best = 0;
-    for (std::size_t k = 0; k < ssr.size(); ++k) {
-      ssr[k] = least_squares(pixels, wedge.opening, wedge.sigma, static_cast<double>(k) * kRadiusStep).ssr;
-      if (ssr[k] < ssr[best]) best = k;
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      grid[k] = least_squares(pixels, wedge.opening, wedge.sigma, static_cast<double>(k) * kRadiusStep);
+      if (grid[k].ssr < grid[best].ssr) best = k;
     }
     if (pass == 1) break;
-    const Solved at = least_squares(pixels, wedge.opening, wedge.sigma, static_cast<double>(best) * kRadiusStep);
+    const Solved& at = grid[best];
     if (std::abs(at.solution[1]) < kMinContrast) return std::nullopt;
     std::array<double, kMoves> move{};
     for (std::size_t k = 0; k < kMoves; ++k) move[k] = at.solution[static_cast<Eigen::Index>(2 + k)] / at.solution[1];
@@ -241,35 +241,35 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
   }
   FilletFit fit;
   fit.radius_px = static_cast<double>(best) * kRadiusStep;
-  double ssr_min = ssr[best];
-  if (best > 0 && best + 1 < ssr.size()) {  // the parabola through the grid's minimum and its neighbours
-    const double a = ssr[best - 1], b = ssr[best], c = ssr[best + 1];
+  Solved at_fit = grid[best];
+  if (best > 0 && best + 1 < grid.size()) {  // the parabola through the grid's minimum and its neighbours
+    const double a = grid[best - 1].ssr, b = grid[best].ssr, c = grid[best + 1].ssr;
     const double curvature = a - 2 * b + c;
     if (curvature > 0) {
       const double radius = fit.radius_px + 0.5 * kRadiusStep * (a - c) / curvature;
-      const double at = least_squares(pixels, wedge.opening, wedge.sigma, radius).ssr;
-      if (at < ssr_min) {
+      const Solved at = least_squares(pixels, wedge.opening, wedge.sigma, radius);
+      if (at.ssr < at_fit.ssr) {
         fit.radius_px = radius;
-        ssr_min = at;
+        at_fit = at;
       }
     }
   }
-  const double inflation = correlation_inflation(pixels, wedge.opening, wedge.sigma, fit.radius_px,
-                                                 least_squares(pixels, wedge.opening, wedge.sigma, fit.radius_px).solution);
+  const double ssr_min = at_fit.ssr;
+  const double inflation = correlation_inflation(pixels, wedge.opening, wedge.sigma, fit.radius_px, at_fit.solution);
   const double variance = inflation * ssr_min / static_cast<double>(pixels.size() - kUnknowns - 1);
   const double within = ssr_min + 4 * variance;
   // The profile's interval: where the grid's residual crosses the fit's plus 4 variances.
   fit.radius_low_px = 0;
   for (std::size_t k = best; k-- > 0;)
-    if (ssr[k] > within) {
-      fit.radius_low_px = (static_cast<double>(k) + (ssr[k] - within) / (ssr[k] - ssr[k + 1])) * kRadiusStep;
+    if (grid[k].ssr > within) {
+      fit.radius_low_px = (static_cast<double>(k) + (grid[k].ssr - within) / (grid[k].ssr - grid[k + 1].ssr)) * kRadiusStep;
       break;
     }
   fit.searched_to_px = static_cast<double>(steps) * kRadiusStep;
   fit.radius_high_px = fit.searched_to_px;
-  for (std::size_t k = best + 1; k < ssr.size(); ++k)
-    if (ssr[k] > within) {
-      fit.radius_high_px = (static_cast<double>(k) - (ssr[k] - within) / (ssr[k] - ssr[k - 1])) * kRadiusStep;
+  for (std::size_t k = best + 1; k < grid.size(); ++k)
+    if (grid[k].ssr > within) {
+      fit.radius_high_px = (static_cast<double>(k) - (grid[k].ssr - within) / (grid[k].ssr - grid[k - 1].ssr)) * kRadiusStep;
       break;
     }
   fit.radius_low_px = std::min(fit.radius_low_px, fit.radius_px);

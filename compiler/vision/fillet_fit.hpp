@@ -6,16 +6,14 @@
 #include <optional>
 
 #include "compiler/calibration/pixel_point.hpp"
+#include "compiler/vision/wedge_fit.hpp"
 
 namespace scara::compiler::vision {
 
-//! The corner, photo px: its vertex and the unit directions of its two edges away from it (the
-//! wedge is the smaller angle between them), the blur, and how far along each edge the pixels
-//! show nothing but that edge.
+//! The corner (photo px), the blur, and how far along each edge the pixels show nothing but that
+//! edge.
 struct FilletSeed {
-  PointPx vertex_px;
-  double a_dx = 1, a_dy = 0;  //!< first edge, away from the vertex
-  double b_dx = 0, b_dy = 1;  //!< second edge, away from the vertex
+  CornerRays corner;
   double sigma_px = 1;        //!< the edges' blur (σ of a Gaussian), px
   double clear_px = 10;       //!< pixels up to this far from the vertex see no other corner, px
   double max_radius_px = 6;   //!< radii are searched from 0 to this, px

@@ -23,12 +23,7 @@ std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
 
 // A corner's vertex and edge directions in the photo (a wedge stays a wedge under the lens and
 // the tilt, locally).
-struct PhotoCorner {
-  PointPx vertex_px;
-  double a_dx, a_dy, b_dx, b_dy;
-};
-
-PhotoCorner in_photo(const CornerVertex& c, const std::optional<CameraModel>& camera) {
+CornerRays in_photo(const CornerVertex& c, const std::optional<CameraModel>& camera) {
   const PointPx& v = c.vertex_px;
   std::vector<PointPx> seed_px{v, {v.x_px + 8 * c.a_dx, v.y_px + 8 * c.a_dy}, {v.x_px + 8 * c.b_dx, v.y_px + 8 * c.b_dy}};
   if (camera) seed_px = distort(*camera, seed_px);
@@ -45,8 +40,7 @@ PhotoCorner in_photo(const CornerVertex& c, const std::optional<CameraModel>& ca
 // back to ideal px.
 std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
                                          double sigma_px) {
-  const PhotoCorner p = in_photo(c, camera);
-  const auto fit = fit_wedge(grey, {p.vertex_px, p.a_dx, p.a_dy, p.b_dx, p.b_dy, sigma_px, c.reach_px + 2 * sigma_px});
+  const auto fit = fit_wedge(grey, {in_photo(c, camera), sigma_px, c.reach_px + 2 * sigma_px});
   if (!fit) return std::nullopt;
   return camera ? undistort(*camera, {fit->vertex_px})[0] : fit->vertex_px;
 }
@@ -54,8 +48,7 @@ std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& g
 // A corner's fillet radius from the photo's pixels around it, the edges held at the lines'.
 std::optional<FilletFit> fillet_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
                                            double sigma_px, double max_radius_px) {
-  const PhotoCorner p = in_photo(c, camera);
-  return fit_fillet(grey, {p.vertex_px, p.a_dx, p.a_dy, p.b_dx, p.b_dy, sigma_px, c.clear_px, max_radius_px});
+  return fit_fillet(grey, {in_photo(c, camera), sigma_px, c.clear_px, max_radius_px});
 }
 
 // Refined in the image, then undistorted: corners are rebuilt where straight edges are

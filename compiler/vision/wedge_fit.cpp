@@ -131,8 +131,8 @@ double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, doubl
   return sum * half / (sigma_px * std::sqrt(2 * std::numbers::pi));
 }
 
-std::optional<WedgeAngles> wedge_angles(double a_dx, double a_dy, double b_dx, double b_dy) {
-  double angle_a = std::atan2(a_dy, a_dx), angle_b = std::atan2(b_dy, b_dx);
+std::optional<WedgeAngles> wedge_angles(const CornerRays& corner) {
+  double angle_a = std::atan2(corner.a_dy, corner.a_dx), angle_b = std::atan2(corner.b_dy, corner.b_dx);
   double opening = std::remainder(angle_b - angle_a, 2 * std::numbers::pi);
   if (opening < 0) {
     std::swap(angle_a, angle_b);
@@ -143,27 +143,27 @@ std::optional<WedgeAngles> wedge_angles(double a_dx, double a_dy, double b_dx, d
 }
 
 std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
-  const auto angles = wedge_angles(seed.a_dx, seed.a_dy, seed.b_dx, seed.b_dy);
+  const auto angles = wedge_angles(seed.corner);
   if (!angles) return std::nullopt;
   const double angle_a = angles->first_rad, opening = angles->opening_rad;
   Params p;
-  p << seed.vertex_px.x_px, seed.vertex_px.y_px, angle_a, angle_a + opening, seed.sigma_px, 0, 0;
+  p << seed.corner.vertex_px.x_px, seed.corner.vertex_px.y_px, angle_a, angle_a + opening, seed.sigma_px, 0, 0;
   // The window: pixels within the reach of the vertex and within 3σ + 1.5 px of an edge.
   const double band = 3 * seed.sigma_px + 1.5;
   auto distance_to_ray = [&](double x, double y, double angle) {
-    const double dx = x - seed.vertex_px.x_px, dy = y - seed.vertex_px.y_px;
+    const double dx = x - seed.corner.vertex_px.x_px, dy = y - seed.corner.vertex_px.y_px;
     const double along = dx * std::cos(angle) + dy * std::sin(angle);
     return along <= 0 ? std::hypot(dx, dy) : std::abs(-dx * std::sin(angle) + dy * std::cos(angle));
   };
   std::vector<Pixel> pixels;
   const int r = static_cast<int>(std::ceil(seed.reach_px));
-  const int cx = static_cast<int>(std::lround(seed.vertex_px.x_px)), cy = static_cast<int>(std::lround(seed.vertex_px.y_px));
+  const int cx = static_cast<int>(std::lround(seed.corner.vertex_px.x_px)), cy = static_cast<int>(std::lround(seed.corner.vertex_px.y_px));
   for (int y = cy - r; y <= cy + r; ++y) {
     if (y < 0 || y >= grey.rows) continue;
     const auto* row = grey.ptr<unsigned char>(y);
     for (int x = cx - r; x <= cx + r; ++x) {
       if (x < 0 || x >= grey.cols) continue;
-      if (std::hypot(x - seed.vertex_px.x_px, y - seed.vertex_px.y_px) > seed.reach_px) continue;
+      if (std::hypot(x - seed.corner.vertex_px.x_px, y - seed.corner.vertex_px.y_px) > seed.reach_px) continue;
       if (std::min(distance_to_ray(x, y, p[2]), distance_to_ray(x, y, p[3])) > band) continue;
       pixels.push_back({static_cast<double>(x), static_cast<double>(y), static_cast<double>(row[x])});
     }
@@ -206,7 +206,7 @@ std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
   constexpr double kTurn = 10 * std::numbers::pi / 180;
   if (angle_between(p[2], angle_a) > kTurn || angle_between(p[3], angle_a + opening) > kTurn) return std::nullopt;
   if (fit.sigma_px < seed.sigma_px / 2 || fit.sigma_px > 2 * seed.sigma_px + 0.5) return std::nullopt;
-  if (std::hypot(p[0] - seed.vertex_px.x_px, p[1] - seed.vertex_px.y_px) > 3 * seed.sigma_px) return std::nullopt;
+  if (std::hypot(p[0] - seed.corner.vertex_px.x_px, p[1] - seed.corner.vertex_px.y_px) > 3 * seed.sigma_px) return std::nullopt;
   return fit;
 }
 

@@ -9,12 +9,17 @@
 
 namespace scara::compiler::vision {
 
-//! Where to start, photo px: the vertex and the unit directions of the wedge's two edges away
-//! from it (the wedge is the smaller angle between them), the blur, and the window's reach.
-struct WedgeSeed {
+//! A corner in the photo, px: its vertex and the unit directions of its two edges away from it
+//! (the wedge is the smaller angle between them). Where the wedge and fillet fits start.
+struct CornerRays {
   PointPx vertex_px;
   double a_dx = 1, a_dy = 0;  //!< first edge, away from the vertex
   double b_dx = 0, b_dy = 1;  //!< second edge, away from the vertex
+};
+
+//! Where to start: the corner, the blur, and the window's reach.
+struct WedgeSeed {
+  CornerRays corner;
   double sigma_px = 1;        //!< the edges' blur (σ of a Gaussian), px
   double reach_px = 10;       //!< pixels up to this far from the vertex are fitted, px
 };
@@ -40,9 +45,9 @@ struct WedgeAngles {
   double opening_rad = 0;  //!< from it to the other edge, in (0, π)
 };
 
-//! The wedge between the unit directions a and b (the smaller angle between them), or nothing
-//! when it opens within 0.05 rad of 0 or π (no corner to fit).
-std::optional<WedgeAngles> wedge_angles(double a_dx, double a_dy, double b_dx, double b_dy);
+//! The wedge between the corner's two edges (the smaller angle between them), or nothing when it
+//! opens within 0.05 rad of 0 or π (no corner to fit).
+std::optional<WedgeAngles> wedge_angles(const CornerRays& corner);
 
 //! Fits the blurred wedge (vertex, both edge directions, σ, two levels) to the CV_8U grey
 //! pixels within seed.reach_px of the seed's vertex and within about 3σ of its edges, by

@@ -84,7 +84,7 @@ TEST(CornerWedgeFit, FindsTheVertexOfAcuteTips) {
         };
         const auto [a_dx, a_dy] = rotate(tip.a_dx, tip.a_dy, turn);
         const auto [b_dx, b_dy] = rotate(tip.b_dx, tip.b_dy, -turn);
-        const vision::WedgeSeed seed_wedge{{tip.vertex_px.x_px + 0.64, tip.vertex_px.y_px - 0.48}, a_dx, a_dy, b_dx, b_dy,
+        const vision::WedgeSeed seed_wedge{{{tip.vertex_px.x_px + 0.64, tip.vertex_px.y_px - 0.48}, a_dx, a_dy, b_dx, b_dy},
                                            c.blur, 17};
         const auto fit = vision::fit_wedge(grey, seed_wedge);
         ASSERT_TRUE(fit) << "tip " << tip_index << " seed " << seed;
@@ -101,7 +101,7 @@ TEST(CornerWedgeFit, FindsTheVertexOfAcuteTips) {
 // A window that holds no wedge (the seed on a flat ground) gives no fit.
 TEST(CornerWedgeFit, NoWedgeNoFit) {
   cv::Mat flat(64, 64, CV_8U, cv::Scalar(200));
-  EXPECT_FALSE(vision::fit_wedge(flat, {{32, 32}, 1, 0, std::cos(0.35), std::sin(0.35), 1.0, 15}));
+  EXPECT_FALSE(vision::fit_wedge(flat, {{{32, 32}, 1, 0, std::cos(0.35), std::sin(0.35)}, 1.0, 15}));
 }
 
 }  // namespace
