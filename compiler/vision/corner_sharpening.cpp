@@ -74,10 +74,10 @@ void douglas_peucker(const std::vector<PointPx>& p, std::size_t first, std::size
 }
 
 // Total-least-squares line through p[used] (in ring order), directed from `from` to `to`;
-// nothing if fewer than 4 points or spanning less than 2.5 px.
+// nothing if fewer than min_points points or spanning less than 2.5 px.
 std::optional<EdgeLine> line_through(const std::vector<PointPx>& p, const std::vector<std::size_t>& used, PointPx from,
-                                     PointPx to) {
-  if (used.size() < 4 || distance(p[used.front()], p[used.back()]) < 2.5) return std::nullopt;
+                                     PointPx to, std::size_t min_points = 4) {
+  if (used.size() < min_points || distance(p[used.front()], p[used.back()]) < 2.5) return std::nullopt;
   double mx = 0, my = 0;
   for (std::size_t i : used) {
     mx += p[i].x_px;
@@ -252,7 +252,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
   }
   k = corners.size();
   if (k < 3) return 0;
-  // A run of pieces too short to fit between two fitted edges may still hold a straight edge
+  // A run of one or more pieces too short to fit between two fitted edges may still hold a straight edge
   // whose rounded ends took its candidates (a gear tooth's 11 px flank split by noise into
   // three): its line, fitted to the run's points beyond the corner model's reach of the
   // vertices it makes with its neighbours (found with the line, twice), stands for the run.
@@ -266,9 +266,13 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
       std::size_t last = e;
       while (!rough[(last + 1) % corners.size()] && (last + 1) % corners.size() != before) last = (last + 1) % corners.size();
       const std::size_t after = (last + 1) % corners.size();
-      if (!rough[after] || after == before || last == e) continue;
+      if (!rough[after] || after == before) continue;
       const std::size_t a = corners[e], b = corners[after];
+      // A single piece can be too short for the 3 px trim from candidates already inside the
+      // roundings (a 10 px root land at 45° to the pixel grid: 9 points, 3 left): the reach
+      // decides which points count, so the untrimmed fit only seeds the line.
       auto line = fit_edge_line(p, a, b, 3.0);
+      if (!line) line = fit_edge_line(p, a, b, 0.0);
       for (int pass = 0; line && pass < 2; ++pass) {
         const auto v1 = intersect(*rough[before], *line), v2 = intersect(*line, *rough[after]);
         if (!v1 || !v2) {
@@ -366,7 +370,9 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
                                           : arc.back() - arc[j] > t.trim_px;
       if (clear_of_start && clear_of_end) used.push_back(i);
     }
-    fine[e] = line_through(p, used, p[a], p[b]);
+    // Between two corners, every point kept lies beyond the model's reach, so three suffice (a
+    // 12 px root land at 45° to the pixel grid keeps 3 of its 9 points beyond 3σ of both ends).
+    fine[e] = line_through(p, used, p[a], p[b], at_start[e] && at_end[e] ? 3 : 4);
     // A short edge between two wide corners can lose all but a few points to their reach (a
     // gear tooth's flank of 11 px, its corners' candidates 2 px off): its rough line stands in
     // when it has 6 points or more (fewer: a curve's chord, e.g. a piece of a 12 px fillet).

@@ -146,7 +146,9 @@ TEST(Fillets, ThreePixelsAndMoreStayRound) {
 // that receded past the limit on the hard photo (0.524 mm), the gear's under the tilt and lens
 // (0.365), a piece of the 12 px fillet's arc rebuilt under the tilt and lens (0.337), the 3 px
 // fillet rebuilt on the hard photo (0.707), a 4 px fillet at a 60° turn rebuilt under the tilt
-// and lens (0.360). The fillet's radius fitted to the photo decides now.
+// and lens (0.360). The fillet's radius fitted to the photo decides now. Then the gear's root
+// lands at 45° to the pixel grid, whose points lie √2 px apart: too few were left for a line
+// beyond the trim (seed 11, 0.331 mm) or the model's reach (seed 9, 0.330; hard seed 13, 0.380).
 struct BenchCase {
   const char* name;
   const Imaging* imaging;
@@ -171,6 +173,9 @@ TEST_P(BenchRows, MeetTheGoalWithTheFilletFittedToThePhoto) {
 INSTANTIATE_TEST_SUITE_P(Corners, BenchRows,
                          ::testing::Values(BenchCase{"star6-60", &testing::kHardImaging, 11, 0.45},
                                            BenchCase{"gear8", &kTiltedLens, 20, 0.3},
+                                           BenchCase{"gear8", &kTiltedLens, 11, 0.3},
+                                           BenchCase{"gear8", &kTiltedLens, 9, 0.3},
+                                           BenchCase{"gear8", &testing::kHardImaging, 13, 0.45},
                                            BenchCase{"fillets", &kTiltedLens, 16, 0.3},
                                            BenchCase{"fillets", &testing::kHardImaging, 17, 0.45},
                                            BenchCase{"hexagon-fillets", &kTiltedLens, 9, 0.3}),
