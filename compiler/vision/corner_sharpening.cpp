@@ -161,11 +161,15 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b) {
 
 namespace {
 
+// How far from the vertex an arc of radius radius_px in a wedge of opening wedge_rad touches its
+// edges.
+double tangent_length_px(double radius_px, double wedge_rad) { return radius_px / std::tan(wedge_rad / 2); }
+
 // The arc of radius radius_px tangent to both lines (which meet at corner), from the in line to
 // the out line, its points about 1 px apart.
 std::vector<PointPx> tangent_arc(PointPx corner, const EdgeLine& in, const EdgeLine& out, double radius_px) {
   const double turn = std::abs(turn_rad(in, out));
-  const double tangent = radius_px / std::tan((std::numbers::pi - turn) / 2);
+  const double tangent = tangent_length_px(radius_px, std::numbers::pi - turn);
   const PointPx start{corner.x_px - tangent * in.dx, corner.y_px - tangent * in.dy};
   const double side = in.dx * out.dy - in.dy * out.dx > 0 ? 1 : -1;  // the centre's side of the in line
   const PointPx centre{start.x_px - side * radius_px * in.dy, start.y_px + side * radius_px * in.dx};
@@ -181,11 +185,11 @@ std::vector<PointPx> tangent_arc(PointPx corner, const EdgeLine& in, const EdgeL
 
 }  // namespace
 
-int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner& refine_vertex,
-                    const FilletEstimator& estimate_fillet) {
+RebuiltCorners sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner& refine_vertex,
+                               const FilletEstimator& estimate_fillet) {
   std::vector<PointPx>& p = ring.points;
   const std::size_t n = p.size();
-  if (n < 12) return 0;
+  if (n < 12) return {};
   // Split the closed ring at vertex 0 and the vertex farthest from it.
   std::size_t far = 0;
   double far_d = -1;
@@ -217,7 +221,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
     }
   }
   std::size_t k = corners.size();
-  if (k < 3) return 0;
+  if (k < 3) return {};
   const double sigma = t.blur_sigma_px;
   const double min_turn = t.min_turn_deg * std::numbers::pi / 180;
   // Rough lines: every candidate edge, trimmed by 3 px at both ends (a first estimate of
@@ -251,11 +255,11 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
     }
   }
   k = corners.size();
-  if (k < 3) return 0;
-  // A run of one or more pieces too short to fit between two fitted edges may still hold a straight edge
-  // whose rounded ends took its candidates (a gear tooth's 11 px flank split by noise into
-  // three): its line, fitted to the run's points beyond the corner model's reach of the
-  // vertices it makes with its neighbours (found with the line, twice), stands for the run.
+  if (k < 3) return {};
+  // A run of one or more pieces too short to fit between two fitted edges may still hold a
+  // straight edge whose rounded ends took its candidates (a gear tooth's 11 px flank split by
+  // noise into three): its line, fitted to the run's points beyond the corner model's reach of
+  // the vertices it makes with its neighbours (found with the line, twice), stands for the run.
   {
     const auto reach_of = [&](const EdgeLine& a, const EdgeLine& b) {
       return std::max(2.0, corner_reach_px(std::numbers::pi - std::abs(turn_rad(a, b)), sigma));
@@ -300,7 +304,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
     }
   }
   k = corners.size();
-  if (k < 3) return 0;
+  if (k < 3) return {};
   // A rounded corner often yields several candidates joined by short unfitted edges:
   // pair each fitted edge with the next fitted edge if only short edges lie between them
   // (an acute tip's rounding reaches up to the model's reach at the sharpest turn). The gap's
@@ -349,7 +353,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
     if (departure_px > 2 * std::max(t.trim_px, reach) || nearest_px > 3 * reach) continue;
     found.push_back({e, next, *vertex, reach});
   }
-  if (found.empty()) return 0;
+  if (found.empty()) return {};
   // Fine lines: each edge refitted with the points beyond the reach of its corners.
   std::vector<const Corner*> at_start(k, nullptr), at_end(k, nullptr);
   for (const Corner& c : found) {
@@ -383,7 +387,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
   // For each ring index, the corner point that replaces it (if any).
   std::vector<std::vector<PointPx>> replacement(n);
   std::vector<bool> removed(n, false);
-  int rebuilt = 0, arcs = 0;
+  RebuiltCorners done;
   for (const Corner& c : found) {
     if (!fine[c.in] || !fine[c.out]) continue;
     const EdgeLine& in = *fine[c.in];
@@ -437,7 +441,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
     std::optional<FilletFit> fit;
     if (estimate_fillet && !outline_sharp) fit = estimate_fillet({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear});
     bool rebuild = outline_sharp || nearest <= limit;
-    std::vector<PointPx> arc;
+    std::vector<PointPx> replaced_by;  // the fitted arc, or the sharp vertex
     if (fit) {
       // The photo's verdict: rebuilt sharp unless even the smallest radius the pixels allow (two
       // standard errors) would put the sharp corner farther from its arc, R (1/sin(β/2) - 1), than
@@ -448,7 +452,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
       const double grow = 1 / std::sin(wedge / 2) - 1;
       const double sharp_error = fit->radius_low_px * grow;
       const double outline_error = nearest - sharp_error;
-      const double tangent = fit->radius_px / std::tan(wedge / 2);
+      const double tangent = tangent_length_px(fit->radius_px, wedge);
       const bool arc_fits = fit->radius_high_px < fit->searched_to_px &&
                             tangent < std::min(distance(corner, p[in.last_used]), distance(corner, p[out.first_used]));
       const double arc_error = arc_fits ? (fit->radius_high_px - fit->radius_low_px) * grow / 2 : 1e18;
@@ -457,22 +461,22 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
       // outline's rule stands.
       if (fit->radius_high_px < fit->searched_to_px) rebuild = sharp_error <= std::min(outline_error, arc_error);
       else if (fit->radius_low_px > 0) rebuild = false;
-      if (!rebuild && arc_error < outline_error) arc = tangent_arc(corner, in, out, fit->radius_px);
+      if (!rebuild && arc_error < outline_error) replaced_by = tangent_arc(corner, in, out, fit->radius_px);
     }
-    if (!arc.empty()) {
-      for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
-      replacement[from] = std::move(arc);
-      ++arcs;
+    if (!replaced_by.empty()) {
+      ++done.arcs;
+    } else if (rebuild) {
+      replaced_by = {corner};
+      if (refine_vertex && wedge < t.refine_opening_below_deg * std::numbers::pi / 180)
+        if (const auto vertex = refine_vertex({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear})) replaced_by = {*vertex};
+      ++done.sharp;
+    } else {
       continue;
     }
-    if (!rebuild) continue;
     for (std::size_t j = 0; j < count; ++j) removed[(from + j) % n] = true;
-    replacement[from] = {corner};
-    if (refine_vertex && wedge < t.refine_opening_below_deg * std::numbers::pi / 180)
-      if (const auto vertex = refine_vertex({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear})) replacement[from] = {*vertex};
-    ++rebuilt;
+    replacement[from] = std::move(replaced_by);
   }
-  if (rebuilt == 0 && arcs == 0) return 0;
+  if (done.sharp == 0 && done.arcs == 0) return done;
   std::vector<PointPx> out;
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -480,7 +484,7 @@ int sharpen_corners(RingPx& ring, const CornerSharpening& t, const VertexRefiner
     else if (!removed[i]) out.push_back(p[i]);
   }
   p = std::move(out);
-  return rebuilt;
+  return done;
 }
 
 }  // namespace scara::compiler::vision

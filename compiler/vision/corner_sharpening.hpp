@@ -68,6 +68,12 @@ std::optional<PointPx> intersect(const EdgeLine& a, const EdgeLine& b);
 //! Signed turn from line a's direction to line b's, radians.
 double turn_rad(const EdgeLine& a, const EdgeLine& b);
 
+//! How many of a ring's corners were rebuilt sharp, and how many replaced by their fitted arc.
+struct RebuiltCorners {
+  int sharp = 0;
+  int arcs = 0;
+};
+
 //! For every corner between two straight edges (found by Douglas-Peucker, each edge a
 //! total-least-squares line through its points away from the corners), replaces the
 //! rounded points near the corner by the intersection of the two lines when the rounding is
@@ -76,8 +82,8 @@ double turn_rad(const EdgeLine& a, const EdgeLine& b);
 //! are left untouched, but a fillet whose fitted arc (tangent to both lines) errs less than its
 //! outline is replaced by that arc. A rebuilt corner of an opening below
 //! tuning.refine_opening_below_deg takes its vertex from refine_vertex when that gives one.
-//! Returns the number of corners rebuilt sharp.
-int sharpen_corners(RingPx& ring, const CornerSharpening& tuning, const VertexRefiner& refine_vertex = {},
-                    const FilletEstimator& estimate_fillet = {});
+//! Returns how many corners were rebuilt each way.
+RebuiltCorners sharpen_corners(RingPx& ring, const CornerSharpening& tuning, const VertexRefiner& refine_vertex = {},
+                               const FilletEstimator& estimate_fillet = {});
 
 }  // namespace scara::compiler::vision

@@ -67,7 +67,9 @@ RefinedRing refined_ring(const EdgeField& field, const std::vector<cv::Point>& c
     const auto fillet = [&](const CornerVertex& c) {  // radii searched to 4 times the smallest kept round
       return fillet_from_photo(c, field.grey, camera, refined.blur_sigma_px, 4 * tuning.kept_fillet_px);
     };
-    totals.corners_rebuilt += sharpen_corners(ring, tuning, refine, fillet);
+    const RebuiltCorners rebuilt = sharpen_corners(ring, tuning, refine, fillet);
+    totals.corners_rebuilt += rebuilt.sharp;
+    totals.fillet_arcs += rebuilt.arcs;
   }
   if (options.outline == OutlineMode::kSubpixel)
     for (const LostFeature& f : lost_features(ideal_ring(contour, camera).points, ring, kLostGapPx)) lost.push_back(f);

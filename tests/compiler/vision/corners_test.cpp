@@ -28,11 +28,14 @@ constexpr const Imaging& kTiltedLens = testing::kTiltedLensImaging;
 using testing_kit::Photo;
 using testing_kit::run;
 
-int corners_rebuilt(const ContourResult& r) {
+// The count a note of the vision stage starts with (0 without the note).
+int noted(const ContourResult& r, const std::string& what) {
   for (const auto& note : r.report.notes)
-    if (note.find("corners rebuilt") != std::string::npos) return std::stoi(note);
+    if (note.find(what) != std::string::npos) return std::stoi(note);
   return 0;
 }
+
+int corners_rebuilt(const ContourResult& r) { return noted(r, "corners rebuilt"); }
 
 // The goals at blur <= 1 px: max <= 0.3 mm both directions, rms <= 0.08 mm, for every class
 // that has no feature under the corner model's resolution (slots and spikes), in the default
@@ -197,6 +200,8 @@ TEST(Fillets, TwoToThreePixelsFollowTheirArc) {
         const std::string where = "r " + std::to_string(radius_px) + " px, seed " + std::to_string(seed);
         EXPECT_LE(geometry::boundary_distance(run_result.result.shapes_mm, run_result.truth, 0.05).max_mm, 0.3) << where;
         EXPECT_LE(geometry::boundary_distance(run_result.truth, run_result.result.shapes_mm, 0.05).max_mm, 0.3) << where;
+        EXPECT_EQ(noted(run_result.result, "fillets replaced by the arc"), 4) << where;
+        EXPECT_EQ(corners_rebuilt(run_result.result), 0) << where;
       }
 }
 
