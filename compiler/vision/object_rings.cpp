@@ -6,6 +6,7 @@
 #include "compiler/vision/wedge_fit.hpp"
 
 #include <cmath>
+#include <tuple>
 
 namespace scara::compiler::vision {
 namespace {
@@ -21,34 +22,47 @@ std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
   return out;
 }
 
-// A corner's vertex and edge directions in the photo (a wedge stays a wedge under the lens and
-// the tilt, locally).
-CornerRays in_photo(const CornerVertex& c, const std::optional<CameraModel>& camera) {
+// A corner in the photo: its vertex and edge directions (a wedge stays a wedge under the lens and
+// the tilt, locally), and the photo's px per ideal px there.
+struct PhotoCorner {
+  CornerRays rays;
+  double scale = 1;
+};
+
+PhotoCorner in_photo(const CornerVertex& c, const std::optional<CameraModel>& camera) {
+  constexpr double kRayPx = 8;
   const PointPx& v = c.vertex_px;
-  std::vector<PointPx> seed_px{v, {v.x_px + 8 * c.a_dx, v.y_px + 8 * c.a_dy}, {v.x_px + 8 * c.b_dx, v.y_px + 8 * c.b_dy}};
+  std::vector<PointPx> seed_px{v, {v.x_px + kRayPx * c.a_dx, v.y_px + kRayPx * c.a_dy},
+                               {v.x_px + kRayPx * c.b_dx, v.y_px + kRayPx * c.b_dy}};
   if (camera) seed_px = distort(*camera, seed_px);
-  auto unit = [&](const PointPx& q) {
+  const auto ray = [&](const PointPx& q) {  // unit direction and length from the vertex
     const double dx = q.x_px - seed_px[0].x_px, dy = q.y_px - seed_px[0].y_px, length = std::hypot(dx, dy);
-    return std::pair{dx / length, dy / length};
+    return std::tuple{dx / length, dy / length, length};
   };
-  const auto [a_dx, a_dy] = unit(seed_px[1]);
-  const auto [b_dx, b_dy] = unit(seed_px[2]);
-  return {seed_px[0], a_dx, a_dy, b_dx, b_dy};
+  const auto [a_dx, a_dy, a_px] = ray(seed_px[1]);
+  const auto [b_dx, b_dy, b_px] = ray(seed_px[2]);
+  return {{seed_px[0], a_dx, a_dy, b_dx, b_dy}, (a_px + b_px) / (2 * kRayPx)};
 }
 
 // A rebuilt acute corner's vertex from the blurred wedge fitted to the photo's pixels around it,
 // back to ideal px.
 std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
                                          double sigma_px) {
-  const auto fit = fit_wedge(grey, {in_photo(c, camera), sigma_px, c.reach_px + 2 * sigma_px});
+  const PhotoCorner corner = in_photo(c, camera);
+  const auto fit = fit_wedge(grey, {corner.rays, sigma_px, c.reach_px * corner.scale + 2 * sigma_px});
   if (!fit) return std::nullopt;
   return camera ? undistort(*camera, {fit->vertex_px})[0] : fit->vertex_px;
 }
 
-// A corner's fillet radius from the photo's pixels around it, the edges held at the lines'.
+// A corner's fillet radius from the photo's pixels around it, the edges held at the lines', in
+// ideal px (max_radius_px too).
 std::optional<FilletFit> fillet_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
                                            double sigma_px, double max_radius_px) {
-  return fit_fillet(grey, {in_photo(c, camera), sigma_px, c.clear_px, max_radius_px});
+  const PhotoCorner corner = in_photo(c, camera);
+  auto fit = fit_fillet(grey, {corner.rays, sigma_px, c.clear_px * corner.scale, max_radius_px * corner.scale});
+  if (fit)
+    for (double* r : {&fit->radius_px, &fit->radius_low_px, &fit->radius_high_px, &fit->searched_to_px}) *r /= corner.scale;
+  return fit;
 }
 
 // Refined in the image, then undistorted: corners are rebuilt where straight edges are
