@@ -93,9 +93,21 @@ void class_table(int seeds, const std::string& only) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int seeds = argc > 1 ? std::atoi(argv[1]) : 5;
+  char* end = nullptr;
+  const long seeds_arg = argc > 1 ? std::strtol(argv[1], &end, 10) : 5;
   const bool classes_only = argc > 2 && std::string(argv[2]) == "--classes";
-  class_table(seeds, classes_only && argc > 3 ? argv[3] : "");
+  if ((argc > 1 && (*end != '\0' || seeds_arg < 1 || seeds_arg > 1000)) || (argc > 2 && !classes_only) || argc > 4) {
+    std::fprintf(stderr, "usage: vision_accuracy_bench [SEEDS 1-1000] [--classes [NAME]]\n");
+    return 64;
+  }
+  const int seeds = static_cast<int>(seeds_arg);
+  const std::string only = classes_only && argc > 3 ? argv[3] : "";
+  const auto known = testing::shape_classes(0);
+  if (!only.empty() && std::none_of(known.begin(), known.end(), [&](const auto& k) { return k.name == only; })) {
+    std::fprintf(stderr, "vision_accuracy_bench: no class named %s\n", only.c_str());
+    return 64;
+  }
+  class_table(seeds, only);
   if (classes_only) return 0;
   const Condition conditions[] = {
       {"ideal (no blur, no noise)", 0.0, 0.0, 0.0, 0, false},
