@@ -77,7 +77,7 @@ std::optional<RingPx> harris_polygon(const RingPx& refined, const std::vector<cv
     const auto& out = edges[c];
     if (in && out && std::abs(turn_rad(*in, *out)) >= kMinTurnRad) {
       if (const auto x = intersect(*in, *out);
-          x && std::hypot(x->x_px - vertex.x_px, x->y_px - vertex.y_px) <= o.harris_max_offset_px)
+          x && distance_px(*x, vertex) <= o.harris_max_offset_px)
         vertex = *x;
     }
     polygon.points.push_back(vertex);
@@ -88,11 +88,11 @@ std::optional<RingPx> harris_polygon(const RingPx& refined, const std::vector<cv
   for (std::size_t e = 0; e < k; ++e) {
     const PointPx a = polygon.points[e];
     const PointPx b = polygon.points[(e + 1) % k];
-    const double length = std::hypot(b.x_px - a.x_px, b.y_px - a.y_px);
+    const double length = distance_px(a, b);
     if (length == 0) return std::nullopt;
     for (std::size_t i = on_ring[e].first; i != on_ring[(e + 1) % k].first; i = (i + 1) % n) {
       const PointPx p = ring[i];
-      if (std::hypot(p.x_px - a.x_px, p.y_px - a.y_px) < 4 || std::hypot(p.x_px - b.x_px, p.y_px - b.y_px) < 4) continue;
+      if (distance_px(p, a) < 4 || distance_px(p, b) < 4) continue;
       const double d = std::abs((p.x_px - a.x_px) * (b.y_px - a.y_px) - (p.y_px - a.y_px) * (b.x_px - a.x_px)) / length;
       if (d > o.harris_max_deviation_px) return std::nullopt;
     }

@@ -144,7 +144,7 @@ void assemble_strokes(const std::vector<StrokePiece>& pieces, const std::vector<
     sharpen_stroke_corners(s.points, s.width_px, s.closed, corners);
     double len = 0;
     for (std::size_t i = 1; i < s.points.size(); ++i)
-      len += std::hypot(s.points[i].x_px - s.points[i - 1].x_px, s.points[i].y_px - s.points[i - 1].y_px);
+      len += distance_px(s.points[i], s.points[i - 1]);
     if (len < min_length_px) continue;
     if (s.closed) {
       const auto first = std::min_element(s.points.begin(), s.points.end(), [](const PointPx& a, const PointPx& b) {

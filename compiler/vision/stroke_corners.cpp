@@ -78,7 +78,7 @@ int sharpen_stroke_corners(std::vector<PointPx>& points, std::vector<double>& wi
     const double s = ((b->cx - a->cx) * b->dy - (b->cy - a->cy) * b->dx) / det;
     const PointPx v{a->cx + s * a->dx, a->cy + s * a->dy};
     double nearest = 1e300;
-    for (long j = i - trim; j <= i + trim; ++j) nearest = std::min(nearest, std::hypot(at(j).x_px - v.x_px, at(j).y_px - v.y_px));
+    for (long j = i - trim; j <= i + trim; ++j) nearest = std::min(nearest, distance_px(at(j), v));
     if (nearest > t.max_shift_px) continue;
     corners.push_back({i, trim, v});
   }

@@ -314,10 +314,9 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   // Drop points that landed on their predecessor.
   RingPx clean;
   for (const PointPx& p : ring.points)
-    if (clean.points.empty() || std::hypot(p.x_px - clean.points.back().x_px, p.y_px - clean.points.back().y_px) > 0.02)
+    if (clean.points.empty() || distance_px(p, clean.points.back()) > 0.02)
       clean.points.push_back(p);
-  while (clean.points.size() > 3 && std::hypot(clean.points.front().x_px - clean.points.back().x_px,
-                                               clean.points.front().y_px - clean.points.back().y_px) <= 0.02)
+  while (clean.points.size() > 3 && distance_px(clean.points.front(), clean.points.back()) <= 0.02)
     clean.points.pop_back();
   return {remove_loops(std::move(clean), stats.loops_removed), blur_sigma_px};
 }
