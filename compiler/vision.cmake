@@ -20,7 +20,9 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/subpixel_edges.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/thin_bars.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/edge_crossing.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/corner_edges.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_sharpening.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/edge_lines.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_model.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/wedge_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/fillet_fit.cpp
