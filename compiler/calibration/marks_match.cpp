@@ -117,8 +117,7 @@ Expected<MarkMatch, std::string> match_by_grid(const std::vector<FoundCross>& cr
   }
   std::size_t seed = 0;
   for (std::size_t c = 1; c < crosses.size(); ++c)
-    if (std::hypot(crosses[c].centre_px.x_px - mx, crosses[c].centre_px.y_px - my) <
-        std::hypot(crosses[seed].centre_px.x_px - mx, crosses[seed].centre_px.y_px - my))
+    if (distance_px(crosses[c].centre_px, {mx, my}) < distance_px(crosses[seed].centre_px, {mx, my}))
       seed = c;
   std::vector<std::optional<std::array<int, 2>>> cell(crosses.size());
   cell[seed] = std::array<int, 2>{0, 0};

@@ -51,7 +51,7 @@ void douglas_peucker(const std::vector<PointPx>& p, std::size_t first, std::size
 // A corner between two edges (indices into the candidate edges).
 struct Corner {
   std::size_t in = 0, out = 0;
-  PointPx vertex;  // from the first, rough fits
+  PointPx rough_vertex_px;
   double reach_px = 0;
 };
 
@@ -150,8 +150,8 @@ void fit_runs(const std::vector<PointPx>& p, Pieces& pieces, const CornerSharpen
     if (!rough[after] || after == before) continue;
     const std::size_t a = corners[e], b = corners[after];
     // A single piece can be too short for the 3 px trim from candidates already inside the
-    // roundings (a 10 px root land at 45° to the pixel grid: 9 points, 3 left): the reach
-    // decides which points count, so the untrimmed fit only seeds the line.
+    // roundings (a root land at 45° to the pixel grid as one 10.6 px piece: 9 points, 3 left):
+    // the reach decides which points count, so the untrimmed fit only seeds the line.
     auto line = fit_edge_line(p, a, b, 3.0);
     if (!line) line = fit_edge_line(p, a, b, 0.0);
     for (int pass = 0; line && pass < 2; ++pass) {
@@ -257,14 +257,15 @@ std::vector<std::optional<EdgeLine>> fine_lines(const std::vector<PointPx>& p, c
     std::vector<std::size_t> used;
     for (std::size_t j = 0; j < arc.size(); ++j) {
       const std::size_t i = (a + j) % n;
-      const bool clear_of_start = at_start[e] ? distance_px(p[i], at_start[e]->vertex) > at_start[e]->reach_px
+      const bool clear_of_start = at_start[e] ? distance_px(p[i], at_start[e]->rough_vertex_px) > at_start[e]->reach_px
                                               : arc[j] > t.trim_px;
-      const bool clear_of_end = at_end[e] ? distance_px(p[i], at_end[e]->vertex) > at_end[e]->reach_px
+      const bool clear_of_end = at_end[e] ? distance_px(p[i], at_end[e]->rough_vertex_px) > at_end[e]->reach_px
                                           : arc.back() - arc[j] > t.trim_px;
       if (clear_of_start && clear_of_end) used.push_back(i);
     }
     // Between two corners, every point kept lies beyond the model's reach, so three suffice (a
-    // 12 px root land at 45° to the pixel grid keeps 3 of its 9 points beyond 3σ of both ends).
+    // root land of about 12 px at 45° to the pixel grid keeps 3 of its 9 points beyond 3σ of
+    // both ends).
     fine[e] = line_through(p, used, p[a], p[b], at_start[e] && at_end[e] ? 3 : 4);
     // A short edge between two wide corners can lose all but a few points to their reach (a
     // gear tooth's flank of 11 px, its corners' candidates 2 px off): its rough line stands in
@@ -297,7 +298,7 @@ std::vector<EdgeCorner> corners_between_edges(const std::vector<PointPx>& p, con
   const std::vector<std::optional<EdgeLine>> fine = fine_lines(p, pieces, found, t);
   std::vector<EdgeCorner> lined;
   for (const Corner& c : found)
-    if (fine[c.in] && fine[c.out]) lined.push_back({*fine[c.in], *fine[c.out], c.vertex, c.reach_px});
+    if (fine[c.in] && fine[c.out]) lined.push_back({*fine[c.in], *fine[c.out], c.rough_vertex_px, c.reach_px});
   return lined;
 }
 

@@ -1,12 +1,9 @@
 #pragma once
 // Rebuilds sharp corners that blur and edge refinement rounded (internal).
-#include <cstddef>
 #include <functional>
 #include <optional>
-#include <vector>
 
 #include "compiler/calibration/pixel_point.hpp"
-#include "compiler/vision/edge_lines.hpp"
 #include "compiler/vision/fillet_fit.hpp"
 
 namespace scara::compiler::vision {
@@ -14,7 +11,10 @@ namespace scara::compiler::vision {
 //! Tuning of corner rebuilding.
 struct CornerSharpening {
   double min_turn_deg = 20;       //!< corners turning less than this are left alone, degrees
-  double trim_px = 5;             //!< points this close to a corner are never used to fit its edges, px
+  //! At an edge's end with no paired corner, points within this arc length of the candidate
+  //! are left out of its line; a rounding may depart from both lines within 2 max(this, reach)
+  //! of their vertex, px.
+  double trim_px = 5;
   double straight_rms_px = 0.2;   //!< an edge counts as straight when its line fit rms is below this, px
   double blur_sigma_px = 0.8;     //!< the blur of the ring's edges (σ of a Gaussian, px), from refine_ring
   //! The smallest fillet radius that must stay round, px: where the photo gives no radius, a

@@ -1,13 +1,14 @@
 // Lines through stretches of a ring (see edge_lines.hpp).
 #include "compiler/vision/edge_lines.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace scara::compiler::vision {
 
 std::optional<EdgeLine> line_through(const std::vector<PointPx>& p, const std::vector<std::size_t>& used, PointPx from,
                                      PointPx to, std::size_t min_points) {
-  if (used.size() < min_points || distance_px(p[used.front()], p[used.back()]) < 2.5) return std::nullopt;
+  if (used.size() < std::max<std::size_t>(min_points, 2) || distance_px(p[used.front()], p[used.back()]) < 2.5) return std::nullopt;
   double mx = 0, my = 0;
   for (std::size_t i : used) {
     mx += p[i].x_px;

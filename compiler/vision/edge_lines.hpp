@@ -20,7 +20,7 @@ struct EdgeLine {
 };
 
 //! The line through ring[used] (indices in ring order), directed from `from` to `to`; nothing
-//! if fewer than min_points points or they span less than 2.5 px.
+//! if fewer than min_points (at least 2) points or they span less than 2.5 px.
 std::optional<EdgeLine> line_through(const std::vector<PointPx>& ring, const std::vector<std::size_t>& used, PointPx from,
                                      PointPx to, std::size_t min_points = 4);
 

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "compiler/vision/corner_sharpening.hpp"
+#include "compiler/vision/edge_lines.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler::vision {
@@ -49,7 +49,7 @@ std::optional<RingPx> harris_polygon(const RingPx& refined, const std::vector<cv
     double best = 1e18;
     std::size_t best_index = 0;
     for (std::size_t i = 0; i < ring.size(); ++i) {
-      const double d = std::hypot(c.x - ring[i].x_px, c.y - ring[i].y_px);
+      const double d = distance_px({c.x, c.y}, ring[i]);
       if (d < best) {
         best = d;
         best_index = i;

@@ -26,7 +26,7 @@ std::vector<PointPx> to_px(const std::vector<cv::Point>& contour) {
 // the tilt, locally), and the photo's px per ideal px there.
 struct PhotoCorner {
   CornerRays rays;
-  double scale = 1;
+  double photo_px_per_ideal_px = 1;
 };
 
 PhotoCorner in_photo(const CornerVertex& c, const std::optional<CameraModel>& camera) {
@@ -39,9 +39,9 @@ PhotoCorner in_photo(const CornerVertex& c, const std::optional<CameraModel>& ca
     const double dx = q.x_px - seed_px[0].x_px, dy = q.y_px - seed_px[0].y_px, length = std::hypot(dx, dy);
     return std::tuple{dx / length, dy / length, length};
   };
-  const auto [a_dx, a_dy, a_px] = ray(seed_px[1]);
-  const auto [b_dx, b_dy, b_px] = ray(seed_px[2]);
-  return {{seed_px[0], a_dx, a_dy, b_dx, b_dy}, (a_px + b_px) / (2 * kRayPx)};
+  const auto [a_dx, a_dy, a_length_px] = ray(seed_px[1]);
+  const auto [b_dx, b_dy, b_length_px] = ray(seed_px[2]);
+  return {{seed_px[0], a_dx, a_dy, b_dx, b_dy}, (a_length_px + b_length_px) / (2 * kRayPx)};
 }
 
 // A rebuilt acute corner's vertex from the blurred wedge fitted to the photo's pixels around it,
@@ -49,7 +49,7 @@ PhotoCorner in_photo(const CornerVertex& c, const std::optional<CameraModel>& ca
 std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
                                          double sigma_px) {
   const PhotoCorner corner = in_photo(c, camera);
-  const auto fit = fit_wedge(grey, {corner.rays, sigma_px, c.reach_px * corner.scale + 2 * sigma_px});
+  const auto fit = fit_wedge(grey, {corner.rays, sigma_px, c.reach_px * corner.photo_px_per_ideal_px + 2 * sigma_px});
   if (!fit) return std::nullopt;
   return camera ? undistort(*camera, {fit->vertex_px})[0] : fit->vertex_px;
 }
@@ -59,9 +59,9 @@ std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& g
 std::optional<FilletFit> fillet_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
                                            double sigma_px, double max_radius_px) {
   const PhotoCorner corner = in_photo(c, camera);
-  auto fit = fit_fillet(grey, {corner.rays, sigma_px, c.clear_px * corner.scale, max_radius_px * corner.scale});
+  auto fit = fit_fillet(grey, {corner.rays, sigma_px, c.clear_px * corner.photo_px_per_ideal_px, max_radius_px * corner.photo_px_per_ideal_px});
   if (fit)
-    for (double* r : {&fit->radius_px, &fit->radius_low_px, &fit->radius_high_px, &fit->searched_to_px}) *r /= corner.scale;
+    for (double* r : {&fit->radius_px, &fit->radius_low_px, &fit->radius_high_px, &fit->searched_to_px}) *r /= corner.photo_px_per_ideal_px;
   return fit;
 }
 

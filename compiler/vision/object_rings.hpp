@@ -33,8 +33,8 @@ struct ObjectRings {
 //! What the refinement did over every object (for the stage's notes).
 struct RefineTotals {
   RefineStats stats;
-  int corners_rebuilt = 0;  //!< sharp
-  int fillet_arcs = 0;      //!< fillets replaced by the arc fitted to the photo
+  int corners_rebuilt = 0;  //!< corners rebuilt sharp
+  int fillet_arcs = 0;      //!< fillets replaced by their arc fitted to the photo
 };
 
 //! The contour itself as ideal px (undistorted when there is a camera model).

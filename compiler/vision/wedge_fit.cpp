@@ -163,7 +163,7 @@ std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
     const auto* row = grey.ptr<unsigned char>(y);
     for (int x = cx - r; x <= cx + r; ++x) {
       if (x < 0 || x >= grey.cols) continue;
-      if (std::hypot(x - seed.corner.vertex_px.x_px, y - seed.corner.vertex_px.y_px) > seed.reach_px) continue;
+      if (distance_px({static_cast<double>(x), static_cast<double>(y)}, seed.corner.vertex_px) > seed.reach_px) continue;
       if (std::min(distance_to_ray(x, y, p[2]), distance_to_ray(x, y, p[3])) > band) continue;
       pixels.push_back({static_cast<double>(x), static_cast<double>(y), static_cast<double>(row[x])});
     }
@@ -206,7 +206,7 @@ std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
   constexpr double kTurn = 10 * std::numbers::pi / 180;
   if (angle_between(p[2], angle_a) > kTurn || angle_between(p[3], angle_a + opening) > kTurn) return std::nullopt;
   if (fit.sigma_px < seed.sigma_px / 2 || fit.sigma_px > 2 * seed.sigma_px + 0.5) return std::nullopt;
-  if (std::hypot(p[0] - seed.corner.vertex_px.x_px, p[1] - seed.corner.vertex_px.y_px) > 3 * seed.sigma_px) return std::nullopt;
+  if (distance_px({p[0], p[1]}, seed.corner.vertex_px) > 3 * seed.sigma_px) return std::nullopt;
   return fit;
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "compiler/vision/corner_model.hpp"
-#include "compiler/vision/corner_sharpening.hpp"
+#include "compiler/vision/edge_lines.hpp"
 #include "compiler/vision/fillet_fit.hpp"
 #include "compiler/vision/pipeline.hpp"
 #include "geometry/ring_ops.hpp"
@@ -200,7 +200,7 @@ TEST(Fillets, TwoToThreePixelsFollowTheirArc) {
         const std::string where = "r " + std::to_string(radius_px) + " px, seed " + std::to_string(seed);
         EXPECT_LE(geometry::boundary_distance(run_result.result.shapes_mm, run_result.truth, 0.05).max_mm, 0.3) << where;
         EXPECT_LE(geometry::boundary_distance(run_result.truth, run_result.result.shapes_mm, 0.05).max_mm, 0.3) << where;
-        EXPECT_EQ(noted(run_result.result, "fillets replaced by the arc"), 4) << where;
+        EXPECT_EQ(noted(run_result.result, "fillets replaced by their arc"), 4) << where;
         EXPECT_EQ(corners_rebuilt(run_result.result), 0) << where;
       }
 }

@@ -7,7 +7,7 @@
 // Then the real photo samples/photos/pca_test1.jpg (six nominally identical parts): no
 // truth, so it prints the spread of area and perimeter across the six parts and the
 // distance between the outlines of two threshold modes.
-//   vision_accuracy_bench [SEEDS] [--classes [NAME]]   (default 5 seeds per condition; --classes: the class
+//   vision_accuracy_bench [SEEDS [--classes [NAME]]]   (default 5 seeds per condition; --classes: the class
 //   table only, NAME: only that class)
 #include <opencv2/imgcodecs.hpp>
 
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   const long seeds_arg = argc > 1 ? std::strtol(argv[1], &end, 10) : 5;
   const bool classes_only = argc > 2 && std::string(argv[2]) == "--classes";
   if ((argc > 1 && (*end != '\0' || seeds_arg < 1 || seeds_arg > 1000)) || (argc > 2 && !classes_only) || argc > 4) {
-    std::fprintf(stderr, "usage: vision_accuracy_bench [SEEDS 1-1000] [--classes [NAME]]\n");
+    std::fprintf(stderr, "usage: vision_accuracy_bench [SEEDS [--classes [NAME]]]   (SEEDS 1-1000)\n");
     return 64;
   }
   const int seeds = static_cast<int>(seeds_arg);

@@ -48,7 +48,7 @@ std::vector<Tip> star_tips(const testing::SyntheticScene& scene, const geometry:
   const std::size_t n = star.points.size();
   for (std::size_t i = 0; i < n; i += 2) {
     const PointPx v = px(star.points[i]), a = px(star.points[(i + n - 1) % n]), b = px(star.points[(i + 1) % n]);
-    const double la = std::hypot(a.x_px - v.x_px, a.y_px - v.y_px), lb = std::hypot(b.x_px - v.x_px, b.y_px - v.y_px);
+    const double la = distance_px(a, v), lb = distance_px(b, v);
     tips.push_back({v, (a.x_px - v.x_px) / la, (a.y_px - v.y_px) / la, (b.x_px - v.x_px) / lb, (b.y_px - v.y_px) / lb});
   }
   return tips;
@@ -88,7 +88,7 @@ TEST(CornerWedgeFit, FindsTheVertexOfAcuteTips) {
                                            c.blur, 17};
         const auto fit = vision::fit_wedge(grey, seed_wedge);
         ASSERT_TRUE(fit) << "tip " << tip_index << " seed " << seed;
-        EXPECT_LE(std::hypot(fit->vertex_px.x_px - tip.vertex_px.x_px, fit->vertex_px.y_px - tip.vertex_px.y_px),
+        EXPECT_LE(distance_px(fit->vertex_px, tip.vertex_px),
                   c.bound_px)
             << "tip " << tip_index << " seed " << seed << " blur " << c.blur;
         const double opening = std::acos(tip.a_dx * tip.b_dx + tip.a_dy * tip.b_dy);  // in px (the mapping is not conformal)
