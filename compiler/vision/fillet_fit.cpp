@@ -126,7 +126,6 @@ struct Wedge {
 // sharp wedge's share and its derivatives in the moves.
 std::vector<Pixel> window_pixels(const cv::Mat& grey, const Wedge& w, double window, double band) {
   const double bisector = w.angle_a + w.opening / 2, cb = std::cos(bisector), sb = std::sin(bisector);
-  const double half = w.opening / 2;
   // The share at image offset (dx, dy) from the vertex of the wedge moved by m.
   const auto share = [&](double dx, double dy, const std::array<double, kMoves>& m) {
     const double a = w.angle_a + m[3], b = w.angle_a + w.opening + m[4], bi = (a + b) / 2;
@@ -136,31 +135,17 @@ std::vector<Pixel> window_pixels(const cv::Mat& grey, const Wedge& w, double win
   };
   static constexpr std::array<double, kMoves> kSteps{0.05, 0.05, 0.05, 0.005, 0.005};
   std::vector<Pixel> pixels;
-  const int r = static_cast<int>(std::ceil(std::max(0.0, window)));
-  const int cx = static_cast<int>(std::lround(w.vx)), cy = static_cast<int>(std::lround(w.vy));
-  for (int y = cy - r; y <= cy + r; ++y) {
-    if (y < 0 || y >= grey.rows) continue;
-    const auto* row = grey.ptr<unsigned char>(y);
-    for (int x = cx - r; x <= cx + r; ++x) {
-      if (x < 0 || x >= grey.cols) continue;
-      const double dx = x - w.vx, dy = y - w.vy;
-      if (std::hypot(dx, dy) > window) continue;
-      const double u = dx * cb + dy * sb, v = -dx * sb + dy * cb;
-      auto to_ray = [&](double side) {  // distance to the edge at ±half from the bisector
-        const double ex = std::cos(half), ey = side * std::sin(half);
-        const double along = u * ex + v * ey;
-        return along <= 0 ? std::hypot(u, v) : std::abs(-u * ey + v * ex);
-      };
-      if (std::min(to_ray(1), to_ray(-1)) > band) continue;
-      Pixel p{x, y, u, v, static_cast<double>(row[x]), blurred_wedge_share(w.opening, w.sigma, u, v), {}};
-      for (std::size_t k = 0; k < kMoves; ++k) {
-        std::array<double, kMoves> plus{}, minus{};
-        plus[k] = kSteps[k];
-        minus[k] = -kSteps[k];
-        p.moved[k] = (share(dx, dy, plus) - share(dx, dy, minus)) / (2 * kSteps[k]);
-      }
-      pixels.push_back(p);
+  for (const GreyPixel& g : wedge_window(grey, {w.vx, w.vy}, w.angle_a, w.angle_a + w.opening, window, band)) {
+    const double dx = g.column - w.vx, dy = g.row - w.vy;
+    const double u = dx * cb + dy * sb, v = -dx * sb + dy * cb;
+    Pixel p{g.column, g.row, u, v, g.level, blurred_wedge_share(w.opening, w.sigma, u, v), {}};
+    for (std::size_t k = 0; k < kMoves; ++k) {
+      std::array<double, kMoves> plus{}, minus{};
+      plus[k] = kSteps[k];
+      minus[k] = -kSteps[k];
+      p.moved[k] = (share(dx, dy, plus) - share(dx, dy, minus)) / (2 * kSteps[k]);
     }
+    pixels.push_back(p);
   }
   return pixels;
 }

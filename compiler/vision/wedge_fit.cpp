@@ -142,6 +142,29 @@ std::optional<WedgeAngles> wedge_angles(const CornerRays& corner) {
   return WedgeAngles{angle_a, opening};
 }
 
+std::vector<GreyPixel> wedge_window(const cv::Mat& grey, PointPx vertex_px, double angle_a_rad, double angle_b_rad,
+                                    double window_px, double band_px) {
+  auto distance_to_ray = [&](double x, double y, double angle) {
+    const double dx = x - vertex_px.x_px, dy = y - vertex_px.y_px;
+    const double along = dx * std::cos(angle) + dy * std::sin(angle);
+    return along <= 0 ? std::hypot(dx, dy) : std::abs(-dx * std::sin(angle) + dy * std::cos(angle));
+  };
+  std::vector<GreyPixel> pixels;
+  const int r = static_cast<int>(std::ceil(std::max(0.0, window_px)));
+  const int cx = static_cast<int>(std::lround(vertex_px.x_px)), cy = static_cast<int>(std::lround(vertex_px.y_px));
+  for (int y = cy - r; y <= cy + r; ++y) {
+    if (y < 0 || y >= grey.rows) continue;
+    const auto* row = grey.ptr<unsigned char>(y);
+    for (int x = cx - r; x <= cx + r; ++x) {
+      if (x < 0 || x >= grey.cols) continue;
+      if (distance_px({static_cast<double>(x), static_cast<double>(y)}, vertex_px) > window_px) continue;
+      if (std::min(distance_to_ray(x, y, angle_a_rad), distance_to_ray(x, y, angle_b_rad)) > band_px) continue;
+      pixels.push_back({x, y, static_cast<double>(row[x])});
+    }
+  }
+  return pixels;
+}
+
 std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
   const auto angles = wedge_angles(seed.corner);
   if (!angles) return std::nullopt;
@@ -150,24 +173,9 @@ std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
   p << seed.corner.vertex_px.x_px, seed.corner.vertex_px.y_px, angle_a, angle_a + opening, seed.sigma_px, 0, 0;
   // The window: pixels within the reach of the vertex and within 3σ + 1.5 px of an edge.
   const double band = 3 * seed.sigma_px + 1.5;
-  auto distance_to_ray = [&](double x, double y, double angle) {
-    const double dx = x - seed.corner.vertex_px.x_px, dy = y - seed.corner.vertex_px.y_px;
-    const double along = dx * std::cos(angle) + dy * std::sin(angle);
-    return along <= 0 ? std::hypot(dx, dy) : std::abs(-dx * std::sin(angle) + dy * std::cos(angle));
-  };
   std::vector<Pixel> pixels;
-  const int r = static_cast<int>(std::ceil(seed.reach_px));
-  const int cx = static_cast<int>(std::lround(seed.corner.vertex_px.x_px)), cy = static_cast<int>(std::lround(seed.corner.vertex_px.y_px));
-  for (int y = cy - r; y <= cy + r; ++y) {
-    if (y < 0 || y >= grey.rows) continue;
-    const auto* row = grey.ptr<unsigned char>(y);
-    for (int x = cx - r; x <= cx + r; ++x) {
-      if (x < 0 || x >= grey.cols) continue;
-      if (distance_px({static_cast<double>(x), static_cast<double>(y)}, seed.corner.vertex_px) > seed.reach_px) continue;
-      if (std::min(distance_to_ray(x, y, p[2]), distance_to_ray(x, y, p[3])) > band) continue;
-      pixels.push_back({static_cast<double>(x), static_cast<double>(y), static_cast<double>(row[x])});
-    }
-  }
+  for (const GreyPixel& g : wedge_window(grey, seed.corner.vertex_px, p[2], p[3], seed.reach_px, band))
+    pixels.push_back({static_cast<double>(g.column), static_cast<double>(g.row), g.level});
   if (pixels.size() < 20) return std::nullopt;
   // The levels: means of the pixels the seed puts well inside and well outside.
   double inside = 0, outside = 0;

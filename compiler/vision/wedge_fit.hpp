@@ -4,6 +4,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <optional>
+#include <vector>
 
 #include "compiler/calibration/pixel_point.hpp"
 
@@ -48,6 +49,17 @@ struct WedgeAngles {
 //! The wedge between the corner's two edges (the smaller angle between them), or nothing when it
 //! opens within 0.05 rad of 0 or π (no corner to fit).
 std::optional<WedgeAngles> wedge_angles(const CornerRays& corner);
+
+//! A pixel of a CV_8U photo and its grey level.
+struct GreyPixel {
+  int column = 0, row = 0;
+  double level = 0;
+};
+
+//! The pixels of grey within window_px of vertex_px and within band_px of one of the two edges,
+//! rays from the vertex at angle_a_rad and angle_b_rad (image axes): where a corner's fits look.
+std::vector<GreyPixel> wedge_window(const cv::Mat& grey, PointPx vertex_px, double angle_a_rad, double angle_b_rad,
+                                    double window_px, double band_px);
 
 //! Fits the blurred wedge (vertex, both edge directions, σ, two levels) to the CV_8U grey
 //! pixels within seed.reach_px of the seed's vertex and within about 3σ of its edges, by
