@@ -1,13 +1,16 @@
-// The blurred-wedge vertex fit: its model against the corner model's independent integral, and
-// its vertex on rendered tips of known position (fixed seeds).
+// The corner fits on the photo's grey levels: the blurred wedge's model against the corner
+// model's independent integral and its vertex on rendered tips of known position; the fillet
+// fit's radius on rendered fillets of known radius (fixed seeds).
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "compiler/vision/corner_model.hpp"
+#include "compiler/vision/fillet_fit.hpp"
 #include "compiler/vision/wedge_fit.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
@@ -37,20 +40,26 @@ struct Tip {
   double a_dx, a_dy, b_dx, b_dy;
 };
 
-// The tips of a rendered star in px (the renderer's homography, no lens), with their edges.
+// Where the renderer's homography (no lens) puts a point, px.
+PointPx scene_px(const testing::SyntheticScene& scene, const geometry::PointMm& p) {
+  const auto& h = scene.mm_to_px;
+  const double w = h[6] * p.x_mm + h[7] * p.y_mm + h[8];
+  return PointPx{(h[0] * p.x_mm + h[1] * p.y_mm + h[2]) / w, (h[3] * p.x_mm + h[4] * p.y_mm + h[5]) / w};
+}
+
+// The corner at vertex v, px, between its edges towards a and b.
+Tip corner_between(PointPx v, PointPx a, PointPx b) {
+  const double la = distance_px(a, v), lb = distance_px(b, v);
+  return {v, (a.x_px - v.x_px) / la, (a.y_px - v.y_px) / la, (b.x_px - v.x_px) / lb, (b.y_px - v.y_px) / lb};
+}
+
+// The tips of a rendered star in px, with their edges.
 std::vector<Tip> star_tips(const testing::SyntheticScene& scene, const geometry::RingMm& star) {
-  auto px = [&](const geometry::PointMm& p) {
-    const auto& h = scene.mm_to_px;
-    const double w = h[6] * p.x_mm + h[7] * p.y_mm + h[8];
-    return PointPx{(h[0] * p.x_mm + h[1] * p.y_mm + h[2]) / w, (h[3] * p.x_mm + h[4] * p.y_mm + h[5]) / w};
-  };
   std::vector<Tip> tips;
   const std::size_t n = star.points.size();
-  for (std::size_t i = 0; i < n; i += 2) {
-    const PointPx v = px(star.points[i]), a = px(star.points[(i + n - 1) % n]), b = px(star.points[(i + 1) % n]);
-    const double la = distance_px(a, v), lb = distance_px(b, v);
-    tips.push_back({v, (a.x_px - v.x_px) / la, (a.y_px - v.y_px) / la, (b.x_px - v.x_px) / lb, (b.y_px - v.y_px) / lb});
-  }
+  for (std::size_t i = 0; i < n; i += 2)
+    tips.push_back(corner_between(scene_px(scene, star.points[i]), scene_px(scene, star.points[(i + n - 1) % n]),
+                                  scene_px(scene, star.points[(i + 1) % n])));
   return tips;
 }
 
@@ -94,6 +103,51 @@ TEST(CornerWedgeFit, FindsTheVertexOfAcuteTips) {
         const double opening = std::acos(tip.a_dx * tip.b_dx + tip.a_dy * tip.b_dy);  // in px (the mapping is not conformal)
         EXPECT_NEAR(fit->opening_rad, opening, c.noise > 0 ? 3 * kPi / 180 : 0.5 * kPi / 180) << "tip " << tip_index;
         ++tip_index;
+      }
+    }
+}
+
+// A rectangle's four corners rounded with radius_px (at about the reference camera's
+// 0.565 mm/px), rendered. Noise-free, the estimate lies within a grid step (0.25 px) of a
+// fillet's radius and a sharp corner's within 0.3 px of 0 (measured up to 0.29: the pixel's box
+// against the model's Gaussian), its interval then being the model's mismatch alone. With noise
+// and JPEG (3 and 85, 5 and 75) the interval, which the sharp-or-fillet decision reads, holds
+// the true radius: 0 for a sharp corner, although its estimate reaches 1.25 px on the hard photo.
+TEST(CornerFilletFit, FindsTheRadiusOfRenderedFillets) {
+  struct Case {
+    double blur, noise;
+    int jpeg;
+  };
+  for (const Case& c : {Case{1.0, 0, 0}, Case{1.0, 3, 85}, Case{1.2, 5, 75}})
+    for (double radius_px : {0.0, 2.0, 4.0}) {
+      const double r_mm = radius_px * 0.565;
+      testing::SyntheticScene scene;
+      scene.shapes_mm = {{testing::rounded_rectangle(35, 145, 90, 185, {r_mm, r_mm, r_mm, r_mm}), {}}};
+      scene.mm_to_px = testing::reference_mm_to_px();
+      scene.object_level = 10;
+      scene.blur_sigma_px = c.blur;
+      scene.noise_sigma = c.noise;
+      scene.jpeg_quality = c.jpeg;
+      scene.seed = 3;
+      const cv::Mat grey = testing::render(scene);
+      const geometry::PointMm sharp[] = {{35, 145}, {90, 145}, {90, 185}, {35, 185}};
+      for (int k = 0; k < 4; ++k) {
+        const PointPx v = scene_px(scene, sharp[k]);
+        const Tip t = corner_between(v, scene_px(scene, sharp[(k + 3) % 4]), scene_px(scene, sharp[(k + 1) % 4]));
+        // The fillet's radius in px where it is, at the homography's local px per mm there.
+        const double px_per_mm = 0.5 * (distance_px(v, scene_px(scene, {sharp[k].x_mm + 1, sharp[k].y_mm})) +
+                                        distance_px(v, scene_px(scene, {sharp[k].x_mm, sharp[k].y_mm + 1})));
+        const double true_px = r_mm * px_per_mm;
+        const auto fit = vision::fit_fillet(grey, {{v, t.a_dx, t.a_dy, t.b_dx, t.b_dy}, c.blur, 15, 12});
+        const std::string where = "r " + std::to_string(radius_px) + " px, corner " + std::to_string(k) +
+                                  ", noise " + std::to_string(c.noise);
+        ASSERT_TRUE(fit) << where;
+        if (c.noise == 0) {
+          EXPECT_NEAR(fit->radius_px, true_px, radius_px > 0 ? 0.25 : 0.3) << where;
+        } else {
+          EXPECT_LE(fit->radius_low_px, true_px) << where;
+          EXPECT_GE(fit->radius_high_px, true_px) << where;
+        }
       }
     }
 }
