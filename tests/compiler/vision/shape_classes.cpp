@@ -143,6 +143,9 @@ std::vector<ShapeClass> shape_classes(double angle) {
   // Fillets of 3, 5, 8 and 12 px.
   classes.push_back(one("fillets", rounded_rectangle(kCx - 28, kCy - 20, kCx + 28, kCy + 20,
                                                      {3 * kPx, 5 * kPx, 8 * kPx, 12 * kPx})));
+  // Fillets of 1, 1.5, 2 and 2.5 px at 90°, which may be kept round or rebuilt sharp.
+  classes.push_back(one("small-fillets", rounded_rectangle(kCx - 28, kCy - 20, kCx + 28, kCy + 20,
+                                                           {1 * kPx, 1.5 * kPx, 2 * kPx, 2.5 * kPx})));
   // A hexagon (60° turns): one sharp corner and fillets of 2, 3, 4, 5 and 8 px.
   classes.push_back(one("hexagon-fillets", rounded_polygon(kCx, kCy, 32, {0, 2 * kPx, 3 * kPx, 4 * kPx, 5 * kPx, 8 * kPx})));
   classes.push_back(one("slots-spikes", slots_and_spikes()));
