@@ -4,13 +4,13 @@
 // amount the corner model predicts from the corner's opening and the ring's measured blur
 // (corner_model.hpp: 0.76 σ at 90°, 2.6 σ at a 25° tip); the edges away from the corner are
 // unbiased. So: find the corners between straight edges and their edges' lines, fitted beyond
-// the model's reach (corner_edges.hpp); where the lines turn by at least min_turn_deg, and the
-// radius fitted to the photo's grey levels (fillet_fit.hpp) does not show a fillet that a sharp
-// corner would miss by more than keeping it round (or, without such a radius, the outline
-// recedes from their intersection no more than halfway between a sharp corner's and a kept
-// fillet's recession), the points between the two fits are replaced by the intersection, or for
-// an acute corner by the vertex the refiner finds (object_rings.cpp: a blurred wedge fitted to
-// the photo, wedge_fit.hpp); a fillet kept round takes its fitted arc where that errs less than
+// the model's reach (corner_edges.hpp); where the lines turn by at least min_turn_deg and the
+// radius fitted to the photo's grey levels (fillet_fit.hpp) may be 0 (or, for an acute corner or
+// without such a radius, the outline recedes from their intersection no more than halfway
+// between a sharp corner's and a kept fillet's recession), the points between the two fits are
+// replaced by the intersection, or for an acute corner by the vertex the refiner finds
+// (object_rings.cpp: a blurred wedge fitted to the photo, wedge_fit.hpp); a corner the photo
+// shows round keeps the arc of the smallest radius the pixels allow where that errs less than
 // its outline.
 #include "compiler/vision/corner_sharpening.hpp"
 
@@ -120,41 +120,38 @@ RebuiltCorners sharpen_corners(RingPx& ring, const CornerSharpening& t, const Ve
     const double allowance = vertex_error < (fillet - sharp) / 4 ? 2 * vertex_error : 0.0;
     const double limit = (sharp + fillet) / 2 + scatter + sag + allowance;
     const double clear = std::min(distance_px(corner, p[in.first_used]), distance_px(corner, p[out.last_used]));
-    // An outline within a sharp corner's recession and its allowances is rebuilt whatever the
-    // pixels say: they show "fillets" right at sharp vertices that no outline shows, up to 1.6 px
-    // at 80° turns and 2.7 px at 60° ones (JPEG's colour and the pixel's box against the
-    // model's Gaussian).
-    const bool outline_sharp = nearest <= sharp + scatter + sag + allowance;
+    // Acute corners take their vertex from the wedge fit, and no radius: at their tips the
+    // model's mismatch alone shows caps (noise-free 26° tips: radii up to 0.25 px, probably the
+    // pixel's box against the model's Gaussian), and a fillet of radius R lies R (1/sin(β/2) - 1)
+    // from the vertex, 3.5 R at 26°.
+    const bool acute = wedge < t.refine_opening_below_deg * std::numbers::pi / 180;
     std::optional<FilletFit> fit;
-    if (estimate_fillet && !outline_sharp) fit = estimate_fillet({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear});
-    bool rebuild = outline_sharp || nearest <= limit;
+    if (estimate_fillet && !acute) fit = estimate_fillet({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear});
+    bool rebuild = nearest <= limit;
     std::vector<PointPx> replaced_by;  // the fitted arc, or the sharp vertex
     if (fit) {
-      // The photo's verdict: rebuilt sharp unless even the smallest radius the pixels allow (two
-      // standard errors) would put the sharp corner farther from its arc, R (1/sin(β/2) - 1), than
-      // keeping it round can err: as the outline, which lies inside that arc by at most its
-      // recession less the arc's, or as the arc of the fitted radius tangent to both lines, by
-      // half its interval (the blur's rounding of a small fillet lies well inside its arc: 0.4 px
-      // at 1.5 px and 90°).
-      const double grow = 1 / std::sin(wedge / 2) - 1;
-      const double sharp_error = fit->radius_low_px * grow;
-      const double outline_error = nearest - sharp_error;
-      const double tangent = tangent_length_px(fit->radius_px, wedge);
-      const bool arc_fits = fit->radius_high_px < fit->searched_to_px &&
-                            tangent < std::min(distance_px(corner, p[in.last_used]), distance_px(corner, p[out.first_used]));
-      const double arc_error = arc_fits ? (fit->radius_high_px - fit->radius_low_px) * grow / 2 : 1e18;
-      // A radius the search does not bound from above: a fillet beyond it (a large fillet's or a
+      // The photo's verdict. Its interval's lower end (three standard errors) is the smallest
+      // radius the pixels allow: where it is 0 the corner is rebuilt sharp; else it is kept
+      // round and no rounder than that, as that radius's arc tangent to both lines, where its
+      // tangent points lie within the points replaced, else as its outline. The outline lies
+      // inside the arc (the blur's rounding of a small fillet: 0.4 px at 1.5 px and 90°), and a
+      // sharp corner the pixels take for round errs by its whole recession kept as its outline
+      // (the 60° star's hard photo, seed 15: 0.35 mm), by R_lo (1/sin(β/2) - 1) as the arc. A
+      // radius the search does not bound from above is a fillet beyond it (a large fillet's or a
       // circle's chords) when its lower end is above 0; else the pixels cannot tell, and the
       // outline's rule stands.
-      if (fit->radius_high_px < fit->searched_to_px) rebuild = sharp_error <= std::min(outline_error, arc_error);
-      else if (fit->radius_low_px > 0) rebuild = false;
-      if (!rebuild && arc_error < outline_error) replaced_by = tangent_arc(corner, in, out, fit->radius_px);
+      const double low = fit->radius_low_px;
+      const bool bounded = fit->radius_high_px < fit->searched_to_px;
+      if (bounded || low > 0) rebuild = low <= 0;
+      if (!rebuild && bounded &&
+          tangent_length_px(low, wedge) < std::min(distance_px(corner, p[in.last_used]), distance_px(corner, p[out.first_used])))
+        replaced_by = tangent_arc(corner, in, out, low);
     }
     if (!replaced_by.empty()) {
       ++done.arcs;
     } else if (rebuild) {
       replaced_by = {corner};
-      if (refine_vertex && wedge < t.refine_opening_below_deg * std::numbers::pi / 180)
+      if (refine_vertex && acute)
         if (const auto vertex = refine_vertex({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear})) replaced_by = {*vertex};
       ++done.sharp;
     } else {

@@ -53,10 +53,11 @@ struct RebuiltCorners {
 //! total-least-squares line through its points away from the corners), replaces the
 //! rounded points near the corner by the intersection of the two lines when the rounding is
 //! the blur's, not a fillet's: by the radius estimate_fillet fits to the photo where it gives
-//! one, else by the corner model's recession. Curves, short edges, shallow corners and fillets
-//! are left untouched, but a fillet whose fitted arc (tangent to both lines) errs less than its
-//! outline is replaced by that arc. A rebuilt corner of an opening below
-//! tuning.refine_opening_below_deg takes its vertex from refine_vertex when that gives one.
+//! one (corners of an opening below tuning.refine_opening_below_deg are not fitted), else by the
+//! corner model's recession. Curves, short edges, shallow corners and fillets are left
+//! untouched, but a fillet whose arc of the smallest radius the photo allows (tangent to both
+//! lines) errs less than its outline is replaced by that arc. A rebuilt corner of an opening
+//! below tuning.refine_opening_below_deg takes its vertex from refine_vertex when that gives one.
 //! Returns how many corners were rebuilt each way.
 RebuiltCorners sharpen_corners(RingPx& ring, const CornerSharpening& tuning, const VertexRefiner& refine_vertex = {},
                                const FilletEstimator& estimate_fillet = {});

@@ -13,6 +13,8 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -26,6 +28,9 @@ namespace {
 constexpr int kIntervals = 12;      // Simpson's rule, per piece
 constexpr double kMinContrast = 8;  // grey levels, as the wedge fit's (wedge_fit.hpp)
 constexpr double kRadiusStep = 0.25;
+// The interval's half width in standard errors: a part has tens of corners, and at 2 one sharp
+// corner in 40 would read as a fillet; at 3, one in 700.
+constexpr double kStandardErrors = 3;
 
 template <class F>
 double simpson(F f, double a, double b) {
@@ -82,40 +87,105 @@ Solved least_squares(const std::vector<Pixel>& pixels, double opening, double si
   return out;
 }
 
-// How much the residuals' correlation between neighbouring pixels (the blur's and JPEG's doing)
-// inflates the variance of what a least-squares fit of smooth shapes estimates, against
-// independent pixels: (1 + ρx)/(1 - ρx) · (1 + ρy)/(1 - ρy) with ρ each axis's lag-one correlation
-// (the effective sample size of a first-order autoregressive noise).
-double correlation_inflation(const std::vector<Pixel>& pixels, double opening, double sigma, double radius,
-                             const Basis& solution) {
-  std::vector<double> residual(pixels.size());
+// How much the residuals' correlation between nearby pixels (the blur's and JPEG's doing)
+// inflates the variance of the cap's estimate against independent pixels: g'ᵀ Γ g' / (γ(0) g'ᵀ g'),
+// with g' the model's change with the radius less what the other terms explain, and Γ the
+// residuals' autocovariance γ at offsets of up to kLag px in either axis, Bartlett-weighted (a
+// spatial HAC estimate: Conley, J. Econometrics 92, 1999). The change's own extent weighs the
+// correlation: a cap a few px across is blind to the slow drifts that a first-order model
+// makes the whole window's.
+constexpr int kLag = 2;
+
+double cap_variance_inflation(const std::vector<Pixel>& pixels, double opening, double sigma, double radius,
+                              const Basis& solution) {
+  const std::size_t n = pixels.size();
+  std::vector<double> residual(n), change(n);
+  Eigen::Matrix<double, kUnknowns, kUnknowns> normal = Eigen::Matrix<double, kUnknowns, kUnknowns>::Zero();
+  Basis projected = Basis::Zero();
+  const double wider = radius + kRadiusStep, narrower = std::max(0.0, radius - kRadiusStep);
   int left = pixels.front().column, top = pixels.front().row, right = left, bottom = top;
-  for (const Pixel& p : pixels) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pixel& p = pixels[i];
+    const Basis basis = model_basis(p, opening, sigma, radius);
+    residual[i] = p.level - basis.dot(solution);
+    change[i] = blurred_fillet_cap_share(opening, narrower, sigma, p.x, p.y) -
+                blurred_fillet_cap_share(opening, wider, sigma, p.x, p.y);
+    normal += basis * basis.transpose();
+    projected += basis * change[i];
     left = std::min(left, p.column), right = std::max(right, p.column);
     top = std::min(top, p.row), bottom = std::max(bottom, p.row);
   }
+  const Basis explained = normal.ldlt().solve(projected);
+  double change_square = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    change[i] -= model_basis(pixels[i], opening, sigma, radius).dot(explained);
+    change_square += change[i] * change[i];
+  }
   const int width = right - left + 1;
   std::vector<int> at(static_cast<std::size_t>(width * (bottom - top + 1)), -1);
-  for (std::size_t i = 0; i < pixels.size(); ++i) {
-    const Pixel& p = pixels[i];
-    residual[i] = p.level - model_basis(p, opening, sigma, radius).dot(solution);
-    at[static_cast<std::size_t>((p.row - top) * width + (p.column - left))] = static_cast<int>(i);
-  }
-  auto lag_one = [&](int dx, int dy) {
-    double product = 0, square = 0;
-    for (std::size_t i = 0; i < pixels.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i)
+    at[static_cast<std::size_t>((pixels[i].row - top) * width + (pixels[i].column - left))] = static_cast<int>(i);
+  // Over the pairs at offset (dx, dy): the residuals' mean product, and the change's sum of products.
+  auto pairs = [&](int dx, int dy) {
+    double residuals = 0, changes = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
       const int x = pixels[i].column + dx - left, y = pixels[i].row + dy - top;
-      if (x >= width || y > bottom - top) continue;
+      if (x < 0 || x >= width || y < 0 || y > bottom - top) continue;
       const int j = at[static_cast<std::size_t>(y * width + x)];
       if (j < 0) continue;
-      product += residual[i] * residual[static_cast<std::size_t>(j)];
-      square += 0.5 * (residual[i] * residual[i] + residual[static_cast<std::size_t>(j)] * residual[static_cast<std::size_t>(j)]);
+      residuals += residual[i] * residual[static_cast<std::size_t>(j)];
+      changes += change[i] * change[static_cast<std::size_t>(j)];
+      ++count;
     }
-    return square > 0 ? std::clamp(product / square, 0.0, 0.9) : 0.0;
+    return std::pair{count > 0 ? residuals / count : 0.0, changes};
   };
-  const double rx = lag_one(1, 0), ry = lag_one(0, 1);
-  return (1 + rx) / (1 - rx) * (1 + ry) / (1 - ry);
+  const double variance = pairs(0, 0).first;
+  if (variance <= 0 || change_square <= 0) return 1;
+  double covariance = 0;
+  for (int dy = -kLag; dy <= kLag; ++dy)
+    for (int dx = -kLag; dx <= kLag; ++dx) {
+      const auto [gamma, products] = pairs(dx, dy);
+      covariance += (1 - std::abs(dx) / (kLag + 1.0)) * (1 - std::abs(dy) / (kLag + 1.0)) * gamma * products;
+    }
+  return std::max(1.0, covariance / (variance * change_square));
 }
+
+// The residual sum of squares at the grid's radii (k steps of kRadiusStep), each solved when
+// first asked for: the minimum comes from a scan every px and the steps around its best, the
+// interval from walks out of the minimum, so a sharp corner's profile needs about 20 of the 49
+// radii (the fit ran 4.7 times longer on every grid radius: part-with-hole.jpg's vision stage
+// 420 ms against 90 ms without the fit).
+class Profile {
+ public:
+  Profile(const std::vector<Pixel>& pixels, double opening, double sigma, std::size_t size)
+      : pixels_(pixels), opening_(opening), sigma_(sigma), solved_(size) {}
+
+  std::size_t size() const { return solved_.size(); }
+
+  const Solved& at(std::size_t k) {
+    if (!solved_[k]) solved_[k] = least_squares(pixels_, opening_, sigma_, static_cast<double>(k) * kRadiusStep);
+    return *solved_[k];
+  }
+
+  std::size_t minimum() {
+    constexpr std::size_t kCoarse = static_cast<std::size_t>(1 / kRadiusStep);
+    std::size_t best = 0;
+    const auto consider = [&](std::size_t k) {
+      if (at(k).ssr < at(best).ssr) best = k;
+    };
+    for (std::size_t k = 0; k < size(); k += kCoarse) consider(k);
+    consider(size() - 1);
+    const std::size_t coarse = best;
+    for (std::size_t k = coarse > kCoarse ? coarse - kCoarse + 1 : 0; k < std::min(size(), coarse + kCoarse); ++k) consider(k);
+    return best;
+  }
+
+ private:
+  const std::vector<Pixel>& pixels_;
+  double opening_, sigma_;
+  std::vector<std::optional<Solved>> solved_;
+};
 
 // The wedge: its vertex (photo px), its first edge's angle, its opening and its blur.
 struct Wedge {
@@ -199,21 +269,18 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
   // half the largest radius searched, plus the band (larger ones are told from the cap's start).
   const double window = std::min(seed.clear_px, 0.5 * seed.max_radius_px / std::tan(opening / 2) + 3 * seed.sigma_px + band);
   const int steps = std::max(1, static_cast<int>(std::floor(seed.max_radius_px / kRadiusStep)));
-  std::vector<Solved> grid(static_cast<std::size_t>(steps) + 1);
   std::vector<Pixel> pixels;
+  std::optional<Profile> grid;
   std::size_t best = 0;
   // Twice: the second time about the wedge moved as the first fit's linearised moves say (the
   // lines' errors on the hard photo, up to a tenth of a px, are beyond the linearisation's reach).
   for (int pass = 0; pass < 2; ++pass) {
     pixels = window_pixels(grey, wedge, window, band);
     if (pixels.size() < 20 || std::abs(contrast(pixels)) < kMinContrast) return std::nullopt;
-    best = 0;
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-      grid[k] = least_squares(pixels, wedge.opening, wedge.sigma, static_cast<double>(k) * kRadiusStep);
-      if (grid[k].ssr < grid[best].ssr) best = k;
-    }
+    grid.emplace(pixels, wedge.opening, wedge.sigma, static_cast<std::size_t>(steps) + 1);
+    best = grid->minimum();
     if (pass == 1) break;
-    const Solved& at = grid[best];
+    const Solved& at = grid->at(best);
     if (std::abs(at.solution[1]) < kMinContrast) return std::nullopt;
     std::array<double, kMoves> move{};
     for (std::size_t k = 0; k < kMoves; ++k) move[k] = at.solution[static_cast<Eigen::Index>(2 + k)] / at.solution[1];
@@ -226,9 +293,9 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
   }
   FilletFit fit;
   fit.radius_px = static_cast<double>(best) * kRadiusStep;
-  Solved at_fit = grid[best];
-  if (best > 0 && best + 1 < grid.size()) {  // the parabola through the grid's minimum and its neighbours
-    const double a = grid[best - 1].ssr, b = grid[best].ssr, c = grid[best + 1].ssr;
+  Solved at_fit = grid->at(best);
+  if (best > 0 && best + 1 < grid->size()) {  // the parabola through the grid's minimum and its neighbours
+    const double a = grid->at(best - 1).ssr, b = grid->at(best).ssr, c = grid->at(best + 1).ssr;
     const double curvature = a - 2 * b + c;
     if (curvature > 0) {
       const double radius = fit.radius_px + 0.5 * kRadiusStep * (a - c) / curvature;
@@ -240,21 +307,31 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
     }
   }
   const double ssr_min = at_fit.ssr;
-  const double inflation = correlation_inflation(pixels, wedge.opening, wedge.sigma, fit.radius_px, at_fit.solution);
+  const double inflation = cap_variance_inflation(pixels, wedge.opening, wedge.sigma, fit.radius_px, at_fit.solution);
   const double variance = inflation * ssr_min / static_cast<double>(pixels.size() - kUnknowns - 1);
-  const double within = ssr_min + 4 * variance;
-  // The profile's interval: where the grid's residual crosses the fit's plus 4 variances.
+  const double within = ssr_min + kStandardErrors * kStandardErrors * variance;
+  // The profile's interval: where the residual crosses the fit's plus kStandardErrors² variances, between the
+  // grid's radius k beyond it and its neighbour towards the minimum; where that neighbour is
+  // beyond it too (a narrow profile whose minimum lies between them), on the parabola through
+  // the minimum and k.
+  const auto crossing = [&](std::size_t k, std::size_t inner) {
+    const double at_k = static_cast<double>(k) * kRadiusStep, ssr_k = grid->at(k).ssr;
+    if (grid->at(inner).ssr <= within)
+      return at_k + (static_cast<double>(inner) - static_cast<double>(k)) * kRadiusStep * (ssr_k - within) /
+                        (ssr_k - grid->at(inner).ssr);
+    return fit.radius_px + (at_k - fit.radius_px) * std::sqrt((within - ssr_min) / (ssr_k - ssr_min));
+  };
   fit.radius_low_px = 0;
   for (std::size_t k = best; k-- > 0;)
-    if (grid[k].ssr > within) {
-      fit.radius_low_px = (static_cast<double>(k) + (grid[k].ssr - within) / (grid[k].ssr - grid[k + 1].ssr)) * kRadiusStep;
+    if (grid->at(k).ssr > within) {
+      fit.radius_low_px = crossing(k, k + 1);
       break;
     }
   fit.searched_to_px = static_cast<double>(steps) * kRadiusStep;
   fit.radius_high_px = fit.searched_to_px;
-  for (std::size_t k = best + 1; k < grid.size(); ++k)
-    if (grid[k].ssr > within) {
-      fit.radius_high_px = (static_cast<double>(k) - (grid[k].ssr - within) / (grid[k].ssr - grid[k - 1].ssr)) * kRadiusStep;
+  for (std::size_t k = best + 1; k < grid->size(); ++k)
+    if (grid->at(k).ssr > within) {
+      fit.radius_high_px = crossing(k, k - 1);
       break;
     }
   fit.radius_low_px = std::min(fit.radius_low_px, fit.radius_px);

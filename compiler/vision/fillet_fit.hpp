@@ -22,7 +22,7 @@ struct FilletSeed {
 //! The fitted radius and what the pixels say about it.
 struct FilletFit {
   double radius_px = 0;       //!< the radius of least squares, px
-  double radius_low_px = 0;   //!< the radii within 2 standard errors of the fit (the profile's), from
+  double radius_low_px = 0;   //!< the radii within 3 standard errors of the fit (the profile's), from
   double radius_high_px = 0;  //!< to
   double searched_to_px = 0;  //!< the largest radius searched (the seed's), px
 };
@@ -39,7 +39,7 @@ double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma
 //! the levels A, B and five small moves of the wedge (its vertex, σ, both edges' angles,
 //! linearised) by linear least squares, the minimum refined by a parabola; then once more about
 //! the wedge so moved. The interval is the profile's, its variance inflated by the residuals'
-//! correlation between neighbouring pixels. Nothing when fewer than 20 pixels lie in the window,
+//! correlation between nearby pixels as it weighs on the cap's change with R. Nothing when fewer than 20 pixels lie in the window,
 //! the levels differ by under 8 grey levels, or the moves exceed σ (vertex), σ/2 or 0.1 rad.
 std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed);
 

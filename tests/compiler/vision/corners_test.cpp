@@ -152,6 +152,12 @@ TEST(Fillets, ThreePixelsAndMoreStayRound) {
 // and lens (0.360). The fillet's radius fitted to the photo decides now. Then the gear's root
 // lands at 45° to the pixel grid, whose points lie √2 px apart: too few were left for a line
 // beyond the trim (seed 11, 0.331 mm) or the model's reach (seed 9, 0.330; hard seed 13, 0.380).
+// Then the small fillets at 90°: a 1.5 px one whose outline receded within a sharp corner's
+// allowances was rebuilt sharp without asking the photo (mild, seed 10, 0.358 mm), a 2.5 px one
+// whose interval, then two inflated standard errors, reached down to 0.26 px (hard, seed 13,
+// 0.565). And a gear's sharp corner that the photo shows as a 1.6 px fillet at 3.9 standard
+// errors (tilt and lens, seed 2: 0.372 mm as that arc, within the goal as the arc of the radius's
+// lower end).
 struct BenchCase {
   const char* name;
   const Imaging* imaging;
@@ -181,7 +187,10 @@ INSTANTIATE_TEST_SUITE_P(Corners, BenchRows,
                                            BenchCase{"gear8", &testing::kHardImaging, 13, 0.45},
                                            BenchCase{"fillets", &kTiltedLens, 16, 0.3},
                                            BenchCase{"fillets", &testing::kHardImaging, 17, 0.45},
-                                           BenchCase{"hexagon-fillets", &kTiltedLens, 9, 0.3}),
+                                           BenchCase{"hexagon-fillets", &kTiltedLens, 9, 0.3},
+                                           BenchCase{"small-fillets", &kMild, 10, 0.3},
+                                           BenchCase{"small-fillets", &testing::kHardImaging, 13, 0.45},
+                                           BenchCase{"gear8", &kTiltedLens, 2, 0.3}),
                          [](const auto& info) {
                            std::string n = std::string(info.param.name) + "_seed" + std::to_string(info.param.seed);
                            for (char& ch : n)
@@ -189,20 +198,25 @@ INSTANTIATE_TEST_SUITE_P(Corners, BenchRows,
                            return n;
                          });
 
-// Fillets of 2 and 2.5 px at 90° (blur 0.7 and 1.0): the outline alone rebuilt them sharp
-// (0.49 and 0.56 mm outside the arc), or kept the blur's rounding, which lies 0.4 px inside a
-// small arc; now each is kept as its arc, the radius fitted to the photo.
-TEST(Fillets, TwoToThreePixelsFollowTheirArc) {
-  for (double radius_px : {2.0, 2.5})
-    for (const Imaging& imaging : {kMild, kTiltedLens})
-      for (int seed = 1; seed <= 2; ++seed) {
-        const Photo run_result = rounded_rectangle_photo(radius_px, imaging, seed);
-        const std::string where = "r " + std::to_string(radius_px) + " px, seed " + std::to_string(seed);
-        EXPECT_LE(geometry::boundary_distance(run_result.result.shapes_mm, run_result.truth, 0.05).max_mm, 0.3) << where;
-        EXPECT_LE(geometry::boundary_distance(run_result.truth, run_result.result.shapes_mm, 0.05).max_mm, 0.3) << where;
-        EXPECT_EQ(noted(run_result.result, "fillets replaced by their arc"), 4) << where;
-        EXPECT_EQ(corners_rebuilt(run_result.result), 0) << where;
-      }
+// Fillets of 2 and 2.5 px at 90° (blur 0.7 and 1.0), and of 1.5 px at blur 0.7: the outline
+// alone rebuilt them sharp (0.37, 0.49 and 0.56 mm outside the arc), or kept the blur's
+// rounding, which lies 0.4 px inside a small arc; now each is kept as its arc, of the smallest
+// radius the photo allows.
+TEST(Fillets, OneAndAHalfToThreePixelsFollowTheirArc) {
+  struct Case {
+    double radius_px;
+    const Imaging* imaging;
+  };
+  for (const Case& c : {Case{1.5, &kMild}, Case{2, &kMild}, Case{2, &kTiltedLens}, Case{2.5, &kMild}, Case{2.5, &kTiltedLens}})
+    for (int seed = 1; seed <= 2; ++seed) {
+      const Photo run_result = rounded_rectangle_photo(c.radius_px, *c.imaging, seed);
+      const std::string where = "r " + std::to_string(c.radius_px) + " px, blur " +
+                                std::to_string(c.imaging->blur_sigma_px) + ", seed " + std::to_string(seed);
+      EXPECT_LE(geometry::boundary_distance(run_result.result.shapes_mm, run_result.truth, 0.05).max_mm, 0.3) << where;
+      EXPECT_LE(geometry::boundary_distance(run_result.truth, run_result.result.shapes_mm, 0.05).max_mm, 0.3) << where;
+      EXPECT_EQ(noted(run_result.result, "fillets replaced by their arc"), 4) << where;
+      EXPECT_EQ(corners_rebuilt(run_result.result), 0) << where;
+    }
 }
 
 // Every tip of a star comes through the default simplification as a vertex near the true tip.

@@ -5,9 +5,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "compiler/vision/corner_model.hpp"
 #include "compiler/vision/fillet_fit.hpp"
@@ -110,9 +112,11 @@ TEST(CornerWedgeFit, FindsTheVertexOfAcuteTips) {
 // A rectangle's four corners rounded with radius_px (at about the reference camera's
 // 0.565 mm/px), rendered. Noise-free, the estimate lies within a grid step (0.25 px) of a
 // fillet's radius and a sharp corner's within 0.3 px of 0 (measured up to 0.29: the pixel's box
-// against the model's Gaussian), its interval then being the model's mismatch alone. With noise
-// and JPEG (3 and 85, 5 and 75) the interval, which the sharp-or-fillet decision reads, holds
-// the true radius: 0 for a sharp corner, although its estimate reaches 1.25 px on the hard photo.
+// against the model's Gaussian). With noise and JPEG (3 and 85, 5 and 75) the interval, which
+// the sharp-or-fillet decision reads, is the noise's: it holds 0 for a sharp corner (whose
+// estimate reaches 1.25 px on the hard photo), excludes it for a fillet of 2 px or more, and
+// reaches to within that grid step of the true radius (the 4 px fillets' fits err by up to
+// 0.08 px noise-free, and their intervals are 0.3 px wide under noise 3).
 TEST(CornerFilletFit, FindsTheRadiusOfRenderedFillets) {
   struct Case {
     double blur, noise;
@@ -145,11 +149,56 @@ TEST(CornerFilletFit, FindsTheRadiusOfRenderedFillets) {
         if (c.noise == 0) {
           EXPECT_NEAR(fit->radius_px, true_px, radius_px > 0 ? 0.25 : 0.3) << where;
         } else {
-          EXPECT_LE(fit->radius_low_px, true_px) << where;
-          EXPECT_GE(fit->radius_high_px, true_px) << where;
+          if (radius_px == 0) EXPECT_EQ(fit->radius_low_px, 0) << where;
+          else EXPECT_GT(fit->radius_low_px, 0) << where;
+          EXPECT_LE(fit->radius_low_px - 0.25, true_px) << where;
+          EXPECT_GE(fit->radius_high_px + 0.25, true_px) << where;
         }
       }
     }
+}
+
+// The interval is the noise's: on sharp corners (a rectangle rotated 0.3 rad per seed, blur
+// 1.0, noise 3, JPEG 85, 128 corners) the fitted caps' areas A = R² (1 - π/4) scatter as the
+// intervals say. A is clipped at 0, so its root mean square is s/√2 for a standard error s; the
+// interval's upper end lies 3 s above A where A > 0. Measured 0.95 of the scatter; with the
+// variance inflated by the residuals' lag-one correlation as for a whole window's mean, 1.40.
+TEST(CornerFilletFit, IntervalsMatchTheScatterOfSharpCorners) {
+  const double cap_per_r2 = 1 - kPi / 4;
+  double square_sum = 0;
+  std::vector<double> claimed;
+  constexpr int seeds = 32;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    testing::SyntheticScene scene;
+    geometry::ShapeMm part{testing::rounded_rectangle(35, 145, 90, 185, {0, 0, 0, 0}), {}};
+    const double cos_a = std::cos(0.3 * seed), sin_a = std::sin(0.3 * seed);
+    for (auto& p : part.outer.points)  // about the rectangle's centre
+      p = {62.5 + cos_a * (p.x_mm - 62.5) - sin_a * (p.y_mm - 165), 165 + sin_a * (p.x_mm - 62.5) + cos_a * (p.y_mm - 165)};
+    scene.shapes_mm = {part};
+    scene.mm_to_px = testing::reference_mm_to_px();
+    scene.object_level = 10;
+    scene.blur_sigma_px = 1.0;
+    scene.noise_sigma = 3;
+    scene.jpeg_quality = 85;
+    scene.seed = static_cast<std::uint64_t>(seed);
+    const cv::Mat grey = testing::render(scene);
+    const auto& q = part.outer.points;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const PointPx v = scene_px(scene, q[k]);
+      const Tip t = corner_between(v, scene_px(scene, q[(k + 3) % 4]), scene_px(scene, q[(k + 1) % 4]));
+      const auto fit = vision::fit_fillet(grey, {{v, t.a_dx, t.a_dy, t.b_dx, t.b_dy}, 1.0, 15, 12});
+      ASSERT_TRUE(fit) << "seed " << seed << " corner " << k;
+      const double area = cap_per_r2 * fit->radius_px * fit->radius_px;
+      square_sum += area * area;
+      if (fit->radius_px > 0) claimed.push_back((cap_per_r2 * fit->radius_high_px * fit->radius_high_px - area) / 3);
+    }
+  }
+  ASSERT_FALSE(claimed.empty());
+  std::nth_element(claimed.begin(), claimed.begin() + claimed.size() / 2, claimed.end());
+  const double scatter = std::sqrt(2 * square_sum / (4.0 * seeds));
+  const double ratio = claimed[claimed.size() / 2] / scatter;
+  EXPECT_GT(ratio, 0.8);
+  EXPECT_LT(ratio, 1.25);
 }
 
 // A window that holds no wedge (the seed on a flat ground) gives no fit.
