@@ -153,9 +153,8 @@ double cap_variance_inflation(const std::vector<Pixel>& pixels, double opening, 
 
 // The residual sum of squares at the grid's radii (k steps of kRadiusStep), each solved when
 // first asked for: the minimum comes from a scan every px and the steps around its best, the
-// interval from walks out of the minimum, so a sharp corner's profile needs about 20 of the 49
-// radii (the fit ran 4.7 times longer on every grid radius: part-with-hole.jpg's vision stage
-// 420 ms against 90 ms without the fit).
+// interval from walks out of the minimum, so a sharp corner's profile needs about 16 of the 49
+// radii (with all 49 solved, the vision stage on part-with-hole.jpg took 420 ms; 194 so).
 class Profile {
  public:
   Profile(const std::vector<Pixel>& pixels, double opening, double sigma, std::size_t size)
