@@ -10,8 +10,8 @@
 // between a sharp corner's and a kept fillet's recession), the points between the two fits are
 // replaced by the intersection, or for an acute corner by the vertex the refiner finds
 // (object_rings.cpp: a blurred wedge fitted to the photo, wedge_fit.hpp); a corner the photo
-// shows round keeps the arc of the smallest radius the pixels allow where that errs less than
-// its outline.
+// shows round takes the arc of the smallest radius the pixels allow, tangent to both lines,
+// where its tangent points lie within the points replaced, and else keeps its outline.
 #include "compiler/vision/corner_sharpening.hpp"
 
 #include <algorithm>
@@ -123,7 +123,7 @@ RebuiltCorners sharpen_corners(RingPx& ring, const CornerSharpening& t, const Ve
     // Acute corners take their vertex from the wedge fit, and no radius: at their tips the
     // model's mismatch alone shows caps (noise-free 26° tips: radii up to 0.25 px, probably the
     // pixel's box against the model's Gaussian), and a fillet of radius R lies R (1/sin(β/2) - 1)
-    // from the vertex, 3.5 R at 26°.
+    // from the vertex, 3.4 R at 26°.
     const bool acute = wedge < t.refine_opening_below_deg * std::numbers::pi / 180;
     std::optional<FilletFit> fit;
     if (estimate_fillet && !acute) fit = estimate_fillet({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear});

@@ -88,13 +88,13 @@ Solved least_squares(const std::vector<Pixel>& pixels, double opening, double si
 }
 
 // How much the residuals' correlation between nearby pixels (the blur's and JPEG's doing)
-// inflates the variance of the cap's estimate against independent pixels: g'ᵀ Γ g' / (γ(0) g'ᵀ g'),
-// with g' the model's change with the radius less what the other terms explain, and Γ the
-// residuals' autocovariance γ at offsets of up to kLag px in either axis, Bartlett-weighted (a
-// spatial HAC estimate: Conley, J. Econometrics 92, 1999). The change's own extent weighs the
-// correlation: a cap a few px across is blind to the slow drifts that a first-order model
-// makes the whole window's.
-constexpr int kLag = 2;
+// inflates the variance of the cap's estimate against independent pixels:
+// g'ᵀ Γ g' / (γ(0) g'ᵀ g'), with g' the model's change with the radius less what the other terms
+// explain, and Γ the residuals' autocovariance γ at offsets of up to kLagPx in either axis,
+// Bartlett-weighted (a spatial HAC estimate: Conley, J. Econometrics 92, 1999). The change's own
+// extent weighs the correlation: a cap a few px across is blind to the slow drifts that a
+// first-order model makes the whole window's.
+constexpr int kLagPx = 2;
 
 double cap_variance_inflation(const std::vector<Pixel>& pixels, double opening, double sigma, double radius,
                               const Basis& solution) {
@@ -104,9 +104,10 @@ double cap_variance_inflation(const std::vector<Pixel>& pixels, double opening, 
   Basis projected = Basis::Zero();
   const double wider = radius + kRadiusStep, narrower = std::max(0.0, radius - kRadiusStep);
   int left = pixels.front().column, top = pixels.front().row, right = left, bottom = top;
+  std::vector<Basis> bases(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Pixel& p = pixels[i];
-    const Basis basis = model_basis(p, opening, sigma, radius);
+    const Basis& basis = bases[i] = model_basis(p, opening, sigma, radius);
     residual[i] = p.level - basis.dot(solution);
     change[i] = blurred_fillet_cap_share(opening, narrower, sigma, p.x, p.y) -
                 blurred_fillet_cap_share(opening, wider, sigma, p.x, p.y);
@@ -118,7 +119,7 @@ double cap_variance_inflation(const std::vector<Pixel>& pixels, double opening, 
   const Basis explained = normal.ldlt().solve(projected);
   double change_square = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    change[i] -= model_basis(pixels[i], opening, sigma, radius).dot(explained);
+    change[i] -= bases[i].dot(explained);
     change_square += change[i] * change[i];
   }
   const int width = right - left + 1;
@@ -143,18 +144,19 @@ double cap_variance_inflation(const std::vector<Pixel>& pixels, double opening, 
   const double variance = pairs(0, 0).first;
   if (variance <= 0 || change_square <= 0) return 1;
   double covariance = 0;
-  for (int dy = -kLag; dy <= kLag; ++dy)
-    for (int dx = -kLag; dx <= kLag; ++dx) {
+  for (int dy = -kLagPx; dy <= kLagPx; ++dy)
+    for (int dx = -kLagPx; dx <= kLagPx; ++dx) {
       const auto [gamma, products] = pairs(dx, dy);
-      covariance += (1 - std::abs(dx) / (kLag + 1.0)) * (1 - std::abs(dy) / (kLag + 1.0)) * gamma * products;
+      covariance += (1 - std::abs(dx) / (kLagPx + 1.0)) * (1 - std::abs(dy) / (kLagPx + 1.0)) * gamma * products;
     }
+  // Never below independent pixels' (the weighted sum of estimated covariances need not be).
   return std::max(1.0, covariance / (variance * change_square));
 }
 
 // The residual sum of squares at the grid's radii (k steps of kRadiusStep), each solved when
 // first asked for: the minimum comes from a scan every px and the steps around its best, the
 // interval from walks out of the minimum, so a sharp corner's profile needs about 16 of the 49
-// radii (with all 49 solved, the vision stage on part-with-hole.jpg took 420 ms; 194 so).
+// radii. A second dip farther than 1 px from the scan's best would be missed.
 class Profile {
  public:
   Profile(const std::vector<Pixel>& pixels, double opening, double sigma, std::size_t size)
@@ -309,10 +311,10 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
   const double inflation = cap_variance_inflation(pixels, wedge.opening, wedge.sigma, fit.radius_px, at_fit.solution);
   const double variance = inflation * ssr_min / static_cast<double>(pixels.size() - kUnknowns - 1);
   const double within = ssr_min + kStandardErrors * kStandardErrors * variance;
-  // The profile's interval: where the residual crosses the fit's plus kStandardErrors² variances, between the
-  // grid's radius k beyond it and its neighbour towards the minimum; where that neighbour is
-  // beyond it too (a narrow profile whose minimum lies between them), on the parabola through
-  // the minimum and k.
+  // The profile's interval: where the residual crosses the fit's plus kStandardErrors²
+  // variances, between the grid's radius k beyond it and its neighbour towards the minimum;
+  // where that neighbour is beyond it too (a narrow profile whose minimum lies between them), on
+  // the parabola through the minimum and k.
   const auto crossing = [&](std::size_t k, std::size_t inner) {
     const double at_k = static_cast<double>(k) * kRadiusStep, ssr_k = grid->at(k).ssr;
     if (grid->at(inner).ssr <= within)

@@ -35,12 +35,14 @@ double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma
 
 //! Fits B + (A - B) (wedge - cap(R)) to the CV_8U grey pixels within seed.clear_px of the vertex
 //! (and the tangent points of a fillet of half the largest radius, plus the band) and within
-//! 3σ + 1.5 px of an edge, the edges and σ held near the seed's: for each R of a 0.25 px grid
-//! the levels A, B and five small moves of the wedge (its vertex, σ, both edges' angles,
-//! linearised) by linear least squares, the minimum refined by a parabola; then once more about
-//! the wedge so moved. The interval is the profile's, its variance inflated by the residuals'
-//! correlation between nearby pixels as it weighs on the cap's change with R. Nothing when fewer than 20 pixels lie in the window,
-//! the levels differ by under 8 grey levels, or the moves exceed σ (vertex), σ/2 or 0.1 rad.
+//! 3σ + 1.5 px of an edge, the edges and σ held near the seed's: for the R of a 0.25 px grid
+//! (a scan every px and the steps about its best, the interval's walks out of the minimum) the
+//! levels A, B and five small moves of the wedge (its vertex, σ, both edges' angles, linearised)
+//! by linear least squares, the minimum refined by a parabola; then once more about the wedge
+//! so moved. The interval is the profile's, its variance inflated by the residuals' correlation
+//! between nearby pixels as it weighs on the cap's change with R. Nothing when fewer than 20
+//! pixels lie in the window, the levels differ by under 8 grey levels, or the moves exceed σ
+//! (vertex), σ/2 or 0.1 rad.
 std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed);
 
 }  // namespace scara::compiler::vision

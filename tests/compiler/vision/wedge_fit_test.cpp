@@ -162,11 +162,15 @@ TEST(CornerFilletFit, FindsTheRadiusOfRenderedFillets) {
 // 1.0, noise 3, JPEG 85, 128 corners) the fitted caps' areas A = R² (1 - π/4) scatter as the
 // intervals say. A is clipped at 0, so its root mean square is s/√2 for a standard error s; the
 // interval's upper end lies 3 s above A where A > 0. Measured 0.95 of the scatter; with the
-// variance inflated by the residuals' lag-one correlation as for a whole window's mean, 1.40.
+// variance inflated by the residuals' lag-one correlation as for a whole window's mean, 1.40;
+// with no inflation at all, 0.81. And the interval's lower end, which the decision reads, is
+// above 0 on at most one of them: at three standard errors 0.17 are expected, two or more with
+// a chance of 1.3 % (measured: one).
 TEST(CornerFilletFit, IntervalsMatchTheScatterOfSharpCorners) {
   const double cap_per_r2 = 1 - kPi / 4;
   double square_sum = 0;
   std::vector<double> claimed;
+  int fillets = 0;  // sharp corners whose interval excludes 0
   constexpr int seeds = 32;
   for (int seed = 1; seed <= seeds; ++seed) {
     testing::SyntheticScene scene;
@@ -191,6 +195,7 @@ TEST(CornerFilletFit, IntervalsMatchTheScatterOfSharpCorners) {
       const double area = cap_per_r2 * fit->radius_px * fit->radius_px;
       square_sum += area * area;
       if (fit->radius_px > 0) claimed.push_back((cap_per_r2 * fit->radius_high_px * fit->radius_high_px - area) / 3);
+      if (fit->radius_low_px > 0) ++fillets;
     }
   }
   ASSERT_FALSE(claimed.empty());
@@ -199,6 +204,7 @@ TEST(CornerFilletFit, IntervalsMatchTheScatterOfSharpCorners) {
   const double ratio = claimed[claimed.size() / 2] / scatter;
   EXPECT_GT(ratio, 0.8);
   EXPECT_LT(ratio, 1.25);
+  EXPECT_LE(fillets, 1);
 }
 
 // A window that holds no wedge (the seed on a flat ground) gives no fit.
