@@ -128,7 +128,7 @@ RebuiltCorners sharpen_corners(RingPx& ring, const CornerSharpening& t, const Ve
     std::optional<FilletFit> fit;
     if (estimate_fillet && !acute) fit = estimate_fillet({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear});
     bool rebuild = nearest <= limit;
-    std::vector<PointPx> replaced_by;  // the fitted arc, or the sharp vertex
+    std::vector<PointPx> replaced_by;  // R_lo's arc, or the sharp vertex
     if (fit) {
       // The photo's verdict. Its interval's lower end (three standard errors) is the smallest
       // radius the pixels allow: where it is 0 the corner is rebuilt sharp; else it is kept
