@@ -120,10 +120,10 @@ RebuiltCorners sharpen_corners(RingPx& ring, const CornerSharpening& t, const Ve
     const double allowance = vertex_error < (fillet - sharp) / 4 ? 2 * vertex_error : 0.0;
     const double limit = (sharp + fillet) / 2 + scatter + sag + allowance;
     const double clear = std::min(distance_px(corner, p[in.first_used]), distance_px(corner, p[out.last_used]));
-    // Acute corners take their vertex from the wedge fit, and no radius: at their tips the
-    // model's mismatch alone shows caps (noise-free 26° tips: radii up to 0.25 px, probably the
-    // pixel's box against the model's Gaussian), and a fillet of radius R lies R (1/sin(β/2) - 1)
-    // from the vertex, 3.4 R at 26°.
+    // Acute corners take their vertex from the wedge fit, and no radius: seeded at the lines'
+    // intersection, whose error the opening multiplies by 1/(2 sin(β/2)), the fit shows caps at
+    // their tips even on noise-free photos (see the vision README), and a fillet of radius R lies
+    // R (1/sin(β/2) - 1) from the vertex, 3.4 R at 26°.
     const bool acute = wedge < t.refine_opening_below_deg * std::numbers::pi / 180;
     std::optional<FilletFit> fit;
     if (estimate_fillet && !acute) fit = estimate_fillet({corner, -in.dx, -in.dy, out.dx, out.dy, c.reach_px, clear});

@@ -30,6 +30,9 @@ gtest_discover_tests(vision_tests)
 add_executable(scara-make-sample-photos make_sample_photos_main.cpp)
 target_link_libraries(scara-make-sample-photos PRIVATE scara_vision_testkit scara_warnings)
 
+add_executable(fillet_fit_bench fillet_fit_bench.cpp)
+target_link_libraries(fillet_fit_bench PRIVATE scara_vision_testkit scara_warnings)
+
 add_executable(vision_accuracy_bench vision_accuracy_bench.cpp)
 target_link_libraries(vision_accuracy_bench PRIVATE scara_vision_testkit scara_warnings)
 target_compile_definitions(vision_accuracy_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

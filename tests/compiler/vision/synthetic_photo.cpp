@@ -104,6 +104,17 @@ cv::Point2d distort(const compiler::CameraModel& m, cv::Point2d p) {
   return {m.fx_px * xd + m.cx_px, m.fy_px * yd + m.cy_px};
 }
 
+compiler::PointPx photo_px(const SyntheticScene& scene, const geometry::PointMm& p) {
+  cv::Point2d q = apply(scene.mm_to_px, p.x_mm, p.y_mm);
+  if (scene.lens) q = distort(*scene.lens, q);
+  return {q.x, q.y};
+}
+
+compiler::vision::CornerRays corner_between(compiler::PointPx v, compiler::PointPx a, compiler::PointPx b) {
+  const double la = compiler::distance_px(a, v), lb = compiler::distance_px(b, v);
+  return {v, (a.x_px - v.x_px) / la, (a.y_px - v.y_px) / la, (b.x_px - v.x_px) / lb, (b.y_px - v.y_px) / lb};
+}
+
 std::array<double, 9> reference_mm_to_px(double keystone_px) {
   // The paper's fit, inverted: x_px = (y_mm - l)/k, y_px = (x_mm - n)/m.
   const double m = 0.563607, n = -277.7600, k = 0.584577, l = -232.923;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/calibration/calibration.hpp"
+#include "compiler/vision/wedge_fit.hpp"
 #include "geometry/polygon.hpp"
 
 namespace scara::testing {
@@ -44,6 +45,13 @@ struct SyntheticScene {
 
 //! Applies the Brown-Conrady model of the camera to an undistorted pixel.
 cv::Point2d distort(const compiler::CameraModel& camera, cv::Point2d undistorted_px);
+
+//! Where the scene puts a point of the table: through its homography, then its lens if it has
+//! one, photo px.
+compiler::PointPx photo_px(const SyntheticScene& scene, const geometry::PointMm& p);
+
+//! The corner at vertex v between its edges towards a and b, px.
+compiler::vision::CornerRays corner_between(compiler::PointPx v, compiler::PointPx a, compiler::PointPx b);
 
 //! The homography mm -> px of the reference camera: the paper's axis-swapped mapping
 //! (x_px ≈ (y_mm + 232.9)/0.585, y_px ≈ (x_mm + 277.8)/0.564, about 0.565 mm/px) with a

@@ -37,31 +37,16 @@ TEST(CornerWedgeFit, ShareOnTheBisectorIsTheCornerModelsLevel) {
   EXPECT_NEAR(vision::blurred_wedge_share(2 * half, 1.0, x, y), 0.5 * std::erfc(d / std::numbers::sqrt2), 1e-4);
 }
 
-struct Tip {
-  PointPx vertex_px;
-  double a_dx, a_dy, b_dx, b_dy;
-};
-
-// Where the renderer's homography (no lens) puts a point, px.
-PointPx scene_px(const testing::SyntheticScene& scene, const geometry::PointMm& p) {
-  const auto& h = scene.mm_to_px;
-  const double w = h[6] * p.x_mm + h[7] * p.y_mm + h[8];
-  return PointPx{(h[0] * p.x_mm + h[1] * p.y_mm + h[2]) / w, (h[3] * p.x_mm + h[4] * p.y_mm + h[5]) / w};
-}
-
-// The corner at vertex v, px, between its edges towards a and b.
-Tip corner_between(PointPx v, PointPx a, PointPx b) {
-  const double la = distance_px(a, v), lb = distance_px(b, v);
-  return {v, (a.x_px - v.x_px) / la, (a.y_px - v.y_px) / la, (b.x_px - v.x_px) / lb, (b.y_px - v.y_px) / lb};
-}
+using Tip = vision::CornerRays;
+using testing::corner_between;
 
 // The tips of a rendered star in px, with their edges.
 std::vector<Tip> star_tips(const testing::SyntheticScene& scene, const geometry::RingMm& star) {
   std::vector<Tip> tips;
   const std::size_t n = star.points.size();
   for (std::size_t i = 0; i < n; i += 2)
-    tips.push_back(corner_between(scene_px(scene, star.points[i]), scene_px(scene, star.points[(i + n - 1) % n]),
-                                  scene_px(scene, star.points[(i + 1) % n])));
+    tips.push_back(corner_between(testing::photo_px(scene, star.points[i]), testing::photo_px(scene, star.points[(i + n - 1) % n]),
+                                  testing::photo_px(scene, star.points[(i + 1) % n])));
   return tips;
 }
 
@@ -136,11 +121,11 @@ TEST(CornerFilletFit, FindsTheRadiusOfRenderedFillets) {
       const cv::Mat grey = testing::render(scene);
       const geometry::PointMm sharp[] = {{35, 145}, {90, 145}, {90, 185}, {35, 185}};
       for (int k = 0; k < 4; ++k) {
-        const PointPx v = scene_px(scene, sharp[k]);
-        const Tip t = corner_between(v, scene_px(scene, sharp[(k + 3) % 4]), scene_px(scene, sharp[(k + 1) % 4]));
+        const PointPx v = testing::photo_px(scene, sharp[k]);
+        const Tip t = corner_between(v, testing::photo_px(scene, sharp[(k + 3) % 4]), testing::photo_px(scene, sharp[(k + 1) % 4]));
         // The fillet's radius in px where it is, at the homography's local px per mm there.
-        const double px_per_mm = 0.5 * (distance_px(v, scene_px(scene, {sharp[k].x_mm + 1, sharp[k].y_mm})) +
-                                        distance_px(v, scene_px(scene, {sharp[k].x_mm, sharp[k].y_mm + 1})));
+        const double px_per_mm = 0.5 * (distance_px(v, testing::photo_px(scene, {sharp[k].x_mm + 1, sharp[k].y_mm})) +
+                                        distance_px(v, testing::photo_px(scene, {sharp[k].x_mm, sharp[k].y_mm + 1})));
         const double true_px = r_mm * px_per_mm;
         const auto fit = vision::fit_fillet(grey, {{v, t.a_dx, t.a_dy, t.b_dx, t.b_dy}, c.blur, 15, 12});
         const std::string where = "r " + std::to_string(radius_px) + " px, corner " + std::to_string(k) +
@@ -188,8 +173,8 @@ TEST(CornerFilletFit, IntervalsMatchTheScatterOfSharpCorners) {
     const cv::Mat grey = testing::render(scene);
     const auto& q = part.outer.points;
     for (std::size_t k = 0; k < 4; ++k) {
-      const PointPx v = scene_px(scene, q[k]);
-      const Tip t = corner_between(v, scene_px(scene, q[(k + 3) % 4]), scene_px(scene, q[(k + 1) % 4]));
+      const PointPx v = testing::photo_px(scene, q[k]);
+      const Tip t = corner_between(v, testing::photo_px(scene, q[(k + 3) % 4]), testing::photo_px(scene, q[(k + 1) % 4]));
       const auto fit = vision::fit_fillet(grey, {{v, t.a_dx, t.a_dy, t.b_dx, t.b_dy}, 1.0, 15, 12});
       ASSERT_TRUE(fit) << "seed " << seed << " corner " << k;
       const double area = cap_per_r2 * fit->radius_px * fit->radius_px;
