@@ -34,7 +34,7 @@ struct ObjectRings {
 struct RefineTotals {
   RefineStats stats;
   int corners_rebuilt = 0;  //!< corners rebuilt sharp
-  int fillet_arcs = 0;      //!< fillets replaced by their arc fitted to the photo
+  int fillet_arcs = 0;      //!< fillets kept as the arc of the smallest radius the photo allows
 };
 
 //! The contour itself as ideal px (undistorted when there is a camera model).

@@ -270,7 +270,7 @@ void add_refinement_notes(const vision::RefineTotals& totals, const vision::MidL
   if (totals.corners_rebuilt > 0)
     report.notes.push_back(std::to_string(totals.corners_rebuilt) + " corners rebuilt from their straight edges");
   if (totals.fillet_arcs > 0)
-    report.notes.push_back(std::to_string(totals.fillet_arcs) + " fillets replaced by their arc fitted to the photo");
+    report.notes.push_back(std::to_string(totals.fillet_arcs) + " fillets kept as the arc of the smallest radius the photo allows");
   if (harris_fallbacks > 0)
     report.notes.push_back(std::to_string(harris_fallbacks) +
                            " rings are not Harris polygons (fewer than 3 corners, or the outline strays from the polygon) "

@@ -214,7 +214,7 @@ TEST(Fillets, OneAndAHalfToThreePixelsFollowTheirArc) {
                                 std::to_string(c.imaging->blur_sigma_px) + ", seed " + std::to_string(seed);
       EXPECT_LE(geometry::boundary_distance(run_result.result.shapes_mm, run_result.truth, 0.05).max_mm, 0.3) << where;
       EXPECT_LE(geometry::boundary_distance(run_result.truth, run_result.result.shapes_mm, 0.05).max_mm, 0.3) << where;
-      EXPECT_EQ(noted(run_result.result, "fillets replaced by their arc"), 4) << where;
+      EXPECT_EQ(noted(run_result.result, "fillets kept as the arc"), 4) << where;
       EXPECT_EQ(corners_rebuilt(run_result.result), 0) << where;
     }
 }
