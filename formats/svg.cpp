@@ -109,6 +109,12 @@ void SvgBuilder::image(SvgPoint corner, double width, double height, std::string
                   base64(bytes), "\"/>\n");
 }
 
+void SvgBuilder::photo(SvgPoint pixel0_centre, double px_size, int width_px, int height_px, std::string_view mime,
+                       std::string_view bytes) {
+  image({pixel0_centre.x - 0.5 * px_size, pixel0_centre.y - 0.5 * px_size}, width_px * px_size, height_px * px_size, mime,
+        bytes);
+}
+
 void SvgBuilder::begin_clip(SvgPoint corner, double width, double height) {
   const std::string id = concat(id_prefix_, "clip", std::to_string(++clip_count_));
   body_ += concat("<clipPath id=\"", id, "\"><rect x=\"", num(corner.x), "\" y=\"", num(corner.y), "\" width=\"", num(width),

@@ -41,6 +41,10 @@ class SvgBuilder {
             std::string_view anchor = "start");
   //! An embedded raster image (data URI), e.g. mime "image/jpeg" with the file's bytes.
   void image(SvgPoint corner, double width, double height, std::string_view mime, std::string_view bytes);
+  //! A photo of width_px x height_px placed so that pixel (i, j)'s centre lands at
+  //! pixel0_centre + px_size * (i, j): the convention of every px point in the code (OpenCV's).
+  void photo(SvgPoint pixel0_centre, double px_size, int width_px, int height_px, std::string_view mime,
+             std::string_view bytes);
   //! Everything added until end_clip() is clipped to this rectangle (no nesting).
   void begin_clip(SvgPoint corner, double width, double height);
   void end_clip();

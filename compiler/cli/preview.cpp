@@ -224,11 +224,11 @@ std::string preview_svg(const PreviewInput& in) {
   svg.title("scara-cc preview");
   std::string mime = in.photo_bytes ? mime_of(*in.photo_bytes) : "";
   if (!mime.empty()) {
-    svg.image({0, 0}, l.photo_w, l.photo_h, mime, *in.photo_bytes);
+    svg.photo({0, 0}, 1, in.photo->cols, in.photo->rows, mime, *in.photo_bytes);
   } else {
     std::vector<unsigned char> png;
     cv::imencode(".png", *in.photo, png);
-    svg.image({0, 0}, l.photo_w, l.photo_h, "image/png", std::string(png.begin(), png.end()));
+    svg.photo({0, 0}, 1, in.photo->cols, in.photo->rows, "image/png", std::string(png.begin(), png.end()));
   }
   SvgPainter painter(svg);
   paint(in, l, painter);

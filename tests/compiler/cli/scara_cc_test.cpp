@@ -174,6 +174,36 @@ TEST_F(ScaraCcTest, BatchReportsFailuresAndCompilesTheRest) {
   EXPECT_NE(err_text.find("1 of 2 photos compiled, 1 failed"), std::string::npos) << err_text;
 }
 
+// The attribute `name="..."` of the first element starting with `tag` after `from`, as a number.
+double svg_number(const std::string& svg, const std::string& tag, const std::string& name, std::size_t from = 0) {
+  const std::size_t at = svg.find(tag, from);
+  const std::size_t key = svg.find(" " + name + "=\"", at);
+  return std::stod(svg.substr(key + name.size() + 3));
+}
+
+// The washer's square covers pixel columns 500..780 and rows 250..470: in the photo's own
+// corner-based frame its middle is (640.5, 360.5). The outline drawn over the photo must share
+// that middle (a tone curve or blur may move edges in or out, never the middle).
+TEST_F(ScaraCcTest, PreviewOutlinesLieOnThePhotosPixels) {
+  ASSERT_EQ(run({path("washer.png"), "-o", path("w.jprog"), "--preview", path("w.svg")}), kExitOk) << err_text;
+  const auto svg = formats::read_file(path("w.svg"));
+  ASSERT_TRUE(svg.has_value());
+  const double x = svg_number(*svg, "<image", "x"), y = svg_number(*svg, "<image", "y");
+  const double k = svg_number(*svg, "<image", "width") / 1280;
+  ASSERT_DOUBLE_EQ(svg_number(*svg, "<image", "height") / 720, k);
+  const std::size_t outer = svg->rfind("<polygon", svg->find("stroke=\"#2ca02c\""));
+  std::istringstream points(svg->substr(svg->find("points=\"", outer) + 8));
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (std::string xy; points >> xy && xy.find('"') == std::string::npos;) {
+    const double px = std::stod(xy), py = std::stod(xy.substr(xy.find(',') + 1));
+    x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
+  }
+  const double mid_u = ((x0 + x1) / 2 - x) / k, mid_v = ((y0 + y1) / 2 - y) / k;  // photo's corner-based px
+  std::printf("outline middle in the photo: (%.3f, %.3f) px, the square's (640.5, 360.5)\n", mid_u, mid_v);
+  EXPECT_NEAR(mid_u, 640.5, 0.1);
+  EXPECT_NEAR(mid_v, 360.5, 0.1);
+}
+
 TEST_F(ScaraCcTest, PreviewsShowPhotoToolpathAndOrder) {
   ASSERT_EQ(run({path("parts.png"), "-o", path("p.jprog"), "--preview", path("p.svg"), "--preview", path("p.png")}), kExitOk)
       << err_text;
