@@ -41,16 +41,17 @@ std::vector<std::pair<double, geometry::PointMm>> resample(const PathMm& path, d
   return out;
 }
 
-ErrorFigures figures_of(std::vector<double> errors, double length_mm) {
+ErrorFigures figures_of(std::vector<double> errors, double length_mm, double band_mm) {
   ErrorFigures f;
   f.points = static_cast<int>(errors.size());
   f.length_mm = length_mm;
   if (errors.empty()) return f;
   double sum2 = 0;
-  int covered = 0;
+  int covered = 0, covered_wide = 0;
   for (double e : errors) {
     sum2 += e * e;
-    if (e <= kCoveredMm) ++covered;
+    if (e <= band_mm) ++covered;
+    if (e <= kWideBandFactor * band_mm) ++covered_wide;
   }
   f.rms_mm = std::sqrt(sum2 / static_cast<double>(errors.size()));
   std::sort(errors.begin(), errors.end());
@@ -58,8 +59,29 @@ ErrorFigures figures_of(std::vector<double> errors, double length_mm) {
   f.p95_mm = errors[std::clamp<std::size_t>(rank, 1, errors.size()) - 1];
   f.max_mm = errors.back();
   f.covered_fraction = covered / static_cast<double>(errors.size());
+  f.covered_wide_fraction = covered_wide / static_cast<double>(errors.size());
   return f;
 }
+
+// Ink within the wide band: its length, the length-weighted sum of squared distances, the max.
+struct InkSum {
+  double length_mm = 0, sum2 = 0, max_mm = 0, stray_mm = 0;
+  void add(double piece_mm, double distance_mm, double wide_mm) {
+    if (distance_mm > wide_mm) {
+      stray_mm += piece_mm;
+      return;
+    }
+    length_mm += piece_mm;
+    sum2 += piece_mm * distance_mm * distance_mm;
+    max_mm = std::max(max_mm, distance_mm);
+  }
+  void into(ErrorFigures& f) const {
+    f.ink_mm = length_mm;
+    f.ink_rms_mm = length_mm > 0 ? std::sqrt(sum2 / length_mm) : 0;
+    f.ink_max_mm = max_mm;
+    f.stray_mm = stray_mm;
+  }
+};
 
 }  // namespace
 
@@ -82,7 +104,8 @@ std::vector<IntendedRing> intended_path(const robot::RobotDescription& robot, co
   return rings;
 }
 
-std::optional<Measurement> measure(const std::vector<IntendedRing>& intended, const std::vector<PathMm>& drawn) {
+std::optional<Measurement> measure(const std::vector<IntendedRing>& intended, const std::vector<PathMm>& drawn,
+                                   double band_mm) {
   std::vector<SegmentMm> drawn_segments;
   for (const PathMm& d : drawn) {
     auto s = segments_of(d);
@@ -100,6 +123,7 @@ std::optional<Measurement> measure(const std::vector<IntendedRing>& intended, co
   if (drawn_index.empty() || intended_index.empty()) return std::nullopt;
 
   Measurement m;
+  m.band_mm = band_mm;
   std::vector<double> all;
   double total_length = 0;
   for (const IntendedRing& ring : intended) {
@@ -113,11 +137,14 @@ std::optional<Measurement> measure(const std::vector<IntendedRing>& intended, co
     const double length = samples.empty() ? 0 : samples.back().first;
     total_length += length;
     all.insert(all.end(), errors.begin(), errors.end());
-    m.rings.push_back({ring.ring, figures_of(std::move(errors), length)});
+    m.rings.push_back({ring.ring, figures_of(std::move(errors), length, band_mm)});
   }
-  m.total = figures_of(std::move(all), total_length);
-  // Extra: the drawn paths in 0.1 mm pieces, each judged at its middle.
+  m.total = figures_of(std::move(all), total_length, band_mm);
+  // The ink: the drawn paths in 0.1 mm pieces, each judged at its middle.
   constexpr double kPieceMm = 0.1;
+  const double wide_mm = kWideBandFactor * band_mm;
+  InkSum total_ink;
+  std::vector<InkSum> ring_ink(m.rings.size());
   for (const PathMm& d : drawn) {
     std::vector<geometry::PointMm> p = d.points;
     if (d.closed && p.size() > 2) p.push_back(p.front());
@@ -128,12 +155,13 @@ std::optional<Measurement> measure(const std::vector<IntendedRing>& intended, co
         const double t = (k + 0.5) / pieces;
         const geometry::PointMm mid{p[i].x_mm + t * (p[i + 1].x_mm - p[i].x_mm), p[i].y_mm + t * (p[i + 1].y_mm - p[i].y_mm)};
         const auto near = intended_index.nearest(mid);
-        if (near->distance_mm <= kCoveredMm) continue;
-        m.total.extra_mm += len / pieces;
-        m.rings[ring_of_segment[near->segment]].figures.extra_mm += len / pieces;
+        total_ink.add(len / pieces, near->distance_mm, wide_mm);
+        ring_ink[ring_of_segment[near->segment]].add(len / pieces, near->distance_mm, wide_mm);
       }
     }
   }
+  total_ink.into(m.total);
+  for (std::size_t r = 0; r < m.rings.size(); ++r) ring_ink[r].into(m.rings[r].figures);
   return m;
 }
 

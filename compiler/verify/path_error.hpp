@@ -14,7 +14,8 @@
 namespace scara::compiler::verify {
 
 inline constexpr double kSampleStepMm = 0.5;  //!< spacing of the intended points
-inline constexpr double kCoveredMm = 1.0;     //!< a point is covered, a drawn piece intended, within this
+inline constexpr double kDefaultBandMm = 1.0;  //!< the tolerance band a point is covered within
+inline constexpr double kWideBandFactor = 3.0;  //!< ink within this many bands is the path's, drawn off it
 
 //! A polyline in robot mm (closed: the last point joins the first).
 struct PathMm {
@@ -39,30 +40,39 @@ struct PointError {
   double error_mm = 0;  //!< distance to the nearest drawn path
 };
 
+//! Two directions: from each intended point to the ink (is everything drawn, and within the
+//! band?) and from the ink to the path (how far off is what was drawn?). A drawing complete but
+//! moved reads covered_wide 1 with covered low and ink_rms high; a missing stretch lowers both.
 struct ErrorFigures {
   int points = 0;
   double length_mm = 0;
-  double rms_mm = 0;
+  double rms_mm = 0;  //!< intended point -> nearest ink
   double p95_mm = 0;  //!< nearest-rank 95th percentile
   double max_mm = 0;
-  double covered_fraction = 0;  //!< share of the points with a drawn path within kCoveredMm
-  double extra_mm = 0;          //!< drawn length farther than kCoveredMm from every intended ring
+  double covered_fraction = 0;       //!< share of the points with ink within the band
+  double covered_wide_fraction = 0;  //!< share with ink within kWideBandFactor bands
+  double ink_mm = 0;                 //!< drawn length within kWideBandFactor bands of the path
+  double ink_rms_mm = 0;             //!< that ink's distance to the path, length-weighted
+  double ink_max_mm = 0;
+  double stray_mm = 0;  //!< drawn length farther than kWideBandFactor bands from every ring
 };
 
 struct RingFigures {
   int ring = 0;
-  ErrorFigures figures;  //!< extra_mm: the extra drawn length nearest to this ring
+  ErrorFigures figures;  //!< ink_* and stray_mm: the drawn pieces nearest to this ring
 };
 
 struct Measurement {
+  double band_mm = kDefaultBandMm;
   std::vector<PointError> points;  //!< ring by ring, s increasing
   ErrorFigures total;
   std::vector<RingFigures> rings;
 };
 
 //! Samples the intended rings every kSampleStepMm (both ends included) and measures each point's
-//! distance to the drawn paths; the drawn paths, sampled finely, give extra_mm. Nothing when
-//! there is no drawn path or no intended point.
-std::optional<Measurement> measure(const std::vector<IntendedRing>& intended, const std::vector<PathMm>& drawn);
+//! distance to the drawn paths; the drawn paths, in 0.1 mm pieces, give the ink's figures. Nothing
+//! when there is no drawn path or no intended point.
+std::optional<Measurement> measure(const std::vector<IntendedRing>& intended, const std::vector<PathMm>& drawn,
+                                   double band_mm = kDefaultBandMm);
 
 }  // namespace scara::compiler::verify

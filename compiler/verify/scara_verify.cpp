@@ -27,7 +27,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: scara-verify PROG.jprog --robot R.yaml --calib C.yaml --photo AFTER.jpg [--camera CAM.yaml] [outputs]\n"
     "       scara-verify PROG.jprog --robot R.yaml --log RUN.csv [outputs]\n"
-    "outputs: [--csv ERR.csv] [--plot ERR.svg] [--summary SUMMARY.json] [--max-error-mm E]\n";
+    "outputs: [--csv ERR.csv] [--plot ERR.svg] [--summary SUMMARY.json] [--max-error-mm E] [--band-mm B]\n";
 
 constexpr const char* kExitCodes =
     "exit codes: 0 measured (and within --max-error-mm); 2 usage; 3 unreadable or malformed input, or a\n"
@@ -81,6 +81,7 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
       ("plot", po::value<std::string>(), "write ERR.svg: error against arc length per ring, path coloured by error")
       ("summary", po::value<std::string>(), "write SUMMARY.json")
       ("max-error-mm", po::value<double>(), "exit 8 when the max error is over E mm")
+      ("band-mm", po::value<double>()->default_value(kDefaultBandMm), "tolerance band: a point is covered with ink within it, mm")
       ("stroke-max-width-px", po::value<double>()->default_value(6), "widest pen stroke in the photo, px")
       ("stroke-min-contrast", po::value<double>()->default_value(20), "least darkness of a stroke below its surroundings, grey levels");
   po::positional_options_description positional;
@@ -103,6 +104,8 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
     if (vm.count("photo") && !vm.count("calib")) throw Usage{"--photo needs --calib C.yaml (pixels become millimetres only through it)"};
     if (vm.count("log") && (vm.count("calib") || vm.count("camera"))) throw Usage{"--log takes no --calib or --camera"};
     if (vm.count("max-error-mm") && !(vm["max-error-mm"].as<double>() >= 0)) throw Usage{"--max-error-mm must be >= 0"};
+    if (const double band = vm["band-mm"].as<double>(); !(band >= 0.05 && band <= 20))
+      throw Usage{"--band-mm must be from 0.05 to 20 mm"};
     std::vector<std::string> inputs, outputs;
     for (const char* key : {"program", "robot", "calib", "camera", "photo", "log"})
       if (vm.count(key)) inputs.push_back(vm[key].as<std::string>());
@@ -184,12 +187,13 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
     drawn = std::move(logged->paths);
   }
 
-  const auto m = measure(intended, drawn);
+  const double band_mm = vm["band-mm"].as<double>();
+  const auto m = measure(intended, drawn, band_mm);
   if (!m) return fail(err, kExitValidation, concat(program_path, ": the program draws nothing (no pen-down sample)"));
-  if (m->total.covered_fraction < 0.1)
+  if (m->total.covered_wide_fraction < 0.1)
     return fail(err, kExitNothingFound,
-                concat("the ", source, "'s paths do not overlap the program's path: only ", format_fixed(100 * m->total.covered_fraction, 1),
-                       " % of it has one within ", format_fixed(kCoveredMm, 1), " mm (another drawing",
+                concat("the ", source, "'s paths do not overlap the program's path: only ", format_fixed(100 * m->total.covered_wide_fraction, 1),
+                       " % of it has one within ", format_fixed(kWideBandFactor * band_mm, 1), " mm (another drawing",
                        source == "photo" ? ", or another calibration?)" : "?)"));
 
   const std::vector<std::pair<std::string, std::string>> outputs = {
@@ -201,12 +205,13 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
       if (auto e = formats::write_file_atomically(path, text)) return fail(err, kExitOutput, *e);
 
   out << "measured " << m->total.points << " points over " << format_fixed(m->total.length_mm, 1) << " mm (" << source
-      << "): rms " << format_fixed(m->total.rms_mm, 3) << " mm, p95 " << format_fixed(m->total.p95_mm, 3) << " mm, max "
-      << format_fixed(m->total.max_mm, 3) << " mm, covered " << format_fixed(100 * m->total.covered_fraction, 1)
-      << " %, extra " << format_fixed(m->total.extra_mm, 1) << " mm\n";
+      << "): " << figures_line(m->total, band_mm) << "\n";
   for (const RingFigures& r : m->rings)
     out << "  ring " << r.ring << ": " << r.figures.points << " points, rms " << format_fixed(r.figures.rms_mm, 3) << " mm, max "
-        << format_fixed(r.figures.max_mm, 3) << " mm, covered " << format_fixed(100 * r.figures.covered_fraction, 1) << " %\n";
+        << format_fixed(r.figures.max_mm, 3) << " mm, covered " << format_fixed(100 * r.figures.covered_fraction, 1) << " % / "
+        << format_fixed(100 * r.figures.covered_wide_fraction, 1) << " %, ink " << format_fixed(r.figures.ink_rms_mm, 3)
+        << " mm rms\n";
+  if (const auto note = verdict(*m)) out << *note << "\n";
   if (vm.count("max-error-mm") && m->total.max_mm > vm["max-error-mm"].as<double>())
     return fail(err, kExitOverTolerance, concat("max error ", format_fixed(m->total.max_mm, 3), " mm is over --max-error-mm ",
                                                 format_fixed(vm["max-error-mm"].as<double>(), 3)));

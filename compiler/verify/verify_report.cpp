@@ -20,7 +20,10 @@ std::string figures_json(const ErrorFigures& f, const std::string& indent) {
                 ",\n", indent, "\"rms_mm\": ", format_fixed(f.rms_mm, 4), ",\n", indent, "\"p95_mm\": ", format_fixed(f.p95_mm, 4),
                 ",\n", indent, "\"max_mm\": ", format_fixed(f.max_mm, 4), ",\n", indent,
                 "\"covered_fraction\": ", format_fixed(f.covered_fraction, 4), ",\n", indent,
-                "\"extra_mm\": ", format_fixed(f.extra_mm, 4));
+                "\"covered_wide_fraction\": ", format_fixed(f.covered_wide_fraction, 4), ",\n", indent,
+                "\"ink_mm\": ", format_fixed(f.ink_mm, 4), ",\n", indent, "\"ink_rms_mm\": ", format_fixed(f.ink_rms_mm, 4),
+                ",\n", indent, "\"ink_max_mm\": ", format_fixed(f.ink_max_mm, 4), ",\n", indent,
+                "\"stray_mm\": ", format_fixed(f.stray_mm, 4));
 }
 
 // Green (no error) through yellow to red (scale and above).
@@ -36,6 +39,34 @@ std::string colour_for(double error, double scale) {
 
 }  // namespace
 
+std::string figures_line(const ErrorFigures& f, double band_mm) {
+  return concat("rms ", format_fixed(f.rms_mm, 3), " mm, p95 ", format_fixed(f.p95_mm, 3), " mm, max ", format_fixed(f.max_mm, 3),
+                " mm; covered ", format_fixed(100 * f.covered_fraction, 1), " % within ", format_fixed(band_mm, 1), " mm, ",
+                format_fixed(100 * f.covered_wide_fraction, 1), " % within ", format_fixed(kWideBandFactor * band_mm, 1),
+                " mm; ink ", format_fixed(f.ink_mm, 1), " mm, ", format_fixed(f.ink_rms_mm, 3), " mm rms and ",
+                format_fixed(f.ink_max_mm, 3), " mm max from the path; stray ", format_fixed(f.stray_mm, 1), " mm");
+}
+
+std::optional<std::string> verdict(const Measurement& m) {
+  const ErrorFigures& f = m.total;
+  const double wide_mm = kWideBandFactor * m.band_mm;
+  std::vector<std::string> notes;
+  if (f.covered_wide_fraction < 0.95)
+    notes.push_back(concat(format_fixed(100 * (1 - f.covered_wide_fraction), 1), " % of the path has no ink within ",
+                           format_fixed(wide_mm, 1), " mm: undrawn (a pen that lifted or ran dry, a stopped run); see the plot"));
+  else if (f.covered_fraction < 0.95)
+    notes.push_back(concat("the drawing is all there but lies off the path (its ink ", format_fixed(f.ink_rms_mm, 2),
+                           " mm rms from it): the arm drew it displaced, not incompletely; with a printed-target calibration that is the "
+                           "arm's geometry (scara-calib --fit-arm), with a marks calibration a camera moved since the marks photo"));
+  if (f.stray_mm > 1.0)
+    notes.push_back(concat(format_fixed(f.stray_mm, 1), " mm of ink lies farther than ", format_fixed(wide_mm, 1),
+                           " mm from the path: stray marks, or a pen that did not lift"));
+  if (notes.empty()) return std::nullopt;
+  std::string text;
+  for (const std::string& n : notes) text += concat(text.empty() ? "" : "\n", "note (check the drawing): ", n);
+  return text;
+}
+
 std::string error_csv(const Measurement& m) {
   std::string out = "ring,s_mm,x_mm,y_mm,error_mm\n";
   for (const PointError& p : m.points)
@@ -46,7 +77,8 @@ std::string error_csv(const Measurement& m) {
 
 std::string summary_json(const Measurement& m, const std::string& source) {
   std::string out = concat("{\n  \"source\": \"", source, "\",\n  \"sample_step_mm\": ", format_fixed(kSampleStepMm, 4),
-                           ",\n  \"covered_within_mm\": ", format_fixed(kCoveredMm, 4), ",\n", figures_json(m.total, "  "),
+                           ",\n  \"band_mm\": ", format_fixed(m.band_mm, 4),
+                           ",\n  \"wide_band_mm\": ", format_fixed(kWideBandFactor * m.band_mm, 4), ",\n", figures_json(m.total, "  "),
                            ",\n  \"rings\": [");
   for (std::size_t i = 0; i < m.rings.size(); ++i)
     out += concat(i ? "," : "", "\n    {\n      \"ring\": ", std::to_string(m.rings[i].ring), ",\n",
@@ -68,11 +100,7 @@ std::string error_svg(const Measurement& m, const std::vector<PathMm>& drawn, co
   formats::SvgBuilder svg(width, height);
   svg.title(title);
   svg.text({kLeft, 22}, title, 14);
-  svg.text({kLeft, 40},
-           concat("rms ", format_fixed(m.total.rms_mm, 3), " mm, p95 ", format_fixed(m.total.p95_mm, 3), " mm, max ",
-                  format_fixed(m.total.max_mm, 3), " mm, covered ", format_fixed(100 * m.total.covered_fraction, 1),
-                  " %, extra ", format_fixed(m.total.extra_mm, 1), " mm"),
-           11, "#444444");
+  svg.text({kLeft, 40}, figures_line(m.total, m.band_mm), 11, "#444444");
   // Error against arc length, one panel per ring.
   std::size_t first = 0;
   for (std::size_t r = 0; r < rings; ++r) {
@@ -106,7 +134,7 @@ std::string error_svg(const Measurement& m, const std::vector<PathMm>& drawn, co
     x0 -= kMarginPx, y0 -= kMarginPx, x1 += kMarginPx, y1 += kMarginPx;
     const double k = std::min(kMapW / (x1 - x0), map_h / (y1 - y0));
     svg.begin_clip({mx, my}, kMapW, map_h);
-    svg.image({mx - x0 * k, my - y0 * k}, photo->width_px * k, photo->height_px * k, photo->mime, photo->bytes);
+    svg.photo({mx - x0 * k, my - y0 * k}, k, photo->width_px, photo->height_px, photo->mime, photo->bytes);
     svg.end_clip();
     svg.rect({mx, my}, kMapW, map_h, {"#888888", "none", 1, "", 1});
     place = [&, k, x0, y0](geometry::PointMm p) -> std::optional<SvgPoint> {

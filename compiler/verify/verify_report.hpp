@@ -12,8 +12,16 @@ namespace scara::compiler::verify {
 //! `ring,s_mm,x_mm,y_mm,error_mm`, one row per intended point.
 std::string error_csv(const Measurement& m);
 
-//! SUMMARY.json: source ("photo" or "log"), points, rms_mm, p95_mm, max_mm, covered_fraction,
-//! extra_mm, length_mm, rings (the same per ring) and the thresholds used.
+//! The figures in one line: intended->ink, coverage within the band and the wide band, the ink's
+//! distance to the path, stray ink.
+std::string figures_line(const ErrorFigures& f, double band_mm);
+
+//! What a person should look at, when anything: undrawn stretches, a drawing displaced whole,
+//! stray ink. One "note (check the drawing): ..." line each.
+std::optional<std::string> verdict(const Measurement& m);
+
+//! SUMMARY.json: source ("photo" or "log"), band_mm, wide_band_mm, then ErrorFigures' fields for
+//! the whole path and per ring.
 std::string summary_json(const Measurement& m, const std::string& source);
 
 //! The photo under the path panel: its bytes and where a mm point lands in it.

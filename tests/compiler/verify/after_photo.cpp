@@ -57,6 +57,28 @@ std::vector<double> exact_errors(const compiler::verify::Measurement& m, const s
   return out;
 }
 
+double exact_ink_max_mm(const std::vector<compiler::verify::IntendedRing>& intended,
+                        const std::vector<compiler::verify::PathMm>& drawn) {
+  std::vector<compiler::verify::SegmentMm> segments;
+  for (const auto& r : intended) {
+    const auto& p = r.path.points;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) segments.push_back({p[i], p[i + 1]});
+    if (r.path.closed && p.size() > 2) segments.push_back({p.back(), p.front()});
+  }
+  const compiler::verify::SegmentIndex index(segments);
+  double worst = 0;
+  for (const auto& d : drawn)
+    for (std::size_t i = 0; i + 1 < d.points.size(); ++i) {
+      const geometry::PointMm a = d.points[i], b = d.points[i + 1];
+      const int steps = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x_mm - a.x_mm, b.y_mm - a.y_mm) / 0.1)));
+      for (int k = 0; k <= steps; ++k) {
+        const double t = static_cast<double>(k) / steps;
+        worst = std::max(worst, index.nearest({a.x_mm + t * (b.x_mm - a.x_mm), a.y_mm + t * (b.y_mm - a.y_mm)})->distance_mm);
+      }
+    }
+  return worst;
+}
+
 SyntheticScene line_art_scene() {
   SyntheticScene scene;
   scene.mm_to_px = reference_mm_to_px();

@@ -42,6 +42,11 @@ AfterPhoto render_after_photo(const std::vector<compiler::verify::PathMm>& drawn
 //! The exact error of every intended point: its distance to the drawn paths.
 std::vector<double> exact_errors(const compiler::verify::Measurement& m, const std::vector<compiler::verify::PathMm>& drawn);
 
+//! The other direction: the largest distance from the drawn pen-centre paths (every 0.1 mm) to
+//! the intended rings.
+double exact_ink_max_mm(const std::vector<compiler::verify::IntendedRing>& intended,
+                        const std::vector<compiler::verify::PathMm>& drawn);
+
 //! The line-art sample (samples/photos/line-art.jpg): pen strokes 0.8 mm wide through the
 //! reference camera (no lens): a wave, a crossing, a tee, a circle and a zigzag.
 SyntheticScene line_art_scene();

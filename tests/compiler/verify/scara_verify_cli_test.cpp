@@ -76,7 +76,7 @@ TEST(ScaraVerify, MeasuresAndWritesTheThreeOutputs) {
   EXPECT_EQ(csv_text->substr(0, csv_text->find('\n')), "ring,s_mm,x_mm,y_mm,error_mm");
   const auto summary = formats::read_file(json.string());
   ASSERT_TRUE(summary);
-  for (const char* key : {"\"points\"", "\"rms_mm\"", "\"p95_mm\"", "\"max_mm\"", "\"covered_fraction\"", "\"extra_mm\"", "\"rings\""})
+  for (const char* key : {"\"points\"", "\"rms_mm\"", "\"p95_mm\"", "\"max_mm\"", "\"covered_fraction\"", "\"covered_wide_fraction\"", "\"ink_rms_mm\"", "\"stray_mm\"", "\"rings\""})
     EXPECT_NE(summary->find(key), std::string::npos) << key;
   const auto plot = formats::read_file(svg.string());
   ASSERT_TRUE(plot);
