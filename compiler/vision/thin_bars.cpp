@@ -17,6 +17,7 @@
 #include <numbers>
 
 #include "compiler/vision/normal_cdf.hpp"
+#include "compiler/vision/work_budget.hpp"
 
 namespace scara::compiler::vision {
 namespace {
@@ -55,6 +56,10 @@ PointPx point_of(const BlurredBar& bar, double u, double v) {
 }
 
 constexpr int kParams = 10;  // turn of the axis, centre, width, base, end, σ, bar level, surround level, slopes
+// Model evaluations per fit (a Jacobian's not counted): the bars the fit accepts converge within
+// 30; one that has not by 100 is no bar.
+constexpr int kMaxEvaluations = 100;
+constexpr int kGradientCost = 3;
 using Params = Eigen::Matrix<double, kParams, 1>;
 
 BlurredBar with(const BlurredBar& guess, const Params& p) {
@@ -129,6 +134,50 @@ double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px) {
   return bar.surround_level + (bar.bar_level - bar.surround_level) * share;
 }
 
+// By the chain rule through blurred_bar_level's terms.
+double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px, std::array<double, 10>& gradient) {
+  constexpr double kDensity = 0.3989422804014327;  // 1 / sqrt(2π)
+  const auto density = [](double z) { return kDensity * std::exp(-0.5 * z * z); };
+  const Frame f = frame_of(bar, x_px, y_px);
+  const double s = bar.sigma_px, half = bar.width_px / 2, u = f.u - bar.centre_px;
+  const double a1 = (u + half) / s, a2 = (u - half) / s, d1 = density(a1), d2 = density(a2);
+  const double across = normal_cdf(a1) - normal_cdf(a2);
+  const double across_u = (d1 - d2) / s, across_h = (d1 + d2) / s, across_s = -(d1 * a1 - d2 * a2) / s;
+  const double nb = std::sqrt(1 + bar.base_slope * bar.base_slope), ne = std::sqrt(1 + bar.end_slope * bar.end_slope);
+  const double base = bar.base_px + bar.base_slope * u, end = bar.end_px + bar.end_slope * u;
+  const double bd = (f.v - base) / nb, ed = (end - f.v) / ne;
+  const double zb = bd / s, ze = -ed / s, db = density(zb), de = density(ze);
+  const double along = normal_cdf(zb) - normal_cdf(ze);
+  const double along_bd = db / s, along_ed = de / s, along_s = (-db * zb + de * ze) / s;
+  double beside = 1, beside_u = 0, beside_h = 0, beside_s = 0;
+  if (bar.flush_side < 0) {
+    beside = normal_cdf(a1), beside_u = d1 / s, beside_h = d1 / s, beside_s = -d1 * a1 / s;
+  } else if (bar.flush_side > 0) {
+    beside = normal_cdf(-a2), beside_u = -d2 / s, beside_h = d2 / s, beside_s = d2 * a2 / s;
+  }
+  const double stands = normal_cdf(-zb);  // the share of what the bar stands on
+  const double stands_bd = -db / s, stands_s = db * zb / s;
+  const double share = stands * beside + across * along;
+  // The share's derivatives in the distances to the base and the end, and in u, v, half, σ.
+  const double share_bd = stands_bd * beside + across * along_bd, share_ed = across * along_ed;
+  const double share_u = stands * beside_u + across_u * along + share_bd * (-bar.base_slope / nb) + share_ed * (bar.end_slope / ne);
+  const double share_v = share_bd / nb - share_ed / ne;
+  const double share_h = stands * beside_h + across_h * along;
+  const double share_s = stands * beside_s + stands_s * beside + across_s * along + across * along_s;
+  const double contrast = bar.bar_level - bar.surround_level;
+  gradient[0] = contrast * (share_u * -f.v + share_v * f.u);  // the turn: du = -v, dv = u
+  gradient[1] = contrast * -share_u;
+  gradient[2] = contrast * share_h / 2;
+  gradient[3] = contrast * -share_bd / nb;
+  gradient[4] = contrast * share_ed / ne;
+  gradient[5] = contrast * share_s;
+  gradient[6] = share;
+  gradient[7] = 1 - share;
+  gradient[8] = contrast * share_bd * (-u / nb - bd * bar.base_slope / (nb * nb));
+  gradient[9] = contrast * share_ed * (u / ne - ed * bar.end_slope / (ne * ne));
+  return bar.surround_level + contrast * share;
+}
+
 BlurredBar guess_bar(const std::vector<cv::Point>& contour, const Hairpin& h, bool bar_is_object, double object_level,
                      double ground_level) {
   const std::size_t n = contour.size();
@@ -166,7 +215,9 @@ BlurredBar guess_bar(const std::vector<cv::Point>& contour, const Hairpin& h, bo
 
 namespace {
 
-std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess) {
+
+std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess, WorkBudget* budget) {
+  if (budget && !budget->available()) return std::nullopt;
   // The pixels: around the bar, and along its base's edge either side.
   std::vector<cv::Point> pixels;
   const double half = guess.width_px / 2 + kWindowPx;
@@ -212,17 +263,16 @@ std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess)
       }
       return 0;
     }
-    // Central differences, each parameter with a step of its own scale.
+    // Analytic; nothing from a width or σ held at its floor.
     int df(const Eigen::VectorXd& p, Eigen::MatrixXd& jacobian) const {
-      static constexpr std::array<double, kParams> kSteps{1e-4, 1e-3, 1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-4, 1e-4};
-      Eigen::VectorXd ra(values()), rb(values());
-      for (int k = 0; k < kParams; ++k) {
-        Eigen::VectorXd a = p, b = p;
-        a[k] += kSteps[static_cast<std::size_t>(k)];
-        b[k] -= kSteps[static_cast<std::size_t>(k)];
-        (*this)(a, ra);
-        (*this)(b, rb);
-        jacobian.col(k) = (ra - rb) / (2 * kSteps[static_cast<std::size_t>(k)]);
+      const BlurredBar b = with(guess, kept_positive(p));
+      std::array<double, kParams> gradient{};
+      for (int j = 0; j < values(); ++j) {
+        const cv::Point& q = pixels[static_cast<std::size_t>(j)];
+        blurred_bar_level(b, q.x, q.y, gradient);
+        if (p[2] < 0.1) gradient[2] = 0;
+        if (p[5] < 0.2) gradient[5] = 0;
+        for (int k = 0; k < kParams; ++k) jacobian(j, k) = gradient[static_cast<std::size_t>(k)];
       }
       return 0;
     }
@@ -232,8 +282,11 @@ std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess)
   fitted << 0, guess.centre_px, guess.width_px, guess.base_px, guess.end_px, guess.sigma_px, guess.bar_level,
       guess.surround_level, guess.base_slope, guess.end_slope;
   Eigen::LevenbergMarquardt<Residuals> solver(residuals);
-  solver.setMaxfev(60 * kParams);
+  solver.setMaxfev(kMaxEvaluations);
   solver.minimize(fitted);
+  // Its evaluations and Jacobians (a pixel's gradient costs about kGradientCost evaluations), the
+  // two below included.
+  if (budget) budget->spend(static_cast<std::int64_t>(m) * (solver.nfev() + kGradientCost * (solver.njev() + 1) + 1));
   const Params p = Residuals::kept_positive(fitted);
   Eigen::VectorXd r(m);
   residuals(p, r);
@@ -252,8 +305,8 @@ std::optional<BlurredBar> fit_once(const cv::Mat& grey, const BlurredBar& guess)
 
 }  // namespace
 
-std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess) {
-  std::optional<BlurredBar> bar = fit_once(grey, guess);
+std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess, WorkBudget* budget) {
+  std::optional<BlurredBar> bar = fit_once(grey, guess, budget);
   // A mask that closed part of a thin slot (or lost part of a spike) stops short of its end,
   // and a hairpin cut short by the mask's corners short of its base: the fit finds the bar
   // going on, and is repeated from farther on.
@@ -264,7 +317,7 @@ std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess)
     guess = *bar;  // its axis too: the next window follows the bar
     guess.end_px = end;
     guess.base_px = base;
-    bar = fit_once(grey, guess);
+    bar = fit_once(grey, guess, budget);
   }
   if (bar && !(bar->end_px <= guess.end_px + kEndBeyondPx && bar->base_px >= guess.base_px - kEndBeyondPx))
     return std::nullopt;  // no end or no base found

@@ -4,12 +4,15 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include <array>
 #include <optional>
 #include <vector>
 
 #include "compiler/calibration/pixel_point.hpp"
 
 namespace scara::compiler::vision {
+
+class WorkBudget;
 
 //! A stretch of a mask contour that goes out and comes back along two parallel sides at most
 //! max_width_px apart: a bar standing on the rest of the outline.
@@ -51,14 +54,19 @@ struct BlurredBar {
 //! Φ(±(u - u_c ± w/2)/σ) when that is flush with a side.
 double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px);
 
-//! Least-squares fit (Levenberg-Marquardt) of every parameter of `guess` but its frame origin
+//! The same, and its derivatives in the bar's turn about its origin (rad) and in centre_px,
+//! width_px, base_px, end_px, sigma_px, bar_level, surround_level, base_slope and end_slope, in
+//! that order (the fit's parameters).
+double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px, std::array<double, 10>& gradient);
+
+//! Least-squares fit (Levenberg-Marquardt, 100 evaluations at most) of every parameter of `guess` but its frame origin
 //! and flush_side (its axis may turn) to the grey levels of the pixels within 4 px of the
 //! guessed bar extended by 6 px beyond its end, and of its base's edge 7 px either side. Where
 //! the fitted end (or base) lies more than 3 px beyond the guess's, the fit is repeated from
 //! there (up to 6 px farther each time, three times): the mask stops short of a thin bar's end.
 //! Nothing when the guess leaves the photo, the fit is not finite, or no end or base is found
-//! within 6 px of the last guess's.
-std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess);
+//! within 6 px of the last guess's, or budget (when given) was spent before a try began.
+std::optional<BlurredBar> fit_blurred_bar(const cv::Mat& grey, BlurredBar guess, WorkBudget* budget = nullptr);
 
 //! The first guess of a hairpin's bar: its frame from the contour (pixel centres), its width
 //! from the sides' spacing, its levels the object's and the ground's (the bar's the object's

@@ -2,6 +2,7 @@
 // model itself, and fixed-seed property tests over the slots-and-spikes class of shape_classes.hpp.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -110,6 +111,59 @@ TEST(ThinBars, FitRecoversTheBar) {
     }
   const auto wedge_fit = vision::fit_blurred_bar(wedge, guess);
   EXPECT_TRUE(!wedge_fit || !vision::fits_a_bar(*wedge_fit, guess, 6, 8));
+}
+
+// The model's analytic derivatives (the fit's Jacobian) against central differences, over
+// random bars standing on an edge or flush with either side, at pixels around them.
+TEST(ThinBars, ModelGradientIsTheCentralDifferences) {
+  std::mt19937 random(15);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int compared = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    vision::BlurredBar bar;
+    bar.origin = {30 + unit(random), 40 + unit(random)};
+    const double angle = 2 * std::numbers::pi * unit(random);
+    bar.axis_x = std::cos(angle);
+    bar.axis_y = std::sin(angle);
+    bar.centre_px = unit(random) - 0.5;
+    bar.width_px = 0.5 + 4 * unit(random);
+    bar.base_px = -8 - 6 * unit(random);
+    bar.end_px = unit(random) - 0.5;
+    bar.sigma_px = 0.4 + 1.6 * unit(random);
+    bar.base_slope = 0.4 * unit(random) - 0.2;
+    bar.end_slope = 0.4 * unit(random) - 0.2;
+    bar.flush_side = trial % 3 - 1;
+    bar.bar_level = 255 * unit(random);
+    bar.surround_level = 255 * unit(random);
+    // Each parameter moved by h: the bar turned about its origin, or the field changed.
+    const auto moved = [&](int k, double h) {
+      vision::BlurredBar b = bar;
+      double* fields[] = {nullptr, &b.centre_px, &b.width_px, &b.base_px, &b.end_px, &b.sigma_px,
+                          &b.bar_level, &b.surround_level, &b.base_slope, &b.end_slope};
+      if (k == 0) {
+        b.axis_x = std::cos(h) * bar.axis_x - std::sin(h) * bar.axis_y;
+        b.axis_y = std::sin(h) * bar.axis_x + std::cos(h) * bar.axis_y;
+      } else {
+        *fields[k] += h;
+      }
+      return b;
+    };
+    for (int i = 0; i < 20; ++i) {
+      const double x = bar.origin.x_px + 16 * unit(random) - 8, y = bar.origin.y_px + 16 * unit(random) - 8;
+      std::array<double, 10> gradient{};
+      const double level = vision::blurred_bar_level(bar, x, y, gradient);
+      EXPECT_NEAR(level, vision::blurred_bar_level(bar, x, y), 1e-9);
+      for (int k = 0; k < 10; ++k) {
+        constexpr double kH = 1e-4;
+        const double numeric =
+            (vision::blurred_bar_level(moved(k, kH), x, y) - vision::blurred_bar_level(moved(k, -kH), x, y)) / (2 * kH);
+        EXPECT_NEAR(gradient[static_cast<std::size_t>(k)], numeric, 1e-3 * (1 + std::abs(numeric)))
+            << "trial " << trial << " parameter " << k;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 60 * 20 * 10);
 }
 
 // A spike on a rectangle's contour is one hairpin; a 20° tip is none.
