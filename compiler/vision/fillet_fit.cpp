@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -21,6 +22,7 @@
 
 #include "compiler/vision/normal_cdf.hpp"
 #include "compiler/vision/wedge_fit.hpp"
+#include "compiler/vision/work_budget.hpp"
 
 namespace scara::compiler::vision {
 namespace {
@@ -52,12 +54,27 @@ struct Pixel {
   std::array<double, kMoves> moved{};  // its derivatives in the moves
 };
 
+// The cap's share at each pixel for one radius.
+using Caps = std::vector<double>;
+
+// Each cap's share costs about as much as kCapCost evaluations of a thin bar's level (its 26
+// Simpson nodes' exponentials and 104 Φ against the bar's 7 Φ): the unit of the work budget.
+constexpr std::int64_t kCapCost = 16;
+
+Caps cap_shares(const std::vector<Pixel>& pixels, double opening, double sigma, double radius, std::int64_t& cost) {
+  cost += kCapCost * static_cast<std::int64_t>(pixels.size());
+  Caps caps;
+  caps.reserve(pixels.size());
+  for (const Pixel& p : pixels) caps.push_back(blurred_fillet_cap_share(opening, radius, sigma, p.x, p.y));
+  return caps;
+}
+
 // The model's terms at a pixel: 1 (for B), the filleted wedge's share (for A - B) and the sharp
 // wedge's derivatives in the moves.
-Basis model_basis(const Pixel& p, double opening, double sigma, double radius) {
+Basis model_basis(const Pixel& p, double cap) {
   Basis basis;
   basis[0] = 1;
-  basis[1] = p.wedge - blurred_fillet_cap_share(opening, radius, sigma, p.x, p.y);
+  basis[1] = p.wedge - cap;
   for (int k = 0; k < kMoves; ++k) basis[2 + k] = p.moved[static_cast<std::size_t>(k)];
   return basis;
 }
@@ -71,12 +88,13 @@ struct Solved {
   Basis solution = Basis::Zero();  // B, A - B, (A - B) times each move
 };
 
-Solved least_squares(const std::vector<Pixel>& pixels, double opening, double sigma, double radius) {
+Solved least_squares(const std::vector<Pixel>& pixels, const Caps& caps) {
   Eigen::Matrix<double, kUnknowns, kUnknowns> normal = Eigen::Matrix<double, kUnknowns, kUnknowns>::Zero();
   Basis right = Basis::Zero();
   double sii = 0;
-  for (const Pixel& p : pixels) {
-    const Basis basis = model_basis(p, opening, sigma, radius);
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const Pixel& p = pixels[i];
+    const Basis basis = model_basis(p, caps[i]);
     normal += basis * basis.transpose();
     right += basis * p.level;
     sii += p.level * p.level;
@@ -96,21 +114,20 @@ Solved least_squares(const std::vector<Pixel>& pixels, double opening, double si
 // first-order model makes the whole window's.
 constexpr int kLagPx = 2;
 
-double cap_variance_inflation(const std::vector<Pixel>& pixels, double opening, double sigma, double radius,
+// The caps at the fit's radius R and at max(0, R - kRadiusStep) and R + kRadiusStep.
+double cap_variance_inflation(const std::vector<Pixel>& pixels, const Caps& caps, const Caps& narrower, const Caps& wider,
                               const Basis& solution) {
   const std::size_t n = pixels.size();
   std::vector<double> residual(n), change(n);
   Eigen::Matrix<double, kUnknowns, kUnknowns> normal = Eigen::Matrix<double, kUnknowns, kUnknowns>::Zero();
   Basis projected = Basis::Zero();
-  const double wider = radius + kRadiusStep, narrower = std::max(0.0, radius - kRadiusStep);
   int left = pixels.front().column, top = pixels.front().row, right = left, bottom = top;
   std::vector<Basis> bases(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Pixel& p = pixels[i];
-    const Basis& basis = bases[i] = model_basis(p, opening, sigma, radius);
+    const Basis& basis = bases[i] = model_basis(p, caps[i]);
     residual[i] = p.level - basis.dot(solution);
-    change[i] = blurred_fillet_cap_share(opening, narrower, sigma, p.x, p.y) -
-                blurred_fillet_cap_share(opening, wider, sigma, p.x, p.y);
+    change[i] = narrower[i] - wider[i];
     normal += basis * basis.transpose();
     projected += basis * change[i];
     left = std::min(left, p.column), right = std::max(right, p.column);
@@ -159,13 +176,19 @@ double cap_variance_inflation(const std::vector<Pixel>& pixels, double opening, 
 // radii. A second dip farther than 1 px from the scan's best would be missed.
 class Profile {
  public:
-  Profile(const std::vector<Pixel>& pixels, double opening, double sigma, std::size_t size)
-      : pixels_(pixels), opening_(opening), sigma_(sigma), solved_(size) {}
+  Profile(const std::vector<Pixel>& pixels, double opening, double sigma, std::size_t size, std::int64_t& cost)
+      : pixels_(pixels), opening_(opening), sigma_(sigma), cost_(cost), caps_(size + 1), solved_(size) {}
 
   std::size_t size() const { return solved_.size(); }
 
+  // The caps at radius k steps, k up to size() (one step beyond the grid).
+  const Caps& caps(std::size_t k) {
+    if (!caps_[k]) caps_[k] = cap_shares(pixels_, opening_, sigma_, static_cast<double>(k) * kRadiusStep, cost_);
+    return *caps_[k];
+  }
+
   const Solved& at(std::size_t k) {
-    if (!solved_[k]) solved_[k] = least_squares(pixels_, opening_, sigma_, static_cast<double>(k) * kRadiusStep);
+    if (!solved_[k]) solved_[k] = least_squares(pixels_, caps(k));
     return *solved_[k];
   }
 
@@ -185,6 +208,8 @@ class Profile {
  private:
   const std::vector<Pixel>& pixels_;
   double opening_, sigma_;
+  std::int64_t& cost_;
+  std::vector<std::optional<Caps>> caps_;
   std::vector<std::optional<Solved>> solved_;
 };
 
@@ -247,8 +272,8 @@ double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma
   };
   auto across = [&](double u, double disk) {
     const double w = u * slope;
-    return normal_cdf((w - y_px) / sigma_px) - normal_cdf((disk - y_px) / sigma_px) +
-           normal_cdf((-disk - y_px) / sigma_px) - normal_cdf((-w - y_px) / sigma_px);
+    return fast_normal_cdf((w - y_px) / sigma_px) - fast_normal_cdf((disk - y_px) / sigma_px) +
+           fast_normal_cdf((-disk - y_px) / sigma_px) - fast_normal_cdf((-w - y_px) / sigma_px);
   };
   const double open = simpson([&](double u) { return weight(u) * across(u, 0); }, 0, apex);
   const double arc = simpson(
@@ -260,7 +285,10 @@ double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma
   return (open + arc) / (sigma_px * std::sqrt(2 * std::numbers::pi));
 }
 
-std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed) {
+namespace {
+
+// The fit (fit_fillet), adding the work it did to cost.
+std::optional<FilletFit> fit_fillet_once(const cv::Mat& grey, const FilletSeed& seed, std::int64_t& cost) {
   const auto angles = wedge_angles(seed.corner);
   if (!angles) return std::nullopt;
   const double opening = angles->opening_rad;
@@ -278,7 +306,7 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
   for (int pass = 0; pass < 2; ++pass) {
     pixels = window_pixels(grey, wedge, window, band);
     if (pixels.size() < 20 || std::abs(contrast(pixels)) < kMinContrast) return std::nullopt;
-    grid.emplace(pixels, wedge.opening, wedge.sigma, static_cast<std::size_t>(steps) + 1);
+    grid.emplace(pixels, wedge.opening, wedge.sigma, static_cast<std::size_t>(steps) + 1, cost);
     best = grid->minimum();
     if (pass == 1) break;
     const Solved& at = grid->at(best);
@@ -295,20 +323,28 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
   FilletFit fit;
   fit.radius_px = static_cast<double>(best) * kRadiusStep;
   Solved at_fit = grid->at(best);
+  std::optional<Caps> off_grid;  // the caps at the parabola's radius, when it fits better
   if (best > 0 && best + 1 < grid->size()) {  // the parabola through the grid's minimum and its neighbours
     const double a = grid->at(best - 1).ssr, b = grid->at(best).ssr, c = grid->at(best + 1).ssr;
     const double curvature = a - 2 * b + c;
     if (curvature > 0) {
       const double radius = fit.radius_px + 0.5 * kRadiusStep * (a - c) / curvature;
-      const Solved at = least_squares(pixels, wedge.opening, wedge.sigma, radius);
+      Caps caps = cap_shares(pixels, wedge.opening, wedge.sigma, radius, cost);
+      const Solved at = least_squares(pixels, caps);
       if (at.ssr < at_fit.ssr) {
         fit.radius_px = radius;
         at_fit = at;
+        off_grid = std::move(caps);
       }
     }
   }
   const double ssr_min = at_fit.ssr;
-  const double inflation = cap_variance_inflation(pixels, wedge.opening, wedge.sigma, fit.radius_px, at_fit.solution);
+  const auto caps_at = [&](double radius) { return cap_shares(pixels, wedge.opening, wedge.sigma, radius, cost); };
+  const double inflation =
+      off_grid ? cap_variance_inflation(pixels, *off_grid, caps_at(std::max(0.0, fit.radius_px - kRadiusStep)),
+                                        caps_at(fit.radius_px + kRadiusStep), at_fit.solution)
+               : cap_variance_inflation(pixels, grid->caps(best), grid->caps(best > 0 ? best - 1 : 0), grid->caps(best + 1),
+                                        at_fit.solution);
   const double variance = inflation * ssr_min / static_cast<double>(pixels.size() - kUnknowns - 1);
   const double within = ssr_min + kStandardErrors * kStandardErrors * variance;
   // The profile's interval: where the residual crosses the fit's plus kStandardErrors²
@@ -337,6 +373,16 @@ std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed)
     }
   fit.radius_low_px = std::min(fit.radius_low_px, fit.radius_px);
   fit.radius_high_px = std::max(fit.radius_high_px, fit.radius_px);
+  return fit;
+}
+
+}  // namespace
+
+std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed, WorkBudget* budget) {
+  if (budget && !budget->available()) return std::nullopt;
+  std::int64_t cost = 0;
+  const auto fit = fit_fillet_once(grey, seed, cost);
+  if (budget) budget->spend(cost);
   return fit;
 }
 

@@ -10,6 +10,8 @@
 
 namespace scara::compiler::vision {
 
+class WorkBudget;
+
 //! The corner (photo px), the blur, and how far along each edge the pixels show nothing but that
 //! edge.
 struct FilletSeed {
@@ -42,7 +44,8 @@ double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma
 //! so moved. The interval is the profile's, its variance inflated by the residuals' correlation
 //! between nearby pixels as it weighs on the cap's change with R. Nothing when fewer than 20
 //! pixels lie in the window, the levels differ by under 8 grey levels, or the moves exceed σ
-//! (vertex), σ/2 or 0.1 rad.
-std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed);
+//! (vertex), σ/2 or 0.1 rad, or budget (when given) was spent before it began (it takes what
+//! the fit did from it).
+std::optional<FilletFit> fit_fillet(const cv::Mat& grey, const FilletSeed& seed, WorkBudget* budget = nullptr);
 
 }  // namespace scara::compiler::vision
