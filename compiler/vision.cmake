@@ -24,6 +24,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_sharpening.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/edge_lines.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corner_model.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/normal_cdf.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/wedge_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/fillet_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mid_level_mask.cpp
@@ -33,6 +34,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/missed_features.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/harris_outline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/parallel_work.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/pipeline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_failure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_options.cpp

@@ -57,9 +57,10 @@ std::optional<PointPx> vertex_from_photo(const CornerVertex& c, const cv::Mat& g
 // A corner's fillet radius from the photo's pixels around it, the edges held at the lines', in
 // ideal px (max_radius_px too).
 std::optional<FilletFit> fillet_from_photo(const CornerVertex& c, const cv::Mat& grey, const std::optional<CameraModel>& camera,
-                                           double sigma_px, double max_radius_px) {
+                                           double sigma_px, double max_radius_px, WorkBudget* budget) {
   const PhotoCorner corner = in_photo(c, camera);
-  auto fit = fit_fillet(grey, {corner.rays, sigma_px, c.clear_px * corner.photo_px_per_ideal_px, max_radius_px * corner.photo_px_per_ideal_px});
+  auto fit = fit_fillet(grey, {corner.rays, sigma_px, c.clear_px * corner.photo_px_per_ideal_px, max_radius_px * corner.photo_px_per_ideal_px},
+                        budget);
   if (fit)
     for (double* r : {&fit->radius_px, &fit->radius_low_px, &fit->radius_high_px, &fit->searched_to_px}) *r /= corner.photo_px_per_ideal_px;
   return fit;
@@ -79,7 +80,7 @@ RefinedRing refined_ring(const EdgeField& field, const std::vector<cv::Point>& c
     tuning.blur_sigma_px = refined.blur_sigma_px;
     const auto refine = [&](const CornerVertex& c) { return vertex_from_photo(c, field.grey, camera, refined.blur_sigma_px); };
     const auto fillet = [&](const CornerVertex& c) {  // radii searched to 4 times the smallest kept round
-      return fillet_from_photo(c, field.grey, camera, refined.blur_sigma_px, 4 * tuning.kept_fillet_px);
+      return fillet_from_photo(c, field.grey, camera, refined.blur_sigma_px, 4 * tuning.kept_fillet_px, field.budget);
     };
     const RebuiltCorners rebuilt = sharpen_corners(ring, tuning, refine, fillet);
     totals.corners_rebuilt += rebuilt.sharp;
@@ -99,7 +100,8 @@ RingPx ideal_ring(const std::vector<cv::Point>& contour, const std::optional<Cam
 }
 
 ObjectRings object_rings(const ObjectContours& object, const cv::Mat& grey, const cv::Mat& mask,
-                         const std::optional<CameraModel>& camera, const VisionOptions& options, RefineTotals& totals) {
+                         const std::optional<CameraModel>& camera, const VisionOptions& options, RefineTotals& totals,
+                         WorkBudget* budget) {
   ObjectRings rings;
   if (!options.refine_edges) {
     rings.outer = ideal_ring(*object.outer, camera);
@@ -108,7 +110,8 @@ ObjectRings object_rings(const ObjectContours& object, const cv::Mat& grey, cons
     return rings;
   }
   // The outward directions over the object's bounding box (its holes lie inside it).
-  const EdgeField field = edge_field(grey, mask, object.box);
+  EdgeField field = edge_field(grey, mask, object.box);
+  field.budget = budget;
   RefinedRing outer = refined_ring(field, *object.outer, camera, options, totals, rings.lost);
   rings.outer = std::move(outer.ring);
   if (!options.fill_holes)

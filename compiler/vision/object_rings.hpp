@@ -35,13 +35,24 @@ struct RefineTotals {
   RefineStats stats;
   int corners_rebuilt = 0;  //!< corners rebuilt sharp
   int fillet_arcs = 0;      //!< fillets kept as the arc of the smallest radius the photo allows
+
+  RefineTotals& operator+=(const RefineTotals& o) {
+    stats.low_contrast += o.stats.low_contrast;
+    stats.unrefined_rings += o.stats.unrefined_rings;
+    stats.loops_removed += o.stats.loops_removed;
+    corners_rebuilt += o.corners_rebuilt;
+    fillet_arcs += o.fillet_arcs;
+    return *this;
+  }
 };
 
 //! The contour itself as ideal px (undistorted when there is a camera model).
 RingPx ideal_ring(const std::vector<cv::Point>& contour, const std::optional<CameraModel>& camera);
 
-//! The object's rings as options ask (refined, sharpened, or the pixel-centre trace).
+//! The object's rings as options ask (refined, sharpened, or the pixel-centre trace); the thin-bar
+//! and fillet fits spend from budget when one is given (and are not tried once it is spent).
 ObjectRings object_rings(const ObjectContours& object, const cv::Mat& grey, const cv::Mat& mask,
-                         const std::optional<CameraModel>& camera, const VisionOptions& options, RefineTotals& totals);
+                         const std::optional<CameraModel>& camera, const VisionOptions& options, RefineTotals& totals,
+                         WorkBudget* budget = nullptr);
 
 }  // namespace scara::compiler::vision

@@ -5,13 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "compiler/vision/centerline_outlines.hpp"
 #include "compiler/vision/harris_outline.hpp"
 #include "compiler/vision/mask.hpp"
 #include "compiler/vision/mid_level_mask.hpp"
 #include "compiler/vision/object_rings.hpp"
+#include "compiler/vision/parallel_work.hpp"
 #include "compiler/vision/threshold_check.hpp"
+#include "compiler/vision/work_budget.hpp"
 #include "geometry/ring_ops.hpp"
 #include "formats/number_text.hpp"
 #include "geometry/simplify.hpp"
@@ -20,6 +24,15 @@ namespace scara::compiler {
 namespace {
 
 using Failure = VisionFailure;
+
+// The model evaluations the fits of one photo may make (vision/work_budget.hpp), per pixel of
+// the photo: the sample photos need at most BENCH (fit_budget_bench), so a photo's content
+// cannot make the stage run for more than about a second a megapixel.
+constexpr std::int64_t kFitEvaluationsPerPixel = 200;
+
+std::int64_t fit_budget(cv::Size size) {
+  return kFitEvaluationsPerPixel * static_cast<std::int64_t>(size.width) * size.height;
+}
 
 // How far an object's mid level may move its mask, px: a dark fixed threshold stops up to
 // ~12 px short of a blurred 25° tip at the reference camera's blur.
@@ -310,12 +323,27 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   report.objects_found = static_cast<int>(found.objects.size());
 
   // Every object's rings are refined before it is judged: its areas are measured on them, in mm.
+  // The objects at once, each on its own, then judged in their order.
+  const std::size_t count = found.objects.size();
+  std::vector<vision::ObjectRings> rings(count);
+  std::vector<vision::RefineTotals> object_totals(count);
+  vision::WorkBudget budget(fit_budget(photo.size()));
+  vision::for_each_index(count, [&](std::size_t n) {
+    rings[n] = vision::object_rings(found.objects[n], grey, mask->mask, camera, options, object_totals[n], &budget);
+  });
+  report.fit_evaluations = budget.spent();
+  if (budget.exhausted())
+    return failure(Kind::kOutlineFailed,
+                   "the photo's outlines ask for more model fitting than a " + std::to_string(photo.cols) + "x" +
+                       std::to_string(photo.rows) + " px photo is allowed (" + std::to_string(kFitEvaluationsPerPixel) +
+                       " evaluations a pixel): texture or noise the threshold takes for objects? Try another "
+                       "--threshold, or --vision refine_edges=false");
   vision::RefineTotals totals;
   std::vector<Kept> kept;
-  for (std::size_t n = 0; n < found.objects.size(); ++n) {
-    const vision::ObjectContours& object = found.objects[n];
-    vision::ObjectRings rings = vision::object_rings(object, grey, mask->mask, camera, options, totals);
-    auto k = keep_object(static_cast<int>(n) + 1, object, std::move(rings), photo.size(), calibration, options, report);
+  for (std::size_t n = 0; n < count; ++n) {
+    totals += object_totals[n];
+    auto k = keep_object(static_cast<int>(n) + 1, found.objects[n], std::move(rings[n]), photo.size(), calibration,
+                         options, report);
     if (!k) return Unexpected(std::move(k.error()));
     if (*k) kept.push_back(std::move(**k));
   }

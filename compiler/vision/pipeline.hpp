@@ -131,6 +131,9 @@ struct VisionReport {
   int holes_filled_small = 0;   //!< holes under min_hole_area_mm2 (filled)
   int threshold_level = -1;     //!< grey level Otsu/auto picked, or -1
   double mask_fraction = 0;     //!< share of the image the mask covers (0-1)
+  //! The model fits' work, in evaluations of a thin bar's level (vision/work_budget.hpp); over
+  //! the budget a photo of its size has, the stage fails (kOutlineFailed).
+  long long fit_evaluations = 0;
   std::vector<std::string> notes;  //!< one line per notable event, e.g. border objects
 };
 

@@ -23,9 +23,11 @@
 #include <cstdint>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "compiler/vision/edge_crossing.hpp"
 #include "compiler/vision/mid_level_mask.hpp"
+#include "compiler/vision/parallel_work.hpp"
 #include "compiler/vision/thin_bars.hpp"
 
 namespace scara::compiler::vision {
@@ -206,7 +208,7 @@ std::optional<BlurredBar> thin_bar(const EdgeField& f, const std::vector<cv::Poi
     BlurredBar g = guess;
     g.sigma_px = sigma_px;
     g.flush_side = flush_side;
-    const auto bar = fit_blurred_bar(f.grey, g);
+    const auto bar = fit_blurred_bar(f.grey, g, f.budget);
     if (bar && fits_a_bar(*bar, g, max_width_px, min_contrast)) return bar;
   }
   return std::nullopt;
@@ -307,10 +309,15 @@ RefinedRing refine_ring(const EdgeField& f, const std::vector<cv::Point>& contou
   }
   std::nth_element(shares.begin(), shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2), shares.end());
   const double blur_sigma_px = sigma_of_share(shares[shares.size() / 2]);
-  if (f.object_level >= 0 && f.ground_level >= 0 && std::abs(f.ground_level - f.object_level) >= kMinContrast)
-    for (const Hairpin& h : find_hairpins(contour, kThinWidthPx + 2))
-      if (const auto bar = thin_bar(f, contour, h, blur_sigma_px, kThinWidthPx + 1.5, kMinContrast))
-        replace_bar_outline(ring, contour_index, contour.size(), h, *bar);
+  if (f.object_level >= 0 && f.ground_level >= 0 && std::abs(f.ground_level - f.object_level) >= kMinContrast) {
+    const std::vector<Hairpin> hairpins = find_hairpins(contour, kThinWidthPx + 2);
+    std::vector<std::optional<BlurredBar>> bars(hairpins.size());
+    for_each_index(hairpins.size(), [&](std::size_t k) {
+      bars[k] = thin_bar(f, contour, hairpins[k], blur_sigma_px, kThinWidthPx + 1.5, kMinContrast);
+    });
+    for (std::size_t k = 0; k < hairpins.size(); ++k)
+      if (bars[k]) replace_bar_outline(ring, contour_index, contour.size(), hairpins[k], *bars[k]);
+  }
   // Drop points that landed on their predecessor.
   RingPx clean;
   for (const PointPx& p : ring.points)

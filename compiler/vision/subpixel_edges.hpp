@@ -9,6 +9,8 @@
 
 namespace scara::compiler::vision {
 
+class WorkBudget;
+
 //! What the refinement samples for one object: the photo's grey levels and, over the
 //! object's bounding box only, the outward directions.
 struct EdgeField {
@@ -18,6 +20,7 @@ struct EdgeField {
   cv::Mat outward_y;  //!< CV_32F y component
   int object_level = -1;  //!< the object's median grey 3 px inside (mid_level_mask.hpp), -1 if unknown
   int ground_level = -1;  //!< its ground's median grey 4-8 px outside, -1 if unknown
+  WorkBudget* budget = nullptr;  //!< what the thin-bar fits may spend (thin_bars.hpp), unlimited if null
 };
 
 //! The outward directions (gradient of the mask blurred with σ 2 px) over `region` (photo px,

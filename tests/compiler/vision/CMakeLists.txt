@@ -8,6 +8,7 @@ add_executable(vision_tests
   calibration_fit_test.cpp
   calibration_files_test.cpp
   corners_test.cpp
+  lost_features_test.cpp
   missed_features_test.cpp
   wedge_fit_test.cpp
   end_to_end_test.cpp
@@ -17,7 +18,8 @@ add_executable(vision_tests
   skeleton_graph_test.cpp
   thin_features_test.cpp
   threshold_warnings_test.cpp
-  vision_options_test.cpp)
+  vision_options_test.cpp
+  work_budget_test.cpp)
 target_link_libraries(vision_tests PRIVATE scara_vision_testkit GTest::gtest_main scara_warnings)
 target_compile_definitions(vision_tests PRIVATE
   SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
@@ -32,6 +34,10 @@ target_link_libraries(scara-make-sample-photos PRIVATE scara_vision_testkit scar
 
 add_executable(fillet_fit_bench fillet_fit_bench.cpp)
 target_link_libraries(fillet_fit_bench PRIVATE scara_vision_testkit scara_warnings)
+
+add_executable(vision_work_bench vision_work_bench.cpp)
+target_link_libraries(vision_work_bench PRIVATE scara::compiler scara_warnings)
+target_compile_definitions(vision_work_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 
 add_executable(vision_accuracy_bench vision_accuracy_bench.cpp)
 target_link_libraries(vision_accuracy_bench PRIVATE scara_vision_testkit scara_warnings)
