@@ -13,6 +13,7 @@ packages=(
   libyaml-cpp-dev libeigen3-dev libssl-dev libboost-program-options-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopencv-dev libcgal-dev
+  libjpeg62-turbo-dev libpng-dev libtiff-dev libwebp-dev
   chromium
 )
 

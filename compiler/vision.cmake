@@ -33,6 +33,10 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/missed_features.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/harris_outline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file_jpeg.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file_png.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file_tiff.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file_webp.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/pipeline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_failure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_options.cpp

@@ -1,6 +1,5 @@
 #include "compiler/calibration/scara_calib_marks.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <boost/program_options.hpp>
 
@@ -12,6 +11,7 @@
 #include "compiler/calibration/marks_match.hpp"
 #include "compiler/calibration/marks_program.hpp"
 #include "compiler/calibration/scara_calib_options.hpp"
+#include "compiler/vision/photo_file.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "formats/number_text.hpp"
@@ -102,8 +102,9 @@ int run_marks_photo(const po::variables_map& vm) {
   if (!model_given) return calib_failure(kExitUsage, "--model must be affine or homography with a photo");
   const PlaneModel model = *model_given;
   const std::string photo_path = vm["marks-photo"].as<std::string>();
-  const cv::Mat photo = cv::imread(photo_path, cv::IMREAD_GRAYSCALE);
-  if (photo.empty()) return calib_failure(kExitBadInput, concat(photo_path, ": cannot read the photo"));
+  auto loaded = load_photo(photo_path, true);
+  if (!loaded) return calib_failure(kExitBadInput, loaded.error());
+  const cv::Mat photo = std::move(*loaded);
   if (camera && (photo.cols != camera->image_width_px || photo.rows != camera->image_height_px))
     return calib_failure(kExitBadInput, concat(photo_path, ": the photo is ", std::to_string(photo.cols), "x", std::to_string(photo.rows),
                                       " px, the camera model is for ", std::to_string(camera->image_width_px), "x",

@@ -1,6 +1,5 @@
 #include "compiler/calibration/scara_calib_target.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 
 #include <boost/program_options.hpp>
 
@@ -10,6 +9,7 @@
 #include "compiler/calibration/scara_calib_marks.hpp"
 #include "compiler/calibration/scara_calib_options.hpp"
 #include "compiler/calibration/target_detect.hpp"
+#include "compiler/vision/photo_file.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
@@ -66,8 +66,9 @@ int run_target_photo(const po::variables_map& vm) {
     camera = *c;
   }
   const std::string path = vm["target"].as<std::string>();
-  const cv::Mat photo = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (photo.empty()) return calib_failure(kExitBadInput, formats::concat(path, ": cannot read the photo"));
+  auto loaded = load_photo(path, true);
+  if (!loaded) return calib_failure(kExitBadInput, loaded.error());
+  const cv::Mat photo = std::move(*loaded);
   auto points = find_target(photo, *spec, camera);
   if (!points) return calib_failure(kExitNothingFound, formats::concat(path, ": ", points.error()));
   std::vector<PointPair> pairs;

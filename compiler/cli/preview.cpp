@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "compiler/vision/photo_file.hpp"
 #include "formats/number_text.hpp"
 #include "formats/svg.hpp"
 #include "robot/kinematics.hpp"
@@ -226,9 +226,7 @@ std::string preview_svg(const PreviewInput& in) {
   if (!mime.empty()) {
     svg.image({0, 0}, l.photo_w, l.photo_h, mime, *in.photo_bytes);
   } else {
-    std::vector<unsigned char> png;
-    cv::imencode(".png", *in.photo, png);
-    svg.image({0, 0}, l.photo_w, l.photo_h, "image/png", std::string(png.begin(), png.end()));
+    svg.image({0, 0}, l.photo_w, l.photo_h, "image/png", encode_png(*in.photo));
   }
   SvgPainter painter(svg);
   paint(in, l, painter);
@@ -241,9 +239,7 @@ std::string preview_png(const PreviewInput& in) {
   in.photo->copyTo(canvas(cv::Rect(0, 0, in.photo->cols, in.photo->rows)));
   CvPainter painter(canvas);
   paint(in, l, painter);
-  std::vector<unsigned char> png;
-  cv::imencode(".png", canvas, png);
-  return std::string(png.begin(), png.end());
+  return encode_png(canvas);
 }
 
 }  // namespace scara::compiler::cli

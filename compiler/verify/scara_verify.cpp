@@ -1,13 +1,13 @@
 #include "compiler/verify/scara_verify.hpp"
 
 #include <boost/program_options.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <ostream>
 
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/verify/path_error.hpp"
 #include "compiler/verify/run_log_path.hpp"
 #include "compiler/verify/verify_report.hpp"
+#include "compiler/vision/photo_file.hpp"
 #include "compiler/vision/strokes.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
@@ -144,11 +144,11 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
       camera = std::move(*c);
     }
     const std::string photo_path = vm["photo"].as<std::string>();
-    const auto bytes = formats::read_file(photo_path);
-    if (!bytes) return fail(err, kExitBadInput, concat(photo_path, ": cannot read the photo"));
-    const cv::Mat encoded(1, static_cast<int>(bytes->size()), CV_8UC1, const_cast<char*>(bytes->data()));
-    const cv::Mat photo = cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
-    if (photo.empty()) return fail(err, kExitBadInput, concat(photo_path, ": not a readable image (JPEG, PNG, ...)"));
+    const auto bytes = read_photo_bytes(photo_path);
+    if (!bytes) return fail(err, kExitBadInput, bytes.error());
+    auto decoded = decode_photo(*bytes, photo_path, true);
+    if (!decoded) return fail(err, kExitBadInput, decoded.error());
+    const cv::Mat photo = std::move(*decoded);
     if (camera && (camera->image_width_px != photo.cols || camera->image_height_px != photo.rows))
       return fail(err, kExitBadInput, concat(photo_path, ": the photo is ", std::to_string(photo.cols), "x",
                                              std::to_string(photo.rows), " px but the camera model was calibrated at ",

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <new>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 
+#include "compiler/vision/photo_file_codecs.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/number_text.hpp"
 
@@ -15,50 +15,37 @@ using formats::concat;
 
 namespace {
 
-struct Size {
-  std::int64_t width = 0, height = 0;
-};
-
 unsigned byte(std::string_view b, std::size_t i) { return static_cast<unsigned char>(b[i]); }
 unsigned be16(std::string_view b, std::size_t i) { return byte(b, i) << 8 | byte(b, i + 1); }
 std::int64_t be32(std::string_view b, std::size_t i) {
   return static_cast<std::int64_t>(be16(b, i)) << 16 | be16(b, i + 2);
 }
 
-struct JpegScan {
-  std::optional<Size> size;
-  bool complete = false;  // the end-of-image marker follows the entropy-coded data
-};
-
-//! Walks the JPEG's marker segments (skipping APPn, so an EXIF thumbnail's own markers do not
-//! count) and the entropy-coded data after each start of scan, up to the end-of-image marker.
-JpegScan scan_jpeg(std::string_view b) {
-  JpegScan scan;
+//! Whether the JPEG's marker segments (skipping APPn, so an EXIF thumbnail's own markers do not
+//! count) and the entropy-coded data after each start of scan reach the end-of-image marker.
+bool jpeg_reaches_its_end(std::string_view b) {
   std::size_t i = 2;  // after SOI
   while (i + 2 <= b.size()) {
-    if (byte(b, i) != 0xFF) return scan;
+    if (byte(b, i) != 0xFF) return false;
     const unsigned marker = byte(b, i + 1);
     if (marker == 0xFF) {  // fill byte
       ++i;
       continue;
     }
-    if (marker == 0xD9) {
-      scan.complete = true;
-      return scan;
-    }
-    if (i + 4 > b.size()) return scan;
+    if (marker == 0xD9) return true;
+    if (i + 4 > b.size()) return false;
     const std::size_t length = be16(b, i + 2);
-    if (length < 2 || i + 2 + length > b.size()) return scan;
-    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
-    if (sof && length >= 7 && !scan.size) scan.size = Size{be16(b, i + 7), be16(b, i + 5)};
+    if (length < 2 || i + 2 + length > b.size()) return false;
     i += 2 + length;
     if (marker == 0xDA) {  // entropy-coded data: FF 00 is a stuffed byte, FF D0..D7 a restart
       while (i + 1 < b.size() && !(byte(b, i) == 0xFF && byte(b, i + 1) != 0 && (byte(b, i + 1) < 0xD0 || byte(b, i + 1) > 0xD7)))
         ++i;
     }
   }
-  return scan;
+  return false;
 }
+
+bool starts_with(std::string_view b, std::string_view prefix) { return b.substr(0, prefix.size()) == prefix; }
 
 }  // namespace
 
@@ -92,31 +79,62 @@ std::optional<int> exif_orientation(std::string_view b) {
   return std::nullopt;
 }
 
+namespace photo_codecs {
+
+std::optional<std::string> size_refusal(std::int64_t width, std::int64_t height) {
+  if (width * height <= kMaxPhotoPixels) return std::nullopt;
+  return concat(std::to_string(width), "x", std::to_string(height), " px is over the limit of ",
+                std::to_string(kMaxPhotoPixels), " pixels");
+}
+
+std::optional<std::string> transparency_refusal(std::int64_t transparent, std::int64_t pixels) {
+  if (transparent == 0) return std::nullopt;
+  return concat("the photo has transparency (", transparent == pixels ? "every one" : std::to_string(transparent), " of its ",
+                std::to_string(pixels), " pixels not opaque); a camera photo has none, and what lies under the "
+                "transparent pixels is not what the camera saw: flatten the image onto its background first");
+}
+
+Expected<cv::Mat, std::string> opaque_without_alpha(const cv::Mat& with_alpha) {
+  const int channels = with_alpha.channels();
+  std::int64_t transparent = 0;
+  for (int y = 0; y < with_alpha.rows; ++y) {
+    const uchar* row = with_alpha.ptr(y);
+    for (int x = 0; x < with_alpha.cols; ++x) transparent += row[x * channels + channels - 1] != 255;
+  }
+  if (auto why = transparency_refusal(transparent, static_cast<std::int64_t>(with_alpha.total()))) return Unexpected(*why);
+  cv::Mat opaque(with_alpha.size(), CV_8UC(channels - 1));
+  const int from_to[] = {0, 0, 1, 1, 2, 2};
+  cv::mixChannels(&with_alpha, 1, &opaque, 1, from_to, static_cast<std::size_t>(channels - 1));
+  return opaque;
+}
+
+}  // namespace photo_codecs
+
 Expected<cv::Mat, std::string> decode_photo(std::string_view bytes, const std::string& path, bool grey) {
   if (bytes.empty()) return Unexpected(concat(path, ": an empty file, not an image"));
-  std::optional<Size> size;
-  const bool jpeg = bytes.size() >= 4 && byte(bytes, 0) == 0xFF && byte(bytes, 1) == 0xD8;
-  if (jpeg) {
-    const auto scan = scan_jpeg(bytes);
-    if (!scan.complete) return Unexpected(concat(path, ": truncated or corrupt image (the JPEG does not reach its end-of-image marker)"));
-    size = scan.size;
-  } else if (bytes.size() >= 24 && bytes.substr(0, 8) == "\x89PNG\r\n\x1a\n" && bytes.substr(12, 4) == "IHDR") {
-    size = Size{be32(bytes, 16), be32(bytes, 20)};
-  }
-  if (size && size->width * size->height > kMaxPhotoPixels)
-    return Unexpected(concat(path, ": ", std::to_string(size->width), "x", std::to_string(size->height),
-                             " px is over the limit of ", std::to_string(kMaxPhotoPixels), " pixels"));
-  const int flags = (grey ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR) | cv::IMREAD_IGNORE_ORIENTATION;
-  cv::Mat photo;
+  Expected<cv::Mat, std::string> photo = Unexpected(std::string());
   try {
-    const cv::Mat encoded(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
-    photo = cv::imdecode(encoded, flags);
-  } catch (const cv::Exception& e) {
-    return Unexpected(concat(path, ": not a readable image (", e.err, ")"));
+    if (starts_with(bytes, "\xFF\xD8\xFF")) {
+      if (!jpeg_reaches_its_end(bytes))
+        return Unexpected(concat(path, ": truncated or corrupt image (the JPEG does not reach its end-of-image marker)"));
+      photo = photo_codecs::decode_jpeg(bytes, grey);
+    } else if (starts_with(bytes, "\x89PNG\r\n\x1a\n")) {
+      photo = photo_codecs::decode_png(bytes, grey);
+    } else if (bytes.size() >= 12 && starts_with(bytes, "RIFF") && bytes.substr(8, 4) == "WEBP") {
+      photo = photo_codecs::decode_webp(bytes, grey);
+    } else if (starts_with(bytes, std::string_view("II*\0", 4)) || starts_with(bytes, std::string_view("MM\0*", 4)) ||
+               starts_with(bytes, std::string_view("II+\0", 4)) || starts_with(bytes, std::string_view("MM\0+", 4))) {
+      photo = photo_codecs::decode_tiff(bytes, grey);
+    } else {
+      return Unexpected(concat(path, ": not a readable image (JPEG, PNG, TIFF or WebP)"));
+    }
   } catch (const std::bad_alloc&) {
     return Unexpected(concat(path, ": the image is too large to decode in the memory available"));
+  } catch (const cv::Exception& e) {
+    if (e.code == cv::Error::StsNoMem) return Unexpected(concat(path, ": the image is too large to decode in the memory available"));
+    throw;
   }
-  if (photo.empty()) return Unexpected(concat(path, ": not a readable image (JPEG, PNG, ...), or a truncated or corrupt one"));
+  if (!photo) return Unexpected(concat(path, ": ", photo.error()));
   return photo;
 }
 

@@ -7,7 +7,8 @@ target_compile_definitions(cli_prog_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_S
 gtest_discover_tests(cli_prog_tests)
 
 add_executable(cli_cc_tests scara_cc_test.cpp failure_exit_codes_test.cpp)
-target_link_libraries(cli_cc_tests PRIVATE scara::compiler GTest::gtest_main scara_warnings)
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)  # the tests write their photos
+target_link_libraries(cli_cc_tests PRIVATE scara::compiler opencv_imgcodecs GTest::gtest_main scara_warnings)
 target_compile_definitions(cli_cc_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(cli_cc_tests)
 

@@ -72,6 +72,46 @@ for percent in 10 50 80 90 99; do
   expect_code 3 "the photo cut at $percent %" cc "$tmp/cut.jpg" -o "$tmp/x.jprog"
   expect_err "truncated or corrupt image" "the photo cut at $percent %"
 done
+# Damaged mid-file with the end-of-image marker kept: libjpeg's warning refuses it (a viewer
+# would show the rows it cannot decode as grey, and the compiler would trace them).
+python3 - "$several" "$tmp" <<'PY'
+import random, sys
+data = open(sys.argv[1], 'rb').read()
+start = data.index(b'\xff\xda') + 2
+start += (data[start] << 8) | data[start + 1]
+end = data.rindex(b'\xff\xd9')
+for seed in range(1, 6):
+    rng = random.Random(seed)
+    b = bytearray(data)
+    at = start + (end - start) * (2 + seed) // 10
+    b[at:at + 48] = bytes(rng.randrange(256) for _ in range(48))
+    open(f'{sys.argv[2]}/mid{seed}.jpg', 'wb').write(bytes(b))
+PY
+for seed in 1 2 3 4 5; do
+  expect_code 3 "a JPEG damaged mid-file (seed $seed)" cc "$tmp/mid$seed.jpg" -o "$tmp/x.jprog"
+  expect_err "truncated or corrupt image (libjpeg: \"Corrupt JPEG data" "a JPEG damaged mid-file (seed $seed)"
+done
+head -c $((size / 2)) "$several" >"$tmp/cut-marked.jpg"; printf '\377\331' >>"$tmp/cut-marked.jpg"
+expect_code 3 "a JPEG cut at 50 % with an end marker appended" cc "$tmp/cut-marked.jpg" -o "$tmp/x.jprog"
+expect_err "truncated or corrupt image (libjpeg: " "a JPEG cut at 50 % with an end marker appended"
+# Transparency: what lies under a transparent pixel is not what the camera saw.
+python3 - "$tmp" <<'PY'
+import struct, sys, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+def png(path, alpha):
+    rows = b''.join(b'\0' + b''.join(bytes([200, 120, 40, alpha(x, y)]) for x in range(80)) for y in range(60))
+    ihdr = struct.pack('>IIBBBBB', 80, 60, 8, 6, 0, 0, 0)
+    open(path, 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', ihdr) + chunk(b'IDAT', zlib.compress(rows)) + chunk(b'IEND', b''))
+png(sys.argv[1] + '/clear.png', lambda x, y: 0)
+png(sys.argv[1] + '/one-clear.png', lambda x, y: 128 if (x, y) == (5, 7) else 255)
+png(sys.argv[1] + '/opaque-alpha.png', lambda x, y: 255)
+PY
+expect_code 3 "a fully transparent PNG" cc "$tmp/clear.png" -o "$tmp/x.jprog"
+expect_err "the photo has transparency (every one of its 4800 pixels not opaque)" "a fully transparent PNG"
+expect_code 3 "a PNG with one pixel half transparent" cc "$tmp/one-clear.png" -o "$tmp/x.jprog"
+expect_err "transparency (1 of its 4800 pixels not opaque)" "a PNG with one pixel half transparent"
+"$bin/scara-cc" "$tmp/opaque-alpha.png" --robot "$robot" --calib "$calib" -o "$tmp/x.jprog" >"$tmp/out" 2>"$tmp/err"
+grep -q "transparency" "$tmp/err" && fail "an alpha channel opaque everywhere was refused as transparent"
 python3 - "$tmp/huge.png" <<'PY'
 import struct, sys, zlib
 def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)

@@ -1,8 +1,11 @@
 # Vision and calibration tests, the synthetic-photo kit, the sample-photo writer and the
 # accuracy benchmark.
+# The kit writes its photos with OpenCV's codecs (JPEG at a chosen quality); the product has
+# only a reader and a PNG writer, and never links imgcodecs.
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
 add_library(scara_vision_testkit STATIC synthetic_photo.cpp shape_classes.cpp)
 target_include_directories(scara_vision_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(scara_vision_testkit PUBLIC scara::compiler PRIVATE scara_warnings)
+target_link_libraries(scara_vision_testkit PUBLIC scara::compiler opencv_imgcodecs PRIVATE scara_warnings)
 
 add_executable(vision_tests
   calibration_fit_test.cpp
@@ -13,6 +16,7 @@ add_executable(vision_tests
   end_to_end_test.cpp
   mask_modes_test.cpp
   outlines_test.cpp
+  photo_file_test.cpp
   region_equivalence_test.cpp
   skeleton_graph_test.cpp
   thin_features_test.cpp
