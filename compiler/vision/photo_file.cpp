@@ -108,6 +108,18 @@ Expected<cv::Mat, std::string> opaque_without_alpha(const cv::Mat& with_alpha) {
   return opaque;
 }
 
+cv::Mat grey_from_bgr(const cv::Mat& bgr) {
+  constexpr int kB = 1868, kG = 9617, kR = 4899, kShift = 14;  // 0.114, 0.587, 0.299 of 2^14
+  cv::Mat grey(bgr.size(), CV_8UC1);
+  for (int y = 0; y < bgr.rows; ++y) {
+    const auto* in = bgr.ptr<cv::Vec3b>(y);
+    uchar* out = grey.ptr(y);
+    for (int x = 0; x < bgr.cols; ++x)
+      out[x] = static_cast<uchar>((in[x][0] * kB + in[x][1] * kG + in[x][2] * kR + (1 << (kShift - 1))) >> kShift);
+  }
+  return grey;
+}
+
 }  // namespace photo_codecs
 
 Expected<cv::Mat, std::string> decode_photo(std::string_view bytes, const std::string& path, bool grey) {

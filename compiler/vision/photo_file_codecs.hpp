@@ -25,4 +25,8 @@ std::optional<std::string> transparency_refusal(std::int64_t transparent, std::i
 //! BGRA (or grey+alpha) pixels without their alpha: refused when any pixel is not opaque.
 Expected<cv::Mat, std::string> opaque_without_alpha(const cv::Mat& with_alpha);
 
+//! Grey from BGR with Rec. 601's weights in 14-bit fixed point, rounded (OpenCV's codecs'
+//! conversion for TIFF and CMYK JPEG, which cv::cvtColor's differs from by 1 at times).
+cv::Mat grey_from_bgr(const cv::Mat& bgr);
+
 }  // namespace scara::compiler::photo_codecs

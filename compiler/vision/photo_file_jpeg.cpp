@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <jpeglib.h>
 #include <jerror.h>
-#include <opencv2/imgproc.hpp>
 
 #include "compiler/vision/photo_file_codecs.hpp"
 #include "formats/number_text.hpp"
@@ -130,12 +129,9 @@ Expected<cv::Mat, std::string> decode_jpeg(std::string_view bytes, bool grey) {
     return Unexpected(concat("truncated or corrupt image (libjpeg: \"", d.first_damage, "\"",
                              d.damage_warnings > 1 ? concat(", and ", std::to_string(d.damage_warnings - 1), " more warnings") : "",
                              "; part of the photo would be made up)"));
-  if (cmyk) {
-    cv::Mat bgr = bgr_from_inverted_cmyk(image);
-    if (!grey) return bgr;
-    cv::cvtColor(bgr, image, cv::COLOR_BGR2GRAY);
-  }
-  return image;
+  if (!cmyk) return image;
+  cv::Mat bgr = bgr_from_inverted_cmyk(image);
+  return grey ? grey_from_bgr(bgr) : bgr;
 }
 
 }  // namespace scara::compiler::photo_codecs

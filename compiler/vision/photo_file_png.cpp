@@ -113,6 +113,15 @@ bool run_libpng_write(WriteStructs& s, const cv::Mat& image, PngOutput& out) {
 namespace photo_codecs {
 
 Expected<cv::Mat, std::string> decode_png(std::string_view bytes, bool grey) {
+  // The size from the header chunk first: libpng reads every chunk up to the image data first.
+  if (bytes.size() >= 24 && bytes.substr(12, 4) == "IHDR") {
+    const auto be32 = [&](std::size_t at) {
+      std::int64_t v = 0;
+      for (std::size_t k = 0; k < 4; ++k) v = v << 8 | static_cast<unsigned char>(bytes[at + k]);
+      return v;
+    };
+    if (auto why = size_refusal(be32(16), be32(20))) return Unexpected(*why);
+  }
   PngErrors errors;
   ReadStructs s;
   s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, on_png_error, on_png_warning);

@@ -1,8 +1,8 @@
 // TIFF through libtiff (the first image of the file), read as RGBA whatever its layout.
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <memory>
-#include <opencv2/imgproc.hpp>
 #include <tiffio.h>
 #include <vector>
 
@@ -91,9 +91,7 @@ Expected<cv::Mat, std::string> decode_tiff(std::string_view bytes, bool grey) {
   }
   auto image = opaque_without_alpha(bgra);
   if (!image || !grey) return image;
-  cv::Mat grey_image;
-  cv::cvtColor(*image, grey_image, cv::COLOR_BGR2GRAY);
-  return grey_image;
+  return grey_from_bgr(*image);
 }
 
 }  // namespace scara::compiler::photo_codecs

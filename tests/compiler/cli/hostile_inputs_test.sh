@@ -72,8 +72,9 @@ for percent in 10 50 80 90 99; do
   expect_code 3 "the photo cut at $percent %" cc "$tmp/cut.jpg" -o "$tmp/x.jprog"
   expect_err "truncated or corrupt image" "the photo cut at $percent %"
 done
-# Damaged mid-file with the end-of-image marker kept: libjpeg's warning refuses it (a viewer
-# would show the rows it cannot decode as grey, and the compiler would trace them).
+# Damaged mid-file with the end-of-image marker kept (no 0xFF among the bytes, so no marker
+# appears): libjpeg's warning refuses it (a viewer would show the rows it cannot decode as
+# grey, and the compiler would trace them).
 python3 - "$several" "$tmp" <<'PY'
 import random, sys
 data = open(sys.argv[1], 'rb').read()
@@ -84,7 +85,7 @@ for seed in range(1, 6):
     rng = random.Random(seed)
     b = bytearray(data)
     at = start + (end - start) * (2 + seed) // 10
-    b[at:at + 48] = bytes(rng.randrange(256) for _ in range(48))
+    b[at:at + 48] = bytes(rng.randrange(255) for _ in range(48))
     open(f'{sys.argv[2]}/mid{seed}.jpg', 'wb').write(bytes(b))
 PY
 for seed in 1 2 3 4 5; do
