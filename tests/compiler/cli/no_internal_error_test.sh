@@ -28,6 +28,7 @@ python3 - "$tmp/damaged" "$robot" "$calib" "$camera" "$photo" "$program" "$point
 import os, random, sys
 out = sys.argv[1]
 rng = random.Random(20261216)
+mid_rng = random.Random(20261225)  # its own, so the other variants stay as they were
 for path in sys.argv[2:]:
     data = open(path, 'rb').read()
     base = os.path.basename(path)
@@ -39,12 +40,26 @@ for path in sys.argv[2:]:
         for _ in range(1 + k):
             b[rng.randrange(len(b))] = rng.randrange(256)
         variants[f'flip{k}'] = bytes(b)
+    if base.endswith('.jpg'):  # mid-file damage, the end-of-image marker kept (no 0xFF written)
+        start = data.index(b'\xff\xda') + 2
+        start += (data[start] << 8) | data[start + 1]
+        end = data.rindex(b'\xff\xd9')
+        for k in range(6):
+            b = bytearray(data)
+            at = start + (end - start) * (2 + k) // 10
+            b[at:at + 32] = bytes(mid_rng.randrange(255) for _ in range(32))
+            variants[f'mid{k}'] = bytes(b)
     for name, bytes_ in variants.items():
         open(os.path.join(out, f'{name}.{base}'), 'wb').write(bytes_)
 PY
 damaged() { for f in "$tmp"/damaged/*."$(basename "$1")"; do echo "$f"; done; echo "$tmp/folder"; echo /dev/null; }
 
 for f in $(damaged "$photo"); do run "photo $f" "$bin/scara-cc" "$f" --robot "$robot" --calib "$calib" -o "$tmp/x.jprog"; done
+# A photo damaged mid-file is refused as bad input, never compiled.
+for f in "$tmp"/damaged/mid*."$(basename "$photo")"; do
+  run "photo $f" "$bin/scara-cc" "$f" --robot "$robot" --calib "$calib" -o "$tmp/x.jprog"
+  grep -q "truncated or corrupt image" "$tmp/err" || fail "photo $f: not refused as damaged ($(head -c 300 "$tmp/err"))"
+done
 for f in $(damaged "$robot"); do run "robot $f" "$bin/scara-cc" "$photo" --robot "$f" --calib "$calib" -o "$tmp/x.jprog"; done
 for f in $(damaged "$robot"); do run "scara-robot info $f" "$robot_bin/scara-robot" info "$f"; done
 for f in $(damaged "$calib"); do run "calibration $f" "$bin/scara-cc" "$photo" --robot "$robot" --calib "$f" -o "$tmp/x.jprog"; done
