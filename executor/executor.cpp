@@ -44,10 +44,6 @@ constexpr std::array<bool, kJointCount> kAllServos{true, true, true, true};
 // present position gets there gently.
 constexpr double kHoldSpeedFraction = 0.1;
 
-struct FileCloser {
-  void operator()(std::FILE* f) const { std::fclose(f); }
-};
-
 // What hold_present did: the held ticks (nothing if unread) and whether the hold was sent.
 struct HoldResult {
   std::array<std::optional<std::int32_t>, kJointCount> held{};
@@ -131,6 +127,12 @@ Expected<Cleared, Refusal> preflight(Bus& bus, const robot::RobotDescription& ro
     return Unexpected(std::move(*over));
   const robot::ProgramSample& first = body.samples[options.from_sample];
   const double lift_d1 = pen_up_d1_mm(robot, body, report->present.d1_mm);
+  const double approach_s = approach_duration_s(robot, report->present, first.q, lift_d1, options.approach_fraction);
+  if (!(approach_s <= kMaxApproachS))
+    return Unexpected(Refusal{kExitPreflight, concat("pre-flight: the approach from the present pose at --approach-fraction ",
+                                                     format_fixed(options.approach_fraction, 3), " would take ",
+                                                     format_fixed(approach_s, 0), " s, over ", format_fixed(kMaxApproachS, 0),
+                                                     " s; raise --approach-fraction")});
   robot::SampledProgram approach =
       plan_approach(robot, report->present, first.q, lift_d1, options.approach_fraction, body.period_s);
   if (auto v = robot::check_program(robot, approach))
@@ -220,6 +222,14 @@ Streamed stream_approach_and_program(Bus& bus, const robot::RobotDescription& ro
   return streamed;
 }
 
+// The approach fraction, or the smallest higher one (up to the limits) that lifts within kMaxLiftS.
+double lift_fraction(const robot::RobotDescription& robot, const robot::JointVector& from, const robot::JointVector& to,
+                     double approach_fraction) {
+  double fraction = approach_fraction;
+  while (fraction < 1 && joint_move_duration_s(robot, from, to, fraction) > kMaxLiftS) fraction = std::min(1.0, fraction * 1.25);
+  return fraction;
+}
+
 // After a stop with the arm held: d1 up to the pen-up height, the faulty servo (if any) left
 // where it is; a second signal stops the lift and holds again. The reason's continuation.
 std::string lift_pen(Bus& bus, const robot::RobotDescription& robot, const robot::SampledProgram& body,
@@ -235,7 +245,7 @@ std::string lift_pen(Bus& bus, const robot::RobotDescription& robot, const robot
   to.d1_mm = pen_up_d1_mm(robot, body, from.d1_mm);
   robot::SampledProgram lift;
   lift.period_s = body.period_s;
-  lift.samples = plan_joint_move(robot, from, to, options.approach_fraction, body.period_s);
+  lift.samples = plan_joint_move(robot, from, to, lift_fraction(robot, from, to, options.approach_fraction), body.period_s);
   lift.segments.push_back({robot::SegmentKind::lift, -1, 0, lift.samples.size()});
   if (auto v = robot::check_program(robot, lift)) return "; pen not lifted (" + v->describe() + ")";
   if (to.d1_mm <= from.d1_mm) return "; pen already up";
@@ -276,16 +286,16 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   const ReplyTiming timing{robot.bus.baud_rate, 0, options.turnaround_us};
   if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing))
     return refused({failure->exit_code, failure->message});
-  std::unique_ptr<std::FILE, FileCloser> csv;
-  if (!options.log_path.empty()) {
-    csv.reset(std::fopen(options.log_path.c_str(), "w"));
-    if (!csv) return refused({kExitOutput, "cannot write " + options.log_path + ": " + std::strerror(errno)});
-  }
+  RunLogFile csv;
+  if (!options.log_path.empty())
+    if (auto problem = csv.open(options.log_path)) return refused({kExitOutput, *problem});
 
   const RealtimeScope realtime(options.realtime_priority);
   Bus bus(port, timing, robot.bus.protocol);
   auto cleared = preflight(bus, robot, body, options);
   if (!cleared) return refused(cleared.error(), realtime.note());
+  if (csv.get())
+    if (auto problem = csv.start()) return refused({kExitOutput, *problem}, realtime.note());
   if (auto refusal = torque_on(bus, robot, cleared->report, cleared->approach.samples.front().moving_speed, options.turnaround_us))
     return refused(std::move(*refusal), realtime.note());
 

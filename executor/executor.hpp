@@ -17,6 +17,13 @@
 
 namespace scara::executor {
 
+//! --approach-fraction's range: below it an approach or a lift would crawl for minutes.
+inline constexpr double kMinApproachFraction = 0.01;
+//! Pre-flight refuses an approach that would take longer (at most this many samples are planned).
+inline constexpr double kMaxApproachS = 300;
+//! The pen lift after a stop takes at most this long: faster than --approach-fraction if need be.
+inline constexpr double kMaxLiftS = 2;
+
 struct ExecuteOptions {
   std::size_t from_sample = 0;        //!< resume: the first sample streamed (approached pen up)
   double approach_fraction = 0.25;    //!< of the velocity and acceleration limits, approach and lift

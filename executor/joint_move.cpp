@@ -1,8 +1,10 @@
 #include "executor/joint_move.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "robot/servo_conversion.hpp"
 
@@ -51,10 +53,10 @@ robot::ProgramSample make_sample(const robot::RobotDescription& robot, const rob
   return s;
 }
 
-}  // namespace
-
-std::vector<robot::ProgramSample> plan_joint_move(const robot::RobotDescription& robot, const robot::JointVector& from,
-                                                  const robot::JointVector& to, double fraction, double period_s) {
+// The unit profile's peak speed and acceleration: the slowest joint's, relative to its distance;
+// infinite when nothing moves.
+std::pair<double, double> unit_limits(const robot::RobotDescription& robot, const robot::JointVector& from,
+                                      const robot::JointVector& to, double fraction) {
   double v = std::numeric_limits<double>::infinity();
   double a = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < kJointCount; ++k) {
@@ -64,6 +66,20 @@ std::vector<robot::ProgramSample> plan_joint_move(const robot::RobotDescription&
     v = std::min(v, fraction * robot.joint(j).limits.velocity / d);
     a = std::min(a, fraction * robot.joint(j).limits.acceleration / d);
   }
+  return {v, a};
+}
+
+}  // namespace
+
+double joint_move_duration_s(const robot::RobotDescription& robot, const robot::JointVector& from,
+                             const robot::JointVector& to, double fraction) {
+  const auto [v, a] = unit_limits(robot, from, to, fraction);
+  return std::isfinite(v) ? UnitTrapezoid(v, a).t_total : 0.0;
+}
+
+std::vector<robot::ProgramSample> plan_joint_move(const robot::RobotDescription& robot, const robot::JointVector& from,
+                                                  const robot::JointVector& to, double fraction, double period_s) {
+  const auto [v, a] = unit_limits(robot, from, to, fraction);
   std::vector<robot::ProgramSample> samples;
   robot::JointVector previous = from;
   std::array<std::uint16_t, kJointCount> previous_speed{1, 1, 1, 1};
@@ -100,21 +116,39 @@ double pen_up_d1_mm(const robot::RobotDescription& robot, const robot::SampledPr
   return std::min(lift, robot.joint(JointId::d1).limits.max);
 }
 
+namespace {
+
+using Leg = std::pair<robot::SegmentKind, std::pair<robot::JointVector, robot::JointVector>>;
+
+// The approach's legs: lift d1, move the revolute joints, lower d1.
+std::array<Leg, 3> approach_legs(const robot::JointVector& present, const robot::JointVector& target, double lift_d1_mm) {
+  robot::JointVector lifted = present;
+  lifted.d1_mm = lift_d1_mm;
+  robot::JointVector above = target;
+  above.d1_mm = lift_d1_mm;
+  return {{
+      {robot::SegmentKind::lift, {present, lifted}},
+      {robot::SegmentKind::travel, {lifted, above}},
+      {robot::SegmentKind::plunge, {above, target}},
+  }};
+}
+
+}  // namespace
+
+double approach_duration_s(const robot::RobotDescription& robot, const robot::JointVector& present,
+                           const robot::JointVector& target, double lift_d1_mm, double fraction) {
+  double total = 0;
+  for (const auto& [kind, ends] : approach_legs(present, target, lift_d1_mm))
+    total += joint_move_duration_s(robot, ends.first, ends.second, fraction);
+  return total;
+}
+
 robot::SampledProgram plan_approach(const robot::RobotDescription& robot, const robot::JointVector& present,
                                     const robot::JointVector& target, double lift_d1_mm, double fraction,
                                     double period_s) {
   robot::SampledProgram out;
   out.period_s = period_s;
-  robot::JointVector lifted = present;
-  lifted.d1_mm = lift_d1_mm;
-  robot::JointVector above = target;
-  above.d1_mm = lift_d1_mm;
-  const std::array<std::pair<robot::SegmentKind, std::pair<robot::JointVector, robot::JointVector>>, 3> legs{{
-      {robot::SegmentKind::lift, {present, lifted}},
-      {robot::SegmentKind::travel, {lifted, above}},
-      {robot::SegmentKind::plunge, {above, target}},
-  }};
-  for (const auto& [kind, ends] : legs) {
+  for (const auto& [kind, ends] : approach_legs(present, target, lift_d1_mm)) {
     if (ends.first.as_array() == ends.second.as_array()) continue;
     std::vector<robot::ProgramSample> leg = plan_joint_move(robot, ends.first, ends.second, fraction, period_s);
     out.segments.push_back({kind, -1, out.samples.size(), leg.size()});

@@ -20,6 +20,10 @@ namespace scara::executor {
 std::vector<robot::ProgramSample> plan_joint_move(const robot::RobotDescription& robot, const robot::JointVector& from,
                                                   const robot::JointVector& to, double fraction, double period_s);
 
+//! How long plan_joint_move's move takes (0 when nothing moves), without sampling it.
+double joint_move_duration_s(const robot::RobotDescription& robot, const robot::JointVector& from,
+                             const robot::JointVector& to, double fraction);
+
 //! The d1 height the pen travels at: the description's travel height, else the highest d1 of
 //! the program (its pen-up travel), never below d1_now.
 double pen_up_d1_mm(const robot::RobotDescription& robot, const robot::SampledProgram& program, double d1_now_mm);
@@ -29,5 +33,9 @@ double pen_up_d1_mm(const robot::RobotDescription& robot, const robot::SampledPr
 robot::SampledProgram plan_approach(const robot::RobotDescription& robot, const robot::JointVector& present,
                                     const robot::JointVector& target, double lift_d1_mm, double fraction,
                                     double period_s);
+
+//! How long plan_approach's three legs take, without sampling them.
+double approach_duration_s(const robot::RobotDescription& robot, const robot::JointVector& present,
+                           const robot::JointVector& target, double lift_d1_mm, double fraction);
 
 }  // namespace scara::executor

@@ -1,6 +1,11 @@
 #include "executor/run_log.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 
@@ -60,6 +65,38 @@ std::string format_stalls(const StallStats& stalls) {
                 format_fixed(stalls.timeline_shift_s * kMsPerS, 1), " ms later than planned), bus silent ",
                 std::to_string(stalls.bus_silences), " (longest ", format_fixed(stalls.longest_bus_silence_s * kMsPerS, 1),
                 " ms)\n");
+}
+
+RunLogFile::~RunLogFile() {
+  if (file_) std::fclose(file_);
+  if (created_ && !started_) ::unlink(path_.c_str());
+}
+
+std::optional<std::string> RunLogFile::open(const std::string& path) {
+  path_ = path;
+  int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOCTTY | O_CLOEXEC, 0666);
+  created_ = fd >= 0;
+  if (fd < 0 && errno == EEXIST) fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) return concat("cannot write ", path, ": ", std::strerror(errno));
+  struct stat st{};
+  if (::fstat(fd, &st) != 0 || !(S_ISREG(st.st_mode) || S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))) {
+    ::close(fd);
+    return concat("cannot write ", path, ": not a regular file, a character device or a FIFO");
+  }
+  file_ = ::fdopen(fd, "w");
+  if (!file_) {
+    ::close(fd);
+    return concat("cannot write ", path, ": ", std::strerror(errno));
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> RunLogFile::start() {
+  started_ = true;
+  struct stat st{};
+  if (::fstat(::fileno(file_), &st) == 0 && S_ISREG(st.st_mode) && ::ftruncate(::fileno(file_), 0) != 0)
+    return concat("cannot empty ", path_, ": ", std::strerror(errno));
+  return std::nullopt;
 }
 
 RunLog::RunLog(const robot::RobotDescription& robot, std::FILE* csv, double period_s)

@@ -36,6 +36,28 @@ std::string format_summary(const RunSummary& summary);
 //! One line: the host stalls and bus silences ridden through ("stalls: none" without any).
 std::string format_stalls(const StallStats& stalls);
 
+//! The --log file. Opened before the bus, so an unwritable path is refused first, but emptied
+//! only when the run starts: a refused run leaves an existing log as it was, and removes one it
+//! created.
+class RunLogFile {
+ public:
+  RunLogFile() = default;
+  RunLogFile(const RunLogFile&) = delete;
+  RunLogFile& operator=(const RunLogFile&) = delete;
+  ~RunLogFile();
+  //! Why path cannot be written, or nothing (then get() is the open file, not yet emptied).
+  std::optional<std::string> open(const std::string& path);
+  //! Empties a regular file: the rows start. Why not, or nothing.
+  std::optional<std::string> start();
+  std::FILE* get() const { return file_; }
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+  bool created_ = false;
+  bool started_ = false;
+};
+
 class RunLog : public CycleObserver {
  public:
   //! csv may be null (summary only). Writes the header row.

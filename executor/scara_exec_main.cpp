@@ -16,6 +16,7 @@
 #include "executor/serial_port.hpp"
 #include "executor/setup_cli.hpp"
 #include "executor/sim_faults.hpp"
+#include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "robot/description_yaml.hpp"
 #include "robot/exit_codes.hpp"
@@ -42,7 +43,7 @@ const char* kUsage =
     "  --log FILE.csv        one row per cycle, flushed as it goes\n"
     "  --from-sample N       resume an aborted program at rest sample N (approached pen up)\n"
     "  --dry-run             checks, schedule and bus budget; no bus\n"
-    "  --approach-fraction F fraction of the joint limits for approach and lift (default 0.25)\n"
+    "  --approach-fraction F fraction of the joint limits for approach and lift, 0.01..1 (default 0.25)\n"
     "  --turnaround-us N     USB/OS latency allowed per reply (default 3000)\n"
     "  --failed-reads N      consecutive unanswered or corrupt reads of a servo that stop (default 3)\n"
     "  --max-stall-ms N      longest host stall or whole-bus silence ridden through (default 250)\n"
@@ -69,6 +70,8 @@ int jprog_exit_code(const formats::JprogError& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A log write past `ulimit -f` fails like a full disk; the stop signals are this tool's own.
+  formats::guard_outputs(formats::StopSignals::tool_handles_them);
   if (argc > 1 && std::string_view(argv[1]) == "setup") return executor::run_setup_command(argc - 1, argv + 1);
   std::string program_path, robot_path, port_path;
   long long baud = 0;
@@ -90,7 +93,7 @@ int main(int argc, char** argv) {
   po::positional_options_description positional;
   positional.add("program", 1);
   po::variables_map vm;
-  if (auto problem = placeholder_argument(argc, argv)) {
+  if (auto problem = unusable_argument(argc, argv)) {
     std::cerr << "scara-exec: " << *problem << "\n";
     return kExitUsage;
   }
@@ -119,7 +122,7 @@ int main(int argc, char** argv) {
     std::cerr << "scara-exec: --baud must be within 1.." << executor::kMaxBaudRate << " bps\n";
     return kExitUsage;
   }
-  if (!from_sample_text.empty()) {
+  if (vm.count("from-sample")) {
     const auto n = parse_sample_index(from_sample_text);
     if (!n) {
       std::cerr << "scara-exec: --from-sample must be a sample number (0, 1, 2, ...), not '" << from_sample_text << "'\n";
@@ -137,8 +140,16 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   options.max_stall_s = max_stall_ms * 1e-3;
-  if (!(options.approach_fraction > 0 && options.approach_fraction <= 1)) {
-    std::cerr << "scara-exec: --approach-fraction must be within (0, 1]\n";
+  if (!(options.approach_fraction >= executor::kMinApproachFraction && options.approach_fraction <= 1)) {
+    std::cerr << "scara-exec: --approach-fraction must be within [" << executor::kMinApproachFraction << ", 1]\n";
+    return kExitUsage;
+  }
+  if (options.log_path == "-") {
+    std::cerr << "scara-exec: --log -: the log is a file (standard output carries the progress); name one\n";
+    return kExitUsage;
+  }
+  if (auto collision = formats::output_collision({program_path, robot_path, port_path}, {options.log_path})) {
+    std::cerr << "scara-exec: --log " << *collision << "\n";
     return kExitUsage;
   }
   auto robot = robot::load_robot_description(robot_path);
@@ -175,7 +186,7 @@ int main(int argc, char** argv) {
     auto started = executor::PtySimulator::start(servos, sim_options);
     if (!started) {
       std::cerr << "scara-exec: simulator: " << started.error() << "\n";
-      return kExitInternal;
+      return kExitBadInput;  // like a port that cannot be opened (e.g. no file descriptor left)
     }
     simulator = std::move(*started);
     port_path = simulator->device_path();

@@ -9,6 +9,7 @@
 #include "executor/pty_sim.hpp"
 #include "executor/serial_port.hpp"
 #include "executor/sim_faults.hpp"
+#include "formats/atomic_file.hpp"
 #include "formats/number_text.hpp"
 #include "robot/description_yaml.hpp"
 #include "robot/exit_codes.hpp"
@@ -36,6 +37,7 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  formats::guard_outputs(formats::StopSignals::tool_handles_them);
   std::string robot_path;
   executor::PtySimOptions options;
   std::vector<std::string> faults;
@@ -46,7 +48,7 @@ int main(int argc, char** argv) {
       "seed", po::value(&options.seed), "seed for dropped and corrupted replies")(
       "fault", po::value(&faults)->composing(), "fault to inject");
   po::variables_map vm;
-  if (auto problem = placeholder_argument(argc, argv)) {
+  if (auto problem = unusable_argument(argc, argv)) {
     std::cerr << "scara-sim: " << *problem << "\n";
     return kExitUsage;
   }
@@ -63,6 +65,10 @@ int main(int argc, char** argv) {
   }
   if (robot_path.empty()) {
     std::cerr << "scara-sim: --robot is required\n" << kUsage;
+    return kExitUsage;
+  }
+  if (auto collision = formats::output_collision({robot_path}, {options.log_path})) {
+    std::cerr << "scara-sim: --log " << *collision << "\n";
     return kExitUsage;
   }
   auto robot = robot::load_robot_description(robot_path);

@@ -3,6 +3,7 @@
 #include <asm/termbits.h>  // termios2, BOTHER (glibc's <termios.h> has no custom rates)
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/file.h>
 #include <sys/ioctl.h>
 #include <unistd.h>
 
@@ -38,6 +39,15 @@ std::optional<int> terminal_baud_rate(int fd) {
 Expected<SerialPort, SerialError> SerialPort::open(const std::string& device, int baud_rate) {
   const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return Unexpected(SerialError{device, std::string("cannot open: ") + std::strerror(errno)});
+  // TIOCEXCL keeps other users off, but not root: the advisory lock is what a second scara-exec
+  // (any user) meets. Both are taken before a byte goes out.
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int e = errno;
+    ::close(fd);
+    return Unexpected(SerialError{device, e == EWOULDBLOCK ? std::string("in use by another process (it holds the port's lock); "
+                                                                         "one program at a time on a bus")
+                                                           : std::string("cannot lock (flock): ") + std::strerror(e)});
+  }
   if (ioctl(fd, TIOCEXCL) != 0) {
     const int e = errno;
     ::close(fd);

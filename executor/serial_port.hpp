@@ -1,6 +1,7 @@
 #pragma once
 // A Linux serial port for the Dynamixel bus: raw 8N1, any baud rate through termios2/BOTHER,
-// exclusive open (TIOCEXCL), reads bounded by CLOCK_MONOTONIC deadlines.
+// exclusive open (an advisory flock, which also stops root, and TIOCEXCL), reads bounded by
+// CLOCK_MONOTONIC deadlines.
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +26,8 @@ struct SerialError {
 
 class SerialPort {
  public:
-  //! Opens the device raw 8N1 at baud_rate bps (custom rates allowed) and claims it exclusively.
+  //! Opens the device raw 8N1 at baud_rate bps (custom rates allowed) and claims it exclusively:
+  //! refused while another open of it holds the lock, whoever runs it.
   static Expected<SerialPort, SerialError> open(const std::string& device, int baud_rate);
 
   SerialPort(SerialPort&& other) noexcept;

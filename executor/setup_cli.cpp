@@ -89,7 +89,7 @@ int run_setup_command(int argc, char** argv) {
       "port", po::value(&port_path), "serial device")("apply", "write")("yes", "do not ask")(
       "baud-rates", po::value(&rates_text), "rates")("turnaround-us", po::value(&turnaround_us), "us");
   po::variables_map vm;
-  if (auto problem = placeholder_argument(argc, argv)) {
+  if (auto problem = unusable_argument(argc, argv)) {
     std::cerr << "scara-exec setup: " << *problem << "\n";
     return kExitUsage;
   }

@@ -115,8 +115,10 @@ class StreamRun {
     t0_ns_ = monotonic_ns() + kStartLeadNs;
     last_reply_ns_ = t0_ns_;
     for (std::size_t i = 0; i < samples_.size() && !result_.stop; ++i) {
+      const std::size_t sent_before = result_.samples_sent;
       CycleRecord record = cycle(i);
-      if (observer) observer->on_cycle(record);
+      // A cycle stopped before its goals went out (a signal, a stall, a failed write) is no row.
+      if (observer && result_.samples_sent > sent_before) observer->on_cycle(record);
     }
     result_.stalls.timeline_shift_s = static_cast<double>(shift_ns_) * kSPerNs;
     return std::move(result_);

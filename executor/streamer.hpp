@@ -51,7 +51,8 @@ struct CycleRecord {
   std::array<double, robot::kJointCount> joint_following_error{};
 };
 
-//! Receives every cycle (log, progress); called outside the time-critical part of the cycle.
+//! Receives every cycle whose goals were sent (log, progress); called outside the time-critical
+//! part of the cycle.
 class CycleObserver {
  public:
   virtual ~CycleObserver() = default;

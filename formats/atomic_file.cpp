@@ -1,11 +1,14 @@
 #include "formats/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <cerrno>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +23,61 @@
 namespace scara::formats {
 
 namespace {
+
+// The temporary files being written, for the stop signals' handler: a slot is free (0), being
+// filled or emptied (1), or names a temporary file (2). More writes at once than slots go unlisted.
+constexpr std::size_t kTemporarySlots = 64;
+struct TemporarySlot {
+  std::atomic<int> state{0};
+  std::array<char, PATH_MAX> path{};
+};
+std::array<TemporarySlot, kTemporarySlots> g_temporaries;
+static_assert(std::atomic<int>::is_always_lock_free);
+
+void remove_temporaries_and_end(int signal_number) {
+  for (TemporarySlot& slot : g_temporaries)
+    if (slot.state.load() == 2) ::unlink(slot.path.data());
+  ::signal(signal_number, SIG_DFL);
+  ::raise(signal_number);  // delivered, with its default action, when this handler returns
+}
+
+// Lists a temporary file while it exists; stop signals are blocked from its creation to its listing.
+class ListedTemporary {
+ public:
+  //! mkstemp of name (its XXXXXX replaced), listed; fd() < 0 when mkstemp failed.
+  explicit ListedTemporary(std::vector<char>& name) {
+    sigset_t stops, previous;
+    sigemptyset(&stops);
+    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&stops, s);
+    pthread_sigmask(SIG_BLOCK, &stops, &previous);
+    fd_ = ::mkstemp(name.data());
+    if (fd_ >= 0 && name.size() <= PATH_MAX) {
+      for (TemporarySlot& slot : g_temporaries) {
+        int expected = 0;
+        if (!slot.state.compare_exchange_strong(expected, 1)) continue;
+        std::copy(name.begin(), name.end(), slot.path.begin());
+        slot.state = 2;
+        slot_ = &slot;
+        break;
+      }
+    }
+    pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  }
+  ListedTemporary(const ListedTemporary&) = delete;
+  ListedTemporary& operator=(const ListedTemporary&) = delete;
+  //! Unlisted once renamed or removed.
+  ~ListedTemporary() {
+    if (!slot_) return;
+    slot_->state = 1;
+    slot_->path[0] = '\0';
+    slot_->state = 0;
+  }
+  int fd() const { return fd_; }
+
+ private:
+  int fd_ = -1;
+  TemporarySlot* slot_ = nullptr;
+};
 
 std::optional<std::string> write_all(int fd, std::string_view bytes) {
   std::size_t written = 0;
@@ -55,7 +113,8 @@ std::optional<std::string> replace_regular(const std::string& path, const struct
   std::string pattern = (folder / concat(".", target.filename().string(), ".tmp-XXXXXX")).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
-  const int fd = ::mkstemp(name.data());
+  const ListedTemporary listed(name);
+  const int fd = listed.fd();
   if (fd < 0) return concat(path, ": cannot create a temporary file in ", folder.string(), ": ", std::strerror(errno));
   const std::string temp(name.data());
   const auto give_up = [&](std::string_view what, std::string_view why) {
@@ -96,6 +155,21 @@ std::optional<std::string> replace_regular(const std::string& path, const struct
 }
 
 }  // namespace
+
+void guard_outputs(StopSignals stops) {
+  ::signal(SIGXFSZ, SIG_IGN);
+  if (stops == StopSignals::tool_handles_them) return;
+  struct sigaction action {};
+  action.sa_handler = remove_temporaries_and_end;
+  sigemptyset(&action.sa_mask);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&action.sa_mask, s);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction previous {};
+    // A signal ignored by the parent (nohup, a background job's SIGINT) stays ignored.
+    if (::sigaction(s, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN) continue;
+    ::sigaction(s, &action, nullptr);
+  }
+}
 
 std::optional<std::string> write_file_atomically(const std::string& path, std::string_view bytes) {
   if (path.empty()) return std::string("an empty output file name");

@@ -14,6 +14,17 @@
 
 namespace scara::formats {
 
+//! How a tool's SIGINT, SIGTERM and SIGHUP are taken by guard_outputs.
+enum class StopSignals {
+  remove_temporaries,  //!< the atomic writer's temporary files are removed, then the signal ends the process
+  tool_handles_them,   //!< left to the tool (scara-exec's controlled stop, scara-sim's)
+};
+
+//! Every tool's first call. SIGXFSZ is ignored, so a write past `ulimit -f` fails (EFBIG) and is
+//! reported like a full disk instead of killing the process; with remove_temporaries, a stop
+//! signal during write_file_atomically leaves no temporary file behind.
+void guard_outputs(StopSignals stops = StopSignals::remove_temporaries);
+
 //! Writes bytes to path as described above. Returns the reason on failure (the target is then
 //! unchanged and no temporary file is left behind).
 std::optional<std::string> write_file_atomically(const std::string& path, std::string_view bytes);

@@ -166,7 +166,91 @@ INSTANTIATE_TEST_SUITE_P(
                       std::vector<std::string>{"--from-sample", "1e3", "--sim"},
                       std::vector<std::string>{"--sim-fault", "silent=2:1", "--port", "/dev/null"},
                       std::vector<std::string>{"--max-stall-ms", "0", "--sim"},
-                      std::vector<std::string>{"--sim-fault", "delay=2:300", "--sim"}));
+                      std::vector<std::string>{"--sim-fault", "delay=2:300", "--sim"},
+                      std::vector<std::string>{"--from-sample", "", "--sim"}, std::vector<std::string>{"--log", "", "--sim"},
+                      std::vector<std::string>{"--log", "-", "--sim"},
+                      std::vector<std::string>{"--approach-fraction", "1e-6", "--sim"},
+                      std::vector<std::string>{"--approach-fraction", "0.009", "--sim"}));
+
+// The program or the robot named as the log: refused with 2 before any work, the file kept.
+TEST(ExecCli, ALogThatIsAnInputIsRefusedAndTheInputKept) {
+  const std::string program = write_program("victim.jprog");
+  const std::string text = slurp(program);
+  const std::string link = temp("victim-link.csv");
+  std::remove(link.c_str());
+  ASSERT_EQ(::symlink(program.c_str(), link.c_str()), 0);
+  for (const std::string& log : {program, link}) {
+    std::vector<std::string> args = exec_sim(program);
+    args.insert(args.end(), {"--log", log});
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, kExitUsage) << r.err;
+    EXPECT_NE(r.err.find("the output is also the input"), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(program), text);
+  }
+  const std::string robot = temp("victim.yaml");
+  std::ofstream(robot) << slurp(kRobot);
+  const Result s = run({SCARA_SIM_PATH, "--robot", robot, "--log", robot});
+  EXPECT_EQ(s.exit_code, kExitUsage) << s.err;
+  EXPECT_EQ(slurp(robot), slurp(kRobot));
+}
+
+// Nothing ran: an existing log keeps its rows, and no new log is left behind.
+TEST(ExecCli, APreflightRefusalLeavesTheLogAsItWas) {
+  const std::string existing = temp("kept.csv"), fresh = temp("fresh.csv");
+  std::ofstream(existing) << "an earlier run's rows\n";
+  std::remove(fresh.c_str());
+  for (const std::string& log : {existing, fresh}) {
+    std::vector<std::string> args = exec_sim(write_program("refused.jprog"));
+    args.insert(args.end(), {"--sim-fault", "absent=3", "--log", log});
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, kExitPreflight) << r.err;
+  }
+  EXPECT_EQ(slurp(existing), "an earlier run's rows\n");
+  EXPECT_FALSE(std::ifstream(fresh).good()) << fresh << " was created";
+}
+
+// Under `ulimit -f` the log's writes fail (SIGXFSZ ignored): the run goes on, like a full disk,
+// and ends with 7 naming the row where the log stopped, instead of dying with the pen down.
+TEST(ExecCli, ALogPastTheFileSizeLimitIsAFailedWriteNotADeath) {
+  std::string command = "ulimit -f 8; exec";
+  std::vector<std::string> args = exec_sim(write_program("ulimit.jprog"));
+  args.insert(args.end(), {"--log", temp("ulimit.csv")});
+  for (const std::string& a : args) command += " '" + a + "'";
+  const Result r = run({"/bin/sh", "-c", command});
+  EXPECT_EQ(r.exit_code, kExitOutput) << r.err;
+  EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(the run itself finished)"), std::string::npos) << r.err;
+}
+
+// Without a file descriptor left for the simulator's pty: the bus cannot be opened (3), not a bug.
+TEST(ExecCli, NoFileDescriptorForTheSimulatorIsBadInputNotABug) {
+  std::string command = "ulimit -n 4; exec";
+  for (const std::string& a : exec_sim(write_program("fds.jprog"))) command += " '" + a + "'";
+  const Result r = run({"/bin/sh", "-c", command});
+  EXPECT_EQ(r.exit_code, kExitBadInput) << r.err;
+  EXPECT_NE(r.err.find("openpty failed"), std::string::npos) << r.err;
+}
+
+// One executor per bus, even as root (whom TIOCEXCL does not stop): the second is refused before
+// it writes a byte, and the first runs to its end.
+TEST(ExecCli, ASecondExecutorOnTheSameBusIsRefused) {
+  const std::string out = temp("sim.out"), err = temp("sim.err");
+  const auto [sim, device] = start_scara_sim({"--fault", "position=1:8192"}, out, err);
+  ASSERT_GT(sim, 0);
+  const std::vector<std::string> args{SCARA_EXEC_PATH, write_program("first.jprog"), "--robot", kRobot, "--port", device,
+                                      "--approach-fraction", "1", "--turnaround-us", "5000", "--failed-reads", "5"};
+  const std::string first_out = temp("first.out"), first_err = temp("first.err");
+  const pid_t first = spawn(args, first_out, first_err);
+  ASSERT_GT(first, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const Result second = run(args);
+  const Result r = wait_for(first, first_out, first_err);
+  kill(sim, SIGTERM);
+  wait_for(sim, out, err);
+  EXPECT_EQ(second.exit_code, kExitBadInput) << second.err;
+  EXPECT_NE(second.err.find(device + ": in use by another process"), std::string::npos) << second.err;
+  EXPECT_EQ(r.exit_code, kExitOk) << r.err;
+}
 
 // Boost.Program_options loops forever formatting an error for an argument holding %name%.
 TEST(ExecCli, AnArgumentWithAPlaceholderIsRefusedNotHung) {

@@ -231,5 +231,76 @@ TEST(ExecStream, ASecondSignalStopsThePenLiftAndHoldsAgain) {
   expect_safe_writes(robot, run.log);
 }
 
+// A fraction so small that the approach would take days is refused by pre-flight before it is
+// planned (it used to be sampled until memory ran out), with nothing written to a servo.
+TEST(ExecStream, AnApproachTooSlowIsRefusedBeforeItIsPlanned) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  ExecuteOptions options;
+  options.approach_fraction = 1e-6;
+  std::vector<SimServoSpec> servos = servos_at(robot, program.body.samples.front());
+  servos[0].initial_position_tick += 2000;  // d1 away from the first sample: a real approach
+  const SimRun run = run_on_sim(robot, program, servos, options);
+  EXPECT_EQ(run.outcome.exit_code, kExitPreflight) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("raise --approach-fraction"), std::string::npos) << run.outcome.reason;
+  EXPECT_TRUE(goals_written(run.log).empty());
+}
+
+// At the slowest --approach-fraction the pen lift after a signal would crawl for many seconds;
+// it takes at most kMaxLiftS (the lift rows of the log count its periods).
+TEST(ExecStream, ThePenLiftAfterASignalIsBoundedInTime) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  std::atomic<bool> stop{false};
+  ExecuteOptions options;
+  options.stop_requested = &stop;
+  options.approach_fraction = kMinApproachFraction;
+  options.log_path = temp("lift.csv");
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options,
+                                [&](PtySimulator&) {
+                                  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+                                  stop = true;  // d1 is then below 10 mm: a lift at 1 % takes over 5 s
+                                });
+  ASSERT_EQ(run.outcome.exit_code, kExitInterrupted) << run.outcome.reason;
+  EXPECT_NE(run.outcome.reason.find("; pen lifted to d1 = 10.00 mm"), std::string::npos) << run.outcome.reason;
+  const std::string log = slurp(options.log_path);
+  std::size_t lift_rows = 0;
+  for (std::size_t at = log.find("\nlift,"); at != std::string::npos; at = log.find("\nlift,", at + 1)) ++lift_rows;
+  EXPECT_GT(lift_rows, 0u);
+  EXPECT_LE(static_cast<double>(lift_rows) * program.body.period_s, kMaxLiftS + 3 * program.body.period_s);
+}
+
+// An interrupted run's log holds only the cycles whose goals went out: every program row's goals
+// are the program's (scara-verify and the report match them), and there is one row per sample sent.
+TEST(ExecStream, AnInterruptedRunLogsOnlyWhatWasSent) {
+  const robot::RobotDescription robot = sample_robot();
+  const formats::Program program = sample_program(robot);
+  std::atomic<bool> stop{false};
+  ExecuteOptions options;
+  options.stop_requested = &stop;
+  options.log_path = temp("interrupted.csv");
+  const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options,
+                                [&](PtySimulator&) {
+                                  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+                                  stop = true;
+                                });
+  ASSERT_EQ(run.outcome.exit_code, kExitInterrupted) << run.outcome.reason;
+  std::istringstream log(slurp(options.log_path));
+  std::string line;
+  std::getline(log, line);  // the header
+  std::size_t program_rows = 0;
+  while (std::getline(log, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
+    ASSERT_GE(f.size(), 8u) << line;
+    if (f[0] != "program") continue;
+    ++program_rows;
+    const robot::ProgramSample& s = program.body.samples.at(std::stoul(f[1]));
+    for (std::size_t k = 0; k < robot::kJointCount; ++k) EXPECT_EQ(std::stoi(f[4 + k]), s.goal_tick[k]) << line;
+  }
+  EXPECT_EQ(program_rows, run.outcome.samples_streamed);
+}
+
 }  // namespace
 }  // namespace scara::executor

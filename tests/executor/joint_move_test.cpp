@@ -23,6 +23,8 @@ robot::JointVector random_pose(const robot::RobotDescription& robot, std::mt1993
   return robot::JointVector::from_array(q);
 }
 
+robot::JointVector target_rest() { return {5.0, 0.1, 0.2, 0.3}; }
+
 TEST(JointMove, ApproachIsValidStartsAtPresentEndsAtTargetLiftsFirst) {
   const robot::RobotDescription robot = sample_robot();
   std::mt19937_64 random(2026);
@@ -46,6 +48,26 @@ TEST(JointMove, ApproachIsValidStartsAtPresentEndsAtTargetLiftsFirst) {
       }
     }
   }
+}
+
+// The durations pre-flight and the pen lift are bounded by, computed without sampling: the
+// sampled moves' lengths, to within the period and the two samples at rest at each end.
+TEST(JointMove, DurationsAreThoseOfTheSampledMoves) {
+  const robot::RobotDescription robot = sample_robot();
+  std::mt19937_64 random(29);
+  for (int trial = 0; trial < 50; ++trial) {
+    const robot::JointVector present = random_pose(robot, random);
+    const robot::JointVector target = random_pose(robot, random);
+    const double lift = std::max({present.d1_mm, target.d1_mm, 20.0});
+    const double fraction = std::uniform_real_distribution<double>(0.01, 1.0)(random);
+    const double move_s = joint_move_duration_s(robot, present, target, fraction);
+    const double sampled_s = static_cast<double>(plan_joint_move(robot, present, target, fraction, 0.01).size() - 3) * 0.01;
+    EXPECT_NEAR(move_s, sampled_s, 0.01) << "trial " << trial;
+    const double approach_s = approach_duration_s(robot, present, target, lift, fraction);
+    const double approach_sampled_s = static_cast<double>(plan_approach(robot, present, target, lift, fraction, 0.01).samples.size()) * 0.01;
+    EXPECT_NEAR(approach_s, approach_sampled_s, 3 * 0.04) << "trial " << trial;
+  }
+  EXPECT_EQ(joint_move_duration_s(robot, target_rest(), target_rest(), 0.5), 0.0);
 }
 
 TEST(JointMove, StaysWithinTheFractionOfTheLimits) {

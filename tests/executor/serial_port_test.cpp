@@ -51,10 +51,20 @@ TEST(SerialPort, OpensExclusively) {
   int excl = 0;
   ASSERT_EQ(ioctl(first->fd(), TIOCGEXCL, &excl), 0);
   EXPECT_EQ(excl, 1);
-  if (geteuid() != 0) {  // root (CAP_SYS_ADMIN) may open an exclusive tty anyway
-    auto second = SerialPort::open(sim->device_path(), 1000000);
-    EXPECT_FALSE(second);
+  // Root (CAP_SYS_ADMIN) may open an exclusive tty anyway; the lock refuses it too.
+  auto second = SerialPort::open(sim->device_path(), 1000000);
+  ASSERT_FALSE(second);
+  EXPECT_NE(second.error().describe().find("in use by another process"), std::string::npos) << second.error().describe();
+}
+
+TEST(SerialPort, TheLockIsReleasedWithThePort) {
+  auto sim = start_sim(1000000);
+  {
+    auto first = SerialPort::open(sim->device_path(), 1000000);
+    ASSERT_TRUE(first);
   }
+  auto again = SerialPort::open(sim->device_path(), 1000000);
+  EXPECT_TRUE(again) << again.error().describe();
 }
 
 TEST(SerialPort, MissingDeviceIsAClearError) {
