@@ -17,6 +17,7 @@
 #include "executor/setup_cli.hpp"
 #include "executor/sim_faults.hpp"
 #include "formats/atomic_file.hpp"
+#include "formats/out_of_memory.hpp"
 #include "formats/jprog.hpp"
 #include "robot/description_yaml.hpp"
 #include "robot/exit_codes.hpp"
@@ -67,11 +68,7 @@ int jprog_exit_code(const formats::JprogError& e) {
   return e.kind == formats::JprogError::Kind::integrity ? kExitValidation : kExitBadInput;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // A log write past `ulimit -f` fails like a full disk; the stop signals are this tool's own.
-  formats::guard_outputs(formats::StopSignals::tool_handles_them);
+int run(int argc, char** argv) {
   if (argc > 1 && std::string_view(argv[1]) == "setup") return executor::run_setup_command(argc - 1, argv + 1);
   std::string program_path, robot_path, port_path;
   long long baud = 0;
@@ -226,4 +223,11 @@ int main(int argc, char** argv) {
     return kExitOutput;
   }
   return outcome.exit_code;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A log write past `ulimit -f` fails like a full disk; the stop signals are this tool's own.
+  formats::guard_outputs(formats::StopSignals::tool_handles_them);
+  return formats::run_guarded("scara-exec", std::cerr, [&] { return run(argc, argv); });
 }

@@ -10,6 +10,7 @@
 #include "executor/serial_port.hpp"
 #include "executor/sim_faults.hpp"
 #include "formats/atomic_file.hpp"
+#include "formats/out_of_memory.hpp"
 #include "formats/number_text.hpp"
 #include "robot/description_yaml.hpp"
 #include "robot/exit_codes.hpp"
@@ -34,10 +35,7 @@ const char* kUsage =
     "delay=ID:RAW its Return Delay Time register (default 250 = 500 us, as from the factory);\n"
     "factory=ID starts it as from the factory (ID 1, the model's factory rate and angle limits).\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  formats::guard_outputs(formats::StopSignals::tool_handles_them);
+int run(int argc, char** argv) {
   std::string robot_path;
   executor::PtySimOptions options;
   std::vector<std::string> faults;
@@ -101,4 +99,10 @@ int main(int argc, char** argv) {
   std::fputs(formats::concat("scara-sim: ", std::to_string((*sim)->instructions().size()), " instructions received\n").c_str(),
              stderr);
   return kExitOk;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  formats::guard_outputs(formats::StopSignals::tool_handles_them);
+  return formats::run_guarded("scara-sim", std::cerr, [&] { return run(argc, argv); });
 }

@@ -7,6 +7,7 @@ add_library(scara_formats STATIC
   jprog_syntax.cpp
   jprog_writer.cpp
   number_text.cpp
+  out_of_memory.cpp
   program_csv.cpp
   svg.cpp)
 add_library(scara::formats ALIAS scara_formats)

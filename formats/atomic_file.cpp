@@ -15,7 +15,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "formats/number_text.hpp"
@@ -200,16 +199,13 @@ std::optional<std::string> read_file(const std::string& path, std::size_t limit)
   if (unreadable_reason(path)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  if (limit == std::string::npos) {
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) return std::nullopt;
-    return buffer.str();
-  }
+  // Appended chunk by chunk: out of memory throws std::bad_alloc (a stream's << would swallow it
+  // and hand back a truncated file as if whole).
+  const std::size_t most = limit == std::string::npos ? limit : limit + 1;
   std::string text;
   std::vector<char> chunk(1 << 16);
-  while (text.size() <= limit && in) {
-    in.read(chunk.data(), static_cast<std::streamsize>(std::min(chunk.size(), limit + 1 - text.size())));
+  while (text.size() < most && in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(std::min(chunk.size(), most - text.size())));
     text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) return std::nullopt;

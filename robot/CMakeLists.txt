@@ -15,4 +15,4 @@ target_link_libraries(scara_robot
 target_compile_features(scara_robot PUBLIC cxx_std_20)
 
 add_executable(scara-robot scara_robot_main.cpp)
-target_link_libraries(scara-robot PRIVATE scara::robot Boost::program_options scara_warnings)
+target_link_libraries(scara-robot PRIVATE scara::robot scara::formats Boost::program_options scara_warnings)

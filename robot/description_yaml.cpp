@@ -119,6 +119,19 @@ class Reader {
   void record_default(const std::string& path, std::string value) { canonical[path] = std::move(value); }
 };
 
+// Physically sensible ranges, in the file's units: a value outside is a typo or an attack (1e300
+// overflows the kinematics, 1e-300 a motion's duration), never an arm.
+constexpr double kMaxLengthMm = 10000;       // a link or a joint range of 10 m
+constexpr double kMaxAngleDeg = 3600;        // ten turns: past any multi-turn servo's range
+constexpr double kMinRate = 1e-3;            // velocity or acceleration, mm or deg per s (s²)
+constexpr double kMaxRate = 1e6;
+
+// Refuses a value outside [lo, hi], naming the field and the range.
+void check_range(Reader& r, const YAML::Node& node, const std::string& path, double value, double lo, double hi) {
+  if (value >= lo && value <= hi) return;
+  r.fail(node, path, "must be within " + format_shortest(lo) + " .. " + format_shortest(hi) + ", got " + format_shortest(value));
+}
+
 Links read_links(Reader& r, const YAML::Node& node) {
   r.check_keys(node, "links", {"l1_mm", "l2_mm", "l3_mm", "l4_mm"});
   Links links;
@@ -128,6 +141,7 @@ Links read_links(Reader& r, const YAML::Node& node) {
     const std::string path = join("links", key);
     *out = r.number(node[key], path);
     if (*out < 0) r.fail(node[key], path, "a length cannot be negative");
+    check_range(r, node[key], path, *out, 0, kMaxLengthMm);
   }
   if (links.l2_mm == 0) r.fail(node["l2_mm"], "links.l2_mm", "must be greater than 0");
   if (links.l3_mm == 0) r.fail(node["l3_mm"], "links.l3_mm", "must be greater than 0");
@@ -144,17 +158,21 @@ void read_limits(Reader& r, const YAML::Node& node, const std::string& path, Joi
   const char* fol_key = prismatic ? "following_error_mm" : "following_error_deg";
   r.check_keys(node, path, {min_key, max_key, vel_key, acc_key}, {fol_key});
   const double scale = prismatic ? 1.0 : kRadPerDeg;
-  limits.min = scale * r.number(node[min_key], join(path, min_key));
-  limits.max = scale * r.number(node[max_key], join(path, max_key));
+  const double most = prismatic ? kMaxLengthMm : kMaxAngleDeg;
+  const auto read = [&](const char* key, double lo, double hi) {
+    const double value = r.number(node[key], join(path, key));
+    check_range(r, node[key], join(path, key), value, lo, hi);
+    return scale * value;
+  };
+  limits.min = read(min_key, -most, most);
+  limits.max = read(max_key, -most, most);
   if (!(limits.min < limits.max))
     r.fail(node[max_key], join(path, max_key), std::string("must be greater than ") + min_key);
-  limits.velocity = scale * r.number(node[vel_key], join(path, vel_key));
-  if (!(limits.velocity > 0)) r.fail(node[vel_key], join(path, vel_key), "must be greater than 0");
-  limits.acceleration = scale * r.number(node[acc_key], join(path, acc_key));
-  if (!(limits.acceleration > 0)) r.fail(node[acc_key], join(path, acc_key), "must be greater than 0");
+  limits.velocity = read(vel_key, kMinRate, kMaxRate);
+  limits.acceleration = read(acc_key, kMinRate, kMaxRate);
   const double default_following = prismatic ? 1.0 : 5.0;  // mm or deg
   if (node[fol_key]) {
-    limits.following_error = scale * r.number(node[fol_key], join(path, fol_key));
+    limits.following_error = read(fol_key, 0, most);
     if (!(limits.following_error > 0))
       r.fail(node[fol_key], join(path, fol_key), "must be greater than 0");
   } else {

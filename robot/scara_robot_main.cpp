@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "formats/atomic_file.hpp"
+#include "formats/out_of_memory.hpp"
 #include "robot/description_yaml.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/option_placeholders.hpp"
@@ -141,7 +143,7 @@ int run_ik(const RobotDescription& robot, const std::vector<std::string>& args, 
 }  // namespace
 
 int run(int argc, char** argv) {
-  if (auto problem = placeholder_argument(argc, argv)) {
+  if (auto problem = unusable_argument(argc, argv)) {
     std::cerr << "scara-robot: " << *problem << "\n";
     return kExitUsage;
   }
@@ -190,13 +192,8 @@ int run(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  int code = kExitInternal;
-  try {
-    code = run(argc, argv);
-  } catch (const std::bad_alloc&) {
-    std::fputs("scara-robot: out of memory: the input is larger than this machine can handle\n", stderr);
-    return kExitBadInput;
-  }
+  formats::guard_outputs();
+  const int code = formats::run_guarded("scara-robot", std::cerr, [&] { return run(argc, argv); });
   std::cout.flush();
   // Every report goes to the standard output: a failed write there (a full disk, /dev/full) fails.
   if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {

@@ -52,6 +52,9 @@ std::string fingerprint(const Calibration& calibration);
 
 //! Maps one undistorted pixel to mm (no check of the projective sign; see maps_forward()).
 geometry::PointMm px_to_mm(const Calibration& calibration, PointPx p_img_px);
+//! Whether a px_to_mm matrix maps the plane onto a line or a point (a calibration file with it
+//! is refused, and so is a fit that gives it).
+bool is_singular(const std::array<double, 9>& px_to_mm);
 //! Maps a ring of undistorted pixels to mm (orientation unchanged, may be reversed in mm).
 geometry::RingMm px_to_mm(const Calibration& calibration, const RingPx& ring_px);
 //! The inverse mapping mm -> undistorted px; nothing when the matrix is singular.

@@ -152,9 +152,7 @@ Expected<Calibration, std::string> parse_calibration_yaml(const std::string& yam
     const auto& h = c.px_to_mm;
     if (c.model != PlaneModel::kHomography && !(h[6] == 0 && h[7] == 0 && h[8] == 1))
       fail(rows, "px_to_mm", std::string("the last row of an ") + to_string(c.model) + " map must be [0, 0, 1]");
-    const double det = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) +
-                       h[2] * (h[3] * h[7] - h[4] * h[6]);
-    if (!(std::abs(det) > 1e-12)) fail(rows, "px_to_mm", "the matrix is singular");
+    if (is_singular(h)) fail(rows, "px_to_mm", "the matrix is singular");
     c.point_count = integer(keys["points"], "points", 0);
     c.rms_mm = number(keys["rms_mm"], "rms_mm");
     c.max_mm = number(keys["max_mm"], "max_mm");

@@ -285,6 +285,9 @@ Expected<FitReport, FitFailure> fit(const std::vector<PointPair>& pairs, PlaneMo
   c.rms_mm = std::sqrt(sum2 / count);
   for (double h : c.px_to_mm)
     if (!std::isfinite(h)) return Unexpected(FitFailure{std::string(to_string(model)) + ": the fit is not finite"});
+  if (is_singular(c.px_to_mm))
+    return Unexpected(FitFailure{std::string(to_string(model)) +
+                                 ": the fit is singular: the robot points lie on one line or at one point"});
   if (!std::isfinite(c.rms_mm)) return Unexpected(FitFailure{std::string(to_string(model)) + ": the residuals are not finite"});
   if (count == minimum_points(model) && model != PlaneModel::kPaper)
     report.warnings.push_back(std::to_string(count) + " points are exactly enough for " + to_string(model) +

@@ -26,6 +26,11 @@ geometry::RingMm px_to_mm(const Calibration& c, const RingPx& ring) {
   return out;
 }
 
+bool is_singular(const std::array<double, 9>& h) {
+  const double det = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) + h[2] * (h[3] * h[7] - h[4] * h[6]);
+  return !(std::abs(det) > 1e-12);
+}
+
 bool maps_forward(const Calibration& c, PointPx p) {
   const auto& h = c.px_to_mm;
   return h[6] * p.x_px + h[7] * p.y_px + h[8] > 0;

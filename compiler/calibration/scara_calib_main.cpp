@@ -16,7 +16,9 @@
 #include "compiler/calibration/scara_calib_marks.hpp"
 #include "compiler/calibration/scara_calib_options.hpp"
 #include "compiler/calibration/scara_calib_target.hpp"
+#include "compiler/cli/failure_exit_codes.hpp"
 #include "formats/atomic_file.hpp"
+#include "formats/out_of_memory.hpp"
 #include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/option_placeholders.hpp"
@@ -116,12 +118,15 @@ int run_chessboard(const po::variables_map& vm) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (auto problem = placeholder_argument(argc, argv)) {  // before every command: the parser would hang on it
+  formats::guard_outputs();
+  if (auto problem = unusable_argument(argc, argv)) {  // before every command: the parser would hang on it
     std::cerr << "scara-calib: " << *problem << "\n";
     return kExitUsage;
   }
-  if (argc >= 2 && std::string(argv[1]) == "marks") return run_marks_command(argc - 1, argv + 1);
-  if (argc >= 2 && std::string(argv[1]) == "target") return run_target_command(argc - 1, argv + 1);
+  if (argc >= 2 && std::string(argv[1]) == "marks")
+    return formats::run_guarded("scara-calib", std::cerr, [&] { return run_marks_command(argc - 1, argv + 1); }, cli::opencv_out_of_memory);
+  if (argc >= 2 && std::string(argv[1]) == "target")
+    return formats::run_guarded("scara-calib", std::cerr, [&] { return run_target_command(argc - 1, argv + 1); }, cli::opencv_out_of_memory);
   po::options_description options(
       "scara-calib: pixel -> mm calibration\n"
       "  scara-calib --points PAIRS.csv [--model paper|affine|homography] [--camera CAMERA.yaml] -o CALIB.yaml\n"
@@ -167,14 +172,11 @@ int main(int argc, char** argv) {
   for (const char* key : {"marks-photo", "marks", "target", "calib", "camera"})
     if (vm.count(key)) inputs.push_back(vm[key].as<std::string>());
   if (collides(inputs, vm["output"].as<std::string>())) return kExitUsage;
-  int code = kExitInternal;
-  try {
-    if (vm.count("marks-photo")) code = run_marks_photo(vm);
-    else if (vm.count("target")) code = run_target_photo(vm);
-    else code = vm.count("points") ? run_points(vm) : run_chessboard(vm);
-  } catch (const std::bad_alloc&) {
-    return calib_failure(kExitBadInput, "out of memory: the input is larger than this machine can handle");
-  }
+  const int code = formats::run_guarded("scara-calib", std::cerr, [&] {
+    if (vm.count("marks-photo")) return run_marks_photo(vm);
+    if (vm.count("target")) return run_target_photo(vm);
+    return vm.count("points") ? run_points(vm) : run_chessboard(vm);
+  }, cli::opencv_out_of_memory);
   if (const auto error = formats::flush_output(std::cout)) {
     std::cerr << "scara-calib: " << *error << "\n";
     return code == kExitOk ? kExitOutput : code;

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
-#include <new>
+#include <system_error>
 #include <opencv2/core/utility.hpp>
 #include <thread>
 
+#include "compiler/cli/failure_exit_codes.hpp"
 #include "formats/number_text.hpp"
+#include "formats/out_of_memory.hpp"
 #include "robot/exit_codes.hpp"
 
 namespace scara::compiler::cli {
@@ -24,18 +26,25 @@ std::vector<CompileOutcome> compile_all(const std::vector<std::string>& photo_pa
     for (std::size_t i = next++; i < photo_paths.size(); i = next++) {
       try {
         outcomes[i] = compile_photo(photo_paths[i], settings);
-      } catch (const std::bad_alloc&) {
-        outcomes[i] = CompileOutcome{};
-        outcomes[i].exit_code = kExitBadInput;
-        outcomes[i].error = formats::concat(photo_paths[i], ": out of memory: the photo or the options ask for more than this machine has");
       } catch (const std::exception& e) {
-        outcomes[i].exit_code = kExitInternal;
-        outcomes[i].error = formats::concat(photo_paths[i], ": internal error: ", e.what());
+        outcomes[i] = CompileOutcome{};
+        if (auto what = formats::out_of_memory(e, opencv_out_of_memory)) {
+          outcomes[i].exit_code = kExitBadInput;
+          outcomes[i].error = formats::concat(photo_paths[i], ": out of memory (", *what,
+                                              "): the photo or the options ask for more than this machine has");
+        } else {
+          outcomes[i].exit_code = kExitInternal;
+          outcomes[i].error = formats::concat(photo_paths[i], ": internal error: ", e.what());
+        }
       }
     }
   };
   std::vector<std::thread> threads;
-  for (unsigned t = 1; t < jobs; ++t) threads.emplace_back(worker);
+  try {
+    for (unsigned t = 1; t < jobs; ++t) threads.emplace_back(worker);
+  } catch (const std::system_error&) {
+    // No thread left to start (a process limit): the ones started, and this one, do every photo.
+  }
   worker();
   for (auto& t : threads) t.join();
   return outcomes;

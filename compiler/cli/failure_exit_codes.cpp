@@ -1,8 +1,16 @@
 #include "compiler/cli/failure_exit_codes.hpp"
 
+#include <opencv2/core.hpp>
+
 #include "robot/exit_codes.hpp"
 
 namespace scara::compiler::cli {
+
+std::optional<std::string> opencv_out_of_memory(const std::exception& e) {
+  const auto* cv_error = dynamic_cast<const cv::Exception*>(&e);
+  if (cv_error && cv_error->code == cv::Error::StsNoMem) return "OpenCV: " + cv_error->err;
+  return std::nullopt;
+}
 
 int exit_code(const VisionFailure& failure) {
   switch (failure.kind) {

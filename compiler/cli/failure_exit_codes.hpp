@@ -1,6 +1,10 @@
 #pragma once
 // The documented exit code (robot/exit_codes.hpp) of each compiler stage's failure, in one
 // place: the stages return failures that say where and why, the command lines map them here.
+#include <exception>
+#include <optional>
+#include <string>
+
 #include "compiler/planning/plan.hpp"
 #include "compiler/vision/pipeline.hpp"
 
@@ -8,5 +12,9 @@ namespace scara::compiler::cli {
 
 int exit_code(const VisionFailure& failure);
 int exit_code(const PlanFailure& failure);
+
+//! OpenCV's out of memory (its "Insufficient memory" error) for formats::out_of_memory: an
+//! exit 3 like std::bad_alloc.
+std::optional<std::string> opencv_out_of_memory(const std::exception& e);
 
 }  // namespace scara::compiler::cli

@@ -66,6 +66,7 @@ struct Usage {
 };
 
 constexpr std::size_t kMaxConfigBytes = 64 * 1024;  // a real config has a few lines
+constexpr std::int64_t kMaxJobs = 1024;
 
 //! The line of the first byte that is no text (a control character other than tab, CR, LF).
 std::optional<std::int64_t> control_byte_line(std::string_view text) {
@@ -94,7 +95,7 @@ po::options_description general_options() {
       ("timings", po::bool_switch(), "print the time of each stage to stderr (ms)")
       ("report", po::bool_switch(), "print the planner's report to stderr")
       ("note", po::value<std::vector<std::string>>()->composing(), "a note line for the program header (repeatable)")
-      ("jobs,j", po::value<unsigned>()->default_value(0), "batch: parallel compiles (0: every core)")
+      ("jobs,j", po::value<std::string>()->default_value("0"), "batch: parallel compiles, 0..1024 (0: every core)")
       ("outline", po::value<std::string>(), "vision: subpixel | harris | centerline (line art: one stroke along every thin dark line, drawn once); the same as --vision outline=MODE")
       ("threshold", po::value<std::string>(), "vision: paper | hls:H0-H1,S0-S1,L0-L1 | grey:T | otsu | auto | adaptive[:BLOCK,C], each optionally ',light' (default: auto)")
       ("vision", po::value<std::vector<std::string>>()->composing(), "vision: KEY=VALUE (repeatable; keys and defaults below)");
@@ -172,9 +173,9 @@ std::vector<std::string> output_paths(const Run& r) {
   std::vector<std::string> outputs;
   const bool batch = !r.output_dir.empty();
   for (const auto& photo : batch ? r.photos : std::vector<std::string>{r.photos.front()}) {
+    outputs.push_back(batch ? stem_output(r.output_dir, photo, r.settings.emit) : r.output);
     for (const auto& p : r.previews)
       outputs.push_back(batch ? (fs::path(r.output_dir) / concat(fs::path(photo).stem().string(), ".preview.", p)).string() : p);
-    outputs.push_back(batch ? stem_output(r.output_dir, photo, r.settings.emit) : r.output);
   }
   return outputs;
 }
@@ -189,20 +190,19 @@ void print_timings(std::ostream& err, const std::string& photo, const StageTimin
 //! Writes the outputs of one outcome; returns the exit code.
 int write_outcome(const CompileOutcome& outcome, const std::string& output, const std::vector<std::string>& previews,
                   std::ostream& out, std::ostream& err) {
+  // The output first: a preview is of a written program only.
+  if (output == "-") {
+    out << outcome.output;
+  } else if (auto e = formats::write_file_atomically(output, outcome.output)) {
+    err << "scara-cc: " << *e << "\n";
+    return kExitOutput;
+  }
   for (const auto& preview : previews) {
     const bool png = fs::path(preview).extension() == ".png";
     if (auto e = formats::write_file_atomically(preview, png ? outcome.png_preview : outcome.svg_preview)) {
       err << "scara-cc: " << *e << "\n";
       return kExitOutput;
     }
-  }
-  if (output == "-") {
-    out << outcome.output;
-    return kExitOk;
-  }
-  if (auto e = formats::write_file_atomically(output, outcome.output)) {
-    err << "scara-cc: " << *e << "\n";
-    return kExitOutput;
   }
   return kExitOk;
 }
@@ -254,7 +254,7 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
   positional.add("photo", -1);
   po::variables_map vm;
   std::map<std::string, fs::path> config_base;  // option -> folder of the config file that gave it
-  if (auto problem = placeholder_argument(argc, argv)) {
+  if (auto problem = unusable_argument(argc, argv)) {
     err << "scara-cc: " << *problem << "\n";
     return kExitUsage;
   }
@@ -325,7 +325,9 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
     }
     r.timings = vm["timings"].as<bool>();
     r.report = vm["report"].as<bool>();
-    r.jobs = vm["jobs"].as<unsigned>();
+    const auto jobs = formats::parse_int(vm["jobs"].as<std::string>(), 0, kMaxJobs);
+    if (!jobs) throw Usage{concat("--jobs: '", vm["jobs"].as<std::string>(), "' is not a whole number within 0..", std::to_string(kMaxJobs))};
+    r.jobs = static_cast<unsigned>(*jobs);
     if (vm.count("note")) r.settings.notes = vm["note"].as<std::vector<std::string>>();
     for (const auto& note : r.settings.notes)
       if (auto e = formats::header_text_problem("note", note)) throw Usage{concat("--", *e)};
@@ -336,9 +338,14 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
       if (auto e = set_vision_option(r.settings.vision, "outline", vm["outline"].as<std::string>()))
         throw Usage{concat("--", e->describe())};
     if (vm.count("vision"))
-      for (const auto& kv : vm["vision"].as<std::vector<std::string>>()) {
+      for (std::set<std::string> given; const auto& kv : vm["vision"].as<std::vector<std::string>>()) {
         const auto eq = kv.find('=');
         if (eq == std::string::npos) throw Usage{concat("--vision: '", kv, "' is not KEY=VALUE")};
+        // One value per setting, as for every other option: a second one would silently win.
+        const std::string key = kv.substr(0, eq);
+        if ((key == "threshold" || key == "outline") && vm.count(key))
+          throw Usage{concat("--", key, " and --vision ", key, "= both given: give one")};
+        if (!given.insert(key).second) throw Usage{concat("--vision ", key, "= given twice: give one")};
         if (auto e = set_vision_option(r.settings.vision, kv.substr(0, eq), kv.substr(eq + 1)))
           throw Usage{concat("--vision ", e->describe())};
       }

@@ -1,18 +1,16 @@
 #include <iostream>
-#include <new>
 
+#include "compiler/cli/failure_exit_codes.hpp"
 #include "compiler/cli/scara_cc.hpp"
 #include "formats/atomic_file.hpp"
+#include "formats/out_of_memory.hpp"
 #include "robot/exit_codes.hpp"
 
 int main(int argc, char** argv) {
-  int code = scara::kExitInternal;
-  try {
-    code = scara::compiler::cli::run_scara_cc(argc, argv, std::cout, std::cerr);
-  } catch (const std::bad_alloc&) {
-    std::cerr << "scara-cc: out of memory: the input is larger than this machine can handle\n";
-    return scara::kExitBadInput;
-  }
+  scara::formats::guard_outputs();
+  const int code = scara::formats::run_guarded(
+      "scara-cc", std::cerr, [&] { return scara::compiler::cli::run_scara_cc(argc, argv, std::cout, std::cerr); },
+      scara::compiler::cli::opencv_out_of_memory);
   if (const auto error = scara::formats::flush_output(std::cout)) {
     std::cerr << "scara-cc: " << *error << "\n";
     return code <= scara::kExitDifferent ? scara::kExitOutput : code;  // a failure already said is kept

@@ -71,6 +71,14 @@ robot::RobotDescription load_robot(const std::string& path, std::ostream& err, i
   return std::move(*robot);
 }
 
+//! Every file the command reads: an output naming any of them is refused before any work.
+std::vector<std::string> input_paths(const po::variables_map& vm) {
+  std::vector<std::string> inputs;
+  for (const char* option : {"program", "other", "robot", "against", "log", "verify"})
+    if (vm.count(option)) inputs.push_back(vm[option].as<std::string>());
+  return inputs;
+}
+
 void write_output(const std::string& path, const std::string& text, std::ostream& out, std::ostream& err) {
   if (path.empty() || path == "-") {
     out << text;
@@ -131,7 +139,7 @@ int run_scara_prog(int argc, const char* const* argv, std::ostream& out, std::os
     (argc < 2 ? err : out) << kUsage;
     return argc < 2 ? kExitUsage : kExitOk;
   }
-  if (auto problem = placeholder_argument(argc, argv)) {
+  if (auto problem = unusable_argument(argc, argv)) {
     err << "scara-prog: " << *problem << "\n";
     return std::string(argv[1]) == "diff" ? 2 : kExitUsage;
   }
@@ -175,7 +183,7 @@ int run_scara_prog(int argc, const char* const* argv, std::ostream& out, std::os
     if (output.empty()) problem = "-o: an empty file name";
     else if (command == "plot" && (output.size() < 4 || output.compare(output.size() - 4, 4, ".svg") != 0))
       problem = concat("-o ", output, ": the plot is SVG, the name must end in .svg");
-    else if (auto collision = formats::output_collision({vm["program"].as<std::string>()}, {output}))
+    else if (auto collision = formats::output_collision(input_paths(vm), {output}))
       problem = *collision;
     if (!problem.empty()) {
       err << "scara-prog " << command << ": " << problem << "\n";

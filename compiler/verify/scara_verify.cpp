@@ -65,6 +65,13 @@ std::optional<std::string> path_outside_photo(const std::vector<IntendedRing>& r
   return std::nullopt;
 }
 
+StrokeOptions stroke_options(const po::variables_map& vm) {
+  StrokeOptions so;
+  so.max_width_px = vm["stroke-max-width-px"].as<double>();
+  so.min_contrast = vm["stroke-min-contrast"].as<double>();
+  return so;
+}
+
 }  // namespace
 
 int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -86,7 +93,7 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
   po::positional_options_description positional;
   positional.add("program", 1);
   po::variables_map vm;
-  if (auto problem = placeholder_argument(argc, argv)) {  // the option parser would hang on it
+  if (auto problem = unusable_argument(argc, argv)) {  // the option parser would hang on it
     err << "scara-verify: " << *problem << "\n";
     return kExitUsage;
   }
@@ -103,6 +110,9 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
     if (vm.count("photo") && !vm.count("calib")) throw Usage{"--photo needs --calib C.yaml (pixels become millimetres only through it)"};
     if (vm.count("log") && (vm.count("calib") || vm.count("camera"))) throw Usage{"--log takes no --calib or --camera"};
     if (vm.count("max-error-mm") && !(vm["max-error-mm"].as<double>() >= 0)) throw Usage{"--max-error-mm must be >= 0"};
+    if (auto problem = stroke_options_problem(stroke_options(vm)))
+      throw Usage{concat("--stroke-max-width-px ", format_fixed(vm["stroke-max-width-px"].as<double>(), 2),
+                         ", --stroke-min-contrast ", format_fixed(vm["stroke-min-contrast"].as<double>(), 2), ": ", *problem)};
     std::vector<std::string> inputs, outputs;
     for (const char* key : {"program", "robot", "calib", "camera", "photo", "log"})
       if (vm.count(key)) inputs.push_back(vm[key].as<std::string>());
@@ -156,10 +166,7 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
                                              std::to_string(camera->image_height_px)));
     if (auto outside = path_outside_photo(intended, *calibration, camera, photo.cols, photo.rows))
       return fail(err, kExitBadInput, concat(photo_path, ": ", *outside));
-    StrokeOptions so;
-    so.max_width_px = vm["stroke-max-width-px"].as<double>();
-    so.min_contrast = vm["stroke-min-contrast"].as<double>();
-    auto strokes = find_strokes(photo, so);
+    auto strokes = find_strokes(photo, stroke_options(vm));
     if (!strokes) return fail(err, kExitNothingFound, concat(photo_path, ": ", strokes.error().message));
     for (StrokeMm& s : strokes_to_mm(strokes->strokes, *calibration, camera)) drawn.push_back({std::move(s.points), s.closed});
     backdrop = PhotoBackdrop{photo_path.ends_with(".png") ? "image/png" : "image/jpeg", *bytes, photo.cols, photo.rows,

@@ -216,10 +216,16 @@ Unexpected<StrokeFailure> fail(std::string message) { return Unexpected(StrokeFa
 
 }  // namespace
 
+std::optional<std::string> stroke_options_problem(const StrokeOptions& o) {
+  if (!(o.max_width_px >= 1 && o.max_width_px <= 64)) return "the widest stroke must be within 1..64 px";
+  if (!(o.min_contrast > 0 && o.min_contrast <= 255)) return "the least stroke contrast must be within (0, 255] grey levels";
+  if (!(o.min_length_px >= 0)) return "the shortest stroke must be >= 0 px";
+  return std::nullopt;
+}
+
 Expected<StrokeResult, StrokeFailure> find_strokes(const cv::Mat& image, const StrokeOptions& o) {
   if (image.empty() || image.depth() != CV_8U) return fail("the image is empty or not 8-bit");
-  if (!(o.max_width_px >= 1 && o.max_width_px <= 64) || !(o.min_contrast > 0) || !(o.min_length_px >= 0))
-    return fail("stroke options out of range (max_width_px 1..64, min_contrast > 0, min_length_px >= 0)");
+  if (auto problem = stroke_options_problem(o)) return fail("stroke options out of range: " + *problem);
   const cv::Mat grey = vision::to_grey(image);
   // The local background: a grey closing wider than any stroke removes the strokes.
   const int k = 2 * static_cast<int>(std::ceil(o.max_width_px)) + 3;

@@ -7,6 +7,7 @@
 // Pure function of the image; pixels become mm only through compiler/calibration (strokes_to_mm).
 #include <opencv2/core/mat.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct StrokeOptions {
   double min_contrast = 20;    //!< least darkness below the local background, grey levels
   double min_length_px = 4;    //!< strokes shorter than this (specks, skeleton spurs) are dropped, px
 };
+
+//! Why the options cannot be used (a CLI checks them before reading the photo), or nothing.
+std::optional<std::string> stroke_options_problem(const StrokeOptions& o);
 
 //! One end of a stroke: where it stops, or the junction it meets.
 enum class StrokeEnd { kFree, kJunction };

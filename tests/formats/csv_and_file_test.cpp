@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
 
 #include <filesystem>
 #include <fstream>
@@ -38,6 +43,52 @@ class AtomicFile : public ::testing::Test {
     return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir), {}));
   }
 };
+
+// Past `ulimit -f` (RLIMIT_FSIZE) a write fails with EFBIG instead of killing the tool with
+// SIGXFSZ: a failed write like a full disk, no temporary left, the target not created.
+TEST_F(AtomicFile, AWritePastTheFileSizeLimitFailsInsteadOfKillingTheTool) {
+  const auto path = (dir / "big.jprog").string();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const rlimit limit{4096, 4096};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    guard_outputs();
+    const auto error = write_file_atomically(path, std::string(100000, 'x'));
+    ::_exit(error && error->find("File too large") != std::string::npos ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the failure does not say EFBIG";
+  EXPECT_EQ(entries(), 0u);
+}
+
+// SIGTERM while the bytes are being written: the temporary file goes with the process, and the
+// target is not created. (Tried again when the write finished before the signal arrived.)
+TEST_F(AtomicFile, AStopSignalDuringAWriteLeavesNoTemporary) {
+  const auto path = (dir / "big.jprog").string();
+  bool interrupted = false;
+  for (int attempt = 0; attempt < 20 && !interrupted; ++attempt) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      guard_outputs();
+      const std::string bytes(64u << 20, 'x');
+      ::_exit(write_file_atomically(path, bytes) ? 1 : 0);
+    }
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (entries() == 0 && std::chrono::steady_clock::now() < give_up) std::this_thread::sleep_for(std::chrono::microseconds(200));
+    ::kill(child, SIGTERM);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    interrupted = WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM && !std::filesystem::exists(path);
+    if (interrupted) EXPECT_EQ(entries(), 0u) << "the temporary file was left behind";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  EXPECT_TRUE(interrupted) << "the write always finished before the signal";
+}
 
 TEST_F(AtomicFile, ReplacesTheTargetAndLeavesNoTemporary) {
   const auto path = (dir / "a.jprog").string();

@@ -1,5 +1,6 @@
 #include "compiler/cli/scara_prog.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -112,6 +113,41 @@ TEST_F(ScaraProgTest, DiffExitCodes) {
   EXPECT_EQ(run({"diff", path("a.jprog"), path("b.jprog"), "--tol", "10", "--tol-deg", "1.1"}), 0) << out_text;
   EXPECT_EQ(run({"diff", path("a.jprog"), path("missing.jprog")}), 2);
   EXPECT_EQ(run({"diff", path("a.jprog")}), 2);
+}
+
+// Every input of plot and report (--robot, --against, --log, --verify), through a symbolic link, a
+// hard link or /proc/self/fd, is refused as the output with 2 before any work, and left as it was.
+TEST_F(ScaraProgTest, AnOutputThatIsAnyInputIsRefusedAndTheInputKept) {
+  const std::string victim = path("victim.svg");
+  ASSERT_FALSE(formats::write_file_atomically(victim, *formats::read_file(robot_yaml)).has_value());
+  std::filesystem::create_symlink(victim, path("link.svg"));
+  std::filesystem::create_hard_link(victim, path("hard.svg"));
+  const int fd = ::open(victim.c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  const std::string via_fd = "/proc/self/fd/" + std::to_string(fd);
+  const std::vector<std::vector<std::string>> cases{
+      {"plot", path("a.jprog"), "-o", victim, "--robot", victim},
+      {"plot", path("a.jprog"), "-o", path("link.svg"), "--robot", victim},
+      {"plot", path("a.jprog"), "-o", path("hard.svg"), "--robot", victim},
+      {"report", path("a.jprog"), "-o", victim, "--against", path("hard.svg")},
+      {"report", path("a.jprog"), "-o", victim, "--robot", via_fd},
+      {"report", path("a.jprog"), "-o", path("link.svg"), "--log", victim},
+      {"report", path("a.jprog"), "-o", victim, "--verify", path("link.svg")},
+  };
+  for (const auto& args : cases) {
+    EXPECT_EQ(run(args), kExitUsage) << args[0] << " " << args[3] << " " << args[4] << ": " << err_text;
+    EXPECT_NE(err_text.find("the output is also the input"), std::string::npos) << err_text;
+    EXPECT_EQ(formats::read_file(victim), formats::read_file(robot_yaml));
+  }
+  ::close(fd);
+}
+
+TEST_F(ScaraProgTest, AnEmptyArgumentIsAUsageError) {
+  EXPECT_EQ(run({"csv", path("a.jprog"), "-o", ""}), kExitUsage);
+  EXPECT_NE(err_text.find("-o has an empty value"), std::string::npos) << err_text;
+  EXPECT_EQ(run({"report", path("a.jprog"), "-o", path("r.html"), "--log="}), kExitUsage);
+  EXPECT_NE(err_text.find("--log= has an empty value"), std::string::npos) << err_text;
+  EXPECT_FALSE(std::filesystem::exists(path("r.html")));
 }
 
 TEST_F(ScaraProgTest, UnknownCommandIsAUsageError) {

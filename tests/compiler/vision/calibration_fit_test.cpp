@@ -113,6 +113,23 @@ TEST(CalibrationFit, CollinearPointsAreDegenerate) {
   EXPECT_FALSE(fit(same_row, PlaneModel::kPaper));
 }
 
+// Pixels spread over the photo but every robot point on one line, or at one point: no model can
+// map the plane there; the fit is refused as singular, not written with an rms of 0.
+TEST(CalibrationFit, RobotPointsOnALineOrAtOnePointAreSingular) {
+  std::vector<PointPair> on_line, at_point;
+  for (int i = 0; i < 6; ++i) {
+    const PointPx px{100.0 + 37 * (i % 3), 200.0 + 53 * (i / 3)};
+    on_line.push_back({px, {10.0 * i, 5.0 * i}});
+    at_point.push_back({px, {20.0, 30.0}});
+  }
+  for (const auto* pairs : {&on_line, &at_point})
+    for (PlaneModel model : {PlaneModel::kPaper, PlaneModel::kAffine, PlaneModel::kHomography}) {
+      auto report = fit(*pairs, model);
+      ASSERT_FALSE(report) << to_string(model) << ": rms " << report->calibration.rms_mm;
+      EXPECT_NE(report.error().message.find("singular"), std::string::npos) << report.error().message;
+    }
+}
+
 TEST(CalibrationFit, NearlyCollinearPointsWarn) {
   std::vector<PointPair> thin;
   for (int i = 0; i < 6; ++i) thin.push_back({{100.0 + 50 * i, 200.0 + (i % 2) * 2.0}, {28.0 * i, 1.1 * (i % 2)}});
