@@ -17,6 +17,7 @@ using formats::format_fixed;
 constexpr int kGridDecimals = 4;
 constexpr int kMarkDecimals = 6;
 constexpr int kMaxCount = 99;
+constexpr double kMinMarkMm = 2;
 
 std::string pair_text(double a, double b, int decimals) { return concat(format_fixed(a, decimals), ",", format_fixed(b, decimals)); }
 
@@ -63,7 +64,9 @@ std::optional<std::string> grid_problem(const MarkGrid& g) {
   if (g.count_x < 2 || g.count_y < 2 || g.count_x > kMaxCount || g.count_y > kMaxCount)
     return concat("the grid needs 2 to ", std::to_string(kMaxCount), " marks along x and along y");
   if (!(g.pitch_mm > 0) || !std::isfinite(g.pitch_mm)) return std::string("the pitch must be a positive number of mm");
-  if (!(g.mark_mm > 0) || !std::isfinite(g.mark_mm)) return std::string("the mark size must be a positive number of mm");
+  if (!(g.mark_mm >= kMinMarkMm) || !std::isfinite(g.mark_mm))
+    return concat("the mark size must be at least ", format_fixed(kMinMarkMm, 0),
+                  " mm: a smaller cross has too few pen-down samples on its arms, and its arms vanish under the pen's line");
   if (!std::isfinite(g.centre_mm.x_mm) || !std::isfinite(g.centre_mm.y_mm)) return std::string("the centre must be finite");
   // A long arm and the next mark's short arm must leave a gap of at least a quarter of the pitch.
   if (1.5 * g.mark_mm > 0.75 * g.pitch_mm)

@@ -172,6 +172,12 @@ INSTANTIATE_TEST_SUITE_P(
                       std::vector<std::string>{"--approach-fraction", "1e-6", "--sim"},
                       std::vector<std::string>{"--approach-fraction", "0.009", "--sim"}));
 
+TEST(ExecCli, SetupRefusesAnEmptyValue) {
+  const Result r = run({SCARA_EXEC_PATH, "setup", "--robot", kRobot, "--port", "/dev/null", "--baud-rates", ""});
+  EXPECT_EQ(r.exit_code, kExitUsage) << r.err;
+  EXPECT_NE(r.err.find("--baud-rates has an empty value"), std::string::npos) << r.err;
+}
+
 // The program or the robot named as the log: refused with 2 before any work, the file kept.
 TEST(ExecCli, ALogThatIsAnInputIsRefusedAndTheInputKept) {
   const std::string program = write_program("victim.jprog");

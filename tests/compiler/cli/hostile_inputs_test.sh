@@ -145,6 +145,39 @@ expect_err "second YAML document" "a robot file of one ','"
 [ $? -eq 3 ] || fail "a calibration file of one ',': not exit 3"
 expect_err "second YAML document" "a calibration file of one ','"
 
+# ---- file-size limit, empty and conflicting options, ranges before any input ----
+( ulimit -f 1; cc "$several" -o "$tmp/fsize.jprog" ) >"$tmp/out" 2>"$tmp/err"
+code=$?
+[ "$code" -eq 7 ] || fail "scara-cc past ulimit -f: exit $code, expected 7 (SIGXFSZ ignored)"
+expect_err "File too large" "scara-cc past ulimit -f"
+( ulimit -f 1; "$bin/scara-prog" csv "$tmp/p.jprog" -o "$tmp/fsize.csv" ) >"$tmp/out" 2>"$tmp/err"
+code=$?
+[ "$code" -eq 7 ] || fail "scara-prog csv past ulimit -f: exit $code, expected 7"
+ls -A "$tmp" | grep -q '\.tmp-' && fail "a temporary file was left behind past ulimit -f: $(ls -A "$tmp" | grep '\.tmp-')"
+expect_code 7 "-o failing with --preview" cc "$photo" -o "$tmp/folder" --preview "$tmp/pv.svg"
+[ -e "$tmp/pv.svg" ] && fail "--preview was written although -o failed"
+expect_code 2 "--jobs -1" cc "$photo" -o "$tmp/x.jprog" --jobs -1
+expect_code 2 "--threshold with --vision threshold=" cc "$photo" -o "$tmp/x.jprog" --threshold otsu --vision threshold=auto
+expect_err "both given" "--threshold with --vision threshold="
+expect_code 2 "--outline with --vision outline=" cc "$photo" -o "$tmp/x.jprog" --outline subpixel --vision outline=harris
+expect_code 2 "--vision threshold= twice" cc "$photo" -o "$tmp/x.jprog" --vision threshold=otsu --vision threshold=auto
+expect_code 2 "scara-calib -o ''" "$bin/scara-calib" --points "$tmp/points.csv" -o ''
+expect_code 2 "scara-calib marks --mark-mm 0.1" "$bin/scara-calib" marks --robot "$robot" --mark-mm 0.1 -o "$tmp/m.jprog"
+expect_err "mark" "scara-calib marks --mark-mm 0.1"
+printf 'px,py,x_mm,y_mm\n100,200,0,0\n300,210,10,5\n120,400,20,10\n310,420,30,15\n' >"$tmp/line.csv"
+for model in paper affine homography; do
+  expect_code 3 "scara-calib --points on one robot line ($model)" "$bin/scara-calib" --points "$tmp/line.csv" --model $model -o "$tmp/c.yaml"
+  expect_err "singular" "scara-calib --points on one robot line ($model)"
+done
+for opt in "--stroke-max-width-px 0" "--stroke-max-width-px 100000" "--stroke-min-contrast -5"; do
+  # shellcheck disable=SC2086
+  expect_code 2 "scara-verify $opt (before the photo is read)" "$bin/scara-verify" "$tmp/p.jprog" --robot "$robot" --calib "$calib" --photo "$tmp/no-such.jpg" $opt
+done
+expect_code 2 "scara-verify --csv ''" "$bin/scara-verify" "$tmp/p.jprog" --robot "$robot" --log "$tmp/none.csv" --csv ''
+sed 's/l2_mm: 130/l2_mm: 1e300/' "$robot" >"$tmp/absurd-robot.yaml"
+expect_code 3 "a robot with l2_mm 1e300" "$robot_bin/scara-robot" info "$tmp/absurd-robot.yaml"
+expect_err "links.l2_mm" "a robot with l2_mm 1e300"
+
 # Program_options loops forever on its own %placeholders% inside a reported value.
 expect_code 2 "scara-cc --%canonical_option%" timeout 20 "$bin/scara-cc" --%canonical_option%
 expect_code 2 "scara-cc --jobs=%value%" timeout 20 "$bin/scara-cc" "$photo" --jobs=%value%
