@@ -9,6 +9,8 @@
 #include "executor/pty_sim.hpp"
 #include "executor/serial_port.hpp"
 #include "executor/sim_faults.hpp"
+#include "formats/atomic_file.hpp"
+#include "formats/out_of_memory.hpp"
 #include "formats/number_text.hpp"
 #include "robot/description_yaml.hpp"
 #include "robot/exit_codes.hpp"
@@ -33,9 +35,7 @@ const char* kUsage =
     "delay=ID:RAW its Return Delay Time register (default 250 = 500 us, as from the factory);\n"
     "factory=ID starts it as from the factory (ID 1, the model's factory rate and angle limits).\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::string robot_path;
   executor::PtySimOptions options;
   std::vector<std::string> faults;
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       "seed", po::value(&options.seed), "seed for dropped and corrupted replies")(
       "fault", po::value(&faults)->composing(), "fault to inject");
   po::variables_map vm;
-  if (auto problem = placeholder_argument(argc, argv)) {
+  if (auto problem = unusable_argument(argc, argv)) {
     std::cerr << "scara-sim: " << *problem << "\n";
     return kExitUsage;
   }
@@ -63,6 +63,10 @@ int main(int argc, char** argv) {
   }
   if (robot_path.empty()) {
     std::cerr << "scara-sim: --robot is required\n" << kUsage;
+    return kExitUsage;
+  }
+  if (auto collision = formats::output_collision({robot_path}, {options.log_path})) {
+    std::cerr << "scara-sim: --log " << *collision << "\n";
     return kExitUsage;
   }
   auto robot = robot::load_robot_description(robot_path);
@@ -95,4 +99,10 @@ int main(int argc, char** argv) {
   std::fputs(formats::concat("scara-sim: ", std::to_string((*sim)->instructions().size()), " instructions received\n").c_str(),
              stderr);
   return kExitOk;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  formats::guard_outputs(formats::StopSignals::tool_handles_them);
+  return formats::run_guarded("scara-sim", std::cerr, [&] { return run(argc, argv); });
 }
