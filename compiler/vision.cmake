@@ -1,16 +1,19 @@
 # Vision and calibration stage of scara::compiler, and the scara-calib CLI.
 target_sources(scara_compiler PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/arm_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/calibration_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/calibration_files.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/calibration_mapping.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/chessboard.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/point_pairs_csv.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/fit_judgement.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/fit_report_text.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/line_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/marks_layout.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/marks_program.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/marks_detect.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/marks_match.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_arm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_marks.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/target_pattern.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/target_detect.cpp

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "executor/control_table.hpp"
+#include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
 
@@ -15,7 +16,7 @@ std::vector<SimServoSpec> sim_servos_for(const robot::RobotDescription& robot) {
     spec.id = static_cast<std::uint8_t>(joint.servo.id);
     spec.model = joint.servo.model;
     spec.multi_turn = joint.servo.mode == robot::ServoMode::multi_turn;
-    spec.initial_position_tick = joint.servo.zero_tick;
+    spec.initial_position_tick = static_cast<std::int32_t>(robot::joint_to_tick(joint, 0.0).tick);
     servos.push_back(spec);
   }
   return servos;

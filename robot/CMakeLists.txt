@@ -1,4 +1,5 @@
 add_library(scara_robot STATIC
+  description_write.cpp
   description_yaml.cpp
   kinematics.cpp
   program_check.cpp

@@ -36,7 +36,7 @@ struct ServoConfig {
   const ServoModel* model = nullptr;
   int id = 0;                       //!< bus ID, 0..253
   ServoMode mode = ServoMode::joint;
-  std::int32_t zero_tick = 0;       //!< tick at joint value 0
+  double zero_tick = 0;             //!< tick at joint value 0; fractional after an arm calibration
   int sign = 1;                     //!< +1 or -1: tick direction against the joint direction
 };
 

@@ -176,9 +176,10 @@ void read_servo(Reader& r, const YAML::Node& node, const std::string& path, Serv
   const int max_id = servo.model->protocol == Protocol::v2 ? 252 : 253;  // 2.0: 253 is a header byte
   if (id < 0 || id > max_id) r.fail(node["id"], join(path, "id"), "must be a bus ID from 0 to " + std::to_string(max_id));
   servo.id = static_cast<int>(id);
-  const long long zero = r.integer(node["zero_tick"], join(path, "zero_tick"));
+  // A number, not only an integer: a fitted zero lies between two ticks.
+  const double zero = r.number(node["zero_tick"], join(path, "zero_tick"));
   if (zero < -1000000 || zero > 1000000) r.fail(node["zero_tick"], join(path, "zero_tick"), "is out of any servo's range");
-  servo.zero_tick = static_cast<std::int32_t>(zero);
+  servo.zero_tick = zero;
   const long long sign = r.integer(node["sign"], join(path, "sign"));
   if (sign != 1 && sign != -1) r.fail(node["sign"], join(path, "sign"), "must be 1 or -1");
   servo.sign = static_cast<int>(sign);

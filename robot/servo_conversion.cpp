@@ -35,7 +35,7 @@ TickConversion joint_to_tick(const JointDescription& joint, double joint_value) 
 
 double tick_to_joint(const JointDescription& joint, std::int64_t tick) {
   const double motor_rad =
-      static_cast<double>(tick - joint.servo.zero_tick) / joint.servo.model->ticks_per_rad();
+      (static_cast<double>(tick) - joint.servo.zero_tick) / joint.servo.model->ticks_per_rad();
   return joint.servo.sign * motor_rad / gear_ratio(joint);
 }
 

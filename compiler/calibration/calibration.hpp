@@ -43,6 +43,10 @@ struct Calibration {
   std::optional<double> loo_rms_mm;  //!< leave-one-out rms error, mm (when the points allow it)
   std::optional<double> loo_max_mm;  //!< leave-one-out max error, mm
   std::optional<PaperCoefficients> paper;  //!< set exactly when model == kPaper
+  //! Size of the photo the points came from (marks and target calibrations): a photo of another
+  //! size is another camera set-up, refused. Unknown for hand-measured points.
+  std::optional<int> image_width_px;
+  std::optional<int> image_height_px;
 };
 
 //! Canonical text of a calibration (fixed key order, shortest round-trip numbers).
@@ -63,6 +67,10 @@ bool maps_forward(const Calibration& calibration, PointPx p_img_px);
 //! corners included, of those in front of the horizon) maps to a non-finite millimetre or one
 //! beyond kMaxAbsMm. Nothing when it is usable.
 std::optional<std::string> mapping_problem(const Calibration& calibration, int width_px, int height_px);
+
+//! Why a photo of this size cannot go through the calibration: it records another image size
+//! (the camera was changed or moved, or the photo was scaled). Nothing when it can.
+std::optional<std::string> photo_size_problem(const Calibration& calibration, int width_px, int height_px);
 
 //! A pinhole camera with Brown-Conrady distortion (OpenCV's 5-coefficient model).
 struct CameraModel {

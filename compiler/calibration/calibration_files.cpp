@@ -130,13 +130,18 @@ std::string calibration_yaml(const Calibration& c) {
   out += "max_mm: " + format_shortest(c.max_mm) + "\n";
   if (c.loo_rms_mm) out += "loo_rms_mm: " + format_shortest(*c.loo_rms_mm) + "\n";
   if (c.loo_max_mm) out += "loo_max_mm: " + format_shortest(*c.loo_max_mm) + "\n";
+  if (c.image_width_px && c.image_height_px) {
+    out += "# the photo the points came from: scara-cc and scara-verify refuse a photo of another size\n";
+    out += "image_width_px: " + std::to_string(*c.image_width_px) + "\n";
+    out += "image_height_px: " + std::to_string(*c.image_height_px) + "\n";
+  }
   return out;
 }
 
 Expected<Calibration, std::string> parse_calibration_yaml(const std::string& yaml_text) {
   return parse_with<Calibration>(yaml_text, [](const YAML::Node& root) {
     auto keys = keys_of(root, {"format", "model", "px_to_mm", "points", "rms_mm", "max_mm"},
-                        {"m", "n", "k", "l", "loo_rms_mm", "loo_max_mm"});
+                        {"m", "n", "k", "l", "loo_rms_mm", "loo_max_mm", "image_width_px", "image_height_px"});
     Calibration c;
     if (text(keys["format"], "format") != kCalibrationFormat)
       fail(keys["format"], "format", std::string("must be ") + kCalibrationFormat);
@@ -162,6 +167,12 @@ Expected<Calibration, std::string> parse_calibration_yaml(const std::string& yam
     if (c.max_mm < 0) fail(keys["max_mm"], "max_mm", "must be >= 0");
     if (keys.count("loo_rms_mm")) c.loo_rms_mm = number(keys["loo_rms_mm"], "loo_rms_mm");
     if (keys.count("loo_max_mm")) c.loo_max_mm = number(keys["loo_max_mm"], "loo_max_mm");
+    if (keys.count("image_width_px") != keys.count("image_height_px"))
+      fail(root, keys.count("image_width_px") ? "image_height_px" : "image_width_px", "missing (the image size needs both)");
+    if (keys.count("image_width_px")) {
+      c.image_width_px = integer(keys["image_width_px"], "image_width_px", 1);
+      c.image_height_px = integer(keys["image_height_px"], "image_height_px", 1);
+    }
     const int paper_keys = static_cast<int>(keys.count("m") + keys.count("n") + keys.count("k") + keys.count("l"));
     if (c.model == PlaneModel::kPaper) {
       for (const char* key : {"m", "n", "k", "l"})

@@ -46,6 +46,14 @@ std::optional<std::string> mapping_problem(const Calibration& c, int width_px, i
   return std::nullopt;
 }
 
+std::optional<std::string> photo_size_problem(const Calibration& c, int width_px, int height_px) {
+  if (!c.image_width_px || !c.image_height_px) return std::nullopt;
+  if (*c.image_width_px == width_px && *c.image_height_px == height_px) return std::nullopt;
+  return "the photo is " + std::to_string(width_px) + "x" + std::to_string(height_px) + " px but the calibration was made from a " +
+         std::to_string(*c.image_width_px) + "x" + std::to_string(*c.image_height_px) +
+         " px photo: the camera must not move or change between the calibration and the photos it maps";
+}
+
 std::optional<PointPx> mm_to_px(const Calibration& c, geometry::PointMm p) {
   const auto& h = c.px_to_mm;
   // Inverse by the adjugate.
@@ -78,6 +86,8 @@ std::string canonical_text(const Calibration& c) {
   out += "\nrms_mm=" + format_shortest(c.rms_mm) + "\nmax_mm=" + format_shortest(c.max_mm);
   if (c.loo_rms_mm) out += "\nloo_rms_mm=" + format_shortest(*c.loo_rms_mm);
   if (c.loo_max_mm) out += "\nloo_max_mm=" + format_shortest(*c.loo_max_mm);
+  if (c.image_width_px && c.image_height_px)
+    out += "\nimage_px=" + std::to_string(*c.image_width_px) + "x" + std::to_string(*c.image_height_px);
   out += "\n";
   return out;
 }

@@ -22,6 +22,12 @@ constexpr double kJoinPx = 3.0;
 constexpr double kMaxBarRmsPx = 0.6;
 // A point farther than this (px) from its bar's line is a spur or a blot, not the bar.
 constexpr double kOutlierPx = 1.5;
+// The part of a cross's centre error that no scatter along its bars shows: the stroke finder's
+// sub-pixel bias, the same along a whole bar at one sub-pixel phase, and the drawn cross's tick
+// steps against its commanded crossing. Per image axis, px: noise-free synthetic photos leave
+// 0.018-0.030 mm rms over the 20 default marks at 0.56 mm/px (marks_tests
+// --gtest_filter=FitJudgement.TheFloorOfANoiseFreePhoto), 0.035-0.042 px per axis.
+constexpr double kCentreFloorPx = 0.04;
 // Dark spots smaller than this (px) are noise, not blots.
 constexpr int kMinSpotPx = 4;
 
@@ -78,6 +84,51 @@ std::vector<RejectedBlot> spots_without_strokes(const cv::Mat& photo, const Stro
       out.push_back({{centroids.at<double>(c, 0), centroids.at<double>(c, 1)},
                      concat("a dark spot of ", std::to_string(stats.at<int>(c, cv::CC_STAT_AREA)), " px with no stroke in it")});
   return out;
+}
+
+// The geometric factor of a line's offset variance at `c` (px² per unit of scatter variance) for
+// points at positions t along it, weighted by w: 1/W + (t̄ - t_c)²/S_tt (W the weights' sum,
+// S_tt the weighted second moment of t about t̄).
+double offset_factor(const FittedLine& line, const std::vector<Xy>& pts, const std::vector<double>& w, const Xy& c) {
+  double total = 0, mean_t = 0;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    total += w[k];
+    mean_t += w[k] * along(line, c, pts[k]);
+  }
+  if (!(total > 0)) return 0;
+  mean_t /= total;
+  double s_tt = 0;
+  for (std::size_t k = 0; k < pts.size(); ++k) s_tt += w[k] * (along(line, c, pts[k]) - mean_t) * (along(line, c, pts[k]) - mean_t);
+  return s_tt > 0 ? 1 / total + mean_t * mean_t / s_tt : 0;
+}
+
+// Variance (px²) of the bar's offset at the crossing c, from the photo itself: the two arms of
+// the bar (either side of c), fitted apart, place the bar at c with offsets that differ by Δ.
+// Whatever scatters the centreline about the straight line (sensor noise, the pen's wobble, the
+// servos' tick steps, at any frequency along the arm) makes Δ; with independent arms
+// E[Δ²] = s²(k_fwd + k_back), s² the scatter's effective variance and k the arms' geometric
+// factors (offset_factor), and the whole bar's offset has variance s² k_bar.
+double offset_variance_at(const FittedLine& line, const std::vector<Xy>& pts, const std::vector<double>& w, const Xy& c) {
+  std::vector<Xy> arm_pts[2];
+  std::vector<double> arm_w[2];
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const int side = along(line, c, pts[k]) >= 0 ? 0 : 1;
+    arm_pts[side].push_back(pts[k]);
+    arm_w[side].push_back(w[k]);
+  }
+  double offset[2] = {0, 0}, factor[2] = {0, 0};
+  for (int side = 0; side < 2; ++side) {
+    const auto arm = fit_line(arm_pts[side], arm_w[side]);
+    if (!arm || arm_pts[side].size() < 3) return 0;
+    offset[side] = -(c[0] - arm->point[0]) * arm->direction[1] + (c[1] - arm->point[1]) * arm->direction[0];
+    factor[side] = offset_factor(*arm, arm_pts[side], arm_w[side], c);
+  }
+  // The two arms' normals point the same way when their directions do.
+  const auto a = fit_line(arm_pts[0], arm_w[0]), b = fit_line(arm_pts[1], arm_w[1]);
+  if (a->direction[0] * b->direction[0] + a->direction[1] * b->direction[1] < 0) offset[1] = -offset[1];
+  const double delta = offset[0] - offset[1];
+  if (!(factor[0] + factor[1] > 0)) return 0;
+  return delta * delta / (factor[0] + factor[1]) * offset_factor(line, pts, w, c);
 }
 
 // One group of strokes as a cross, or why it is not one.
@@ -138,6 +189,11 @@ Expected<FoundCross, std::string> cross_of(const std::vector<Piece>& pieces, dou
     if (bar.reach_forward_px < gap || bar.reach_back_px < gap)
       return Unexpected(std::string("its strokes meet but do not cross (an L or a T, not a cross)"));
   }
+  // Two near-perpendicular bars: each fixes the centre across itself; per axis, half the sum.
+  const double sin2 = 1 - cos_angle * cos_angle;
+  cross.centre_sigma_px = std::sqrt(
+      0.5 * (offset_variance_at(*line[0], pts[0], w[0], *c) + offset_variance_at(*line[1], pts[1], w[1], *c)) / sin2 +
+      kCentreFloorPx * kCentreFloorPx);
   return cross;
 }
 

@@ -30,6 +30,11 @@ struct FoundCross {
   PointPx centre_px;            //!< the crossing of the bars, undistorted px
   PointPx photo_px;             //!< the same in the photo (distorted), for messages
   CrossBar bars[2];
+  //! Standard uncertainty of centre_px along each image axis, px: from the photo itself, how far
+  //! apart the two arms of each bar, fitted apart, place the bar at the crossing (whatever
+  //! scatters the centreline), and the method's floor that no scatter shows (kCentreFloorPx in
+  //! marks_detect.cpp, measured on noise-free photos).
+  double centre_sigma_px = 0;
 };
 
 struct RejectedBlot {

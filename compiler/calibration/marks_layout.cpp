@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "formats/number_text.hpp"
+#include "robot/units.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -39,7 +40,7 @@ std::vector<Mark> grid_marks(const MarkGrid& g) {
     for (int i = 0; i < g.count_x; ++i) {
       const geometry::PointMm p{g.centre_mm.x_mm + (i - 0.5 * (g.count_x - 1)) * g.pitch_mm,
                                 g.centre_mm.y_mm + (j - 0.5 * (g.count_y - 1)) * g.pitch_mm};
-      marks.push_back({i, j, p, p});
+      marks.push_back({i, j, p, p, true, robot::Elbow::positive, std::nullopt});
     }
   return marks;
 }
@@ -50,6 +51,20 @@ std::vector<std::size_t> serpentine_order(const MarkGrid& g) {
     for (int k = 0; k < g.count_x; ++k) {
       const int i = j % 2 == 0 ? k : g.count_x - 1 - k;
       order.push_back(static_cast<std::size_t>(j * g.count_x + i));
+    }
+  return order;
+}
+
+robot::Elbow mark_elbow(int i, int j) { return (i + j) % 2 == 0 ? robot::Elbow::positive : robot::Elbow::negative; }
+
+bool mark_turns_wrist(int, int j) { return j % 2 != 0; }
+
+std::vector<std::size_t> both_elbows_order(const MarkGrid& g) {
+  std::vector<std::size_t> order;
+  for (robot::Elbow elbow : {robot::Elbow::positive, robot::Elbow::negative})
+    for (std::size_t index : serpentine_order(g)) {
+      const int i = static_cast<int>(index) % g.count_x, j = static_cast<int>(index) / g.count_x;
+      if (mark_elbow(i, j) == elbow) order.push_back(index);
     }
   return order;
 }
@@ -79,6 +94,7 @@ std::vector<std::pair<std::string, std::string>> mark_options(const MarkSet& set
       {"marks.pitch_mm", format_fixed(g.pitch_mm, kGridDecimals)},
       {"marks.centre_mm", pair_text(g.centre_mm.x_mm, g.centre_mm.y_mm, kGridDecimals)},
       {"marks.mark_mm", format_fixed(g.mark_mm, kGridDecimals)}};
+  if (g.both_elbows) out.emplace_back("marks.elbows", "both");
   std::string not_drawn;
   for (const Mark& m : set.marks)
     if (!m.drawn) not_drawn += concat(not_drawn.empty() ? "" : " ", mark_name(m.i, m.j));
@@ -87,6 +103,12 @@ std::vector<std::pair<std::string, std::string>> mark_options(const MarkSet& set
     if (m.drawn)
       out.emplace_back(concat("mark.", std::to_string(m.i), ".", std::to_string(m.j)),
                      pair_text(m.commanded_mm.x_mm, m.commanded_mm.y_mm, kMarkDecimals));
+  if (g.both_elbows)
+    for (const Mark& m : set.marks)
+      if (m.drawn)
+        out.emplace_back(concat("mark_pose.", std::to_string(m.i), ".", std::to_string(m.j)),
+                         concat(m.elbow == robot::Elbow::positive ? "pos," : "neg,",
+                                format_fixed(robot::rad_to_deg(m.phi_rad.value_or(0)), kMarkDecimals)));
   return out;
 }
 
@@ -120,6 +142,10 @@ Expected<MarkSet, std::string> marks_from_options(const std::vector<std::pair<st
   const auto c = centre ? parse_pair(*centre, kGridDecimals) : std::nullopt;
   if (!c) return bad("marks.centre_mm", centre ? "not X,Y with 4 decimals" : "missing");
   g.centre_mm = {c->first, c->second};
+  if (const auto elbows = value("marks.elbows")) {
+    if (*elbows != "both") return bad("marks.elbows", concat("'", *elbows, "' is not 'both'"));
+    g.both_elbows = true;
+  }
   if (auto problem = grid_problem(g)) return Unexpected(*problem);
   set.marks = grid_marks(g);
   if (const auto not_drawn = value("marks.not_drawn")) {
@@ -139,7 +165,20 @@ Expected<MarkSet, std::string> marks_from_options(const std::vector<std::pair<st
     const auto p = v ? parse_pair(*v, kMarkDecimals) : std::nullopt;
     if (!p) return bad(key, v ? "not X_MM,Y_MM with 6 decimals" : "missing");
     m.commanded_mm = {p->first, p->second};
+    if (!g.both_elbows) continue;
+    const std::string pose_key = concat("mark_pose.", std::to_string(m.i), ".", std::to_string(m.j));
+    const auto pose = value(pose_key);
+    const bool elbow_ok = pose && (pose->starts_with("pos,") || pose->starts_with("neg,"));
+    const auto phi_deg = elbow_ok ? formats::parse_fixed(std::string_view(*pose).substr(4), kMarkDecimals) : std::nullopt;
+    if (!phi_deg) return bad(pose_key, pose ? "not pos|neg,PHI_DEG with 6 decimals" : "missing");
+    m.elbow = pose->starts_with("pos,") ? robot::Elbow::positive : robot::Elbow::negative;
+    m.phi_rad = robot::deg_to_rad(*phi_deg);
   }
+  std::size_t pose_lines = 0;
+  for (const auto& kv : options) pose_lines += kv.first.rfind("mark_pose.", 0) == 0;
+  if (pose_lines != (g.both_elbows ? drawn : 0))
+    return Unexpected(concat("the header lists ", std::to_string(pose_lines), " mark_pose lines, the grid has ",
+                             std::to_string(g.both_elbows ? drawn : 0), " drawn marks drawn with both elbows"));
   std::size_t mark_lines = 0;
   for (const auto& kv : options) mark_lines += kv.first.rfind("mark.", 0) == 0;
   if (mark_lines != drawn)

@@ -12,6 +12,7 @@
 
 #include "geometry/polygon.hpp"
 #include "robot/expected.hpp"
+#include "robot/joints.hpp"
 
 namespace scara::compiler {
 
@@ -24,6 +25,9 @@ struct MarkGrid {
   double pitch_mm = 25;         //!< distance between neighbouring marks, mm
   geometry::PointMm centre_mm{60, 165};  //!< centre of the grid, robot mm
   double mark_mm = 12;          //!< length of the +x arm, mm (see kYArmShare, kShortArmShare)
+  //! Marks drawn with both elbows and two tool orientations (mark_elbow, mark_turns_wrist), so
+  //! that a photo tells the arm's geometry from the camera's mapping (scara-calib --fit-arm).
+  bool both_elbows = false;
 };
 
 //! One mark: its place in the grid and where it is.
@@ -33,6 +37,9 @@ struct Mark {
   geometry::PointMm nominal_mm;   //!< the grid point
   geometry::PointMm commanded_mm; //!< the crossing of the arms as FK of the ticks written
   bool drawn = true;              //!< false: out of the arm's reach, left out of the program
+  //! With both_elbows: the elbow branch and the tool orientation phi the mark was drawn with.
+  robot::Elbow elbow = robot::Elbow::positive;
+  std::optional<double> phi_rad;
 };
 
 //! The grid and its marks, as a marks program's header holds them.
@@ -51,6 +58,16 @@ std::vector<Mark> grid_marks(const MarkGrid& grid);
 //! indices into grid_marks().
 std::vector<std::size_t> serpentine_order(const MarkGrid& grid);
 
+//! With both elbows, mark i,j is drawn with the positive elbow when i + j is even (a checkerboard:
+//! two crosses drawn on one place could not be told apart in a photo) ...
+robot::Elbow mark_elbow(int i, int j);
+//! ... and, on odd rows, with phi turned from the orientation the planner would choose.
+bool mark_turns_wrist(int i, int j);
+
+//! Drawing order with both elbows: the positive elbow's marks in serpentine order, then the
+//! negative's (one elbow change); indices into grid_marks().
+std::vector<std::size_t> both_elbows_order(const MarkGrid& grid);
+
 //! The cross at a mark as one closed ring, starting at the tip of the +x arm and passing through
 //! the centre between the arms: +x tip, C, +y tip, C, -x tip, C, -y tip, C (each arm out and back).
 std::vector<geometry::PointMm> cross_ring(const MarkGrid& grid, geometry::PointMm centre_mm);
@@ -59,8 +76,9 @@ std::vector<geometry::PointMm> cross_ring(const MarkGrid& grid, geometry::PointM
 std::optional<std::string> grid_problem(const MarkGrid& grid);
 
 //! The header option lines (key, value) of a mark set: marks.grid, marks.pitch_mm,
-//! marks.centre_mm, marks.mark_mm, marks.not_drawn "I,J I,J ..." (only when some are not),
-//! then mark.I.J X_MM,Y_MM (commanded) per drawn mark by j then i.
+//! marks.centre_mm, marks.mark_mm, marks.elbows "both" (only with both elbows), marks.not_drawn
+//! "I,J I,J ..." (only when some are not), then mark.I.J X_MM,Y_MM (commanded) per drawn mark by
+//! j then i, and with both elbows mark_pose.I.J pos|neg,PHI_DEG per drawn mark.
 std::vector<std::pair<std::string, std::string>> mark_options(const MarkSet& set);
 
 //! Reads a mark set back from a program's option lines (other options are ignored). Fails on a

@@ -6,11 +6,13 @@
 #include "compiler/calibration/line_fit.hpp"
 #include "compiler/cli/failure_exit_codes.hpp"
 #include "compiler/generator.hpp"
+#include "compiler/planning/ring_pose.hpp"
 #include "formats/number_text.hpp"
 #include "robot/exit_codes.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
 #include "robot/sha256.hpp"
+#include "robot/units.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -33,6 +35,33 @@ geometry::PointMm tick_point(const robot::RobotDescription& robot, const robot::
 std::string mark_place(const Mark& m) {
   return concat("mark ", mark_name(m.i, m.j), " (", formats::format_fixed(m.nominal_mm.x_mm, 3), ", ",
                 formats::format_fixed(m.nominal_mm.y_mm, 3), ") mm");
+}
+
+// The wrist turns tried on the marks that turn it, in order of preference: as far from the
+// planner's own choice as the joint limits allow.
+constexpr double kWristTurnsDeg[] = {90, -90, 75, -75, 60, -60, 45, -45, 30, -30};
+
+// phi rounded as the header writes it (6 decimals of a degree), so the program draws what it says.
+double header_phi(double phi_rad) { return robot::deg_to_rad(std::round(robot::rad_to_deg(phi_rad) * 1e6) / 1e6); }
+
+// With both elbows: the mark's elbow, and phi as the planner would choose it on that elbow, or
+// turned from it on the marks that turn the wrist. Why not when no pose reaches the cross.
+Expected<FixedRingPose, PlanFailure> mark_pose(const robot::RobotDescription& robot, const MarkGrid& grid, const Mark& m, int ring,
+                                               const PlanOptions& options) {
+  const std::vector<geometry::PointMm> ring_points = cross_ring(grid, m.nominal_mm);
+  PlanOptions on_elbow = options;
+  on_elbow.ring_poses.clear();
+  on_elbow.phi_mode = PhiMode::automatic;
+  on_elbow.elbow = mark_elbow(m.i, m.j) == robot::Elbow::positive ? ElbowChoice::positive : ElbowChoice::negative;
+  auto chosen = choose_ring_pose(robot, ring_points, ring, on_elbow);
+  if (!chosen) return Unexpected(chosen.error());
+  if (!mark_turns_wrist(m.i, m.j)) return FixedRingPose{header_phi(chosen->phi_rad), chosen->elbow};
+  on_elbow.phi_mode = PhiMode::constant;
+  for (double turn_deg : kWristTurnsDeg) {
+    on_elbow.phi_rad = header_phi(chosen->phi_rad + robot::deg_to_rad(turn_deg));
+    if (choose_ring_pose(robot, ring_points, ring, on_elbow)) return FixedRingPose{on_elbow.phi_rad, chosen->elbow};
+  }
+  return FixedRingPose{header_phi(chosen->phi_rad), chosen->elbow};  // drawn unturned: the other marks turn it
 }
 
 }  // namespace
@@ -71,18 +100,35 @@ Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDesc
   MarksProgram out;
   out.marks.grid = grid;
   out.marks.marks = grid_marks(grid);
+  const std::vector<std::size_t> drawing_order = grid.both_elbows ? both_elbows_order(grid) : serpentine_order(grid);
+  if (grid.both_elbows)
+    for (std::size_t index : drawing_order) {
+      Mark& m = out.marks.marks[index];
+      auto pose = mark_pose(robot, grid, m, 0, options);
+      if (!pose) {
+        if (!skip_unreachable) return Unexpected(failed(concat(mark_place(m), ": ", pose.error().describe()), cli::exit_code(pose.error())));
+        m.drawn = false;
+        out.left_out.push_back(concat(mark_place(m), ": ", pose.error().describe()));
+        continue;
+      }
+      m.elbow = pose->elbow;
+      m.phi_rad = pose->phi_rad;
+    }
   std::vector<std::size_t> order;
   std::optional<PlanResult> plan;
   while (!plan) {
     order.clear();
     std::vector<geometry::ShapeMm> shapes;
-    for (std::size_t index : serpentine_order(grid))
+    PlanOptions ring_options = options;
+    for (std::size_t index : drawing_order)
       if (out.marks.marks[index].drawn) {
+        const Mark& m = out.marks.marks[index];
         order.push_back(index);
-        shapes.push_back({{cross_ring(grid, out.marks.marks[index].nominal_mm)}, {}});
+        shapes.push_back({{cross_ring(grid, m.nominal_mm)}, {}});
+        if (grid.both_elbows) ring_options.ring_poses.push_back(FixedRingPose{*m.phi_rad, m.elbow});
       }
     if (order.empty()) return Unexpected(failed("the arm reaches none of the marks", kExitUnreachable));
-    auto planned = plan_program(robot, shapes, options);
+    auto planned = plan_program(robot, shapes, ring_options);
     if (planned) {
       plan = std::move(*planned);
       break;
@@ -130,6 +176,9 @@ Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDesc
   h.photo_sha256 = sha256_hex(mark_lines);
   h.notes.push_back(concat("calibration marks: ", std::to_string(grid.count_x), "x", std::to_string(grid.count_y),
                            " crosses (+x arm the longest, +y 3/4, -x and -y 1/2); draw them, photograph them, then scara-calib --marks-photo"));
+  if (grid.both_elbows)
+    h.notes.push_back("drawn with both elbows (a checkerboard) and two wrist orientations (odd rows turned): fit the arm with "
+                      "scara-calib --marks-photo --fit-arm");
   h.summary = plan->summary;
   out.program.body = std::move(plan->program);
   out.report = std::move(plan->report);

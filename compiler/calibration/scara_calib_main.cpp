@@ -129,6 +129,8 @@ int main(int argc, char** argv) {
       "  scara-calib marks --robot R.yaml [--grid 5x4] [--pitch-mm 25] [--center X,Y] [--mark-mm 12] -o MARKS.jprog\n"
       "  scara-calib --marks-photo PHOTO --marks MARKS.jprog [--camera CAMERA.yaml] [--model affine|homography]\n"
       "              [--calib OLD.yaml] -o CALIB.yaml\n"
+      "  scara-calib --marks-photo PHOTO --marks MARKS.jprog --fit-arm --robot R.yaml --robot-out R2.yaml [--camera CAMERA.yaml]\n"
+      "              -o CALIB.yaml\n"
       "  scara-calib target --pattern circles:7x5|chessboard:9x6 --pitch-mm 20 -o TARGET.svg\n"
       "  scara-calib --target PHOTO --pattern circles:7x5 --pitch-mm 20 --target-origin X,Y,ROT_DEG [--camera CAMERA.yaml]\n"
       "              [--model affine|homography] -o CALIB.yaml\n"
@@ -143,6 +145,9 @@ int main(int argc, char** argv) {
       "marks-photo", po::value<std::string>(), "photo of the marks drawn by a marks program")(
       "marks", po::value<std::string>(), "the marks program that drew them (its header lists the marks)")(
       "calib", po::value<std::string>(), "a rough calibration: match the marks by it instead of by the grid")(
+      "fit-arm", "with --marks-photo of marks drawn --elbows both: fit the arm's link lengths and joint zeros with the mapping")(
+      "robot", po::value<std::string>(), "--fit-arm: the description the marks were drawn with")(
+      "robot-out", po::value<std::string>(), "--fit-arm: the fitted description (written atomically)")(
       "target", po::value<std::string>(), "photo of a printed target (scara-calib target) lying flat")(
       "pitch-mm", po::value<double>(), "the target's pitch, mm")(
       "target-origin", po::value<std::string>(), "X_MM,Y_MM,ROT_DEG: robot position of the target's point 0,0 and its +x angle")(
@@ -164,9 +169,13 @@ int main(int argc, char** argv) {
   if (!vm.count("output")) return calib_failure(kExitUsage, "-o OUTPUT.yaml is required");
   if (vm["output"].as<std::string>().empty()) return calib_failure(kExitUsage, "-o: an empty file name");
   std::vector<std::string> inputs;
-  for (const char* key : {"marks-photo", "marks", "target", "calib", "camera"})
+  for (const char* key : {"marks-photo", "marks", "target", "calib", "camera", "robot"})
     if (vm.count(key)) inputs.push_back(vm[key].as<std::string>());
   if (collides(inputs, vm["output"].as<std::string>())) return kExitUsage;
+  if (vm.count("robot-out")) {
+    inputs.push_back(vm["output"].as<std::string>());
+    if (collides(inputs, vm["robot-out"].as<std::string>())) return kExitUsage;
+  }
   int code = kExitInternal;
   try {
     if (vm.count("marks-photo")) code = run_marks_photo(vm);

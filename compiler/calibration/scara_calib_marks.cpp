@@ -7,6 +7,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "compiler/calibration/fit_judgement.hpp"
+#include "compiler/calibration/scara_calib_arm.hpp"
 #include "compiler/calibration/fit_report_text.hpp"
 #include "compiler/calibration/marks_detect.hpp"
 #include "compiler/calibration/marks_match.hpp"
@@ -46,7 +48,7 @@ int run_marks_command(int argc, char** argv) {
   po::options_description options(
       "scara-calib marks: a program drawing a grid of crosses for calibration from a photo\n"
       "  scara-calib marks --robot R.yaml [--grid 5x4] [--pitch-mm 25] [--center 60,165] [--mark-mm 12]\n"
-      "                    [--skip-unreachable] -o MARKS.jprog\n"
+      "                    [--skip-unreachable] [--elbows one|both] -o MARKS.jprog\n"
       "Options");
   options.add_options()("help,h", "show this help")("robot", po::value<std::string>(), "robot description YAML")(
       "grid", po::value<std::string>()->default_value("5x4"), "marks along robot x by marks along robot y")(
@@ -55,6 +57,9 @@ int run_marks_command(int argc, char** argv) {
       "mark-mm", po::value<double>()->default_value(defaults.mark_mm),
       "+x arm of a cross, mm (+y arm 3/4, -x and -y arms 1/2 of it)")(
       "skip-unreachable", "leave out (and list) the marks the arm cannot reach instead of failing")(
+      "elbows", po::value<std::string>()->default_value("one"),
+      "one: every mark as the planner chooses; both: a checkerboard of the two elbows, odd rows with the wrist turned "
+      "(for --fit-arm)")(
       "output,o", po::value<std::string>(), "the marks program (JPROG, written atomically)");
   po::variables_map vm;
   if (auto done = parse_calib_command_line(
@@ -67,6 +72,9 @@ int run_marks_command(int argc, char** argv) {
   if (!parse_point(vm["center"].as<std::string>(), grid.centre_mm)) return calib_failure(kExitUsage, "--center must be X_MM,Y_MM");
   grid.pitch_mm = vm["pitch-mm"].as<double>();
   grid.mark_mm = vm["mark-mm"].as<double>();
+  const std::string elbows = vm["elbows"].as<std::string>();
+  if (elbows != "one" && elbows != "both") return calib_failure(kExitUsage, "--elbows must be one or both");
+  grid.both_elbows = elbows == "both";
   if (auto problem = grid_problem(grid)) return calib_failure(kExitUsage, *problem);
   auto robot = robot::load_robot_description(vm["robot"].as<std::string>());
   if (!robot) return calib_failure(kExitBadInput, robot.error().describe());
@@ -88,6 +96,11 @@ int run_marks_command(int argc, char** argv) {
 
 int run_marks_photo(const po::variables_map& vm) {
   if (!vm.count("marks")) return calib_failure(kExitUsage, "--marks-photo needs --marks MARKS.jprog");
+  if (vm.count("fit-arm") && (!vm.count("robot") || !vm.count("robot-out")))
+    return calib_failure(kExitUsage, "--fit-arm needs --robot R.yaml (the description the marks were drawn with) and --robot-out R2.yaml");
+  if (!vm.count("fit-arm") && (vm.count("robot") || vm.count("robot-out")))
+    return calib_failure(kExitUsage, "--robot and --robot-out go with --fit-arm");
+  if (vm.count("fit-arm") && vm.count("model")) return calib_failure(kExitUsage, "--fit-arm fits a homography with the arm: no --model");
   auto program = formats::load_jprog(vm["marks"].as<std::string>());
   if (!program) return calib_failure(kExitBadInput, program.error().describe());
   auto marks = marks_from_options(program->header.options);
@@ -131,11 +144,20 @@ int run_marks_photo(const po::variables_map& vm) {
                                       " (its minimum and two to check it)"));
   std::vector<PointPair> pairs;
   std::vector<std::string> labels;
+  PhotoPoints points{photo.cols, photo.rows, {}};
   for (auto [c, k] : match->pairs) {
     pairs.push_back({finding->crosses[c].centre_px, marks->marks[k].commanded_mm});
     labels.push_back(mark_name(marks->marks[k].i, marks->marks[k].j));
+    points.sigma_px.push_back(finding->crosses[c].centre_sigma_px);
   }
-  return fit_report_and_write(pairs, labels, model, vm["output"].as<std::string>());
+  if (vm.count("fit-arm")) {
+    std::vector<MatchedMark> matched;
+    for (auto [c, k] : match->pairs) matched.push_back({finding->crosses[c].centre_px, &marks->marks[k]});
+    return fit_arm_report_and_write(matched, *marks, program->header, points, vm["robot"].as<std::string>(), vm["robot-out"].as<std::string>(),
+                                    concat("photo ", photo_path, ", marks program ", vm["marks"].as<std::string>()),
+                                    vm["output"].as<std::string>());
+  }
+  return fit_report_and_write(pairs, labels, model, points, vm["output"].as<std::string>());
 }
 
 std::optional<PlaneModel> photo_model(const po::variables_map& vm) {
@@ -146,11 +168,21 @@ std::optional<PlaneModel> photo_model(const po::variables_map& vm) {
 }
 
 int fit_report_and_write(const std::vector<PointPair>& pairs, const std::vector<std::string>& labels, PlaneModel model,
-                         const std::string& output_path) {
+                         const PhotoPoints& photo, const std::string& output_path) {
   auto report = fit(pairs, model);
   if (!report) return calib_failure(kExitBadInput, report.error().message);
+  report->calibration.image_width_px = photo.width_px;
+  report->calibration.image_height_px = photo.height_px;
   std::cout << fit_report_text(*report, pairs, labels);
   for (const auto& w : report->warnings) std::cerr << "scara-calib: warning: " << w << "\n";
+  if (!photo.sigma_px.empty()) {
+    std::vector<PointPx> pixels;
+    for (const auto& p : pairs) pixels.push_back(p.p_img_px);
+    const FitJudgement judgement =
+        judge_fit(report->calibration.rms_mm, expected_rms_mm(report->calibration, pixels, photo.sigma_px, parameter_count(model)));
+    std::cout << judgement_line(judgement) << "\n";
+    if (auto warning = judgement_warning(judgement, false)) std::cerr << "scara-calib: warning: " << *warning << "\n";
+  }
   if (auto problem = formats::write_file_atomically(output_path, calibration_yaml(report->calibration)))
     return calib_failure(kExitOutput, *problem);
   return kExitOk;

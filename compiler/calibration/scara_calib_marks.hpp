@@ -18,9 +18,17 @@ int run_marks_command(int argc, char** argv);
 //! `--marks-photo PHOTO --marks MARKS.jprog [--camera CAM.yaml] [--model M] [--calib OLD.yaml] -o CALIB.yaml`.
 int run_marks_photo(const boost::program_options::variables_map& vm);
 
-//! Fits the pairs, prints the report (labels name them), writes CALIB.yaml. Returns the exit code.
+//! What a photo tells about its points beside their pixels.
+struct PhotoPoints {
+  int width_px = 0;                //!< the photo's size, recorded in CALIB.yaml
+  int height_px = 0;
+  std::vector<double> sigma_px;    //!< per point, per axis; empty: no noise model, the fit is not judged
+};
+
+//! Fits the pairs, prints the report (labels name them) and its judgement against the photo's
+//! noise, writes CALIB.yaml. Returns the exit code.
 int fit_report_and_write(const std::vector<PointPair>& pairs, const std::vector<std::string>& labels, PlaneModel model,
-                         const std::string& output_path);
+                         const PhotoPoints& photo, const std::string& output_path);
 
 //! The model of --model, homography when not given; nothing for paper or a bad name.
 std::optional<PlaneModel> photo_model(const boost::program_options::variables_map& vm);

@@ -31,6 +31,12 @@ enum class PhiMode { constant, automatic };
 enum class ElbowChoice { positive, negative, automatic };
 enum class CornerMode { stop, blend };
 
+//! A ring's tool orientation and elbow branch fixed by the caller.
+struct FixedRingPose {
+  double phi_rad = 0;
+  robot::Elbow elbow = robot::Elbow::positive;
+};
+
 //! Every option that shapes a program. Text forms (CLI keys) in brackets.
 struct PlanOptions {
   double feed_mm_s = 20.0;      //!< [feed] tool speed limit while drawing, mm/s; default 20
@@ -66,6 +72,9 @@ struct PlanOptions {
   //! (planning/tick_choice), rad (text: deg); default 0.1 deg; 0 turns it off (every goal the
   //! nearest tick). A pen's orientation does not matter, and the choice halves the quantization error.
   double phi_tolerance_rad = robot::deg_to_rad(0.1);
+  //! Per input ring (no text form; not in the header's options, the caller records them): phi
+  //! and elbow fixed for that ring instead of --phi and --elbow. Empty or nothing: the options'.
+  std::vector<std::optional<FixedRingPose>> ring_poses;
 };
 
 //! Sets one option from its text form (key without "--", e.g. "place", "10,20,30"; "phi", "auto").

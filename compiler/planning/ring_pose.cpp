@@ -94,6 +94,14 @@ double wrap_pi(double a) {
 
 Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& robot, const std::vector<PointMm>& pts,
                                                  int ring, const PlanOptions& options) {
+  if (ring >= 0 && static_cast<std::size_t>(ring) < options.ring_poses.size() && options.ring_poses[static_cast<std::size_t>(ring)]) {
+    const FixedRingPose& fixed = *options.ring_poses[static_cast<std::size_t>(ring)];
+    PlanOptions one;
+    one.phi_mode = PhiMode::constant;
+    one.phi_rad = fixed.phi_rad;
+    one.elbow = fixed.elbow == Elbow::positive ? ElbowChoice::positive : ElbowChoice::negative;
+    return choose_ring_pose(robot, pts, ring, one);
+  }
   const std::vector<RingSample> samples = ring_samples(pts);
   std::vector<Elbow> elbows;
   if (options.elbow != ElbowChoice::negative) elbows.push_back(Elbow::positive);

@@ -154,6 +154,8 @@ int run_scara_verify(int argc, const char* const* argv, std::ostream& out, std::
                                              std::to_string(photo.rows), " px but the camera model was calibrated at ",
                                              std::to_string(camera->image_width_px), "x",
                                              std::to_string(camera->image_height_px)));
+    if (auto problem = photo_size_problem(*calibration, photo.cols, photo.rows))
+      return fail(err, kExitBadInput, concat(photo_path, ": ", *problem));
     if (auto outside = path_outside_photo(intended, *calibration, camera, photo.cols, photo.rows))
       return fail(err, kExitBadInput, concat(photo_path, ": ", *outside));
     StrokeOptions so;

@@ -284,6 +284,7 @@ std::optional<Failure> input_problem(const cv::Mat& photo, const Calibration& ca
     return Failure{Kind::kBadImage, "the photo must be 8-bit grey, BGR or BGRA"};
   if (photo.cols < 16 || photo.rows < 16) return Failure{Kind::kBadImage, "the photo is smaller than 16x16 px"};
   if (auto problem = check_options(options)) return Failure{Kind::kBadOptions, *problem};
+  if (auto problem = photo_size_problem(calibration, photo.cols, photo.rows)) return Failure{Kind::kBadImage, *problem};
   if (auto problem = mapping_problem(calibration, photo.cols, photo.rows)) return Failure{Kind::kBadMapping, *problem};
   if (camera && (camera->image_width_px != photo.cols || camera->image_height_px != photo.rows))
     return Failure{Kind::kBadImage, "the photo is " + std::to_string(photo.cols) + "x" + std::to_string(photo.rows) +

@@ -1,4 +1,5 @@
 add_executable(robot_tests
+  description_write_test.cpp
   description_yaml_test.cpp
   kinematics_test.cpp
   program_check_test.cpp

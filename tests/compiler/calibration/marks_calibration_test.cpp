@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "calib_cli.hpp"
 #include "compiler/calibration/marks_layout.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
@@ -26,28 +27,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kRobot = SCARA_SAMPLES_DIR "/robot/scara.yaml";
-
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args, const fs::path& dir) {
-  const fs::path log = dir / "log.txt";
-  const std::string command = std::string(SCARA_CALIB_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = formats::read_file(log.string()).value_or("");
-  return r;
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("scara-marks-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 struct Marks {
   fs::path dir;

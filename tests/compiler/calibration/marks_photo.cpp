@@ -8,7 +8,13 @@
 
 namespace scara::testing {
 
-std::vector<PenStrokeMm> drawn_marks(const robot::RobotDescription& robot, const robot::SampledProgram& program, double pen_width_mm) {
+geometry::PointMm pen_point(const robot::Links& links, const robot::JointVector& q, double pen_lateral_mm) {
+  const robot::ToolPose p = robot::forward_kinematics(links, q);
+  return {p.x_mm - pen_lateral_mm * std::sin(p.phi_rad), p.y_mm + pen_lateral_mm * std::cos(p.phi_rad)};
+}
+
+std::vector<PenStrokeMm> drawn_marks(const robot::RobotDescription& robot, const robot::SampledProgram& program, double pen_width_mm,
+                                     double pen_lateral_mm) {
   std::vector<PenStrokeMm> out;
   for (const auto& seg : program.segments) {
     if (seg.kind != robot::SegmentKind::draw) continue;
@@ -18,8 +24,7 @@ std::vector<PenStrokeMm> drawn_marks(const robot::RobotDescription& robot, const
       const auto& s = program.samples[i];
       if (!s.pen_down) continue;
       const auto joint = [&](std::size_t k) { return robot::tick_to_joint(robot.joints[k], s.goal_tick[k]); };
-      const robot::ToolPose p = robot::forward_kinematics(robot.links, {joint(0), joint(1), joint(2), joint(3)});
-      stroke.points.push_back({p.x_mm, p.y_mm});
+      stroke.points.push_back(pen_point(robot.links, {joint(0), joint(1), joint(2), joint(3)}, pen_lateral_mm));
     }
     out.push_back(std::move(stroke));
   }

@@ -24,9 +24,14 @@ struct MarksCamera {
   std::uint64_t seed = 3;
 };
 
-//! The drawn path of every draw segment: FK of the goal ticks of its pen-down samples.
+//! The drawn path of every draw segment: FK of the goal ticks of its pen-down samples, the ticks
+//! read and the links taken from `robot` (an arm other than the program's when it is "true" one:
+//! other links, other zero ticks), the pen pen_lateral_mm to the left of link 4's line.
 std::vector<PenStrokeMm> drawn_marks(const robot::RobotDescription& robot, const robot::SampledProgram& program,
-                                     double pen_width_mm);
+                                     double pen_width_mm, double pen_lateral_mm = 0);
+
+//! Where that arm's pen is at joint values q (FK plus the lateral offset).
+geometry::PointMm pen_point(const robot::Links& links, const robot::JointVector& q, double pen_lateral_mm);
 
 //! The scene of the strokes through the camera (blots: extra filled shapes).
 SyntheticScene marks_scene(std::vector<PenStrokeMm> strokes, const MarksCamera& camera,

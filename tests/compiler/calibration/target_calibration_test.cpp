@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "calib_cli.hpp"
 #include "compiler/calibration/target_pattern.hpp"
 #include "formats/atomic_file.hpp"
 #include "marks_photo.hpp"
@@ -21,24 +22,6 @@ namespace scara::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args, const fs::path& dir) {
-  const fs::path log = dir / "log.txt";
-  const int status = std::system((std::string(SCARA_CALIB_EXE) + " " + args + " > " + log.string() + " 2>&1").c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, formats::read_file(log.string()).value_or("")};
-}
-
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("scara-target-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 // The target's dark parts in robot mm at the placement.
 std::vector<geometry::ShapeMm> printed(const compiler::TargetSpec& spec, const compiler::TargetPlacement& place) {
