@@ -40,6 +40,9 @@ std::string mark_place(const Mark& m) {
 // The wrist turns tried on the marks that turn it, in order of preference: as far from the
 // planner's own choice as the joint limits allow.
 constexpr double kWristTurnsDeg[] = {90, -90, 75, -75, 60, -60, 45, -45, 30, -30};
+// A turned pose must leave the cross this far (mm at the tool, ring_pose.hpp's score) from the
+// reach and the joint limits, so that sampling and the tick choice keep within them.
+constexpr double kTurnedMarginMm = 5;
 
 // phi rounded as the header writes it (6 decimals of a degree), so the program draws what it says.
 double header_phi(double phi_rad) { return robot::deg_to_rad(std::round(robot::rad_to_deg(phi_rad) * 1e6) / 1e6); }
@@ -59,7 +62,8 @@ Expected<FixedRingPose, PlanFailure> mark_pose(const robot::RobotDescription& ro
   on_elbow.phi_mode = PhiMode::constant;
   for (double turn_deg : kWristTurnsDeg) {
     on_elbow.phi_rad = header_phi(chosen->phi_rad + robot::deg_to_rad(turn_deg));
-    if (choose_ring_pose(robot, ring_points, ring, on_elbow)) return FixedRingPose{on_elbow.phi_rad, chosen->elbow};
+    const auto turned = choose_ring_pose(robot, ring_points, ring, on_elbow);
+    if (turned && turned->worst_margin_mm >= kTurnedMarginMm) return FixedRingPose{on_elbow.phi_rad, chosen->elbow};
   }
   return FixedRingPose{header_phi(chosen->phi_rad), chosen->elbow};  // drawn unturned: the other marks turn it
 }

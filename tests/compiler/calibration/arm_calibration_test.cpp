@@ -317,8 +317,15 @@ void expect_arm_recovered(const std::string& grid_args, const ArmErrors& e, std:
   EXPECT_GT(without, 0.3);
 
   // The fitted description is a description like any: plan and check a program with it.
-  const CliRun again = run("marks --robot " + (p.dir / "arm.yaml").string() + " -o " + (p.dir / "again.jprog").string(), p.dir);
-  EXPECT_EQ(again.code, kExitOk) << again.out;
+  const std::string arm = (p.dir / "arm.yaml").string(), again = (p.dir / "again.jprog").string();
+  const CliRun made = run("marks --robot " + arm + " -o " + again, p.dir);
+  EXPECT_EQ(made.code, kExitOk) << made.out;
+  const CliRun checked = run_tool(SCARA_PROG_EXE, "check " + again + " --robot " + arm, p.dir);
+  EXPECT_EQ(checked.code, kExitOk) << checked.out;
+  const CliRun dry = run_tool(SCARA_EXEC_EXE, again + " --robot " + arm + " --dry-run", p.dir);
+  EXPECT_EQ(dry.code, kExitOk) << dry.out;
+  const CliRun other = run_tool(SCARA_PROG_EXE, "check " + again + " --robot " + kRobot, p.dir);
+  EXPECT_EQ(other.code, kExitValidation) << other.out;  // made for the fitted arm, not the description
   fs::remove_all(p.dir);
   fs::remove_all(plain_photo.dir);
 }

@@ -11,9 +11,11 @@ namespace scara::testing {
 
 namespace fs = std::filesystem;
 
-CliRun run(const std::string& args, const fs::path& dir) {
+CliRun run(const std::string& args, const fs::path& dir) { return run_tool(SCARA_CALIB_EXE, args, dir); }
+
+CliRun run_tool(const std::string& exe, const std::string& args, const fs::path& dir) {
   const fs::path log = dir / "log.txt";
-  const std::string command = std::string(SCARA_CALIB_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const std::string command = exe + " " + args + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
