@@ -8,14 +8,16 @@ target_link_libraries(verify_tests PRIVATE scara_verify_testkit GTest::gtest_mai
 target_compile_definitions(verify_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(verify_tests)
 
-# The log mode on scara-sim runs: scara-exec --sim streams in real time on a pty, so these run alone.
+# The log mode on scara-sim runs: scara-exec --sim streams in real time on a pty, so these run
+# alone, and in one process, which streams the clean run once for the three tests that read it.
 add_executable(verify_log_tests verify_log_test.cpp)
 target_link_libraries(verify_log_tests PRIVATE scara_verify_testkit GTest::gtest_main scara_warnings)
 target_compile_definitions(verify_log_tests PRIVATE
   SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
   SCARA_EXEC_EXE="$<TARGET_FILE:scara-exec>")
 add_dependencies(verify_log_tests scara-exec)
-gtest_discover_tests(verify_log_tests PROPERTIES RUN_SERIAL TRUE)
+add_test(NAME verify_log_tests COMMAND verify_log_tests)
+set_tests_properties(verify_log_tests PROPERTIES RUN_SERIAL TRUE)
 
 # A synthetic after-photo with its calibration and camera (for trying scara-verify, and its benchmark):
 #   scara-make-after-photo PROG.jprog R.yaml OUT_DIR [DX_MM DY_MM]

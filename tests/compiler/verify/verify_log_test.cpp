@@ -77,9 +77,19 @@ Measurement measure_log(const std::string& log) {
   return *m;
 }
 
+// The clean run's log, streamed once for every test that reads it (the tests run in one process).
+const std::string& clean_log() {
+  static const std::string log = [] {
+    const std::string path = (setup().dir / "clean.csv").string();
+    EXPECT_EQ(exec_sim(path, ""), kExitOk);
+    return path;
+  }();
+  return log;
+}
+
 TEST(VerifyLog, CleanRunFollowsThePath) {
-  const std::string log = (setup().dir / "clean.csv").string();
-  ASSERT_EQ(exec_sim(log, ""), kExitOk);
+  const std::string& log = clean_log();
+  ASSERT_TRUE(fs::exists(log));
   const Measurement m = measure_log(log);
   std::printf("clean sim run: %d points, rms %.4f mm, max %.4f mm, covered %.4f\n", m.total.points, m.total.rms_mm,
               m.total.max_mm, m.total.covered_fraction);
@@ -134,10 +144,8 @@ TEST(VerifyLog, StuckServoShowsWhereItStuck) {
 }
 
 TEST(VerifyLog, LogOfAnotherProgramIsRefused) {
-  const std::string log = (setup().dir / "clean.csv").string();
-  if (!fs::exists(log)) {
-    ASSERT_EQ(exec_sim(log, ""), kExitOk);
-  }
+  const std::string& log = clean_log();
+  ASSERT_TRUE(fs::exists(log));
   auto other = setup().program.body;
   other.samples[other.samples.size() / 2].goal_tick[1] += 1;
   const auto path = compiler::verify::logged_path(*formats::read_file(log), log, setup().robot, other);
@@ -157,10 +165,8 @@ int verify_cli(std::vector<std::string> args, std::string* err = nullptr) {
 }
 
 TEST(VerifyLog, CommandLine) {
-  const std::string log = (setup().dir / "clean.csv").string();
-  if (!fs::exists(log)) {
-    ASSERT_EQ(exec_sim(log, ""), kExitOk);
-  }
+  const std::string& log = clean_log();
+  ASSERT_TRUE(fs::exists(log));
   const std::string json = (setup().dir / "log-summary.json").string();
   EXPECT_EQ(verify_cli({setup().program_path, "--robot", kRobot, "--log", log, "--summary", json}), kExitOk);
   EXPECT_NE(formats::read_file(json)->find("\"source\": \"log\""), std::string::npos);

@@ -51,8 +51,8 @@ void class_table(int seeds, const std::string& only) {
   std::printf("part classes: %d seeds per row (rotation 0.37 rad x seed); default threshold %s;"
               " o->t = outline to truth, t->o = truth to outline\n",
               seeds, compiler::threshold_name(compiler::VisionOptions{}.threshold));
-  std::printf("%-13s %-44s %-8s %8s %8s %8s %8s %s\n", "class", "condition", "mode", "o->t rms", "o->t max", "t->o rms",
-              "t->o max", "worst seed");
+  std::printf("%-13s %-44s %-8s %8s %8s %8s %8s %-10s %s\n", "class", "condition", "mode", "o->t rms", "o->t max", "t->o rms",
+              "t->o max", "worst seed", "missed-feature reports");
   const auto names = testing::shape_classes(0);
   for (std::size_t c = 0; c < names.size(); ++c)
     for (const testing::Imaging& cond : conditions)
@@ -60,7 +60,7 @@ void class_table(int seeds, const std::string& only) {
         if (!only.empty() && names[c].name != only) continue;
         double ot_rms2 = 0, ot_max = 0, to_rms2 = 0, to_max = 0;
         int worst_seed = 1;
-        int runs = 0;
+        int runs = 0, reported = 0;
         std::string failure;
         for (int seed = 1; seed <= seeds; ++seed) {
           const testing::SyntheticScene scene = testing::class_scene(testing::shape_classes(0.37 * seed)[c].shapes, cond, seed);
@@ -73,6 +73,10 @@ void class_table(int seeds, const std::string& only) {
           }
           const auto ot = geometry::boundary_distance(result->shapes_mm, scene.shapes_mm, 0.05);
           const auto to = geometry::boundary_distance(scene.shapes_mm, result->shapes_mm, 0.05);
+          const auto& notes = result->report.notes;
+          reported += std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+            return n.find("not followed by the outline") != std::string::npos;
+          });
           ot_rms2 += ot.rms_mm * ot.rms_mm;
           to_rms2 += to.rms_mm * to.rms_mm;
           if (std::max(ot.max_mm, to.max_mm) > std::max(ot_max, to_max)) worst_seed = seed;
@@ -84,8 +88,8 @@ void class_table(int seeds, const std::string& only) {
           std::printf("%-13s %-44s %-8s FAILED: %s\n", names[c].name.c_str(), cond.name, mode, failure.c_str());
           continue;
         }
-        std::printf("%-13s %-44s %-8s %8.3f %8.3f %8.3f %8.3f %d\n", names[c].name.c_str(), cond.name, mode,
-                    std::sqrt(ot_rms2 / runs), ot_max, std::sqrt(to_rms2 / runs), to_max, worst_seed);
+        std::printf("%-13s %-44s %-8s %8.3f %8.3f %8.3f %8.3f %-10d %d\n", names[c].name.c_str(), cond.name, mode,
+                    std::sqrt(ot_rms2 / runs), ot_max, std::sqrt(to_rms2 / runs), to_max, worst_seed, reported);
       }
   std::printf("\n");
 }
@@ -137,7 +141,7 @@ int main(int argc, char** argv) {
       for (const Mode& mode : modes) {
         if (mode.outline == compiler::OutlineMode::kHarris && std::string(scene_def.name) != "part-with-hole") continue;
         double ot_rms2 = 0, ot_max = 0, to_rms2 = 0, to_max = 0;
-        int runs = 0;
+        int runs = 0, reported = 0;
         std::string failure;
         for (int seed = 1; seed <= seeds; ++seed) {
           testing::SyntheticScene scene;
@@ -161,6 +165,10 @@ int main(int argc, char** argv) {
           }
           const auto ot = geometry::boundary_distance(result->shapes_mm, scene.shapes_mm, 0.05);
           const auto to = geometry::boundary_distance(scene.shapes_mm, result->shapes_mm, 0.05);
+          const auto& notes = result->report.notes;
+          reported += std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+            return n.find("not followed by the outline") != std::string::npos;
+          });
           ot_rms2 += ot.rms_mm * ot.rms_mm;
           to_rms2 += to.rms_mm * to.rms_mm;
           ot_max = std::max(ot_max, ot.max_mm);
