@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <csetjmp>
 #include <png.h>
+#include <new>
 #include <stdexcept>
 #include <vector>
 
@@ -141,15 +142,16 @@ Expected<cv::Mat, std::string> decode_png(std::string_view bytes, bool grey) {
 }  // namespace photo_codecs
 
 std::string encode_png(const cv::Mat& image) {
-  if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
-    throw std::invalid_argument("encode_png: 8-bit grey or BGR only");
+  if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
+    throw std::invalid_argument("encode_png: a non-empty 8-bit grey or BGR image only");
   PngErrors errors;
   WriteStructs s;
   s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, on_png_error, on_png_warning);
   if (s.png) s.info = png_create_info_struct(s.png);
   if (!s.info) throw std::bad_alloc();
   PngOutput out;
-  if (!run_libpng_write(s, image, out)) throw std::runtime_error(concat("libpng: ", errors.message));
+  // With the image checked above and a sink in memory, libpng fails only for want of memory.
+  if (!run_libpng_write(s, image, out)) throw std::bad_alloc();
   return std::move(out.bytes);
 }
 
