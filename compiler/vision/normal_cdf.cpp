@@ -1,6 +1,7 @@
-// Φ from a table (see normal_cdf.hpp): nodes every 1/128 over [-9, 9] with Φ, φ and φ' = -z φ,
-// between them the quintic Hermite polynomial, whose error is at most h⁶ max|Φ⁽⁶⁾| / 46080,
-// under 1e-17; beyond, Φ is within 1.2e-19 of 0 or 1.
+// Φ from erfc, and from a table (see normal_cdf.hpp): nodes every 1/128 over [-9, 9] with Φ,
+// φ and φ' = -z φ, between them the quintic Hermite polynomial, whose truncation error is at
+// most h⁶ max|Φ⁽⁶⁾| / 46080, under 1e-17 (what remains is rounding); beyond, Φ is within
+// 1.2e-19 of 0 or 1.
 #include "compiler/vision/normal_cdf.hpp"
 
 #include <array>
@@ -31,6 +32,8 @@ const Table kTable;
 
 }  // namespace
 
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+
 double fast_normal_cdf(double z) {
   const double t = (z - kFrom) * kPerUnit;
   if (!(t > 0)) return std::isnan(z) ? z : 0.0;
@@ -44,7 +47,5 @@ double fast_normal_cdf(double z) {
          b[1] * f3 * (-4 + f * (7 - 3 * f)) + 0.5 * a[2] * f2 * (1 + f * (-3 + f * (3 - f))) +
          0.5 * b[2] * f3 * (1 + f * (-2 + f));
 }
-
-double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
 
 }  // namespace scara::compiler::vision

@@ -25,13 +25,14 @@ namespace {
 
 using Failure = VisionFailure;
 
-// The model evaluations the fits of one photo may make (vision/work_budget.hpp), per pixel of
-// the photo: the sample photos need at most BENCH (fit_budget_bench), so a photo's content
-// cannot make the stage run for more than about a second a megapixel.
-constexpr std::int64_t kFitEvaluationsPerPixel = 200;
+// The model evaluations the fits of one photo may make (vision/work_budget.hpp): a fixed part
+// and a part per pixel. The sample photos need at most 36 a pixel, 5.4 million (smarties.png,
+// `vision_work_bench`); at about 115 ns of CPU each, a 1280x720 photo's fits stop within 5 s.
+constexpr std::int64_t kFitEvaluationsFixed = 16'000'000;
+constexpr std::int64_t kFitEvaluationsPerPixel = 32;
 
 std::int64_t fit_budget(cv::Size size) {
-  return kFitEvaluationsPerPixel * static_cast<std::int64_t>(size.width) * size.height;
+  return kFitEvaluationsFixed + kFitEvaluationsPerPixel * static_cast<std::int64_t>(size.width) * size.height;
 }
 
 // How far an object's mid level may move its mask, px: a dark fixed threshold stops up to
@@ -329,15 +330,16 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   std::vector<vision::RefineTotals> object_totals(count);
   vision::WorkBudget budget(fit_budget(photo.size()));
   vision::for_each_index(count, [&](std::size_t n) {
-    rings[n] = vision::object_rings(found.objects[n], grey, mask->mask, camera, options, object_totals[n], &budget);
+    if (!budget.exhausted())  // else the stage fails: the rest is not worth refining
+      rings[n] = vision::object_rings(found.objects[n], grey, mask->mask, camera, options, object_totals[n], &budget);
   });
   report.fit_evaluations = budget.spent();
   if (budget.exhausted())
     return failure(Kind::kOutlineFailed,
                    "the photo's outlines ask for more model fitting than a " + std::to_string(photo.cols) + "x" +
-                       std::to_string(photo.rows) + " px photo is allowed (" + std::to_string(kFitEvaluationsPerPixel) +
-                       " evaluations a pixel): texture or noise the threshold takes for objects? Try another "
-                       "--threshold, or --vision refine_edges=false");
+                       std::to_string(photo.rows) + " px photo is allowed (" + std::to_string(fit_budget(photo.size())) +
+                       " evaluations): texture or noise the threshold takes for objects? Try another --threshold, "
+                       "or --vision refine_edges=false");
   vision::RefineTotals totals;
   std::vector<Kept> kept;
   for (std::size_t n = 0; n < count; ++n) {

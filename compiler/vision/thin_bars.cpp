@@ -122,15 +122,15 @@ std::vector<Hairpin> find_hairpins(const std::vector<cv::Point>& contour, double
 double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px) {
   const Frame f = frame_of(bar, x_px, y_px);
   const double s = bar.sigma_px, half = bar.width_px / 2, u = f.u - bar.centre_px;
-  const double across = normal_cdf((u + half) / s) - normal_cdf((u - half) / s);
+  const double across = fast_normal_cdf((u + half) / s) - fast_normal_cdf((u - half) / s);
   const double base = bar.base_px + bar.base_slope * u, end = bar.end_px + bar.end_slope * u;
   const double base_distance = (f.v - base) / std::sqrt(1 + bar.base_slope * bar.base_slope);
   const double end_distance = (end - f.v) / std::sqrt(1 + bar.end_slope * bar.end_slope);
-  const double along = normal_cdf(base_distance / s) - normal_cdf(-end_distance / s);
-  const double beside = bar.flush_side < 0   ? normal_cdf((u + half) / s)
-                        : bar.flush_side > 0 ? normal_cdf((half - u) / s)
+  const double along = fast_normal_cdf(base_distance / s) - fast_normal_cdf(-end_distance / s);
+  const double beside = bar.flush_side < 0   ? fast_normal_cdf((u + half) / s)
+                        : bar.flush_side > 0 ? fast_normal_cdf((half - u) / s)
                                              : 1.0;
-  const double share = normal_cdf(-base_distance / s) * beside + across * along;
+  const double share = fast_normal_cdf(-base_distance / s) * beside + across * along;
   return bar.surround_level + (bar.bar_level - bar.surround_level) * share;
 }
 
@@ -141,21 +141,21 @@ double blurred_bar_level(const BlurredBar& bar, double x_px, double y_px, std::a
   const Frame f = frame_of(bar, x_px, y_px);
   const double s = bar.sigma_px, half = bar.width_px / 2, u = f.u - bar.centre_px;
   const double a1 = (u + half) / s, a2 = (u - half) / s, d1 = density(a1), d2 = density(a2);
-  const double across = normal_cdf(a1) - normal_cdf(a2);
+  const double across = fast_normal_cdf(a1) - fast_normal_cdf(a2);
   const double across_u = (d1 - d2) / s, across_h = (d1 + d2) / s, across_s = -(d1 * a1 - d2 * a2) / s;
   const double nb = std::sqrt(1 + bar.base_slope * bar.base_slope), ne = std::sqrt(1 + bar.end_slope * bar.end_slope);
   const double base = bar.base_px + bar.base_slope * u, end = bar.end_px + bar.end_slope * u;
   const double bd = (f.v - base) / nb, ed = (end - f.v) / ne;
   const double zb = bd / s, ze = -ed / s, db = density(zb), de = density(ze);
-  const double along = normal_cdf(zb) - normal_cdf(ze);
+  const double along = fast_normal_cdf(zb) - fast_normal_cdf(ze);
   const double along_bd = db / s, along_ed = de / s, along_s = (-db * zb + de * ze) / s;
   double beside = 1, beside_u = 0, beside_h = 0, beside_s = 0;
   if (bar.flush_side < 0) {
-    beside = normal_cdf(a1), beside_u = d1 / s, beside_h = d1 / s, beside_s = -d1 * a1 / s;
+    beside = fast_normal_cdf(a1), beside_u = d1 / s, beside_h = d1 / s, beside_s = -d1 * a1 / s;
   } else if (bar.flush_side > 0) {
-    beside = normal_cdf(-a2), beside_u = -d2 / s, beside_h = d2 / s, beside_s = d2 * a2 / s;
+    beside = fast_normal_cdf(-a2), beside_u = -d2 / s, beside_h = d2 / s, beside_s = d2 * a2 / s;
   }
-  const double stands = normal_cdf(-zb);  // the share of what the bar stands on
+  const double stands = fast_normal_cdf(-zb);  // the share of what the bar stands on
   const double stands_bd = -db / s, stands_s = db * zb / s;
   const double share = stands * beside + across * along;
   // The share's derivatives in the distances to the base and the end, and in u, v, half, σ.

@@ -13,6 +13,7 @@
 
 #include "compiler/vision/corner_model.hpp"
 #include "compiler/vision/fillet_fit.hpp"
+#include "compiler/vision/normal_cdf.hpp"
 #include "compiler/vision/wedge_fit.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
@@ -92,6 +93,16 @@ TEST(CornerWedgeFit, FindsTheVertexOfAcuteTips) {
         ++tip_index;
       }
     }
+}
+
+// The fillet model's Φ table against erfc's, across the nodes and beyond the table's ends.
+TEST(CornerFilletFit, TabledNormalCdfIsErfcs) {
+  double worst = 0;
+  for (double z = -12; z <= 12; z += 1.0 / 4096 + 1e-9) worst = std::max(worst, std::abs(vision::fast_normal_cdf(z) - vision::normal_cdf(z)));
+  EXPECT_LT(worst, 1e-15);
+  EXPECT_TRUE(std::isnan(vision::fast_normal_cdf(std::nan(""))));
+  EXPECT_EQ(vision::fast_normal_cdf(-INFINITY), 0);
+  EXPECT_EQ(vision::fast_normal_cdf(INFINITY), 1);
 }
 
 // A rectangle's four corners rounded with radius_px (at about the reference camera's

@@ -33,8 +33,10 @@ cv::Mat colour_blocks() {
 TEST(WorkBudget, ColourBlocksAreRefusedInSeconds) {
   auto calibration = load_calibration(kSamples + "/calib/reference-camera.yaml");
   ASSERT_TRUE(calibration);
-  const auto found = extract_outlines(colour_blocks(), *calibration, std::nullopt, VisionOptions{});
-  ASSERT_FALSE(found);
+  VisionOptions options;
+  options.threshold = ThresholdMode::kOtsu;  // the default finds no object against this ground
+  const auto found = extract_outlines(colour_blocks(), *calibration, std::nullopt, options);
+  ASSERT_FALSE(found) << "fitted within the budget: " << found->report.fit_evaluations << " evaluations";
   EXPECT_EQ(found.error().kind, VisionFailure::Kind::kOutlineFailed);
   EXPECT_NE(found.error().message.find("more model fitting than a 1280x720 px photo is allowed"), std::string::npos)
       << found.error().message;
