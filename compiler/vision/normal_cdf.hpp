@@ -7,9 +7,9 @@ namespace scara::compiler::vision {
 double normal_cdf(double z);
 
 //! Φ(z) from a table of quintic Hermite pieces, within 6e-16 of normal_cdf and a few times
-//! faster: for the fillet model's sums (tens of millions of terms a photo, linear least squares).
-//! The iterative fits keep normal_cdf: their stopping tests turn a change of 1e-16 in it into
-//! one of 1e-8 in what they fit, which the programs' last digits show.
+//! faster: for the fillet and thin-bar models (tens of millions of terms a photo). The wedge fit
+//! and the corner model keep normal_cdf: there a change of 1e-16 moves the sample programs' last
+//! digits (samples/golden), here it does not.
 double fast_normal_cdf(double z);
 
 }  // namespace scara::compiler::vision
