@@ -47,6 +47,9 @@ struct Calibration {
   //! size is another camera set-up, refused. Unknown for hand-measured points.
   std::optional<int> image_width_px;
   std::optional<int> image_height_px;
+  //! The area the points cover, robot mm: x0, y0, x1, y1 (their box grown by half the marks' or
+  //! target's pitch). Beyond it the mapping extrapolates. Unknown for hand-measured points.
+  std::optional<std::array<double, 4>> area_mm;
 };
 
 //! Canonical text of a calibration (fixed key order, shortest round-trip numbers).
@@ -71,6 +74,9 @@ std::optional<std::string> mapping_problem(const Calibration& calibration, int w
 //! Why a photo of this size cannot go through the calibration: it records another image size
 //! (the camera was changed or moved, or the photo was scaled). Nothing when it can.
 std::optional<std::string> photo_size_problem(const Calibration& calibration, int width_px, int height_px);
+
+//! How far p lies outside the calibration's area, mm (0 inside it or when the area is unknown).
+double distance_outside_area_mm(const Calibration& calibration, geometry::PointMm p);
 
 //! A pinhole camera with Brown-Conrady distortion (OpenCV's 5-coefficient model).
 struct CameraModel {

@@ -130,6 +130,11 @@ std::string calibration_yaml(const Calibration& c) {
   out += "max_mm: " + format_shortest(c.max_mm) + "\n";
   if (c.loo_rms_mm) out += "loo_rms_mm: " + format_shortest(*c.loo_rms_mm) + "\n";
   if (c.loo_max_mm) out += "loo_max_mm: " + format_shortest(*c.loo_max_mm) + "\n";
+  if (c.area_mm) {
+    out += "# the area the points cover, x0, y0, x1, y1 mm: scara-cc notes a part outside it\n";
+    out += "area_mm: [" + format_shortest((*c.area_mm)[0]) + ", " + format_shortest((*c.area_mm)[1]) + ", " +
+           format_shortest((*c.area_mm)[2]) + ", " + format_shortest((*c.area_mm)[3]) + "]\n";
+  }
   if (c.image_width_px && c.image_height_px) {
     out += "# the photo the points came from: scara-cc and scara-verify refuse a photo of another size\n";
     out += "image_width_px: " + std::to_string(*c.image_width_px) + "\n";
@@ -141,7 +146,7 @@ std::string calibration_yaml(const Calibration& c) {
 Expected<Calibration, std::string> parse_calibration_yaml(const std::string& yaml_text) {
   return parse_with<Calibration>(yaml_text, [](const YAML::Node& root) {
     auto keys = keys_of(root, {"format", "model", "px_to_mm", "points", "rms_mm", "max_mm"},
-                        {"m", "n", "k", "l", "loo_rms_mm", "loo_max_mm", "image_width_px", "image_height_px"});
+                        {"m", "n", "k", "l", "loo_rms_mm", "loo_max_mm", "image_width_px", "image_height_px", "area_mm"});
     Calibration c;
     if (text(keys["format"], "format") != kCalibrationFormat)
       fail(keys["format"], "format", std::string("must be ") + kCalibrationFormat);
@@ -169,6 +174,11 @@ Expected<Calibration, std::string> parse_calibration_yaml(const std::string& yam
     if (keys.count("loo_max_mm")) c.loo_max_mm = number(keys["loo_max_mm"], "loo_max_mm");
     if (keys.count("image_width_px") != keys.count("image_height_px"))
       fail(root, keys.count("image_width_px") ? "image_height_px" : "image_width_px", "missing (the image size needs both)");
+    if (keys.count("area_mm")) {
+      const auto a = number_list(keys["area_mm"], "area_mm", 4);
+      if (!(a[0] < a[2] && a[1] < a[3])) fail(keys["area_mm"], "area_mm", "must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1");
+      c.area_mm = std::array<double, 4>{a[0], a[1], a[2], a[3]};
+    }
     if (keys.count("image_width_px")) {
       c.image_width_px = integer(keys["image_width_px"], "image_width_px", 1);
       c.image_height_px = integer(keys["image_height_px"], "image_height_px", 1);

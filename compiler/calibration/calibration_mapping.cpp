@@ -1,6 +1,7 @@
 // Applying a calibration: undistortion, the plane mapping, canonical text and fingerprints.
 #include <opencv2/calib3d.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "compiler/calibration/calibration.hpp"
@@ -54,6 +55,13 @@ std::optional<std::string> photo_size_problem(const Calibration& c, int width_px
          " px photo: the camera must not move or change between the calibration and the photos it maps";
 }
 
+double distance_outside_area_mm(const Calibration& c, geometry::PointMm p) {
+  if (!c.area_mm) return 0;
+  const auto& a = *c.area_mm;
+  const double dx = std::max({a[0] - p.x_mm, 0.0, p.x_mm - a[2]}), dy = std::max({a[1] - p.y_mm, 0.0, p.y_mm - a[3]});
+  return std::hypot(dx, dy);
+}
+
 std::optional<PointPx> mm_to_px(const Calibration& c, geometry::PointMm p) {
   const auto& h = c.px_to_mm;
   // Inverse by the adjugate.
@@ -86,6 +94,9 @@ std::string canonical_text(const Calibration& c) {
   out += "\nrms_mm=" + format_shortest(c.rms_mm) + "\nmax_mm=" + format_shortest(c.max_mm);
   if (c.loo_rms_mm) out += "\nloo_rms_mm=" + format_shortest(*c.loo_rms_mm);
   if (c.loo_max_mm) out += "\nloo_max_mm=" + format_shortest(*c.loo_max_mm);
+  if (c.area_mm)
+    out += "\narea_mm=" + format_shortest((*c.area_mm)[0]) + "," + format_shortest((*c.area_mm)[1]) + "," +
+           format_shortest((*c.area_mm)[2]) + "," + format_shortest((*c.area_mm)[3]);
   if (c.image_width_px && c.image_height_px)
     out += "\nimage_px=" + std::to_string(*c.image_width_px) + "x" + std::to_string(*c.image_height_px);
   out += "\n";

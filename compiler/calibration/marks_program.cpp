@@ -108,7 +108,7 @@ Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDesc
   if (grid.both_elbows)
     for (std::size_t index : drawing_order) {
       Mark& m = out.marks.marks[index];
-      auto pose = mark_pose(robot, grid, m, 0, options);
+      auto pose = mark_pose(robot, grid, m, -1, options);  // no ring number: the message names the mark
       if (!pose) {
         if (!skip_unreachable) return Unexpected(failed(concat(mark_place(m), ": ", pose.error().describe()), cli::exit_code(pose.error())));
         m.drawn = false;

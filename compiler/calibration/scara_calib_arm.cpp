@@ -57,6 +57,9 @@ int fit_arm_report_and_write(const std::vector<MatchedMark>& marks, const MarkSe
   if (!fitted) return calib_failure(kExitBadInput, concat("--fit-arm: ", fitted.error()));
   fitted->calibration.image_width_px = photo.width_px;
   fitted->calibration.image_height_px = photo.height_px;
+  std::vector<PointPair> pairs;
+  for (const MatchedMark& m : marks) pairs.push_back({m.p_img_px, m.mark->commanded_mm});
+  fitted->calibration.area_mm = covered_area(pairs, photo.area_margin_mm);
 
   std::string out = concat("model homography and the arm, ", std::to_string(marks.size()), " marks\n");
   out += " mark elbow        px        py    x_mm    y_mm   dx_mm   dy_mm  resid_mm\n";

@@ -4,6 +4,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -144,7 +145,7 @@ int run_marks_photo(const po::variables_map& vm) {
                                       " (its minimum and two to check it)"));
   std::vector<PointPair> pairs;
   std::vector<std::string> labels;
-  PhotoPoints points{photo.cols, photo.rows, {}};
+  PhotoPoints points{photo.cols, photo.rows, {}, 0.5 * marks->grid.pitch_mm};
   for (auto [c, k] : match->pairs) {
     pairs.push_back({finding->crosses[c].centre_px, marks->marks[k].commanded_mm});
     labels.push_back(mark_name(marks->marks[k].i, marks->marks[k].j));
@@ -160,6 +161,17 @@ int run_marks_photo(const po::variables_map& vm) {
   return fit_report_and_write(pairs, labels, model, points, vm["output"].as<std::string>());
 }
 
+std::array<double, 4> covered_area(const std::vector<PointPair>& pairs, double margin_mm) {
+  std::array<double, 4> a{pairs.front().p_mm.x_mm, pairs.front().p_mm.y_mm, pairs.front().p_mm.x_mm, pairs.front().p_mm.y_mm};
+  for (const PointPair& p : pairs) {
+    a[0] = std::min(a[0], p.p_mm.x_mm);
+    a[1] = std::min(a[1], p.p_mm.y_mm);
+    a[2] = std::max(a[2], p.p_mm.x_mm);
+    a[3] = std::max(a[3], p.p_mm.y_mm);
+  }
+  return {a[0] - margin_mm, a[1] - margin_mm, a[2] + margin_mm, a[3] + margin_mm};
+}
+
 std::optional<PlaneModel> photo_model(const po::variables_map& vm) {
   if (!vm.count("model")) return PlaneModel::kHomography;
   const auto m = plane_model_from_string(vm["model"].as<std::string>());
@@ -173,6 +185,7 @@ int fit_report_and_write(const std::vector<PointPair>& pairs, const std::vector<
   if (!report) return calib_failure(kExitBadInput, report.error().message);
   report->calibration.image_width_px = photo.width_px;
   report->calibration.image_height_px = photo.height_px;
+  report->calibration.area_mm = covered_area(pairs, photo.area_margin_mm);
   std::cout << fit_report_text(*report, pairs, labels);
   for (const auto& w : report->warnings) std::cerr << "scara-calib: warning: " << w << "\n";
   if (!photo.sigma_px.empty()) {

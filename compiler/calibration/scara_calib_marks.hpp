@@ -3,6 +3,7 @@
 // `scara-calib --marks-photo ...` fits the calibration from a photo of the drawn marks.
 #include <boost/program_options/variables_map.hpp>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +24,11 @@ struct PhotoPoints {
   int width_px = 0;                //!< the photo's size, recorded in CALIB.yaml
   int height_px = 0;
   std::vector<double> sigma_px;    //!< per point, per axis; empty: no noise model, the fit is not judged
+  double area_margin_mm = 0;       //!< the recorded area: the points' box grown by this (half the pitch)
 };
+
+//! The box of the points' mm grown by `margin_mm`: x0, y0, x1, y1.
+std::array<double, 4> covered_area(const std::vector<PointPair>& pairs, double margin_mm);
 
 //! Fits the pairs, prints the report (labels name them) and its judgement against the photo's
 //! noise, writes CALIB.yaml. Returns the exit code.

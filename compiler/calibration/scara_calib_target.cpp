@@ -76,7 +76,7 @@ int run_target_photo(const po::variables_map& vm) {
     pairs.push_back({p.p_img_px, target_point_mm(*spec, place, p.c, p.r)});
     labels.push_back(formats::concat(std::to_string(p.c), ",", std::to_string(p.r)));
   }
-  return fit_report_and_write(pairs, labels, *model, PhotoPoints{photo.cols, photo.rows, {}}, vm["output"].as<std::string>());
+  return fit_report_and_write(pairs, labels, *model, PhotoPoints{photo.cols, photo.rows, {}, 0.5 * spec->pitch_mm}, vm["output"].as<std::string>());
 }
 
 }  // namespace scara::compiler

@@ -294,13 +294,40 @@ std::optional<Failure> input_problem(const cv::Mat& photo, const Calibration& ca
   return std::nullopt;
 }
 
+// A note when outlines lie outside the area the calibration covers, with the farthest distance.
+void add_area_note(const Calibration& calibration, ContourResult& result) {
+  if (!calibration.area_mm) return;
+  double farthest = 0;
+  int outside = 0, total = 0;
+  const auto visit = [&](const std::vector<geometry::PointMm>& points) {
+    double d = 0;
+    for (const geometry::PointMm& p : points) d = std::max(d, distance_outside_area_mm(calibration, p));
+    farthest = std::max(farthest, d);
+    outside += d > 0;
+    ++total;
+  };
+  for (const geometry::ShapeMm& shape : result.shapes_mm) visit(shape.outer.points);
+  for (const auto& path : result.open_paths_mm) visit(path);
+  if (outside == 0) return;
+  const auto& a = *calibration.area_mm;
+  result.report.notes.push_back(
+      std::to_string(outside) + " of " + std::to_string(total) + " outlines reach outside the area the calibration covers (x " +
+      formats::format_fixed(a[0], 1) + ".." + formats::format_fixed(a[2], 1) + ", y " + formats::format_fixed(a[1], 1) + ".." +
+      formats::format_fixed(a[3], 1) + " mm), up to " + formats::format_fixed(farthest, 1) +
+      " mm: the mapping extrapolates there; if that part must be accurate, calibrate with marks that cover it");
+}
+
 }  // namespace
 
 Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, const Calibration& calibration,
                                                         const std::optional<CameraModel>& camera,
                                                         const VisionOptions& options) {
   if (auto problem = input_problem(photo, calibration, camera, options)) return Unexpected(std::move(*problem));
-  if (options.outline == OutlineMode::kCenterline) return vision::extract_centerlines(photo, calibration, camera, options);
+  if (options.outline == OutlineMode::kCenterline) {
+    auto lines = vision::extract_centerlines(photo, calibration, camera, options);
+    if (lines) add_area_note(calibration, *lines);
+    return lines;
+  }
 
   ContourResult result;
   VisionReport& report = result.report;
@@ -346,6 +373,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   }
   add_refinement_notes(totals, mask->mid_level, harris_fallbacks, report);
   result.shapes_mm = geometry::simplify(shapes_mm, options.simplify_tolerance_mm);
+  add_area_note(calibration, result);
   return result;
 }
 

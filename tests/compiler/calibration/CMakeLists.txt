@@ -5,6 +5,7 @@ target_compile_definitions(marks_tests PRIVATE
   SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
   SCARA_CALIB_EXE="$<TARGET_FILE:scara-calib>"
   SCARA_PROG_EXE="$<TARGET_FILE:scara-prog>"
-  SCARA_EXEC_EXE="$<TARGET_FILE:scara-exec>")
-add_dependencies(marks_tests scara-calib scara-prog scara-exec)
+  SCARA_EXEC_EXE="$<TARGET_FILE:scara-exec>"
+  SCARA_VERIFY_EXE="$<TARGET_FILE:scara-verify>")
+add_dependencies(marks_tests scara-calib scara-prog scara-exec scara-verify)
 gtest_discover_tests(marks_tests)

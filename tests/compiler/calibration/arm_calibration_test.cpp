@@ -171,6 +171,10 @@ TEST(FitJudgement, AHealthyFitIsWithinItsNoise) {
   ASSERT_TRUE(c) << c.error();
   EXPECT_EQ(c->image_width_px, p.scene.width_px);
   EXPECT_EQ(c->image_height_px, p.scene.height_px);
+  // The marks' box and half a pitch: x 10..110, y 127.5..202.5 mm around the default grid.
+  ASSERT_TRUE(c->area_mm);
+  const std::array<double, 4> area{-2.5, 115, 122.5, 215};
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR((*c->area_mm)[k], area[k], 0.02) << k;
   fs::remove_all(p.dir);
 }
 
@@ -219,6 +223,86 @@ TEST(FitJudgement, APhotoOfAnotherSizeIsRefused) {
   EXPECT_EQ(outlines.error().kind, compiler::VisionFailure::Kind::kBadImage);
   EXPECT_NE(outlines.error().message.find("640x360 px but the calibration was made from a 1280x720"), std::string::npos)
       << outlines.error().message;
+}
+
+TEST(FitJudgement, TheImageSizeRoundTripsAndNeedsBothKeys) {
+  compiler::Calibration c = truth_calibration(marks_scene({}, MarksCamera{}));
+  c.image_width_px = 1280;
+  c.image_height_px = 720;
+  const std::string text = compiler::calibration_yaml(c);
+  const auto back = compiler::parse_calibration_yaml(text);
+  ASSERT_TRUE(back) << back.error();
+  EXPECT_EQ(back->image_width_px, 1280);
+  EXPECT_EQ(back->image_height_px, 720);
+  EXPECT_EQ(compiler::fingerprint(*back), compiler::fingerprint(c));
+  compiler::Calibration unsized = c;
+  unsized.image_width_px.reset();
+  unsized.image_height_px.reset();
+  EXPECT_NE(compiler::fingerprint(unsized), compiler::fingerprint(c));
+  EXPECT_EQ(compiler::calibration_yaml(unsized).find("image_"), std::string::npos);
+  const std::string one = std::regex_replace(text, std::regex("image_height_px: 720\n"), "");
+  const auto refused = compiler::parse_calibration_yaml(one);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().find("image_height_px"), std::string::npos) << refused.error();
+}
+
+TEST(FitJudgement, ScaraCcNotesAPartOutsideTheCalibratedArea) {
+  SyntheticScene scene;
+  scene.mm_to_px = reference_mm_to_px();
+  scene.shapes_mm = several_objects_mm();
+  scene.noise_sigma = 2;
+  const cv::Mat photo = render(scene);
+  compiler::Calibration c = truth_calibration(scene);
+  const auto note_of = [&](const compiler::Calibration& calibration) {
+    const auto outlines = compiler::extract_outlines(photo, calibration, std::nullopt, {});
+    EXPECT_TRUE(outlines);
+    std::string found;
+    if (outlines)
+      for (const std::string& note : outlines->report.notes)
+        if (note.find("outside the area the calibration covers") != std::string::npos) found = note;
+    return found;
+  };
+  c.area_mm = std::array<double, 4>{-300, -300, 300, 300};
+  EXPECT_EQ(note_of(c), "");
+  // The triangle's corner at x 10 and the star's tip at x 14 lie left of an area from x 20.
+  c.area_mm = std::array<double, 4>{20, 115, 122.5, 215};
+  const std::string note = note_of(c);
+  std::printf("[ figures ] %s\n", note.c_str());
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      note, m, std::regex(R"(^2 of 4 outlines reach outside the area the calibration covers \(x 20\.0\.\.122\.5, y 115\.0\.\.215\.0 mm\), up to ([0-9.]+) mm)")))
+      << note;
+  EXPECT_NEAR(std::stod(m[1]), 10, 0.3) << note;
+  c.area_mm = std::array<double, 4>{200, 200, 210, 210};
+  EXPECT_NE(note_of(c).find("4 of 4 outlines"), std::string::npos) << note_of(c);
+}
+
+TEST(FitJudgement, ScaraVerifyRefusesAPhotoOfAnotherSize) {
+  const Photo p = marks_photo("verify-size", "", ArmErrors{});
+  ASSERT_EQ(fit_plain(p).code, kExitOk);
+  const std::string small = (p.dir / "small.png").string();
+  cv::imwrite(small, cv::Mat(360, 640, CV_8UC1, cv::Scalar(200)));
+  const CliRun r = run_tool(SCARA_VERIFY_EXE, p.marks_path + " --robot " + kRobot + " --calib " + (p.dir / "calib.yaml").string() +
+                                                  " --photo " + small,
+                            p.dir);
+  EXPECT_EQ(r.code, kExitBadInput) << r.out;
+  EXPECT_NE(r.out.find("640x360 px but the calibration was made from a 1280x720 px photo"), std::string::npos) << r.out;
+  fs::remove_all(p.dir);
+}
+
+TEST(ArmFit, UsageErrors) {
+  const fs::path d = temp_dir("arm-usage");
+  const std::string base = "--marks-photo x.png --marks x.jprog -o " + (d / "c.yaml").string();
+  for (const std::string& args : {base + " --fit-arm", base + " --fit-arm --robot " + kRobot, base + " --robot " + kRobot,
+                                  base + " --fit-arm --robot " + kRobot + " --robot-out " + kRobot,
+                                  base + " --fit-arm --robot " + kRobot + " --robot-out " + (d / "c.yaml").string(),
+                                  base + " --fit-arm --model affine --robot " + kRobot + " --robot-out " + (d / "r.yaml").string()}) {
+    const CliRun r = run(args, d);
+    EXPECT_EQ(r.code, kExitUsage) << args << ": " << r.out;
+  }
+  EXPECT_EQ(run("marks --robot " + kRobot + " --elbows three -o " + (d / "m.jprog").string(), d).code, kExitUsage);
+  EXPECT_FALSE(fs::exists(d / "c.yaml"));
+  fs::remove_all(d);
 }
 
 TEST(MarksProgram, BothElbowsACheckerboardWithTheWristTurnedOnOddRows) {
