@@ -40,9 +40,9 @@ std::string mark_place(const Mark& m) {
 // The wrist turns tried on the marks that turn it, in order of preference: as far from the
 // planner's own choice as the joint limits allow.
 constexpr double kWristTurnsDeg[] = {90, -90, 75, -75, 60, -60, 45, -45, 30, -30};
-// A turned pose must leave the cross this far (mm at the tool, ring_pose.hpp's score) from the
-// reach and the joint limits, so that sampling and the tick choice keep within them.
-constexpr double kTurnedMarginMm = 5;
+// A mark's fixed pose must leave the cross this far (mm at the tool, ring_pose.hpp's score) from
+// the reach and the joint limits, so that sampling and the tick choice keep within them.
+constexpr double kPoseMarginMm = 5;
 
 // phi rounded as the header writes it (6 decimals of a degree), so the program draws what it says.
 double header_phi(double phi_rad) { return robot::deg_to_rad(std::round(robot::rad_to_deg(phi_rad) * 1e6) / 1e6); }
@@ -58,12 +58,20 @@ Expected<FixedRingPose, PlanFailure> mark_pose(const robot::RobotDescription& ro
   on_elbow.elbow = mark_elbow(m.i, m.j) == robot::Elbow::positive ? ElbowChoice::positive : ElbowChoice::negative;
   auto chosen = choose_ring_pose(robot, ring_points, ring, on_elbow);
   if (!chosen) return Unexpected(chosen.error());
+  if (chosen->worst_margin_mm < kPoseMarginMm) {
+    PlanFailure f;
+    f.kind = PlanFailure::Kind::unreachable;
+    f.message = concat("on its elbow (", mark_elbow(m.i, m.j) == robot::Elbow::positive ? "positive" : "negative",
+                       ") the cross comes within ", formats::format_fixed(chosen->worst_margin_mm, 1), " mm of the arm's limits, under ",
+                       formats::format_fixed(kPoseMarginMm, 0), " mm");
+    return Unexpected(f);
+  }
   if (!mark_turns_wrist(m.i, m.j)) return FixedRingPose{header_phi(chosen->phi_rad), chosen->elbow};
   on_elbow.phi_mode = PhiMode::constant;
   for (double turn_deg : kWristTurnsDeg) {
     on_elbow.phi_rad = header_phi(chosen->phi_rad + robot::deg_to_rad(turn_deg));
     const auto turned = choose_ring_pose(robot, ring_points, ring, on_elbow);
-    if (turned && turned->worst_margin_mm >= kTurnedMarginMm) return FixedRingPose{on_elbow.phi_rad, chosen->elbow};
+    if (turned && turned->worst_margin_mm >= kPoseMarginMm) return FixedRingPose{on_elbow.phi_rad, chosen->elbow};
   }
   return FixedRingPose{header_phi(chosen->phi_rad), chosen->elbow};  // drawn unturned: the other marks turn it
 }
