@@ -25,13 +25,14 @@ namespace {
 
 using Failure = VisionFailure;
 
-// The model evaluations the fits of one photo may make (vision/work_budget.hpp), per pixel of
-// the photo: the sample photos need at most BENCH (fit_budget_bench), so a photo's content
-// cannot make the stage run for more than about a second a megapixel.
-constexpr std::int64_t kFitEvaluationsPerPixel = 200;
+// The model evaluations the fits of one photo may make (vision/work_budget.hpp): a fixed part
+// and a part per pixel. The sample photos need at most 36 a pixel, 5.4 million (smarties.png,
+// `vision_work_bench`); at about 115 ns of CPU each, a 1280x720 photo's fits stop within 5 s.
+constexpr std::int64_t kFitEvaluationsFixed = 16'000'000;
+constexpr std::int64_t kFitEvaluationsPerPixel = 32;
 
 std::int64_t fit_budget(cv::Size size) {
-  return kFitEvaluationsPerPixel * static_cast<std::int64_t>(size.width) * size.height;
+  return kFitEvaluationsFixed + kFitEvaluationsPerPixel * static_cast<std::int64_t>(size.width) * size.height;
 }
 
 // How far an object's mid level may move its mask, px: a dark fixed threshold stops up to
@@ -307,13 +308,40 @@ std::optional<Failure> input_problem(const cv::Mat& photo, const Calibration& ca
   return std::nullopt;
 }
 
+// A note when outlines lie outside the area the calibration covers, with the farthest distance.
+void add_area_note(const Calibration& calibration, ContourResult& result) {
+  if (!calibration.area_mm) return;
+  double farthest = 0;
+  int outside = 0, total = 0;
+  const auto visit = [&](const std::vector<geometry::PointMm>& points) {
+    double d = 0;
+    for (const geometry::PointMm& p : points) d = std::max(d, distance_outside_area_mm(calibration, p));
+    farthest = std::max(farthest, d);
+    outside += d > 0;
+    ++total;
+  };
+  for (const geometry::ShapeMm& shape : result.shapes_mm) visit(shape.outer.points);
+  for (const auto& path : result.open_paths_mm) visit(path);
+  if (outside == 0) return;
+  const auto& a = *calibration.area_mm;
+  result.report.notes.push_back(
+      std::to_string(outside) + " of " + std::to_string(total) + " outlines reach outside the area the calibration covers (x " +
+      formats::format_fixed(a[0], 1) + ".." + formats::format_fixed(a[2], 1) + ", y " + formats::format_fixed(a[1], 1) + ".." +
+      formats::format_fixed(a[3], 1) + " mm), up to " + formats::format_fixed(farthest, 1) +
+      " mm: the mapping extrapolates there; if that part must be accurate, calibrate with marks that cover it");
+}
+
 }  // namespace
 
 Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, const Calibration& calibration,
                                                         const std::optional<CameraModel>& camera,
                                                         const VisionOptions& options) {
   if (auto problem = input_problem(photo, calibration, camera, options)) return Unexpected(std::move(*problem));
-  if (options.outline == OutlineMode::kCenterline) return vision::extract_centerlines(photo, calibration, camera, options);
+  if (options.outline == OutlineMode::kCenterline) {
+    auto lines = vision::extract_centerlines(photo, calibration, camera, options);
+    if (lines) add_area_note(calibration, *lines);
+    return lines;
+  }
 
   ContourResult result;
   VisionReport& report = result.report;
@@ -330,15 +358,16 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   std::vector<vision::RefineTotals> object_totals(count);
   vision::WorkBudget budget(fit_budget(photo.size()));
   vision::for_each_index(count, [&](std::size_t n) {
-    rings[n] = vision::object_rings(found.objects[n], grey, mask->mask, camera, options, object_totals[n], &budget);
+    if (!budget.exhausted())  // else the stage fails: the rest is not worth refining
+      rings[n] = vision::object_rings(found.objects[n], grey, mask->mask, camera, options, object_totals[n], &budget);
   });
   report.fit_evaluations = budget.spent();
   if (budget.exhausted())
     return failure(Kind::kOutlineFailed,
                    "the photo's outlines ask for more model fitting than a " + std::to_string(photo.cols) + "x" +
-                       std::to_string(photo.rows) + " px photo is allowed (" + std::to_string(kFitEvaluationsPerPixel) +
-                       " evaluations a pixel): texture or noise the threshold takes for objects? Try another "
-                       "--threshold, or --vision refine_edges=false");
+                       std::to_string(photo.rows) + " px photo is allowed (" + std::to_string(fit_budget(photo.size())) +
+                       " evaluations): texture or noise the threshold takes for objects? Try another --threshold, "
+                       "or --vision refine_edges=false");
   vision::RefineTotals totals;
   std::vector<Kept> kept;
   for (std::size_t n = 0; n < count; ++n) {
@@ -374,6 +403,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   }
   add_refinement_notes(totals, mask->mid_level, harris_fallbacks, report);
   result.shapes_mm = geometry::simplify(shapes_mm, options.simplify_tolerance_mm);
+  add_area_note(calibration, result);
   return result;
 }
 
