@@ -5,7 +5,6 @@
 // tests/compiler/cli/bench_scara_cc.sh.
 //   vision_work_bench [RUNS]
 #include <opencv2/core/utility.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -13,6 +12,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "compiler/vision/photo_file.hpp"
 #include "compiler/vision/pipeline.hpp"
 
 namespace {
@@ -43,12 +43,13 @@ int main(int argc, char** argv) {
   const int all = cv::getNumThreads();
   std::printf("%-22s %10s %14s %12s %12s\n", "photo", "size", "fit eval/px", "1 thread ms", std::to_string(all).append(" threads ms").c_str());
   for (const Sample& s : kSamplesToRun) {
-    const cv::Mat photo = cv::imread(kSamples + "/photos/" + s.photo, cv::IMREAD_COLOR);
+    const auto loaded = load_photo(kSamples + "/photos/" + s.photo);
     const auto calibration = load_calibration(kSamples + "/calib/" + s.calib);
-    if (photo.empty() || !calibration) {
+    if (!loaded || !calibration) {
       std::fprintf(stderr, "cannot read %s or %s\n", s.photo, s.calib);
       return 3;
     }
+    const cv::Mat& photo = *loaded;
     VisionOptions options;
     if (s.centerline) options.outline = OutlineMode::kCenterline;
     long long evaluations = 0;
