@@ -4,6 +4,8 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/calibration/calibration_files.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/calibration_mapping.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/chessboard.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/tone_curve.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/chessboard_tone.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/point_pairs_csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/fit_report_text.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/line_fit.cpp

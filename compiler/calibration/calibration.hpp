@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "compiler/calibration/pixel_point.hpp"
+#include "compiler/calibration/tone_curve.hpp"
 #include "geometry/polygon.hpp"
 #include "robot/expected.hpp"
 
@@ -75,6 +76,7 @@ struct CameraModel {
   std::array<double, 5> distortion{};  //!< k1, k2, p1, p2, k3 (dimensionless)
   double rms_px = 0;        //!< reprojection rms of the chessboard fit, px
   int image_count = 0;      //!< number of chessboard views used
+  ToneCurve tone;           //!< how the sensor's linear light was encoded (camera file `tone`, sRGB when absent)
 };
 
 //! Canonical text and SHA-256 hex of a camera model (for program headers).
@@ -173,9 +175,11 @@ struct ChessboardReport {
   CameraModel camera;
   std::vector<std::string> used_images;     //!< images where the board was found
   std::vector<std::string> skipped_images;  //!< images where it was not (with the reason)
+  std::string tone_note;                     //!< the tone curve measured on the squares, or why not
 };
 
-//! Finds the board in every image (sub-pixel corners) and runs cv::calibrateCamera.
+//! Finds the board in every image (sub-pixel corners) and runs cv::calibrateCamera; the tone
+//! curve comes from the balance of black and white squares (chessboard_tone.hpp).
 //! Fails when an image cannot be read, the sizes differ, or fewer than 3 views show the board.
 Expected<ChessboardReport, std::string> calibrate_chessboard(const std::vector<std::string>& image_paths,
                                                               const ChessboardSpec& spec);

@@ -204,6 +204,8 @@ std::string camera_yaml(const CameraModel& m) {
   out += "]\n";
   out += "rms_px: " + format_shortest(m.rms_px) + "\n";
   out += "images: " + std::to_string(m.image_count) + "\n";
+  out += "# tone curve of the photos: srgb | linear | gamma G\n";
+  out += "tone: " + tone_text(m.tone) + "\n";
   return out;
 }
 
@@ -212,7 +214,7 @@ Expected<CameraModel, std::string> parse_camera_yaml(const std::string& yaml_tex
     auto keys = keys_of(root,
                         {"format", "image_width_px", "image_height_px", "fx_px", "fy_px", "cx_px", "cy_px",
                          "distortion", "rms_px", "images"},
-                        {});
+                        {"tone"});
     if (text(keys["format"], "format") != kCameraFormat)
       fail(keys["format"], "format", std::string("must be ") + kCameraFormat);
     CameraModel m;
@@ -244,6 +246,11 @@ Expected<CameraModel, std::string> parse_camera_yaml(const std::string& yaml_tex
     }
     m.rms_px = number(keys["rms_px"], "rms_px");
     m.image_count = integer(keys["images"], "images", 0);
+    if (keys.count("tone")) {
+      const auto tone = parse_tone(text(keys["tone"], "tone"));
+      if (!tone) fail(keys["tone"], "tone", tone.error());
+      m.tone = *tone;
+    }
     return Expected<CameraModel, std::string>(m);
   });
 }

@@ -93,7 +93,8 @@ std::string canonical_text(const CameraModel& m) {
     if (i) out += ",";
     out += format_shortest(m.distortion[i]);
   }
-  out += "\nrms_px=" + format_shortest(m.rms_px) + "\nimages=" + std::to_string(m.image_count) + "\n";
+  out += "\nrms_px=" + format_shortest(m.rms_px) + "\nimages=" + std::to_string(m.image_count) + "\ntone=" +
+         tone_text(m.tone) + "\n";
   return out;
 }
 

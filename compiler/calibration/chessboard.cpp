@@ -3,7 +3,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+
 #include "compiler/calibration/calibration.hpp"
+#include "compiler/calibration/chessboard_tone.hpp"
 #include "compiler/vision/photo_file.hpp"
 
 namespace scara::compiler {
@@ -23,6 +26,7 @@ Expected<ChessboardReport, std::string> calibrate_chessboard(const std::vector<s
   ChessboardReport report;
   std::vector<std::vector<cv::Point3f>> object_points;
   std::vector<std::vector<cv::Point2f>> image_points;
+  std::vector<ChessboardView> views;
   cv::Size size;
   for (const std::string& path : image_paths) {
     auto loaded = load_photo(path, true);
@@ -43,6 +47,7 @@ Expected<ChessboardReport, std::string> calibrate_chessboard(const std::vector<s
     cv::cornerSubPix(grey, corners, cv::Size(11, 11), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 50, 1e-3));
     image_points.push_back(corners);
+    views.push_back({grey, corners, spec.columns});
     object_points.push_back(board);
     report.used_images.push_back(path);
   }
@@ -62,6 +67,12 @@ Expected<ChessboardReport, std::string> calibrate_chessboard(const std::vector<s
   for (int i = 0; i < 5 && i < static_cast<int>(d.total()); ++i) m.distortion[static_cast<std::size_t>(i)] = d.at<double>(i);
   m.rms_px = rms;
   m.image_count = static_cast<int>(image_points.size());
+  if (const auto gamma = chessboard_gamma(views)) {
+    m.tone = ToneCurve{ToneCurve::Kind::kGamma, std::round(*gamma * 100) / 100};
+    report.tone_note = "tone measured on the squares: " + tone_text(m.tone);
+  } else {
+    report.tone_note = "tone not measurable (the photos are too sharp for the squares to show it): srgb assumed";
+  }
   return report;
 }
 

@@ -109,7 +109,8 @@ int run_chessboard(const po::variables_map& vm) {
   const CameraModel& m = report->camera;
   std::cout << "camera from " << m.image_count << " views, " << m.image_width_px << "x" << m.image_height_px
             << " px: fx " << fixed(m.fx_px, 2) << " fy " << fixed(m.fy_px, 2) << " cx " << fixed(m.cx_px, 2) << " cy "
-            << fixed(m.cy_px, 2) << "\nreprojection rms " << fixed(m.rms_px, 4) << " px\n";
+            << fixed(m.cy_px, 2) << "\nreprojection rms " << fixed(m.rms_px, 4) << " px\n"
+            << report->tone_note << "\n";
   return write_output(vm["output"].as<std::string>(), camera_yaml(m));
 }
 

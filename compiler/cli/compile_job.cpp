@@ -41,6 +41,7 @@ CompileOutcome failed(CompileOutcome outcome, int code, std::string message) {
 std::vector<std::pair<std::string, std::string>> header_options(const CompileSettings& settings) {
   std::vector<std::pair<std::string, std::string>> options;
   options.push_back({"camera_fingerprint", settings.camera ? fingerprint(*settings.camera) : "none"});
+  options.push_back({"tone", tone_text(settings.tone)});
   for (const auto& [key, value] : vision_options_text(settings.vision)) options.push_back({concat("vision.", key), value});
   for (const auto& [key, value] : canonical_plan_options(settings.plan, settings.robot))
     options.push_back({concat("plan.", key), value});
@@ -61,7 +62,7 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
   outcome.timings.read_ms = ms_since(start);
 
   start = Clock::now();
-  auto contours = extract_outlines(photo, settings.calibration, settings.camera, settings.vision);
+  auto contours = extract_outlines(linear_photo(photo, settings.tone), settings.calibration, settings.camera, settings.vision);
   outcome.timings.vision_ms = ms_since(start);
   if (!contours)
     return failed(std::move(outcome), exit_code(contours.error()), concat(photo_path, ": ", contours.error().describe()));

@@ -19,6 +19,7 @@ struct CompileSettings {
   robot::RobotDescription robot;
   Calibration calibration;
   std::optional<CameraModel> camera;
+  ToneCurve tone;  //!< the photos' tone curve: --tone, else the camera file's, else sRGB
   VisionOptions vision;
   PlanOptions plan;
   EmitStage emit = EmitStage::program;

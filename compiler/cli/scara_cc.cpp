@@ -88,6 +88,7 @@ po::options_description general_options() {
       ("robot", po::value<std::string>(), "robot description YAML (required)")
       ("calib", po::value<std::string>(), "plane calibration CALIB.yaml (required; from scara-calib)")
       ("camera", po::value<std::string>(), "lens model CAMERA.yaml (default: none, no undistortion)")
+      ("tone", po::value<std::string>(), "the photos' tone curve: srgb | linear | 'gamma G' (default: the camera file's, else srgb, what webcams deliver)")
       ("config", po::value<std::string>(), "read these same options from FILE (KEY = VALUE lines; paths relative to FILE); the command line wins")
       ("emit", po::value<std::string>()->default_value("program"), "stop after a stage: contours (CSV, mm) | toolpath (CSV, mm) | program (JPROG)")
       ("preview", po::value<std::vector<std::string>>()->composing(), "write a preview FILE.svg or FILE.png (repeatable; batch: 'svg' or 'png' for OUTDIR/NAME.preview.EXT)")
@@ -293,6 +294,7 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
   }
 
   Run r;
+  std::optional<ToneCurve> tone;
   try {
     if (!vm.count("photo")) throw Usage{"no photo given"};
     r.photos = vm["photo"].as<std::vector<std::string>>();
@@ -329,6 +331,11 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
     if (vm.count("note")) r.settings.notes = vm["note"].as<std::vector<std::string>>();
     for (const auto& note : r.settings.notes)
       if (auto e = formats::header_text_problem("note", note)) throw Usage{concat("--", *e)};
+    if (vm.count("tone")) {
+      auto parsed = parse_tone(vm["tone"].as<std::string>());
+      if (!parsed) throw Usage{concat("--", parsed.error())};
+      tone = *parsed;
+    }
     if (vm.count("threshold"))
       if (auto e = set_vision_option(r.settings.vision, "threshold", vm["threshold"].as<std::string>()))
         throw Usage{concat("--", e->describe())};
@@ -364,6 +371,7 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
     if (!camera) return input_failure(err, camera.error());
     r.settings.camera = std::move(*camera);
   }
+  r.settings.tone = tone ? *tone : r.settings.camera ? r.settings.camera->tone : ToneCurve{};
   return run(r, out, err);
 }
 

@@ -6,15 +6,37 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <vector>
 
+#include "compiler/calibration/tone_curve.hpp"
+#include "compiler/vision/mid_level_mask.hpp"
+
 namespace scara::compiler::vision {
 namespace {
 
-cv::Mat bgr_of(const cv::Mat& photo) {
+// 8-bit sRGB values of a linear 16-bit photo.
+cv::Mat srgb_encoded(const cv::Mat& linear) {
+  std::vector<std::uint8_t> table(65536);
+  const ToneCurve srgb;
+  for (std::size_t v = 0; v < table.size(); ++v)
+    table[v] = static_cast<std::uint8_t>(std::lround(255 * srgb.to_encoded(static_cast<double>(v) / 65535)));
+  cv::Mat out(linear.size(), CV_MAKETYPE(CV_8U, linear.channels()));
+  const int values = linear.cols * linear.channels();
+  for (int y = 0; y < linear.rows; ++y) {
+    const std::uint16_t* in = linear.ptr<std::uint16_t>(y);
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
+    for (int i = 0; i < values; ++i) o[i] = table[in[i]];
+  }
+  return out;
+}
+
+// The paper's ranges are on encoded values: a linear 16-bit photo is encoded as sRGB again.
+cv::Mat bgr_of(const cv::Mat& photo_in) {
+  const cv::Mat photo = photo_in.depth() == CV_16U ? srgb_encoded(photo_in) : photo_in;
   cv::Mat bgr;
   if (photo.channels() == 1) cv::cvtColor(photo, bgr, cv::COLOR_GRAY2BGR);
   else if (photo.channels() == 4) cv::cvtColor(photo, bgr, cv::COLOR_BGRA2BGR);
@@ -92,31 +114,66 @@ cv::Mat flattened(const cv::Mat& grey, const VisionOptions& o) {
   return flat;
 }
 
-// Otsu's level moved out of the ground's own spread: where the ground covers most of the
-// photo (its median) and its texture or noise spreads it (1.4826 × its median absolute
-// deviation, σ for normal noise), a level within 6σ of it would cut the ground itself into
-// blobs (a small part on a textured table). Parts need not be found by this level exactly:
-// mid_level_mask moves each found part to its own edge.
-int clear_of_ground(const cv::Mat& flat, int otsu, bool dark) {
-  int histogram[256] = {};
+// The share of the mask's pixels (objects of at least 16 px) in objects that stand out of the
+// ground around them (ObjectLevels::stands_out, measured on `flat`).
+double standing_out_share(const cv::Mat& flat, const cv::Mat& mask) {
+  constexpr int kMinPixels = 16, kRoom = 9;  // object_levels' ground ring reaches 8 px out
+  cv::Mat labels, boxes, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, boxes, centroids, 8, CV_32S);
+  const cv::Rect image(0, 0, mask.cols, mask.rows);
+  double all = 0, standing = 0;
+  for (int label = 1; label < count; ++label) {
+    const int area = boxes.at<int>(label, cv::CC_STAT_AREA);
+    if (area < kMinPixels) continue;
+    const cv::Rect box(boxes.at<int>(label, cv::CC_STAT_LEFT) - kRoom, boxes.at<int>(label, cv::CC_STAT_TOP) - kRoom,
+                       boxes.at<int>(label, cv::CC_STAT_WIDTH) + 2 * kRoom, boxes.at<int>(label, cv::CC_STAT_HEIGHT) + 2 * kRoom);
+    const cv::Rect around = box & image;
+    all += area;
+    if (object_levels(flat(around), labels(around) == label).stands_out()) standing += area;
+  }
+  return all > 0 ? standing / all : 1.0;
+}
+
+// Otsu's level, unless its mask follows the ground's texture: when most of the mask lies in
+// objects that do not stand out of the ground around them (a small part on a textured table,
+// where the histogram has no second mode and Otsu cuts the ground into blobs), the level moves
+// 6σ below the ground's peak. σ comes from the peak's far side only (1.4826 × the median
+// distance to the peak of the pixels lighter than it, for dark parts), which no part, clutter or
+// second surface reaches; the whole photo's spread does, and would put the level below the
+// parts' own. mid_level_mask then moves each found part to its own edge.
+int texture_free_level(const cv::Mat& flat, int otsu, bool dark) {
+  cv::Mat otsu_mask;
+  cv::threshold(flat, otsu_mask, dark ? otsu : otsu - 1, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+  cv::morphologyEx(otsu_mask, otsu_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3)));
+  if (standing_out_share(flat, otsu_mask) >= 0.5) return otsu;
+  // Levels seen from the ground: 0 at white for dark parts, so the ground's far side is below the peak.
+  std::array<double, 256> histogram{};
   for (int y = 0; y < flat.rows; ++y) {
     const std::uint8_t* f = flat.ptr<std::uint8_t>(y);
-    for (int x = 0; x < flat.cols; ++x) ++histogram[f[x]];
+    for (int x = 0; x < flat.cols; ++x) ++histogram[static_cast<std::size_t>(dark ? 255 - f[x] : f[x])];
   }
-  const std::size_t half = flat.total() / 2;
-  auto median_of = [&](const int* h) {
-    std::size_t seen = 0;
-    for (int v = 0; v < 256; ++v)
-      if ((seen += static_cast<std::size_t>(h[v])) > half) return v;
-    return 255;
-  };
-  const int median = median_of(histogram);
-  int deviations[256] = {};
-  for (int v = 0; v < 256; ++v) deviations[std::abs(v - median)] += histogram[v];
-  const double spread = 1.4826 * median_of(deviations);
-  if (dark && median > otsu) return std::min(otsu, static_cast<int>(std::floor(median - 6 * spread)));
-  if (!dark && median < otsu) return std::max(otsu, static_cast<int>(std::ceil(median + 6 * spread)));
-  return otsu;
+  const int ground_end = dark ? 255 - otsu : otsu;  // the ground's side of Otsu's level: [0, ground_end)
+  int peak = 0;
+  double best = -1;
+  for (int v = 0; v < ground_end; ++v) {
+    double around = 0;  // a 5-level box against single-level spikes of 8-bit rounding
+    for (int d = -2; d <= 2; ++d) around += histogram[static_cast<std::size_t>(std::clamp(v + d, 0, 255))];
+    if (around > best) {
+      best = around;
+      peak = v;
+    }
+  }
+  double far_side = 0, seen = 0;
+  for (int v = 0; v <= peak; ++v) far_side += histogram[static_cast<std::size_t>(v)];
+  int distance = 0;
+  for (int v = peak; v >= 0; --v)
+    if (2 * (seen += histogram[static_cast<std::size_t>(v)]) >= far_side) {
+      distance = peak - v;
+      break;
+    }
+  const double spread = 1.4826 * std::max(distance, 1);
+  const int level = static_cast<int>(std::ceil(peak + 6 * spread));  // seen from the ground
+  return dark ? std::min(otsu, 255 - level) : std::max(otsu, level);
 }
 
 }  // namespace
@@ -126,7 +183,15 @@ cv::Mat to_grey(const cv::Mat& photo) {
   if (photo.channels() == 3) cv::cvtColor(photo, grey, cv::COLOR_BGR2GRAY);
   else if (photo.channels() == 4) cv::cvtColor(photo, grey, cv::COLOR_BGRA2GRAY);
   else grey = photo.clone();
+  if (grey.depth() == CV_16U) grey.convertTo(grey, CV_8U, 1.0 / 257);  // rounds
   return grey;
+}
+
+cv::Mat eight_bit(const cv::Mat& photo) {
+  if (photo.depth() != CV_16U) return photo;
+  cv::Mat out;
+  photo.convertTo(out, CV_8U, 1.0 / 257);
+  return out;
 }
 
 ObjectMask object_mask(const cv::Mat& photo, const cv::Mat& grey_in, const VisionOptions& o) {
@@ -149,7 +214,7 @@ ObjectMask object_mask(const cv::Mat& photo, const cv::Mat& grey_in, const Visio
       const cv::Mat flat = flattened(grey, o);
       cv::Mat unused;
       const int otsu = static_cast<int>(cv::threshold(flat, unused, 0, 255, invert | cv::THRESH_OTSU));
-      result.threshold_level = clear_of_ground(flat, otsu, o.dark_objects);
+      result.threshold_level = texture_free_level(flat, otsu, o.dark_objects);
       // dark: flat <= level; light: flat >= level (as kGrey).
       cv::threshold(flat, result.mask, o.dark_objects ? result.threshold_level : result.threshold_level - 1, 255, invert);
       break;

@@ -6,8 +6,12 @@
 
 namespace scara::compiler::vision {
 
-//! 8-bit grey version of an 8-bit BGR, BGRA or grey photo.
+//! 8-bit grey version of a BGR, BGRA or grey photo: of an 8-bit photo as it is, of a linear
+//! 16-bit one (linear_photo) in linear light rounded to 8 bits, which every stage reads.
 cv::Mat to_grey(const cv::Mat& photo);
+
+//! A linear 16-bit photo rounded to 8 bits of the same channels; an 8-bit photo as it is.
+cv::Mat eight_bit(const cv::Mat& photo);
 
 //! A binary mask (255 = object) and the level an automatic threshold picked.
 struct ObjectMask {

@@ -33,6 +33,12 @@ Unexpected<Failure> failure(Kind kind, std::string message, int object = -1) {
 
 using formats::format_fixed;
 
+// What to try when a mode finds nothing: the other automatic mode, or auto.
+std::string better_mode_hint(ThresholdMode mode) {
+  if (mode == ThresholdMode::kAuto) return " (try --threshold otsu, or grey:T between the parts' and the ground's level)";
+  return " (try --threshold auto)";
+}
+
 std::optional<std::string> check_options(const VisionOptions& o) {
   auto range_ok = [](Range255 r) { return 0 <= r.min && r.min <= r.max && r.max <= 255; };
   if (!range_ok(o.hue) || !range_ok(o.saturation) || !range_ok(o.luminance))
@@ -89,7 +95,8 @@ Expected<MidLevelMask, Failure> mid_level_objects_mask(const cv::Mat& photo, con
   report.mask_fraction = selected / static_cast<double>(out.mask.total());
   if (selected == 0)
     return failure(Kind::kEmptyMask, std::string("the threshold (") + threshold_name(options.threshold) +
-                                         ") selected no pixel: no dark object, or wrong ranges (try --threshold auto)");
+                                         ") selected no pixel: no " + (options.dark_objects ? "dark" : "light") +
+                                         " object, or wrong ranges" + better_mode_hint(options.threshold));
   if (report.mask_fraction > 0.9)
     return failure(Kind::kFullMask, "the threshold (" + std::string(threshold_name(options.threshold)) + ") selected " +
                                         format_fixed(100 * report.mask_fraction, 1) +
@@ -214,6 +221,23 @@ std::string nothing_kept_message(const VisionOptions& options, const VisionRepor
   return message;
 }
 
+// Objects that hardly differ from the ground around them are texture, lighting or clutter, not
+// parts: the default mode leaves them out (and says so), and no mode draws only such objects.
+std::optional<Failure> leave_out_flat_objects(std::vector<Kept>& kept, const std::vector<int>& flat,
+                                              const VisionOptions& options, VisionReport& report) {
+  if (flat.empty()) return std::nullopt;
+  if (flat.size() == kept.size())
+    return Failure{Kind::kNoObject,
+                   "none of the " + std::to_string(kept.size()) + " objects the threshold (" +
+                       threshold_name(options.threshold) +
+                       ") found stands out of the ground around them: they are texture, lighting or clutter, not parts" +
+                       better_mode_hint(options.threshold)};
+  if (options.threshold != ThresholdMode::kAuto) return std::nullopt;
+  std::erase_if(kept, [&](const Kept& k) { return std::find(flat.begin(), flat.end(), k.number) != flat.end(); });
+  report.notes.push_back(std::to_string(flat.size()) + " of those objects left out: not parts");
+  return std::nullopt;
+}
+
 // Harris mode: each kept ring becomes the polygon of the Harris corners on it (mapped to mm
 // again), or stays the sub-pixel outline; returns how many stayed.
 Expected<int, Failure> harris_polygons(std::vector<Kept>& kept, const cv::Mat& grey,
@@ -280,8 +304,9 @@ void add_refinement_notes(const vision::RefineTotals& totals, const vision::MidL
 std::optional<Failure> input_problem(const cv::Mat& photo, const Calibration& calibration,
                                      const std::optional<CameraModel>& camera, const VisionOptions& options) {
   if (photo.empty()) return Failure{Kind::kBadImage, "the photo is empty"};
-  if (photo.depth() != CV_8U || (photo.channels() != 1 && photo.channels() != 3 && photo.channels() != 4))
-    return Failure{Kind::kBadImage, "the photo must be 8-bit grey, BGR or BGRA"};
+  if ((photo.depth() != CV_8U && photo.depth() != CV_16U) ||
+      (photo.channels() != 1 && photo.channels() != 3 && photo.channels() != 4))
+    return Failure{Kind::kBadImage, "the photo must be 8-bit or (linear) 16-bit grey, BGR or BGRA"};
   if (photo.cols < 16 || photo.rows < 16) return Failure{Kind::kBadImage, "the photo is smaller than 16x16 px"};
   if (auto problem = check_options(options)) return Failure{Kind::kBadOptions, *problem};
   if (auto problem = mapping_problem(calibration, photo.cols, photo.rows)) return Failure{Kind::kBadMapping, *problem};
@@ -299,7 +324,8 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
                                                         const std::optional<CameraModel>& camera,
                                                         const VisionOptions& options) {
   if (auto problem = input_problem(photo, calibration, camera, options)) return Unexpected(std::move(*problem));
-  if (options.outline == OutlineMode::kCenterline) return vision::extract_centerlines(photo, calibration, camera, options);
+  if (options.outline == OutlineMode::kCenterline)
+    return vision::extract_centerlines(vision::eight_bit(photo), calibration, camera, options);
 
   ContourResult result;
   VisionReport& report = result.report;
@@ -321,10 +347,11 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   }
   std::vector<vision::KeptObject> checked;
   for (const Kept& k : kept) checked.push_back({k.number, *k.outer_contour});
-  for (std::string& note : vision::threshold_warnings(photo, grey, mask->mask, checked, options,
-                                                      options.min_area_mm2 / mm2_per_px2(calibration, photo.size())))
-    report.notes.push_back(std::move(note));
+  vision::ThresholdCheck check = vision::threshold_warnings(photo, grey, mask->mask, checked, options,
+                                                            options.min_area_mm2 / mm2_per_px2(calibration, photo.size()));
+  for (std::string& note : check.notes) report.notes.push_back(std::move(note));
   if (kept.empty()) return failure(Kind::kNoObject, nothing_kept_message(options, report));
+  if (auto problem = leave_out_flat_objects(kept, check.flat_objects, options, report)) return Unexpected(std::move(*problem));
 
   int harris_fallbacks = 0;
   if (options.outline == OutlineMode::kHarris) {

@@ -22,10 +22,11 @@ std::string mode_text(ThresholdMode mode) { return mode == ThresholdMode::kHls ?
 
 }  // namespace
 
-std::vector<std::string> threshold_warnings(const cv::Mat& photo, const cv::Mat& grey, const cv::Mat& mask,
+ThresholdCheck threshold_warnings(const cv::Mat& photo, const cv::Mat& grey, const cv::Mat& mask,
                                             const std::vector<KeptObject>& kept, const VisionOptions& options,
                                             double min_area_px) {
-  std::vector<std::string> notes;
+  ThresholdCheck check;
+  std::vector<std::string>& notes = check.notes;
   const std::string mode = "threshold " + mode_text(options.threshold);
   const ThresholdMode second = options.threshold == ThresholdMode::kAuto ? ThresholdMode::kOtsu : ThresholdMode::kAuto;
   const std::string better = threshold_name(second);
@@ -38,8 +39,10 @@ std::vector<std::string> threshold_warnings(const cv::Mat& photo, const cv::Mat&
     cv::Mat object = cv::Mat::zeros(around.size(), CV_8U);
     cv::drawContours(object, std::vector<std::vector<cv::Point>>{k.outer}, 0, 255, cv::FILLED, cv::LINE_8, cv::noArray(),
                      0, -around.tl());
+    object &= mask(around);  // its own pixels: not the ground in its holes (a marker's white bits)
     const ObjectLevels levels = object_levels(grey(around), object);
     if (!levels.stands_out()) {
+      check.flat_objects.push_back(k.number);
       if (flat < 8) flat_numbers += (flat ? ", " : "") + std::to_string(k.number);
       if (flat++ == 8) flat_numbers += ", ...";
       continue;
@@ -84,7 +87,7 @@ std::vector<std::string> threshold_warnings(const cv::Mat& photo, const cv::Mat&
     notes.push_back(mode + " misses " + std::to_string(missed) + " object" + (missed > 1 ? "s" : "") +
                     " that --threshold " + better + " finds (the first near px " + std::to_string(first_missed.x) + "," +
                     std::to_string(first_missed.y) + "): use --threshold " + better);
-  return notes;
+  return check;
 }
 
 }  // namespace scara::compiler::vision

@@ -22,7 +22,12 @@ struct KeptObject {
 //! - kept objects whose contrast is under a quarter of the strongest kept object's;
 //! - objects of at least min_area_px, away from the border and standing out, that a second mode
 //!   (auto, or otsu when the mode is auto) finds and the final `mask` misses: the note names it.
-std::vector<std::string> threshold_warnings(const cv::Mat& photo, const cv::Mat& grey, const cv::Mat& mask,
+struct ThresholdCheck {
+  std::vector<std::string> notes;
+  std::vector<int> flat_objects;  //!< numbers of the kept objects that do not stand out of their ground
+};
+
+ThresholdCheck threshold_warnings(const cv::Mat& photo, const cv::Mat& grey, const cv::Mat& mask,
                                             const std::vector<KeptObject>& kept, const VisionOptions& options,
                                             double min_area_px);
 

@@ -1,8 +1,8 @@
 # Vision and calibration tests, the synthetic-photo kit, the sample-photo writer and the
 # accuracy benchmark.
-add_library(scara_vision_testkit STATIC synthetic_photo.cpp shape_classes.cpp)
+add_library(scara_vision_testkit STATIC synthetic_photo.cpp shape_classes.cpp real_photos.cpp)
 target_include_directories(scara_vision_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(scara_vision_testkit PUBLIC scara::compiler PRIVATE scara_warnings)
+target_link_libraries(scara_vision_testkit PUBLIC scara::compiler PRIVATE yaml-cpp scara_warnings)
 
 add_executable(vision_tests
   calibration_fit_test.cpp
@@ -17,7 +17,9 @@ add_executable(vision_tests
   skeleton_graph_test.cpp
   thin_features_test.cpp
   threshold_warnings_test.cpp
-  vision_options_test.cpp)
+  vision_options_test.cpp
+  tone_curve_test.cpp
+  real_photos_test.cpp)
 target_link_libraries(vision_tests PRIVATE scara_vision_testkit GTest::gtest_main scara_warnings)
 target_compile_definitions(vision_tests PRIVATE
   SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
@@ -45,8 +47,13 @@ foreach(reader calibration_yaml camera_yaml point_csv)
     ${PROJECT_SOURCE_DIR}/compiler/calibration/calibration_fit.cpp
     ${PROJECT_SOURCE_DIR}/compiler/calibration/calibration_mapping.cpp
     ${PROJECT_SOURCE_DIR}/compiler/calibration/point_pairs_csv.cpp
+    ${PROJECT_SOURCE_DIR}/compiler/calibration/tone_curve.cpp
     LIBRARIES scara::formats scara::robot yaml-cpp ${OpenCV_LIBS})
   if(TARGET ${reader}_fuzz)
     target_include_directories(${reader}_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
   endif()
 endforeach()
+
+add_executable(real_photo_bench real_photo_bench.cpp)
+target_link_libraries(real_photo_bench PRIVATE scara_vision_testkit scara_warnings)
+target_compile_definitions(real_photo_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

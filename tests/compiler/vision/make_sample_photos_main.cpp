@@ -35,6 +35,7 @@ testing::SyntheticScene realistic(std::vector<geometry::ShapeMm> shapes, std::ui
   scene.noise_sigma = 2.0;
   scene.lighting_falloff = 0.25;
   scene.colour = true;
+  scene.tone = compiler::ToneCurve{};  // sRGB, as a webcam encodes
   scene.seed = seed;
   return scene;
 }

@@ -3,8 +3,8 @@
 // Contract: a pixel (i, j) covers [i-0.5, i+0.5] x [j-0.5, j+0.5] (OpenCV's centre
 // convention). Coverage is integrated exactly along x and sampled at rows_per_px sub-rows
 // along y (even-odd rule over all rings), so edges carry no half-pixel bias by
-// construction. Lighting multiplies the radiance, blur is a Gaussian PSF, then noise,
-// quantisation and an optional JPEG round trip (cv::imencode).
+// construction. Lighting multiplies the radiance, blur is a Gaussian PSF (both in linear light),
+// then the camera's tone curve, noise, quantisation and an optional JPEG round trip (cv::imencode).
 #include "synthetic_photo.hpp"
 
 #include <opencv2/calib3d.hpp>
@@ -187,7 +187,10 @@ cv::Mat render(const SyntheticScene& scene) {
     }
   }
   add_pen_strokes(scene, coverage);
-  cv::Mat radiance = scene.ground_level + coverage * (scene.object_level - scene.ground_level);
+  // Radiance in linear light on the 0-255 scale of the encoded levels.
+  const auto linear = [&](double level) { return scene.tone ? 255 * scene.tone->to_linear(level / 255) : level; };
+  const double ground = linear(scene.ground_level), object = linear(scene.object_level);
+  cv::Mat radiance = ground + coverage * (object - ground);
   if (scene.lighting_falloff > 0) {
     const double cx = scene.width_px / 2.0, cy = scene.height_px / 2.0;
     const double r2 = cx * cx + cy * cy;
@@ -201,6 +204,11 @@ cv::Mat render(const SyntheticScene& scene) {
     }
   }
   if (scene.blur_sigma_px > 0) cv::GaussianBlur(radiance, radiance, cv::Size(0, 0), scene.blur_sigma_px);
+  if (scene.tone)
+    for (int j = 0; j < radiance.rows; ++j) {
+      float* row = radiance.ptr<float>(j);
+      for (int i = 0; i < radiance.cols; ++i) row[i] = static_cast<float>(255 * scene.tone->to_encoded(row[i] / 255.0));
+    }
   cv::Mat image;
   if (scene.colour) {
     std::vector<cv::Mat> channels = {radiance * 0.93, radiance * 1.0, radiance * 1.04};

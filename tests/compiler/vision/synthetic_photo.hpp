@@ -29,8 +29,11 @@ struct SyntheticScene {
   int width_px = 1280;                       //!< image width, px
   int height_px = 720;                       //!< image height, px
   std::array<double, 9> mm_to_px{};          //!< row-major homography robot mm -> image px
-  double ground_level = 200;                 //!< grey level of the ground (before lighting)
-  double object_level = 20;                  //!< grey level of the parts
+  double ground_level = 200;                 //!< grey level of the ground (before lighting), as the photo encodes it
+  double object_level = 20;                  //!< grey level of the parts, as the photo encodes it
+  //! The camera's tone curve: lighting and blur act on linear light, then this encodes it (as a
+  //! webcam does); nothing: the photo is linear light itself.
+  std::optional<compiler::ToneCurve> tone;
   double lighting_falloff = 0.0;             //!< fractional darkening from the left edge to the right, plus vignette
   double blur_sigma_px = 0.0;                //!< Gaussian optical blur, px
   double noise_sigma = 0.0;                  //!< Gaussian sensor noise, grey levels
