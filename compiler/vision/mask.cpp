@@ -157,12 +157,14 @@ int texture_free_level(const cv::Mat& flat, int otsu, bool dark) {
   double best = -1;
   for (int v = 0; v < ground_end; ++v) {
     double around = 0;  // a 5-level box against single-level spikes of 8-bit rounding
-    for (int d = -2; d <= 2; ++d) around += histogram[static_cast<std::size_t>(std::clamp(v + d, 0, 255))];
+    for (int d = -2; d <= 2; ++d)
+      if (v + d >= 0 && v + d < ground_end) around += histogram[static_cast<std::size_t>(v + d)];
     if (around > best) {
       best = around;
       peak = v;
     }
   }
+  if (best <= 0) return otsu;  // no ground: the photo is all one level
   double far_side = 0, seen = 0;
   for (int v = 0; v <= peak; ++v) far_side += histogram[static_cast<std::size_t>(v)];
   int distance = 0;

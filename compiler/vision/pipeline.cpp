@@ -222,17 +222,17 @@ std::string nothing_kept_message(const VisionOptions& options, const VisionRepor
 }
 
 // Objects that hardly differ from the ground around them are texture, lighting or clutter, not
-// parts: the default mode leaves them out (and says so), and no mode draws only such objects.
+// parts: the default mode leaves them out (and says so), and fails when nothing else is left; a
+// mode chosen by hand keeps them with the threshold check's note.
 std::optional<Failure> leave_out_flat_objects(std::vector<Kept>& kept, const std::vector<int>& flat,
                                               const VisionOptions& options, VisionReport& report) {
-  if (flat.empty()) return std::nullopt;
+  if (flat.empty() || options.threshold != ThresholdMode::kAuto) return std::nullopt;
   if (flat.size() == kept.size())
     return Failure{Kind::kNoObject,
                    "none of the " + std::to_string(kept.size()) + " objects the threshold (" +
                        threshold_name(options.threshold) +
                        ") found stands out of the ground around them: they are texture, lighting or clutter, not parts" +
                        better_mode_hint(options.threshold)};
-  if (options.threshold != ThresholdMode::kAuto) return std::nullopt;
   std::erase_if(kept, [&](const Kept& k) { return std::find(flat.begin(), flat.end(), k.number) != flat.end(); });
   report.notes.push_back(std::to_string(flat.size()) + " of those objects left out: not parts");
   return std::nullopt;
