@@ -85,6 +85,34 @@ TEST_F(ScaraCcTest, CompilesAPhotoIntoAValidProgram) {
   EXPECT_EQ(program->header.options.front().first, "camera_fingerprint");
 }
 
+// The tone curve: --tone over the camera file's, sRGB without either; printed in the header.
+TEST_F(ScaraCcTest, ToneIsInTheHeaderAndABadOneIsAUsageError) {
+  const auto tone_of = [&](const std::string& file) {
+    const auto program = formats::load_jprog(path(file));
+    for (const auto& [key, value] : program->header.options)
+      if (key == "tone") return value;
+    return std::string("(none)");
+  };
+  ASSERT_EQ(run({path("washer.png"), "-o", path("srgb.jprog")}), kExitOk) << err_text;
+  EXPECT_EQ(tone_of("srgb.jprog"), "srgb");
+  CameraModel camera;
+  camera.image_width_px = 1280;
+  camera.image_height_px = 720;
+  camera.fx_px = camera.fy_px = 1000;
+  camera.cx_px = 640;
+  camera.cy_px = 360;
+  camera.tone = {ToneCurve::Kind::kGamma, 1.8};
+  ASSERT_FALSE(formats::write_file_atomically(path("camera.yaml"), camera_yaml(camera)));
+  ASSERT_EQ(run({path("washer.png"), "-o", path("camera.jprog"), "--camera", path("camera.yaml")}), kExitOk) << err_text;
+  EXPECT_EQ(tone_of("camera.jprog"), "gamma 1.8");
+  ASSERT_EQ(run({path("washer.png"), "-o", path("linear.jprog"), "--camera", path("camera.yaml"), "--tone", "linear"}), kExitOk)
+      << err_text;
+  EXPECT_EQ(tone_of("linear.jprog"), "linear");
+  EXPECT_EQ(run({path("washer.png"), "-o", path("bad.jprog"), "--tone", "gamma 9"}), kExitUsage);
+  EXPECT_NE(err_text.find("--tone"), std::string::npos) << err_text;
+  EXPECT_FALSE(fs::exists(path("bad.jprog")));
+}
+
 TEST_F(ScaraCcTest, SameInputsGiveTheSameBytesAloneAndInABatch) {
   ASSERT_EQ(run({path("parts.png"), "-o", path("a.jprog")}), kExitOk) << err_text;
   ASSERT_EQ(run({path("parts.png"), "-o", path("b.jprog")}), kExitOk) << err_text;
