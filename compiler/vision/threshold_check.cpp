@@ -41,8 +41,11 @@ ThresholdCheck threshold_warnings(const cv::Mat& photo, const cv::Mat& grey, con
                      0, -around.tl());
     object &= mask(around);  // its own pixels: not the ground in its holes (a marker's white bits)
     const ObjectLevels levels = object_levels(grey(around), object);
-    if (!levels.stands_out()) {
+    // Closely spaced features (a marker board) put their neighbours in each other's ground ring,
+    // whose spread then passes a fifth of their contrast: flat for the note, still parts.
+    if (levels.object_level < 0 || levels.ground_level < 0 || levels.contrast() < std::max(8.0, 2 * levels.ground_noise))
       check.flat_objects.push_back(k.number);
+    if (!levels.stands_out()) {
       if (flat < 8) flat_numbers += (flat ? ", " : "") + std::to_string(k.number);
       if (flat++ == 8) flat_numbers += ", ...";
       continue;

@@ -24,7 +24,8 @@ struct KeptObject {
 //!   (auto, or otsu when the mode is auto) finds and the final `mask` misses: the note names it.
 struct ThresholdCheck {
   std::vector<std::string> notes;
-  std::vector<int> flat_objects;  //!< numbers of the kept objects that do not stand out of their ground
+  //! Kept objects whose contrast with their ground is under 8 grey levels or twice its noise: not parts.
+  std::vector<int> flat_objects;
 };
 
 ThresholdCheck threshold_warnings(const cv::Mat& photo, const cv::Mat& grey, const cv::Mat& mask,
