@@ -17,6 +17,7 @@
 #include "executor/realtime.hpp"
 #include "executor/serial_port.hpp"
 #include "formats/number_text.hpp"
+#include "formats/out_of_memory.hpp"
 
 namespace scara::executor {
 
@@ -179,8 +180,23 @@ std::vector<SimReply> answer(ServoChain2& chain, const protocol2::PacketFramer::
 }  // namespace
 
 void PtySimulator::serve() {
-  if (chain_) serve_chain(*chain_, InstructionReceiver{});
-  else serve_chain(*chain2_, protocol2::PacketFramer(protocol2::PacketFramer::Mode::consume));
+  try {
+    if (chain_) serve_chain(*chain_, InstructionReceiver{});
+    else serve_chain(*chain2_, protocol2::PacketFramer(protocol2::PacketFramer::Mode::consume));
+  } catch (const std::exception& e) {
+    bool out_of_memory = true;  // when even the classification cannot allocate
+    try {
+      out_of_memory = formats::out_of_memory(e).has_value();
+    } catch (const std::exception&) {
+    }
+    failure_ = out_of_memory ? "out of memory: the simulator's thread could not go on" : "internal error in the simulator's thread";
+  }
+}
+
+std::optional<std::string> PtySimulator::failure() const {
+  const char* failure = failure_.load();
+  if (!failure) return std::nullopt;
+  return std::string(failure);
 }
 
 template <class Chain, class Receiver>

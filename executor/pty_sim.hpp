@@ -85,6 +85,8 @@ class PtySimulator {
   void connect_only(std::span<const std::size_t> servos);
   //! Seconds since start on the simulator's clock.
   double now_s() const;
+  //! Why the serving thread ended early (out of memory): its servos then fall silent.
+  std::optional<std::string> failure() const;
 
  private:
   PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions& options);
@@ -101,6 +103,7 @@ class PtySimulator {
   std::string device_path_;
   std::FILE* log_file_ = nullptr;
   std::atomic<bool> stop_{false};
+  std::atomic<const char*> failure_{nullptr};  //!< a fixed text: nothing to allocate when memory has run out
   std::thread thread_;
   mutable std::mutex log_mutex_;
   std::mutex chain_mutex_;

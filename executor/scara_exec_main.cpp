@@ -214,6 +214,10 @@ int run(int argc, char** argv) {
   if (options.realtime_priority > 0 && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
     std::cerr << "scara-exec: note: memory not locked (mlockall failed); page faults may delay cycles\n";
   const executor::ExecuteOutcome outcome = executor::execute_program(*port, *robot, *program, options);
+  if (const auto failed = simulator ? simulator->failure() : std::nullopt) {
+    std::cerr << "scara-exec: " << outcome.reason << "\nscara-exec: the simulator stopped: " << *failed << "\n";
+    return failed->starts_with("out of memory") ? kExitBadInput : kExitInternal;
+  }
   if (!outcome.note.empty()) std::cerr << "scara-exec: note: " << outcome.note << "\n";
   std::cout << outcome.summary;
   std::cout.flush();

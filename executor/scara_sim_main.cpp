@@ -94,8 +94,12 @@ int run(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   std::printf("%s\n", (*sim)->device_path().c_str());
   std::fflush(stdout);
-  while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  while (!g_stop && !(*sim)->failure()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   (*sim)->stop();
+  if (const auto failed = (*sim)->failure()) {
+    std::cerr << "scara-sim: " << *failed << "\n";
+    return failed->starts_with("out of memory") ? kExitBadInput : kExitInternal;
+  }
   std::fputs(formats::concat("scara-sim: ", std::to_string((*sim)->instructions().size()), " instructions received\n").c_str(),
              stderr);
   return kExitOk;

@@ -129,6 +129,7 @@ constexpr double kMaxRate = 1e6;
 // Refuses a value outside [lo, hi], naming the field and the range.
 void check_range(Reader& r, const YAML::Node& node, const std::string& path, double value, double lo, double hi) {
   if (value >= lo && value <= hi) return;
+  if (lo > 0 && !(value > 0)) r.fail(node, path, "must be greater than 0");
   r.fail(node, path, "must be within " + format_shortest(lo) + " .. " + format_shortest(hi) + ", got " + format_shortest(value));
 }
 

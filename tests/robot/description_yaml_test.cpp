@@ -129,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"negative_length", "l1_mm: 30", "l1_mm: -30", "links.l1_mm", "negative", 4},
         BadCase{"zero_link", "l3_mm: 110", "l3_mm: 0", "links.l3_mm", "greater than 0", 4},
         BadCase{"absurd_link", "l2_mm: 130", "l2_mm: 1e300", "links.l2_mm", "must be within 0 .. 10000", 4},
-        BadCase{"absurd_velocity", "velocity_mm_s: 4", "velocity_mm_s: 1e-300", "joints.d1.limits.velocity_mm_s", "must be within 0.001 .. 1000000", 0},
+        BadCase{"absurd_velocity", "velocity_mm_s: 4", "velocity_mm_s: 1e-300", "joints.d1.limits.velocity_mm_s", "must be within 0.001 .. 1e+06, got 1e-300", 0},
         BadCase{"absurd_acceleration", "acceleration_mm_s2: 20", "acceleration_mm_s2: 1e300", "joints.d1.limits.acceleration_mm_s2", "must be within", 0},
         BadCase{"absurd_range", "min_deg: -145, max_deg: 145", "min_deg: -1e300, max_deg: 145", "joints.theta4.limits.min_deg", "must be within -3600 .. 3600", 21},
         BadCase{"min_not_below_max", "min_deg: -150, max_deg: 150, velocity_deg_s: 90, acceleration_deg_s2: 360}\n    servo: {model: MX-28, id: 3",

@@ -165,10 +165,13 @@ expect_code 2 "scara-calib -o ''" "$bin/scara-calib" --points "$tmp/points.csv" 
 expect_code 2 "scara-calib marks --mark-mm 0.1" "$bin/scara-calib" marks --robot "$robot" --mark-mm 0.1 -o "$tmp/m.jprog"
 expect_err "mark" "scara-calib marks --mark-mm 0.1"
 printf 'px,py,x_mm,y_mm\n100,200,0,0\n300,210,10,5\n120,400,20,10\n310,420,30,15\n' >"$tmp/line.csv"
+printf 'px,py,x_mm,y_mm\n100,200,5,5\n300,210,5,5\n120,400,5,5\n310,420,5,5\n' >"$tmp/same.csv"
 for model in paper affine homography; do
-  expect_code 3 "scara-calib --points on one robot line ($model)" "$bin/scara-calib" --points "$tmp/line.csv" --model $model -o "$tmp/c.yaml"
-  expect_err "singular" "scara-calib --points on one robot line ($model)"
+  expect_code 3 "scara-calib --points all at one robot point ($model)" "$bin/scara-calib" --points "$tmp/same.csv" --model $model -o "$tmp/c.yaml"
 done
+expect_code 3 "scara-calib --points on one robot line (affine)" "$bin/scara-calib" --points "$tmp/line.csv" --model affine -o "$tmp/c.yaml"
+expect_err "singular" "scara-calib --points on one robot line (affine)"
+expect_code 3 "scara-calib --points on one robot line (homography)" "$bin/scara-calib" --points "$tmp/line.csv" --model homography -o "$tmp/c.yaml"
 for opt in "--stroke-max-width-px 0" "--stroke-max-width-px 100000" "--stroke-min-contrast -5"; do
   # shellcheck disable=SC2086
   expect_code 2 "scara-verify $opt (before the photo is read)" "$bin/scara-verify" "$tmp/p.jprog" --robot "$robot" --calib "$calib" --photo "$tmp/no-such.jpg" $opt

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Property: no bad option value and no bad input file makes a tool exit 70 (a bug) or die by a
 # signal. Inputs are the samples damaged in fixed ways (empty, cut, bytes flipped with a fixed
-# seed, random bytes, a folder, /dev/null); options get values out of every range.
+# seed, random bytes, a folder, /dev/null); options get values out of every range, empty values
+# and settings given twice; the tools run under memory limits and get stop signals mid-run.
 # usage: no_internal_error_test.sh BIN_DIR ROBOT_BIN_DIR SAMPLES_DIR
 set -u
 bin="$1"; robot_bin="$2"; samples="$3"
@@ -77,6 +78,59 @@ for value in "${bad_values[@]}"; do
   for option in tol tol-deg tol-s; do run "scara-prog diff --$option '${value:0:20}'" "$bin/scara-prog" diff "$program" "$program" "--$option=$value"; done
   run "scara-robot fk '${value:0:20}'" "$robot_bin/scara-robot" fk "$robot" "$value" 0 0 0
   run "scara-robot ik '${value:0:20}'" "$robot_bin/scara-robot" ik "$robot" "$value" 100 5 0
+done
+
+# An empty value is a usage error (2) for every option, never "not given".
+for option in output robot calib camera config emit preview note jobs feed tol threshold outline vision; do
+  runs=$((runs + 1))
+  "$bin/scara-cc" "$photo" --robot "$robot" --calib "$calib" -o "$tmp/x.jprog" "--$option=" >"$tmp/out" 2>"$tmp/err"
+  code=$?
+  [ "$code" -eq 2 ] || fail "scara-cc --$option='': exit $code, expected 2"
+done
+# A setting given twice, directly or through --vision, is a usage error (2): never one silently winning.
+for pair in "--feed=10 --feed=20" "--threshold=otsu --vision=threshold=auto" "--outline=subpixel --vision=outline=harris" \
+            "--vision=open_px=1 --vision=open_px=2"; do
+  runs=$((runs + 1))
+  # shellcheck disable=SC2086
+  "$bin/scara-cc" "$photo" --robot "$robot" --calib "$calib" -o "$tmp/x.jprog" $pair >"$tmp/out" 2>"$tmp/err"
+  code=$?
+  [ "$code" -eq 2 ] || fail "scara-cc $pair: exit $code, expected 2"
+done
+
+# Memory limits: out of memory is 3 with a message (or the run fits), never 70 or a signal.
+if [ "${SCARA_SANITIZED:-0}" != 1 ]; then  # an address-space limit stops the sanitizer itself
+  several="$samples/photos/several-objects.jpg"
+  # Below some limit the tools cannot even load their libraries (the loader's 127, or a
+  # std::bad_alloc in a library's static initialisation before main): the limits start there.
+  floor=100000
+  while [ "$floor" -lt 1000000 ] && ! ( ulimit -v "$floor"; "$bin/scara-cc" --help && "$bin/scara-prog" --help ) >/dev/null 2>&1; do
+    floor=$((floor + 5000))
+  done
+  for kib in $floor $((floor + 5000)) $((floor + 10000)) $((floor + 20000)) $((floor + 40000)) $((floor + 80000)); do
+    run "scara-cc under ulimit -v $kib" bash -c 'ulimit -v "$1"; shift; exec "$@"' _ "$kib" \
+      "$bin/scara-cc" "$several" --robot "$robot" --calib "$calib" -o "$tmp/x.jprog"
+    run "scara-cc batch under ulimit -v $kib" bash -c 'ulimit -v "$1"; shift; exec "$@"' _ "$kib" \
+      "$bin/scara-cc" "$several" "$photo" --robot "$robot" --calib "$calib" -O "$tmp/folder" --jobs 2
+    run "scara-prog report under ulimit -v $kib" bash -c 'ulimit -v "$1"; shift; exec "$@"' _ "$kib" \
+      "$bin/scara-prog" report "$program" -o "$tmp/r.html" --robot "$robot"
+  done
+fi
+
+# A stop signal at any moment of a compile leaves no temporary file beside the output.
+mkdir "$tmp/signalled"
+for delay in 0.05 0.1 0.2 0.3 0.5 0.8; do
+  for signal in TERM INT HUP; do
+    runs=$((runs + 1))
+    "$bin/scara-cc" "$samples/photos/several-objects.jpg" --robot "$robot" --calib "$calib" -o "$tmp/signalled/x.jprog" \
+      --preview "$tmp/signalled/x.png" >/dev/null 2>&1 &
+    pid=$!
+    sleep "$delay"
+    kill -"$signal" "$pid" 2>/dev/null
+    wait "$pid"
+    leftover=$(ls -A "$tmp/signalled" | grep '\.tmp-')
+    [ -z "$leftover" ] || fail "SIG$signal after $delay s left $leftover"
+    rm -f "$tmp/signalled"/.*.tmp-* "$tmp/signalled"/x.*
+  done
 done
 
 finish "$runs runs, $failures failures"

@@ -113,8 +113,8 @@ TEST(CalibrationFit, CollinearPointsAreDegenerate) {
   EXPECT_FALSE(fit(same_row, PlaneModel::kPaper));
 }
 
-// Pixels spread over the photo but every robot point on one line, or at one point: no model can
-// map the plane there; the fit is refused as singular, not written with an rms of 0.
+// Pixels spread over the photo but every robot point on one line, or at one point: the fit would
+// map the plane onto a line; it is refused as singular, not written with an rms of 0.
 TEST(CalibrationFit, RobotPointsOnALineOrAtOnePointAreSingular) {
   std::vector<PointPair> on_line, at_point;
   for (int i = 0; i < 6; ++i) {
@@ -122,12 +122,18 @@ TEST(CalibrationFit, RobotPointsOnALineOrAtOnePointAreSingular) {
     on_line.push_back({px, {10.0 * i, 5.0 * i}});
     at_point.push_back({px, {20.0, 30.0}});
   }
-  for (const auto* pairs : {&on_line, &at_point})
-    for (PlaneModel model : {PlaneModel::kPaper, PlaneModel::kAffine, PlaneModel::kHomography}) {
-      auto report = fit(*pairs, model);
-      ASSERT_FALSE(report) << to_string(model) << ": rms " << report->calibration.rms_mm;
+  // The paper model fits x and y apart: robot points on a line other than an axis still map the
+  // plane onto the plane, so only points all at one place are singular for it.
+  const std::vector<std::pair<const std::vector<PointPair>*, PlaneModel>> cases{
+      {&on_line, PlaneModel::kAffine}, {&on_line, PlaneModel::kHomography}, {&at_point, PlaneModel::kPaper},
+      {&at_point, PlaneModel::kAffine}, {&at_point, PlaneModel::kHomography}};
+  for (const auto& [pairs, model] : cases) {
+    auto report = fit(*pairs, model);
+    ASSERT_FALSE(report) << to_string(model) << ": rms " << report->calibration.rms_mm;
+    // A homography of such points is refused earlier, as not fixing a projective map.
+    if (model != PlaneModel::kHomography)
       EXPECT_NE(report.error().message.find("singular"), std::string::npos) << report.error().message;
-    }
+  }
 }
 
 TEST(CalibrationFit, NearlyCollinearPointsWarn) {
