@@ -276,6 +276,9 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
         return input_failure(err, concat(config, ": holds a %name% sequence, which the option parser cannot report on"));
       std::istringstream in(*text);
       const auto parsed = po::parse_config_file(in, options);
+      for (const auto& option : parsed.options)  // as on the command line: an empty value is no value
+        for (const auto& value : option.value)
+          if (value.empty()) throw Usage{concat(config, ": ", option.string_key, " has an empty value")};
       po::variables_map from_file;
       po::store(parsed, from_file);
       if (from_file.count("config")) throw Usage{concat(config, ": a config file cannot name another config")};

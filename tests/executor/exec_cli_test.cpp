@@ -172,6 +172,18 @@ INSTANTIATE_TEST_SUITE_P(
                       std::vector<std::string>{"--approach-fraction", "1e-6", "--sim"},
                       std::vector<std::string>{"--approach-fraction", "0.009", "--sim"}));
 
+// Under an address-space limit, wherever memory or a thread runs out (the main thread, the
+// simulator's): exit 3 with a message, never a crash (SIGABRT) or 70.
+TEST(ExecCli, OutOfMemoryIsBadInputWithAMessage) {
+  for (const char* kib : {"20000", "25000", "30000", "40000"}) {
+    std::string command = std::string("ulimit -v ") + kib + "; exec";
+    for (const std::string& a : exec_sim(write_program("memory.jprog"))) command += " '" + a + "'";
+    const Result r = run({"/bin/sh", "-c", command});
+    EXPECT_TRUE(r.exit_code == kExitOk || r.exit_code == kExitBadInput) << kib << " KiB: exit " << r.exit_code << ": " << r.err;
+    if (r.exit_code == kExitBadInput) EXPECT_NE(r.err.find("out of memory"), std::string::npos) << kib << " KiB: " << r.err;
+  }
+}
+
 TEST(ExecCli, SetupRefusesAnEmptyValue) {
   const Result r = run({SCARA_EXEC_PATH, "setup", "--robot", kRobot, "--port", "/dev/null", "--baud-rates", ""});
   EXPECT_EQ(r.exit_code, kExitUsage) << r.err;

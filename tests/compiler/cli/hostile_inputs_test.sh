@@ -157,6 +157,9 @@ ls -A "$tmp" | grep -q '\.tmp-' && fail "a temporary file was left behind past u
 expect_code 7 "-o failing with --preview" cc "$photo" -o "$tmp/folder" --preview "$tmp/pv.svg"
 [ -e "$tmp/pv.svg" ] && fail "--preview was written although -o failed"
 expect_code 2 "--jobs -1" cc "$photo" -o "$tmp/x.jprog" --jobs -1
+printf 'feed =\n' >"$tmp/empty-value.cfg"
+expect_code 2 "a config line with an empty value" cc "$photo" -o "$tmp/x.jprog" --config "$tmp/empty-value.cfg"
+expect_err "feed has an empty value" "a config line with an empty value"
 expect_code 2 "--threshold with --vision threshold=" cc "$photo" -o "$tmp/x.jprog" --threshold otsu --vision threshold=auto
 expect_err "both given" "--threshold with --vision threshold="
 expect_code 2 "--outline with --vision outline=" cc "$photo" -o "$tmp/x.jprog" --outline subpixel --vision outline=harris
