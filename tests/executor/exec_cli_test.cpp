@@ -180,7 +180,9 @@ TEST(ExecCli, OutOfMemoryIsBadInputWithAMessage) {
     for (const std::string& a : exec_sim(write_program("memory.jprog"))) command += " '" + a + "'";
     const Result r = run({"/bin/sh", "-c", command});
     EXPECT_TRUE(r.exit_code == kExitOk || r.exit_code == kExitBadInput) << kib << " KiB: exit " << r.exit_code << ": " << r.err;
-    if (r.exit_code == kExitBadInput) EXPECT_NE(r.err.find("out of memory"), std::string::npos) << kib << " KiB: " << r.err;
+    if (r.exit_code == kExitBadInput) {
+      EXPECT_NE(r.err.find("out of memory"), std::string::npos) << kib << " KiB: " << r.err;
+    }
   }
 }
 

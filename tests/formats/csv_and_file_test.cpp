@@ -83,7 +83,9 @@ TEST_F(AtomicFile, AStopSignalDuringAWriteLeavesNoTemporary) {
     int status = 0;
     ::waitpid(child, &status, 0);
     interrupted = WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM && !std::filesystem::exists(path);
-    if (interrupted) EXPECT_EQ(entries(), 0u) << "the temporary file was left behind";
+    if (interrupted) {
+      EXPECT_EQ(entries(), 0u) << "the temporary file was left behind";
+    }
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
   }

@@ -131,8 +131,9 @@ TEST(CalibrationFit, RobotPointsOnALineOrAtOnePointAreSingular) {
     auto report = fit(*pairs, model);
     ASSERT_FALSE(report) << to_string(model) << ": rms " << report->calibration.rms_mm;
     // A homography of such points is refused earlier, as not fixing a projective map.
-    if (model != PlaneModel::kHomography)
+    if (model != PlaneModel::kHomography) {
       EXPECT_NE(report.error().message.find("singular"), std::string::npos) << report.error().message;
+    }
   }
 }
 
