@@ -7,7 +7,7 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitDifferent = 1,         //!< scara-prog diff: programs differ; other tools: generic failure
   kExitUsage = 2,             //!< bad command line
-  kExitBadInput = 3,          //!< an input file is missing, unreadable or malformed
+  kExitBadInput = 3,          //!< an input file is missing, unreadable or malformed; out of memory; the port cannot be had
   kExitNothingFound = 4,      //!< no object in the photo (or none above the minimum area)
   kExitUnreachable = 5,       //!< a pose is out of reach or a joint limit is violated
   kExitValidation = 6,        //!< a program failed validation (limits, integrity, fingerprint)
