@@ -1,6 +1,8 @@
 #include "compiler/cli/failure_exit_codes.hpp"
 
 #include <opencv2/core.hpp>
+#include <stdexcept>
+#include <string_view>
 
 #include "robot/exit_codes.hpp"
 
@@ -9,6 +11,10 @@ namespace scara::compiler::cli {
 std::optional<std::string> opencv_out_of_memory(const std::exception& e) {
   const auto* cv_error = dynamic_cast<const cv::Exception*>(&e);
   if (cv_error && cv_error->code == cv::Error::StsNoMem) return "OpenCV: " + cv_error->err;
+  // OpenCV's thread pool throws a plain std::runtime_error when it cannot start a thread.
+  const std::string_view what = e.what();
+  if (dynamic_cast<const std::runtime_error*>(&e) && what.starts_with("pthread_create has failed"))
+    return "OpenCV: " + std::string(what);
   return std::nullopt;
 }
 

@@ -13,8 +13,8 @@ namespace scara::compiler::cli {
 int exit_code(const VisionFailure& failure);
 int exit_code(const PlanFailure& failure);
 
-//! OpenCV's out of memory (its "Insufficient memory" error) for formats::out_of_memory: an
-//! exit 3 like std::bad_alloc.
+//! OpenCV's out of memory (its "Insufficient memory" error, or its thread pool's "pthread_create
+//! has failed") for formats::out_of_memory: an exit 3 like std::bad_alloc.
 std::optional<std::string> opencv_out_of_memory(const std::exception& e);
 
 }  // namespace scara::compiler::cli
