@@ -198,6 +198,9 @@ ls -A "$tmp" | grep -q '\.tmp-' && fail "a temporary file was left behind past u
 expect_code 7 "-o failing with --preview" cc "$photo" -o "$tmp/folder" --preview "$tmp/pv.svg"
 [ -e "$tmp/pv.svg" ] && fail "--preview was written although -o failed"
 expect_code 2 "--jobs -1" cc "$photo" -o "$tmp/x.jprog" --jobs -1
+printf 'feed =\n' >"$tmp/empty-value.cfg"
+expect_code 2 "a config line with an empty value" cc "$photo" -o "$tmp/x.jprog" --config "$tmp/empty-value.cfg"
+expect_err "feed has an empty value" "a config line with an empty value"
 expect_code 2 "--threshold with --vision threshold=" cc "$photo" -o "$tmp/x.jprog" --threshold otsu --vision threshold=auto
 expect_err "both given" "--threshold with --vision threshold="
 expect_code 2 "--outline with --vision outline=" cc "$photo" -o "$tmp/x.jprog" --outline subpixel --vision outline=harris
@@ -206,10 +209,13 @@ expect_code 2 "scara-calib -o ''" "$bin/scara-calib" --points "$tmp/points.csv" 
 expect_code 2 "scara-calib marks --mark-mm 0.1" "$bin/scara-calib" marks --robot "$robot" --mark-mm 0.1 -o "$tmp/m.jprog"
 expect_err "mark" "scara-calib marks --mark-mm 0.1"
 printf 'px,py,x_mm,y_mm\n100,200,0,0\n300,210,10,5\n120,400,20,10\n310,420,30,15\n' >"$tmp/line.csv"
+printf 'px,py,x_mm,y_mm\n100,200,5,5\n300,210,5,5\n120,400,5,5\n310,420,5,5\n' >"$tmp/same.csv"
 for model in paper affine homography; do
-  expect_code 3 "scara-calib --points on one robot line ($model)" "$bin/scara-calib" --points "$tmp/line.csv" --model $model -o "$tmp/c.yaml"
-  expect_err "singular" "scara-calib --points on one robot line ($model)"
+  expect_code 3 "scara-calib --points all at one robot point ($model)" "$bin/scara-calib" --points "$tmp/same.csv" --model $model -o "$tmp/c.yaml"
 done
+expect_code 3 "scara-calib --points on one robot line (affine)" "$bin/scara-calib" --points "$tmp/line.csv" --model affine -o "$tmp/c.yaml"
+expect_err "singular" "scara-calib --points on one robot line (affine)"
+expect_code 3 "scara-calib --points on one robot line (homography)" "$bin/scara-calib" --points "$tmp/line.csv" --model homography -o "$tmp/c.yaml"
 for opt in "--stroke-max-width-px 0" "--stroke-max-width-px 100000" "--stroke-min-contrast -5"; do
   # shellcheck disable=SC2086
   expect_code 2 "scara-verify $opt (before the photo is read)" "$bin/scara-verify" "$tmp/p.jprog" --robot "$robot" --calib "$calib" --photo "$tmp/no-such.jpg" $opt
