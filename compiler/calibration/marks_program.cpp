@@ -61,8 +61,7 @@ Expected<FixedRingPose, PlanFailure> mark_pose(const robot::RobotDescription& ro
   if (chosen->worst_margin_mm < kPoseMarginMm) {
     PlanFailure f;
     f.kind = PlanFailure::Kind::unreachable;
-    f.message = concat("on its elbow (", mark_elbow(m.i, m.j) == robot::Elbow::positive ? "positive" : "negative",
-                       ") the cross comes within ", formats::format_fixed(chosen->worst_margin_mm, 1), " mm of the arm's limits, under ",
+    f.message = concat("the cross comes within ", formats::format_fixed(chosen->worst_margin_mm, 1), " mm of the arm's limits, under ",
                        formats::format_fixed(kPoseMarginMm, 0), " mm");
     return Unexpected(f);
   }
@@ -118,9 +117,11 @@ Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDesc
       Mark& m = out.marks.marks[index];
       auto pose = mark_pose(robot, grid, m, -1, options);  // no ring number: the message names the mark
       if (!pose) {
-        if (!skip_unreachable) return Unexpected(failed(concat(mark_place(m), ": ", pose.error().describe()), cli::exit_code(pose.error())));
+        const std::string why = concat(mark_place(m), ", drawn with the ", mark_elbow(m.i, m.j) == robot::Elbow::positive ? "positive" : "negative",
+                                       " elbow: ", pose.error().describe());
+        if (!skip_unreachable) return Unexpected(failed(why, cli::exit_code(pose.error())));
         m.drawn = false;
-        out.left_out.push_back(concat(mark_place(m), ": ", pose.error().describe()));
+        out.left_out.push_back(why);
         continue;
       }
       m.elbow = pose->elbow;
