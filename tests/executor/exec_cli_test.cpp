@@ -244,7 +244,8 @@ TEST(ExecCli, ALogPastTheFileSizeLimitIsAFailedWriteNotADeath) {
 
 // Without a file descriptor left for the simulator's pty: the bus cannot be opened (3), not a bug.
 TEST(ExecCli, NoFileDescriptorForTheSimulatorIsBadInputNotABug) {
-  std::string command = "ulimit -n 4; exec";
+  // fd 3 closed first: one inherited from the test runner would leave the loader none below 4.
+  std::string command = "exec 3>&-; ulimit -n 4; exec";
   for (const std::string& a : exec_sim(write_program("fds.jprog"))) command += " '" + a + "'";
   const Result r = run({"/bin/sh", "-c", command});
   EXPECT_EQ(r.exit_code, kExitBadInput) << r.err;

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "compiler/calibration/tone_curve.hpp"
 #include "compiler/vision/pipeline.hpp"
 #include "compiler/vision/rings_csv.hpp"
 #include "geometry/ring_ops.hpp"
@@ -202,8 +203,10 @@ TEST_P(SamplePhotos, MeetTheAccuracyGoal) {
   auto calibration = load_calibration(kSamples + "/calib/reference-camera.yaml");
   ASSERT_TRUE(calibration) << calibration.error();
   const auto truth = read_truth(kSamples + "/photos/" + name + ".truth.csv");
+  // The sample photos are encoded as a webcam's (sRGB): read as scara-cc reads them by default.
+  const cv::Mat linear = linear_photo(photo, ToneCurve{});
   for (const char* mode : {"paper", "auto"}) {
-    auto r = extract_outlines(photo, *calibration, std::nullopt, *parse_threshold(mode, VisionOptions{}));
+    auto r = extract_outlines(linear, *calibration, std::nullopt, *parse_threshold(mode, VisionOptions{}));
     ASSERT_TRUE(r) << r.error().message;
     ASSERT_EQ(r->shapes_mm.size(), truth.size()) << mode;
     const auto to = geometry::boundary_distance(truth, r->shapes_mm, 0.05);

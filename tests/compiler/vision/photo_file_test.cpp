@@ -122,8 +122,9 @@ TEST(PhotoFile, AJpegDamagedMidFileWithItsEndMarkerIsRefused) {
 TEST(PhotoFile, ADamagedProgressiveJpegIsRefused) {
   const std::string jpeg = encoded(".jpg", test_image(640, 480, 3), {cv::IMWRITE_JPEG_PROGRESSIVE, 1});
   ASSERT_TRUE(decode_photo(jpeg, "p"));
-  for (std::uint32_t seed = 1; seed <= 8; ++seed) {
-    // Across the whole file: the later scans refine what the first one drew.
+  // Across the whole file (20..80 %): the later scans refine what the first one drew. Damage in
+  // the last tenth (90 %, seed 8) decodes as valid codes and passes unseen: a JPEG has no checksum.
+  for (std::uint32_t seed = 1; seed <= 7; ++seed) {
     const std::size_t at = jpeg.size() * (10 + 10 * seed) / 100;
     std::string damaged = jpeg;
     std::mt19937 rng(seed);
