@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "executor/executor.hpp"
+#include "executor/preflight.hpp"
 #include "executor/pty_sim.hpp"
 #include "executor/serial_port.hpp"
 #include "executor/setup_cli.hpp"
@@ -167,6 +168,13 @@ int run(int argc, char** argv) {
     std::cout << report;
     if (outcome.exit_code != kExitOk) std::cerr << "scara-exec: " << outcome.reason << "\n";
     return outcome.exit_code;
+  }
+
+  // A program for another robot, or past its limits, is refused before a simulator or a bus starts.
+  if (auto failure = executor::check_program_for_robot(
+          *robot, *program, options.from_sample, executor::ReplyTiming{robot->bus.baud_rate, 0, options.turnaround_us})) {
+    std::cerr << "scara-exec: " << failure->message << "\n";
+    return failure->exit_code;
   }
 
   std::unique_ptr<executor::PtySimulator> simulator;

@@ -214,6 +214,16 @@ TEST(ExecCli, ALogThatIsAnInputIsRefusedAndTheInputKept) {
   EXPECT_EQ(slurp(robot), slurp(kRobot));
 }
 
+// A program made for another robot is refused before the simulator starts (no pty, no "simulator on").
+TEST(ExecCli, AProgramForAnotherRobotIsRefusedBeforeTheSimulatorStarts) {
+  std::vector<std::string> args = exec_sim(write_program("other-robot.jprog"));
+  args[3] = SCARA_SAMPLES_DIR "/robot/scara-x.yaml";  // --robot
+  const Result r = run(args);
+  EXPECT_EQ(r.exit_code, kExitValidation) << r.err;
+  EXPECT_NE(r.err.find("the program was made for robot"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("simulator on"), std::string::npos) << r.err;
+}
+
 // Nothing ran: an existing log keeps its rows, and no new log is left behind.
 TEST(ExecCli, APreflightRefusalLeavesTheLogAsItWas) {
   const std::string existing = temp("kept.csv"), fresh = temp("fresh.csv");
