@@ -37,6 +37,15 @@ std::string mark_place(const Mark& m) {
                 formats::format_fixed(m.nominal_mm.y_mm, 3), ") mm");
 }
 
+// A planner failure on a mark's ring in the mark's own words: its grid place and the point of its
+// cross, not the planner's ring and point numbers.
+std::string mark_failure(const Mark& m, PlanFailure f) {
+  const std::string at = concat(mark_place(m), ", its cross at (", formats::format_fixed(f.x_mm, 3), ", ",
+                                formats::format_fixed(f.y_mm, 3), ") mm: ");
+  f.ring = f.point = -1;
+  return at + f.describe();
+}
+
 // The wrist turns tried on the marks that turn it, in order of preference: as far from the
 // planner's own choice as the joint limits allow.
 constexpr double kWristTurnsDeg[] = {90, -90, 75, -75, 60, -60, 45, -45, 30, -30};
@@ -153,11 +162,11 @@ Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDesc
     if (names_mark && reach && skip_unreachable) {
       Mark& m = out.marks.marks[order[static_cast<std::size_t>(f.ring)]];
       m.drawn = false;
-      out.left_out.push_back(concat(mark_place(m), ": ", f.describe()));
+      out.left_out.push_back(mark_failure(m, f));
       continue;
     }
-    std::string where = names_mark ? concat(mark_place(out.marks.marks[order[static_cast<std::size_t>(f.ring)]]), ": ") : std::string();
-    return Unexpected(failed(where + f.describe(), cli::exit_code(f)));
+    if (names_mark) return Unexpected(failed(mark_failure(out.marks.marks[order[static_cast<std::size_t>(f.ring)]], f), cli::exit_code(f)));
+    return Unexpected(failed(f.describe(), cli::exit_code(f)));
   }
   // Commanded centres from the ticks as written.
   std::vector<std::vector<geometry::PointMm>> drawn(order.size());

@@ -136,8 +136,8 @@ Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& 
   if (best_score.margin >= 0) return best;
   const RingSample& w = samples[best_score.worst];
   PlanFailure f = plan_failure(PlanFailure::Kind::unreachable_anywhere, "", ring, w.vertex, w.p);
-  f.message = "no tool orientation phi and elbow branch reaches the whole ring; the best leaves this point " +
-              formats::format_fixed(-best_score.margin, 6) + " mm beyond reach or joint limits";
+  f.message = "no tool orientation phi and elbow branch reaches all of it; the best leaves this point " +
+              formats::format_fixed(-best_score.margin, 3) + " mm beyond reach or joint limits";
   return Unexpected(f);
 }
 

@@ -265,7 +265,8 @@ TEST(MarksPhoto, AGridAroundTheArmWithTheUnreachableMarksLeftOut) {
   const std::string around = (d / "around.jprog").string();
   const CliRun made = run("marks --robot " + kRobot + " --grid 11x11 --center -15,0 --skip-unreachable -o " + around, d);
   ASSERT_EQ(made.code, kExitOk) << made.out;
-  EXPECT_NE(made.out.find("left out: mark 6,5 (10.000, 0.000) mm"), std::string::npos) << made.out;
+  EXPECT_NE(made.out.find("left out: mark 6,5 (10.000, 0.000) mm, its cross at ("), std::string::npos) << made.out;
+  EXPECT_EQ(made.out.find("ring"), std::string::npos) << "planner words instead of marks: " << made.out;
   const auto program = *formats::load_jprog(around);
   const auto set = compiler::marks_from_options(program.header.options);
   ASSERT_TRUE(set) << set.error();
