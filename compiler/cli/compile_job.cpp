@@ -57,7 +57,7 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
   if (!decoded) return failed(std::move(outcome), kExitBadInput, decoded.error());
   const cv::Mat photo = std::move(*decoded);
   if (const auto orientation = exif_orientation(*bytes); orientation && *orientation != 1)
-    outcome.warnings.push_back(concat("EXIF orientation ", std::to_string(*orientation),
+    outcome.checks.push_back(concat("EXIF orientation ", std::to_string(*orientation),
                                       " ignored: the calibration maps the sensor's pixels, as stored"));
   outcome.timings.read_ms = ms_since(start);
 
@@ -66,7 +66,8 @@ CompileOutcome compile_photo(const std::string& photo_path, const CompileSetting
   outcome.timings.vision_ms = ms_since(start);
   if (!contours)
     return failed(std::move(outcome), exit_code(contours.error()), concat(photo_path, ": ", contours.error().describe()));
-  outcome.warnings.insert(outcome.warnings.end(), contours->report.notes.begin(), contours->report.notes.end());
+  outcome.notes = contours->report.notes;
+  outcome.checks.insert(outcome.checks.end(), contours->report.checks.begin(), contours->report.checks.end());
 
   PreviewInput preview{&photo, bytes->size() < 64 * 1024 * 1024 ? &*bytes : nullptr, &*contours, nullptr, &settings.robot};
   const auto make_previews = [&]() {

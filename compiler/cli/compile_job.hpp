@@ -43,7 +43,8 @@ struct CompileOutcome {
   std::string output;           //!< the emitted bytes (program, toolpath CSV or contours CSV)
   std::string svg_preview;      //!< when asked for
   std::string png_preview;      //!< when asked for (PNG bytes)
-  std::vector<std::string> warnings;  //!< notes of the stages, for stderr
+  std::vector<std::string> notes;   //!< what the stages did, for stderr: nothing to act on
+  std::vector<std::string> checks;  //!< what to look at in the preview before running, for stderr
   std::string plan_report;      //!< PlanReport::text when planning ran
   StageTimings timings;
 };

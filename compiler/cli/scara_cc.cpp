@@ -216,7 +216,8 @@ int run(const Run& r, std::ostream& out, std::ostream& err) {
   int failures = 0;
   for (std::size_t i = 0; i < r.photos.size(); ++i) {
     const auto& o = outcomes[i];
-    for (const auto& w : o.warnings) err << "scara-cc: " << r.photos[i] << ": " << w << "\n";
+    for (const auto& n : o.notes) err << "scara-cc: " << r.photos[i] << ": note, nothing to do: " << n << "\n";
+    for (const auto& c : o.checks) err << "scara-cc: " << r.photos[i] << ": check the preview: " << c << "\n";
     if (r.report && !o.plan_report.empty()) err << o.plan_report;
     if (r.timings && o.timings.read_ms > 0) print_timings(err, r.photos[i], o.timings);
     int code = o.exit_code;

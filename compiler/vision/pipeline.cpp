@@ -217,13 +217,13 @@ Expected<std::optional<Kept>, Failure> keep_object(int number, const vision::Obj
     if (options.border == BorderPolicy::kFail) return failure(Kind::kBorderObject, where, number);
     if (options.border == BorderPolicy::kSkip) {
       ++report.skipped_at_border;
-      report.notes.push_back(where + ": skipped");
+      report.checks.push_back(where + ": skipped");
       return std::optional<Kept>{};
     }
-    report.notes.push_back(where + ": kept");
+    report.checks.push_back(where + ": kept");
   }
-  if (!rings.lost.empty()) report.notes.push_back(lost_features_note(number, rings.lost));
-  if (!rings.missed.empty()) report.notes.push_back(missed_features_note(number, rings.missed));
+  if (!rings.lost.empty()) report.checks.push_back(lost_features_note(number, rings.lost));
+  if (!rings.missed.empty()) report.checks.push_back(missed_features_note(number, rings.missed));
   return std::optional<Kept>(std::move(k));
 }
 
@@ -248,7 +248,7 @@ std::optional<Failure> leave_out_flat_objects(std::vector<Kept>& kept, const std
                        ") found stands out of the ground around them: they are texture, lighting or clutter, not parts" +
                        better_mode_hint(options.threshold)};
   std::erase_if(kept, [&](const Kept& k) { return std::find(flat.begin(), flat.end(), k.number) != flat.end(); });
-  report.notes.push_back(std::to_string(flat.size()) + " of those objects left out: not parts");
+  report.checks.push_back(std::to_string(flat.size()) + " of those objects left out: not parts");
   return std::nullopt;
 }
 
@@ -295,11 +295,11 @@ void add_refinement_notes(const vision::RefineTotals& totals, const vision::MidL
                           int harris_fallbacks, VisionReport& report) {
   const vision::RefineStats& stats = totals.stats;
   if (stats.low_contrast > 0)
-    report.notes.push_back(std::to_string(stats.low_contrast) +
-                           " boundary points had no edge of 8 grey levels across them and were dropped");
+    report.checks.push_back(std::to_string(stats.low_contrast) +
+                            " boundary points had no edge of 8 grey levels across them and were dropped");
   if (stats.unrefined_rings > 0)
-    report.notes.push_back(std::to_string(stats.unrefined_rings) +
-                           " rings had almost no edge contrast and keep the pixel-centre trace");
+    report.checks.push_back(std::to_string(stats.unrefined_rings) +
+                            " rings had almost no edge contrast and keep the pixel-centre trace");
   if (stats.loops_removed > 0)
     report.notes.push_back(std::to_string(stats.loops_removed) + " small loops were cut from refined outlines");
   if (mid_level.pixels_added + mid_level.pixels_removed > 0)
@@ -349,7 +349,7 @@ void add_area_note(const Calibration& calibration, ContourResult& result) {
   for (const auto& path : result.open_paths_mm) visit(path);
   if (outside == 0) return;
   const auto& a = *calibration.area_mm;
-  result.report.notes.push_back(
+  result.report.checks.push_back(
       std::to_string(outside) + " of " + std::to_string(total) + " outlines reach outside the area the calibration covers (x " +
       formats::format_fixed(a[0], 1) + ".." + formats::format_fixed(a[2], 1) + ", y " + formats::format_fixed(a[1], 1) + ".." +
       formats::format_fixed(a[3], 1) + " mm), up to " + formats::format_fixed(farthest, 1) +
@@ -406,7 +406,7 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
   for (const Kept& k : kept) checked.push_back({k.number, *k.outer_contour});
   vision::ThresholdCheck check = vision::threshold_warnings(photo, grey, mask->mask, checked, options,
                                                             options.min_area_mm2 / mm2_per_px2(calibration, photo.size()));
-  for (std::string& note : check.notes) report.notes.push_back(std::move(note));
+  for (std::string& note : check.notes) report.checks.push_back(std::move(note));
   if (kept.empty()) return failure(Kind::kNoObject, nothing_kept_message(options, report));
   if (auto problem = leave_out_flat_objects(kept, check.flat_objects, options, report)) return Unexpected(std::move(*problem));
 

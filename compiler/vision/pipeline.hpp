@@ -134,7 +134,11 @@ struct VisionReport {
   //! The model fits' work, in evaluations of a thin bar's level (vision/work_budget.hpp); over
   //! the budget a photo of its size has, the stage fails (kOutlineFailed).
   long long fit_evaluations = 0;
-  std::vector<std::string> notes;  //!< one line per notable event, e.g. border objects
+  //! What the stage did, one line each, nothing to act on (corners rebuilt, the mask moved).
+  std::vector<std::string> notes;
+  //! What a person should look at in the preview before running, one line each: border objects,
+  //! features cut or missed, weak edges, the threshold's doubts, parts outside the calibration.
+  std::vector<std::string> checks;
 };
 
 //! The stage's result: outlines in mm and the same outlines in (distorted) image pixels.

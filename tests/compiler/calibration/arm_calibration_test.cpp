@@ -258,7 +258,7 @@ TEST(FitJudgement, ScaraCcNotesAPartOutsideTheCalibratedArea) {
     EXPECT_TRUE(outlines);
     std::string found;
     if (outlines)
-      for (const std::string& note : outlines->report.notes)
+      for (const std::string& note : outlines->report.checks)
         if (note.find("outside the area the calibration covers") != std::string::npos) found = note;
     return found;
   };

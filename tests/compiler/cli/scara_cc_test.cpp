@@ -86,6 +86,25 @@ TEST_F(ScaraCcTest, CompilesAPhotoIntoAValidProgram) {
 }
 
 // The tone curve: --tone over the camera file's, sRGB without either; printed in the header.
+// Each stage note says whether to act: what the stage did is "note, nothing to do"; a part at
+// the image border is "check the preview".
+TEST_F(ScaraCcTest, NotesSayWhetherToAct) {
+  cv::Mat img(720, 1280, CV_8UC3, cv::Scalar(235, 235, 235));
+  cv::rectangle(img, {500, 250}, {780, 470}, cv::Scalar(20, 20, 20), cv::FILLED);
+  cv::rectangle(img, {0, 100}, {120, 200}, cv::Scalar(20, 20, 20), cv::FILLED);  // cut by the border
+  cv::GaussianBlur(img, img, {5, 5}, 1.2);
+  ASSERT_TRUE(cv::imwrite(path("border.png"), img));
+  ASSERT_EQ(run({path("border.png"), "-o", path("border.jprog")}), kExitOk) << err_text;
+  const auto line_with = [&](const std::string& what) {
+    const std::size_t at = err_text.find(what);
+    if (at == std::string::npos) return std::string();
+    const std::size_t begin = err_text.rfind('\n', at) + 1;  // npos + 1 is 0: the first line
+    return err_text.substr(begin, err_text.find('\n', at) - begin);
+  };
+  EXPECT_NE(line_with("touches the image border: skipped").find(": check the preview: object "), std::string::npos) << err_text;
+  EXPECT_NE(line_with("corners rebuilt").find(": note, nothing to do: "), std::string::npos) << err_text;
+}
+
 TEST_F(ScaraCcTest, ToneIsInTheHeaderAndABadOneIsAUsageError) {
   const auto tone_of = [&](const std::string& file) {
     const auto program = formats::load_jprog(path(file));

@@ -148,8 +148,8 @@ TEST(Border, ObjectsTouchingTheBorderAreReported) {
   ASSERT_TRUE(skip);
   EXPECT_EQ(skip->shapes_mm.size(), 1u);
   EXPECT_EQ(skip->report.skipped_at_border, 1);
-  ASSERT_FALSE(skip->report.notes.empty());
-  EXPECT_NE(skip->report.notes[0].find("touches the image border"), std::string::npos);
+  ASSERT_FALSE(skip->report.checks.empty());
+  EXPECT_NE(skip->report.checks[0].find("touches the image border"), std::string::npos);
 
   VisionOptions fail;
   fail.border = BorderPolicy::kFail;

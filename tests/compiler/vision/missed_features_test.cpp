@@ -23,7 +23,7 @@ constexpr double kPx = 0.565;  // mm per px
 
 std::string notes_of(const ContourResult& r) {
   std::string all;
-  for (const auto& note : r.report.notes) all += note + "\n";
+  for (const auto& check : r.report.checks) all += check + "\n";
   return all;
 }
 

@@ -31,7 +31,7 @@ using testing_kit::Photo;
 using testing_kit::run;
 
 bool reports_a_cut(const ContourResult& r) {
-  for (const auto& note : r.report.notes)
+  for (const auto& note : r.report.checks)
     if (note.find("object 1: ") == 0 && note.find("cut from the outline") != std::string::npos) return true;
   return false;
 }

@@ -19,14 +19,14 @@ const std::string kSamples = SCARA_SAMPLES_DIR;
 VisionOptions threshold(const char* text) { return *parse_threshold(text, VisionOptions{}); }
 
 bool has_note(const ContourResult& r, const std::string& text) {
-  for (const auto& note : r.report.notes)
+  for (const auto& note : r.report.checks)
     if (note.find(text) != std::string::npos) return true;
   return false;
 }
 
 std::string notes_of(const ContourResult& r) {
   std::string all;
-  for (const auto& note : r.report.notes) all += note + "\n";
+  for (const auto& note : r.report.checks) all += note + "\n";
   return all;
 }
 

@@ -73,7 +73,7 @@ void class_table(int seeds, const std::string& only) {
           }
           const auto ot = geometry::boundary_distance(result->shapes_mm, scene.shapes_mm, 0.05);
           const auto to = geometry::boundary_distance(scene.shapes_mm, result->shapes_mm, 0.05);
-          const auto& notes = result->report.notes;
+          const auto& notes = result->report.checks;
           reported += std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
             return n.find("not followed by the outline") != std::string::npos;
           });
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
           }
           const auto ot = geometry::boundary_distance(result->shapes_mm, scene.shapes_mm, 0.05);
           const auto to = geometry::boundary_distance(scene.shapes_mm, result->shapes_mm, 0.05);
-          const auto& notes = result->report.notes;
+          const auto& notes = result->report.checks;
           reported += std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
             return n.find("not followed by the outline") != std::string::npos;
           });

@@ -57,6 +57,7 @@ void expect_same_on_one_and_two_threads(const std::string& photo_name, const std
   cv::setNumThreads(threads);
   ASSERT_TRUE(one && two);
   EXPECT_EQ(one->report.notes, two->report.notes);
+  EXPECT_EQ(one->report.checks, two->report.checks);
   ASSERT_EQ(one->shapes_px.size(), two->shapes_px.size());
   for (std::size_t s = 0; s < one->shapes_px.size(); ++s) {
     ASSERT_EQ(one->shapes_px[s].holes.size(), two->shapes_px[s].holes.size());
