@@ -210,22 +210,27 @@ void PtySimulator::serve_chain(Chain& chain, Receiver receiver) {
     return options_.model_wire_time ? std::llround(wire_time_us(bytes, line_bps) * 1000.0) : 0;
   };
   std::vector<std::array<double, 2>> babble_windows;
-  std::vector<std::array<double, 2>> stall_windows;
+  std::vector<std::array<double, 2>> stall_windows, backlog_windows;
   {
     std::lock_guard lock(chain_mutex_);
     for (const auto& s : chain.servos()) {
       if (s.spec().faults.babble_s) babble_windows.push_back(*s.spec().faults.babble_s);
       if (s.spec().faults.stall_s) stall_windows.push_back(*s.spec().faults.stall_s);
+      if (s.spec().faults.backlog_s) backlog_windows.push_back(*s.spec().faults.backlog_s);
     }
   }
   // In a stall the servos answer on time but the host's side holds the replies (its tty worker
   // or USB stack not running); they are delivered in order when it ends.
-  const auto stalled_now = [&] {
+  const auto in_window = [&](const std::vector<std::array<double, 2>>& windows) {
     const double t_s = now_s();
-    for (const auto& w : stall_windows)
+    for (const auto& w : windows)
       if (t_s >= w[0] && t_s < w[1]) return true;
     return false;
   };
+  const auto stalled_now = [&] { return in_window(stall_windows); };
+  // In a backlog the host's writes wait in its USB stack (here: in the pty, unread), then reach
+  // the servos at once, each goal late by up to the whole window.
+  const auto backlogged_now = [&] { return in_window(backlog_windows); };
   std::vector<std::uint8_t> held;
   const auto write_out = [&](std::span<const std::uint8_t> bytes) {
     std::size_t done = 0;
@@ -247,6 +252,10 @@ void PtySimulator::serve_chain(Chain& chain, Receiver receiver) {
     return false;
   };
   while (!stop_) {
+    if (backlogged_now()) {
+      ::usleep(200);
+      continue;
+    }
     if (!held.empty() && !stalled_now()) {
       write_out(held);
       held.clear();

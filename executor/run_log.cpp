@@ -52,7 +52,15 @@ std::string format_summary(const RunSummary& summary) {
     out += concat("max following error ", left_aligned(robot::kJointNames[k], kJointNameWidth), " ",
                   format_fixed(robot::joint_display_value(k, summary.max_following_error[k]), 3), " ",
                   robot::joint_display_unit(k), " (", format_fixed(summary.max_following_error_tool_mm[k], 3),
-                  " mm at the tool)\n");
+                  " mm at the tool)",
+                  summary.max_following_error[k] > 0.5 * summary.following_error_limit[k]
+                      ? concat(": OVER HALF its limit ",
+                               format_fixed(robot::joint_display_value(k, summary.following_error_limit[k]), 3), " ",
+                               robot::joint_display_unit(k), ", at sample ",
+                               std::to_string(summary.max_following_error_sample[k]), " with the pen ",
+                               summary.max_following_error_pen_down[k] ? "down" : "up")
+                      : std::string(),
+                  "\n");
   out += concat("bus bytes per cycle: mean ", format_fixed(summary.mean_bus_bytes, 1), ", max ",
                 std::to_string(summary.max_bus_bytes), "\n");
   return out;
@@ -101,6 +109,7 @@ std::optional<std::string> RunLogFile::start() {
 
 RunLog::RunLog(const robot::RobotDescription& robot, std::FILE* csv, double period_s)
     : robot_(robot), csv_(csv), period_s_(period_s) {
+  for (std::size_t k = 0; k < robot::kJointCount; ++k) summary_.following_error_limit[k] = robot.joints[k].limits.following_error;
   if (csv_) {
     std::fputs("phase,sample,t_s,lateness_us,goal_d1,goal_theta2,goal_theta3,goal_theta4,"
                "present_d1,present_theta2,present_theta3,present_theta4,following_error,bus_bytes\n",
@@ -140,7 +149,11 @@ void RunLog::on_cycle(const CycleRecord& r) {
   for (std::size_t k = 0; k < robot::kJointCount; ++k) {
     if (!r.present[k]) continue;
     const double error = r.joint_following_error[k];
-    summary_.max_following_error[k] = std::max(summary_.max_following_error[k], error);
+    if (error > summary_.max_following_error[k]) {
+      summary_.max_following_error[k] = error;
+      summary_.max_following_error_sample[k] = r.sample;
+      summary_.max_following_error_pen_down[k] = r.pen_down;
+    }
     std::array<double, robot::kJointCount> q{};
     for (std::size_t j = 0; j < robot::kJointCount; ++j) q[j] = robot::tick_to_joint(robot_.joints[j], r.goal_tick[j]);
     const robot::ToolPose at_goal = robot::forward_kinematics(robot_.links, robot::JointVector::from_array(q));

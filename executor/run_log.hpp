@@ -24,13 +24,17 @@ struct RunSummary {
   std::size_t cycles = 0;
   std::array<double, 4> max_following_error{};     //!< native units: mm for d1, rad otherwise
   std::array<double, 4> max_following_error_tool_mm{};  //!< tool-point displacement that error causes
+  std::array<double, 4> following_error_limit{};    //!< the description's, native units
+  std::array<std::size_t, 4> max_following_error_sample{};  //!< where each max was read
+  std::array<bool, 4> max_following_error_pen_down{};
   LatenessStats lateness;
   std::size_t late_cycles = 0;                      //!< cycles that woke more than one period late
   std::size_t max_bus_bytes = 0;                    //!< per cycle
   double mean_bus_bytes = 0;
 };
 
-//! One line per joint and one for lateness, degrees for revolute joints.
+//! One line per joint and one for lateness, degrees for revolute joints; a joint whose max
+//! following error is over half its limit says so, with the sample and the pen's state.
 std::string format_summary(const RunSummary& summary);
 
 //! One line: the host stalls and bus silences ridden through ("stalls: none" without any).

@@ -27,6 +27,7 @@ struct SimFaults {
   std::optional<double> overheat_at_s;      //!< raises overheating at this time
   std::optional<double> stuck_at_s;         //!< blocked from this time on: stops moving, no error bit
   std::optional<std::array<double, 2>> babble_s;  //!< from, until: floods the bus with garbage (pty server)
+  std::optional<std::array<double, 2>> backlog_s;  //!< from, until: the host's writes are held, then reach the servos at once (a stalled USB stack's write side)
   std::optional<std::array<double, 2>> stall_s;   //!< from, until: the pty server holds its replies (a stalled tty worker or USB stack), then sends them in order
   std::optional<double> garbled_from_s;     //!< from this time on, the next garbled_count instructions to this servo arrive with a bad checksum (it answers with the Checksum Error bit)
   int garbled_count = 0;

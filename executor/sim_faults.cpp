@@ -87,6 +87,10 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
     if (auto e = need(2)) return e;
     if (values[0] < 0 || values[1] <= 0 || values[1] > 60000) return "fault '" + option + "': needs FROM_S >= 0 and 0 < MS <= 60000";
     servo->faults.stall_s = std::array<double, 2>{values[0], values[0] + values[1] * 1e-3};
+  } else if (kind == "backlog") {
+    if (auto e = need(2)) return e;
+    if (values[0] < 0 || values[1] <= 0 || values[1] > 60000) return "fault '" + option + "': needs FROM_S >= 0 and 0 < MS <= 60000";
+    servo->faults.backlog_s = std::array<double, 2>{values[0], values[0] + values[1] * 1e-3};
   } else if (kind == "garble") {
     if (auto e = need(2)) return e;
     if (values[0] < 0 || values[1] < 1 || values[1] != std::floor(values[1])) return "fault '" + option + "': needs FROM_S >= 0 and a COUNT >= 1";
@@ -150,7 +154,7 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
       if (v != std::floor(v) || v < 0 || v > 4095) return "fault '" + option + "': angle limits must be whole numbers within 0..4095";
     servo->angle_limits = std::array<std::uint16_t, 2>{static_cast<std::uint16_t>(values[0]), static_cast<std::uint16_t>(values[1])};
   } else {
-    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, garble, reject, write-error, silent, overload, overheat, stuck, position, delay, baud, factory, eeprom_lost, voltage, temperature, model, limits, offset, divider, opmode, drive, vlimit)";
+    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, backlog, garble, reject, write-error, silent, overload, overheat, stuck, position, delay, baud, factory, eeprom_lost, voltage, temperature, model, limits, offset, divider, opmode, drive, vlimit)";
   }
   return std::nullopt;
 }

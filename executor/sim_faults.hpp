@@ -3,6 +3,7 @@
 //   absent=ID  drop=ID:RATE[:FROM_S]  corrupt=ID:RATE[:FROM_S]  silent=ID:T_S  overload=ID:T_S
 //   overheat=ID:T_S  stuck=ID:T_S  babble=ID:FROM_S:UNTIL_S (garbage jams the bus: no reply gets through)
 //   stall=ID:FROM_S:MS (the servos answer, but the host side holds every reply for MS ms, then delivers them in order)
+//   backlog=ID:FROM_S:MS (the host's writes are held for MS ms, then reach the servos at once: goals arrive late)
 //   garble=ID:FROM_S:COUNT (from then on, COUNT instructions to the servo arrive with a bad checksum: it answers with the Checksum Error bit)
 //   reject=ID:FROM_S (from then on it answers every instruction with the Instruction Error bit)
 //   write-error=ID:BITS (answers every WRITE with these status error bits and executes none)

@@ -274,6 +274,7 @@ class StreamRun {
     const std::size_t bytes_before = bus_.traffic().bytes_out + bus_.traffic().bytes_in;
     const robot::ProgramSample& sample = samples_[i];
     record.goal_tick = sample.goal_tick;
+    record.pen_down = sample.pen_down;
     if (!send_goals(bus_, robot_, sample.goal_tick, sample.moving_speed, options_.active, entries_)) {
       stop(i, StopReason::Kind::io, std::nullopt, "serial port I/O error (" + bus_.port_error() + ") sending the goals");
       return record;

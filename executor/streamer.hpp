@@ -49,6 +49,7 @@ struct CycleRecord {
   //! Every joint read this cycle (1.0: read_joint only; 2.0: each servo the SYNC_READ answered for).
   std::array<std::optional<std::int32_t>, robot::kJointCount> present{};
   std::array<double, robot::kJointCount> joint_following_error{};
+  bool pen_down = false;  //!< the sample's pen state
 };
 
 //! Receives every cycle whose goals were sent (log, progress); called outside the time-critical

@@ -1,7 +1,10 @@
 // The per-cycle CSV, the summary's percentiles and the progress display.
 #include "executor/run_log.hpp"
+#include "formats/number_text.hpp"
 
 #include <gtest/gtest.h>
+
+#include <tuple>
 
 #include <cstdio>
 #include <string>
@@ -55,6 +58,28 @@ TEST(RunLog, WritesOneFlushedRowPerCycleAndSummarisesTheProgramPhase) {
   // theta2's error moves the tool by the error times the reach from axis 2 (l2 + l3 + l4 at zero).
   EXPECT_NEAR(s.max_following_error_tool_mm[1], s.max_following_error[1] * (130 + 110 + 30), 0.01);
   std::fclose(f);
+}
+
+// A following error over half its limit is flagged in the summary with its sample and the pen's
+// state; one under half is not.
+TEST(RunLog, TheSummaryFlagsAFollowingErrorOverHalfItsLimit) {
+  const robot::RobotDescription robot = testing::sample_robot();
+  const double limit = robot.joints[2].limits.following_error;
+  RunLog log(robot, nullptr, 0.01);
+  for (const auto& [sample, error, pen] : {std::tuple{10u, 0.4, true}, std::tuple{11u, 0.6, false}, std::tuple{12u, 0.55, true}}) {
+    CycleRecord r{sample, sample * 0.01, 50, {8192, 2048, 2048, 512}, 2, 2048, error * limit, 44};
+    r.present[2] = r.present_tick;
+    r.joint_following_error[2] = r.following_error;
+    r.pen_down = pen;
+    log.on_cycle(r);
+  }
+  const std::string text = format_summary(log.summary());
+  EXPECT_NE(text.find("theta3 " + formats::format_fixed(0.6 * limit * 180 / 3.14159265358979, 3) + " deg"), std::string::npos) << text;
+  EXPECT_NE(text.find(": OVER HALF its limit " + formats::format_fixed(limit * 180 / 3.14159265358979, 3) +
+                      " deg, at sample 11 with the pen up"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("OVER HALF"), text.rfind("OVER HALF")) << "one joint flagged, once: " << text;
 }
 
 TEST(RunLog, ProgressIsABarOnATerminalAndLinesOtherwise) {

@@ -31,7 +31,8 @@ INSTANTIATE_TEST_SUITE_P(OutOfRange, SimFaultRefused,
                          ::testing::Values("delay=2:300", "delay=2:-1", "delay=2:2.5", "voltage=2:-50", "voltage=2:256",
                                            "temperature=2:-300", "model=2:-1", "model=2:70000", "position=2:99999",
                                            "position=4:1024", "position=1:40000", "silent=2:-1", "overload=3:-0.5",
-                                           "limits=2:0:5000", "stall=1:0.5:0", "stall=1:-1:50"));
+                                           "limits=2:0:5000", "stall=1:0.5:0", "stall=1:-1:50", "backlog=1:0.5:0",
+                                           "backlog=1:-1:50"));
 
 TEST(SimFault, ValuesInsideTheRangesAreTaken) {
   std::vector<SimServoSpec> servos = sim_servos_for(testing::sample_robot());
