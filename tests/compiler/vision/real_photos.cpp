@@ -60,8 +60,6 @@ RealPhotoScore score_real_photo(const std::string& samples_dir, const RealPhoto&
     return score;
   }
   score.succeeded = true;
-  score.notes = result->report.notes;
-  score.notes.insert(score.notes.end(), result->report.checks.begin(), result->report.checks.end());
   std::vector<bool> matched(photo.centres_px.size(), false);
   for (const compiler::ShapePx& shape : result->shapes_px) {
     const compiler::PointPx c = centroid_px(shape.outer.points);

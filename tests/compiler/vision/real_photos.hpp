@@ -23,7 +23,6 @@ struct RealPhotoScore {
   int features = 0;         //!< centres in the truth
   int found = 0;            //!< centres with a kept outer ring whose centroid lies within kMatchPx
   int unmatched_rings = 0;  //!< kept outer rings whose centroid lies near no centre
-  std::vector<std::string> notes;
 };
 
 //! A ring matches a centre when its centroid (area-weighted, photo px) lies within this.
