@@ -29,6 +29,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 
+add_subdirectory(base)
 add_subdirectory(robot)
 add_subdirectory(formats)
 add_subdirectory(executor)

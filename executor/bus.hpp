@@ -14,7 +14,7 @@
 #include "executor/protocol.hpp"
 #include "executor/protocol2.hpp"
 #include "executor/serial_port.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 #include "robot/servo_model.hpp"
 
 namespace scara::executor {

@@ -15,17 +15,17 @@
 #include "executor/realtime.hpp"
 #include "executor/run_log.hpp"
 #include "executor/streamer.hpp"
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/program_check.hpp"
 #include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
 namespace {
 
-using formats::concat;
-using formats::format_fixed;
-using formats::left_aligned;
+using scara::concat;
+using scara::format_fixed;
+using scara::left_aligned;
 using robot::kJointCount;
 
 constexpr double kUsPerS = 1e6;

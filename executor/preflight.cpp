@@ -3,14 +3,14 @@
 #include <algorithm>
 
 #include "executor/control_table.hpp"
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/program_check.hpp"
 #include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
 
-std::string volts_text(int decivolts) { return formats::format_fixed(decivolts / kDecivoltsPerVolt, 1); }
+std::string volts_text(int decivolts) { return scara::format_fixed(decivolts / kDecivoltsPerVolt, 1); }
 
 namespace {
 
@@ -100,9 +100,9 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
                             ? "one cycle (SYNC_WRITE and a SYNC_READ of every servo with its timeout) needs "
                             : "one cycle (SYNC_WRITE and one READ with its timeout) needs ";
     return PreflightFailure{kExitValidation,
-                            formats::concat(cycle, formats::format_fixed(cycle_us, 0), " us at ", std::to_string(timing.baud_rate),
+                            scara::concat(cycle, scara::format_fixed(cycle_us, 0), " us at ", std::to_string(timing.baud_rate),
                                             " bps, more than the period of ",
-                                            formats::format_fixed(program.body.period_s * 1e6, 0), " us")};
+                                            scara::format_fixed(program.body.period_s * 1e6, 0), " us")};
   }
   return std::nullopt;
 }

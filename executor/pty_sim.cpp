@@ -16,15 +16,15 @@
 #include "executor/control_table.hpp"
 #include "executor/realtime.hpp"
 #include "executor/serial_port.hpp"
-#include "formats/number_text.hpp"
-#include "formats/out_of_memory.hpp"
+#include "base/number_text.hpp"
+#include "base/out_of_memory.hpp"
 
 namespace scara::executor {
 
 namespace {
 
 // The sim log's time stamp: seconds since the start, to the microsecond.
-std::string log_time(double t_s) { return formats::format_fixed(t_s, 6); }
+std::string log_time(double t_s) { return scara::format_fixed(t_s, 6); }
 
 // A Protocol 2.0 parameter word.
 std::uint16_t word_at(const std::vector<std::uint8_t>& p, std::size_t at) { return make_word(p[at], p[at + 1]); }
@@ -78,7 +78,7 @@ bool wrote_address(const std::vector<LoggedInstruction>& log, std::uint16_t addr
 
 std::string format_instruction(const LoggedInstruction& entry) {
   constexpr std::string_view kHexDigits = "0123456789ABCDEF";
-  std::string line = formats::concat(log_time(entry.t_s), " id=", std::to_string(entry.packet.id), " ",
+  std::string line = scara::concat(log_time(entry.t_s), " id=", std::to_string(entry.packet.id), " ",
                                      entry.protocol == robot::Protocol::v2 ? protocol2::instruction_name(entry.packet.code)
                                                                            : instruction_name(entry.packet.code));
   for (std::uint8_t b : entry.packet.parameters) {
@@ -186,7 +186,7 @@ void PtySimulator::serve() {
   } catch (const std::exception& e) {
     bool out_of_memory = true;  // when even the classification cannot allocate
     try {
-      out_of_memory = formats::out_of_memory(e).has_value();
+      out_of_memory = scara::out_of_memory(e).has_value();
     } catch (const std::exception&) {
     }
     failure_ = out_of_memory ? "out of memory: the simulator's thread could not go on" : "internal error in the simulator's thread";
@@ -289,8 +289,8 @@ void PtySimulator::serve_chain(Chain& chain, Receiver receiver) {
         if (log_file_) {
           const double t_s = static_cast<double>(received_ns - start_ns_) * 1e-9;
           const std::string line =
-              heard ? formats::concat(log_time(t_s), " bad checksum: ", format_instruction(logged(t_s, *packet)), "\n")
-                    : formats::concat(log_time(t_s), " ignored: the port is at ", std::to_string(line_bps), " bps, no servo is\n");
+              heard ? scara::concat(log_time(t_s), " bad checksum: ", format_instruction(logged(t_s, *packet)), "\n")
+                    : scara::concat(log_time(t_s), " ignored: the port is at ", std::to_string(line_bps), " bps, no servo is\n");
           std::fputs(line.c_str(), log_file_);
           std::fflush(log_file_);
         }

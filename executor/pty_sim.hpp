@@ -17,7 +17,7 @@
 #include "executor/protocol.hpp"
 #include "executor/servo_sim.hpp"
 #include "executor/servo_sim2.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::executor {
 

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
 #include "robot/units.hpp"
@@ -17,9 +17,9 @@
 namespace scara::executor {
 namespace {
 
-using formats::concat;
-using formats::format_fixed;
-using formats::left_aligned;
+using scara::concat;
+using scara::format_fixed;
+using scara::left_aligned;
 
 constexpr double kMsPerS = 1e3;
 constexpr std::size_t kJointNameWidth = 6;  // "theta2": the summary's values in one column

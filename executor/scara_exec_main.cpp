@@ -18,11 +18,11 @@
 #include "executor/setup_cli.hpp"
 #include "executor/sim_faults.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/out_of_memory.hpp"
+#include "base/out_of_memory.hpp"
 #include "formats/jprog.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/option_placeholders.hpp"
+#include "base/exit_codes.hpp"
+#include "base/option_placeholders.hpp"
 
 namespace po = boost::program_options;
 using namespace scara;
@@ -241,5 +241,5 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   // A log write past `ulimit -f` fails like a full disk; the stop signals are this tool's own.
   formats::guard_outputs(formats::StopSignals::tool_handles_them);
-  return formats::run_guarded("scara-exec", std::cerr, [&] { return run(argc, argv); });
+  return scara::run_guarded("scara-exec", std::cerr, [&] { return run(argc, argv); });
 }

@@ -10,11 +10,11 @@
 #include "executor/serial_port.hpp"
 #include "executor/sim_faults.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/out_of_memory.hpp"
-#include "formats/number_text.hpp"
+#include "base/out_of_memory.hpp"
+#include "base/number_text.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/option_placeholders.hpp"
+#include "base/exit_codes.hpp"
+#include "base/option_placeholders.hpp"
 
 namespace po = boost::program_options;
 using namespace scara;
@@ -100,7 +100,7 @@ int run(int argc, char** argv) {
     std::cerr << "scara-sim: " << *failed << "\n";
     return failed->starts_with("out of memory") ? kExitBadInput : kExitInternal;
   }
-  std::fputs(formats::concat("scara-sim: ", std::to_string((*sim)->instructions().size()), " instructions received\n").c_str(),
+  std::fputs(scara::concat("scara-sim: ", std::to_string((*sim)->instructions().size()), " instructions received\n").c_str(),
              stderr);
   return kExitOk;
 }
@@ -108,5 +108,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   formats::guard_outputs(formats::StopSignals::tool_handles_them);
-  return formats::run_guarded("scara-sim", std::cerr, [&] { return run(argc, argv); });
+  return scara::run_guarded("scara-sim", std::cerr, [&] { return run(argc, argv); });
 }

@@ -9,7 +9,7 @@
 #include <span>
 #include <string>
 
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::executor {
 

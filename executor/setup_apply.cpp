@@ -2,13 +2,13 @@
 
 #include <algorithm>
 
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::executor {
 
-using formats::concat;
+using scara::concat;
 
 namespace {
 

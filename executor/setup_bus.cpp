@@ -9,12 +9,12 @@
 
 #include "executor/bus.hpp"
 #include "executor/control_table.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
 
-using formats::concat;
+using scara::concat;
 
 std::optional<std::int32_t> FoundServo::get(Setting s) const {
   for (const SettingValue& v : settings)

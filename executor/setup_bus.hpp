@@ -15,7 +15,7 @@
 #include "executor/bus.hpp"
 #include "executor/serial_port.hpp"
 #include "robot/description.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::executor {
 

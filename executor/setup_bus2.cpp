@@ -6,11 +6,11 @@
 
 #include "executor/control_table.hpp"
 #include "executor/protocol2.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::executor {
 
-using formats::concat;
+using scara::concat;
 
 namespace {
 

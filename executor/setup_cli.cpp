@@ -12,16 +12,16 @@
 #include "executor/setup_bus.hpp"
 #include "executor/setup_bus2.hpp"
 #include "executor/setup_plan.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/option_placeholders.hpp"
+#include "base/exit_codes.hpp"
+#include "base/option_placeholders.hpp"
 
 namespace po = boost::program_options;
 
 namespace scara::executor {
 
-using formats::concat;
+using scara::concat;
 
 namespace {
 
@@ -66,7 +66,7 @@ std::optional<std::vector<int>> parse_rates(const std::string& text) {
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
-    const auto v = formats::parse_int(std::string_view(text).substr(start, comma - start), 1200, kMaxBaudRate);
+    const auto v = scara::parse_int(std::string_view(text).substr(start, comma - start), 1200, kMaxBaudRate);
     if (!v) return std::nullopt;
     rates.push_back(static_cast<int>(*v));
     start = comma + 1;

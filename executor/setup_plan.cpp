@@ -4,14 +4,14 @@
 #include <chrono>
 #include <utility>
 
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::executor {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 std::string rate_text(int bps) { return concat(std::to_string(bps), " bps"); }
 

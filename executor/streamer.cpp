@@ -9,8 +9,8 @@
 #include "executor/control_table.hpp"
 #include "executor/preflight.hpp"
 #include "executor/realtime.hpp"
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/servo_conversion.hpp"
 #include "robot/units.hpp"
 
@@ -32,7 +32,7 @@ constexpr int kDegDecimals = 2;
 // A following error in its display unit.
 std::string display_value(std::size_t joint, double value) {
   const int decimals = joint == 0 ? kMmDecimals : kDegDecimals;
-  return formats::concat(formats::format_fixed(robot::joint_display_value(joint, value), decimals), " ",
+  return scara::concat(scara::format_fixed(robot::joint_display_value(joint, value), decimals), " ",
                          robot::joint_display_unit(joint));
 }
 
@@ -98,7 +98,7 @@ bool send_goals(Bus& bus, const robot::RobotDescription& robot, const std::array
 
 namespace {
 
-std::string milliseconds_text(double s) { return formats::concat(formats::format_fixed(s * kMsPerS, 1), " ms"); }
+std::string milliseconds_text(double s) { return scara::concat(scara::format_fixed(s * kMsPerS, 1), " ms"); }
 
 // One stream: the timeline, the read rotation, the per-servo failure counts and the stop.
 class StreamRun {
@@ -206,7 +206,7 @@ class StreamRun {
     for (int attempt = 0; attempt < kHardwareStatusAttempts; ++attempt)  // the stop waits for it: no cycle is due
       if (auto hw = bus_.read(servo_id(k), reg2::kHardwareErrorStatus, 1); hw && hw->data.size() == 1)
         return text + ": " + describe_hardware_error(hw->data[0]);
-    return formats::concat(text, " (Hardware Error Status (address ", std::to_string(reg2::kHardwareErrorStatus), ") unread)");
+    return scara::concat(text, " (Hardware Error Status (address ", std::to_string(reg2::kHardwareErrorStatus), ") unread)");
   }
 
   void note_on_time_reply() {

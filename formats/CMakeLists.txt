@@ -1,4 +1,4 @@
-# scara::formats: the shared files (JPROG, program CSV, SVG) and the one number formatter and atomic
+# scara::formats: the shared files (JPROG, program CSV, SVG) and the one atomic
 # writer. Reads and writes, decides nothing. Stage-owned formats stay with their stage (formats/README.md).
 # Links scara::robot only: no OpenCV, no CGAL, so the executor and scara-prog stay small.
 add_library(scara_formats STATIC
@@ -6,8 +6,6 @@ add_library(scara_formats STATIC
   jprog_reader.cpp
   jprog_syntax.cpp
   jprog_writer.cpp
-  number_text.cpp
-  out_of_memory.cpp
   program_csv.cpp
   svg.cpp)
 add_library(scara::formats ALIAS scara_formats)

@@ -17,7 +17,7 @@
 #include <fstream>
 #include <vector>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::formats {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "formats/program.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::formats {
 

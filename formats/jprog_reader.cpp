@@ -10,8 +10,8 @@
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "formats/jprog_syntax.hpp"
-#include "formats/number_text.hpp"
-#include "robot/sha256.hpp"
+#include "base/number_text.hpp"
+#include "base/sha256.hpp"
 #include "robot/units.hpp"
 
 namespace scara::formats {

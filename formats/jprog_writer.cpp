@@ -2,8 +2,8 @@
 
 #include "formats/jprog.hpp"
 #include "formats/jprog_syntax.hpp"
-#include "formats/number_text.hpp"
-#include "robot/sha256.hpp"
+#include "base/number_text.hpp"
+#include "base/sha256.hpp"
 #include "robot/units.hpp"
 
 namespace scara::formats {

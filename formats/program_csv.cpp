@@ -1,7 +1,7 @@
 #include "formats/program_csv.hpp"
 
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/units.hpp"
 
 namespace scara::formats {

@@ -1,6 +1,6 @@
 #include "formats/svg.hpp"
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::formats {
 

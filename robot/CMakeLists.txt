@@ -4,15 +4,12 @@ add_library(scara_robot STATIC
   kinematics.cpp
   program_check.cpp
   servo_conversion.cpp
-  servo_model.cpp
-  sha256.cpp
-  shortest_text.cpp
-  yaml_document.cpp)
+  servo_model.cpp)
 add_library(scara::robot ALIAS scara_robot)
 target_include_directories(scara_robot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scara_robot
-  PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp OpenSSL::Crypto scara_warnings)
+  PUBLIC scara::base Eigen3::Eigen
+  PRIVATE yaml-cpp scara_warnings)
 target_compile_features(scara_robot PUBLIC cxx_std_20)
 
 add_executable(scara-robot scara_robot_main.cpp)

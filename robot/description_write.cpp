@@ -4,7 +4,7 @@
 #include <sstream>
 #include <vector>
 
-#include "robot/shortest_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::robot {
 namespace {

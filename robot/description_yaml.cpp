@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "robot/servo_conversion.hpp"
-#include "robot/shortest_text.hpp"
-#include "robot/sha256.hpp"
+#include "base/number_text.hpp"
+#include "base/sha256.hpp"
 #include "robot/units.hpp"
-#include "robot/yaml_document.hpp"
+#include "base/yaml_document.hpp"
 
 namespace scara::robot {
 namespace {

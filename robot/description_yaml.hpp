@@ -3,7 +3,7 @@
 #include <string>
 
 #include "robot/description.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::robot {
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "robot/description.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::robot {

@@ -5,7 +5,7 @@
 
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
-#include "robot/shortest_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/units.hpp"
 
 namespace scara::robot {

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "formats/atomic_file.hpp"
-#include "formats/out_of_memory.hpp"
+#include "base/out_of_memory.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/option_placeholders.hpp"
+#include "base/exit_codes.hpp"
+#include "base/option_placeholders.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
-#include "robot/shortest_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/units.hpp"
 
 namespace po = boost::program_options;
@@ -193,7 +193,7 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   formats::guard_outputs();
-  const int code = formats::run_guarded("scara-robot", std::cerr, [&] { return run(argc, argv); });
+  const int code = scara::run_guarded("scara-robot", std::cerr, [&] { return run(argc, argv); });
   std::cout.flush();
   // Every report goes to the standard output: a failed write there (a full disk, /dev/full) fails.
   if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {

@@ -24,7 +24,7 @@ function(scara_add_fuzzer name)
   target_link_libraries(${name} PRIVATE ${FUZZ_LIBRARIES} scara_warnings)
 endfunction()
 
-set(scara_test_dirs robot formats executor)
+set(scara_test_dirs base robot formats executor)
 if(SCARA_BUILD_COMPILER)
   list(APPEND scara_test_dirs geometry compiler)
 endif()

@@ -17,7 +17,7 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "robot/description.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::compiler {

@@ -9,7 +9,7 @@
 #include "compiler/calibration/pixel_point.hpp"
 #include "compiler/calibration/tone_curve.hpp"
 #include "geometry/polygon.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler {
 

@@ -9,13 +9,13 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/number_text.hpp"
-#include "robot/yaml_document.hpp"
+#include "base/number_text.hpp"
+#include "base/yaml_document.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::format_shortest;
+using scara::format_shortest;
 
 constexpr const char* kCalibrationFormat = "scara-calibration/1";
 constexpr const char* kCameraFormat = "scara-camera/1";
@@ -53,7 +53,7 @@ std::map<std::string, YAML::Node> keys_of(const YAML::Node& root, const std::set
 double number(const YAML::Node& node, const std::string& key) {
   if (!node.IsScalar()) fail(node, key, "must be a number");
   const std::string& text = node.Scalar();
-  const std::optional<double> v = formats::parse_number(text);
+  const std::optional<double> v = scara::parse_number(text);
   if (!v) fail(node, key, "'" + text + "' is not a finite number");
   return *v;
 }
@@ -84,7 +84,7 @@ template <class T, class F>
 Expected<T, std::string> parse_with(const std::string& yaml_text, F&& parse) {
   if (yaml_text.size() > kMaxFileBytes) return Unexpected(std::string("larger than 1 MiB, not a calibration file"));
   try {
-    const robot::YamlDocument document = robot::load_yaml_document(yaml_text);
+    const scara::YamlDocument document = scara::load_yaml_document(yaml_text);
     if (document.second_line > 0) return Unexpected("line " + std::to_string(document.second_line) + ": a second YAML document");
     return parse(document.root);
   } catch (const YamlError& e) {

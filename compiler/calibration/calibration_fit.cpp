@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "compiler/calibration/calibration.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -252,9 +252,9 @@ Expected<FitReport, FitFailure> fit(const std::vector<PointPair>& pairs, PlaneMo
         !std::isfinite(p.p_mm.y_mm))
       return Unexpected(FitFailure{"point " + std::to_string(i + 1) + " has a non-finite number"});
     if (std::abs(p.p_img_px.x_px) > kMaxAbsPx || std::abs(p.p_img_px.y_px) > kMaxAbsPx)
-      return Unexpected(FitFailure{"point " + std::to_string(i + 1) + ": a pixel coordinate beyond " + formats::format_shortest(kMaxAbsPx) + " px"});
+      return Unexpected(FitFailure{"point " + std::to_string(i + 1) + ": a pixel coordinate beyond " + scara::format_shortest(kMaxAbsPx) + " px"});
     if (std::abs(p.p_mm.x_mm) > kMaxAbsMm || std::abs(p.p_mm.y_mm) > kMaxAbsMm)
-      return Unexpected(FitFailure{"point " + std::to_string(i + 1) + ": a coordinate beyond " + formats::format_shortest(kMaxAbsMm) + " mm"});
+      return Unexpected(FitFailure{"point " + std::to_string(i + 1) + ": a coordinate beyond " + scara::format_shortest(kMaxAbsMm) + " mm"});
     for (std::size_t j = 0; j < i; ++j)
       if (pairs[j].p_img_px.x_px == p.p_img_px.x_px && pairs[j].p_img_px.y_px == p.p_img_px.y_px)
         return Unexpected(FitFailure{"points " + std::to_string(j + 1) + " and " + std::to_string(i + 1) +
@@ -267,7 +267,7 @@ Expected<FitReport, FitFailure> fit(const std::vector<PointPair>& pairs, PlaneMo
       return Unexpected(FitFailure{std::string(to_string(model)) +
                                    ": the points are collinear, the fit is degenerate"});
     if (ratio < kNearCollinear)
-      report.warnings.push_back("the points are nearly collinear (spread ratio " + formats::format_fixed(ratio, 4) +
+      report.warnings.push_back("the points are nearly collinear (spread ratio " + scara::format_fixed(ratio, 4) +
                                 "): the fit is poorly conditioned across the line");
   }
   auto fitted = fit_model(pairs, model);

@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "compiler/calibration/calibration.hpp"
-#include "formats/number_text.hpp"
-#include "robot/sha256.hpp"
+#include "base/number_text.hpp"
+#include "base/sha256.hpp"
 
 namespace scara::compiler {
 
-using formats::format_shortest;
+using scara::format_shortest;
 
 geometry::PointMm px_to_mm(const Calibration& c, PointPx p) {
   const auto& h = c.px_to_mm;

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 
-using formats::format_fixed;
+using scara::format_fixed;
 
 double expected_rms_mm(const Calibration& mapping, const std::vector<PointPx>& pixels, const std::vector<double>& sigma_px,
                        int parameter_count) {

@@ -1,12 +1,12 @@
 #include "compiler/calibration/fit_report_text.hpp"
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::format_fixed;
-using formats::right_aligned;
+using scara::format_fixed;
+using scara::right_aligned;
 
 // A table cell: the value with `decimals` places, right-aligned in `width` columns.
 std::string cell(double v, int decimals, std::size_t width) { return right_aligned(format_fixed(v, decimals), width); }
@@ -27,7 +27,7 @@ std::string fit_report_text(const FitReport& report, const std::vector<PointPair
     const auto& r = report.residuals[i];
     const auto& loo = report.leave_one_out_mm[i];
     const std::string label = i < labels.size() ? labels[i] : std::to_string(i + 1);
-    out += formats::concat(right_aligned(label, 5), " ", cell(p.p_img_px.x_px, 2, 9), " ", cell(p.p_img_px.y_px, 2, 9), " ",
+    out += scara::concat(right_aligned(label, 5), " ", cell(p.p_img_px.x_px, 2, 9), " ", cell(p.p_img_px.y_px, 2, 9), " ",
                            cell(p.p_mm.x_mm, 2, 7), " ", cell(p.p_mm.y_mm, 2, 7), " ", cell(r.dx_mm, 3, 7), " ",
                            cell(r.dy_mm, 3, 7), " ", cell(r.norm_mm, 3, 9), " ",
                            right_aligned(loo ? format_fixed(*loo, 3) : "n/a", 7), "\n");

@@ -8,13 +8,13 @@
 #include <numeric>
 
 #include "compiler/vision/strokes.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 // Strokes closer than this (px) belong to one mark: the finder cuts them at their junction.
 constexpr double kJoinPx = 3.0;

@@ -15,7 +15,7 @@
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/line_fit.hpp"
 #include "compiler/calibration/pixel_point.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler {
 

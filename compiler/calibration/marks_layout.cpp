@@ -6,14 +6,14 @@
 #include <map>
 #include <sstream>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 constexpr int kGridDecimals = 4;
 constexpr int kMarkDecimals = 6;
@@ -25,8 +25,8 @@ std::string pair_text(double a, double b, int decimals) { return concat(format_f
 std::optional<std::pair<double, double>> parse_pair(const std::string& text, int decimals) {
   const auto comma = text.find(',');
   if (comma == std::string::npos) return std::nullopt;
-  const auto a = formats::parse_fixed(std::string_view(text).substr(0, comma), decimals);
-  const auto b = formats::parse_fixed(std::string_view(text).substr(comma + 1), decimals);
+  const auto a = scara::parse_fixed(std::string_view(text).substr(0, comma), decimals);
+  const auto b = scara::parse_fixed(std::string_view(text).substr(comma + 1), decimals);
   if (!a || !b) return std::nullopt;
   return std::pair{*a, *b};
 }
@@ -130,14 +130,14 @@ Expected<MarkSet, std::string> marks_from_options(const std::vector<std::pair<st
   const auto grid = value("marks.grid");
   if (!grid) return Unexpected(std::string("no 'option marks.grid' line: not a marks program (scara-calib marks)"));
   const auto x = grid->find('x');
-  const auto nx = x == std::string::npos ? std::nullopt : formats::parse_int(std::string_view(*grid).substr(0, x), 2, kMaxCount);
-  const auto ny = x == std::string::npos ? std::nullopt : formats::parse_int(std::string_view(*grid).substr(x + 1), 2, kMaxCount);
+  const auto nx = x == std::string::npos ? std::nullopt : scara::parse_int(std::string_view(*grid).substr(0, x), 2, kMaxCount);
+  const auto ny = x == std::string::npos ? std::nullopt : scara::parse_int(std::string_view(*grid).substr(x + 1), 2, kMaxCount);
   if (!nx || !ny) return bad("marks.grid", concat("'", *grid, "' is not NXxNY"));
   g.count_x = static_cast<int>(*nx);
   g.count_y = static_cast<int>(*ny);
   for (auto [key, target] : {std::pair{"marks.pitch_mm", &g.pitch_mm}, std::pair{"marks.mark_mm", &g.mark_mm}}) {
     const auto v = value(key);
-    const auto parsed = v ? formats::parse_fixed(*v, kGridDecimals) : std::nullopt;
+    const auto parsed = v ? scara::parse_fixed(*v, kGridDecimals) : std::nullopt;
     if (!parsed) return bad(key, v ? "not a number with 4 decimals" : "missing");
     *target = *parsed;
   }
@@ -172,7 +172,7 @@ Expected<MarkSet, std::string> marks_from_options(const std::vector<std::pair<st
     const std::string pose_key = concat("mark_pose.", std::to_string(m.i), ".", std::to_string(m.j));
     const auto pose = value(pose_key);
     const bool elbow_ok = pose && (pose->starts_with("pos,") || pose->starts_with("neg,"));
-    const auto phi_deg = elbow_ok ? formats::parse_fixed(std::string_view(*pose).substr(4), kMarkDecimals) : std::nullopt;
+    const auto phi_deg = elbow_ok ? scara::parse_fixed(std::string_view(*pose).substr(4), kMarkDecimals) : std::nullopt;
     if (!phi_deg) return bad(pose_key, pose ? "not pos|neg,PHI_DEG with 6 decimals" : "missing");
     m.elbow = pose->starts_with("pos,") ? robot::Elbow::positive : robot::Elbow::negative;
     m.phi_rad = robot::deg_to_rad(*phi_deg);

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "geometry/polygon.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::compiler {

@@ -7,13 +7,13 @@
 #include <map>
 #include <optional>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 // A neighbour is within this share of the pitch of where one grid step puts it.
 constexpr double kStepTolerance = 0.25;

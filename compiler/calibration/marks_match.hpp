@@ -9,7 +9,7 @@
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/marks_detect.hpp"
 #include "compiler/calibration/marks_layout.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler {
 

@@ -7,17 +7,17 @@
 #include "compiler/cli/failure_exit_codes.hpp"
 #include "compiler/generator.hpp"
 #include "compiler/planning/ring_pose.hpp"
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
-#include "robot/sha256.hpp"
+#include "base/sha256.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::concat;
+using scara::concat;
 
 // A marks program comes from no photo and no calibration: the header's photo_sha256 is the
 // SHA-256 of its mark lines, the calibration is "none" with an all-zero fingerprint.
@@ -33,15 +33,15 @@ geometry::PointMm tick_point(const robot::RobotDescription& robot, const robot::
 }
 
 std::string mark_place(const Mark& m) {
-  return concat("mark ", mark_name(m.i, m.j), " (", formats::format_fixed(m.nominal_mm.x_mm, 3), ", ",
-                formats::format_fixed(m.nominal_mm.y_mm, 3), ") mm");
+  return concat("mark ", mark_name(m.i, m.j), " (", scara::format_fixed(m.nominal_mm.x_mm, 3), ", ",
+                scara::format_fixed(m.nominal_mm.y_mm, 3), ") mm");
 }
 
 // A planner failure on a mark's ring in the mark's own words: its grid place and the point of its
 // cross, not the planner's ring and point numbers.
 std::string mark_failure(const Mark& m, PlanFailure f) {
-  const std::string at = concat(mark_place(m), ", its cross at (", formats::format_fixed(f.x_mm, 3), ", ",
-                                formats::format_fixed(f.y_mm, 3), ") mm: ");
+  const std::string at = concat(mark_place(m), ", its cross at (", scara::format_fixed(f.x_mm, 3), ", ",
+                                scara::format_fixed(f.y_mm, 3), ") mm: ");
   f.ring = f.point = -1;
   return at + f.describe();
 }
@@ -70,8 +70,8 @@ Expected<FixedRingPose, PlanFailure> mark_pose(const robot::RobotDescription& ro
   if (chosen->worst_margin_mm < kPoseMarginMm) {
     PlanFailure f;
     f.kind = PlanFailure::Kind::unreachable;
-    f.message = concat("the cross comes within ", formats::format_fixed(chosen->worst_margin_mm, 1), " mm of the arm's limits, under ",
-                       formats::format_fixed(kPoseMarginMm, 0), " mm");
+    f.message = concat("the cross comes within ", scara::format_fixed(chosen->worst_margin_mm, 1), " mm of the arm's limits, under ",
+                       scara::format_fixed(kPoseMarginMm, 0), " mm");
     return Unexpected(f);
   }
   if (!mark_turns_wrist(m.i, m.j)) return FixedRingPose{header_phi(chosen->phi_rad), chosen->elbow};

@@ -8,7 +8,7 @@
 #include "compiler/planning/plan.hpp"
 #include "formats/program.hpp"
 #include "robot/description.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler {
 

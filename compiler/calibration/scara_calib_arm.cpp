@@ -7,19 +7,19 @@
 #include "compiler/calibration/fit_judgement.hpp"
 #include "compiler/calibration/scara_calib_options.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/description_write.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::concat;
-using formats::format_fixed;
-using formats::right_aligned;
+using scara::concat;
+using scara::format_fixed;
+using scara::right_aligned;
 
 std::string cell(double v, int decimals, std::size_t width) { return right_aligned(format_fixed(v, decimals), width); }
 

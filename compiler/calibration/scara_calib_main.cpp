@@ -18,10 +18,10 @@
 #include "compiler/calibration/scara_calib_target.hpp"
 #include "compiler/cli/failure_exit_codes.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/out_of_memory.hpp"
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/option_placeholders.hpp"
+#include "base/out_of_memory.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
+#include "base/option_placeholders.hpp"
 
 namespace po = boost::program_options;
 using namespace scara;
@@ -29,7 +29,7 @@ using namespace scara::compiler;
 
 namespace {
 
-using formats::format_fixed;
+using scara::format_fixed;
 
 std::string fixed(double v, int decimals) { return format_fixed(v, decimals); }
 
@@ -125,9 +125,9 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   if (argc >= 2 && std::string(argv[1]) == "marks")
-    return formats::run_guarded("scara-calib", std::cerr, [&] { return run_marks_command(argc - 1, argv + 1); }, cli::opencv_out_of_memory);
+    return scara::run_guarded("scara-calib", std::cerr, [&] { return run_marks_command(argc - 1, argv + 1); }, cli::opencv_out_of_memory);
   if (argc >= 2 && std::string(argv[1]) == "target")
-    return formats::run_guarded("scara-calib", std::cerr, [&] { return run_target_command(argc - 1, argv + 1); }, cli::opencv_out_of_memory);
+    return scara::run_guarded("scara-calib", std::cerr, [&] { return run_target_command(argc - 1, argv + 1); }, cli::opencv_out_of_memory);
   po::options_description options(
       "scara-calib: pixel -> mm calibration\n"
       "  scara-calib --points PAIRS.csv [--model paper|affine|homography] [--camera CAMERA.yaml] -o CALIB.yaml\n"
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
     inputs.push_back(vm["output"].as<std::string>());
     if (collides(inputs, vm["robot-out"].as<std::string>())) return kExitUsage;
   }
-  const int code = formats::run_guarded("scara-calib", std::cerr, [&] {
+  const int code = scara::run_guarded("scara-calib", std::cerr, [&] {
     if (vm.count("marks-photo")) return run_marks_photo(vm);
     if (vm.count("target")) return run_target_photo(vm);
     return vm.count("points") ? run_points(vm) : run_chessboard(vm);

@@ -17,9 +17,9 @@
 #include "compiler/vision/photo_file.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/program_check.hpp"
 
 namespace po = boost::program_options;
@@ -27,8 +27,8 @@ namespace po = boost::program_options;
 namespace scara::compiler {
 namespace {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 bool parse_grid(const std::string& text, MarkGrid& g) {
   std::istringstream in(text);

@@ -4,7 +4,7 @@
 
 #include <iostream>
 
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace po = boost::program_options;
 

@@ -11,8 +11,8 @@
 #include "compiler/calibration/target_detect.hpp"
 #include "compiler/vision/photo_file.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/units.hpp"
 
 namespace po = boost::program_options;
@@ -70,12 +70,12 @@ int run_target_photo(const po::variables_map& vm) {
   if (!loaded) return calib_failure(kExitBadInput, loaded.error());
   const cv::Mat photo = std::move(*loaded);
   auto points = find_target(photo, *spec, camera);
-  if (!points) return calib_failure(kExitNothingFound, formats::concat(path, ": ", points.error()));
+  if (!points) return calib_failure(kExitNothingFound, scara::concat(path, ": ", points.error()));
   std::vector<PointPair> pairs;
   std::vector<std::string> labels;
   for (const TargetPoint& p : *points) {
     pairs.push_back({p.p_img_px, target_point_mm(*spec, place, p.c, p.r)});
-    labels.push_back(formats::concat(std::to_string(p.c), ",", std::to_string(p.r)));
+    labels.push_back(scara::concat(std::to_string(p.c), ",", std::to_string(p.r)));
   }
   return fit_report_and_write(pairs, labels, *model, PhotoPoints{photo.cols, photo.rows, {}, 0.5 * spec->pitch_mm}, vm["output"].as<std::string>());
 }

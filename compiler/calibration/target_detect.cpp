@@ -6,13 +6,13 @@
 
 #include <algorithm>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 // Share of the marker samples that must be dark at the origin corner, and at most at the others.
 constexpr double kMarkerDark = 0.8;

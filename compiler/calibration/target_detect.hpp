@@ -9,7 +9,7 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/target_pattern.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "formats/svg.hpp"
 
 namespace scara::compiler {
@@ -95,7 +95,7 @@ std::string target_svg(const TargetSpec& s) {
   svg.set_unit("mm");
   const std::string name = std::string(s.kind == TargetKind::circles ? "circles:" : "chessboard:") +
                            std::to_string(s.columns) + "x" + std::to_string(s.rows);
-  svg.title("scara-calib target " + name + ", pitch " + formats::format_fixed(p, 3) + " mm");
+  svg.title("scara-calib target " + name + ", pitch " + scara::format_fixed(p, 3) + " mm");
   const auto page = [&](const Xy& q) { return formats::SvgPoint{q[0] - x0, y1 - q[1]}; };  // +y up the page
   formats::SvgStyle ink;
   ink.fill = "#000000";
@@ -110,7 +110,7 @@ std::string target_svg(const TargetSpec& s) {
     svg.polyline(pts, ink, true);
   }
   svg.text(page({x0 + 0.5 * margin, y1 - 0.6 * margin}),
-           "scara-calib target " + name + ", pitch " + formats::format_fixed(p, 3) +
+           "scara-calib target " + name + ", pitch " + scara::format_fixed(p, 3) +
                " mm; print at 100 %; the L marks point (0, 0): +x along its long row", 0.18 * p);
   return svg.str();
 }

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 
@@ -35,7 +35,7 @@ double ToneCurve::to_encoded(double l) const {
 std::string tone_text(const ToneCurve& tone) {
   switch (tone.kind) {
     case ToneCurve::Kind::kLinear: return "linear";
-    case ToneCurve::Kind::kGamma: return "gamma " + formats::format_shortest(tone.gamma);
+    case ToneCurve::Kind::kGamma: return "gamma " + scara::format_shortest(tone.gamma);
     case ToneCurve::Kind::kSrgb: break;
   }
   return "srgb";
@@ -46,7 +46,7 @@ Expected<ToneCurve, std::string> parse_tone(std::string_view text) {
   if (text == "srgb") return ToneCurve{};
   if (text == "linear") return ToneCurve{ToneCurve::Kind::kLinear, 1};
   if (text.starts_with("gamma ")) {
-    const auto g = formats::parse_number(text.substr(6));
+    const auto g = scara::parse_number(text.substr(6));
     if (g && *g >= 1 && *g <= 4) return ToneCurve{ToneCurve::Kind::kGamma, *g};
     return Unexpected("tone '" + std::string(text) + "': the gamma must be a number from 1 to 4");
   }

@@ -8,9 +8,9 @@
 #include <thread>
 
 #include "compiler/cli/failure_exit_codes.hpp"
-#include "formats/number_text.hpp"
-#include "formats/out_of_memory.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/out_of_memory.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::compiler::cli {
 
@@ -28,13 +28,13 @@ std::vector<CompileOutcome> compile_all(const std::vector<std::string>& photo_pa
         outcomes[i] = compile_photo(photo_paths[i], settings);
       } catch (const std::exception& e) {
         outcomes[i] = CompileOutcome{};
-        if (auto what = formats::out_of_memory(e, opencv_out_of_memory)) {
+        if (auto what = scara::out_of_memory(e, opencv_out_of_memory)) {
           outcomes[i].exit_code = kExitBadInput;
-          outcomes[i].error = formats::concat(photo_paths[i], ": out of memory (", *what,
+          outcomes[i].error = scara::concat(photo_paths[i], ": out of memory (", *what,
                                               "): the photo or the options ask for more than this machine has");
         } else {
           outcomes[i].exit_code = kExitInternal;
-          outcomes[i].error = formats::concat(photo_paths[i], ": internal error: ", e.what());
+          outcomes[i].error = scara::concat(photo_paths[i], ": internal error: ", e.what());
         }
       }
     }

@@ -10,14 +10,14 @@
 #include "compiler/vision/photo_file.hpp"
 #include "compiler/vision/rings_csv.hpp"
 #include "formats/jprog.hpp"
-#include "formats/number_text.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/number_text.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/program_check.hpp"
-#include "robot/sha256.hpp"
+#include "base/sha256.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
+using scara::concat;
 
 namespace {
 

@@ -38,7 +38,7 @@ struct StageTimings {
 };
 
 struct CompileOutcome {
-  int exit_code = 0;            //!< robot/exit_codes.hpp; 0 when output is set
+  int exit_code = 0;            //!< base/exit_codes.hpp; 0 when output is set
   std::string error;            //!< one line saying what failed and where
   std::string output;           //!< the emitted bytes (program, toolpath CSV or contours CSV)
   std::string svg_preview;      //!< when asked for

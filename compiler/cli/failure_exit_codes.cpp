@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::compiler::cli {
 

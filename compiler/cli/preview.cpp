@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "compiler/vision/photo_file.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "formats/svg.hpp"
 #include "robot/kinematics.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
+using scara::concat;
 using formats::SvgPoint;
 
 namespace {

@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 namespace {
 

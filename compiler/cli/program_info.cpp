@@ -2,12 +2,12 @@
 
 #include <map>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 std::string program_info_text(const formats::Program& program) {
   const auto& h = program.header;

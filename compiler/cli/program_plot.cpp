@@ -6,14 +6,14 @@
 
 #include "compiler/cli/plot_decimate.hpp"
 #include "compiler/cli/program_signals.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "formats/svg.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 using formats::SvgPoint;
 
 namespace {

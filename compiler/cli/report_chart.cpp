@@ -5,13 +5,13 @@
 #include <tuple>
 
 #include "compiler/cli/plot_decimate.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "formats/svg.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 using formats::SvgData;
 using formats::SvgPoint;
 using formats::SvgStyle;

@@ -6,8 +6,8 @@
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/sha256.hpp"
+#include "base/exit_codes.hpp"
+#include "base/sha256.hpp"
 
 namespace scara::compiler::cli {
 

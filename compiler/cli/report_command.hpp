@@ -14,7 +14,7 @@ struct ReportRequest {
   std::string output;  //!< HTML path
 };
 
-//! Exit codes (robot/exit_codes.hpp): 0 ok, 2 usage (no -o, --log without --robot), 3 an input unreadable
+//! Exit codes (base/exit_codes.hpp): 0 ok, 2 usage (no -o, --log without --robot), 3 an input unreadable
 //! or malformed, 6 the robot (fingerprint) or the run log (goal ticks) is not the program's, 7 the
 //! output could not be written.
 int run_report(const ReportRequest& request, std::ostream& err);

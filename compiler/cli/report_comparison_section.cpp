@@ -4,12 +4,12 @@
 #include "compiler/cli/program_diff.hpp"
 #include "compiler/cli/report_sections.hpp"
 #include "compiler/cli/report_toolpath.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 namespace {
 

@@ -3,12 +3,12 @@
 #include <algorithm>
 
 #include "compiler/cli/report_assets.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "formats/svg.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
+using scara::concat;
 
 std::string html_text(std::string_view text) { return formats::xml_escape(text); }
 

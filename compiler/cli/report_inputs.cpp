@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
+using scara::concat;
 
 std::string CsvError::describe() const {
   return line > 0 ? concat(source, ":", std::to_string(line), ": ", message) : concat(source, ": ", message);
@@ -15,11 +15,11 @@ std::string CsvError::describe() const {
 std::optional<double> parse_decimal(std::string_view text) {
   const auto dot = text.find('.');
   if (dot == std::string_view::npos) {
-    const auto whole = formats::parse_int(text, -99999999, 99999999);
+    const auto whole = scara::parse_int(text, -99999999, 99999999);
     return whole ? std::optional<double>(static_cast<double>(*whole)) : std::nullopt;
   }
   if (text == concat("-0.", std::string(text.size() - dot - 1, '0'))) return 0.0;  // printf's negative zero
-  return formats::parse_fixed(text, static_cast<int>(text.size() - dot - 1));
+  return scara::parse_fixed(text, static_cast<int>(text.size() - dot - 1));
 }
 
 namespace {
@@ -75,18 +75,18 @@ Expected<std::vector<RunLogRow>, CsvError> parse_run_log(std::string_view text, 
     r.phase = std::string(f[0]);
     if (r.phase != "approach" && r.phase != "program" && r.phase != "lift")
       return fail(concat("unknown phase '", f[0], "'"));
-    const auto sample = formats::parse_int(f[1], 0, INT64_MAX / 2);
+    const auto sample = scara::parse_int(f[1], 0, INT64_MAX / 2);
     const auto t = parse_decimal(f[2]);
     const auto late = parse_decimal(f[3]);
-    const auto bytes = formats::parse_int(f[13], 0, 1 << 20);
+    const auto bytes = scara::parse_int(f[13], 0, 1 << 20);
     if (!sample || !t || !late || !bytes) return fail("sample, t_s, lateness_us or bus_bytes is not a number");
     r.sample = *sample, r.t_s = *t, r.lateness_us = *late, r.bus_bytes = *bytes;
     for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-      const auto goal = formats::parse_int(f[4 + j], -(1 << 30), 1 << 30);
+      const auto goal = scara::parse_int(f[4 + j], -(1 << 30), 1 << 30);
       if (!goal) return fail(concat("goal_", robot::kJointNames[j], " is not an integer"));
       r.goal_tick[j] = *goal;
       if (f[8 + j].empty()) continue;
-      const auto present = formats::parse_int(f[8 + j], -(1 << 30), 1 << 30);
+      const auto present = scara::parse_int(f[8 + j], -(1 << 30), 1 << 30);
       if (!present) return fail(concat("present_", robot::kJointNames[j], " is not an integer"));
       r.present_tick[j] = *present;
     }
@@ -125,7 +125,7 @@ std::optional<CsvError> check_log_against_program(const std::vector<RunLogRow>& 
 Expected<std::vector<VerifyRow>, CsvError> parse_verify_csv(std::string_view text, const std::string& source) {
   std::vector<VerifyRow> rows;
   const auto error = for_each_row(text, source, kVerifyHeader, 5, [&](const auto& f, const auto& fail, int) {
-    const auto ring = formats::parse_int(f[0], 0, 1 << 30);
+    const auto ring = scara::parse_int(f[0], 0, 1 << 30);
     const auto s = parse_decimal(f[1]), x = parse_decimal(f[2]), y = parse_decimal(f[3]), e = parse_decimal(f[4]);
     if (!ring || !s || !x || !y || !e) return fail("expected an integer ring and four decimal numbers");
     if (*e < 0) return fail("error_mm is negative");

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 #include "robot/joints.hpp"
 #include "robot/program.hpp"
 

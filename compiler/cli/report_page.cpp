@@ -1,7 +1,7 @@
 #include "compiler/cli/report_page.hpp"
 
 #include "compiler/cli/program_signals.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler::cli {
 
@@ -20,9 +20,9 @@ std::string review_report_html(const ReportInputs& in) {
   const auto slash = in.sources.program.path.find_last_of('/');
   const std::string name =
       slash == std::string::npos ? in.sources.program.path : in.sources.program.path.substr(slash + 1);
-  return html_page(formats::concat("Review of ", name),
-                   formats::concat(program.header.generator, ", robot ", program.header.robot_name, ", ",
-                                   formats::format_fixed(program.header.summary.duration_s, 2), " s"),
+  return html_page(scara::concat("Review of ", name),
+                   scara::concat(program.header.generator, ", robot ", program.header.robot_name, ", ",
+                                   scara::format_fixed(program.header.summary.duration_s, 2), " s"),
                    sections);
 }
 

@@ -5,14 +5,14 @@
 
 #include "compiler/cli/plot_decimate.hpp"
 #include "compiler/cli/program_diff.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "formats/svg.hpp"
 #include "robot/kinematics.hpp"
 
 namespace scara::compiler::cli {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 using formats::SvgData;
 using formats::SvgPoint;
 

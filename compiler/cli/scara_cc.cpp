@@ -14,17 +14,17 @@
 #include "compiler/generator.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/option_placeholders.hpp"
+#include "base/exit_codes.hpp"
+#include "base/option_placeholders.hpp"
 
 namespace scara::compiler::cli {
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 namespace {
 
@@ -331,7 +331,7 @@ int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostr
     }
     r.timings = vm["timings"].as<bool>();
     r.report = vm["report"].as<bool>();
-    const auto jobs = formats::parse_int(vm["jobs"].as<std::string>(), 0, kMaxJobs);
+    const auto jobs = scara::parse_int(vm["jobs"].as<std::string>(), 0, kMaxJobs);
     if (!jobs) throw Usage{concat("--jobs: '", vm["jobs"].as<std::string>(), "' is not a whole number within 0..", std::to_string(kMaxJobs))};
     r.jobs = static_cast<unsigned>(*jobs);
     if (vm.count("note")) r.settings.notes = vm["note"].as<std::vector<std::string>>();

@@ -4,7 +4,7 @@
 
 namespace scara::compiler::cli {
 
-//! Runs one scara-cc command line; returns its exit code (robot/exit_codes.hpp).
+//! Runs one scara-cc command line; returns its exit code (base/exit_codes.hpp).
 int run_scara_cc(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 
 }  // namespace scara::compiler::cli

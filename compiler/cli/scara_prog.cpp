@@ -11,17 +11,17 @@
 #include "compiler/cli/report_command.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "formats/program_csv.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/option_placeholders.hpp"
+#include "base/exit_codes.hpp"
+#include "base/option_placeholders.hpp"
 #include "robot/program_check.hpp"
 
 namespace scara::compiler::cli {
 
 namespace po = boost::program_options;
-using formats::concat;
+using scara::concat;
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 namespace scara::compiler::cli {
 
-//! Runs one scara-prog command line; returns the exit code (robot/exit_codes.hpp; diff: 0 equal,
+//! Runs one scara-prog command line; returns the exit code (base/exit_codes.hpp; diff: 0 equal,
 //! 1 different, 2 error).
 int run_scara_prog(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 

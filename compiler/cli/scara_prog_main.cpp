@@ -2,12 +2,12 @@
 
 #include "compiler/cli/scara_prog.hpp"
 #include "formats/atomic_file.hpp"
-#include "formats/out_of_memory.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/out_of_memory.hpp"
+#include "base/exit_codes.hpp"
 
 int main(int argc, char** argv) {
   scara::formats::guard_outputs();
-  const int code = scara::formats::run_guarded(
+  const int code = scara::run_guarded(
       "scara-prog", std::cerr, [&] { return scara::compiler::cli::run_scara_prog(argc, argv, std::cout, std::cerr); });
   if (const auto error = scara::formats::flush_output(std::cout)) {
     std::cerr << "scara-prog: " << *error << "\n";

@@ -1,7 +1,7 @@
 #include <sstream>
 
 #include "compiler/planning/plan.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 
@@ -10,9 +10,9 @@ std::string PlanFailure::describe() const {
   if (ring >= 0) {
     out << "ring " << ring;
     if (point >= 0) out << ", point " << point;
-    out << " (" << formats::format_fixed(x_mm, 3) << ", " << formats::format_fixed(y_mm, 3) << ") mm: ";
+    out << " (" << scara::format_fixed(x_mm, 3) << ", " << scara::format_fixed(y_mm, 3) << ") mm: ";
   } else if (violation) {
-    out << "travel at (" << formats::format_fixed(x_mm, 3) << ", " << formats::format_fixed(y_mm, 3) << ") mm: ";
+    out << "travel at (" << scara::format_fixed(x_mm, 3) << ", " << scara::format_fixed(y_mm, 3) << ") mm: ";
   }
   if (ik) out << ik->describe() << (message.empty() ? "" : "; ");
   if (violation) out << violation->describe() << (message.empty() ? "" : "; ");

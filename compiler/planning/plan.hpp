@@ -19,7 +19,7 @@
 #include "formats/program.hpp"
 #include "geometry/polygon.hpp"
 #include "robot/description.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/program.hpp"
 #include "robot/program_check.hpp"

@@ -7,7 +7,7 @@
 
 #include "compiler/planning/failure.hpp"
 #include "compiler/toolpath/placement.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "geometry/offset.hpp"
 
 namespace scara::compiler {
@@ -59,7 +59,7 @@ Expected<std::vector<geometry::ShapeMm>, PlanFailure> compensate(const std::vect
   if (!r.vanished.empty()) {
     const geometry::VanishedRing& v = r.vanished.front();
     return Unexpected(failure(PlanFailure::Kind::compensation,
-                              "tool-radius compensation of " + formats::format_fixed(radius_mm, 3) + " mm removes shape " +
+                              "tool-radius compensation of " + scara::format_fixed(radius_mm, 3) + " mm removes shape " +
                                   std::to_string(v.shape) + (v.hole < 0 ? " outer ring" : " hole " + std::to_string(v.hole)) +
                                   ": " + v.reason));
   }
@@ -79,13 +79,13 @@ std::optional<PlanFailure> check_plan_options(const PlanOptions& o, const robot:
   const robot::JointLimits& d1 = robot.joint(robot::JointId::d1).limits;
   for (auto [name, z] : {std::pair{"draw z", pen.draw_z_mm}, std::pair{"travel z", pen.travel_z_mm}})
     if (!(z >= d1.min && z <= d1.max))
-      return bad(std::string(name) + " " + formats::format_fixed(z, 3) + " mm is outside the d1 limits " + formats::format_fixed(d1.min, 3) +
-                 ".." + formats::format_fixed(d1.max, 3) + " mm");
+      return bad(std::string(name) + " " + scara::format_fixed(z, 3) + " mm is outside the d1 limits " + scara::format_fixed(d1.min, 3) +
+                 ".." + scara::format_fixed(d1.max, 3) + " mm");
   if (!(pen.travel_z_mm > pen.draw_z_mm))
-    return bad("travel z " + formats::format_fixed(pen.travel_z_mm, 3) + " mm must be above draw z " + formats::format_fixed(pen.draw_z_mm, 3) + " mm");
+    return bad("travel z " + scara::format_fixed(pen.travel_z_mm, 3) + " mm must be above draw z " + scara::format_fixed(pen.draw_z_mm, 3) + " mm");
   if (!(pen.clearance_mm > 0) || pen.clearance_z_mm() > pen.travel_z_mm)
-    return bad("clearance " + formats::format_fixed(pen.clearance_mm, 3) + " mm must be above 0 and at most travel z - draw z = " +
-               formats::format_fixed(pen.travel_z_mm - pen.draw_z_mm, 3) + " mm");
+    return bad("clearance " + scara::format_fixed(pen.clearance_mm, 3) + " mm must be above 0 and at most travel z - draw z = " +
+               scara::format_fixed(pen.travel_z_mm - pen.draw_z_mm, 3) + " mm");
   return std::nullopt;
 }
 
@@ -131,7 +131,7 @@ std::optional<PlanFailure> check_sample_budget(const PlacedRings& rings, const P
   const double least_samples = drawn_mm / options.feed_mm_s / options.period_s;
   if (least_samples <= kMaxSamples) return std::nullopt;
   return failure(PlanFailure::Kind::bad_option,
-                 "drawing " + formats::format_fixed(drawn_mm, 1) + " mm at feed " + formats::format_fixed(options.feed_mm_s, 3) +
+                 "drawing " + scara::format_fixed(drawn_mm, 1) + " mm at feed " + scara::format_fixed(options.feed_mm_s, 3) +
                      " mm/s needs over " + std::to_string(std::min(least_samples, kLargestShownCount)) +
                      " samples; the limit is " + std::to_string(kMaxSamples) + " (raise --feed or --period-ms)");
 }

@@ -3,7 +3,7 @@
 
 #include "compiler/planning/pen_heights.hpp"
 #include "compiler/planning/plan.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler {
@@ -34,11 +34,11 @@ std::string quoted(std::string_view v) {
 // A number in (lo, hi] or [lo, hi] as asked.
 std::optional<OptionError> number_in(std::string_view key, std::string_view value, double lo, bool lo_open, double hi,
                                      double& out) {
-  const auto v = formats::parse_number(value);
+  const auto v = scara::parse_number(value);
   if (!v) return error(key, quoted(value) + " is not a number");
   if ((lo_open ? !(*v > lo) : !(*v >= lo)) || !(*v <= hi))
-    return error(key, quoted(value) + " is outside " + (lo_open ? "(" : "[") + formats::format_fixed(lo, 3) + ", " +
-                          formats::format_fixed(hi, 3) + "]");
+    return error(key, quoted(value) + " is outside " + (lo_open ? "(" : "[") + scara::format_fixed(lo, 3) + ", " +
+                          scara::format_fixed(hi, 3) + "]");
   out = *v;
   return std::nullopt;
 }
@@ -165,19 +165,19 @@ std::vector<std::pair<std::string, std::string>> canonical_plan_options(const Pl
   const double to_deg = robot::kDegPerRad;
   const PenHeightsMm pen = resolve_pen_heights(o, robot);
   return {
-      {"feed", formats::format_fixed(o.feed_mm_s, 3)},
-      {"tol", formats::format_fixed(o.tol_mm, 4)},
-      {"period-ms", formats::format_fixed(o.period_s * 1000.0, 3)},
-      {"phi", o.phi_mode == PhiMode::automatic ? "auto" : formats::format_fixed(o.phi_rad * to_deg, 4)},
-      {"phi-tol", formats::format_fixed(o.phi_tolerance_rad * to_deg, 4)},
+      {"feed", scara::format_fixed(o.feed_mm_s, 3)},
+      {"tol", scara::format_fixed(o.tol_mm, 4)},
+      {"period-ms", scara::format_fixed(o.period_s * 1000.0, 3)},
+      {"phi", o.phi_mode == PhiMode::automatic ? "auto" : scara::format_fixed(o.phi_rad * to_deg, 4)},
+      {"phi-tol", scara::format_fixed(o.phi_tolerance_rad * to_deg, 4)},
       {"elbow", o.elbow == ElbowChoice::positive ? "pos" : o.elbow == ElbowChoice::negative ? "neg" : "auto"},
-      {"place", formats::format_fixed(o.place_dx_mm, 4) + "," + formats::format_fixed(o.place_dy_mm, 4) + "," +
-                    formats::format_fixed(o.place_rot_rad * to_deg, 4)},
-      {"scale", formats::format_fixed(o.scale, 6)},
-      {"tool-radius", formats::format_fixed(o.tool_radius_mm, 4)},
-      {"draw-z", formats::format_fixed(pen.draw_z_mm, 4)},
-      {"travel-z", formats::format_fixed(pen.travel_z_mm, 4)},
-      {"clearance-mm", formats::format_fixed(pen.clearance_mm, 4)},
+      {"place", scara::format_fixed(o.place_dx_mm, 4) + "," + scara::format_fixed(o.place_dy_mm, 4) + "," +
+                    scara::format_fixed(o.place_rot_rad * to_deg, 4)},
+      {"scale", scara::format_fixed(o.scale, 6)},
+      {"tool-radius", scara::format_fixed(o.tool_radius_mm, 4)},
+      {"draw-z", scara::format_fixed(pen.draw_z_mm, 4)},
+      {"travel-z", scara::format_fixed(pen.travel_z_mm, 4)},
+      {"clearance-mm", scara::format_fixed(pen.clearance_mm, 4)},
       {"low-travel", o.low_travel ? "on" : "off"},
       {"corners", o.corners == CornerMode::stop ? "stop" : "blend"},
       {"order", o.optimize_order ? "on" : "off"},

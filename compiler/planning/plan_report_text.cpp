@@ -2,13 +2,13 @@
 
 #include <sstream>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler {
 namespace {
 
-using formats::format_fixed;
+using scara::format_fixed;
 
 std::string describe_limits_fraction(const std::array<double, robot::kJointCount>& f) {
   std::string s;

@@ -1,7 +1,7 @@
 #include "compiler/planning/ring_pose.hpp"
 
 #include "compiler/planning/failure.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/units.hpp"
 
 #include <algorithm>
@@ -121,7 +121,7 @@ Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& 
     PlanFailure f = plan_failure(PlanFailure::Kind::unreachable, "", ring, w.vertex, w.p);
     auto ik = robot::inverse_kinematics(robot, {w.p.x_mm, w.p.y_mm, 0, best.phi_rad}, best.elbow);
     if (!ik) f.ik = ik.error();
-    f.message = "not reachable with phi " + formats::format_fixed(robot::rad_to_deg(options.phi_rad), 6) + " deg on the " +
+    f.message = "not reachable with phi " + scara::format_fixed(robot::rad_to_deg(options.phi_rad), 6) + " deg on the " +
                 (best.elbow == Elbow::positive ? "positive" : "negative") + " elbow branch" +
                 (ik ? " (joint margin too small)" : "");
     return Unexpected(f);
@@ -137,7 +137,7 @@ Expected<RingPose, PlanFailure> choose_ring_pose(const robot::RobotDescription& 
   const RingSample& w = samples[best_score.worst];
   PlanFailure f = plan_failure(PlanFailure::Kind::unreachable_anywhere, "", ring, w.vertex, w.p);
   f.message = "no tool orientation phi and elbow branch reaches all of it; the best leaves this point " +
-              formats::format_fixed(-best_score.margin, 3) + " mm beyond reach or joint limits";
+              scara::format_fixed(-best_score.margin, 3) + " mm beyond reach or joint limits";
   return Unexpected(f);
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -127,7 +127,7 @@ std::optional<PathTiming> time_optimal_timing(const std::vector<PathGridPoint>& 
     if (ds > 0) {
       const double speed_sum = std::sqrt(x) + std::sqrt(x_next);
       if (!(speed_sum > 0)) {
-        if (why) *why = "no admissible speed at path parameter " + formats::format_fixed(grid[i].s, 6);
+        if (why) *why = "no admissible speed at path parameter " + scara::format_fixed(grid[i].s, 6);
         return std::nullopt;
       }
       dt = 2 * ds / speed_sum;

@@ -1,6 +1,6 @@
 #include "compiler/toolpath/toolpath_csv.hpp"
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/units.hpp"
 
 namespace scara::compiler {
@@ -9,8 +9,8 @@ namespace {
 void row(std::string& out, int order, int ring, const char* kind, std::size_t point, const geometry::PointMm& p,
          double z_mm, double phi_rad, robot::Elbow elbow) {
   out += std::to_string(order) + ',' + std::to_string(ring) + ',' + kind + ',' + std::to_string(point) + ',' +
-         formats::format_fixed(p.x_mm, 4) + ',' + formats::format_fixed(p.y_mm, 4) + ',' + formats::format_fixed(z_mm, 4) + ',' +
-         formats::format_fixed(robot::rad_to_deg(phi_rad), 4) + ',' + (elbow == robot::Elbow::positive ? "pos" : "neg") +
+         scara::format_fixed(p.x_mm, 4) + ',' + scara::format_fixed(p.y_mm, 4) + ',' + scara::format_fixed(z_mm, 4) + ',' +
+         scara::format_fixed(robot::rad_to_deg(phi_rad), 4) + ',' + (elbow == robot::Elbow::positive ? "pos" : "neg") +
          '\n';
 }
 

@@ -8,7 +8,7 @@
 
 #include "geometry/polygon.hpp"
 #include "robot/description.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 #include "robot/program.hpp"
 
 namespace scara::compiler::verify {

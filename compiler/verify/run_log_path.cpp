@@ -4,7 +4,7 @@
 #include <array>
 #include <optional>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
 
@@ -71,23 +71,23 @@ Expected<LoggedPath, LogFailure> logged_path(std::string_view text, const std::s
     const auto f = split(line);
     if (f.size() != 14) return fail(LogFailure::Kind::kMalformed, line_number, "expected 14 fields, found " + std::to_string(f.size()));
     if (f[0] != "program") continue;
-    const auto sample = formats::parse_int(f[1], 0, 1LL << 40);
-    const auto t = formats::parse_fixed(f[2], 3);
+    const auto sample = scara::parse_int(f[1], 0, 1LL << 40);
+    const auto t = scara::parse_fixed(f[2], 3);
     if (!sample || !t) return fail(LogFailure::Kind::kMalformed, line_number, "bad sample or t_s");
     if (*sample >= static_cast<std::int64_t>(program.samples.size()))
       return fail(LogFailure::Kind::kOtherProgram, line_number,
-                  formats::concat("sample ", f[1], " is past the program's end (", std::to_string(program.samples.size()),
+                  scara::concat("sample ", f[1], " is past the program's end (", std::to_string(program.samples.size()),
                                   " samples): the log of another program"));
     const robot::ProgramSample& s = program.samples[static_cast<std::size_t>(*sample)];
     for (std::size_t k = 0; k < robot::kJointCount; ++k) {
-      const auto goal = formats::parse_int(f[4 + k], -(1LL << 40), 1LL << 40);
+      const auto goal = scara::parse_int(f[4 + k], -(1LL << 40), 1LL << 40);
       if (!goal) return fail(LogFailure::Kind::kMalformed, line_number, "bad goal tick");
       if (*goal != s.goal_tick[k])
         return fail(LogFailure::Kind::kOtherProgram, line_number,
-                    formats::concat("the logged goal of ", robot::kJointNames[k], " at sample ", f[1], " is ", f[4 + k],
+                    scara::concat("the logged goal of ", robot::kJointNames[k], " at sample ", f[1], " is ", f[4 + k],
                                     ", the program's is ", std::to_string(s.goal_tick[k]), ": the log of another program"));
       if (f[8 + k].empty()) continue;
-      const auto present = formats::parse_int(f[8 + k], -(1LL << 40), 1LL << 40);
+      const auto present = scara::parse_int(f[8 + k], -(1LL << 40), 1LL << 40);
       if (!present) return fail(LogFailure::Kind::kMalformed, line_number, "bad present tick");
       if (!readings[k].empty() && *t <= readings[k].back().t_s)
         return fail(LogFailure::Kind::kMalformed, line_number, "t_s does not increase");

@@ -11,7 +11,7 @@
 
 #include "compiler/verify/path_error.hpp"
 #include "robot/description.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 #include "robot/program.hpp"
 
 namespace scara::compiler::verify {

@@ -11,16 +11,16 @@
 #include "compiler/vision/strokes.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
-#include "robot/option_placeholders.hpp"
+#include "base/exit_codes.hpp"
+#include "base/option_placeholders.hpp"
 
 namespace scara::compiler::verify {
 
 namespace po = boost::program_options;
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 
 namespace {
 

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <limits>
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "formats/svg.hpp"
 
 namespace scara::compiler::verify {
 
-using formats::concat;
-using formats::format_fixed;
+using scara::concat;
+using scara::format_fixed;
 using formats::SvgPoint;
 
 namespace {

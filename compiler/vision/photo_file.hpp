@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler {
 

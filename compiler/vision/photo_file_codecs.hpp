@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler::photo_codecs {
 

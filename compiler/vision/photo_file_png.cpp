@@ -8,11 +8,11 @@
 
 #include "compiler/vision/photo_file.hpp"
 #include "compiler/vision/photo_file_codecs.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 
-using formats::concat;
+using scara::concat;
 
 namespace {
 

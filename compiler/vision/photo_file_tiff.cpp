@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "compiler/vision/photo_file_codecs.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler::photo_codecs {
 
-using formats::concat;
+using scara::concat;
 
 namespace {
 

@@ -3,11 +3,11 @@
 #include <webp/decode.h>
 
 #include "compiler/vision/photo_file_codecs.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler::photo_codecs {
 
-using formats::concat;
+using scara::concat;
 
 Expected<cv::Mat, std::string> decode_webp(std::string_view bytes, bool grey) {
   const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());

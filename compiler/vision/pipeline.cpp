@@ -17,7 +17,7 @@
 #include "compiler/vision/threshold_check.hpp"
 #include "compiler/vision/work_budget.hpp"
 #include "geometry/ring_ops.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "geometry/simplify.hpp"
 
 namespace scara::compiler {
@@ -45,7 +45,7 @@ Unexpected<Failure> failure(Kind kind, std::string message, int object = -1) {
   return Unexpected(Failure{kind, std::move(message), object});
 }
 
-using formats::format_fixed;
+using scara::format_fixed;
 
 // What to try when a mode finds nothing: the other automatic mode, or auto.
 std::string better_mode_hint(ThresholdMode mode) {
@@ -351,8 +351,8 @@ void add_area_note(const Calibration& calibration, ContourResult& result) {
   const auto& a = *calibration.area_mm;
   result.report.checks.push_back(
       std::to_string(outside) + " of " + std::to_string(total) + " outlines reach outside the area the calibration covers (x " +
-      formats::format_fixed(a[0], 1) + ".." + formats::format_fixed(a[2], 1) + ", y " + formats::format_fixed(a[1], 1) + ".." +
-      formats::format_fixed(a[3], 1) + " mm), up to " + formats::format_fixed(farthest, 1) +
+      scara::format_fixed(a[0], 1) + ".." + scara::format_fixed(a[2], 1) + ", y " + scara::format_fixed(a[1], 1) + ".." +
+      scara::format_fixed(a[3], 1) + " mm), up to " + scara::format_fixed(farthest, 1) +
       " mm: the mapping extrapolates there; if that part must be accurate, calibrate with marks that cover it");
 }
 

@@ -16,7 +16,7 @@
 #include "compiler/calibration/pixel_point.hpp"
 #include "compiler/option_error.hpp"
 #include "geometry/polygon.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler {
 

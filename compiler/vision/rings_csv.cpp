@@ -1,6 +1,6 @@
 #include "compiler/vision/rings_csv.hpp"
 
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -11,9 +11,9 @@ void append_ring(std::string& out, std::size_t index, const char* role, const ge
     out += ',';
     out += role;
     out += ',';
-    out += formats::format_fixed(p.x_mm, 4);
+    out += scara::format_fixed(p.x_mm, 4);
     out += ',';
-    out += formats::format_fixed(p.y_mm, 4);
+    out += scara::format_fixed(p.y_mm, 4);
     out += '\n';
   }
 }

@@ -14,7 +14,7 @@
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/pixel_point.hpp"
 #include "geometry/polygon.hpp"
-#include "robot/expected.hpp"
+#include "base/expected.hpp"
 
 namespace scara::compiler {
 

@@ -4,17 +4,17 @@
 #include <map>
 
 #include "compiler/vision/pipeline.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace scara::compiler {
 namespace {
 
 using Result = Expected<VisionOptions, std::string>;
 
-using formats::format_shortest;
+using scara::format_shortest;
 
 std::optional<int> to_int(std::string_view text) {
-  const auto v = formats::parse_number(text);
+  const auto v = scara::parse_number(text);
   if (!v || *v != std::floor(*v) || std::abs(*v) > 1e6) return std::nullopt;
   return static_cast<int>(*v);
 }
@@ -65,7 +65,7 @@ constexpr const char* kThresholdSyntax =
 
 Result parse_threshold(std::string_view text, VisionOptions o) {
   auto bad = [&](const std::string& why) {
-    return Result(Unexpected(formats::concat("'", text, "': ", why, " (expected ", kThresholdSyntax, ")")));
+    return Result(Unexpected(scara::concat("'", text, "': ", why, " (expected ", kThresholdSyntax, ")")));
   };
   std::string_view spec = text;
   o.dark_objects = true;
@@ -131,7 +131,7 @@ namespace {
 Result with_option(std::string_view key, std::string_view value, VisionOptions o) {
   const std::string k(key);
   auto bad = [&](const std::string& allowed) {
-    return Result(Unexpected(formats::concat("'", value, "': expected ", allowed)));
+    return Result(Unexpected(scara::concat("'", value, "': expected ", allowed)));
   };
   auto set_int = [&](int& field, int lo, int hi) -> Result {
     const auto v = to_int(value);
@@ -140,7 +140,7 @@ Result with_option(std::string_view key, std::string_view value, VisionOptions o
     return o;
   };
   auto set_double = [&](double& field, double lo, double hi) -> Result {
-    const auto v = formats::parse_number(value);
+    const auto v = scara::parse_number(value);
     if (!v || *v < lo || *v > hi) return bad("a number " + format_shortest(lo) + "-" + format_shortest(hi));
     field = *v;
     return o;

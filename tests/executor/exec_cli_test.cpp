@@ -5,7 +5,7 @@
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
 #include "formats/jprog.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::executor {
 namespace {

@@ -9,7 +9,7 @@
 #include "exec_checks.hpp"
 #include "exec_fixture.hpp"
 #include "executor/control_table.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::executor {
 namespace {

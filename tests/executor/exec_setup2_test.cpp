@@ -14,7 +14,7 @@
 #include "executor/setup_bus2.hpp"
 #include "executor/setup_plan.hpp"
 #include "formats/jprog.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::executor {
 namespace {

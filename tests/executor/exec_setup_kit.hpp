@@ -11,7 +11,7 @@
 
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::executor::testing {

@@ -8,7 +8,7 @@
 #include "executor/control_table.hpp"
 #include "executor/preflight.hpp"
 #include "executor/setup_plan.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::executor {
 namespace {

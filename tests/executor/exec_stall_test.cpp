@@ -15,7 +15,7 @@
 #include "executor/control_table.hpp"
 #include "executor/preflight.hpp"
 #include "executor/protocol.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::executor {
 namespace {

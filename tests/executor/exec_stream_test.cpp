@@ -14,7 +14,7 @@
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
 #include "executor/control_table.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::executor {
 namespace {

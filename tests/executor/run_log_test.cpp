@@ -1,6 +1,6 @@
 // The per-cycle CSV, the summary's percentiles and the progress display.
 #include "executor/run_log.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -74,8 +74,8 @@ TEST(RunLog, TheSummaryFlagsAFollowingErrorOverHalfItsLimit) {
     log.on_cycle(r);
   }
   const std::string text = format_summary(log.summary());
-  EXPECT_NE(text.find("theta3 " + formats::format_fixed(0.6 * limit * 180 / 3.14159265358979, 3) + " deg"), std::string::npos) << text;
-  EXPECT_NE(text.find(": OVER HALF its limit " + formats::format_fixed(limit * 180 / 3.14159265358979, 3) +
+  EXPECT_NE(text.find("theta3 " + scara::format_fixed(0.6 * limit * 180 / 3.14159265358979, 3) + " deg"), std::string::npos) << text;
+  EXPECT_NE(text.find(": OVER HALF its limit " + scara::format_fixed(limit * 180 / 3.14159265358979, 3) +
                       " deg, at sample 11 with the pen up"),
             std::string::npos)
       << text;

@@ -6,7 +6,6 @@ target_compile_definitions(scara_formats_test_programs PRIVATE SCARA_SAMPLES_DIR
 add_executable(formats_tests
   csv_and_file_test.cpp
   jprog_test.cpp
-  number_text_test.cpp
   svg_test.cpp)
 target_link_libraries(formats_tests PRIVATE scara::formats scara_formats_test_programs GTest::gtest_main scara_warnings)
 gtest_discover_tests(formats_tests)

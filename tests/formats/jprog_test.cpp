@@ -8,7 +8,7 @@
 #include <random>
 
 #include "robot/program_check.hpp"
-#include "robot/sha256.hpp"
+#include "base/sha256.hpp"
 #include "test_programs.hpp"
 #include "robot/units.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "robot/description_yaml.hpp"
 #include "robot/servo_conversion.hpp"
-#include "robot/sha256.hpp"
+#include "base/sha256.hpp"
 
 namespace scara::test {
 

@@ -19,7 +19,7 @@
 #include "marks_photo.hpp"
 #include "robot/description_yaml.hpp"
 #include "shape_classes.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/servo_conversion.hpp"
 #include "robot/units.hpp"

@@ -19,7 +19,7 @@
 #include "marks_photo.hpp"
 #include "shape_classes.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::testing {
 namespace {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "compiler/cli/scara_cc.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/scara-config-fuzz-" + std::to_string(::getpid()) + ".cfg";

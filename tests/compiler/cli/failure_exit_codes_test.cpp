@@ -2,12 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::compiler::cli {
 namespace {
 
-// The table in robot/exit_codes.hpp and the READMEs: bad options 2, bad input 3, nothing found 4,
+// The table in base/exit_codes.hpp and the READMEs: bad options 2, bad input 3, nothing found 4,
 // out of reach 5, failed validation 6; never 70 for a failure a stage reports.
 TEST(FailureExitCodes, PlanningFailuresMapToTheDocumentedCodes) {
   const std::pair<PlanFailure::Kind, int> table[] = {

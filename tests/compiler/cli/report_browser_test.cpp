@@ -16,9 +16,9 @@
 #include "compiler/cli/scara_prog.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/kinematics.hpp"
 
 namespace scara::compiler::cli {
@@ -207,9 +207,9 @@ TEST_F(Browser, RunLogOfTheSimulatorAndVerifyErrors) {
       const auto p = robot::forward_kinematics(robot.links, parsed.body.samples[i].q);
       s_mm += std::hypot(p.x_mm - last.x_mm, p.y_mm - last.y_mm);
       last = p;
-      verify += formats::concat(std::to_string(seg.ring), ",", formats::format_fixed(s_mm, 3), ",",
-                                formats::format_fixed(p.x_mm, 3), ",", formats::format_fixed(p.y_mm, 3), ",",
-                                formats::format_fixed(0.05 + 0.04 * std::sin(s_mm / 15), 4), "\n");
+      verify += scara::concat(std::to_string(seg.ring), ",", scara::format_fixed(s_mm, 3), ",",
+                                scara::format_fixed(p.x_mm, 3), ",", scara::format_fixed(p.y_mm, 3), ",",
+                                scara::format_fixed(0.05 + 0.04 * std::sin(s_mm / 15), 4), "\n");
     }
   }
   ASSERT_FALSE(formats::write_file_atomically(path("verify.csv"), verify).has_value());

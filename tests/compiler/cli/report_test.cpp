@@ -16,7 +16,7 @@
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "report_test_programs.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 #include "test_programs.hpp"
 
 namespace scara::compiler::cli {

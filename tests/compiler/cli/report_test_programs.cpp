@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "robot/servo_conversion.hpp"
-#include "robot/sha256.hpp"
+#include "base/sha256.hpp"
 #include "robot/units.hpp"
 
 namespace scara::test {

@@ -17,7 +17,7 @@
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 #include "robot/program_check.hpp"
 
 namespace scara::compiler::cli {

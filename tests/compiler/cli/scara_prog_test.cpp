@@ -10,7 +10,7 @@
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "formats/program_csv.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 #include "test_programs.hpp"
 #include "robot/units.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "compiler/cli/scara_cc.hpp"
 #include "formats/atomic_file.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::testing {
 namespace {

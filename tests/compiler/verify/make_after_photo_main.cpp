@@ -11,7 +11,7 @@
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "robot/description_yaml.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 int main(int argc, char** argv) {
   using namespace scara;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "after_photo.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 int main(int argc, char** argv) {
   using namespace scara::testing;

@@ -11,7 +11,7 @@
 
 #include "compiler/cli/failure_exit_codes.hpp"
 #include "compiler/vision/pipeline.hpp"
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
 namespace scara::compiler {
 namespace {

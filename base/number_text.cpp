@@ -1,10 +1,17 @@
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 #include <array>
 #include <charconv>
 #include <cmath>
 
-namespace scara::formats {
+namespace scara {
+
+std::string format_shortest(double value) {
+  if (value == 0) value = 0;  // no "-0"
+  std::array<char, 32> buffer{};  // the longest shortest form of a double has 24 characters
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
 
 std::string format_fixed(double value, int decimals) {
   std::array<char, 400> buffer{};
@@ -77,4 +84,4 @@ std::optional<std::int64_t> parse_int(std::string_view text, std::int64_t min, s
   return value;
 }
 
-}  // namespace scara::formats
+}  // namespace scara

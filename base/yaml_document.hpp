@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace scara::robot {
+namespace scara {
 
 struct YamlDocument {
   YAML::Node root;           //!< the first document (null when the text has none)
@@ -15,4 +15,4 @@ struct YamlDocument {
 //! on a stray ',' it produces empty documents until memory runs out. Throws YAML::Exception.
 YamlDocument load_yaml_document(const std::string& text);
 
-}  // namespace scara::robot
+}  // namespace scara

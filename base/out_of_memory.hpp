@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace scara::formats {
+namespace scara {
 
 //! Recognises another library's out-of-memory exception (OpenCV's, in the compiler's tools).
 using OutOfMemoryReader = std::optional<std::string> (*)(const std::exception&);
@@ -22,4 +22,4 @@ std::optional<std::string> out_of_memory(const std::exception& e, OutOfMemoryRea
 //! any other exception 70 with its text (a bug).
 int run_guarded(std::string_view tool, std::ostream& err, const std::function<int()>& body, OutOfMemoryReader more = nullptr);
 
-}  // namespace scara::formats
+}  // namespace scara

@@ -1,10 +1,10 @@
-#include "robot/yaml_document.hpp"
+#include "base/yaml_document.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 
 #include <sstream>
 
-namespace scara::robot {
+namespace scara {
 
 namespace {
 
@@ -35,4 +35,4 @@ YamlDocument load_yaml_document(const std::string& text) {
   return document;
 }
 
-}  // namespace scara::robot
+}  // namespace scara

@@ -7,9 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "robot/shortest_text.hpp"
-
-namespace scara::formats {
+namespace scara {
 
 //! The parts joined, in order. (Avoids `"literal" + std::string(...)`, which GCC 12 warns about.)
 template <class... Parts>
@@ -22,9 +20,9 @@ std::string concat(const Parts&... parts) {
 //! value with exactly `decimals` places ("-0.000" is written "0.000"). Precondition: finite.
 std::string format_fixed(double value, int decimals);
 
-//! The shortest text that reads back exactly: robot's, which needs it below formats for the
-//! description's canonical text (robot/shortest_text.hpp).
-using robot::format_shortest;
+//! The shortest text that reads back as exactly `value` ("0.1", "1e+300"; "-0" is written "0"), for
+//! canonical files, fingerprints and messages that must not round. Precondition: finite.
+std::string format_shortest(double value);
 
 //! `text` right-aligned in `width` columns (unchanged when it is wider): table columns.
 std::string right_aligned(std::string_view text, std::size_t width);
@@ -44,4 +42,4 @@ std::optional<double> parse_number(std::string_view text);
 //! Parses `-?[0-9]+` within [min, max] (no '+', no leading zeros except "0"), or nothing.
 std::optional<std::int64_t> parse_int(std::string_view text, std::int64_t min, std::int64_t max);
 
-}  // namespace scara::formats
+}  // namespace scara

@@ -1,8 +1,8 @@
-#include "formats/number_text.hpp"
+#include "base/number_text.hpp"
 
 #include <gtest/gtest.h>
 
-namespace scara::formats {
+namespace scara {
 namespace {
 
 TEST(NumberText, FixedDecimalsAndNoNegativeZero) {
@@ -71,4 +71,4 @@ TEST(NumberText, FormatThenParseIsIdentityOnCanonicalText) {
 }
 
 }  // namespace
-}  // namespace scara::formats
+}  // namespace scara

@@ -1,12 +1,12 @@
-#include "formats/out_of_memory.hpp"
+#include "base/out_of_memory.hpp"
 
 #include <cerrno>
 #include <new>
 #include <system_error>
 
-#include "robot/exit_codes.hpp"
+#include "base/exit_codes.hpp"
 
-namespace scara::formats {
+namespace scara {
 
 std::optional<std::string> out_of_memory(const std::exception& e, OutOfMemoryReader more) {
   if (dynamic_cast<const std::bad_alloc*>(&e)) return std::string("memory");
@@ -30,4 +30,4 @@ int run_guarded(std::string_view tool, std::ostream& err, const std::function<in
   return kExitInternal;
 }
 
-}  // namespace scara::formats
+}  // namespace scara
