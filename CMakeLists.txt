@@ -37,6 +37,7 @@ if(SCARA_BUILD_COMPILER)
   add_subdirectory(geometry)
   add_subdirectory(compiler)
 endif()
+add_subdirectory(tools)
 
 if(SCARA_BUILD_TESTS)
   enable_testing()

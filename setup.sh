@@ -40,10 +40,10 @@ build() {
 # The bundled sample photo compiled into a program and its preview, in out/.
 main_job() {
   mkdir -p out
-  "$build_dir/compiler/scara-cc" samples/photos/several-objects.jpg \
+  "$build_dir/bin/scara-cc" samples/photos/several-objects.jpg \
     --robot samples/robot/scara.yaml --calib samples/calib/reference-camera.yaml \
     -o out/several-objects.jprog --preview out/several-objects.svg --timings
-  "$build_dir/compiler/scara-prog" info out/several-objects.jprog
+  "$build_dir/bin/scara-prog" info out/several-objects.jprog
   echo "setup: wrote out/several-objects.jprog (the program) and out/several-objects.svg (its preview)"
 }
 

@@ -1,4 +1,4 @@
-# compiler/cli: scara-prog and scara-cc. The mains are thin; the logic is in small files
+# compiler/cli: scara-prog and scara-cc (their mains are in tools/); the logic is in small files
 # in compiler/cli/. The review tool's objects need only formats and robot (no OpenCV, no CGAL),
 # so scara-prog links them directly and stays small; they also go into scara_compiler.
 add_library(scara_prog_objects OBJECT
@@ -24,8 +24,6 @@ target_link_libraries(scara_prog_objects
   PRIVATE scara_warnings)
 target_sources(scara_compiler PRIVATE $<TARGET_OBJECTS:scara_prog_objects>)
 
-add_executable(scara-prog ${CMAKE_CURRENT_LIST_DIR}/cli/scara_prog_main.cpp)
-target_link_libraries(scara-prog PRIVATE scara_prog_objects scara_warnings)
 target_link_libraries(scara_compiler PUBLIC Boost::program_options)
 
 # scara-cc: its logic is compiled into scara_compiler (it needs the vision and planning stages).
@@ -35,5 +33,3 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cli/failure_exit_codes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/preview.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc.cpp)
-add_executable(scara-cc ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc_main.cpp)
-target_link_libraries(scara-cc PRIVATE scara::compiler Boost::program_options scara_warnings)

@@ -57,3 +57,4 @@ target_link_libraries(scara_compiler PRIVATE yaml-cpp)
 
 add_executable(scara-calib ${CMAKE_CURRENT_LIST_DIR}/calibration/scara_calib_main.cpp)
 target_link_libraries(scara-calib PRIVATE scara::compiler Boost::program_options scara_warnings)
+set_target_properties(scara-calib PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

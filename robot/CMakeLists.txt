@@ -12,5 +12,7 @@ target_link_libraries(scara_robot
   PRIVATE yaml-cpp scara_warnings)
 target_compile_features(scara_robot PUBLIC cxx_std_20)
 
-add_executable(scara-robot scara_robot_main.cpp)
-target_link_libraries(scara-robot PRIVATE scara::robot scara::formats Boost::program_options scara_warnings)
+# scara-robot's command line (its main is in tools/): a target of its own, so the library needs no
+# option parser.
+add_library(scara_robot_cli STATIC scara_robot.cpp)
+target_link_libraries(scara_robot_cli PUBLIC scara::robot PRIVATE Boost::program_options scara_warnings)

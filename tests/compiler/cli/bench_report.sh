@@ -32,7 +32,7 @@ wall_ms() {  # MODE FILE: median wall time of chromium_run over $runs runs
 
 "$build/tests/compiler/cli/report-bench-program" "$work/long.jprog" "$samples"
 t0=$(date +%s%N)
-"$build/compiler/scara-prog" report "$work/long.jprog" --robot "$robot" \
+"$build/bin/scara-prog" report "$work/long.jprog" --robot "$robot" \
   --against "$root/samples/golden/part-with-hole.jprog" -o "$work/long.html"
 t1=$(date +%s%N)
 echo "program: $samples samples, $(stat -c %s "$work/long.jprog") bytes of JPROG"

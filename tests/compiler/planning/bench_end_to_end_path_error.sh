@@ -11,7 +11,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for photo in part-with-hole several-objects; do
   echo "== $photo $*"
-  "$build/compiler/scara-cc" "$root/samples/photos/$photo.jpg" -o "$work/$photo.jprog" \
+  "$build/bin/scara-cc" "$root/samples/photos/$photo.jpg" -o "$work/$photo.jprog" \
     --robot "$root/samples/robot/scara.yaml" --calib "$root/samples/calib/reference-camera.yaml" "$@"
   "$build/tests/compiler/planning/planning_program_path_error" "$root/samples/robot/scara.yaml" \
     "$work/$photo.jprog" "$root/samples/photos/$photo.truth.csv"

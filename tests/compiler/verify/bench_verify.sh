@@ -12,9 +12,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$build/tests/compiler/verify/scara-make-after-photo" "$program" "$robot" "$work"
 photo=$work/after.jpg
-cc=("$build/compiler/scara-cc" "$photo" -o "$work/p.jprog" --robot "$robot" --calib "$work/calib.yaml"
+cc=("$build/bin/scara-cc" "$photo" -o "$work/p.jprog" --robot "$robot" --calib "$work/calib.yaml"
     --camera "$work/camera.yaml" --threshold grey:150)
-verify=("$build/compiler/scara-verify" "$program" --robot "$robot" --calib "$work/calib.yaml" --camera "$work/camera.yaml"
+verify=("$build/bin/scara-verify" "$program" --robot "$robot" --calib "$work/calib.yaml" --camera "$work/camera.yaml"
         --photo "$photo" --csv "$work/err.csv" --summary "$work/summary.json" --plot "$work/err.svg")
 "${cc[@]}" >/dev/null 2>&1 || { echo "scara-cc failed on the after-photo"; exit 1; }
 "${verify[@]}" >/dev/null || { echo "scara-verify failed"; exit 1; }

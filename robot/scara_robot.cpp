@@ -1,17 +1,16 @@
-// scara-robot: inspect a robot description, run forward and inverse kinematics from the shell.
+#include "robot/scara_robot.hpp"
+
 #include <boost/program_options.hpp>
 
-#include <charconv>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <new>
+#include <ostream>
 #include <numbers>
 #include <string>
 #include <vector>
 
-#include "formats/atomic_file.hpp"
-#include "base/out_of_memory.hpp"
 #include "robot/description_yaml.hpp"
 #include "base/exit_codes.hpp"
 #include "base/option_placeholders.hpp"
@@ -39,26 +38,32 @@ const char* kUsage =
     "with code 5 and the reason.\n"
     "--csv prints one header line and one line of values in full double precision.\n";
 
+//! printf's text of one line (the %g and %-Ns columns scara-robot has always printed) of numbers
+//! and short names: under 200 characters (the robot's name, of any length, is not printed here).
+template <class... Args>
+std::string printed(const char* format, Args... args) {
+  std::array<char, 512> line{};
+  const int size = std::snprintf(line.data(), line.size(), format, args...);
+  return std::string(line.data(), static_cast<std::size_t>(std::clamp(size, 0, static_cast<int>(line.size()) - 1)));
+}
+
 struct UsageError {
   std::string message;
 };
 
-double parse_number(const std::string& text, const char* what) {
-  double v = 0;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
-    throw UsageError{std::string(what) + " must be a finite number, got '" + text + "'"};
-  return v;
+double number_argument(const std::string& text, const char* what) {
+  if (const auto v = parse_number(text)) return *v;
+  throw UsageError{std::string(what) + " must be a finite number, got '" + text + "'"};
 }
 
-int print_info(const RobotDescription& robot) {
+int print_info(const RobotDescription& robot, std::ostream& out) {
   const Links& l = robot.links;
-  std::printf("robot        %s\n", robot.name.c_str());
-  std::printf("fingerprint  %s\n", robot.fingerprint.c_str());
-  std::printf("links        l1 %g mm, l2 %g mm, l3 %g mm, l4 %g mm\n", l.l1_mm, l.l2_mm, l.l3_mm, l.l4_mm);
-  std::printf("bus          %d bps\n", robot.bus.baud_rate);
-  if (robot.pen) std::printf("pen          draw at d1 = %g mm, travel at %g mm\n", robot.pen->draw_z_mm, robot.pen->travel_z_mm);
-  std::printf("\n%-7s %-10s %-20s %-12s %-14s %-10s %-7s %s\n", "joint", "type", "range", "velocity", "acceleration",
+  out << "robot        " << robot.name << "\n";
+  out << "fingerprint  " << robot.fingerprint << "\n";
+  out << printed("links        l1 %g mm, l2 %g mm, l3 %g mm, l4 %g mm\n", l.l1_mm, l.l2_mm, l.l3_mm, l.l4_mm);
+  out << printed("bus          %d bps\n", robot.bus.baud_rate);
+  if (robot.pen) out << printed("pen          draw at d1 = %g mm, travel at %g mm\n", robot.pen->draw_z_mm, robot.pen->travel_z_mm);
+  out << printed("\n%-7s %-10s %-20s %-12s %-14s %-10s %-7s %s\n", "joint", "type", "range", "velocity", "acceleration",
               "servo", "id", "ticks");
   for (std::size_t i = 0; i < kJointCount; ++i) {
     const JointDescription& j = robot.joints[i];
@@ -72,46 +77,47 @@ int print_info(const RobotDescription& robot) {
     std::snprintf(ticks, sizeof ticks, "%lld..%lld", static_cast<long long>(joint_to_tick(j, j.limits.min).tick),
                   static_cast<long long>(joint_to_tick(j, j.limits.max).tick));
     std::string servo = std::string(j.servo.model->name) + (j.servo.mode == ServoMode::multi_turn ? " mt" : "");
-    std::printf("%-7s %-10s %-20s %-12s %-14s %-10s %-7d %s\n", std::string(kJointNames[i]).c_str(),
+    out << printed("%-7s %-10s %-20s %-12s %-14s %-10s %-7d %s\n", std::string(kJointNames[i]).c_str(),
                 prismatic ? "prismatic" : "revolute", range, vel, acc, servo.c_str(), j.servo.id, ticks);
   }
   const ReachAnnulus wrist = wrist_reach_annulus(l);
   const ReachAnnulus tool = tool_reach_annulus(l);
-  std::printf("\nreach (about axis 2 at x = %g mm, before joint limits)\n", l.l1_mm);
-  std::printf("  wrist      %g..%g mm\n", wrist.inner_mm, wrist.outer_mm);
-  std::printf("  tool point %g..%g mm with a free phi\n", tool.inner_mm, tool.outer_mm);
+  out << printed("\nreach (about axis 2 at x = %g mm, before joint limits)\n", l.l1_mm);
+  out << printed("  wrist      %g..%g mm\n", wrist.inner_mm, wrist.outer_mm);
+  out << printed("  tool point %g..%g mm with a free phi\n", tool.inner_mm, tool.outer_mm);
   return kExitOk;
 }
 
-int run_fk(const RobotDescription& robot, const std::vector<std::string>& args, bool csv) {
+int run_fk(const RobotDescription& robot, const std::vector<std::string>& args, bool csv, std::ostream& out,
+           std::ostream& err) {
   if (args.size() != 4) throw UsageError{"fk needs D1_MM THETA2_DEG THETA3_DEG THETA4_DEG"};
-  const JointVector q{parse_number(args[0], "D1_MM"), parse_number(args[1], "THETA2_DEG") * kRadPerDeg,
-                      parse_number(args[2], "THETA3_DEG") * kRadPerDeg, parse_number(args[3], "THETA4_DEG") * kRadPerDeg};
+  const JointVector q{number_argument(args[0], "D1_MM"), number_argument(args[1], "THETA2_DEG") * kRadPerDeg,
+                      number_argument(args[2], "THETA3_DEG") * kRadPerDeg, number_argument(args[3], "THETA4_DEG") * kRadPerDeg};
   if (auto failure = check_joint_limits(robot, q))
-    std::cerr << "scara-robot: warning: " << failure->describe() << "\n";
+    err << "scara-robot: warning: " << failure->describe() << "\n";
   const ToolPose p = forward_kinematics(robot.links, q);
   const double phi_deg = p.phi_rad * kDegPerRad;
   if (csv) {
-    std::cout << "x_mm,y_mm,z_mm,phi_deg\n"
+    out << "x_mm,y_mm,z_mm,phi_deg\n"
               << format_shortest(p.x_mm) << ',' << format_shortest(p.y_mm) << ',' << format_shortest(p.z_mm) << ',' << format_shortest(phi_deg) << '\n';
   } else {
-    std::printf("x %.6f mm  y %.6f mm  z %.6f mm  phi %.6f deg\n", p.x_mm, p.y_mm, p.z_mm, phi_deg);
+    out << printed("x %.6f mm  y %.6f mm  z %.6f mm  phi %.6f deg\n", p.x_mm, p.y_mm, p.z_mm, phi_deg);
   }
   return kExitOk;
 }
 
 int run_ik(const RobotDescription& robot, const std::vector<std::string>& args, const std::string& elbow_text,
-           bool csv) {
+           bool csv, std::ostream& out, std::ostream& err) {
   if (args.size() != 4) throw UsageError{"ik needs X_MM Y_MM Z_MM PHI_DEG"};
   Elbow elbow;
   if (elbow_text == "pos") elbow = Elbow::positive;
   else if (elbow_text == "neg") elbow = Elbow::negative;
   else throw UsageError{"--elbow must be pos or neg, got '" + elbow_text + "'"};
-  const ToolPose pose{parse_number(args[0], "X_MM"), parse_number(args[1], "Y_MM"), parse_number(args[2], "Z_MM"),
-                      parse_number(args[3], "PHI_DEG") * kRadPerDeg};
+  const ToolPose pose{number_argument(args[0], "X_MM"), number_argument(args[1], "Y_MM"), number_argument(args[2], "Z_MM"),
+                      number_argument(args[3], "PHI_DEG") * kRadPerDeg};
   auto q = inverse_kinematics(robot, pose, elbow);
   if (!q) {
-    std::cerr << "scara-robot: unreachable: " << q.error().describe() << "\n";
+    err << "scara-robot: unreachable: " << q.error().describe() << "\n";
     return kExitUnreachable;
   }
   const std::array<double, kJointCount> values = q->as_array();
@@ -120,21 +126,21 @@ int run_ik(const RobotDescription& robot, const std::vector<std::string>& args, 
     const JointDescription& j = robot.joints[i];
     goals[i] = joint_to_tick(j, values[i]).tick;
     if (!servo_tick_range(j.servo).contains(goals[i])) {
-      std::cerr << "scara-robot: unreachable: " << kJointNames[i] << " needs tick " << goals[i]
+      err << "scara-robot: unreachable: " << kJointNames[i] << " needs tick " << goals[i]
                 << ", outside the servo's range\n";
       return kExitUnreachable;
     }
   }
   if (csv) {
-    std::cout << "d1_mm,theta2_deg,theta3_deg,theta4_deg,goal1,goal2,goal3,goal4\n"
+    out << "d1_mm,theta2_deg,theta3_deg,theta4_deg,goal1,goal2,goal3,goal4\n"
               << format_shortest(q->d1_mm) << ',' << format_shortest(q->theta2_rad * kDegPerRad) << ',' << format_shortest(q->theta3_rad * kDegPerRad)
               << ',' << format_shortest(q->theta4_rad * kDegPerRad);
-    for (std::int64_t g : goals) std::cout << ',' << g;
-    std::cout << '\n';
+    for (std::int64_t g : goals) out << ',' << g;
+    out << '\n';
   } else {
-    std::printf("d1 %.6f mm  theta2 %.6f deg  theta3 %.6f deg  theta4 %.6f deg\n", q->d1_mm, q->theta2_rad * kDegPerRad,
+    out << printed("d1 %.6f mm  theta2 %.6f deg  theta3 %.6f deg  theta4 %.6f deg\n", q->d1_mm, q->theta2_rad * kDegPerRad,
                 q->theta3_rad * kDegPerRad, q->theta4_rad * kDegPerRad);
-    std::printf("goal ticks %lld %lld %lld %lld\n", static_cast<long long>(goals[0]), static_cast<long long>(goals[1]),
+    out << printed("goal ticks %lld %lld %lld %lld\n", static_cast<long long>(goals[0]), static_cast<long long>(goals[1]),
                 static_cast<long long>(goals[2]), static_cast<long long>(goals[3]));
   }
   return kExitOk;
@@ -142,9 +148,11 @@ int run_ik(const RobotDescription& robot, const std::vector<std::string>& args, 
 
 }  // namespace
 
-int run(int argc, char** argv) {
+namespace scara::robot {
+
+int run_scara_robot(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   if (auto problem = unusable_argument(argc, argv)) {
-    std::cerr << "scara-robot: " << *problem << "\n";
+    err << "scara-robot: " << *problem << "\n";
     return kExitUsage;
   }
   try {
@@ -163,7 +171,7 @@ int run(int argc, char** argv) {
     po::store(po::command_line_parser(argc, argv).options(all).positional(positional).style(style).run(), vm);
     po::notify(vm);
     if (vm.count("help")) {
-      std::cout << kUsage << "\n" << options;
+      out << kUsage << "\n" << options;
       return kExitOk;
     }
     std::vector<std::string> args = vm.count("args") ? vm["args"].as<std::vector<std::string>>() : std::vector<std::string>{};
@@ -172,33 +180,23 @@ int run(int argc, char** argv) {
     if (command != "info" && command != "fk" && command != "ik") throw UsageError{"unknown command '" + command + "'"};
     auto robot = load_robot_description(args[1]);
     if (!robot) {
-      std::cerr << "scara-robot: " << robot.error().describe() << "\n";
+      err << "scara-robot: " << robot.error().describe() << "\n";
       return kExitBadInput;
     }
     const std::vector<std::string> rest(args.begin() + 2, args.end());
     if (command == "info") {
       if (!rest.empty()) throw UsageError{"info takes only the robot description"};
-      return print_info(*robot);
+      return print_info(*robot, out);
     }
-    if (command == "fk") return run_fk(*robot, rest, vm.count("csv") > 0);
-    return run_ik(*robot, rest, vm["elbow"].as<std::string>(), vm.count("csv") > 0);
+    if (command == "fk") return run_fk(*robot, rest, vm.count("csv") > 0, out, err);
+    return run_ik(*robot, rest, vm["elbow"].as<std::string>(), vm.count("csv") > 0, out, err);
   } catch (const UsageError& e) {
-    std::cerr << "scara-robot: " << e.message << "\n" << kUsage;
+    err << "scara-robot: " << e.message << "\n" << kUsage;
     return kExitUsage;
   } catch (const po::error& e) {
-    std::cerr << "scara-robot: " << e.what() << "\n" << kUsage;
+    err << "scara-robot: " << e.what() << "\n" << kUsage;
     return kExitUsage;
   }
 }
 
-int main(int argc, char** argv) {
-  formats::guard_outputs();
-  const int code = scara::run_guarded("scara-robot", std::cerr, [&] { return run(argc, argv); });
-  std::cout.flush();
-  // Every report goes to the standard output: a failed write there (a full disk, /dev/full) fails.
-  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
-    std::fputs("scara-robot: cannot write the standard output\n", stderr);
-    return code <= kExitDifferent ? kExitOutput : code;
-  }
-  return code;
-}
+}  // namespace scara::robot
