@@ -97,7 +97,7 @@ target_link_libraries(cli_report_browser_tests PRIVATE scara_prog_objects GTest:
 target_compile_definitions(cli_report_browser_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
   SCARA_EXEC_PATH="$<TARGET_FILE:scara-exec>" SCARA_REPORT_ARTEFACTS="${CMAKE_CURRENT_BINARY_DIR}/report-artefacts")
 add_dependencies(cli_report_browser_tests scara-exec)
-gtest_discover_tests(cli_report_browser_tests PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+gtest_discover_tests(cli_report_browser_tests PROPERTIES TIMEOUT 300)
 # scara-prog stays small: neither OpenCV nor CGAL's GMP/MPFR among its shared libraries.
 add_test(NAME cli_scara_prog_links_neither_opencv_nor_cgal COMMAND ldd $<TARGET_FILE:scara-prog>)
 set_tests_properties(cli_scara_prog_links_neither_opencv_nor_cgal PROPERTIES
