@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "executor/control_table.hpp"
-#include "executor/pty_sim.hpp"
+#include "executor/dynamixel/control_table.hpp"
+#include "executor/sim/pty_sim.hpp"
 #include "robot/description.hpp"
 #include "robot/servo_conversion.hpp"
 

@@ -5,12 +5,12 @@
 #include <numbers>
 #include <vector>
 
-#include "executor/executor.hpp"
-#include "executor/joint_move.hpp"
-#include "executor/pty_sim.hpp"
-#include "executor/serial_port.hpp"
-#include "executor/servo_sim.hpp"
-#include "executor/sim_faults.hpp"
+#include "executor/run/executor.hpp"
+#include "executor/run/joint_move.hpp"
+#include "executor/sim/pty_sim.hpp"
+#include "executor/dynamixel/serial_port.hpp"
+#include "executor/sim/servo_sim.hpp"
+#include "executor/sim/sim_faults.hpp"
 #include "formats/program.hpp"
 #include "robot/description_yaml.hpp"
 #include "robot/servo_conversion.hpp"

@@ -1,0 +1,98 @@
+#pragma once
+// A simulated chain of Protocol 2.0 servos (XL430-W250, XM430-W350, MX-28 2.0): their control
+// tables (executor/dynamixel/control_table.hpp, reg2::), Operating Mode 3 (Position) and 4 (Extended
+// Position), motion toward Goal Position at Profile Velocity capped at the no-load speed,
+// Homing Offset, Hardware Error Status with the Alert bit and Shutdown, the status error
+// numbers, and the same injected faults as the Protocol 1.0 chain (servo_sim.hpp) where they
+// mean something. Time is passed in; the pty server (pty_sim.hpp) gives it wall and wire time.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "executor/dynamixel/control_table.hpp"
+#include "executor/dynamixel/protocol2.hpp"
+#include "executor/sim/servo_sim.hpp"
+
+namespace scara::executor {
+
+class SimServo2 {
+ public:
+  explicit SimServo2(const SimServoSpec& spec);
+
+  void advance(double t_s);
+  //! The error field of an instruction's status: an error number, or 0; the Alert bit is added by status_alert().
+  std::uint8_t read(std::uint16_t address, std::uint16_t length, std::vector<std::uint8_t>& out) const;
+  std::uint8_t write(std::uint16_t address, std::span<const std::uint8_t> data);
+  void register_write(std::span<const std::uint8_t> parameters);
+  bool action();
+  //! REBOOT: RAM to power-on values, hardware errors cleared, torque off.
+  void reboot();
+  //! FACTORY_RESET with its option (0xFF all, 0x01 all but ID, 0x02 all but ID and baud rate).
+  void factory_reset(std::uint8_t option);
+  bool take_garbled(double t_s);
+  bool answers(protocol2::Instruction code) const;
+  //! A PING status's data: model number and firmware version.
+  std::vector<std::uint8_t> ping_data() const;
+  //! The Alert bit when a Hardware Error Status bit is set.
+  std::uint8_t status_alert() const;
+
+  const SimServoSpec& spec() const { return spec_; }
+  double position_tick() const { return position_tick_; }
+  bool torque_enabled() const { return memory_[reg2::kTorqueEnable] != 0; }
+  int return_delay_us() const { return memory_[reg2::kReturnDelayTime] * 2; }
+  std::uint8_t status_return_level() const { return memory_[reg2::kStatusReturnLevel]; }
+  std::uint8_t id() const { return memory_[reg2::kId]; }
+  int baud_rate_bps() const;
+  bool hears(int line_bps) const;
+  bool silent_at(double t_s) const;
+  //! Plugs the servo into the bus or takes it off (it keeps its state meanwhile).
+  void set_connected(bool connected) { connected_ = connected; }
+
+ private:
+  static constexpr std::size_t kMemoryBytes = 148;
+  std::int64_t value(std::uint16_t address, std::uint8_t size, const std::array<std::uint8_t, kMemoryBytes>& m) const;
+  void set_value(std::uint16_t address, std::uint8_t size, std::int64_t v);
+  bool extended() const { return memory_[reg2::kOperatingMode] == reg2::kExtendedPositionMode; }
+  void load_factory_table(bool keep_id, bool keep_baud);
+  void load_ram_power_on();
+  void raise_hardware_error(std::uint8_t bit);
+
+  SimServoSpec spec_;
+  std::array<std::uint8_t, kMemoryBytes> memory_{};
+  std::array<bool, kMemoryBytes> writable_{};
+  std::array<bool, kMemoryBytes> defined_{};
+  std::array<bool, kMemoryBytes> item_start_{};
+  double position_tick_ = 0;  //!< shaft position in ticks (Present Position less Homing Offset)
+  double goal_tick_ = 0;
+  double last_t_s_ = 0;
+  std::vector<std::uint8_t> registered_;
+  int garbled_taken_ = 0;
+  bool connected_ = true;
+};
+
+//! The Protocol 2.0 chain on one bus.
+class ServoChain2 {
+ public:
+  ServoChain2(std::vector<SimServoSpec> servos, std::uint64_t seed = 1);
+
+  //! Executes one instruction at time t_s; the statuses to send, in bus order.
+  std::vector<SimReply> execute(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps = std::nullopt);
+  //! A packet that arrived with a bad CRC: the servo its ID names answers with the CRC error.
+  std::vector<SimReply> answer_bad_crc(const protocol2::Packet& garbled, double t_s, std::optional<int> line_bps = std::nullopt);
+  bool anyone_hears(int line_bps) const;
+  SimServo2* servo(std::uint8_t id);
+  std::vector<SimServo2>& servos() { return servos_; }
+
+ private:
+  std::optional<SimReply> status(SimServo2& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s);
+  bool listening(const SimServo2& servo, double t_s, std::optional<int> line_bps) const;
+  //! Servos that share an instruction's ID all execute it; their statuses overlap on the wire.
+  std::vector<SimReply> execute_colliding(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps);
+  std::vector<SimServo2> servos_;
+  SimServo2* alone_ = nullptr;  //!< while set, servo(id) finds this one (execute_colliding)
+  std::mt19937_64 random_;
+};
+
+}  // namespace scara::executor
