@@ -19,6 +19,7 @@ target_compile_features(scara_dynamixel PUBLIC cxx_std_20)
 
 add_library(scara_executor STATIC
   run/executor.cpp
+  run/exit_code.cpp
   run/joint_move.cpp
   run/preflight.cpp
   run/preflight2.cpp
@@ -38,6 +39,7 @@ add_library(scara_sim STATIC
   sim/pty_sim.cpp
   sim/scara_sim.cpp
   sim/servo_sim.cpp
+  sim/sim_servo.cpp
   sim/servo_sim2.cpp
   sim/sim_faults.cpp)
 add_library(scara::sim ALIAS scara_sim)

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "executor/dynamixel/bytes.hpp"
+
 namespace scara::executor {
 
 inline constexpr std::uint8_t kBroadcastId = 0xFE;
@@ -91,13 +93,6 @@ std::vector<std::uint8_t> encode_bulk_read(std::span<const BulkReadEntry> entrie
 void encode_read(std::vector<std::uint8_t>& out, std::uint8_t id, std::uint8_t address, std::uint8_t length);
 void encode_sync_write(std::vector<std::uint8_t>& out, std::uint8_t address, std::uint8_t data_length,
                        std::span<const SyncWriteEntry> entries);
-
-//! Little-endian 16-bit words as the control table stores them.
-inline std::uint8_t low_byte(std::uint16_t v) { return static_cast<std::uint8_t>(v & 0xFF); }
-inline std::uint8_t high_byte(std::uint16_t v) { return static_cast<std::uint8_t>(v >> 8); }
-inline std::uint16_t make_word(std::uint8_t low, std::uint8_t high) {
-  return static_cast<std::uint16_t>(low | (high << 8));
-}
 
 //! Byte-stream parser that finds packets in whatever arrives, garbage included.
 //!

@@ -11,10 +11,7 @@ constexpr std::array<std::uint8_t, 4> kHeader{0xFF, 0xFF, 0xFD, 0x00};
 // Header, ID and LEN: the bytes before the instruction.
 constexpr std::size_t kPrefixBytes = 7;
 
-void put_word(std::vector<std::uint8_t>& out, std::uint16_t v) {
-  out.push_back(static_cast<std::uint8_t>(v & 0xFF));
-  out.push_back(static_cast<std::uint8_t>(v >> 8));
-}
+void put_word(std::vector<std::uint8_t>& out, std::uint16_t v) { append_le(out, v, 2); }
 
 // Starts a packet in out (its contents replaced, its capacity kept): header, ID, LEN to be
 // filled in by end_frame, the instruction.
@@ -240,7 +237,7 @@ std::optional<PacketFramer::Frame> PacketFramer::next() {
     }
     if (buffer_.size() < kPrefixBytes) return std::nullopt;
     const std::uint8_t id = buffer_[4];
-    const std::size_t length = buffer_[5] | (buffer_[6] << 8);
+    const std::size_t length = make_word(buffer_[5], buffer_[6]);
     if (id == 0xFD || id == 0xFF || length < 3 || length > kMaxLength) {  // a false header
       ++corrupt_;
       ++discarded_;
@@ -249,7 +246,7 @@ std::optional<PacketFramer::Frame> PacketFramer::next() {
     }
     const std::size_t total = kPrefixBytes + length;
     if (buffer_.size() < total) return std::nullopt;
-    const std::uint16_t crc = static_cast<std::uint16_t>(buffer_[total - 2] | (buffer_[total - 1] << 8));
+    const std::uint16_t crc = make_word(buffer_[total - 2], buffer_[total - 1]);
     const bool crc_ok = crc16(std::span(buffer_.data(), total - 2)) == crc;
     if (!crc_ok && mode_ == Mode::resynchronise) {
       ++corrupt_;

@@ -16,7 +16,6 @@
 #include "executor/run/run_log.hpp"
 #include "executor/run/streamer.hpp"
 #include "base/number_text.hpp"
-#include "base/exit_codes.hpp"
 #include "robot/program_check.hpp"
 #include "robot/servo_conversion.hpp"
 
@@ -84,15 +83,15 @@ std::string hold_text(const HoldResult& hold) {
   return hold.sent ? "; arm held" : "; hold NOT sent (" + hold.reason + ")";
 }
 
-// Why a run ended before streaming (pre-flight, torque), with the exit code the CLI uses.
+// Why a run ended before streaming (pre-flight, torque).
 struct Refusal {
-  int exit_code = kExitOk;
+  FailureKind kind = FailureKind::preflight_refused;
   std::string reason;
 };
 
 ExecuteOutcome refused(Refusal refusal, std::string note = {}) {
   ExecuteOutcome outcome;
-  outcome.exit_code = refusal.exit_code;
+  outcome.failure = refusal.kind;
   outcome.reason = std::move(refusal.reason);
   outcome.note = std::move(note);
   return outcome;
@@ -105,7 +104,7 @@ std::optional<Refusal> check_cycle_budget(const robot::RobotDescription& robot, 
   const double cycle_us = cycle_worst_case_us(measured, robot.bus.protocol);
   if (cycle_us <= body.period_s * kUsPerS) return std::nullopt;
   const int address = robot.bus.protocol == robot::Protocol::v2 ? reg2::kReturnDelayTime : reg::kReturnDelayTime;
-  return Refusal{kExitPreflight,
+  return Refusal{FailureKind::preflight_refused,
                  concat("pre-flight: with the servos' return delay of ", std::to_string(max_return_delay_us), " us one cycle needs ",
                         format_fixed(cycle_us, 0), " us, more than the ", format_fixed(body.period_s * kUsPerS, 0),
                         " us period; lower Return Delay Time (address ", std::to_string(address), ")")};
@@ -122,23 +121,23 @@ struct Cleared {
 Expected<Cleared, Refusal> preflight(Bus& bus, const robot::RobotDescription& robot, const robot::SampledProgram& body,
                                      const ExecuteOptions& options) {
   auto report = check_servos(bus, robot, body);
-  if (!report) return Unexpected(Refusal{report.error().exit_code, "pre-flight: " + report.error().message});
+  if (!report) return Unexpected(Refusal{report.error().kind, "pre-flight: " + report.error().message});
   if (auto over = check_cycle_budget(robot, body, report->max_return_delay_us, options.turnaround_us))
     return Unexpected(std::move(*over));
   const robot::ProgramSample& first = body.samples[options.from_sample];
   const double lift_d1 = pen_up_d1_mm(robot, body, report->present.d1_mm);
   const double approach_s = approach_duration_s(robot, report->present, first.q, lift_d1, options.approach_fraction);
   if (!(approach_s <= kMaxApproachS))
-    return Unexpected(Refusal{kExitPreflight, concat("pre-flight: the approach from the present pose at --approach-fraction ",
+    return Unexpected(Refusal{FailureKind::preflight_refused, concat("pre-flight: the approach from the present pose at --approach-fraction ",
                                                      format_fixed(options.approach_fraction, 3), " would take ",
                                                      format_fixed(approach_s, 0), " s, over ", format_fixed(kMaxApproachS, 0),
                                                      " s; raise --approach-fraction")});
   robot::SampledProgram approach =
       plan_approach(robot, report->present, first.q, lift_d1, options.approach_fraction, body.period_s);
   if (auto v = robot::check_program(robot, approach))
-    return Unexpected(Refusal{kExitPreflight, "pre-flight: no safe approach from the present pose: " + v->describe()});
+    return Unexpected(Refusal{FailureKind::preflight_refused, "pre-flight: no safe approach from the present pose: " + v->describe()});
   if (options.stop_requested && options.stop_requested->load())
-    return Unexpected(Refusal{kExitInterrupted, "stopped by signal during pre-flight; nothing was written"});
+    return Unexpected(Refusal{FailureKind::interrupted, "stopped by signal during pre-flight; nothing was written"});
   return Cleared{std::move(*report), std::move(approach)};
 }
 
@@ -154,9 +153,9 @@ std::optional<Refusal> enable_torque(Bus& bus, const robot::RobotDescription& ro
   const auto retry = [&](const auto& r) { return !r || instruction_damaged(protocol, r->error); };
   auto r = bus.write(id, torque, std::span(&on, 1), reply);
   for (int attempt = 1; retry(r) && attempt < kTorqueAttempts; ++attempt) r = bus.write(id, torque, std::span(&on, 1), reply);
-  if (!r) return Refusal{kExitServoSilent, "enabling torque: " + r.error().describe()};
+  if (!r) return Refusal{FailureKind::servo_silent, "enabling torque: " + r.error().describe()};
   if (r->error == 0) return std::nullopt;
-  return Refusal{kExitServoError, "enabling torque: " + servo_name(robot, k) + " reports " +
+  return Refusal{FailureKind::servo_error, "enabling torque: " + servo_name(robot, k) + " reports " +
                                       describe_status_error(protocol, r->error) +
                                       (k > 0 ? "; torque is on for the servos before it, holding their present pose" : "")};
 }
@@ -167,7 +166,7 @@ std::optional<Refusal> torque_on(Bus& bus, const robot::RobotDescription& robot,
   std::array<std::int32_t, kJointCount> present{};
   for (std::size_t k = 0; k < kJointCount; ++k) present[k] = report.servos[k].present_tick;
   if (!send_goals(bus, robot, present, moving_speed, kAllServos))
-    return Refusal{kExitServoSilent, "writing the present pose as goal before torque: serial port I/O error (" +
+    return Refusal{FailureKind::io, "writing the present pose as goal before torque: serial port I/O error (" +
                                          bus.port_error() + "); torque not enabled"};
   bus.set_turnaround_us(std::max(turnaround_us, kTorqueTurnaroundUs));
   for (std::size_t k = 0; k < kJointCount; ++k)
@@ -285,29 +284,29 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   const robot::SampledProgram& body = program.body;
   const ReplyTiming timing{robot.bus.baud_rate, 0, options.turnaround_us};
   if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing))
-    return refused({failure->exit_code, failure->message});
+    return refused({failure->kind, failure->message});
   RunLogFile csv;
   if (!options.log_path.empty())
-    if (auto problem = csv.open(options.log_path)) return refused({kExitOutput, *problem});
+    if (auto problem = csv.open(options.log_path)) return refused({FailureKind::log_unwritable, *problem});
 
   const RealtimeScope realtime(options.realtime_priority);
   Bus bus(port, timing, robot.bus.protocol);
   auto cleared = preflight(bus, robot, body, options);
   if (!cleared) return refused(cleared.error(), realtime.note());
   if (csv.get())
-    if (auto problem = csv.start()) return refused({kExitOutput, *problem}, realtime.note());
+    if (auto problem = csv.start()) return refused({FailureKind::log_unwritable, *problem}, realtime.note());
   if (auto refusal = torque_on(bus, robot, cleared->report, cleared->approach.samples.front().moving_speed, options.turnaround_us))
     return refused(std::move(*refusal), realtime.note());
 
   RunLog log(robot, csv.get(), body.period_s);
   const Streamed streamed = stream_approach_and_program(bus, robot, body, cleared->approach, options, log);
   const std::optional<StopReason>& stop = streamed.last.stop;
-  int exit_code = stop ? stop->exit_code() : kExitOk;
+  std::optional<FailureKind> failed = stop ? std::optional(stop->kind) : std::nullopt;
   std::string reason = stop ? stop->message + stop_safely(bus, robot, body, streamed.last, options, log) : std::string();
   if (const auto& failure = log.write_failure()) {
     const std::string text = "the log " + options.log_path + " could not be written from " + *failure;
-    if (exit_code == kExitOk) {
-      exit_code = kExitOutput;
+    if (!failed) {
+      failed = FailureKind::log_unwritable;
       reason = text + " (the run itself finished)";
     } else {
       reason += "; " + text;
@@ -315,7 +314,7 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
   }
   const RunSummary summary = log.summary();
   return ExecuteOutcome{
-      .exit_code = exit_code,
+      .failure = failed,
       .reason = std::move(reason),
       .summary = summary.cycles > 0 ? format_summary(summary) + format_stalls(streamed.stalls) : std::string(),
       .samples_streamed = streamed.samples_streamed,
@@ -364,7 +363,7 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
   if (auto failure = check_program_for_robot(robot, program, options.from_sample, timing)) {
     report += "check: FAILED: " + failure->message + "\n";
     ExecuteOutcome outcome;
-    outcome.exit_code = failure->exit_code;
+    outcome.failure = failure->kind;
     outcome.reason = failure->message;
     return outcome;
   }

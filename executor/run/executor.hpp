@@ -4,13 +4,15 @@
 // Contract: nothing is written to a servo until every pre-flight check has passed. On any stop
 // before the end (fault or signal) streaming ends at once, every servo still answering is told
 // to hold its present position, the pen is lifted when the d1 servo is healthy, and torque is
-// left as it is. The outcome carries the exit code and a one-line reason.
+// left as it is. The outcome carries what failed and a one-line reason.
 #include <atomic>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "executor/dynamixel/protocol1.hpp"
 #include "executor/dynamixel/serial_port.hpp"
+#include "executor/run/failure.hpp"
 #include "executor/run/streamer.hpp"
 #include "formats/program.hpp"
 #include "robot/description.hpp"
@@ -40,7 +42,7 @@ struct ExecuteOptions {
 };
 
 struct ExecuteOutcome {
-  int exit_code = 0;
+  std::optional<FailureKind> failure;  //!< none when the program ran to its end
   std::string reason;   //!< one line; empty on success
   std::string summary;  //!< lateness and following-error summary, empty if nothing streamed
   std::size_t samples_streamed = 0;
@@ -48,6 +50,9 @@ struct ExecuteOutcome {
   double max_lateness_us = 0;  //!< of the program's cycles
   std::string note;     //!< e.g. real-time scheduling unavailable; empty when nothing to say
 };
+
+//! The outcome's exit code: 0, or its failure's.
+inline int exit_code(const ExecuteOutcome& outcome) { return exit_code(outcome.failure); }
 
 ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& robot, const formats::Program& program,
                                const ExecuteOptions& options);

@@ -4,7 +4,6 @@
 
 #include "executor/dynamixel/control_table.hpp"
 #include "base/number_text.hpp"
-#include "base/exit_codes.hpp"
 #include "robot/program_check.hpp"
 #include "robot/servo_conversion.hpp"
 
@@ -30,7 +29,7 @@ std::string servo_name(const robot::RobotDescription& robot, std::size_t k) {
 
 std::int32_t decode_position(const robot::ServoConfig& servo, std::span<const std::uint8_t> data) {
   if (data.size() == 4)
-    return static_cast<std::int32_t>(data[0] | (data[1] << 8) | (data[2] << 16) | (static_cast<std::uint32_t>(data[3]) << 24));
+    return int32_le(data);
   const std::uint16_t raw = make_word(data[0], data[1]);
   if (servo.mode == robot::ServoMode::multi_turn) return static_cast<std::int16_t>(raw);
   return raw;
@@ -73,13 +72,13 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
                                                         const formats::Program& program, std::size_t from_sample,
                                                         const ReplyTiming& timing) {
   if (program.header.robot_fingerprint != robot.fingerprint)
-    return PreflightFailure{kExitValidation, "the program was made for robot '" + program.header.robot_name +
+    return PreflightFailure{FailureKind::program_invalid, "the program was made for robot '" + program.header.robot_name +
                                                  "' (fingerprint " + program.header.robot_fingerprint.substr(0, 12) +
                                                  "...), not for '" + robot.name + "' (" + robot.fingerprint.substr(0, 12) + "...)"};
   if (auto v = robot::check_program(robot, program.body))
-    return PreflightFailure{kExitValidation, "program check failed: " + v->describe()};
+    return PreflightFailure{FailureKind::program_invalid, "program check failed: " + v->describe()};
   if (from_sample >= program.body.samples.size())
-    return PreflightFailure{kExitValidation, "--from-sample " + std::to_string(from_sample) + " is past the last sample " +
+    return PreflightFailure{FailureKind::program_invalid, "--from-sample " + std::to_string(from_sample) + " is past the last sample " +
                                                  std::to_string(program.body.samples.size() - 1)};
   if (!is_rest_sample(program.body, from_sample)) {
     // The approach ends at rest; a sample in motion would follow it with a jump to full speed
@@ -92,14 +91,14 @@ std::optional<PreflightFailure> check_program_for_robot(const robot::RobotDescri
     std::size_t after = from_sample + 1;
     while (after < program.body.samples.size() && !is_rest_sample(program.body, after)) ++after;
     m += after < program.body.samples.size() ? ", nearest later " + std::to_string(after) : ", none later";
-    return PreflightFailure{kExitValidation, m};
+    return PreflightFailure{FailureKind::program_invalid, m};
   }
   const double cycle_us = cycle_worst_case_us(timing, robot.bus.protocol);
   if (cycle_us > program.body.period_s * 1e6) {
     const char* cycle = robot.bus.protocol == robot::Protocol::v2
                             ? "one cycle (SYNC_WRITE and a SYNC_READ of every servo with its timeout) needs "
                             : "one cycle (SYNC_WRITE and one READ with its timeout) needs ";
-    return PreflightFailure{kExitValidation,
+    return PreflightFailure{FailureKind::program_invalid,
                             scara::concat(cycle, scara::format_fixed(cycle_us, 0), " us at ", std::to_string(timing.baud_rate),
                                             " bps, more than the period of ",
                                             scara::format_fixed(program.body.period_s * 1e6, 0), " us")};
@@ -119,7 +118,7 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     int us;
     ~Restore() { bus.set_turnaround_us(us); }
   } restore{bus, streaming_turnaround_us};
-  auto fail = [](std::string message) { return Unexpected(PreflightFailure{kExitPreflight, std::move(message)}); };
+  auto fail = [](std::string message) { return Unexpected(PreflightFailure{FailureKind::preflight_refused, std::move(message)}); };
   const robot::Protocol protocol = robot.bus.protocol;
   for (std::size_t k = 0; k < robot::kJointCount; ++k) {
     const robot::JointDescription& joint = robot.joints[k];

@@ -10,15 +10,16 @@
 #include <vector>
 
 #include "executor/dynamixel/bus.hpp"
+#include "executor/run/failure.hpp"
 #include "formats/program.hpp"
 #include "robot/description.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::executor {
 
-//! Why pre-flight refused, with the exit code the CLI uses.
+//! Why pre-flight refused.
 struct PreflightFailure {
-  int exit_code = 0;    //!< kExitValidation for the program, kExitPreflight for the servos
+  FailureKind kind = FailureKind::preflight_refused;  //!< program_invalid for the program, preflight_refused for the servos
   std::string message;  //!< one line naming the servo or sample
 };
 

@@ -8,10 +8,6 @@
 namespace scara::executor {
 namespace {
 
-std::int32_t int32_at(const std::vector<std::uint8_t>& d, std::size_t at) {
-  return static_cast<std::int32_t>(d[at] | (d[at + 1] << 8) | (d[at + 2] << 16) | (static_cast<std::uint32_t>(d[at + 3]) << 24));
-}
-
 const char* mode_name(std::uint8_t mode) {
   if (mode == reg2::kPositionMode) return "Position Control";
   if (mode == reg2::kExtendedPositionMode) return "Extended Position Control";
@@ -48,13 +44,13 @@ std::optional<std::string> check_servo_registers_v2(const robot::RobotDescriptio
 
   auto offset = read(reg2::kHomingOffset, 4);
   if (!offset) return read_failure;
-  s.homing_offset = int32_at(*offset, 0);
+  s.homing_offset = int32_le(*offset, 0);
   if (s.homing_offset != 0) return name + " has Homing Offset (address 20) = " + std::to_string(s.homing_offset) + ", needs 0";
 
   auto limits = read(reg2::kMaxPositionLimit, 8);  // Max then Min Position Limit
   if (!limits) return read_failure;
-  s.max_position_limit = int32_at(*limits, 0);
-  s.min_position_limit = int32_at(*limits, 4);
+  s.max_position_limit = int32_le(*limits, 0);
+  s.min_position_limit = int32_le(*limits, 4);
   if (!multi_turn) {
     const std::string text = "position limits " + std::to_string(s.min_position_limit) + ".." + std::to_string(s.max_position_limit);
     for (std::size_t i = 0; i < program.samples.size(); ++i) {
@@ -68,7 +64,7 @@ std::optional<std::string> check_servo_registers_v2(const robot::RobotDescriptio
   // caps Profile Velocity too; a servo that capped it would lag the program, so none may exceed it.
   auto velocity_limit = read(reg2::kVelocityLimit, 4);
   if (!velocity_limit) return read_failure;
-  const std::int32_t limit = int32_at(*velocity_limit, 0);
+  const std::int32_t limit = int32_le(*velocity_limit, 0);
   for (std::size_t i = 0; i < program.samples.size(); ++i) {
     const std::uint16_t speed = program.samples[i].moving_speed[k];
     if (speed > limit)

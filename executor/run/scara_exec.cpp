@@ -169,15 +169,15 @@ int scara::executor::run_scara_exec(int argc, const char* const* argv, std::ostr
     std::string report;
     const executor::ExecuteOutcome outcome = executor::dry_run(*robot, *program, options, robot->bus.baud_rate, report);
     out << report;
-    if (outcome.exit_code != kExitOk) err << "scara-exec: " << outcome.reason << "\n";
-    return outcome.exit_code;
+    if (outcome.failure) err << "scara-exec: " << outcome.reason << "\n";
+    return exit_code(outcome);
   }
 
   // A program for another robot, or past its limits, is refused before a simulator or a bus starts.
   if (auto failure = executor::check_program_for_robot(
           *robot, *program, options.from_sample, executor::ReplyTiming{robot->bus.baud_rate, 0, options.turnaround_us})) {
     err << "scara-exec: " << failure->message << "\n";
-    return failure->exit_code;
+    return exit_code(failure->kind);
   }
 
   std::unique_ptr<executor::PtySimulator> simulator;
@@ -232,10 +232,10 @@ int scara::executor::run_scara_exec(int argc, const char* const* argv, std::ostr
   if (!outcome.note.empty()) err << "scara-exec: note: " << outcome.note << "\n";
   out << outcome.summary;
   out.flush();
-  if (outcome.exit_code != kExitOk) err << "scara-exec: " << outcome.reason << "\n";
-  if (!out && outcome.exit_code == kExitOk) {
+  if (outcome.failure) err << "scara-exec: " << outcome.reason << "\n";
+  if (!out && !outcome.failure) {
     err << "scara-exec: the summary could not be written to stdout (the run itself finished)\n";
     return kExitOutput;
   }
-  return outcome.exit_code;
+  return exit_code(outcome);
 }

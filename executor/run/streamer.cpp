@@ -10,7 +10,6 @@
 #include "executor/run/preflight.hpp"
 #include "executor/run/realtime.hpp"
 #include "base/number_text.hpp"
-#include "base/exit_codes.hpp"
 #include "robot/servo_conversion.hpp"
 #include "robot/units.hpp"
 
@@ -38,19 +37,6 @@ std::string display_value(std::size_t joint, double value) {
 
 }  // namespace
 
-int StopReason::exit_code() const {
-  switch (kind) {
-    case Kind::interrupted: return kExitInterrupted;
-    case Kind::servo_silent: return kExitServoSilent;
-    case Kind::corrupt_replies: return kExitCorruptReplies;
-    case Kind::servo_error: return kExitServoError;
-    case Kind::following_error: return kExitFollowingError;
-    case Kind::io: return kExitServoSilent;
-    case Kind::stalled: return kExitStalled;
-  }
-  return kExitInternal;
-}
-
 void StallStats::add(const StallStats& other) {
   host_stalls += other.host_stalls;
   longest_host_stall_s = std::max(longest_host_stall_s, other.longest_host_stall_s);
@@ -71,9 +57,8 @@ void goal_entries(const robot::RobotDescription& robot, const std::array<std::in
     const auto speed = moving_speed[k];
     if (v2) {
       const auto goal = static_cast<std::uint32_t>(goal_tick[k]);
-      entry->data.assign({low_byte(speed), high_byte(speed), 0, 0, static_cast<std::uint8_t>(goal),
-                          static_cast<std::uint8_t>(goal >> 8), static_cast<std::uint8_t>(goal >> 16),
-                          static_cast<std::uint8_t>(goal >> 24)});
+      entry->data.assign({low_byte(speed), high_byte(speed), 0, 0});
+      append_le(entry->data, goal, 4);
     } else {
       const auto goal = static_cast<std::uint16_t>(static_cast<std::int16_t>(goal_tick[k]));
       entry->data.assign({low_byte(goal), high_byte(goal), low_byte(speed), high_byte(speed)});

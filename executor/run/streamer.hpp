@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "executor/dynamixel/bus.hpp"
+#include "executor/run/failure.hpp"
 #include "robot/description.hpp"
 #include "robot/program.hpp"
 
@@ -27,13 +28,11 @@ namespace scara::executor {
 
 //! Why streaming stopped early.
 struct StopReason {
-  enum class Kind { interrupted, servo_silent, corrupt_replies, servo_error, following_error, io, stalled };
+  using Kind = FailureKind;  //!< interrupted, servo_silent, corrupt_replies, servo_error, following_error, io, stalled
   Kind kind = Kind::interrupted;
   std::optional<std::size_t> joint;  //!< index of the faulty servo's joint; none for a signal or a port failure
   std::size_t sample = 0;     //!< program sample index being sent when it stopped
   std::string message;        //!< one line naming the servo and the sample
-
-  int exit_code() const;
 };
 
 //! What happened in one cycle, for the log and the summary.

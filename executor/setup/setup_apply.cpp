@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "base/number_text.hpp"
-#include "base/exit_codes.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::executor {
@@ -12,7 +11,7 @@ using scara::concat;
 
 namespace {
 
-SetupFailure failure(int code, std::string message) { return SetupFailure{code, std::move(message)}; }
+SetupFailure failure(FailureKind kind, std::string message) { return SetupFailure{kind, std::move(message)}; }
 
 std::string where(int id, int bps) { return concat("ID ", std::to_string(id), " at ", rate_text(bps)); }
 
@@ -31,23 +30,23 @@ std::optional<SetupFailure> configure_servo(SetupBus& bus, const robot::RobotDes
   const std::string name = joint_label(robot, joint);
   int bps = servo.baud_bps;
   std::uint8_t id = servo.id;
-  if (auto e = bus.use_baud(bps)) return failure(kExitBadInput, *e);
+  if (auto e = bus.use_baud(bps)) return failure(FailureKind::bad_input, *e);
   for (const Change& c : changes_to(servo, targets)) {
     const std::string what = concat(setting_name(c.setting), " = ", bus.describe_value(c.setting, c.to, model));
     if (auto e = bus.write(id, c.setting, c.to, model))
-      return failure(kExitSetupWrite, concat(name, ": writing ", what, " to ", where(id, bps), ": ", *e));
+      return failure(FailureKind::setup_write, concat(name, ": writing ", what, " to ", where(id, bps), ": ", *e));
     if (c.setting == Setting::id) id = static_cast<std::uint8_t>(c.to);
     if (c.setting == Setting::baud_rate) {
       bps = bus.baud_bps(c.to, model);
-      if (auto e = bus.use_baud(bps)) return failure(kExitBadInput, *e);
+      if (auto e = bus.use_baud(bps)) return failure(FailureKind::bad_input, *e);
     }
     auto back = bus.read_servo(id);
     if (!back)
-      return failure(kExitSetupWrite, concat(name, ": after writing ", what, " it does not answer at ", where(id, bps), " (",
+      return failure(FailureKind::setup_write, concat(name, ": after writing ", what, " it does not answer at ", where(id, bps), " (",
                                              back.error(), "); run setup again to find it"));
     const auto got = back->get(c.setting);
     if (got != c.to)
-      return failure(kExitSetupWrite, concat(name, ": wrote ", what, " but it reads back ",
+      return failure(FailureKind::setup_write, concat(name, ": wrote ", what, " but it reads back ",
                                              got ? bus.describe_value(c.setting, *got, model) : std::string("nothing")));
     person.say(concat("  ", name, ": ", setting_name(c.setting), " ", bus.describe_value(c.setting, c.from, model), " -> ",
                       bus.describe_value(c.setting, c.to, model), ", read back"));
@@ -58,25 +57,25 @@ std::optional<SetupFailure> configure_servo(SetupBus& bus, const robot::RobotDes
 std::optional<SetupFailure> verify_chain(SetupBus& bus, const robot::RobotDescription& robot, const SetupPlan& plan,
                                          SetupOperator& person) {
   const int bps = robot.bus.baud_rate;
-  if (auto e = bus.use_baud(bps)) return failure(kExitBadInput, *e);
+  if (auto e = bus.use_baud(bps)) return failure(FailureKind::bad_input, *e);
   for (const JointPlan& j : plan.joints) {
     const robot::ServoConfig& want = robot.joints[j.joint].servo;
     const std::string name = joint_label(robot, j.joint);
     const auto id = static_cast<std::uint8_t>(want.id);
     const auto found = bus.discover(std::span(&id, 1));
-    if (!found) return failure(kExitBadInput, found.error());
+    if (!found) return failure(FailureKind::bad_input, found.error());
     const std::vector<PingHit>& hits = *found;
-    if (hits.empty()) return failure(kExitServoSilent, concat(name, " does not answer at ", where(id, bps)));
+    if (hits.empty()) return failure(FailureKind::servo_silent, concat(name, " does not answer at ", where(id, bps)));
     if (hits[0].outcome == PingOutcome::garbled)
-      return failure(kExitPreflight, concat("more than one servo answers as ", where(id, bps), ": ", name,
+      return failure(FailureKind::preflight_refused, concat("more than one servo answers as ", where(id, bps), ": ", name,
                                             " must be the only one with its ID"));
     auto s = bus.read_servo(id);
-    if (!s) return failure(kExitSetupWrite, concat(name, ": ", s.error()));
+    if (!s) return failure(FailureKind::setup_write, concat(name, ": ", s.error()));
     if (s->model != want.model)
-      return failure(kExitPreflight, concat(name, ": the servo at ", where(id, bps), " is not an ", want.model->name));
+      return failure(FailureKind::preflight_refused, concat(name, ": the servo at ", where(id, bps), " is not an ", want.model->name));
     const std::vector<Change> left = changes_to(*s, j.targets);
     if (!left.empty())
-      return failure(kExitSetupWrite, concat(name, ": ", setting_name(left[0].setting), " reads ",
+      return failure(FailureKind::setup_write, concat(name, ": ", setting_name(left[0].setting), " reads ",
                                              bus.describe_value(left[0].setting, left[0].from, *want.model), ", not ",
                                              bus.describe_value(left[0].setting, left[0].to, *want.model)));
     person.say(concat("  ", name, ": answers at ", where(id, bps), " and holds every setting"));
@@ -100,7 +99,7 @@ std::optional<SetupFailure> apply_one_at_a_time(SetupBus& bus, const robot::Robo
   for (const JointPlan& j : plan.joints)
     if (!j.ready()) to_do.push_back(&j);
   if (to_do.empty())
-    return failure(kExitPreflight, concat("servos that are not in the description collide (", plan.one_at_a_time_reasons.front(),
+    return failure(FailureKind::preflight_refused, concat("servos that are not in the description collide (", plan.one_at_a_time_reasons.front(),
                                           "): take them off the bus"));
   std::vector<std::size_t> done;
   for (const JointPlan* j : to_do) {
@@ -108,7 +107,7 @@ std::optional<SetupFailure> apply_one_at_a_time(SetupBus& bus, const robot::Robo
     const robot::ServoConfig& want = robot.joints[k].servo;
     for (;;) {
       if (!person.wait_for(concat("Connect ONLY ", servo_to_connect(robot, k), "; every other servo off the bus.")))
-        return failure(kExitInterrupted, concat("stopped before ", robot::kJointNames[k], " was set up; run setup again to go on"));
+        return failure(FailureKind::interrupted, concat("stopped before ", robot::kJointNames[k], " was set up; run setup again to go on"));
       person.say("scanning...");
       auto scan = scan_bus(bus, scope);
       if (!scan) return scan.error();
@@ -143,7 +142,7 @@ std::optional<SetupFailure> apply_one_at_a_time(SetupBus& bus, const robot::Robo
     }
   }
   if (!person.wait_for("Connect every servo of the arm again."))
-    return failure(kExitInterrupted, "stopped before the whole chain was checked; run setup again to check it");
+    return failure(FailureKind::interrupted, "stopped before the whole chain was checked; run setup again to check it");
   person.say("checking the chain:");
   return verify_chain(bus, robot, plan, person);
 }

@@ -20,7 +20,7 @@ class SetupOperator {
 };
 
 //! Writes each change of one servo (found at its rate and ID) and reads it back. The exit code
-//! for a refused write or a wrong read-back is kExitSetupWrite.
+//! for a refused write or a wrong read-back is FailureKind::setup_write.
 std::optional<SetupFailure> configure_servo(SetupBus& bus, const robot::RobotDescription& robot, std::size_t joint,
                                             const FoundServo& servo, const std::vector<SettingValue>& targets,
                                             SetupOperator& person);
@@ -35,7 +35,7 @@ std::optional<SetupFailure> apply_in_place(SetupBus& bus, const robot::RobotDesc
 
 //! Every joint that is not ready, each alone on the bus: the person connects only that servo,
 //! the bus is scanned (scope), the one servo found is configured; then all are connected again
-//! and verify_chain runs. A person who stops gets kExitInterrupted.
+//! and verify_chain runs. A person who stops gets FailureKind::interrupted.
 std::optional<SetupFailure> apply_one_at_a_time(SetupBus& bus, const robot::RobotDescription& robot, const SetupPlan& plan,
                                                 const ScanScope& scope, SetupOperator& person);
 

@@ -63,8 +63,6 @@ std::string describe_plain_value(Setting setting, std::int32_t value) {
   }
 }
 
-bool same_rate(int a_bps, int b_bps) { return std::abs(a_bps - b_bps) <= 0.03 * std::max(a_bps, b_bps); }
-
 std::optional<std::string> set_line_rate(SerialPort& port, int bps) {
   if (auto e = configure_raw_8n1(port.fd(), bps)) return concat(port.device(), ": cannot set ", std::to_string(bps), " bps: ", *e);
   ioctl(port.fd(), TCFLSH, TCIFLUSH);  // what came at the old rate; every instruction sent has left the wire

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "executor/dynamixel/baud.hpp"
 #include "executor/dynamixel/bus.hpp"
 #include "executor/dynamixel/serial_port.hpp"
 #include "robot/description.hpp"
@@ -98,9 +99,6 @@ class SetupBus {
 std::string_view setting_name(Setting s);
 //! A value whose meaning is the same in both protocols: "250 (500 us)", "2 (every instruction)", else the number.
 std::string describe_plain_value(Setting setting, std::int32_t value);
-
-//! Whether two bit rates are within a UART's tolerance of each other (3 %, ROBOTIS e-Manual).
-bool same_rate(int a_bps, int b_bps);
 
 //! A joint's limits in its servo's ticks, lowest first, rounded outward (a goal at a limit stays
 //! inside); or why they do not fit the model's range.

@@ -63,9 +63,7 @@ constexpr std::array<Setting, 8> kEepromSettings{Setting::id,
                                                  Setting::min_position_limit};
 
 std::int32_t value_at(const std::vector<std::uint8_t>& bytes, std::size_t at, std::uint8_t size) {
-  std::uint32_t raw = 0;
-  for (int i = size - 1; i >= 0; --i) raw = (raw << 8) | bytes[at + static_cast<std::size_t>(i)];
-  return static_cast<std::int32_t>(raw);  // the 4-byte items are signed
+  return static_cast<std::int32_t>(unsigned_le(bytes, at, size));  // the 4-byte items are signed
 }
 
 std::string_view operating_mode_name(std::int32_t mode) {
@@ -220,7 +218,7 @@ std::optional<std::string> Protocol2SetupBus::write(std::uint8_t id, Setting set
   if (p.size == 0) return concat(setting_name(setting), " is not a Protocol 2.0 setting");
   Bus& bus = *bus_;
   std::vector<std::uint8_t> data;
-  for (int i = 0; i < p.size; ++i) data.push_back(static_cast<std::uint8_t>(static_cast<std::uint32_t>(value) >> (8 * i)));
+  append_le(data, static_cast<std::uint32_t>(value), p.size);
   // Below level 2 a WRITE gets no status: the caller's read-back is the proof either way.
   std::uint8_t level = 2;
   if (auto r = bus.read(id, reg2::kStatusReturnLevel, 1); r && r->data.size() == 1) level = r->data[0];

@@ -80,7 +80,7 @@ std::optional<std::vector<int>> parse_rates(const std::string& text) {
 
 int report(std::ostream& err, const SetupFailure& f) {
   err << "scara-exec setup: " << f.message << "\n";
-  return f.exit_code;
+  return exit_code(f.kind);
 }
 
 }  // namespace
@@ -167,7 +167,7 @@ int run_setup_command(int argc, const char* const* argv, std::ostream& out, std:
   auto plan = plan_setup(bus, *robot, *scan);
   if (!plan) {
     SetupFailure failure = plan.error();
-    if (failure.exit_code == kExitServoSilent && others > 0)
+    if (failure.kind == FailureKind::servo_silent && others > 0)
       failure.message += concat(" (", other_bus.protocol(), " servos answered, but the description's models speak ",
                                 bus.protocol(), ")");
     return report(err, failure);

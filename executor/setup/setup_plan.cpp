@@ -5,7 +5,6 @@
 #include <utility>
 
 #include "base/number_text.hpp"
-#include "base/exit_codes.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::executor {
@@ -34,9 +33,9 @@ Expected<ScanResult, SetupFailure> scan_bus(SetupBus& bus, const ScanScope& scop
   scan.ids_per_rate = scope.ids.size();
   for (int bps : scope.rates) {
     const auto start = std::chrono::steady_clock::now();
-    if (auto e = bus.use_baud(bps)) return Unexpected(SetupFailure{kExitBadInput, *e});
+    if (auto e = bus.use_baud(bps)) return Unexpected(SetupFailure{FailureKind::bad_input, *e});
     auto hits = bus.discover(scope.ids);
-    if (!hits) return Unexpected(SetupFailure{kExitBadInput, concat(hits.error(), " at ", rate_text(bps))});
+    if (!hits) return Unexpected(SetupFailure{FailureKind::bad_input, concat(hits.error(), " at ", rate_text(bps))});
     for (const PingHit& hit : *hits) {
       if (hit.outcome == PingOutcome::garbled) {
         scan.garbled.push_back({bps, hit.id});
@@ -168,32 +167,32 @@ std::string ids_text(const std::vector<const FoundServo*>& servos) {
 std::optional<SetupFailure> refuse_to_change(const SetupBus& bus, const FoundServo& s, const std::string& who) {
   const std::string at = concat(who, ", answering as ID ", std::to_string(s.id), " at ", rate_text(s.baud_bps));
   if (!s.model)
-    return SetupFailure{kExitPreflight, concat(at, ", is ", bus.describe_mode(s), " (", bus.protocol(), "): take it off the bus")};
+    return SetupFailure{FailureKind::preflight_refused, concat(at, ", is ", bus.describe_mode(s), " (", bus.protocol(), "): take it off the bus")};
   if (s.torque_on)
-    return SetupFailure{kExitPreflight, concat(at, ", has torque on: setup changes nothing while a servo may be holding the "
+    return SetupFailure{FailureKind::preflight_refused, concat(at, ", has torque on: setup changes nothing while a servo may be holding the "
                                                    "arm (switch the servo power off and on, then run setup again)")};
   if (s.eeprom_locked)
-    return SetupFailure{kExitPreflight, concat(at, ", has its EEPROM locked (Lock = 1 until the power is switched off): "
+    return SetupFailure{FailureKind::preflight_refused, concat(at, ", has its EEPROM locked (Lock = 1 until the power is switched off): "
                                                    "switch the servo power off and on, then run setup again")};
   return std::nullopt;
 }
 
 Expected<SetupPlan, SetupFailure> plan_setup(const SetupBus& bus, const robot::RobotDescription& robot, const ScanResult& scan) {
-  const auto fail = [](int code, std::string message) { return Unexpected(SetupFailure{code, std::move(message)}); };
+  const auto fail = [](FailureKind kind, std::string message) { return Unexpected(SetupFailure{kind, std::move(message)}); };
   for (const FoundServo& s : scan.servos)
     if (!s.model) return Unexpected(*refuse_to_change(bus, s, "the servo"));
   if (!scan.unreadable.empty())
-    return fail(kExitPreflight, concat(scan.unreadable.front(), ": it answers PING but its settings cannot be read "
+    return fail(FailureKind::preflight_refused, concat(scan.unreadable.front(), ": it answers PING but its settings cannot be read "
                                                                 "(Status Return Level 0 answers PING only)"));
   if (scan.servos.empty() && scan.garbled.empty())
-    return fail(kExitServoSilent, concat("no servo answered at any of the ", std::to_string(scan.rates.size()),
+    return fail(FailureKind::servo_silent, concat("no servo answered at any of the ", std::to_string(scan.rates.size()),
                                          " rates scanned: check the power supply, the cable and the port"));
 
   SetupPlan plan;
   std::vector<bool> taken(scan.servos.size(), false);
   for (std::size_t k = 0; k < robot.joints.size(); ++k) {
     auto targets = bus.targets(robot.joints[k], robot.bus.baud_rate);
-    if (!targets) return fail(kExitBadInput, concat(joint_label(robot, k), ": ", targets.error()));
+    if (!targets) return fail(FailureKind::bad_input, concat(joint_label(robot, k), ": ", targets.error()));
     plan.joints.push_back({k, std::nullopt, std::move(*targets), {}});
   }
   const auto garbled_id = [&](int id) {
@@ -226,7 +225,7 @@ Expected<SetupPlan, SetupFailure> plan_setup(const SetupBus& bus, const robot::R
     if (servos.size() < joints.size() && scan.garbled.empty()) {
       std::string names;
       for (const JointPlan* j : joints) names += concat(names.empty() ? "" : ", ", joint_label(robot, j->joint));
-      return fail(kExitServoSilent, concat("no ", model.name, " servo on the bus for ", names, " (",
+      return fail(FailureKind::servo_silent, concat("no ", model.name, " servo on the bus for ", names, " (",
                                            std::to_string(servos.size()), " ", model.name,
                                            " found that no other joint has): connect it and run setup again"));
     }

@@ -7,14 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "executor/run/failure.hpp"
 #include "executor/setup/setup_bus.hpp"
 #include "robot/description.hpp"
 
 namespace scara::executor {
 
-//! Why setup stops, with the exit code the CLI returns.
+//! Why setup stops.
 struct SetupFailure {
-  int exit_code = 0;
+  FailureKind kind = FailureKind::bad_input;
   std::string message;
 };
 

@@ -58,9 +58,7 @@ std::vector<LoggedGoal> goals_written(const std::vector<LoggedInstruction>& log)
     for_each_write(e, [&](std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data) {
       if (address > goal_address || address + data.size() < goal_address + goal_bytes) return;
       const std::size_t at = goal_address - address;
-      const std::int32_t goal = v2 ? static_cast<std::int32_t>(data[at] | (data[at + 1] << 8) | (data[at + 2] << 16) |
-                                                               (static_cast<std::uint32_t>(data[at + 3]) << 24))
-                                   : static_cast<std::int16_t>(make_word(data[at], data[at + 1]));
+      const std::int32_t goal = v2 ? int32_le(data, at) : static_cast<std::int16_t>(make_word(data[at], data[at + 1]));
       goals.push_back({e.t_s, id, goal});
     });
   }

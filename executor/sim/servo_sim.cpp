@@ -9,19 +9,6 @@
 
 namespace scara::executor {
 
-std::vector<SimServoSpec> sim_servos_for(const robot::RobotDescription& robot) {
-  std::vector<SimServoSpec> servos;
-  for (const robot::JointDescription& joint : robot.joints) {
-    SimServoSpec spec;
-    spec.id = static_cast<std::uint8_t>(joint.servo.id);
-    spec.model = joint.servo.model;
-    spec.multi_turn = joint.servo.mode == robot::ServoMode::multi_turn;
-    spec.initial_position_tick = static_cast<std::int32_t>(robot::joint_to_tick(joint, 0.0).tick);
-    servos.push_back(spec);
-  }
-  return servos;
-}
-
 namespace {
 
 // Present Load while moving freely: the gear train's friction, about 10 % of full torque
@@ -36,8 +23,7 @@ bool answers_bulk_read(const robot::ServoModel& model) { return model.model_numb
 
 }  // namespace
 
-SimServo::SimServo(const SimServoSpec& spec)
-    : spec_(spec), position_tick_(spec.initial_position_tick), goal_tick_(spec.initial_position_tick) {
+SimServo::SimServo(const SimServoSpec& spec) : SimServoBase(spec) {
   load_factory_table();
   if (spec_.factory_default) {
     load_ram_power_on();
@@ -109,18 +95,6 @@ void SimServo::power_cycle() {
 
 int SimServo::baud_rate_bps() const { return executor::baud_rate_bps(memory_[reg::kBaudRate], *spec_.model); }
 
-bool SimServo::hears(int line_bps) const {
-  const double own = baud_rate_bps();
-  return std::abs(line_bps - own) <= 0.03 * own;
-}
-
-bool SimServo::take_garbled(double t_s) {
-  const SimFaults& f = spec_.faults;
-  if (!f.garbled_from_s || t_s < *f.garbled_from_s || garbled_taken_ >= f.garbled_count) return false;
-  ++garbled_taken_;
-  return true;
-}
-
 bool SimServo::answers(Instruction code) const {
   if (code == Instruction::ping) return true;
   if (code == Instruction::read) return status_return_level() >= 1;
@@ -142,10 +116,6 @@ bool SimServo::multi_turn() const {
 double SimServo::divider() const { return std::max<std::uint8_t>(memory_[reg::kResolutionDivider], 1); }
 
 std::int16_t SimServo::multi_turn_offset() const { return static_cast<std::int16_t>(word(reg::kMultiTurnOffset)); }
-
-bool SimServo::silent_at(double t_s) const {
-  return !connected_ || spec_.faults.absent || (spec_.faults.silent_after_s && t_s >= *spec_.faults.silent_after_s);
-}
 
 void SimServo::shutdown_on(std::uint8_t bit) {
   hardware_error_ |= bit;
@@ -275,35 +245,10 @@ std::uint8_t SimServo::status_error() const {
   return error;
 }
 
-bool drops_reply(const SimFaults& faults, double t_s, std::mt19937_64& random) {
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  return t_s >= faults.rates_from_s && faults.drop_rate > 0 && uniform(random) < faults.drop_rate;
-}
-
-void corrupt_reply(std::vector<std::uint8_t>& bytes, std::size_t first, const SimFaults& faults, double t_s,
-                   std::mt19937_64& random) {
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  if (t_s < faults.rates_from_s || faults.corrupt_rate <= 0 || !(uniform(random) < faults.corrupt_rate)) return;
-  std::uniform_int_distribution<std::size_t> pick(first, bytes.size() - 1);
-  bytes[pick(random)] ^= 0x5A;
-}
-
-ServoChain::ServoChain(std::vector<SimServoSpec> servos, std::uint64_t seed) : random_(seed) {
-  for (const SimServoSpec& s : servos) servos_.emplace_back(s);
-}
-
 SimServo* ServoChain::servo(std::uint8_t id) {
   for (SimServo& s : servos_)
     if (s.id() == id) return &s;
   return nullptr;
-}
-
-bool ServoChain::anyone_hears(int line_bps) const {
-  return std::any_of(servos_.begin(), servos_.end(), [&](const SimServo& s) { return s.hears(line_bps); });
-}
-
-bool ServoChain::listening(const SimServo& servo, double t_s, std::optional<int> line_bps) const {
-  return !servo.silent_at(t_s) && (!line_bps || servo.hears(*line_bps));
 }
 
 std::optional<SimReply> ServoChain::status(SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,

@@ -21,8 +21,7 @@ constexpr std::uint8_t kResetAllButId = 0x01;
 
 }  // namespace
 
-SimServo2::SimServo2(const SimServoSpec& spec)
-    : spec_(spec), position_tick_(spec.initial_position_tick), goal_tick_(spec.initial_position_tick) {
+SimServo2::SimServo2(const SimServoSpec& spec) : SimServoBase(spec) {
   load_factory_table(false, false);
   if (spec_.factory_default) {  // ID 1, 57 600 bps, Position mode, the factory limits
     load_ram_power_on();
@@ -46,16 +45,14 @@ SimServo2::SimServo2(const SimServoSpec& spec)
 }
 
 std::int64_t SimServo2::value(std::uint16_t address, std::uint8_t size, const std::array<std::uint8_t, kMemoryBytes>& m) const {
-  std::uint32_t raw = 0;
-  for (int i = size - 1; i >= 0; --i) raw = (raw << 8) | m[address + i];
+  const std::uint32_t raw = unsigned_le(m, address, size);
   if (size == 4) return static_cast<std::int32_t>(raw);
   if (size == 2) return static_cast<std::int16_t>(raw);
   return raw;
 }
 
 void SimServo2::set_value(std::uint16_t address, std::uint8_t size, std::int64_t v) {
-  const auto raw = static_cast<std::uint32_t>(v);
-  for (int i = 0; i < size; ++i) memory_[address + i] = static_cast<std::uint8_t>(raw >> (8 * i));
+  store_le(std::span(memory_).subspan(address), static_cast<std::uint32_t>(v), size);
 }
 
 void SimServo2::load_factory_table(bool keep_id, bool keep_baud) {
@@ -104,22 +101,6 @@ void SimServo2::factory_reset(std::uint8_t option) {
 }
 
 int SimServo2::baud_rate_bps() const { return executor::baud_rate_bps(memory_[reg2::kBaudRate], *spec_.model); }
-
-bool SimServo2::hears(int line_bps) const {
-  const double own = baud_rate_bps();
-  return std::abs(line_bps - own) <= 0.03 * own;
-}
-
-bool SimServo2::silent_at(double t_s) const {
-  return !connected_ || spec_.faults.absent || (spec_.faults.silent_after_s && t_s >= *spec_.faults.silent_after_s);
-}
-
-bool SimServo2::take_garbled(double t_s) {
-  const SimFaults& f = spec_.faults;
-  if (!f.garbled_from_s || t_s < *f.garbled_from_s || garbled_taken_ >= f.garbled_count) return false;
-  ++garbled_taken_;
-  return true;
-}
 
 bool SimServo2::answers(Instruction2 code) const {
   if (code == Instruction2::ping) return true;
@@ -219,12 +200,8 @@ bool SimServo2::action() {
   if (registered_.size() < 3) return false;
   const std::vector<std::uint8_t> p = std::exchange(registered_, {});
   memory_[reg2::kRegisteredInstruction] = 0;
-  write(static_cast<std::uint16_t>(p[0] | (p[1] << 8)), std::span(p).subspan(2));
+  write(make_word(p[0], p[1]), std::span(p).subspan(2));
   return true;
-}
-
-ServoChain2::ServoChain2(std::vector<SimServoSpec> servos, std::uint64_t seed) : random_(seed) {
-  for (const SimServoSpec& s : servos) servos_.emplace_back(s);
 }
 
 SimServo2* ServoChain2::servo(std::uint8_t id) {
@@ -232,14 +209,6 @@ SimServo2* ServoChain2::servo(std::uint8_t id) {
   for (SimServo2& s : servos_)
     if (s.id() == id) return &s;
   return nullptr;
-}
-
-bool ServoChain2::anyone_hears(int line_bps) const {
-  return std::any_of(servos_.begin(), servos_.end(), [&](const SimServo2& s) { return s.hears(line_bps); });
-}
-
-bool ServoChain2::listening(const SimServo2& servo, double t_s, std::optional<int> line_bps) const {
-  return !servo.silent_at(t_s) && (!line_bps || servo.hears(*line_bps));
 }
 
 std::optional<SimReply> ServoChain2::status(SimServo2& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s) {
@@ -264,7 +233,7 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
   std::vector<SimReply> replies;
   const std::vector<std::uint8_t>& p = instruction.parameters;
   const auto code = static_cast<Instruction2>(instruction.instruction);
-  const auto word = [&p](std::size_t at) { return static_cast<std::uint16_t>(p[at] | (p[at + 1] << 8)); };
+  const auto word = [&p](std::size_t at) { return make_word(p[at], p[at + 1]); };
 
   if (instruction.id == protocol2::kBroadcastId) {
     // Listed servos answer in the listed order, each once the one before it has: one that

@@ -13,11 +13,11 @@
 
 #include "executor/dynamixel/control_table.hpp"
 #include "executor/dynamixel/protocol2.hpp"
-#include "executor/sim/servo_sim.hpp"
+#include "executor/sim/sim_servo.hpp"
 
 namespace scara::executor {
 
-class SimServo2 {
+class SimServo2 : public SimServoBase<SimServo2> {
  public:
   explicit SimServo2(const SimServoSpec& spec);
 
@@ -31,24 +31,17 @@ class SimServo2 {
   void reboot();
   //! FACTORY_RESET with its option (0xFF all, 0x01 all but ID, 0x02 all but ID and baud rate).
   void factory_reset(std::uint8_t option);
-  bool take_garbled(double t_s);
   bool answers(protocol2::Instruction code) const;
   //! A PING status's data: model number and firmware version.
   std::vector<std::uint8_t> ping_data() const;
   //! The Alert bit when a Hardware Error Status bit is set.
   std::uint8_t status_alert() const;
 
-  const SimServoSpec& spec() const { return spec_; }
-  double position_tick() const { return position_tick_; }
   bool torque_enabled() const { return memory_[reg2::kTorqueEnable] != 0; }
   int return_delay_us() const { return memory_[reg2::kReturnDelayTime] * 2; }
   std::uint8_t status_return_level() const { return memory_[reg2::kStatusReturnLevel]; }
   std::uint8_t id() const { return memory_[reg2::kId]; }
   int baud_rate_bps() const;
-  bool hears(int line_bps) const;
-  bool silent_at(double t_s) const;
-  //! Plugs the servo into the bus or takes it off (it keeps its state meanwhile).
-  void set_connected(bool connected) { connected_ = connected; }
 
  private:
   static constexpr std::size_t kMemoryBytes = 148;
@@ -59,40 +52,28 @@ class SimServo2 {
   void load_ram_power_on();
   void raise_hardware_error(std::uint8_t bit);
 
-  SimServoSpec spec_;
   std::array<std::uint8_t, kMemoryBytes> memory_{};
   std::array<bool, kMemoryBytes> writable_{};
   std::array<bool, kMemoryBytes> defined_{};
   std::array<bool, kMemoryBytes> item_start_{};
-  double position_tick_ = 0;  //!< shaft position in ticks (Present Position less Homing Offset)
-  double goal_tick_ = 0;
-  double last_t_s_ = 0;
-  std::vector<std::uint8_t> registered_;
-  int garbled_taken_ = 0;
-  bool connected_ = true;
 };
 
 //! The Protocol 2.0 chain on one bus.
-class ServoChain2 {
+class ServoChain2 : public SimChainBase<SimServo2> {
  public:
-  ServoChain2(std::vector<SimServoSpec> servos, std::uint64_t seed = 1);
+  explicit ServoChain2(std::vector<SimServoSpec> servos, std::uint64_t seed = 1) : SimChainBase(std::move(servos), seed) {}
 
   //! Executes one instruction at time t_s; the statuses to send, in bus order.
   std::vector<SimReply> execute(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps = std::nullopt);
   //! A packet that arrived with a bad CRC: the servo its ID names answers with the CRC error.
   std::vector<SimReply> answer_bad_crc(const protocol2::Packet& garbled, double t_s, std::optional<int> line_bps = std::nullopt);
-  bool anyone_hears(int line_bps) const;
   SimServo2* servo(std::uint8_t id);
-  std::vector<SimServo2>& servos() { return servos_; }
 
  private:
   std::optional<SimReply> status(SimServo2& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s);
-  bool listening(const SimServo2& servo, double t_s, std::optional<int> line_bps) const;
   //! Servos that share an instruction's ID all execute it; their statuses overlap on the wire.
   std::vector<SimReply> execute_colliding(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps);
-  std::vector<SimServo2> servos_;
   SimServo2* alone_ = nullptr;  //!< while set, servo(id) finds this one (execute_colliding)
-  std::mt19937_64 random_;
 };
 
 }  // namespace scara::executor

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "executor/sim/servo_sim.hpp"
+#include "executor/sim/sim_servo.hpp"
 
 namespace scara::executor {
 

@@ -162,10 +162,10 @@ int main(int argc, char** argv) {
   const ExecuteOutcome outcome = execute_program(*port, robot, program, options);
   t_count_allocations = false;
   const double run_cpu_s = thread_cpu_s() - cpu_before_s;
-  const std::vector<RoundTrip> trips = outcome.exit_code == 0 ? time_transactions(*port, robot) : std::vector<RoundTrip>{};
+  const std::vector<RoundTrip> trips = exit_code(outcome) == 0 ? time_transactions(*port, robot) : std::vector<RoundTrip>{};
   (*sim)->stop();
-  if (outcome.exit_code != 0) {
-    std::fprintf(stderr, "run stopped (%d): %s\n", outcome.exit_code, outcome.reason.c_str());
+  if (exit_code(outcome) != 0) {
+    std::fprintf(stderr, "run stopped (%d): %s\n", exit_code(outcome), outcome.reason.c_str());
     return 1;
   }
   if (!outcome.note.empty()) std::printf("note: %s\n", outcome.note.c_str());

@@ -36,7 +36,7 @@ TEST_P(ExecFault, StopsHoldsAndNamesTheServoAndSample) {
   const bool v2 = robot.bus.protocol == robot::Protocol::v2;
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {f.fault}));
-  EXPECT_EQ(run.outcome.exit_code, v2 && f.exit_code_v2 ? f.exit_code_v2 : f.exit_code) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), v2 && f.exit_code_v2 ? f.exit_code_v2 : f.exit_code) << run.outcome.reason;
   const std::string& reason = run.outcome.reason;
   EXPECT_NE(reason.find(f.servo), std::string::npos) << reason;
   EXPECT_NE(reason.find(v2 && f.words_v2 ? f.words_v2 : f.words), std::string::npos) << reason;
@@ -77,7 +77,7 @@ TEST(ExecFault, ABabblingBusStopsWithinTheTimeouts) {
   const auto start = std::chrono::steady_clock::now();
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"babble=2:0.4:3"}));
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_EQ(run.outcome.exit_code, kExitCorruptReplies) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitCorruptReplies) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("corrupt replies in a row at sample "), std::string::npos) << run.outcome.reason;
   EXPECT_LT(elapsed_s, 2.5) << "the stop came after the garbage ended, not at the timeouts";
   expect_safe_writes(robot, run.log);
@@ -89,7 +89,7 @@ TEST(ExecFaultTolerance, AFewGarbledReadsAreRiddenThroughNotAServoFault) {
   const robot::RobotDescription robot = sample_robot();
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"garble=2:0.4:3"}));
-  EXPECT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
   int reads_after = 0;
   for (const LoggedInstruction& e : run.log)
@@ -103,7 +103,7 @@ TEST_P(ExecFaultToleranceOnArm, ADamagedPingInPreflightIsTriedAgain) {
   const robot::RobotDescription robot = sample_robot(GetParam().path);
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"garble=3:0:1"}));
-  EXPECT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
 }
 
@@ -112,7 +112,7 @@ TEST_P(ExecFaultToleranceOnArm, IsolatedDropsAndCorruptionsDoNotStopTheProgram) 
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program,
                                 with_faults(servos_at(robot, program.body.samples.front()), {"drop=2:0.05:0.1", "corrupt=3:0.05:0.1"}));
-  EXPECT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
 }
 
@@ -125,7 +125,7 @@ TEST(ExecFaultApproach, AFaultDuringTheApproachNamesTheApproachStep) {
   robot::ProgramSample start = program.body.samples.front();
   start.goal_tick[1] = 2048;  // theta2 at 0 deg: a 20 deg travel before the program
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, start), {"overload=3:0.1"}));
-  EXPECT_EQ(run.outcome.exit_code, kExitServoError);
+  EXPECT_EQ(exit_code(run.outcome), kExitServoError);
   EXPECT_NE(run.outcome.reason.find("servo 3 (theta3) reports overload at approach step "), std::string::npos)
       << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, 0u);
@@ -146,7 +146,7 @@ TEST_P(ExecPreflight, RefusesWithoutTorqueOrGoal) {
   const robot::RobotDescription robot = sample_robot(c.arm.path);
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {c.fault}));
-  EXPECT_EQ(run.outcome.exit_code, kExitPreflight) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitPreflight) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find(c.words), std::string::npos) << run.outcome.reason;
   EXPECT_FALSE(wrote_address(run.log, motion_registers(robot.bus.protocol).torque_enable));
   EXPECT_TRUE(goals_written(run.log).empty());
@@ -179,7 +179,7 @@ TEST(ExecTorque, AnErrorBitInTheTorqueEnableStatusRefuses) {
   const robot::RobotDescription robot = sample_robot();
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"write-error=3:8"}));
-  EXPECT_EQ(run.outcome.exit_code, kExitServoError) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitServoError) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("enabling torque: servo 3 (theta3) reports range"), std::string::npos) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("torque is on for the servos before it"), std::string::npos) << run.outcome.reason;
   std::size_t torque_writes_to_4 = 0;
@@ -195,7 +195,7 @@ TEST(ExecTorque, AChecksumErrorBitInTheTorqueEnableStatusIsTriedAgain) {
   const robot::RobotDescription robot = sample_robot();
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"write-error=2:16"}));
-  EXPECT_EQ(run.outcome.exit_code, kExitServoError) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitServoError) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("servo 2 (theta2) reports checksum"), std::string::npos) << run.outcome.reason;
   std::size_t torque_writes = 0;
   for (const LoggedInstruction& e : run.log)
@@ -230,7 +230,7 @@ TEST(ExecTorque, AnErrorInTheProtocol2TorqueEnableStatusRefuses) {
   const robot::RobotDescription robot = sample_robot(kArmV2.path);
   const formats::Program program = sample_program(robot);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"write-error=2:4"}));
-  EXPECT_EQ(run.outcome.exit_code, kExitServoError) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitServoError) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("enabling torque: servo 2 (theta2) reports data range error"), std::string::npos)
       << run.outcome.reason;
 }
@@ -241,7 +241,7 @@ TEST(ExecPreflightProgram, AReturnDelayTooLongForThePeriodIsRefused) {
   const robot::RobotDescription robot = sample_robot();
   const formats::Program program = sample_program(robot, 0.6, 0.0057);
   const SimRun run = run_on_sim(robot, program, with_faults(servos_at(robot, program.body.samples.front()), {"delay=2:254"}));
-  EXPECT_EQ(run.outcome.exit_code, kExitPreflight) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitPreflight) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("return delay of 508 us"), std::string::npos) << run.outcome.reason;
   EXPECT_FALSE(wrote_address(run.log, reg::kTorqueEnable));
 }
@@ -251,7 +251,7 @@ TEST(ExecPreflightProgram, WrongRobotFingerprintTouchesNoServo) {
   formats::Program program = sample_program(robot);
   program.header.robot_fingerprint = std::string(64, 'a');
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()));
-  EXPECT_EQ(run.outcome.exit_code, kExitValidation);
+  EXPECT_EQ(exit_code(run.outcome), kExitValidation);
   EXPECT_NE(run.outcome.reason.find("fingerprint"), std::string::npos) << run.outcome.reason;
   EXPECT_TRUE(run.log.empty());
 }
@@ -261,7 +261,7 @@ TEST(ExecPreflightProgram, ProgramOutsideTheLimitsTouchesNoServo) {
   formats::Program program = sample_program(robot);
   program.body.samples[40].goal_tick[1] += 300;  // a goal that does not quantize its planned value
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()));
-  EXPECT_EQ(run.outcome.exit_code, kExitValidation);
+  EXPECT_EQ(exit_code(run.outcome), kExitValidation);
   EXPECT_NE(run.outcome.reason.find("sample 40"), std::string::npos) << run.outcome.reason;
   EXPECT_TRUE(run.log.empty());
 }
@@ -272,7 +272,7 @@ TEST(ExecPreflightProgram, ResumePastTheEndIsRefused) {
   ExecuteOptions options;
   options.from_sample = program.body.samples.size();
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
-  EXPECT_EQ(run.outcome.exit_code, kExitValidation);
+  EXPECT_EQ(exit_code(run.outcome), kExitValidation);
   EXPECT_TRUE(run.log.empty());
 }
 
@@ -282,7 +282,7 @@ TEST(ExecPreflightProgram, PresentPoseOutsideTheLimitsHasNoApproach) {
   robot::ProgramSample start = program.body.samples.front();
   start.goal_tick[1] = 4000;  // theta2 beyond +150 deg
   const SimRun run = run_on_sim(robot, program, servos_at(robot, start));
-  EXPECT_EQ(run.outcome.exit_code, kExitPreflight);
+  EXPECT_EQ(exit_code(run.outcome), kExitPreflight);
   EXPECT_NE(run.outcome.reason.find("no safe approach"), std::string::npos) << run.outcome.reason;
   EXPECT_FALSE(wrote_address(run.log, reg::kTorqueEnable));
   EXPECT_TRUE(goals_written(run.log).empty());

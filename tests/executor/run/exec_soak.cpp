@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < runs; ++r) {
     const testing::SimRun run = testing::run_on_sim(robot, program, testing::servos_at(robot, program.body.samples.front()),
                                                     options, [](PtySimulator&) {}, /*test_allowances=*/false, sim_priority);
-    if (run.outcome.exit_code != 0) ++stops["exit " + std::to_string(run.outcome.exit_code) + ": " + run.outcome.reason];
+    if (exit_code(run.outcome) != 0) ++stops["exit " + std::to_string(exit_code(run.outcome)) + ": " + run.outcome.reason];
     stalls.add(run.outcome.stalls);
     runs_with_stalls += run.outcome.stalls.host_stalls + run.outcome.stalls.bus_silences > 0;
     worst_lateness_us = std::max(worst_lateness_us, run.outcome.max_lateness_us);

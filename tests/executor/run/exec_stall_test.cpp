@@ -50,7 +50,7 @@ class ExecStallOnArm : public ::testing::TestWithParam<Arm> {};
 
 TEST_P(ExecStallOnArm, RepliesHeldForEightPeriodsAreRiddenThrough) {
   const SimRun run = run_with_defaults("stall=1:0.5:80", GetParam());
-  EXPECT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, sample_program(sample_robot(GetParam().path)).body.samples.size());
   EXPECT_NE(run.outcome.summary.find("stalls ridden through"), std::string::npos) << run.outcome.summary;
   EXPECT_EQ(run.outcome.summary.find("bus silent 0 "), std::string::npos) << run.outcome.summary;
@@ -59,7 +59,7 @@ TEST_P(ExecStallOnArm, RepliesHeldForEightPeriodsAreRiddenThrough) {
 
 TEST_P(ExecStallOnArm, RepliesHeldPastTheLimitStopAsAStallNotASilentServo) {
   const SimRun run = run_with_defaults("stall=1:0.5:600", GetParam());
-  EXPECT_EQ(run.outcome.exit_code, kExitStalled) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitStalled) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("no servo answered in time for"), std::string::npos) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("ridden through up to 250.0 ms"), std::string::npos) << run.outcome.reason;
   EXPECT_EQ(run.outcome.reason.find("stopped answering"), std::string::npos) << run.outcome.reason;
@@ -69,7 +69,7 @@ TEST_P(ExecStallOnArm, RepliesHeldPastTheLimitStopAsAStallNotASilentServo) {
 // Protocol 2.0: servo 3's unanswered SYNC_READs come in consecutive cycles, three of them.
 TEST(ExecStall, ASilentProtocol2ServoIsCaughtAfterExactlyTheFailedReadLimit) {
   const SimRun run = run_with_defaults("silent=3:0.5", kArmV2);
-  ASSERT_EQ(run.outcome.exit_code, kExitServoSilent) << run.outcome.reason;
+  ASSERT_EQ(exit_code(run.outcome), kExitServoSilent) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("servo 3 (theta3) stopped answering (3 reads unanswered)"), std::string::npos)
       << run.outcome.reason;
   std::vector<std::size_t> reads;
@@ -89,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(Arms, ExecStallOnArm, ::testing::Values(kArmV1, kArmV2)
 
 TEST(ExecStall, ASilentServoIsStillCaughtAfterExactlyTheFailedReadLimit) {
   const SimRun run = run_with_defaults("silent=3:0.5");
-  ASSERT_EQ(run.outcome.exit_code, kExitServoSilent) << run.outcome.reason;
+  ASSERT_EQ(exit_code(run.outcome), kExitServoSilent) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("servo 3 (theta3) stopped answering (3 reads unanswered)"), std::string::npos)
       << run.outcome.reason;
   // Its unanswered READs come in consecutive cycles (one SYNC_WRITE between each), three of them,

@@ -38,7 +38,7 @@ TEST_P(ExecStreamOnArm, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
   ExecuteOptions options;
   options.log_path = csv;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
-  ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  ASSERT_EQ(exit_code(run.outcome), kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
   expect_safe_writes(robot, run.log);
   const std::size_t n = program.body.samples.size();
@@ -82,7 +82,7 @@ TEST(ExecStream, ApproachLiftsFirstThenTravelsThenLowers) {
   ExecuteOptions options;
   options.approach_fraction = 1.0;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, start), options);
-  ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  ASSERT_EQ(exit_code(run.outcome), kExitOk) << run.outcome.reason;
   expect_safe_writes(robot, run.log);
   const std::vector<std::int32_t> d1 = goals_of(run.log, robot.joints[0].servo.id);
   const std::vector<std::int32_t> t2 = goals_of(run.log, robot.joints[1].servo.id);
@@ -119,7 +119,7 @@ TEST(ExecStream, LowBaudRateStreamsTheWholeProgram) {
   ExecuteOptions options;
   options.log_path = csv;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
-  ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  ASSERT_EQ(exit_code(run.outcome), kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
   expect_safe_writes(robot, run.log);
   // Not one timeout after another: a failed read is retried next cycle, so a stop alone would
@@ -150,7 +150,7 @@ TEST(ExecStream, ResumeStartsAtTheRequestedRestSample) {
   ASSERT_LT(options.from_sample, program.body.samples.size() * 2 / 3) << "B, where the legs meet, is at rest";
   options.approach_fraction = 1.0;
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
-  ASSERT_EQ(run.outcome.exit_code, kExitOk) << run.outcome.reason;
+  ASSERT_EQ(exit_code(run.outcome), kExitOk) << run.outcome.reason;
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size() - options.from_sample);
   expect_safe_writes(robot, run.log);
   const std::size_t n = program.body.samples.size() - options.from_sample;
@@ -167,7 +167,7 @@ TEST(ExecStream, ResumeInMotionIsRefusedNamingTheNearestRestSamples) {
   options.from_sample = program.body.samples.size() / 4;  // mid-trapezoid of the first leg
   ASSERT_NE(program.body.samples[options.from_sample].goal_tick, program.body.samples[options.from_sample - 1].goal_tick);
   const SimRun run = run_on_sim(robot, program, servos_at(robot, program.body.samples.front()), options);
-  EXPECT_EQ(run.outcome.exit_code, kExitValidation) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitValidation) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("is in motion"), std::string::npos) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find(", nearest later " + std::to_string(rest)), std::string::npos) << run.outcome.reason;
   EXPECT_TRUE(run.log.empty()) << "refused before the bus";
@@ -195,7 +195,7 @@ TEST(ExecStream, SigintHoldsTheArmWithinTwoPeriods) {
                                   kill(getpid(), SIGINT);
                                 });
   sigaction(SIGINT, &previous, nullptr);
-  EXPECT_EQ(run.outcome.exit_code, kExitInterrupted) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitInterrupted) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("arm held"), std::string::npos) << run.outcome.reason;
   EXPECT_LT(run.outcome.samples_streamed, program.body.samples.size());
   expect_safe_writes(robot, run.log);
@@ -224,7 +224,7 @@ TEST(ExecStream, ASecondSignalStopsThePenLiftAndHoldsAgain) {
                                   std::this_thread::sleep_for(std::chrono::milliseconds(100));
                                   abort_lift = true;
                                 });
-  EXPECT_EQ(run.outcome.exit_code, kExitInterrupted);
+  EXPECT_EQ(exit_code(run.outcome), kExitInterrupted);
   EXPECT_NE(run.outcome.reason.find("; pen lift stopped: stopped by signal at lift step "), std::string::npos)
       << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("; held again"), std::string::npos) << run.outcome.reason;
@@ -241,7 +241,7 @@ TEST(ExecStream, AnApproachTooSlowIsRefusedBeforeItIsPlanned) {
   std::vector<SimServoSpec> servos = servos_at(robot, program.body.samples.front());
   servos[0].initial_position_tick += 2000;  // d1 away from the first sample: a real approach
   const SimRun run = run_on_sim(robot, program, servos, options);
-  EXPECT_EQ(run.outcome.exit_code, kExitPreflight) << run.outcome.reason;
+  EXPECT_EQ(exit_code(run.outcome), kExitPreflight) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("raise --approach-fraction"), std::string::npos) << run.outcome.reason;
   EXPECT_TRUE(goals_written(run.log).empty());
 }
@@ -261,7 +261,7 @@ TEST(ExecStream, ThePenLiftAfterASignalIsBoundedInTime) {
                                   std::this_thread::sleep_for(std::chrono::milliseconds(500));
                                   stop = true;  // d1 is then below 10 mm: a lift at 1 % takes over 5 s
                                 });
-  ASSERT_EQ(run.outcome.exit_code, kExitInterrupted) << run.outcome.reason;
+  ASSERT_EQ(exit_code(run.outcome), kExitInterrupted) << run.outcome.reason;
   EXPECT_NE(run.outcome.reason.find("; pen lifted to d1 = 10.00 mm"), std::string::npos) << run.outcome.reason;
   const std::string log = slurp(options.log_path);
   std::size_t lift_rows = 0;
@@ -284,7 +284,7 @@ TEST(ExecStream, AnInterruptedRunLogsOnlyWhatWasSent) {
                                   std::this_thread::sleep_for(std::chrono::milliseconds(500));
                                   stop = true;
                                 });
-  ASSERT_EQ(run.outcome.exit_code, kExitInterrupted) << run.outcome.reason;
+  ASSERT_EQ(exit_code(run.outcome), kExitInterrupted) << run.outcome.reason;
   std::istringstream log(slurp(options.log_path));
   std::string line;
   std::getline(log, line);  // the header
