@@ -9,6 +9,7 @@ find_package(Threads REQUIRED)
 add_library(scara_dynamixel STATIC
   dynamixel/bus.cpp
   dynamixel/control_table.cpp
+  dynamixel/packet_handler.cpp
   dynamixel/protocol1.cpp
   dynamixel/protocol2.cpp
   dynamixel/serial_port.cpp)
@@ -22,7 +23,6 @@ add_library(scara_executor STATIC
   run/exit_code.cpp
   run/joint_move.cpp
   run/preflight.cpp
-  run/preflight2.cpp
   run/realtime.cpp
   run/run_log.cpp
   run/streamer.cpp

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "executor/dynamixel/protocol2.hpp"
+
 namespace scara::executor {
 
 std::string BusFailure::describe() const {
@@ -24,29 +26,6 @@ std::string describe_status_error(robot::Protocol protocol, std::uint8_t error) 
 bool instruction_damaged(robot::Protocol protocol, std::uint8_t error) {
   if (protocol == robot::Protocol::v2) return protocol2::error_number(error) == protocol2::ErrorNumber::crc;
   return (error & kErrorChecksum) != 0;
-}
-
-void Bus::feed(std::span<const std::uint8_t> bytes) {
-  if (protocol_ == robot::Protocol::v2) framer_.feed(bytes);
-  else parser_.feed(bytes);
-}
-
-std::optional<Packet> Bus::next_status() {
-  if (protocol_ == robot::Protocol::v1) return parser_.next();
-  while (auto f = framer_.next()) {
-    if (!f->packet.is_status()) continue;  // an instruction (an echo, another master): not an answer
-    return Packet{f->packet.id, f->packet.error, std::move(f->packet.parameters)};
-  }
-  return std::nullopt;
-}
-
-std::size_t Bus::damage_count() const {
-  if (protocol_ == robot::Protocol::v2) return framer_.corrupt_count() + framer_.discarded_bytes();
-  return parser_.corrupt_count() + parser_.discarded_bytes();
-}
-
-std::size_t Bus::status_bytes(std::size_t data) const {
-  return (protocol_ == robot::Protocol::v2 ? protocol2::kStatusOverhead : kPacketOverhead + 1) + data;
 }
 
 bool Bus::send(const std::vector<std::uint8_t>& packet) {
@@ -97,7 +76,7 @@ std::span<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std
   };
   std::array<std::uint8_t, kReadChunkBytes> buffer{};
   if (!take_late_replies(buffer)) return fail_all(BusFailure::Kind::io);
-  const std::size_t corrupt_before = damage_count();
+  const std::size_t corrupt_before = packets_->damage_count();
   if (!send(packet)) return fail_all(BusFailure::Kind::io);
   std::vector<std::uint64_t>& seqs = seqs_;
   seqs.clear();
@@ -109,7 +88,7 @@ std::span<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std
   // cycle's SYNC_WRITE), or later if this thread was preempted inside write(); then each servo's
   // return delay and reply, and the turnaround allowance.
   const double replies_us =
-      static_cast<double>(ids.size()) * (wire_time_us(status_bytes(reply_parameters), timing_.baud_rate) + timing_.return_delay_us);
+      static_cast<double>(ids.size()) * (wire_time_us(packets_->status_bytes(reply_parameters), timing_.baud_rate) + timing_.return_delay_us);
   const auto turnaround = std::chrono::microseconds(timing_.turnaround_us);
   auto deadline = std::max(wire_free_at_, MonotonicClock::now()) + turnaround +
                   std::chrono::microseconds(std::lround(replies_us));
@@ -132,8 +111,8 @@ std::span<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std
       continue;
     }
     traffic_.bytes_in += *n;
-    feed(std::span(buffer.data(), *n));
-    while (auto p = next_status()) {
+    packets_->feed(std::span(buffer.data(), *n));
+    while (auto p = packets_->next_status()) {
       const std::optional<std::uint64_t> answers_seq = match(*p);
       const auto it = answers_seq ? std::find(seqs.begin(), seqs.end(), *answers_seq) : seqs.end();
       if (it == seqs.end()) {
@@ -159,7 +138,7 @@ std::span<Expected<StatusReply, BusFailure>> Bus::exchange(const std::vector<std
     if (held_back) std::erase_if(waiting_, [&](const Waiting& w) { return w.seq == seqs[i]; });
     held_back = true;
   }
-  const bool damaged = damage_count() != corrupt_before;
+  const bool damaged = packets_->damage_count() != corrupt_before;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (answers[i]) results.push_back(std::move(*answers[i]));
     else if (wrong_length[i] || damaged) results.push_back(Unexpected(BusFailure{BusFailure::Kind::corrupt, ids[i], {}}));
@@ -174,43 +153,40 @@ bool Bus::take_late_replies(std::span<std::uint8_t> buffer) {
     if (!n) return false;
     if (*n == 0) break;
     traffic_.bytes_in += *n;
-    feed(buffer.first(*n));
+    packets_->feed(buffer.first(*n));
   }
-  while (auto p = next_status())  // a partial packet stays: its rest comes first (the bus is in order)
+  while (auto p = packets_->next_status())  // a partial packet stays: its rest comes first (the bus is in order)
     if (match(*p)) ++late_replies_[p->id];
   return true;
 }
 
 Expected<StatusReply, BusFailure> Bus::ping(std::uint8_t id) {
-  if (protocol_ == robot::Protocol::v2) return transact(id, protocol2::encode_ping(id), kPing2DataBytes, true);
-  return transact(id, encode_ping(id), 0);
+  packets_->encode_ping(packet_, id);
+  const std::size_t data = packets_->ping_data_bytes();
+  return transact(id, packet_, data, data > 0);  // a failed 2.0 PING carries no model number
 }
 
 Expected<StatusReply, BusFailure> Bus::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) {
-  if (protocol_ == robot::Protocol::v2) protocol2::encode_read(packet_, id, address, length);
-  else encode_read(packet_, id, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(length));
+  packets_->encode_read(packet_, id, address, length);
   return transact(id, packet_, length);
 }
 
 Expected<StatusReply, BusFailure> Bus::write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t> data,
                                              bool expect_reply) {
-  const std::vector<std::uint8_t> packet = protocol_ == robot::Protocol::v2
-                                               ? protocol2::encode_write(id, address, data)
-                                               : encode_write(id, static_cast<std::uint8_t>(address), data);
-  if (expect_reply) return transact(id, packet, 0);
-  if (!send(packet)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
+  packets_->encode_write(packet_, id, address, data);
+  if (expect_reply) return transact(id, packet_, 0);
+  if (!send(packet_)) return Unexpected(BusFailure{BusFailure::Kind::io, id, port_.last_error()});
   return StatusReply{};
 }
 
 bool Bus::sync_write(std::uint16_t address, std::uint16_t data_length, std::span<const SyncWriteEntry> entries) {
-  if (protocol_ == robot::Protocol::v2) protocol2::encode_sync_write(packet_, address, data_length, entries);
-  else encode_sync_write(packet_, static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(data_length), entries);
+  packets_->encode_sync_write(packet_, address, data_length, entries);
   return send(packet_);
 }
 
 std::span<Expected<StatusReply, BusFailure>> Bus::sync_read(std::uint16_t address, std::uint16_t length,
                                                             std::span<const std::uint8_t> ids) {
-  protocol2::encode_sync_read(packet_, address, length, ids);
+  packets_->encode_sync_read(packet_, address, length, ids);
   return exchange(packet_, ids, length);
 }
 

@@ -5,14 +5,15 @@
 #include <array>
 #include <cstddef>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "executor/dynamixel/packet_handler.hpp"
 #include "executor/dynamixel/protocol1.hpp"
-#include "executor/dynamixel/protocol2.hpp"
 #include "executor/dynamixel/serial_port.hpp"
 #include "base/expected.hpp"
 #include "robot/servo_model.hpp"
@@ -52,9 +53,9 @@ struct BusTraffic {
 class Bus {
  public:
   Bus(SerialPort& port, const ReplyTiming& timing, robot::Protocol protocol = robot::Protocol::v1)
-      : port_(port), timing_(timing), protocol_(protocol) {}
+      : port_(port), timing_(timing), packets_(make_packet_handler(protocol)) {}
 
-  robot::Protocol protocol() const { return protocol_; }
+  robot::Protocol protocol() const { return packets_->protocol(); }
   //! PING: answered whatever the status return level (2.0: the data is model number and firmware).
   Expected<StatusReply, BusFailure> ping(std::uint8_t id);
   //! READ of length bytes from address; the reply's data holds exactly length bytes.
@@ -91,22 +92,12 @@ class Bus {
   std::span<Expected<StatusReply, BusFailure>> exchange(const std::vector<std::uint8_t>& packet,
                                                         std::span<const std::uint8_t> ids, std::size_t reply_parameters,
                                                         bool error_without_data = false);
-  //! Feeds received bytes to the protocol's parser.
-  void feed(std::span<const std::uint8_t> bytes);
-  //! The next valid status packet (code = its error byte or field), whatever the protocol.
-  std::optional<Packet> next_status();
-  //! Parser failures so far: checksum/CRC failures and bytes that formed no packet.
-  std::size_t damage_count() const;
-  //! Bytes on the wire of a status with this many data bytes (2.0: without stuffing).
-  std::size_t status_bytes(std::size_t data) const;
   //! Reads and parses what arrived since the last transaction, counting late replies; false on
   //! an I/O error.
   bool take_late_replies(std::span<std::uint8_t> buffer);
   static constexpr int kMaxLateChunks = 16;
   //! Bytes taken from the port per read: more than a cycle's replies.
   static constexpr std::size_t kReadChunkBytes = 512;
-  //! A Protocol 2.0 PING status carries the model number (2 bytes) and the firmware version.
-  static constexpr std::size_t kPing2DataBytes = 3;
   //! The instruction a status answers (see transact), or none when no instruction of its servo waits.
   std::optional<std::uint64_t> match(const Packet& status);
   //! Records an instruction sent that expects a status.
@@ -124,9 +115,7 @@ class Bus {
 
   SerialPort& port_;
   ReplyTiming timing_;
-  robot::Protocol protocol_;
-  PacketParser parser_;
-  protocol2::PacketFramer framer_;
+  std::unique_ptr<PacketHandler> packets_;  //!< the protocol's encoders and status parser
   BusTraffic traffic_;
   std::array<std::size_t, 256> late_replies_{};
   std::deque<Waiting> waiting_;  //!< instructions sent and not yet answered, oldest first

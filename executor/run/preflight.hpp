@@ -3,7 +3,6 @@
 // Program checks need no bus (also for --dry-run); servo checks only read (PING and READ).
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -82,13 +81,6 @@ std::string volts_text(int decivolts);
 
 //! Reads a present position register (its bytes as read) as the servo's mode and protocol mean it.
 std::int32_t decode_position(const robot::ServoConfig& servo, std::span<const std::uint8_t> data);
-
-//! Protocol 2.0 servo k's registers (preflight2.cpp), read through read(address, length);
-//! a refusal as text. The 1.0 checks of check_servos in their 2.0 form.
-using RegisterRead = std::function<std::optional<std::vector<std::uint8_t>>(std::uint16_t, std::uint16_t)>;
-std::optional<std::string> check_servo_registers_v2(const robot::RobotDescription& robot, std::size_t k,
-                                                    const robot::SampledProgram& program, const RegisterRead& read,
-                                                    const std::string& read_failure, ServoReport& s);
 
 //! PING, model number, status return level, angle limits against the mode and the program's
 //! goal range, Multi Turn Offset 0 and Resolution Divider 1 on MX servos, voltage and temperature against the servo's limits, present positions.

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "executor/dynamixel/control_table.hpp"
+#include "executor/dynamixel/protocol2.hpp"
 #include "executor/run/preflight.hpp"
 #include "executor/run/realtime.hpp"
 #include "base/number_text.hpp"
