@@ -26,9 +26,9 @@ add_library(scara_executor STATIC
   run/realtime.cpp
   run/run_log.cpp
   run/streamer.cpp
+  setup/protocol2_setup_bus.cpp
   setup/setup_apply.cpp
   setup/setup_bus.cpp
-  setup/setup_bus2.cpp
   setup/setup_cli.cpp
   setup/setup_plan.cpp)
 add_library(scara::executor ALIAS scara_executor)
@@ -36,12 +36,12 @@ target_link_libraries(scara_executor PUBLIC scara::dynamixel scara::robot scara:
   PRIVATE Boost::program_options scara_warnings)
 
 add_library(scara_sim STATIC
+  sim/protocol1_servo.cpp
+  sim/protocol2_servo.cpp
   sim/pty_sim.cpp
   sim/scara_sim.cpp
-  sim/servo_sim.cpp
-  sim/sim_servo.cpp
-  sim/servo_sim2.cpp
-  sim/sim_faults.cpp)
+  sim/sim_faults.cpp
+  sim/sim_servo.cpp)
 add_library(scara::sim ALIAS scara_sim)
 # scara::executor for RealtimeScope, the simulator thread's priority.
 target_link_libraries(scara_sim PUBLIC scara::dynamixel scara::executor Threads::Threads util

@@ -3,7 +3,7 @@
 // the servos at one rate, reading a servo's settings, writing one setting. Settings are named,
 // not addressed, so the planner (setup_plan.hpp) never sees a control table; each protocol maps
 // them to its own registers. Protocol1SetupBus is the Protocol 1.0 one (AX-12A, MX-28);
-// Protocol2SetupBus (setup_bus2.hpp) the Protocol 2.0 one.
+// Protocol2SetupBus (protocol2_setup_bus.hpp) the Protocol 2.0 one.
 #include <array>
 #include <cstdint>
 #include <optional>

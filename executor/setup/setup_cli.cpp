@@ -10,7 +10,7 @@
 
 #include "executor/setup/setup_apply.hpp"
 #include "executor/setup/setup_bus.hpp"
-#include "executor/setup/setup_bus2.hpp"
+#include "executor/setup/protocol2_setup_bus.hpp"
 #include "executor/setup/setup_plan.hpp"
 #include "base/number_text.hpp"
 #include "robot/description_yaml.hpp"

@@ -168,10 +168,10 @@ LoggedInstruction logged(double t_s, const Packet& p) { return {t_s, p, robot::P
 LoggedInstruction logged(double t_s, const protocol2::Packet& p) {
   return {t_s, Packet{p.id, p.instruction, p.parameters}, robot::Protocol::v2};
 }
-std::vector<SimReply> answer(ServoChain& chain, const InstructionReceiver::Frame& f, double t_s, int bps) {
+std::vector<SimReply> answer(Protocol1SimChain& chain, const InstructionReceiver::Frame& f, double t_s, int bps) {
   return f.checksum_ok ? chain.execute(f.packet, t_s, bps) : chain.answer_bad_checksum(f.packet, t_s, bps);
 }
-std::vector<SimReply> answer(ServoChain2& chain, const protocol2::PacketFramer::Frame& f, double t_s, int bps) {
+std::vector<SimReply> answer(Protocol2SimChain& chain, const protocol2::PacketFramer::Frame& f, double t_s, int bps) {
   return f.crc_ok ? chain.execute(f.packet, t_s, bps) : chain.answer_bad_crc(f.packet, t_s, bps);
 }
 

@@ -12,11 +12,12 @@
 #include <span>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "executor/dynamixel/protocol1.hpp"
-#include "executor/sim/servo_sim.hpp"
-#include "executor/sim/servo_sim2.hpp"
+#include "executor/sim/protocol1_servo.hpp"
+#include "executor/sim/protocol2_servo.hpp"
 #include "base/expected.hpp"
 
 namespace scara::executor {
@@ -67,17 +68,13 @@ class PtySimulator {
   void stop();
   //! A copy of the instruction log so far.
   std::vector<LoggedInstruction> instructions() const;
-  //! Runs f on the chain under the server's lock (to inspect servo state). Protocol 1.0 chains.
+  //! Runs f on the chain under the server's lock (to inspect servo state): f takes the chain of
+  //! the servos' protocol, a Protocol1SimChain or a Protocol2SimChain.
   template <class F>
   auto with_chain(F&& f) {
     std::lock_guard lock(chain_mutex_);
-    return f(*chain_);
-  }
-  //! The same for a Protocol 2.0 chain.
-  template <class F>
-  auto with_chain2(F&& f) {
-    std::lock_guard lock(chain_mutex_);
-    return f(*chain2_);
+    if constexpr (std::is_invocable_v<F&, Protocol1SimChain&>) return f(*chain_);
+    else return f(*chain2_);
   }
   //! Every servo's shaft position at t_s, in ticks, in chain order (either protocol).
   std::vector<double> position_ticks(double t_s);
@@ -96,8 +93,8 @@ class PtySimulator {
   void serve_chain(Chain& chain, Receiver receiver);
 
   PtySimOptions options_;
-  std::optional<ServoChain> chain_;    //!< Protocol 1.0 servos
-  std::optional<ServoChain2> chain2_;  //!< Protocol 2.0 servos
+  std::optional<Protocol1SimChain> chain_;   //!< Protocol 1.0 servos
+  std::optional<Protocol2SimChain> chain2_;  //!< Protocol 2.0 servos
   int master_fd_ = -1;
   int slave_fd_ = -1;
   std::string device_path_;

@@ -2,7 +2,7 @@
 // What every simulated servo and chain shares, whatever its protocol: the spec a servo starts
 // from and its faults, its shaft, whether it is on the bus and hears the line's bit rate, the
 // faults that silence it or damage what it hears and sends; a chain's servos and its random draws.
-// Each protocol's servo and chain (servo_sim.hpp, servo_sim2.hpp) derive from these.
+// Each protocol's servo and chain (protocol1_servo.hpp, protocol2_servo.hpp) derive from these.
 #include <algorithm>
 #include <array>
 #include <cstdint>

@@ -6,18 +6,18 @@ add_executable(executor_tests
   dynamixel/protocol1_test.cpp
   dynamixel/protocol2_test.cpp
   dynamixel/serial_port_test.cpp
-  sim/servo_sim_test.cpp
-  sim/servo_sim2_test.cpp
-  sim/sim_faults_test.cpp
-  sim/sim_pty_test.cpp
-  setup/exec_setup_test.cpp
-  setup/exec_setup2_test.cpp
   run/exec_cli_test.cpp
   run/exec_fault_test.cpp
   run/exec_stall_test.cpp
   run/exec_stream_test.cpp
   run/joint_move_test.cpp
-  run/run_log_test.cpp)
+  run/run_log_test.cpp
+  setup/exec_setup_protocol2_test.cpp
+  setup/exec_setup_test.cpp
+  sim/protocol1_servo_test.cpp
+  sim/protocol2_servo_test.cpp
+  sim/sim_faults_test.cpp
+  sim/sim_pty_test.cpp)
 target_include_directories(executor_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(executor_tests PRIVATE scara::executor scara::sim GTest::gtest_main scara_warnings)
 target_compile_definitions(executor_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"

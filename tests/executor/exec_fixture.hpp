@@ -9,7 +9,7 @@
 #include "executor/run/joint_move.hpp"
 #include "executor/sim/pty_sim.hpp"
 #include "executor/dynamixel/serial_port.hpp"
-#include "executor/sim/servo_sim.hpp"
+#include "executor/sim/protocol1_servo.hpp"
 #include "executor/sim/sim_faults.hpp"
 #include "formats/program.hpp"
 #include "robot/description_yaml.hpp"

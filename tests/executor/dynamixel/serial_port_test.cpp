@@ -103,7 +103,7 @@ TEST(SerialPort, SimulatorRepliesNoSoonerThanTheWireAllows) {
   // At 57600 bps a READ of 2 bytes is 8 bytes out and 8 back: 2.78 ms on the wire, plus the
   // servo's return delay of 250 x 2 us. The pty itself is instant, so this is the model.
   auto sim = start_sim(57600);
-  sim->with_chain([](ServoChain& c) { return c.execute({1, 3, {5, 250}}, 0).size(); });
+  sim->with_chain([](Protocol1SimChain& c) { return c.execute({1, 3, {5, 250}}, 0).size(); });
   auto port = SerialPort::open(sim->device_path(), 57600);
   ASSERT_TRUE(port);
   Bus bus(*port, {57600, 500, 20000});

@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the `scara-exec setup` tests (exec_setup_test.cpp, exec_setup2_test.cpp): the
+// Shared by the `scara-exec setup` tests (exec_setup_test.cpp, exec_setup_protocol2_test.cpp): the
 // simulator on a pty, the CLI run with stdin from /dev/null or a terminal, the instruction log.
 #include <gtest/gtest.h>
 #include <poll.h>

@@ -90,8 +90,8 @@ TEST(SetupSim, ServosSharingAnIdGiveDamagedRepliesAndAllExecuteAWrite) {
   EXPECT_EQ(ping.error().kind, BusFailure::Kind::corrupt);
   const std::uint8_t delay = 7;
   bus.write(1, reg::kReturnDelayTime, std::span(&delay, 1));
-  sim->with_chain([](ServoChain& chain) {
-    for (SimServo& s : chain.servos()) EXPECT_EQ(s.return_delay_us(), 14);
+  sim->with_chain([](Protocol1SimChain& chain) {
+    for (Protocol1SimServo& s : chain.servos()) EXPECT_EQ(s.return_delay_us(), 14);
     chain.servos()[1].set_connected(false);
     return 0;
   });
@@ -181,8 +181,8 @@ TEST(SetupCli, AppliesInPlaceReadsEveryWriteBackAndASecondRunChangesNothing) {
   EXPECT_LT(r.out.find("theta4 (AX-12A, ID 4): ID 1 -> 4"), r.out.find("d1 (MX-28, ID 1): Baud Rate"))
       << "the AX leaves ID 1 at 1 Mbps before d1 arrives there";
   EXPECT_NE(r.out.find("done: the chain matches the description"), std::string::npos) << r.out;
-  sim->with_chain([](ServoChain& chain) {
-    for (SimServo& s : chain.servos()) {
+  sim->with_chain([](Protocol1SimChain& chain) {
+    for (Protocol1SimServo& s : chain.servos()) {
       EXPECT_EQ(s.id(), s.spec().id);
       EXPECT_EQ(s.baud_rate_bps(), 1000000);
       EXPECT_EQ(s.return_delay_us(), 0);
@@ -296,7 +296,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(SetupCli, ATorqueOnOrALockedEepromIsRefusedBeforeAnyWrite) {
   for (const std::uint8_t address : {reg::kTorqueEnable, reg::kLock}) {
     auto sim = start_sim(sim_servos_for(sample_robot()));
-    sim->with_chain([&](ServoChain& chain) {
+    sim->with_chain([&](Protocol1SimChain& chain) {
       const std::uint8_t one = 1;
       return chain.servos()[2].write(address, std::span(&one, 1));
     });

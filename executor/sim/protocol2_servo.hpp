@@ -3,7 +3,7 @@
 // tables (executor/dynamixel/control_table.hpp, reg2::), Operating Mode 3 (Position) and 4 (Extended
 // Position), motion toward Goal Position at Profile Velocity capped at the no-load speed,
 // Homing Offset, Hardware Error Status with the Alert bit and Shutdown, the status error
-// numbers, and the same injected faults as the Protocol 1.0 chain (servo_sim.hpp) where they
+// numbers, and the same injected faults as the Protocol 1.0 chain (protocol1_servo.hpp) where they
 // mean something. Time is passed in; the pty server (pty_sim.hpp) gives it wall and wire time.
 #include <array>
 #include <cstdint>
@@ -17,9 +17,9 @@
 
 namespace scara::executor {
 
-class SimServo2 : public SimServoBase<SimServo2> {
+class Protocol2SimServo : public SimServoBase<Protocol2SimServo> {
  public:
-  explicit SimServo2(const SimServoSpec& spec);
+  explicit Protocol2SimServo(const SimServoSpec& spec);
 
   void advance(double t_s);
   //! The error field of an instruction's status: an error number, or 0; the Alert bit is added by status_alert().
@@ -59,21 +59,21 @@ class SimServo2 : public SimServoBase<SimServo2> {
 };
 
 //! The Protocol 2.0 chain on one bus.
-class ServoChain2 : public SimChainBase<SimServo2> {
+class Protocol2SimChain : public SimChainBase<Protocol2SimServo> {
  public:
-  explicit ServoChain2(std::vector<SimServoSpec> servos, std::uint64_t seed = 1) : SimChainBase(std::move(servos), seed) {}
+  explicit Protocol2SimChain(std::vector<SimServoSpec> servos, std::uint64_t seed = 1) : SimChainBase(std::move(servos), seed) {}
 
   //! Executes one instruction at time t_s; the statuses to send, in bus order.
   std::vector<SimReply> execute(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps = std::nullopt);
   //! A packet that arrived with a bad CRC: the servo its ID names answers with the CRC error.
   std::vector<SimReply> answer_bad_crc(const protocol2::Packet& garbled, double t_s, std::optional<int> line_bps = std::nullopt);
-  SimServo2* servo(std::uint8_t id);
+  Protocol2SimServo* servo(std::uint8_t id);
 
  private:
-  std::optional<SimReply> status(SimServo2& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s);
+  std::optional<SimReply> status(Protocol2SimServo& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s);
   //! Servos that share an instruction's ID all execute it; their statuses overlap on the wire.
   std::vector<SimReply> execute_colliding(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps);
-  SimServo2* alone_ = nullptr;  //!< while set, servo(id) finds this one (execute_colliding)
+  Protocol2SimServo* alone_ = nullptr;  //!< while set, servo(id) finds this one (execute_colliding)
 };
 
 }  // namespace scara::executor

@@ -11,7 +11,7 @@
 #include "executor/dynamixel/control_table.hpp"
 #include "executor/run/preflight.hpp"
 #include "executor/dynamixel/protocol2.hpp"
-#include "executor/setup/setup_bus2.hpp"
+#include "executor/setup/protocol2_setup_bus.hpp"
 #include "executor/setup/setup_plan.hpp"
 #include "formats/jprog.hpp"
 #include "base/exit_codes.hpp"
@@ -61,7 +61,7 @@ void expect_preflight_passes(const PtySimulator& sim) {
 
 // A register of servo k of a 2.0 chain, as the servo holds it.
 std::int64_t reg_of(PtySimulator& sim, std::size_t k, std::uint16_t address, std::uint16_t size) {
-  return sim.with_chain2([&](ServoChain2& chain) {
+  return sim.with_chain([&](Protocol2SimChain& chain) {
     std::vector<std::uint8_t> bytes;
     chain.servos()[k].read(address, size, bytes);
     std::uint32_t raw = 0;
@@ -326,7 +326,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SetupCli2, TorqueOnIsRefusedBeforeAnyWrite) {
   auto sim = start_sim(sim_servos_for(sample_robot(kArmV2.path)));
-  sim->with_chain2([](ServoChain2& chain) {
+  sim->with_chain([](Protocol2SimChain& chain) {
     const std::uint8_t one = 1;
     return chain.servos()[2].write(reg2::kTorqueEnable, std::span(&one, 1));
   });

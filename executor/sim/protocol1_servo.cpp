@@ -1,4 +1,4 @@
-#include "executor/sim/servo_sim.hpp"
+#include "executor/sim/protocol1_servo.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +23,7 @@ bool answers_bulk_read(const robot::ServoModel& model) { return model.model_numb
 
 }  // namespace
 
-SimServo::SimServo(const SimServoSpec& spec) : SimServoBase(spec) {
+Protocol1SimServo::Protocol1SimServo(const SimServoSpec& spec) : SimServoBase(spec) {
   load_factory_table();
   if (spec_.factory_default) {
     load_ram_power_on();
@@ -47,7 +47,7 @@ SimServo::SimServo(const SimServoSpec& spec) : SimServoBase(spec) {
   load_ram_power_on();
 }
 
-void SimServo::load_factory_table() {
+void Protocol1SimServo::load_factory_table() {
   memory_.fill(0);
   writable_.fill(false);
   defined_.fill(false);
@@ -62,7 +62,7 @@ void SimServo::load_factory_table() {
   if (spec_.model_number) set_word(reg::kModelNumber, *spec_.model_number);
 }
 
-void SimServo::load_ram_power_on() {
+void Protocol1SimServo::load_ram_power_on() {
   for (const RegisterInfo& r : control_table(*spec_.model)) {
     if (r.address < reg::kEepromEnd) continue;
     if (r.size == 2) set_word(r.address, r.factory_default);
@@ -80,12 +80,12 @@ void SimServo::load_ram_power_on() {
   advance(last_t_s_);
 }
 
-void SimServo::factory_reset() {
+void Protocol1SimServo::factory_reset() {
   load_factory_table();
   load_ram_power_on();
 }
 
-void SimServo::power_cycle() {
+void Protocol1SimServo::power_cycle() {
   std::array<std::uint8_t, reg::kEepromEnd> eeprom{};
   std::copy_n(memory_.begin(), eeprom.size(), eeprom.begin());
   load_factory_table();
@@ -93,36 +93,36 @@ void SimServo::power_cycle() {
   load_ram_power_on();
 }
 
-int SimServo::baud_rate_bps() const { return executor::baud_rate_bps(memory_[reg::kBaudRate], *spec_.model); }
+int Protocol1SimServo::baud_rate_bps() const { return executor::baud_rate_bps(memory_[reg::kBaudRate], *spec_.model); }
 
-bool SimServo::answers(Instruction code) const {
+bool Protocol1SimServo::answers(Instruction code) const {
   if (code == Instruction::ping) return true;
   if (code == Instruction::read) return status_return_level() >= 1;
   return status_return_level() >= 2;
 }
 
-std::uint16_t SimServo::word(std::uint8_t address) const { return make_word(memory_[address], memory_[address + 1]); }
+std::uint16_t Protocol1SimServo::word(std::uint8_t address) const { return make_word(memory_[address], memory_[address + 1]); }
 
-void SimServo::set_word(std::uint8_t address, std::uint16_t value) {
+void Protocol1SimServo::set_word(std::uint8_t address, std::uint16_t value) {
   memory_[address] = low_byte(value);
   memory_[address + 1] = high_byte(value);
 }
 
-bool SimServo::multi_turn() const {
+bool Protocol1SimServo::multi_turn() const {
   return spec_.model->has_multi_turn && word(reg::kCwAngleLimit) == reg::kMultiTurnAngleLimit &&
          word(reg::kCcwAngleLimit) == reg::kMultiTurnAngleLimit;
 }
 
-double SimServo::divider() const { return std::max<std::uint8_t>(memory_[reg::kResolutionDivider], 1); }
+double Protocol1SimServo::divider() const { return std::max<std::uint8_t>(memory_[reg::kResolutionDivider], 1); }
 
-std::int16_t SimServo::multi_turn_offset() const { return static_cast<std::int16_t>(word(reg::kMultiTurnOffset)); }
+std::int16_t Protocol1SimServo::multi_turn_offset() const { return static_cast<std::int16_t>(word(reg::kMultiTurnOffset)); }
 
-void SimServo::shutdown_on(std::uint8_t bit) {
+void Protocol1SimServo::shutdown_on(std::uint8_t bit) {
   hardware_error_ |= bit;
   if (memory_[reg::kShutdown] & bit) set_word(reg::kTorqueLimit, 0);
 }
 
-void SimServo::advance(double t_s) {
+void Protocol1SimServo::advance(double t_s) {
   const SimFaults& f = spec_.faults;
   if (f.overload_at_s && t_s >= *f.overload_at_s && !(hardware_error_ & kErrorOverload)) shutdown_on(kErrorOverload);
   if (f.overheat_at_s && t_s >= *f.overheat_at_s && !(hardware_error_ & kErrorOverheating)) {
@@ -152,7 +152,7 @@ void SimServo::advance(double t_s) {
   update_speed_and_load(driving ? rpm : 0.0, driving && moving, stuck);
 }
 
-void SimServo::update_speed_and_load(double rpm, bool moving, bool stuck) {
+void Protocol1SimServo::update_speed_and_load(double rpm, bool moving, bool stuck) {
   const std::uint16_t direction = goal_tick_ < position_tick_ ? kCwDirectionBit : 0;
   std::uint16_t speed = 0;
   std::uint16_t load = 0;
@@ -166,13 +166,13 @@ void SimServo::update_speed_and_load(double rpm, bool moving, bool stuck) {
   set_word(reg::kPresentLoad, load == 0 ? 0 : static_cast<std::uint16_t>(load | direction));
 }
 
-bool SimServo::read(std::uint8_t address, std::uint8_t length, std::vector<std::uint8_t>& out) const {
+bool Protocol1SimServo::read(std::uint8_t address, std::uint8_t length, std::vector<std::uint8_t>& out) const {
   if (length == 0 || address + length > static_cast<int>(memory_.size())) return false;
   out.assign(memory_.begin() + address, memory_.begin() + address + length);
   return true;
 }
 
-void SimServo::apply_goal(std::uint16_t raw) {
+void Protocol1SimServo::apply_goal(std::uint16_t raw) {
   if (multi_turn()) {
     goal_tick_ = (static_cast<std::int16_t>(raw) - multi_turn_offset()) * divider();
     angle_limit_error_ = 0;
@@ -189,7 +189,7 @@ void SimServo::apply_goal(std::uint16_t raw) {
   goal_tick_ = raw;
 }
 
-bool SimServo::in_range(const RegisterInfo& r, const std::array<std::uint8_t, 80>& m) const {
+bool Protocol1SimServo::in_range(const RegisterInfo& r, const std::array<std::uint8_t, 80>& m) const {
   const std::uint16_t raw = r.size == 2 ? make_word(m[r.address], m[r.address + 1]) : m[r.address];
   std::int32_t value = r.min < 0 ? static_cast<std::int16_t>(raw) : raw;
   std::int32_t min = r.min;
@@ -204,7 +204,7 @@ bool SimServo::in_range(const RegisterInfo& r, const std::array<std::uint8_t, 80
   return value >= min && value <= max;
 }
 
-std::uint8_t SimServo::write(std::uint8_t address, std::span<const std::uint8_t> data) {
+std::uint8_t Protocol1SimServo::write(std::uint8_t address, std::span<const std::uint8_t> data) {
   if (data.empty() || address + data.size() > memory_.size()) return kErrorRange;
   const bool locked = memory_[reg::kLock] != 0;
   for (std::size_t i = 0; i < data.size(); ++i) {
@@ -224,12 +224,12 @@ std::uint8_t SimServo::write(std::uint8_t address, std::span<const std::uint8_t>
   return 0;
 }
 
-void SimServo::register_write(std::span<const std::uint8_t> parameters) {
+void Protocol1SimServo::register_write(std::span<const std::uint8_t> parameters) {
   registered_.assign(parameters.begin(), parameters.end());
   memory_[reg::kRegistered] = 1;
 }
 
-bool SimServo::action() {
+bool Protocol1SimServo::action() {
   if (registered_.size() < 2) return false;
   const std::vector<std::uint8_t> p = std::exchange(registered_, {});
   memory_[reg::kRegistered] = 0;
@@ -237,7 +237,7 @@ bool SimServo::action() {
   return true;
 }
 
-std::uint8_t SimServo::status_error() const {
+std::uint8_t Protocol1SimServo::status_error() const {
   std::uint8_t error = hardware_error_ | angle_limit_error_;
   const std::uint8_t v = memory_[reg::kPresentVoltage];
   if (v < memory_[reg::kMinVoltageLimit] || v > memory_[reg::kMaxVoltageLimit]) error |= kErrorInputVoltage;
@@ -245,13 +245,13 @@ std::uint8_t SimServo::status_error() const {
   return error;
 }
 
-SimServo* ServoChain::servo(std::uint8_t id) {
-  for (SimServo& s : servos_)
+Protocol1SimServo* Protocol1SimChain::servo(std::uint8_t id) {
+  for (Protocol1SimServo& s : servos_)
     if (s.id() == id) return &s;
   return nullptr;
 }
 
-std::optional<SimReply> ServoChain::status(SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,
+std::optional<SimReply> Protocol1SimChain::status(Protocol1SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,
                                            std::vector<std::uint8_t> data, double t_s) {
   const SimFaults& f = servo.spec().faults;
   if (drops_reply(f, t_s, random_)) return std::nullopt;
@@ -261,17 +261,17 @@ std::optional<SimReply> ServoChain::status(SimServo& servo, std::uint8_t reply_i
   return SimReply{reply_id, std::move(bytes), servo.return_delay_us()};
 }
 
-std::vector<SimReply> ServoChain::answer_bad_checksum(const Packet& garbled, double t_s, std::optional<int> line_bps) {
-  for (SimServo& s : servos_) s.advance(t_s);
-  SimServo* s = garbled.id == kBroadcastId ? nullptr : servo(garbled.id);
+std::vector<SimReply> Protocol1SimChain::answer_bad_checksum(const Packet& garbled, double t_s, std::optional<int> line_bps) {
+  for (Protocol1SimServo& s : servos_) s.advance(t_s);
+  Protocol1SimServo* s = garbled.id == kBroadcastId ? nullptr : servo(garbled.id);
   if (!s || !listening(*s, t_s, line_bps) || !s->answers(static_cast<Instruction>(garbled.code))) return {};
   std::vector<SimReply> replies;
   if (auto r = status(*s, garbled.id, kErrorChecksum, {}, t_s)) replies.push_back(std::move(*r));
   return replies;
 }
 
-std::vector<SimReply> ServoChain::execute(const Packet& instruction, double t_s, std::optional<int> line_bps) {
-  for (SimServo& s : servos_) s.advance(t_s);
+std::vector<SimReply> Protocol1SimChain::execute(const Packet& instruction, double t_s, std::optional<int> line_bps) {
+  for (Protocol1SimServo& s : servos_) s.advance(t_s);
   std::vector<SimReply> replies;
   const std::vector<std::uint8_t>& p = instruction.parameters;
   const auto code = static_cast<Instruction>(instruction.code);
@@ -280,7 +280,7 @@ std::vector<SimReply> ServoChain::execute(const Packet& instruction, double t_s,
     if (code == Instruction::sync_write && p.size() >= 2) {
       const std::size_t length = p[1];
       for (std::size_t at = 2; at + 1 + length <= p.size(); at += 1 + length) {
-        SimServo* s = servo(p[at]);
+        Protocol1SimServo* s = servo(p[at]);
         if (s && listening(*s, t_s, line_bps)) s->write(p[0], std::span(p).subspan(at + 1, length));
       }
     } else if (code == Instruction::bulk_read && !p.empty()) {
@@ -292,7 +292,7 @@ std::vector<SimReply> ServoChain::execute(const Packet& instruction, double t_s,
         const std::uint8_t id = p[at + 1];
         if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
         seen.push_back(id);
-        SimServo* s = servo(id);
+        Protocol1SimServo* s = servo(id);
         if (!s || !listening(*s, t_s, line_bps) || !answers_bulk_read(*s->spec().model)) break;
         std::vector<std::uint8_t> data;
         const bool ok = s->read(p[at + 2], p[at], data);
@@ -300,23 +300,23 @@ std::vector<SimReply> ServoChain::execute(const Packet& instruction, double t_s,
           replies.push_back(std::move(*r));
       }
     } else if (code == Instruction::write && p.size() >= 2) {
-      for (SimServo& s : servos_)
+      for (Protocol1SimServo& s : servos_)
         if (listening(s, t_s, line_bps)) s.write(p[0], std::span(p).subspan(1));
     } else if (code == Instruction::action) {
-      for (SimServo& s : servos_)
+      for (Protocol1SimServo& s : servos_)
         if (listening(s, t_s, line_bps)) s.action();
     }
     return replies;
   }
 
-  std::vector<SimServo*> addressed;
-  for (SimServo& s : servos_)
+  std::vector<Protocol1SimServo*> addressed;
+  for (Protocol1SimServo& s : servos_)
     if (s.id() == instruction.id && listening(s, t_s, line_bps)) addressed.push_back(&s);
   if (addressed.size() == 1) return execute_unicast(*addressed[0], instruction, t_s, line_bps);
   // Statuses sent at the same time overlap on the wire: the host receives one damaged packet
   // (a 0 bit wins the line, so the bytewise AND) whose checksum never matches.
   std::vector<std::uint8_t> collided;
-  for (SimServo* s : addressed)
+  for (Protocol1SimServo* s : addressed)
     for (const SimReply& r : execute_unicast(*s, instruction, t_s, line_bps)) {
       collided.resize(std::max(collided.size(), r.bytes.size()), 0xFF);
       for (std::size_t i = 0; i < r.bytes.size(); ++i) collided[i] &= r.bytes[i];
@@ -327,10 +327,10 @@ std::vector<SimReply> ServoChain::execute(const Packet& instruction, double t_s,
   return replies;
 }
 
-std::vector<SimReply> ServoChain::execute_unicast(SimServo& servo, const Packet& instruction, double t_s,
+std::vector<SimReply> Protocol1SimChain::execute_unicast(Protocol1SimServo& servo, const Packet& instruction, double t_s,
                                                   std::optional<int> line_bps) {
   std::vector<SimReply> replies;
-  SimServo* s = &servo;
+  Protocol1SimServo* s = &servo;
   const std::vector<std::uint8_t>& p = instruction.parameters;
   const auto code = static_cast<Instruction>(instruction.code);
   const SimFaults& f = s->spec().faults;

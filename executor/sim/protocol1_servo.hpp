@@ -17,9 +17,9 @@ namespace scara::executor {
 
 //! One servo's state: its control table memory and its continuous position. Its ID and baud
 //! rate are its registers: writing them changes whom it answers and at which bit rate.
-class SimServo : public SimServoBase<SimServo> {
+class Protocol1SimServo : public SimServoBase<Protocol1SimServo> {
  public:
-  explicit SimServo(const SimServoSpec& spec);
+  explicit Protocol1SimServo(const SimServoSpec& spec);
 
   //! Moves the shaft to time t_s and applies scheduled faults.
   void advance(double t_s);
@@ -74,9 +74,9 @@ class SimServo : public SimServoBase<SimServo> {
 };
 
 //! The chain on one bus.
-class ServoChain : public SimChainBase<SimServo> {
+class Protocol1SimChain : public SimChainBase<Protocol1SimServo> {
  public:
-  explicit ServoChain(std::vector<SimServoSpec> servos, std::uint64_t seed = 1) : SimChainBase(std::move(servos), seed) {}
+  explicit Protocol1SimChain(std::vector<SimServoSpec> servos, std::uint64_t seed = 1) : SimChainBase(std::move(servos), seed) {}
 
   //! Executes one instruction at time t_s; returns the status packets to send, in order. With a
   //! line bit rate, only the servos whose baud rate matches it hear the instruction. Servos that
@@ -85,13 +85,13 @@ class ServoChain : public SimChainBase<SimServo> {
   //! A packet that arrived with a bad checksum: the servo its ID byte names answers with the
   //! Checksum Error bit (and no data); nobody answers a broadcast.
   std::vector<SimReply> answer_bad_checksum(const Packet& garbled, double t_s, std::optional<int> line_bps = std::nullopt);
-  SimServo* servo(std::uint8_t id);
+  Protocol1SimServo* servo(std::uint8_t id);
 
  private:
   //! The status servo sends as reply_id (the ID the instruction was addressed to), unless silent or dropped.
-  std::optional<SimReply> status(SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,
+  std::optional<SimReply> status(Protocol1SimServo& servo, std::uint8_t reply_id, std::uint8_t extra_error,
                                  std::vector<std::uint8_t> data, double t_s);
-  std::vector<SimReply> execute_unicast(SimServo& s, const Packet& instruction, double t_s, std::optional<int> line_bps);
+  std::vector<SimReply> execute_unicast(Protocol1SimServo& s, const Packet& instruction, double t_s, std::optional<int> line_bps);
 };
 
 }  // namespace scara::executor

@@ -1,4 +1,4 @@
-#include "executor/sim/servo_sim2.hpp"
+#include "executor/sim/protocol2_servo.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,7 @@ constexpr std::uint8_t kResetAllButId = 0x01;
 
 }  // namespace
 
-SimServo2::SimServo2(const SimServoSpec& spec) : SimServoBase(spec) {
+Protocol2SimServo::Protocol2SimServo(const SimServoSpec& spec) : SimServoBase(spec) {
   load_factory_table(false, false);
   if (spec_.factory_default) {  // ID 1, 57 600 bps, Position mode, the factory limits
     load_ram_power_on();
@@ -44,18 +44,18 @@ SimServo2::SimServo2(const SimServoSpec& spec) : SimServoBase(spec) {
   load_ram_power_on();
 }
 
-std::int64_t SimServo2::value(std::uint16_t address, std::uint8_t size, const std::array<std::uint8_t, kMemoryBytes>& m) const {
+std::int64_t Protocol2SimServo::value(std::uint16_t address, std::uint8_t size, const std::array<std::uint8_t, kMemoryBytes>& m) const {
   const std::uint32_t raw = unsigned_le(m, address, size);
   if (size == 4) return static_cast<std::int32_t>(raw);
   if (size == 2) return static_cast<std::int16_t>(raw);
   return raw;
 }
 
-void SimServo2::set_value(std::uint16_t address, std::uint8_t size, std::int64_t v) {
+void Protocol2SimServo::set_value(std::uint16_t address, std::uint8_t size, std::int64_t v) {
   store_le(std::span(memory_).subspan(address), static_cast<std::uint32_t>(v), size);
 }
 
-void SimServo2::load_factory_table(bool keep_id, bool keep_baud) {
+void Protocol2SimServo::load_factory_table(bool keep_id, bool keep_baud) {
   const std::uint8_t id = memory_[reg2::kId];
   const std::uint8_t baud = memory_[reg2::kBaudRate];
   memory_.fill(0);
@@ -75,7 +75,7 @@ void SimServo2::load_factory_table(bool keep_id, bool keep_baud) {
   if (keep_baud) memory_[reg2::kBaudRate] = baud;
 }
 
-void SimServo2::load_ram_power_on() {
+void Protocol2SimServo::load_ram_power_on() {
   for (const RegisterInfo& r : control_table(*spec_.model))
     if (r.address >= reg2::kEepromEnd) set_value(r.address, r.size, r.factory_default);
   set_value(reg2::kPresentInputVoltage, 2, spec_.voltage_dv);
@@ -86,39 +86,39 @@ void SimServo2::load_ram_power_on() {
   advance(last_t_s_);
 }
 
-void SimServo2::reboot() {
+void Protocol2SimServo::reboot() {
   memory_[reg2::kHardwareErrorStatus] = 0;
   load_ram_power_on();
 }
 
-std::vector<std::uint8_t> SimServo2::ping_data() const {
+std::vector<std::uint8_t> Protocol2SimServo::ping_data() const {
   return {memory_[reg2::kModelNumber], memory_[reg2::kModelNumber + 1], memory_[reg2::kFirmwareVersion]};
 }
 
-void SimServo2::factory_reset(std::uint8_t option) {
+void Protocol2SimServo::factory_reset(std::uint8_t option) {
   load_factory_table(option != kResetAll, option != kResetAll && option != kResetAllButId);
   load_ram_power_on();
 }
 
-int SimServo2::baud_rate_bps() const { return executor::baud_rate_bps(memory_[reg2::kBaudRate], *spec_.model); }
+int Protocol2SimServo::baud_rate_bps() const { return executor::baud_rate_bps(memory_[reg2::kBaudRate], *spec_.model); }
 
-bool SimServo2::answers(Instruction2 code) const {
+bool Protocol2SimServo::answers(Instruction2 code) const {
   if (code == Instruction2::ping) return true;
   if (code == Instruction2::read || code == Instruction2::sync_read || code == Instruction2::bulk_read)
     return status_return_level() >= 1;
   return status_return_level() >= 2;
 }
 
-std::uint8_t SimServo2::status_alert() const {
+std::uint8_t Protocol2SimServo::status_alert() const {
   return memory_[reg2::kHardwareErrorStatus] != 0 ? protocol2::kAlertBit : 0;
 }
 
-void SimServo2::raise_hardware_error(std::uint8_t bit) {
+void Protocol2SimServo::raise_hardware_error(std::uint8_t bit) {
   memory_[reg2::kHardwareErrorStatus] |= bit;
   if (memory_[reg2::kShutdown] & bit) memory_[reg2::kTorqueEnable] = 0;  // only a reboot turns it on again
 }
 
-void SimServo2::advance(double t_s) {
+void Protocol2SimServo::advance(double t_s) {
   const SimFaults& f = spec_.faults;
   if (f.overload_at_s && t_s >= *f.overload_at_s && !(memory_[reg2::kHardwareErrorStatus] & reg2::kHardwareOverload))
     raise_hardware_error(reg2::kHardwareOverload);
@@ -153,13 +153,13 @@ void SimServo2::advance(double t_s) {
   set_value(reg2::kPresentLoad, 2, moving ? direction * (stuck ? kBlockedLoad : kFreeMotionLoad) : 0);
 }
 
-std::uint8_t SimServo2::read(std::uint16_t address, std::uint16_t length, std::vector<std::uint8_t>& out) const {
+std::uint8_t Protocol2SimServo::read(std::uint16_t address, std::uint16_t length, std::vector<std::uint8_t>& out) const {
   if (length == 0 || address + length > kMemoryBytes) return number(ErrorNumber::access);
   out.assign(memory_.begin() + address, memory_.begin() + address + length);
   return 0;
 }
 
-std::uint8_t SimServo2::write(std::uint16_t address, std::span<const std::uint8_t> data) {
+std::uint8_t Protocol2SimServo::write(std::uint16_t address, std::span<const std::uint8_t> data) {
   if (data.empty() || address + data.size() > kMemoryBytes) return number(ErrorNumber::access);
   const std::size_t end = address + data.size();
   for (std::size_t a = address; a < end; ++a) {
@@ -191,12 +191,12 @@ std::uint8_t SimServo2::write(std::uint16_t address, std::span<const std::uint8_
   return 0;
 }
 
-void SimServo2::register_write(std::span<const std::uint8_t> parameters) {
+void Protocol2SimServo::register_write(std::span<const std::uint8_t> parameters) {
   registered_.assign(parameters.begin(), parameters.end());
   memory_[reg2::kRegisteredInstruction] = 1;
 }
 
-bool SimServo2::action() {
+bool Protocol2SimServo::action() {
   if (registered_.size() < 3) return false;
   const std::vector<std::uint8_t> p = std::exchange(registered_, {});
   memory_[reg2::kRegisteredInstruction] = 0;
@@ -204,14 +204,14 @@ bool SimServo2::action() {
   return true;
 }
 
-SimServo2* ServoChain2::servo(std::uint8_t id) {
+Protocol2SimServo* Protocol2SimChain::servo(std::uint8_t id) {
   if (alone_ && alone_->id() == id) return alone_;
-  for (SimServo2& s : servos_)
+  for (Protocol2SimServo& s : servos_)
     if (s.id() == id) return &s;
   return nullptr;
 }
 
-std::optional<SimReply> ServoChain2::status(SimServo2& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s) {
+std::optional<SimReply> Protocol2SimChain::status(Protocol2SimServo& servo, std::uint8_t error, std::vector<std::uint8_t> data, double t_s) {
   const SimFaults& f = servo.spec().faults;
   if (drops_reply(f, t_s, random_)) return std::nullopt;
   std::vector<std::uint8_t> bytes = protocol2::encode_status(servo.id(), static_cast<std::uint8_t>(servo.status_alert() | error), data);
@@ -219,17 +219,17 @@ std::optional<SimReply> ServoChain2::status(SimServo2& servo, std::uint8_t error
   return SimReply{servo.id(), std::move(bytes), servo.return_delay_us()};
 }
 
-std::vector<SimReply> ServoChain2::answer_bad_crc(const protocol2::Packet& garbled, double t_s, std::optional<int> line_bps) {
-  for (SimServo2& s : servos_) s.advance(t_s);
-  SimServo2* s = garbled.id == protocol2::kBroadcastId ? nullptr : servo(garbled.id);
+std::vector<SimReply> Protocol2SimChain::answer_bad_crc(const protocol2::Packet& garbled, double t_s, std::optional<int> line_bps) {
+  for (Protocol2SimServo& s : servos_) s.advance(t_s);
+  Protocol2SimServo* s = garbled.id == protocol2::kBroadcastId ? nullptr : servo(garbled.id);
   if (!s || !listening(*s, t_s, line_bps) || !s->answers(static_cast<Instruction2>(garbled.instruction))) return {};
   std::vector<SimReply> replies;
   if (auto r = status(*s, number(ErrorNumber::crc), {}, t_s)) replies.push_back(std::move(*r));
   return replies;
 }
 
-std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps) {
-  for (SimServo2& s : servos_) s.advance(t_s);
+std::vector<SimReply> Protocol2SimChain::execute(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps) {
+  for (Protocol2SimServo& s : servos_) s.advance(t_s);
   std::vector<SimReply> replies;
   const std::vector<std::uint8_t>& p = instruction.parameters;
   const auto code = static_cast<Instruction2>(instruction.instruction);
@@ -243,7 +243,7 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
       for (const auto& [id, address, length] : list) {
         if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
         seen.push_back(static_cast<std::uint8_t>(id));
-        SimServo2* s = servo(static_cast<std::uint8_t>(id));
+        Protocol2SimServo* s = servo(static_cast<std::uint8_t>(id));
         // A damaged broadcast is not answered (its ID cannot be trusted): it holds back the rest too.
         if (!s || !listening(*s, t_s, line_bps) || !s->answers(code) || s->take_garbled(t_s)) break;
         const SimFaults& f = s->spec().faults;
@@ -259,7 +259,7 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
     if (code == Instruction2::sync_write && p.size() >= 4) {
       const std::size_t length = word(2);
       for (std::size_t at = 4; at + 1 + length <= p.size(); at += 1 + length) {
-        SimServo2* s = servo(p[at]);
+        Protocol2SimServo* s = servo(p[at]);
         if (s && listening(*s, t_s, line_bps)) s->write(word(0), std::span(p).subspan(at + 1, length));
       }
     } else if (code == Instruction2::sync_read && p.size() >= 4) {
@@ -273,14 +273,14 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
     } else if (code == Instruction2::ping) {
       // Every servo answers in ID order [P2: "according to their arranged order"]; servos that
       // share an ID answer in the same turn, so their statuses overlap.
-      std::vector<SimServo2*> in_order;
-      for (SimServo2& s : servos_)
+      std::vector<Protocol2SimServo*> in_order;
+      for (Protocol2SimServo& s : servos_)
         if (listening(s, t_s, line_bps)) in_order.push_back(&s);
-      std::stable_sort(in_order.begin(), in_order.end(), [](const SimServo2* a, const SimServo2* b) { return a->id() < b->id(); });
+      std::stable_sort(in_order.begin(), in_order.end(), [](const Protocol2SimServo* a, const Protocol2SimServo* b) { return a->id() < b->id(); });
       for (std::size_t i = 0; i < in_order.size(); ++i) {
         if (i > 0 && in_order[i - 1]->id() == in_order[i]->id()) continue;
         const std::uint8_t id = in_order[i]->id();
-        const std::size_t sharing = static_cast<std::size_t>(std::count_if(in_order.begin(), in_order.end(), [&](const SimServo2* s) { return s->id() == id; }));
+        const std::size_t sharing = static_cast<std::size_t>(std::count_if(in_order.begin(), in_order.end(), [&](const Protocol2SimServo* s) { return s->id() == id; }));
         if (sharing > 1) {
           for (SimReply& r : execute_colliding(protocol2::Packet{id, instruction.instruction, 0, {}}, t_s, line_bps)) replies.push_back(std::move(r));
         } else if (auto r = status(*in_order[i], 0, in_order[i]->ping_data(), t_s)) {
@@ -288,22 +288,22 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
         }
       }
     } else if (code == Instruction2::write && p.size() >= 3) {
-      for (SimServo2& s : servos_)
+      for (Protocol2SimServo& s : servos_)
         if (listening(s, t_s, line_bps)) s.write(word(0), std::span(p).subspan(2));
     } else if (code == Instruction2::action) {
-      for (SimServo2& s : servos_)
+      for (Protocol2SimServo& s : servos_)
         if (listening(s, t_s, line_bps)) s.action();
     }
     return replies;
   }
 
-  if (!alone_ && std::count_if(servos_.begin(), servos_.end(), [&](const SimServo2& x) {
+  if (!alone_ && std::count_if(servos_.begin(), servos_.end(), [&](const Protocol2SimServo& x) {
         return x.id() == instruction.id && listening(x, t_s, line_bps);
       }) > 1)
     return execute_colliding(instruction, t_s, line_bps);
   // The one with the ID that hears the line (another may hold the ID at another rate).
-  SimServo2* s = alone_;
-  for (SimServo2& x : servos_)
+  Protocol2SimServo* s = alone_;
+  for (Protocol2SimServo& x : servos_)
     if (!s && x.id() == instruction.id && listening(x, t_s, line_bps)) s = &x;
   if (!s || !listening(*s, t_s, line_bps)) return replies;
   const SimFaults& f = s->spec().faults;
@@ -350,15 +350,15 @@ std::vector<SimReply> ServoChain2::execute(const protocol2::Packet& instruction,
   return replies;
 }
 
-std::vector<SimReply> ServoChain2::execute_colliding(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps) {
+std::vector<SimReply> Protocol2SimChain::execute_colliding(const protocol2::Packet& instruction, double t_s, std::optional<int> line_bps) {
   // Each executes it as if alone; the statuses, sent at the same time, reach the host as one
   // damaged packet (a 0 bit wins the line, so the bytewise AND) whose CRC never matches, as the
-  // Protocol 1.0 chain models it (servo_sim.hpp).
-  std::vector<SimServo2*> sharing;
-  for (SimServo2& x : servos_)
+  // Protocol 1.0 chain models it (protocol1_servo.hpp).
+  std::vector<Protocol2SimServo*> sharing;
+  for (Protocol2SimServo& x : servos_)
     if (x.id() == instruction.id && listening(x, t_s, line_bps)) sharing.push_back(&x);
   std::vector<std::uint8_t> collided;
-  for (SimServo2* x : sharing) {
+  for (Protocol2SimServo* x : sharing) {
     alone_ = x;
     for (const SimReply& r : execute(instruction, t_s, line_bps)) {
       collided.resize(std::max(collided.size(), r.bytes.size()), 0xFF);

@@ -1,6 +1,6 @@
 // The simulated servo chain without a pty: control tables, status return level, motion,
 // multi-turn, error bits and faults, all driven by explicit times.
-#include "executor/sim/servo_sim.hpp"
+#include "executor/sim/protocol1_servo.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,7 +35,7 @@ Packet reply(const std::vector<SimReply>& replies) {
 }
 
 TEST(ServoSim, AnswersPingAndReadsTheControlTable) {
-  ServoChain chain({spec(1, "AX-12A", 512), spec(2, "MX-28", 2048)});
+  Protocol1SimChain chain({spec(1, "AX-12A", 512), spec(2, "MX-28", 2048)});
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {}), 0)).code, 0);
   const Packet model = reply(chain.execute(instruction(2, Instruction::read, {reg::kModelNumber, 2}), 0));
   EXPECT_EQ(make_word(model.parameters[0], model.parameters[1]), 29);
@@ -45,7 +45,7 @@ TEST(ServoSim, AnswersPingAndReadsTheControlTable) {
 }
 
 TEST(ServoSim, ReadOnlyAndUnknownAddressesRefuseWrites) {
-  ServoChain chain({spec(1, "AX-12A", 512)});
+  Protocol1SimChain chain({spec(1, "AX-12A", 512)});
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kPresentPosition, 0, 0}), 0)).code, kErrorRange);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kModelNumber, 1}), 0)).code, kErrorRange);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kMultiTurnOffset, 0, 0}), 0)).code, kErrorRange)
@@ -59,7 +59,7 @@ TEST(ServoSim, ReadOnlyAndUnknownAddressesRefuseWrites) {
 }
 
 TEST(ServoSim, StatusReturnLevelDecidesWhoAnswers) {
-  ServoChain chain({spec(1, "MX-28", 2048)});
+  Protocol1SimChain chain({spec(1, "MX-28", 2048)});
   chain.execute(instruction(1, Instruction::write, {reg::kStatusReturnLevel, 1}), 0);
   EXPECT_TRUE(chain.execute(instruction(1, Instruction::write, {reg::kLed, 1}), 0).empty());
   EXPECT_EQ(chain.execute(instruction(1, Instruction::read, {reg::kLed, 1}), 0).size(), 1u);
@@ -69,7 +69,7 @@ TEST(ServoSim, StatusReturnLevelDecidesWhoAnswers) {
 }
 
 TEST(ServoSim, MovesAtMovingSpeedCappedAtNoLoadSpeed) {
-  ServoChain chain({spec(1, "MX-28", 1000)});
+  Protocol1SimChain chain({spec(1, "MX-28", 1000)});
   chain.execute(instruction(1, Instruction::write, {reg::kTorqueEnable, 1}), 0);
   // 100 units = 11.4 rpm = 778.24 ticks/s on an MX-28.
   chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, low_byte(3000), high_byte(3000), 100, 0}), 0);
@@ -85,14 +85,14 @@ TEST(ServoSim, MovesAtMovingSpeedCappedAtNoLoadSpeed) {
 }
 
 TEST(ServoSim, TorqueOffDoesNotMove) {
-  ServoChain chain({spec(1, "AX-12A", 512)});
+  Protocol1SimChain chain({spec(1, "AX-12A", 512)});
   chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, 0, 3, 0, 0}), 0);
   chain.servo(1)->advance(2.0);
   EXPECT_DOUBLE_EQ(chain.servo(1)->position_tick(), 512);
 }
 
 TEST(ServoSim, MultiTurnTakesSignedGoalsJointModeRaisesAngleLimit) {
-  ServoChain chain({spec(1, "MX-28", 0, true), spec(2, "AX-12A", 512)});
+  Protocol1SimChain chain({spec(1, "MX-28", 0, true), spec(2, "AX-12A", 512)});
   for (std::uint8_t id : {1, 2}) chain.execute(instruction(id, Instruction::write, {reg::kTorqueEnable, 1}), 0);
   const auto minus = static_cast<std::uint16_t>(static_cast<std::int16_t>(-5000));
   chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, low_byte(minus), high_byte(minus), 0, 0}), 0);
@@ -114,7 +114,7 @@ TEST(ServoSim, MultiTurnDividerAndOffsetScaleGoalAndPresentAlike) {
   SimServoSpec s = spec(1, "MX-28", 0, true);
   s.resolution_divider = 4;
   s.multi_turn_offset = 10;
-  ServoChain chain({s});
+  Protocol1SimChain chain({s});
   chain.execute(instruction(1, Instruction::write, {reg::kTorqueEnable, 1}), 0);
   chain.execute(instruction(1, Instruction::write, {reg::kGoalPosition, low_byte(1010), high_byte(1010), 0, 0}), 0);
   chain.servo(1)->advance(10.0);
@@ -126,7 +126,7 @@ TEST(ServoSim, MultiTurnDividerAndOffsetScaleGoalAndPresentAlike) {
 }
 
 TEST(ServoSim, SyncWriteReachesEveryListedServoWithoutReply) {
-  ServoChain chain({spec(1, "MX-28", 0), spec(2, "MX-28", 0)});
+  Protocol1SimChain chain({spec(1, "MX-28", 0), spec(2, "MX-28", 0)});
   const Packet sync{kBroadcastId, static_cast<std::uint8_t>(Instruction::sync_write),
                     {reg::kGoalPosition, 4, 1, 0x00, 0x02, 0x64, 0x00, 2, 0x00, 0x03, 0x64, 0x00}};
   EXPECT_TRUE(chain.execute(sync, 0).empty());
@@ -149,12 +149,12 @@ std::vector<std::uint8_t> ids_of(const std::vector<SimReply>& replies) {
 }
 
 TEST(ServoSim, BulkReadAnswersMxServosInListOrder) {
-  ServoChain chain({spec(1, "MX-28", 100), spec(3, "MX-28", 300)});
+  Protocol1SimChain chain({spec(1, "MX-28", 100), spec(3, "MX-28", 300)});
   EXPECT_EQ(ids_of(chain.execute(bulk_read({3, 1}), 0)), (Bytes{3, 1}));
 }
 
 TEST(ServoSim, BulkReadCountsAnIdListedTwiceOnce) {
-  ServoChain chain({spec(1, "MX-28", 100), spec(3, "MX-28", 300)});
+  Protocol1SimChain chain({spec(1, "MX-28", 100), spec(3, "MX-28", 300)});
   EXPECT_EQ(ids_of(chain.execute(bulk_read({1, 3, 1}), 0)), (Bytes{1, 3}));
   EXPECT_EQ(ids_of(chain.execute(bulk_read({1, 1, 3}), 0)), (Bytes{1, 3}));
 }
@@ -164,7 +164,7 @@ TEST(ServoSim, BulkReadStallsAfterAServoThatCannotAnswer) {
   // BULK_READ, so the MX after it waits for ever.
   SimServoSpec silent = spec(4, "MX-28", 0);
   silent.faults.absent = true;
-  ServoChain chain({spec(1, "MX-28", 100), spec(2, "AX-12A", 200), spec(3, "MX-28", 300), silent});
+  Protocol1SimChain chain({spec(1, "MX-28", 100), spec(2, "AX-12A", 200), spec(3, "MX-28", 300), silent});
   EXPECT_EQ(ids_of(chain.execute(bulk_read({3, 2, 1}), 0)), (Bytes{3}));
   EXPECT_EQ(ids_of(chain.execute(bulk_read({2, 1, 3}), 0)), (Bytes{}));
   EXPECT_EQ(ids_of(chain.execute(bulk_read({1, 4, 3}), 0)), (Bytes{1})) << "a silent MX stalls the chain too";
@@ -172,7 +172,7 @@ TEST(ServoSim, BulkReadStallsAfterAServoThatCannotAnswer) {
 }
 
 TEST(ServoSim, ABadChecksumIsAnsweredWithTheChecksumBitByTheServoItNames) {
-  ServoChain chain({spec(1, "AX-12A", 512), spec(2, "MX-28", 2048)});
+  Protocol1SimChain chain({spec(1, "AX-12A", 512), spec(2, "MX-28", 2048)});
   const std::vector<SimReply> replies = chain.answer_bad_checksum(instruction(2, Instruction::read, {reg::kPresentPosition, 2}), 0);
   const Packet status = reply(replies);
   EXPECT_EQ(status.id, 2);
@@ -194,7 +194,7 @@ TEST(ServoSim, GarbledAndRejectingFaultsAnswerWithTheirBits) {
   garbled.faults.garbled_count = 1;
   SimServoSpec rejecting = spec(2, "MX-28", 2048);
   rejecting.faults.rejects_from_s = 1.0;
-  ServoChain chain({garbled, rejecting});
+  Protocol1SimChain chain({garbled, rejecting});
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kLed, 1}), 0.5)).code, 0);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kLed, 0}), 1.5)).code, kErrorChecksum);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::read, {reg::kLed, 1}), 1.6)).parameters, (Bytes{1}))
@@ -204,7 +204,7 @@ TEST(ServoSim, GarbledAndRejectingFaultsAnswerWithTheirBits) {
   EXPECT_TRUE(rejected.parameters.empty());
 }
 
-std::uint16_t read_word(ServoChain& chain, std::uint8_t id, std::uint8_t address, double t_s) {
+std::uint16_t read_word(Protocol1SimChain& chain, std::uint8_t id, std::uint8_t address, double t_s) {
   const Packet p = reply(chain.execute(instruction(id, Instruction::read, {address, 2}), t_s));
   return p.parameters.size() == 2 ? make_word(p.parameters[0], p.parameters[1]) : 0xFFFF;
 }
@@ -212,7 +212,7 @@ std::uint16_t read_word(ServoChain& chain, std::uint8_t id, std::uint8_t address
 TEST(ServoSim, PresentSpeedAndLoadFollowTheMotionWithTheDirectionBit) {
   SimServoSpec s = spec(1, "MX-28", 1000);
   s.faults.stuck_at_s = 10.0;
-  ServoChain chain({s});
+  Protocol1SimChain chain({s});
   chain.execute(instruction(1, Instruction::write, {reg::kTorqueEnable, 1}), 0);
   EXPECT_EQ(read_word(chain, 1, reg::kPresentSpeed, 0), 0);
   EXPECT_EQ(read_word(chain, 1, reg::kPresentLoad, 0), 0) << "holding still, unloaded";
@@ -231,7 +231,7 @@ TEST(ServoSim, PresentSpeedAndLoadFollowTheMotionWithTheDirectionBit) {
 }
 
 TEST(ServoSim, WritingTheIdChangesWhoAnswers) {
-  ServoChain chain({spec(1, "AX-12A", 512)});
+  Protocol1SimChain chain({spec(1, "AX-12A", 512)});
   const Packet written = reply(chain.execute(instruction(1, Instruction::write, {reg::kId, 5}), 0));
   EXPECT_EQ(written.id, 1) << "the status goes out under the ID the WRITE was addressed to";
   EXPECT_TRUE(chain.execute(instruction(1, Instruction::ping, {}), 0).empty());
@@ -241,7 +241,7 @@ TEST(ServoSim, WritingTheIdChangesWhoAnswers) {
 TEST(ServoSim, WritingTheBaudRateChangesTheRateItHears) {
   SimServoSpec s = spec(1, "MX-28", 2048);
   s.baud_register = 1;
-  ServoChain chain({s});
+  Protocol1SimChain chain({s});
   EXPECT_EQ(chain.execute(instruction(1, Instruction::ping, {}), 0, 1000000).size(), 1u);
   EXPECT_TRUE(chain.execute(instruction(1, Instruction::ping, {}), 0, 57600).empty()) << "noise at another rate";
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kBaudRate, 3}), 0, 1000000)).code, 0);
@@ -256,7 +256,7 @@ TEST(ServoSim, FactoryResetRestoresIdBaudAndLimits) {
   SimServoSpec s = spec(3, "MX-28", 0, true);
   s.baud_register = 1;
   s.return_delay = 0;
-  ServoChain chain({s});
+  Protocol1SimChain chain({s});
   EXPECT_EQ(reply(chain.execute(instruction(3, Instruction::factory_reset, {}), 0, 1000000)).id, 3);
   EXPECT_TRUE(chain.execute(instruction(3, Instruction::ping, {}), 0, 57600).empty());
   EXPECT_TRUE(chain.execute(instruction(1, Instruction::ping, {}), 0, 1000000).empty()) << "talks at 57 142 bps now";
@@ -265,14 +265,14 @@ TEST(ServoSim, FactoryResetRestoresIdBaudAndLimits) {
 }
 
 TEST(ServoSim, TheMxBaudRegisterReadsTheRateItTalksAt) {
-  ServoChain factory({spec(1, "MX-28", 2048)});
+  Protocol1SimChain factory({spec(1, "MX-28", 2048)});
   EXPECT_EQ(factory.servo(1)->baud_rate_bps(), 57143);
   EXPECT_TRUE(factory.servo(1)->hears(57600)) << "0.8 % off: within a UART's tolerance";
   EXPECT_FALSE(factory.servo(1)->hears(1000000));
 }
 
 TEST(ServoSim, RegWriteHoldsRegisteredUntilAction) {
-  ServoChain chain({spec(1, "AX-12A", 512)});
+  Protocol1SimChain chain({spec(1, "AX-12A", 512)});
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::reg_write, {reg::kLed, 1}), 0)).code, 0);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::read, {reg::kRegistered, 1}), 0)).parameters, (Bytes{1}));
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::read, {reg::kLed, 1}), 0)).parameters, (Bytes{0}));
@@ -283,7 +283,7 @@ TEST(ServoSim, RegWriteHoldsRegisteredUntilAction) {
 }
 
 TEST(ServoSim, PunchExistsOnBothModelsWithItsFactoryValue) {
-  ServoChain chain({spec(1, "AX-12A", 512), spec(2, "MX-28", 2048)});
+  Protocol1SimChain chain({spec(1, "AX-12A", 512), spec(2, "MX-28", 2048)});
   EXPECT_EQ(read_word(chain, 1, reg::kPunch, 0), 32);
   EXPECT_EQ(read_word(chain, 2, reg::kPunch, 0), 0);
   EXPECT_EQ(reply(chain.execute(instruction(2, Instruction::write, {reg::kPunch, 64, 0}), 0)).code, 0);
@@ -291,7 +291,7 @@ TEST(ServoSim, PunchExistsOnBothModelsWithItsFactoryValue) {
 }
 
 TEST(ServoSim, LockHoldsUntilAPowerCycle) {
-  ServoChain chain({spec(1, "MX-28", 2048)});
+  Protocol1SimChain chain({spec(1, "MX-28", 2048)});
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kReturnDelayTime, 10}), 0)).code, 0);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kLock, 1}), 0)).code, 0);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::write, {reg::kLock, 0}), 0)).code, kErrorRange);
@@ -305,7 +305,7 @@ TEST(ServoSim, LockHoldsUntilAPowerCycle) {
 }
 
 TEST(ServoSim, OutOfRangeWritesRaiseTheRangeBitAndChangeNothing) {
-  ServoChain chain({spec(1, "MX-28", 2048), spec(2, "AX-12A", 512, false)});
+  Protocol1SimChain chain({spec(1, "MX-28", 2048), spec(2, "AX-12A", 512, false)});
   const auto write = [&](std::uint8_t id, Bytes params) {
     return reply(chain.execute(instruction(id, Instruction::write, std::move(params)), 0)).code;
   };
@@ -325,7 +325,7 @@ TEST(ServoSim, OutOfRangeWritesRaiseTheRangeBitAndChangeNothing) {
 TEST(ServoSim, ScheduledOverloadShutsDownAndReportsTheBit) {
   SimServoSpec s = spec(1, "MX-28", 0);
   s.faults.overload_at_s = 1.0;
-  ServoChain chain({s});
+  Protocol1SimChain chain({s});
   chain.execute(instruction(1, Instruction::write, {reg::kTorqueEnable, 1}), 0);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {}), 0.5)).code, 0);
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {}), 1.0)).code, kErrorOverload);
@@ -341,7 +341,7 @@ TEST(ServoSim, LowVoltageAndOverheatingShowInEveryStatus) {
   low.voltage_dv = 55;
   SimServoSpec hot = spec(2, "AX-12A", 512);
   hot.faults.overheat_at_s = 0.2;
-  ServoChain chain({low, hot});
+  Protocol1SimChain chain({low, hot});
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction::ping, {}), 0)).code, kErrorInputVoltage);
   EXPECT_EQ(reply(chain.execute(instruction(2, Instruction::ping, {}), 0.1)).code, 0);
   EXPECT_EQ(reply(chain.execute(instruction(2, Instruction::ping, {}), 0.3)).code, kErrorOverheating);
@@ -358,7 +358,7 @@ TEST(ServoSim, AbsentSilentDroppedAndCorruptedReplies) {
   lossy.faults.drop_rate = 0.5;
   SimServoSpec noisy = spec(4, "MX-28", 0);
   noisy.faults.corrupt_rate = 1.0;
-  ServoChain chain({absent, silent, lossy, noisy}, 7);
+  Protocol1SimChain chain({absent, silent, lossy, noisy}, 7);
   EXPECT_TRUE(chain.execute(instruction(1, Instruction::ping, {}), 0).empty());
   EXPECT_EQ(chain.execute(instruction(2, Instruction::ping, {}), 0.9).size(), 1u);
   EXPECT_TRUE(chain.execute(instruction(2, Instruction::ping, {}), 1.0).empty());

@@ -1,4 +1,4 @@
-#include "executor/setup/setup_bus2.hpp"
+#include "executor/setup/protocol2_setup_bus.hpp"
 
 #include <algorithm>
 #include <array>

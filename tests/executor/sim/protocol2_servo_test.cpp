@@ -1,6 +1,6 @@
 // The simulated Protocol 2.0 chain without a pty: PING, the control table, modes and motion at
 // Profile Velocity, the error numbers, the Alert bit and Shutdown, SYNC_READ order, faults.
-#include "executor/sim/servo_sim2.hpp"
+#include "executor/sim/protocol2_servo.hpp"
 
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ protocol2::Packet reply(const std::vector<SimReply>& replies) {
 }
 
 TEST(ServoSim2, PingGivesModelAndFirmwareAndReadsUseTheTable) {
-  ServoChain2 chain({spec(1, "XL430-W250", 0, true), spec(2, "XM430-W350", 2048)});
+  Protocol2SimChain chain({spec(1, "XL430-W250", 0, true), spec(2, "XM430-W350", 2048)});
   const protocol2::Packet ping = reply(chain.execute(instruction(2, Instruction2::ping, {}), 0));
   EXPECT_TRUE(ping.is_status());
   EXPECT_EQ(ping.parameters, (Bytes{0xFC, 0x03, 46})) << "model 1020";
@@ -64,7 +64,7 @@ TEST(ServoSim2, PingGivesModelAndFirmwareAndReadsUseTheTable) {
 }
 
 TEST(ServoSim2, MovesAtProfileVelocityInExtendedPositionMode) {
-  ServoChain2 chain({spec(1, "XL430-W250", 0, true)});
+  Protocol2SimChain chain({spec(1, "XL430-W250", 0, true)});
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction2::write, write_params(reg2::kTorqueEnable, 1, 1)), 0)).error, 0);
   // Profile Velocity 131 (30 rpm) and Goal Position -8192 (two turns back) in one write.
   Bytes p = write_params(reg2::kProfileVelocity, 131, 4);
@@ -79,7 +79,7 @@ TEST(ServoSim2, MovesAtProfileVelocityInExtendedPositionMode) {
 }
 
 TEST(ServoSim2, ErrorNumbersForBadWrites) {
-  ServoChain2 chain({spec(2, "XM430-W350", 2048)});
+  Protocol2SimChain chain({spec(2, "XM430-W350", 2048)});
   const auto write = [&](Bytes p) { return reply(chain.execute(instruction(2, Instruction2::write, std::move(p)), 0)).error; };
   EXPECT_EQ(write(write_params(reg2::kGoalPosition, 5000, 4)), static_cast<std::uint8_t>(ErrorNumber::data_range)) << "Position mode: 0..4095";
   EXPECT_EQ(write(write_params(reg2::kMaxPositionLimit, 3000, 4)), 0);
@@ -95,7 +95,7 @@ TEST(ServoSim2, ErrorNumbersForBadWrites) {
 TEST(ServoSim2, OverloadRaisesTheAlertAndShutsDownUntilReboot) {
   SimServoSpec s = spec(3, "XM430-W350", 2048);
   s.faults.overload_at_s = 0.5;
-  ServoChain2 chain({s});
+  Protocol2SimChain chain({s});
   chain.execute(instruction(3, Instruction2::write, write_params(reg2::kTorqueEnable, 1, 1)), 0);
   const protocol2::Packet after = reply(chain.execute(instruction(3, Instruction2::read, read_params(reg2::kHardwareErrorStatus, 1)), 0.6));
   EXPECT_EQ(after.error, protocol2::kAlertBit);
@@ -108,7 +108,7 @@ TEST(ServoSim2, OverloadRaisesTheAlertAndShutsDownUntilReboot) {
 TEST(ServoSim2, SyncReadAnswersInListedOrderAndASilentServoHoldsBackTheRest) {
   SimServoSpec silent = spec(2, "XM430-W350", 2048);
   silent.faults.silent_after_s = 1.0;
-  ServoChain2 chain({spec(1, "XL430-W250", 100, true), silent, spec(3, "XM430-W350", 3000)});
+  Protocol2SimChain chain({spec(1, "XL430-W250", 100, true), silent, spec(3, "XM430-W350", 3000)});
   Bytes p = read_params(reg2::kPresentPosition, 4);
   for (std::uint8_t id : {3, 1, 2}) p.push_back(id);
   const auto before = statuses(chain.execute(instruction(protocol2::kBroadcastId, Instruction2::sync_read, p), 0.5));
@@ -124,7 +124,7 @@ TEST(ServoSim2, SyncReadAnswersInListedOrderAndASilentServoHoldsBackTheRest) {
 }
 
 TEST(ServoSim2, ABadCrcIsAnsweredWithTheCrcError) {
-  ServoChain2 chain({spec(4, "XL430-W250", 2048)});
+  Protocol2SimChain chain({spec(4, "XL430-W250", 2048)});
   const protocol2::Packet r = reply(chain.answer_bad_crc(instruction(4, Instruction2::read, read_params(132, 4)), 0));
   EXPECT_EQ(r.error, static_cast<std::uint8_t>(ErrorNumber::crc));
   EXPECT_TRUE(r.parameters.empty());
