@@ -12,6 +12,7 @@ add_executable(executor_tests
   run/exec_stream_test.cpp
   run/joint_move_test.cpp
   run/run_log_test.cpp
+  run/run_scara_exec_test.cpp
   setup/exec_setup_protocol2_test.cpp
   setup/exec_setup_test.cpp
   sim/protocol1_servo_test.cpp
@@ -19,7 +20,7 @@ add_executable(executor_tests
   sim/sim_faults_test.cpp
   sim/sim_pty_test.cpp)
 target_include_directories(executor_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(executor_tests PRIVATE scara::executor scara::sim GTest::gtest_main scara_warnings)
+target_link_libraries(executor_tests PRIVATE scara_exec_cli scara::executor scara::sim GTest::gtest_main scara_warnings)
 target_compile_definitions(executor_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
   SCARA_EXEC_PATH="$<TARGET_FILE:scara-exec>" SCARA_SIM_PATH="$<TARGET_FILE:scara-sim>")
 add_dependencies(executor_tests scara-exec scara-sim)
