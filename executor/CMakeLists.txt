@@ -25,6 +25,7 @@ add_library(scara_executor STATIC
   run/preflight.cpp
   run/realtime.cpp
   run/run_log.cpp
+  run/catch_up.cpp
   run/streamer.cpp
   setup/protocol2_setup_bus.cpp
   setup/setup_apply.cpp

@@ -67,12 +67,18 @@ std::string format_summary(const RunSummary& summary) {
 }
 
 std::string format_stalls(const StallStats& stalls) {
-  if (stalls.host_stalls == 0 && stalls.bus_silences == 0) return "stalls: none\n";
-  return concat("stalls ridden through: host ", std::to_string(stalls.host_stalls), " (longest ",
-                format_fixed(stalls.longest_host_stall_s * kMsPerS, 1), " ms, the run ended ",
-                format_fixed(stalls.timeline_shift_s * kMsPerS, 1), " ms later than planned), bus silent ",
-                std::to_string(stalls.bus_silences), " (longest ", format_fixed(stalls.longest_bus_silence_s * kMsPerS, 1),
-                " ms)\n");
+  std::string text = stalls.host_stalls == 0 && stalls.bus_silences == 0
+                         ? std::string("stalls: none\n")
+                         : concat("stalls ridden through: host ", std::to_string(stalls.host_stalls), " (longest ",
+                                  format_fixed(stalls.longest_host_stall_s * kMsPerS, 1), " ms, the run ended ",
+                                  format_fixed(stalls.timeline_shift_s * kMsPerS, 1), " ms later than planned), bus silent ",
+                                  std::to_string(stalls.bus_silences), " (longest ",
+                                  format_fixed(stalls.longest_bus_silence_s * kMsPerS, 1), " ms)\n");
+  if (stalls.catch_up_holds > 0)
+    text += concat("caught up: the timeline waited ", std::to_string(stalls.catch_up_holds),
+                   " times for a servo behind its goal (longest ", format_fixed(stalls.longest_catch_up_s * kMsPerS, 1),
+                   " ms)\n");
+  return text;
 }
 
 RunLogFile::~RunLogFile() {

@@ -8,6 +8,7 @@
 
 #include "executor/dynamixel/control_table.hpp"
 #include "executor/dynamixel/protocol2.hpp"
+#include "executor/run/catch_up.hpp"
 #include "executor/run/preflight.hpp"
 #include "executor/run/realtime.hpp"
 #include "base/number_text.hpp"
@@ -28,6 +29,8 @@ constexpr double kMsPerS = 1e3;
 // A following error shown in mm to the µm, in deg to the hundredth.
 constexpr int kMmDecimals = 3;
 constexpr int kDegDecimals = 2;
+// A following error this soon after a bus silence names the silence.
+constexpr std::int64_t kSilenceBlameNs = 1'000'000'000;
 
 // A following error in its display unit.
 std::string display_value(std::size_t joint, double value) {
@@ -42,6 +45,8 @@ void StallStats::add(const StallStats& other) {
   host_stalls += other.host_stalls;
   longest_host_stall_s = std::max(longest_host_stall_s, other.longest_host_stall_s);
   timeline_shift_s += other.timeline_shift_s;
+  catch_up_holds += other.catch_up_holds;
+  longest_catch_up_s = std::max(longest_catch_up_s, other.longest_catch_up_s);
   bus_silences += other.bus_silences;
   longest_bus_silence_s = std::max(longest_bus_silence_s, other.longest_bus_silence_s);
 }
@@ -95,17 +100,26 @@ class StreamRun {
         period_ns_(static_cast<std::int64_t>(std::llround(options.period_s * kNsPerS))),
         max_stall_ns_(static_cast<std::int64_t>(std::llround(options.max_stall_s * kNsPerS))) {
     if (!options_.active[next_read_]) advance_read();
+    if (!samples_.empty()) last_sent_goal_ = samples_.front().goal_tick;
   }
 
   StreamResult run(CycleObserver* observer) {
     t0_ns_ = monotonic_ns() + kStartLeadNs;
     last_reply_ns_ = t0_ns_;
-    for (std::size_t i = 0; i < samples_.size() && !result_.stop; ++i) {
-      const std::size_t sent_before = result_.samples_sent;
+    for (std::size_t i = 0; i < samples_.size() && !result_.stop;) {
+      const std::size_t cycles_before = cycles_sent_;
       CycleRecord record = cycle(i);
       // A cycle stopped before its goals went out (a signal, a stall, a failed write) is no row.
-      if (observer && result_.samples_sent > sent_before) observer->on_cycle(record);
+      if (observer && cycles_sent_ > cycles_before) observer->on_cycle(record);
+      if (result_.stop) break;
+      if (catch_up_.holding()) hold(i);
+      else if (unanswered_) shift_ns_ += period_ns_;  // no servo answered: the same goals again
+      else {
+        end_hold();
+        ++i;
+      }
     }
+    end_hold();
     result_.stalls.timeline_shift_s = static_cast<double>(shift_ns_) * kSPerNs;
     return std::move(result_);
   }
@@ -153,13 +167,34 @@ class StreamRun {
     return true;
   }
 
-  // Following error of a present position against the goal the servo was following: the
-  // previous sample's (the bus matches each reply to its own READ, so the position is fresh).
-  double following_error(std::size_t i, std::size_t k, std::int32_t present_tick) const {
+  // Following error of a present position against the goal the servo was following: the one
+  // sent in the cycle before (the bus matches each reply to its own READ, so the position is fresh).
+  double following_error(std::size_t k, std::int32_t present_tick) const {
     const robot::JointDescription& joint = robot_.joints[k];
-    const robot::ProgramSample& previous = samples_[i > 0 ? i - 1 : 0];
-    return std::abs(robot::tick_to_joint(joint, present_tick) - robot::tick_to_joint(joint, previous.goal_tick[k]));
+    return std::abs(robot::tick_to_joint(joint, present_tick) - robot::tick_to_joint(joint, followed_goal_[k]));
   }
+
+  // Cycle i found a servo behind: the next cycle sends sample i again, one period later (so
+  // does a cycle no servo answered in time: the link may be holding the goals back, and goals
+  // that arrive late at once must not leave the servos behind; the stall limits bound the wait).
+  // A hold longer than the stall limit stops: the servo does not close the gap.
+  void hold(std::size_t i) {
+    if (hold_cycles_++ == 0) ++result_.stalls.catch_up_holds;
+    shift_ns_ += period_ns_;
+    const double held_s = static_cast<double>(hold_cycles_) * options_.period_s;
+    result_.stalls.longest_catch_up_s = std::max(result_.stalls.longest_catch_up_s, held_s);
+    if (held_s <= options_.max_stall_s) return;
+    for (std::size_t k = 0; k < robot::kJointCount; ++k) {
+      if (!catch_up_.behind(k)) continue;
+      const robot::JointDescription& joint = robot_.joints[k];
+      return stop(i, StopReason::Kind::following_error, k,
+                  servo_name(robot_, k) + " stayed behind its goal (following error " + display_value(k, last_error_[k]) +
+                      ", its limit " + display_value(k, joint.limits.following_error) + ") while the timeline waited " +
+                      milliseconds_text(held_s) + " for it");
+    }
+  }
+
+  void end_hold() { hold_cycles_ = 0; }
 
   // The answered read of servo k in cycle i: error bit, following error.
   void on_reply(std::size_t i, std::size_t k, const StatusReply& reply, CycleRecord& record) {
@@ -170,7 +205,9 @@ class StreamRun {
       return;
     }
     const std::int32_t present = decode_position(joint.servo, reply.data);
-    const double error = following_error(i, k, present);
+    const double error = following_error(k, present);
+    last_error_[k] = error;
+    if (options_.check_following_error) catch_up_.on_error(k, error);
     record.present[k] = present;
     record.joint_following_error[k] = error;
     if (!record.read_joint) {
@@ -182,7 +219,7 @@ class StreamRun {
     if (options_.check_following_error && error > joint.limits.following_error)
       stop(i, StopReason::Kind::following_error, k,
            servo_name(robot_, k) + " following error " + display_value(k, error) + " is over its limit " +
-               display_value(k, joint.limits.following_error));
+               display_value(k, joint.limits.following_error) + after_silence_text());
   }
 
   // A status error as text; a Protocol 2.0 Alert is explained by the servo's Hardware Error Status.
@@ -197,12 +234,24 @@ class StreamRun {
 
   void note_on_time_reply() {
     const std::int64_t now_ns = monotonic_ns();
+    unanswered_ = false;
     if (bus_silent_) {
       bus_silent_ = false;
       result_.stalls.longest_bus_silence_s =
           std::max(result_.stalls.longest_bus_silence_s, static_cast<double>(now_ns - last_reply_ns_) * kSPerNs);
+      last_silence_ = {now_ns, now_ns - last_reply_ns_};
     }
     last_reply_ns_ = now_ns;
+  }
+
+  // "; 40.0 ms after the bus was silent for 90.0 ms ...": a following error right after a silence
+  // is the link's doing (goals held back, then delivered at once), not the servo's.
+  std::string after_silence_text() const {
+    const std::int64_t since_ns = monotonic_ns() - last_silence_.end_ns;
+    if (last_silence_.length_ns == 0 || since_ns > kSilenceBlameNs) return "";
+    return "; " + milliseconds_text(static_cast<double>(since_ns) * kSPerNs) + " after the bus was silent for " +
+           milliseconds_text(static_cast<double>(last_silence_.length_ns) * kSPerNs) +
+           " (the link or the host held the goals back, then delivered them at once)";
   }
 
   std::uint8_t servo_id(std::size_t k) const { return static_cast<std::uint8_t>(robot_.joints[k].servo.id); }
@@ -261,13 +310,17 @@ class StreamRun {
     const robot::ProgramSample& sample = samples_[i];
     record.goal_tick = sample.goal_tick;
     record.pen_down = sample.pen_down;
-    if (!send_goals(bus_, robot_, sample.goal_tick, sample.moving_speed, options_.active, entries_)) {
+    followed_goal_ = last_sent_goal_;
+    const auto speeds = catch_up_.holding() ? catch_up_.speeds(sample.moving_speed) : sample.moving_speed;
+    if (!send_goals(bus_, robot_, sample.goal_tick, speeds, options_.active, entries_)) {
       stop(i, StopReason::Kind::io, std::nullopt, "serial port I/O error (" + bus_.port_error() + ") sending the goals");
       return record;
     }
-    ++result_.samples_sent;
-    result_.last_goal_tick = sample.goal_tick;
+    ++cycles_sent_;
+    if (i == result_.samples_sent) ++result_.samples_sent;  // a held sample is sent again, counted once
+    result_.last_goal_tick = last_sent_goal_ = sample.goal_tick;
 
+    unanswered_ = true;
     if (bus_.protocol() == robot::Protocol::v2) read_all(i, record);
     else read_one(i, record);
     record.bus_bytes = bus_.traffic().bytes_out + bus_.traffic().bytes_in - bytes_before;
@@ -353,8 +406,18 @@ class StreamRun {
   const std::int64_t max_stall_ns_;
   StreamResult result_;
   std::int64_t t0_ns_ = 0;
-  std::int64_t shift_ns_ = 0;          // the timeline's delay after host stalls
+  std::int64_t shift_ns_ = 0;          // the timeline's delay after host stalls and catch-up holds
+  CatchUp catch_up_{robot_};
+  std::size_t cycles_sent_ = 0;        // cycles whose goals went out, held ones included
+  int hold_cycles_ = 0;                // cycles the present hold has sent the same sample
+  std::array<std::int32_t, robot::kJointCount> last_sent_goal_{};  // the goals of the last SYNC_WRITE
+  std::array<std::int32_t, robot::kJointCount> followed_goal_{};   // ... before this cycle's
+  std::array<double, robot::kJointCount> last_error_{};            // each joint's last following error
   std::int64_t last_reply_ns_ = 0;     // when any servo last answered
+  bool unanswered_ = false;            // no servo answered this cycle's read in time
+  struct Silence {
+    std::int64_t end_ns = 0, length_ns = 0;
+  } last_silence_;                     // the last bus silence that ended
   bool bus_silent_ = false;            // a witness read failed too, and no servo has answered since
   std::array<int, robot::kJointCount> silent_{};        // consecutive unanswered reads per servo
   std::array<std::size_t, robot::kJointCount> late_replies_before_{};  // the bus's late-reply count of the servo then

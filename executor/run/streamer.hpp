@@ -76,6 +76,8 @@ struct StallStats {
   std::size_t host_stalls = 0;       //!< cycles that woke more than a period late
   double longest_host_stall_s = 0;   //!< their largest lateness
   double timeline_shift_s = 0;       //!< how much later the stream ended than planned
+  std::size_t catch_up_holds = 0;    //!< times the timeline waited for a servo behind its goal (catch_up.hpp)
+  double longest_catch_up_s = 0;     //!< the longest such wait
   std::size_t bus_silences = 0;      //!< episodes with no servo answering (witness failed too)
   double longest_bus_silence_s = 0;  //!< time from the last reply to the next, over those episodes
   //! Counts add up, longest of each kind kept.

@@ -6,6 +6,7 @@ add_executable(executor_tests
   dynamixel/protocol1_test.cpp
   dynamixel/protocol2_test.cpp
   dynamixel/serial_port_test.cpp
+  run/exec_catch_up_test.cpp
   run/exec_cli_test.cpp
   run/exec_fault_test.cpp
   run/exec_stall_test.cpp
