@@ -5,6 +5,7 @@ add_library(scara_planning_objects OBJECT
   ${CMAKE_CURRENT_LIST_DIR}/toolpath/toolpath_csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/toolpath/placement.cpp
   ${CMAKE_CURRENT_LIST_DIR}/toolpath/ordering.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/toolpath/ring_index.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/plan_options.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/ring_pose.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planning/draw_path.cpp

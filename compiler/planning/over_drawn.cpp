@@ -130,13 +130,18 @@ std::vector<RingCrossing> travel_crossings(const robot::RobotDescription& robot,
     if (r != entered && box.overlaps(lines[r], margin_mm + longest)) nearby.push_back(r);
   std::vector<RingCrossing> out;
   if (nearby.empty()) return out;
-  // Coarse pieces of the path farther from every ring (the one left too) than the margin: no
-  // sample on them is near a ring.
+  // Per coarse piece of the path, the nearby rings (their places in `nearby`) whose box comes
+  // within the margin of it: no sample on the piece is near another. Pieces farther from every
+  // ring (the one left too) than the margin: no sample on them is near a ring.
+  std::array<std::vector<std::size_t>, kCoarseSteps> local;
   std::array<bool, kCoarseSteps> far{};
   for (std::size_t k = 0; k < far.size(); ++k) {
     const double reach = margin_mm + kArcPerChord * chord[k];
+    const Box around{coarse[k].x_mm, coarse[k].y_mm, coarse[k].x_mm, coarse[k].y_mm};
+    for (std::size_t r = 0; r < nearby.size(); ++r)
+      if (around.overlaps(lines[nearby[r]], reach)) local[k].push_back(r);
     far[k] = !near_lines(lines[left], coarse[k], reach);
-    for (std::size_t r = 0; r < nearby.size() && far[k]; ++r) far[k] = !near_lines(lines[nearby[r]], coarse[k], reach);
+    for (std::size_t r = 0; r < local[k].size() && far[k]; ++r) far[k] = !near_lines(lines[nearby[local[k][r]]], coarse[k], reach);
   }
   const int n = std::clamp(static_cast<int>(std::ceil(kLengthAllowance * length / kOverDrawnStepMm)), kCoarseSteps, kMaxFineSteps);
   std::vector<std::optional<OverDrawn>> part(nearby.size());
@@ -155,7 +160,7 @@ std::vector<RingCrossing> travel_crossings(const robot::RobotDescription& robot,
     }
     // Widened by a step on either side: the samples may straddle where the path comes near.
     const double lo = std::max(0.0, s - 1.0 / n), hi = std::min(1.0, s + 1.0 / n);
-    for (std::size_t k = 0; k < nearby.size(); ++k) {
+    for (std::size_t k : local[piece]) {
       if (!near_lines(lines[nearby[k]], p, margin_mm)) continue;
       if (!part[k]) part[k] = OverDrawn{lo, hi};
       part[k]->last = hi;

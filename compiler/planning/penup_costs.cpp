@@ -1,8 +1,6 @@
 #include "compiler/planning/penup_costs.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <utility>
 
 namespace scara::compiler {
@@ -16,8 +14,6 @@ PenUpCosts::PenUpCosts(const robot::RobotDescription& robot, std::vector<RingEnd
     first_candidate_.push_back(candidate_total_);
     candidate_total_ += e.entry.size();
   }
-  if (candidate_total_ * candidate_total_ <= kMaxKeptTimes)
-    clear_.assign(candidate_total_ * candidate_total_, std::numeric_limits<double>::quiet_NaN());
 }
 
 double PenUpCosts::move_time(std::size_t a, std::size_t i, std::size_t b, std::size_t j,
@@ -29,10 +25,10 @@ double PenUpCosts::move_time(std::size_t a, std::size_t i, std::size_t b, std::s
 }
 
 double PenUpCosts::clear(std::size_t a, std::size_t i, std::size_t b, std::size_t j) {
-  if (clear_.empty()) return move_time(a, i, b, j, std::nullopt);
-  double& kept = clear_[(first_candidate_[a] + i) * candidate_total_ + first_candidate_[b] + j];
-  if (std::isnan(kept)) kept = move_time(a, i, b, j, std::nullopt);
-  return kept;
+  const auto key = static_cast<std::uint64_t>((first_candidate_[a] + i) * candidate_total_ + first_candidate_[b] + j);
+  const auto [it, added] = clear_.try_emplace(key, 0.0);
+  if (added) it->second = move_time(a, i, b, j, std::nullopt);
+  return it->second;
 }
 
 double PenUpCosts::after(std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {

@@ -3,7 +3,7 @@
 // to another's, as the planner will build it (plan_penup_move with the same heights and limits,
 // over the same crossings), either over clear paper (a lower bound) or given the rings drawn
 // before it. The clear-paper time and the crossings of each pair of candidates are found once
-// and kept (the times in a dense table of candidates² doubles, up to kMaxKeptTimes of them).
+// and kept, for the pairs asked about only.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -24,9 +24,6 @@ struct RingEnds {
 
 //! A move to or from an unreachable candidate costs this, s: never chosen over a reachable one.
 inline constexpr double kUnreachableMoveCost = 1e9;
-
-//! More candidate pairs than this (32 MB): their clear-paper times are computed at every query.
-inline constexpr std::size_t kMaxKeptTimes = std::size_t{1} << 22;
 
 class PenUpCosts {
  public:
@@ -54,7 +51,7 @@ class PenUpCosts {
   std::size_t max_candidates_ = 0;
   std::vector<std::size_t> first_candidate_;  // per ring: the index of its candidate 0 among all candidates
   std::size_t candidate_total_ = 0;
-  std::vector<double> clear_;                 // per (exit, entry) pair of candidates; NaN until computed; empty: none kept
+  std::unordered_map<std::uint64_t, double> clear_;  // by (exit, entry) pair of candidates
   std::unordered_map<std::uint64_t, std::vector<RingCrossing>> crossings_;
 };
 

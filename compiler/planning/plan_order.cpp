@@ -114,7 +114,21 @@ Expected<OrderedRings, PlanFailure> order_rings(const robot::RobotDescription& r
   PenUpCosts costs(robot, std::move(ends), std::move(lines), penup_move_heights(pen), !options.low_travel, limits,
                    kOverDrawnMarginMm + options.tool_radius_mm);
   OrderingProblem problem;
-  for (const RingPlan& r : *rings) problem.candidate_count.push_back(r.candidates.size());
+  for (std::size_t r = 0; r < rings->size(); ++r) {
+    const std::vector<std::size_t>& candidates = (*rings)[r].candidates;
+    const std::vector<PointMm>& points = placed.points[r];
+    problem.candidate_count.push_back(candidates.size());
+    problem.entry_mm.emplace_back();
+    problem.exit_mm.emplace_back();
+    const RingEnds& e = (*rings)[r].ends;
+    auto place = [&](const std::optional<JointVector>& q) {
+      return q ? PointMm{q->theta2_rad / limits.velocity[1], q->theta3_rad / limits.velocity[2]} : PointMm{0, 0};
+    };
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      problem.entry_mm.back().push_back(place(e.entry[k]));
+      problem.exit_mm.back().push_back(place(e.exit[k]));
+    }
+  }
   problem.cost = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j) { return costs.clear(a, i, b, j); };
   problem.cost_after = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {
     return costs.after(a, i, b, j, drawn);

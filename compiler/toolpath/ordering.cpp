@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "compiler/toolpath/ring_index.hpp"
+
 namespace scara::compiler {
 namespace {
 
@@ -85,50 +87,77 @@ void optimize_seams(const OrderingProblem& p, const std::vector<std::size_t>& or
   }
 }
 
-// Segment reversals while any shortens the path; seams held fixed.
-bool two_opt(const OrderingProblem& p, std::vector<std::size_t>& order, const std::vector<std::size_t>& seam) {
+// The ends j > after of the segments order[i..j] whose reversal makes a move to a near ring:
+// order[j] near order[i - 1], or order[j + 1] near order[i] (a reversal that shortens the path
+// makes one of its two new moves shorter than the one it replaces); by ascending j.
+std::vector<std::size_t> reversal_ends(const std::vector<std::vector<std::size_t>>& near, const std::vector<std::size_t>& order,
+                                       const std::vector<std::size_t>& position, std::size_t i, std::size_t after) {
+  std::vector<std::size_t> ends;
+  if (i > 0)
+    for (std::size_t r : near[order[i - 1]])
+      if (position[r] > after) ends.push_back(position[r]);
+  for (std::size_t r : near[order[i]])
+    if (position[r] > after + 1) ends.push_back(position[r] - 1);
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  return ends;
+}
+
+// Segment reversals while any shortens the path; seams held fixed. `near`: per ring, the rings
+// a new move may go to.
+bool two_opt(const OrderingProblem& p, const std::vector<std::vector<std::size_t>>& near, std::vector<std::size_t>& order,
+             const std::vector<std::size_t>& seam) {
   const std::size_t n = order.size();
   auto c = [&](std::size_t x, std::size_t y) { return p.cost(order[x], seam[order[x]], order[y], seam[order[y]]); };
+  std::vector<std::size_t> position(n);
+  for (std::size_t k = 0; k < n; ++k) position[order[k]] = k;
+  std::vector<double> move(n - 1);  // move[k]: order[k] -> order[k + 1]
+  for (std::size_t k = 0; k + 1 < n; ++k) move[k] = c(k, k + 1);
   bool improved_any = false;
   int passes = 0;
   // Bounded: with asymmetric costs (open paths) estimated gains could cycle.
   for (bool improved = true; improved && passes < kMaxTwoOptPasses; ++passes) {
     improved = false;
-    for (std::size_t i = 0; i + 1 < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) {
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      std::vector<std::size_t> ends = reversal_ends(near, order, position, i, i);
+      for (std::size_t e = 0; e < ends.size(); ++e) {
+        const std::size_t j = ends[e];
         // Reverse order[i..j]; the path is open, so the ends have no outside neighbour.
         double before = 0, after = 0;
-        if (i > 0) before += c(i - 1, i), after += c(i - 1, j);
-        if (j + 1 < n) before += c(j, j + 1), after += c(i, j + 1);
+        if (i > 0) before += move[i - 1], after += c(i - 1, j);
+        if (j + 1 < n) before += move[j], after += c(i, j + 1);
         if (after < before - kMinGain) {
           std::reverse(order.begin() + static_cast<std::ptrdiff_t>(i), order.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+          for (std::size_t k = i; k <= j; ++k) position[order[k]] = k;
+          for (std::size_t k = i > 0 ? i - 1 : 0; k <= std::min(j, n - 2); ++k) move[k] = c(k, k + 1);
           improved = improved_any = true;
+          ends = reversal_ends(near, order, position, i, j);  // order[i] changed
+          e = static_cast<std::size_t>(-1);
         }
       }
+    }
   }
   return improved_any;
 }
 
-RingOrder greedy_from(const OrderingProblem& p, std::size_t start) {
+RingOrder greedy_from(const OrderingProblem& p, const RingIndex& rings, std::size_t start) {
   const std::size_t n = p.candidate_count.size();
   RingOrder r;
   r.seam.assign(n, 0);
-  std::vector<bool> used(n, false);
+  RingIndex unused = rings;
   // The first ring's seam is the candidate nearest to its nearest neighbour; start at 0.
   std::size_t current = start, current_seam = 0;
-  used[start] = true;
+  unused.remove(start);
   r.order.push_back(start);
   while (r.order.size() < n) {
     double best = kInf;
     std::size_t best_ring = 0, best_seam = 0;
-    for (std::size_t b = 0; b < n; ++b) {
-      if (used[b]) continue;
+    for (std::size_t b : unused.nearest_to_exit(current, current_seam, kNearRings))
       for (std::size_t j = 0; j < p.candidate_count[b]; ++j) {
         const double c = p.cost(current, current_seam, b, j);
         if (c < best) best = c, best_ring = b, best_seam = j;
       }
-    }
-    used[best_ring] = true;
+    unused.remove(best_ring);
     r.order.push_back(best_ring);
     r.seam[best_ring] = best_seam;
     current = best_ring;
@@ -137,10 +166,10 @@ RingOrder greedy_from(const OrderingProblem& p, std::size_t start) {
   return r;
 }
 
-void improve(const OrderingProblem& p, RingOrder& r) {
+void improve(const OrderingProblem& p, const std::vector<std::vector<std::size_t>>& near, RingOrder& r) {
   optimize_seams(p, r.order, r.seam);
   for (int round = 0; round < kMaxImproveRounds; ++round) {
-    const bool changed = two_opt(p, r.order, r.seam);
+    const bool changed = two_opt(p, near, r.order, r.seam);
     const std::vector<std::size_t> seams_before = r.seam;
     optimize_seams(p, r.order, r.seam);
     if (!changed && seams_before == r.seam) break;
@@ -153,22 +182,44 @@ void improve(const OrderingProblem& p, RingOrder& r) {
 bool move_rings(const OrderingProblem& p, RingOrder& r) {
   const std::size_t n = r.order.size();
   std::vector<bool> drawn(p.candidate_count.size(), false);
-  std::vector<std::size_t> trial;
+  const auto mark_drawn_before = [&](std::size_t first) {
+    std::fill(drawn.begin(), drawn.end(), false);
+    for (std::size_t t = 0; t < first; ++t) drawn[r.order[t]] = true;
+  };
+  // after[t]: cost_after of the order's move t (order[t] -> order[t + 1]).
+  std::vector<double> after(n - 1);
+  const auto price_moves = [&](std::size_t first, std::size_t last) {
+    mark_drawn_before(first);
+    for (std::size_t t = first; t <= last; ++t) {
+      drawn[r.order[t]] = true;
+      after[t] = p.cost_after(r.order[t], r.seam[r.order[t]], r.order[t + 1], r.seam[r.order[t + 1]], drawn);
+    }
+  };
+  price_moves(0, n - 2);
+  std::vector<std::size_t> trial;  // the order's positions first .. last + 1 after the relocation
   bool improved_any = false;
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t m = k > kMoveReach ? k - kMoveReach : 0; m < std::min(n, k + kMoveReach + 1); ++m) {
       if (m == k) continue;
       // Moves whose pair or drawn-before set the relocation changes.
       const std::size_t first = std::min(k, m) > 0 ? std::min(k, m) - 1 : 0, last = std::min(std::max(k, m), n - 2);
-      trial = r.order;
-      const std::size_t ring = trial[k];
-      trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k));
-      trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(m), ring);
-      const double now = moves_cost(p, r.order, r.seam, first, last, drawn);
+      trial.assign(r.order.begin() + static_cast<std::ptrdiff_t>(first), r.order.begin() + static_cast<std::ptrdiff_t>(last) + 2);
+      const std::size_t ring = trial[k - first];
+      trial.erase(trial.begin() + static_cast<std::ptrdiff_t>(k - first));
+      trial.insert(trial.begin() + static_cast<std::ptrdiff_t>(m - first), ring);
+      double now = 0, bound = 0, moved = 0;
+      for (std::size_t t = first; t <= last; ++t) now += after[t];
+      for (std::size_t t = 0; t + 1 < trial.size(); ++t) bound += p.cost(trial[t], r.seam[trial[t]], trial[t + 1], r.seam[trial[t + 1]]);
       // cost bounds cost_after from below: a move that cannot gain is not priced.
-      if (moves_cost(p, trial, r.seam, first, last, drawn, Cost::clear_paper) >= now - kMinGain + kLowerBoundSlack) continue;
-      if (now - moves_cost(p, trial, r.seam, first, last, drawn) > kMinGain) {
-        r.order = trial;
+      if (bound >= now - kMinGain + kLowerBoundSlack) continue;
+      mark_drawn_before(first);
+      for (std::size_t t = 0; t + 1 < trial.size(); ++t) {
+        drawn[trial[t]] = true;
+        moved += p.cost_after(trial[t], r.seam[trial[t]], trial[t + 1], r.seam[trial[t + 1]], drawn);
+      }
+      if (now - moved > kMinGain) {
+        std::copy(trial.begin(), trial.end(), r.order.begin() + static_cast<std::ptrdiff_t>(first));
+        price_moves(first, last);
         improved_any = true;
       }
     }
@@ -225,12 +276,15 @@ RingOrder optimize_ring_order(const OrderingProblem& p) {
   const RingOrder input = input_ring_order(p);
   const std::size_t n = input.order.size();
   if (n == 0) return input;
+  const RingIndex rings(p);
+  std::vector<std::vector<std::size_t>> near(n);
+  for (std::size_t r = 0; r < n; ++r) near[r] = rings.nearest_to_ring(r, kNearRings);
   std::vector<RingOrder> found{input};
-  improve(p, found.back());
+  improve(p, near, found.back());
   const std::size_t starts = std::min(n, kGreedyStarts);
   for (std::size_t s = 0; s < starts; ++s) {
-    found.push_back(greedy_from(p, s * n / starts));
-    improve(p, found.back());
+    found.push_back(greedy_from(p, rings, s * n / starts));
+    improve(p, near, found.back());
   }
   if (p.cost_after) {
     for (std::size_t k = 0, count = found.size(); k < count; ++k) found.push_back(reversed(p, found[k]));

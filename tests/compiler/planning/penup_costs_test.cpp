@@ -63,8 +63,8 @@ void expect_kept_times_equal_planned_moves(bool to_ceiling) {
 TEST(PenUpCosts, KeptClearTimesEqualThePlannedMoves) { expect_kept_times_equal_planned_moves(false); }
 TEST(PenUpCosts, KeptClearTimesEqualThePlannedMovesToTheCeiling) { expect_kept_times_equal_planned_moves(true); }
 
-// Too many candidate pairs to keep (kMaxKeptTimes): every query plans the move, the same times.
-TEST(PenUpCosts, WithoutTheTableTheTimesAreThePlannedMoves) {
+// 2400 candidates (5.8 M pairs): the times kept for the pairs asked about, twice each, are the planned moves.
+TEST(PenUpCosts, WithManyCandidatesTheTimesAreThePlannedMoves) {
   const MotionLimits lim = scaled_limits(testing::reference_robot(), 1.0);
   std::vector<RingEnds> ends;
   std::vector<DrawnLines> lines;
@@ -74,7 +74,6 @@ TEST(PenUpCosts, WithoutTheTableTheTimesAreThePlannedMoves) {
   }
   for (RingEnds& e : ends)
     while (e.entry.size() < 24) e.entry.push_back(e.entry.front()), e.exit.push_back(e.exit.front());
-  ASSERT_GT(ends.size() * 24 * ends.size() * 24, kMaxKeptTimes);
   PenUpCosts costs(testing::reference_robot(), ends, lines, kHeights, false, lim, 1.0);
   std::mt19937_64 rng(4);
   std::uniform_int_distribution<std::size_t> ring(0, ends.size() - 1), cand(0, 23);
