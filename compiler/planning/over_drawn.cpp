@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
+#include <utility>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
 
 #include "compiler/planning/draw_path.hpp"
 #include "robot/kinematics.hpp"
@@ -106,9 +111,45 @@ DrawnLines drawn_lines(const std::vector<PointMm>& points, bool open) {
   return d;
 }
 
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using TreePoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using TreeBox = bg::model::box<TreePoint>;
+using TreeEntry = std::pair<TreeBox, std::size_t>;
+
+// The R-tree's query boxes are widened by this share of their reach (and this much, mm): its
+// box test may round the other way than Box::overlaps, which decides.
+constexpr double kQueryWidening = 1e-9;
+
+struct DrawnRings::Tree {
+  bgi::rtree<TreeEntry, bgi::rstar<16>> rtree;
+};
+
+DrawnRings::DrawnRings(std::vector<DrawnLines> lines) : lines_(std::move(lines)), tree_(std::make_unique<Tree>()) {
+  std::vector<TreeEntry> entries;
+  for (std::size_t r = 0; r < lines_.size(); ++r)
+    if (!lines_[r].edges.empty())
+      entries.emplace_back(TreeBox{{lines_[r].min_x, lines_[r].min_y}, {lines_[r].max_x, lines_[r].max_y}}, r);
+  tree_->rtree = bgi::rtree<TreeEntry, bgi::rstar<16>>(entries.begin(), entries.end());
+}
+
+DrawnRings::DrawnRings(DrawnRings&&) noexcept = default;
+DrawnRings::~DrawnRings() = default;
+
+std::vector<std::size_t> DrawnRings::boxes_near(PointMm p, double reach_mm) const {
+  const double r = reach_mm * (1 + kQueryWidening) + kQueryWidening;
+  std::vector<TreeEntry> found;
+  tree_->rtree.query(bgi::intersects(TreeBox{{p.x_mm - r, p.y_mm - r}, {p.x_mm + r, p.y_mm + r}}), std::back_inserter(found));
+  std::vector<std::size_t> out;
+  for (const TreeEntry& e : found) out.push_back(e.second);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 std::vector<RingCrossing> travel_crossings(const robot::RobotDescription& robot, const robot::JointVector& q0,
-                                           const robot::JointVector& q1, const std::vector<DrawnLines>& lines,
-                                           std::size_t left, std::size_t entered, double margin_mm) {
+                                           const robot::JointVector& q1, const DrawnRings& rings, std::size_t left,
+                                           std::size_t entered, double margin_mm) {
+  const std::vector<DrawnLines>& lines = rings.lines();
   // The coarse polyline: the path's length, and a box round the path (every point of it lies
   // within one coarse step's length of the polyline's points) to leave out far rings.
   std::array<PointMm, kCoarseSteps + 1> coarse;
@@ -125,23 +166,29 @@ std::vector<RingCrossing> travel_crossings(const robot::RobotDescription& robot,
     box = {std::min(box.min_x, p.x_mm), std::min(box.min_y, p.y_mm), std::max(box.max_x, p.x_mm), std::max(box.max_y, p.y_mm)};
     coarse[static_cast<std::size_t>(i)] = p;
   }
+  // Per coarse piece of the path, the rings (their places in `nearby`, the rings near any
+  // piece) whose box comes within the margin of it: no sample on the piece is near another.
+  // Pieces farther from every ring (the one left too) than the margin: no sample on them is
+  // near a ring.
+  std::array<std::vector<std::size_t>, kCoarseSteps> local;
+  std::array<double, kCoarseSteps> reach{};
   std::vector<std::size_t> nearby;
-  for (std::size_t r = 0; r < lines.size(); ++r)
-    if (r != entered && box.overlaps(lines[r], margin_mm + longest)) nearby.push_back(r);
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    reach[k] = margin_mm + kArcPerChord * chord[k];
+    const Box around{coarse[k].x_mm, coarse[k].y_mm, coarse[k].x_mm, coarse[k].y_mm};
+    for (std::size_t r : rings.boxes_near(coarse[k], reach[k]))
+      if (r != entered && around.overlaps(lines[r], reach[k])) local[k].push_back(r), nearby.push_back(r);
+  }
+  std::sort(nearby.begin(), nearby.end());
+  nearby.erase(std::unique(nearby.begin(), nearby.end()), nearby.end());
   std::vector<RingCrossing> out;
   if (nearby.empty()) return out;
-  // Per coarse piece of the path, the nearby rings (their places in `nearby`) whose box comes
-  // within the margin of it: no sample on the piece is near another. Pieces farther from every
-  // ring (the one left too) than the margin: no sample on them is near a ring.
-  std::array<std::vector<std::size_t>, kCoarseSteps> local;
   std::array<bool, kCoarseSteps> far{};
   for (std::size_t k = 0; k < far.size(); ++k) {
-    const double reach = margin_mm + kArcPerChord * chord[k];
-    const Box around{coarse[k].x_mm, coarse[k].y_mm, coarse[k].x_mm, coarse[k].y_mm};
-    for (std::size_t r = 0; r < nearby.size(); ++r)
-      if (around.overlaps(lines[nearby[r]], reach)) local[k].push_back(r);
-    far[k] = !near_lines(lines[left], coarse[k], reach);
-    for (std::size_t r = 0; r < local[k].size() && far[k]; ++r) far[k] = !near_lines(lines[nearby[local[k][r]]], coarse[k], reach);
+    far[k] = !near_lines(lines[left], coarse[k], reach[k]);
+    for (std::size_t r = 0; r < local[k].size() && far[k]; ++r) far[k] = !near_lines(lines[local[k][r]], coarse[k], reach[k]);
+    // From rings to their places in `nearby`.
+    for (std::size_t& r : local[k]) r = static_cast<std::size_t>(std::lower_bound(nearby.begin(), nearby.end(), r) - nearby.begin());
   }
   const int n = std::clamp(static_cast<int>(std::ceil(kLengthAllowance * length / kOverDrawnStepMm)), kCoarseSteps, kMaxFineSteps);
   std::vector<std::optional<OverDrawn>> part(nearby.size());

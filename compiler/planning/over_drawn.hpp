@@ -9,6 +9,7 @@
 // parameter (0..1) near it; the part over drawn rings joins those of the rings drawn before.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -39,17 +40,35 @@ struct DrawnLines {
 //! The ring's edges: closed (the last point joins the first) unless `open`.
 DrawnLines drawn_lines(const std::vector<geometry::PointMm>& points, bool open);
 
+//! Every ring's lines (indexed by ring), with their boxes in an R-tree (Boost.Geometry).
+class DrawnRings {
+ public:
+  explicit DrawnRings(std::vector<DrawnLines> lines);
+  DrawnRings(DrawnRings&&) noexcept;
+  ~DrawnRings();
+
+  const std::vector<DrawnLines>& lines() const { return lines_; }
+  //! The rings with edges whose box comes within `reach_mm` of p (maybe a few more, just
+  //! beyond), by ascending ring number.
+  std::vector<std::size_t> boxes_near(geometry::PointMm p, double reach_mm) const;
+
+ private:
+  struct Tree;
+  std::vector<DrawnLines> lines_;
+  std::unique_ptr<Tree> tree_;
+};
+
 //! The part of a travel near one ring.
 struct RingCrossing {
   std::size_t ring = 0;
   OverDrawn part;
 };
 
-//! Every ring of `lines` (indexed by ring) the travel from ring `left` (joints q0) to ring
-//! `entered` (joints q1) passes near, by ring number.
+//! Every ring of `rings` the travel from ring `left` (joints q0) to ring `entered` (joints q1)
+//! passes near, by ring number.
 std::vector<RingCrossing> travel_crossings(const robot::RobotDescription& robot, const robot::JointVector& q0,
-                                           const robot::JointVector& q1, const std::vector<DrawnLines>& lines,
-                                           std::size_t left, std::size_t entered, double margin_mm);
+                                           const robot::JointVector& q1, const DrawnRings& rings, std::size_t left,
+                                           std::size_t entered, double margin_mm);
 
 //! The part of the travel over the rings `drawn` marks (by ring), or nothing over clear paper.
 std::optional<OverDrawn> over_drawn_part(const std::vector<RingCrossing>& crossings, const std::vector<bool>& drawn);

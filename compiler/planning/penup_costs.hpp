@@ -3,7 +3,7 @@
 // to another's, as the planner will build it (plan_penup_move with the same heights and limits,
 // over the same crossings), either over clear paper (a lower bound) or given the rings drawn
 // before it. The clear-paper time and the crossings of each pair of candidates are found once
-// and kept, for the pairs asked about only.
+// and kept, for the pairs of rings asked about only.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -43,15 +43,16 @@ class PenUpCosts {
 
   const robot::RobotDescription& robot_;
   std::vector<RingEnds> ends_;
-  std::vector<DrawnLines> lines_;
+  DrawnRings rings_;
   PenUpHeights heights_;
   bool to_ceiling_;
   MotionLimits limits_;
   double margin_mm_;
   std::size_t max_candidates_ = 0;
-  std::vector<std::size_t> first_candidate_;  // per ring: the index of its candidate 0 among all candidates
-  std::size_t candidate_total_ = 0;
-  std::unordered_map<std::uint64_t, double> clear_;  // by (exit, entry) pair of candidates
+  // Per pair of rings asked about, a block of (exit candidate, entry candidate) times in
+  // clear_, NaN until computed.
+  std::unordered_map<std::uint64_t, std::size_t> pair_block_;
+  std::vector<double> clear_;
   std::unordered_map<std::uint64_t, std::vector<RingCrossing>> crossings_;
 };
 

@@ -111,8 +111,6 @@ bool two_opt(const OrderingProblem& p, const std::vector<std::vector<std::size_t
   auto c = [&](std::size_t x, std::size_t y) { return p.cost(order[x], seam[order[x]], order[y], seam[order[y]]); };
   std::vector<std::size_t> position(n);
   for (std::size_t k = 0; k < n; ++k) position[order[k]] = k;
-  std::vector<double> move(n - 1);  // move[k]: order[k] -> order[k + 1]
-  for (std::size_t k = 0; k + 1 < n; ++k) move[k] = c(k, k + 1);
   bool improved_any = false;
   int passes = 0;
   // Bounded: with asymmetric costs (open paths) estimated gains could cycle.
@@ -124,12 +122,11 @@ bool two_opt(const OrderingProblem& p, const std::vector<std::vector<std::size_t
         const std::size_t j = ends[e];
         // Reverse order[i..j]; the path is open, so the ends have no outside neighbour.
         double before = 0, after = 0;
-        if (i > 0) before += move[i - 1], after += c(i - 1, j);
-        if (j + 1 < n) before += move[j], after += c(i, j + 1);
+        if (i > 0) before += c(i - 1, i), after += c(i - 1, j);
+        if (j + 1 < n) before += c(j, j + 1), after += c(i, j + 1);
         if (after < before - kMinGain) {
           std::reverse(order.begin() + static_cast<std::ptrdiff_t>(i), order.begin() + static_cast<std::ptrdiff_t>(j) + 1);
           for (std::size_t k = i; k <= j; ++k) position[order[k]] = k;
-          for (std::size_t k = i > 0 ? i - 1 : 0; k <= std::min(j, n - 2); ++k) move[k] = c(k, k + 1);
           improved = improved_any = true;
           ends = reversal_ends(near, order, position, i, j);  // order[i] changed
           e = static_cast<std::size_t>(-1);

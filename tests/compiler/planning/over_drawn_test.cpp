@@ -58,7 +58,7 @@ TEST(OverDrawn, TheCrossingsAgreeWithABruteForceScan) {
     };
     const auto q0 = ik(rings[0][0]), q1 = ik(rings[1][0]);
     if (!q0 || !q1) continue;
-    const std::vector<RingCrossing> found = travel_crossings(reference_robot(), *q0, *q1, lines, 0, 1, kMargin);
+    const std::vector<RingCrossing> found = travel_crossings(reference_robot(), *q0, *q1, DrawnRings(lines), 0, 1, kMargin);
     const auto part_of = [&](std::size_t r) -> const OverDrawn* {
       for (const RingCrossing& c : found)
         if (c.ring == r) return &c.part;

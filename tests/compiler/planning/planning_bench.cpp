@@ -1,11 +1,16 @@
 // Planning time against the number of outline points, and against the number of rings with
-// the ordering on and off (Google Benchmark).
-//   planning_bench --benchmark_counters_tabular=true
-//   planning_bench --benchmark_filter=BM_PlanRings --benchmark_counters_tabular=true
+// the ordering on and off (Google Benchmark). After BM_PlanRings it prints the growth of the
+// planning time with the rings (the exponent k of time ~ rings^k, fitted over 10..1000 rings
+// and between neighbouring counts) and the pen-up time per ring count.
+//   planning_bench
+//   planning_bench --benchmark_filter=BM_PlanRings
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "compiler/planning/plan.hpp"
@@ -79,6 +84,68 @@ BENCHMARK(BM_PlanRings)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
+// The console's table (counters as columns, no colour), keeping BM_PlanRings' CPU and pen-up times.
+class RingsReporter : public benchmark::ConsoleReporter {
+ public:
+  RingsReporter() : ConsoleReporter(OO_Tabular) {}
+  struct Figures {
+    double cpu_ms = 0;
+    double penup_s = 0;
+  };
+  std::map<std::pair<int, int>, Figures> by_rings_and_order;  // (rings, ordering on)
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.run_name.function_name != "BM_PlanRings" || run.error_occurred || run.run_type != Run::RT_Iteration) continue;
+      const int rings = static_cast<int>(run.counters.at("rings").value);
+      const int order = static_cast<int>(run.counters.at("order").value);
+      by_rings_and_order[{rings, order}] = {run.GetAdjustedCPUTime(), run.counters.at("penup_s").value};
+    }
+  }
+};
+
+// Least-squares slope of log(time) against log(rings).
+double fitted_exponent(const std::vector<std::pair<double, double>>& rings_and_ms) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& [n, ms] : rings_and_ms) {
+    const double x = std::log(n), y = std::log(ms);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const auto count = static_cast<double>(rings_and_ms.size());
+  return (count * sxy - sx * sy) / (count * sxx - sx * sx);
+}
+
+void print_growth(const RingsReporter& reporter) {
+  for (int order : {0, 1}) {
+    std::vector<std::pair<double, double>> points;
+    for (const auto& [key, figures] : reporter.by_rings_and_order)
+      if (key.second == order) points.emplace_back(key.first, figures.cpu_ms);
+    if (points.size() < 2) continue;
+    std::printf("plan time with the ordering %s: ~ rings^%.2f over %g..%g rings; between neighbouring counts:",
+                order ? "on " : "off", fitted_exponent(points), points.front().first, points.back().first);
+    for (std::size_t k = 1; k < points.size(); ++k)
+      std::printf(" %g-%g ^%.2f", points[k - 1].first, points[k].first, fitted_exponent({points[k - 1], points[k]}));
+    std::printf("\n");
+  }
+  std::printf("%8s %14s %14s %14s %14s\n", "rings", "cpu_off_ms", "cpu_on_ms", "penup_off_s", "penup_on_s");
+  for (const auto& [key, figures] : reporter.by_rings_and_order) {
+    if (key.second != 1) continue;
+    const auto off = reporter.by_rings_and_order.find({key.first, 0});
+    if (off == reporter.by_rings_and_order.end()) continue;
+    std::printf("%8d %14.1f %14.1f %14.2f %14.2f\n", key.first, off->second.cpu_ms, figures.cpu_ms, off->second.penup_s,
+                figures.penup_s);
+  }
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RingsReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  print_growth(reporter);
+  return 0;
+}
