@@ -114,19 +114,22 @@ Expected<OrderedRings, PlanFailure> order_rings(const robot::RobotDescription& r
   PenUpCosts costs(robot, std::move(ends), std::move(lines), penup_move_heights(pen), !options.low_travel, limits,
                    kOverDrawnMarginMm + options.tool_radius_mm);
   OrderingProblem problem;
-  for (std::size_t r = 0; r < rings->size(); ++r) {
-    const std::vector<std::size_t>& candidates = (*rings)[r].candidates;
-    const std::vector<PointMm>& points = placed.points[r];
-    problem.candidate_count.push_back(candidates.size());
-    problem.entry_mm.emplace_back();
-    problem.exit_mm.emplace_back();
-    const RingEnds& e = (*rings)[r].ends;
-    auto place = [&](const std::optional<JointVector>& q) {
-      return q ? PointMm{q->theta2_rad / limits.velocity[1], q->theta3_rad / limits.velocity[2]} : PointMm{0, 0};
+  // The places of the seam candidates: the arm's two links' angles over their speed limits
+  // (s), which the pen-up time follows more closely than the distance on paper; an unreachable
+  // candidate (its moves cost kUnreachableMoveCost) at its ring's first reachable one.
+  for (const RingPlan& ring : *rings) {
+    problem.candidate_count.push_back(ring.candidates.size());
+    const auto place = [&](const std::optional<JointVector>& q) {
+      return Place{q->theta2_rad / limits.velocity[static_cast<std::size_t>(robot::JointId::theta2)],
+                   q->theta3_rad / limits.velocity[static_cast<std::size_t>(robot::JointId::theta3)]};
     };
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      problem.entry_mm.back().push_back(place(e.entry[k]));
-      problem.exit_mm.back().push_back(place(e.exit[k]));
+    const auto reachable = std::find_if(ring.ends.entry.begin(), ring.ends.entry.end(), [](const auto& q) { return q.has_value(); });
+    const Place fallback = reachable == ring.ends.entry.end() ? Place{} : place(*reachable);
+    problem.entry_place.emplace_back();
+    problem.exit_place.emplace_back();
+    for (std::size_t k = 0; k < ring.candidates.size(); ++k) {
+      problem.entry_place.back().push_back(ring.ends.entry[k] ? place(ring.ends.entry[k]) : fallback);
+      problem.exit_place.back().push_back(ring.ends.exit[k] ? place(ring.ends.exit[k]) : fallback);
     }
   }
   problem.cost = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j) { return costs.clear(a, i, b, j); };

@@ -18,19 +18,23 @@
 // programme on cost_after (still exact: a fixed order fixes what is drawn before each move)
 // alternating with moving single rings to nearby positions, until neither improves. cost_after
 // is asked only where cost, its lower bound, leaves the choice open (it may be expensive).
-// Where the problem gives each candidate's place in the plane (entry_mm, exit_mm; costs grow
-// with the distance between places), the construction and 2-opt look only at the rings
-// nearest (kNearRings of them, by the boxes round their places), so their work grows as
-// N log N rather than N²; with fewer rings than that, or without places, at all of them.
+// Where the problem gives each candidate a place in a plane (entry_place, exit_place: costs
+// grow with the distance between places), the construction and 2-opt look only at the rings
+// nearest (kNearRings of them, by the boxes round their places), so their work no longer
+// grows as N²; with fewer rings than that, or without places, at all of them.
 // (Lin 1965 for 2-opt, Or 1976 for moving single rings; the seam programme is a shortest path
 // through a layered graph.)
 #include <cstddef>
 #include <functional>
 #include <vector>
 
-#include "geometry/polygon.hpp"
-
 namespace scara::compiler {
+
+//! A seam candidate's place for finding near rings, in any unit the same for both axes.
+struct Place {
+  double x = 0;
+  double y = 0;
+};
 
 //! With candidate places, the rings the construction and 2-opt look at from each ring.
 inline constexpr std::size_t kNearRings = 16;
@@ -43,9 +47,9 @@ struct OrderingProblem {
   std::function<double(std::size_t ring_a, std::size_t cand_a, std::size_t ring_b, std::size_t cand_b,
                        const std::vector<bool>& drawn)>
       cost_after;
-  //! Optional (both or neither): where each ring is entered and left per candidate, mm.
-  std::vector<std::vector<geometry::PointMm>> entry_mm;
-  std::vector<std::vector<geometry::PointMm>> exit_mm;
+  //! Optional (both or neither): where each ring is entered and left per candidate.
+  std::vector<std::vector<Place>> entry_place;
+  std::vector<std::vector<Place>> exit_place;
 };
 
 struct RingOrder {

@@ -16,14 +16,14 @@ using Point = bg::model::point<double, 2, bg::cs::cartesian>;
 using Box = bg::model::box<Point>;
 using Entry = std::pair<Box, std::size_t>;
 
-Point point_of(const geometry::PointMm& p) { return Point{p.x_mm, p.y_mm}; }
+Point point_of(const Place& p) { return Point{p.x, p.y}; }
 
 // The box round every place ring r is entered or left.
 Box ring_box(const OrderingProblem& p, std::size_t r) {
   Box box;
   bg::assign_inverse(box);
-  for (const auto* places : {&p.entry_mm[r], &p.exit_mm[r]})
-    for (const geometry::PointMm& q : *places) bg::expand(box, point_of(q));
+  for (const auto* places : {&p.entry_place[r], &p.exit_place[r]})
+    for (const Place& q : *places) bg::expand(box, point_of(q));
   return box;
 }
 
@@ -43,7 +43,7 @@ struct RingIndex::Tree {
 
 RingIndex::RingIndex(const OrderingProblem& problem)
     : problem_(problem), present_(problem.candidate_count.size(), true) {
-  if (problem.entry_mm.empty()) return;
+  if (problem.entry_place.empty()) return;
   tree_ = std::make_unique<Tree>();
   std::vector<Entry> entries;
   for (std::size_t r = 0; r < present_.size(); ++r) {
@@ -73,7 +73,7 @@ std::vector<std::size_t> RingIndex::nearest_to_exit(std::size_t ring, std::size_
     return out;
   }
   std::vector<Entry> found;
-  tree_->rtree.query(bgi::nearest(point_of(problem_.exit_mm[ring][candidate]), static_cast<unsigned>(count)),
+  tree_->rtree.query(bgi::nearest(point_of(problem_.exit_place[ring][candidate]), static_cast<unsigned>(count)),
                      std::back_inserter(found));
   return sorted_rings(found);
 }

@@ -1,6 +1,5 @@
 # Planning tests link the planning objects and the robot library only (no OpenCV).
 add_executable(planning_tests
-  ordering_test.cpp
   open_path_test.cpp
   over_drawn_test.cpp
   plan_options_test.cpp
@@ -8,8 +7,7 @@ add_executable(planning_tests
   penup_costs_test.cpp
   penup_move_test.cpp
   tick_choice_test.cpp
-  time_optimal_test.cpp
-  toolpath_csv_test.cpp)
+  time_optimal_test.cpp)
 target_link_libraries(planning_tests PRIVATE scara_planning_objects scara::robot GTest::gtest_main scara_warnings)
 target_compile_definitions(planning_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(planning_tests)

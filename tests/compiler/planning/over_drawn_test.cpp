@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -89,6 +90,32 @@ TEST(OverDrawn, TheCrossingsAgreeWithABruteForceScan) {
     for (const RingCrossing& c : found) EXPECT_TRUE(seen_near[c.ring]) << "trial " << trial << " ring " << c.ring;
   }
   EXPECT_GT(crossings, 10);  // the instances do cross rings
+}
+
+// The R-tree finds every ring whose box comes within the reach of a point (against a scan of
+// the boxes), and none farther than the reach and its rounding allowance.
+TEST(OverDrawn, TheRingsNearAPointAreThoseWhoseBoxIsWithinReach) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> x(40, 180), y(60, 220), reach(0, 15);
+  std::vector<DrawnLines> lines;
+  for (int r = 0; r < 200; ++r) lines.push_back(drawn_lines(random_ring(rng, x(rng), y(rng)), r % 7 == 0));
+  const DrawnRings rings(lines);
+  for (int k = 0; k < 300; ++k) {
+    const PointMm p{x(rng), y(rng)};
+    const double d = reach(rng);
+    std::vector<std::size_t> expected, loose;
+    for (std::size_t r = 0; r < lines.size(); ++r) {
+      const DrawnLines& l = lines[r];
+      const auto within = [&](double m) {
+        return l.min_x - m <= p.x_mm && l.max_x + m >= p.x_mm && l.min_y - m <= p.y_mm && l.max_y + m >= p.y_mm;
+      };
+      if (within(d)) expected.push_back(r);
+      if (within(d + 1e-6)) loose.push_back(r);
+    }
+    const std::vector<std::size_t> found = rings.boxes_near(p, d);
+    EXPECT_TRUE(std::includes(found.begin(), found.end(), expected.begin(), expected.end()));
+    EXPECT_TRUE(std::includes(loose.begin(), loose.end(), found.begin(), found.end()));
+  }
 }
 
 }  // namespace

@@ -20,6 +20,16 @@ struct Cloud {
     };
     return p;
   }
+  //! The same with the seams as the candidates' places.
+  OrderingProblem problem_with_places() const {
+    OrderingProblem p = problem();
+    for (const auto& s : seams) {
+      p.entry_place.emplace_back();
+      for (const auto& [x, y] : s) p.entry_place.back().push_back({x, y});
+    }
+    p.exit_place = p.entry_place;
+    return p;
+  }
 };
 
 // 1..max_rings rings at random places in a 100 x 100 square, each with 1..max_candidates seams
@@ -159,6 +169,42 @@ TEST(RingOrdering, MovesARingWhenNeitherDirectionOfTheShortestOrderIsClear) {
   // 0, 1, 2, 3 and its reversal each pay once; the best clear orders (1, 2, 3, 0 or 2, 1, 0, 3) cost 50.
   const RingOrder out = optimize_ring_order(line_with_penalties(c, {{2, 3, 0}, {0, 1, 3}}));
   EXPECT_NEAR(out.cost, 50.0, 1e-9);
+}
+
+// Up to kNearRings + 1 rings the candidate lists hold every ring: the same order, seams and
+// cost as without places, with and without costs that depend on what is drawn.
+TEST(RingOrdering, WithFewRingsThePlacesChangeNothing) {
+  std::mt19937_64 rng(99);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Cloud c = random_cloud(rng, static_cast<int>(kNearRings) + 1, 6);
+    OrderingProblem without = c.problem(), with = c.problem_with_places();
+    if (trial % 2) {
+      const auto after = [&c](std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {
+        return cost_over(c, 5.0, 30.0, a, i, b, j, drawn);
+      };
+      without.cost_after = with.cost_after = after;
+    }
+    const RingOrder a = optimize_ring_order(without), b = optimize_ring_order(with);
+    EXPECT_EQ(a.order, b.order);
+    EXPECT_EQ(a.seam, b.seam);
+    EXPECT_EQ(a.cost, b.cost);
+  }
+}
+
+// 200 rings: looking only at the nearest rings costs at most 2 % more than looking at all.
+TEST(RingOrdering, WithManyRingsTheCandidateListsCostLittle) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 2; ++trial) {
+    Cloud c = random_cloud(rng, 1, 4);
+    while (c.seams.size() < 200) c.seams.push_back(random_cloud(rng, 1, 4).seams.front());
+    const OrderingProblem with = c.problem_with_places();
+    const RingOrder all = optimize_ring_order(c.problem()), near = optimize_ring_order(with);
+    EXPECT_LE(near.cost, 1.02 * all.cost);
+    EXPECT_LT(near.cost, input_ring_order(with).cost);
+    std::vector<std::size_t> sorted = near.order;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t r = 0; r < sorted.size(); ++r) EXPECT_EQ(sorted[r], r);
+  }
 }
 
 }  // namespace
