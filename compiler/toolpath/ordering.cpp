@@ -1,6 +1,7 @@
 #include "compiler/toolpath/ordering.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "compiler/toolpath/ring_index.hpp"
@@ -87,20 +88,43 @@ void optimize_seams(const OrderingProblem& p, const std::vector<std::size_t>& or
   }
 }
 
-// The ends j > after of the segments order[i..j] whose reversal makes a move to a near ring:
-// order[j] near order[i - 1], or order[j + 1] near order[i] (a reversal that shortens the path
-// makes one of its two new moves shorter than the one it replaces); by ascending j.
-std::vector<std::size_t> reversal_ends(const std::vector<std::vector<std::size_t>>& near, const std::vector<std::size_t>& order,
-                                       const std::vector<std::size_t>& position, std::size_t i, std::size_t after) {
-  std::vector<std::size_t> ends;
+// A segment end j for 2-opt, with the new moves' costs where the near lists give them (NaN
+// where not): order[i - 1] -> order[j] and order[i] -> order[j + 1].
+struct SegmentEnd {
+  std::size_t j;
+  double to_end;
+  double from_start;
+};
+
+// The ends j > after of the segments order[i..j] whose reversal makes a new move to a near
+// ring: order[j] near order[i - 1], or order[j + 1] near order[i]; by ascending j (every
+// j > after when the lists hold every ring). near_cost[r][t]: the move from r to near[r][t].
+void reversal_ends(const std::vector<std::vector<std::size_t>>& near, const std::vector<std::vector<double>>& near_cost,
+                   const std::vector<std::size_t>& order, const std::vector<std::size_t>& position, std::size_t i,
+                   std::size_t after, std::vector<SegmentEnd>& ends) {
+  constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  ends.clear();
   if (i > 0)
-    for (std::size_t r : near[order[i - 1]])
-      if (position[r] > after) ends.push_back(position[r]);
-  for (std::size_t r : near[order[i]])
-    if (position[r] > after + 1) ends.push_back(position[r] - 1);
-  std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  return ends;
+    for (std::size_t t = 0; t < near[order[i - 1]].size(); ++t) {
+      const std::size_t r = near[order[i - 1]][t];
+      if (position[r] > after) ends.push_back({position[r], near_cost[order[i - 1]][t], kUnknown});
+    }
+  for (std::size_t t = 0; t < near[order[i]].size(); ++t) {
+    const std::size_t r = near[order[i]][t];
+    if (position[r] > after + 1) ends.push_back({position[r] - 1, kUnknown, near_cost[order[i]][t]});
+  }
+  std::sort(ends.begin(), ends.end(), [](const SegmentEnd& x, const SegmentEnd& y) { return x.j < y.j; });
+  // One entry per j, with what both lists know.
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < ends.size(); ++k) {
+    if (kept > 0 && ends[kept - 1].j == ends[k].j) {
+      if (std::isnan(ends[kept - 1].to_end)) ends[kept - 1].to_end = ends[k].to_end;
+      if (std::isnan(ends[kept - 1].from_start)) ends[kept - 1].from_start = ends[k].from_start;
+    } else {
+      ends[kept++] = ends[k];
+    }
+  }
+  ends.resize(kept);
 }
 
 // Segment reversals while any shortens the path; seams held fixed. `near`: per ring, the rings
@@ -111,24 +135,32 @@ bool two_opt(const OrderingProblem& p, const std::vector<std::vector<std::size_t
   auto c = [&](std::size_t x, std::size_t y) { return p.cost(order[x], seam[order[x]], order[y], seam[order[y]]); };
   std::vector<std::size_t> position(n);
   for (std::size_t k = 0; k < n; ++k) position[order[k]] = k;
+  // The costs 2-opt asks for most, kept here: the moves to the near rings and along the order.
+  std::vector<std::vector<double>> near_cost(n);
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t b : near[r]) near_cost[r].push_back(p.cost(r, seam[r], b, seam[b]));
+  std::vector<double> move(n - 1);  // move[k]: order[k] -> order[k + 1]
+  for (std::size_t k = 0; k + 1 < n; ++k) move[k] = c(k, k + 1);
+  std::vector<SegmentEnd> ends;
   bool improved_any = false;
   int passes = 0;
   // Bounded: with asymmetric costs (open paths) estimated gains could cycle.
   for (bool improved = true; improved && passes < kMaxTwoOptPasses; ++passes) {
     improved = false;
     for (std::size_t i = 0; i + 1 < n; ++i) {
-      std::vector<std::size_t> ends = reversal_ends(near, order, position, i, i);
+      reversal_ends(near, near_cost, order, position, i, i, ends);
       for (std::size_t e = 0; e < ends.size(); ++e) {
-        const std::size_t j = ends[e];
+        const std::size_t j = ends[e].j;
         // Reverse order[i..j]; the path is open, so the ends have no outside neighbour.
         double before = 0, after = 0;
-        if (i > 0) before += c(i - 1, i), after += c(i - 1, j);
-        if (j + 1 < n) before += c(j, j + 1), after += c(i, j + 1);
+        if (i > 0) before += move[i - 1], after += std::isnan(ends[e].to_end) ? c(i - 1, j) : ends[e].to_end;
+        if (j + 1 < n) before += move[j], after += std::isnan(ends[e].from_start) ? c(i, j + 1) : ends[e].from_start;
         if (after < before - kMinGain) {
           std::reverse(order.begin() + static_cast<std::ptrdiff_t>(i), order.begin() + static_cast<std::ptrdiff_t>(j) + 1);
           for (std::size_t k = i; k <= j; ++k) position[order[k]] = k;
+          for (std::size_t k = i > 0 ? i - 1 : 0; k <= std::min(j, n - 2); ++k) move[k] = c(k, k + 1);
           improved = improved_any = true;
-          ends = reversal_ends(near, order, position, i, j);  // order[i] changed
+          reversal_ends(near, near_cost, order, position, i, j, ends);  // order[i] changed
           e = static_cast<std::size_t>(-1);
         }
       }

@@ -56,7 +56,9 @@ void expect_nearest(const std::vector<std::size_t>& found, const std::vector<std
     farthest = std::max(farthest, distance(r));
   }
   for (std::size_t r : among)
-    if (std::find(found.begin(), found.end(), r) == found.end()) EXPECT_GE(distance(r), farthest - 1e-12);
+    if (std::find(found.begin(), found.end(), r) == found.end()) {
+      EXPECT_GE(distance(r), farthest - 1e-12);
+    }
 }
 
 TEST(RingIndex, TheNearestRingsToARingAreTheNearestBoxesWithoutItself) {
