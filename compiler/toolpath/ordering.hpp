@@ -21,7 +21,8 @@
 // Where the problem gives each candidate a place in a plane (entry_place, exit_place: costs
 // grow with the distance between places), the construction and 2-opt look only at the rings
 // nearest (kNearRings of them, by the boxes round their places), so their work no longer
-// grows as N²; with fewer rings than that, or without places, at all of them.
+// grows as N²; with at most kNearRings + 1 rings, or without places, at all of them (so
+// with the same result).
 // (Lin 1965 for 2-opt, Or 1976 for moving single rings; the seam programme is a shortest path
 // through a layered graph.)
 #include <cstddef>
