@@ -9,15 +9,9 @@ namespace scara::compiler {
 
 PenUpCosts::PenUpCosts(const robot::RobotDescription& robot, std::vector<RingEnds> ends, std::vector<DrawnLines> lines,
                        const PenUpHeights& heights, bool to_ceiling, const MotionLimits& limits, double margin_mm)
-    : robot_(robot), ends_(std::move(ends)), lines_(std::move(lines)), heights_(heights), to_ceiling_(to_ceiling),
+    : robot_(robot), ends_(std::move(ends)), rings_(std::move(lines)), heights_(heights), to_ceiling_(to_ceiling),
       limits_(limits), margin_mm_(margin_mm) {
-  for (const RingEnds& e : ends_) {
-    max_candidates_ = std::max(max_candidates_, e.entry.size());
-    first_candidate_.push_back(candidate_total_);
-    candidate_total_ += e.entry.size();
-  }
-  if (candidate_total_ * candidate_total_ <= kMaxKeptTimes)
-    clear_.assign(candidate_total_ * candidate_total_, std::numeric_limits<double>::quiet_NaN());
+  for (const RingEnds& e : ends_) max_candidates_ = std::max(max_candidates_, e.entry.size());
 }
 
 double PenUpCosts::move_time(std::size_t a, std::size_t i, std::size_t b, std::size_t j,
@@ -29,8 +23,10 @@ double PenUpCosts::move_time(std::size_t a, std::size_t i, std::size_t b, std::s
 }
 
 double PenUpCosts::clear(std::size_t a, std::size_t i, std::size_t b, std::size_t j) {
-  if (clear_.empty()) return move_time(a, i, b, j, std::nullopt);
-  double& kept = clear_[(first_candidate_[a] + i) * candidate_total_ + first_candidate_[b] + j];
+  const std::size_t entries = ends_[b].entry.size();
+  const auto [block, added] = pair_block_.try_emplace(static_cast<std::uint64_t>(a * ends_.size() + b), clear_.size());
+  if (added) clear_.resize(clear_.size() + ends_[a].exit.size() * entries, std::numeric_limits<double>::quiet_NaN());
+  double& kept = clear_[block->second + i * entries + j];
   if (std::isnan(kept)) kept = move_time(a, i, b, j, std::nullopt);
   return kept;
 }
@@ -48,7 +44,7 @@ const std::vector<RingCrossing>& PenUpCosts::crossings(std::size_t a, std::size_
   std::vector<RingCrossing> found;
   const auto& q0 = ends_[a].exit[i];
   const auto& q1 = ends_[b].entry[j];
-  if (q0 && q1) found = travel_crossings(robot_, *q0, *q1, lines_, a, b, margin_mm_);
+  if (q0 && q1) found = travel_crossings(robot_, *q0, *q1, rings_, a, b, margin_mm_);
   return crossings_.emplace(key, std::move(found)).first->second;
 }
 

@@ -114,7 +114,24 @@ Expected<OrderedRings, PlanFailure> order_rings(const robot::RobotDescription& r
   PenUpCosts costs(robot, std::move(ends), std::move(lines), penup_move_heights(pen), !options.low_travel, limits,
                    kOverDrawnMarginMm + options.tool_radius_mm);
   OrderingProblem problem;
-  for (const RingPlan& r : *rings) problem.candidate_count.push_back(r.candidates.size());
+  // The places of the seam candidates: the arm's two links' angles over their speed limits
+  // (s), which the pen-up time follows more closely than the distance on paper; an unreachable
+  // candidate (its moves cost kUnreachableMoveCost) at its ring's first reachable one.
+  for (const RingPlan& ring : *rings) {
+    problem.candidate_count.push_back(ring.candidates.size());
+    const auto place = [&](const std::optional<JointVector>& q) {
+      return Place{q->theta2_rad / limits.velocity[static_cast<std::size_t>(robot::JointId::theta2)],
+                   q->theta3_rad / limits.velocity[static_cast<std::size_t>(robot::JointId::theta3)]};
+    };
+    const auto reachable = std::find_if(ring.ends.entry.begin(), ring.ends.entry.end(), [](const auto& q) { return q.has_value(); });
+    const Place fallback = reachable == ring.ends.entry.end() ? Place{} : place(*reachable);
+    problem.entry_place.emplace_back();
+    problem.exit_place.emplace_back();
+    for (std::size_t k = 0; k < ring.candidates.size(); ++k) {
+      problem.entry_place.back().push_back(ring.ends.entry[k] ? place(ring.ends.entry[k]) : fallback);
+      problem.exit_place.back().push_back(ring.ends.exit[k] ? place(ring.ends.exit[k]) : fallback);
+    }
+  }
   problem.cost = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j) { return costs.clear(a, i, b, j); };
   problem.cost_after = [&](std::size_t a, std::size_t i, std::size_t b, std::size_t j, const std::vector<bool>& drawn) {
     return costs.after(a, i, b, j, drawn);
