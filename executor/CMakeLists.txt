@@ -52,7 +52,3 @@ target_link_libraries(scara_sim PUBLIC scara::dynamixel scara::executor Threads:
 add_library(scara_exec_cli STATIC run/scara_exec.cpp)
 target_link_libraries(scara_exec_cli PUBLIC scara::executor scara::sim PRIVATE Boost::program_options scara_warnings)
 
-add_executable(scara-exec run/scara_exec_main.cpp)
-target_link_libraries(scara-exec PRIVATE scara_exec_cli scara_warnings)
-add_executable(scara-sim sim/scara_sim_main.cpp)
-target_link_libraries(scara-sim PRIVATE scara::sim scara_warnings)

@@ -11,6 +11,8 @@ function(scara_tool name main)
 endfunction()
 
 scara_tool(scara-robot scara_robot_main.cpp scara_robot_cli)
+scara_tool(scara-exec scara_exec_main.cpp scara_exec_cli)
+scara_tool(scara-sim scara_sim_main.cpp scara::sim)
 if(SCARA_BUILD_COMPILER)
   scara_tool(scara-cc scara_cc_main.cpp scara::compiler)
   scara_tool(scara-prog scara_prog_main.cpp scara_prog_objects)
