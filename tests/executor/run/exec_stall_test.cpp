@@ -184,6 +184,13 @@ TEST(ExecStall, AHostStallOfSeveralPeriodsIsRiddenThroughAndReported) {
   EXPECT_EQ(r.exit_code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("stalls ridden through: host "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("stalls ridden through: host 0 "), std::string::npos) << r.out;
+  // The timeline moved by the stall: no servo was left behind (the revolute joints' limit is 5 deg).
+  for (const char* joint : {"theta2", "theta3", "theta4"}) {
+    const auto at = r.out.find(std::string("max following error ") + joint);
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const double deg = std::stod(r.out.substr(at + std::string("max following error ").size() + std::string(joint).size()));
+    EXPECT_LT(deg, 0.25 * 5.0) << joint << ": " << r.out;
+  }
 }
 
 TEST(ExecStall, AHostStallPastTheLimitStopsSayingSo) {
