@@ -49,6 +49,6 @@ target_link_libraries(scara_sim PUBLIC scara::dynamixel scara::executor Threads:
   PRIVATE Boost::program_options scara_warnings)
 
 # run_scara_exec: the run and `setup`, with --sim's simulator.
-add_library(scara_exec_cli STATIC run/scara_exec.cpp)
+add_library(scara_exec_cli STATIC cli/scara_exec.cpp)
 target_link_libraries(scara_exec_cli PUBLIC scara::executor scara::sim PRIVATE Boost::program_options scara_warnings)
 

@@ -1,5 +1,5 @@
 // scara-exec: pre-flight, approach and stream a program to the servos; `setup` configures them.
-#include "executor/run/scara_exec.hpp"
+#include "executor/cli/scara_exec.hpp"
 #include "tools/tool_main.hpp"
 
 int main(int argc, char** argv) {

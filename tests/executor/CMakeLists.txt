@@ -2,6 +2,7 @@
 # executor over a real openpty. exec_fixture.hpp, exec_process.hpp and exec_checks.hpp are the
 # kit they share: a simulated arm, scara-exec as a child process, the checks of a stopped run.
 add_executable(executor_tests
+  cli/run_scara_exec_test.cpp
   dynamixel/control_table_test.cpp
   dynamixel/protocol1_test.cpp
   dynamixel/protocol2_test.cpp
@@ -13,7 +14,6 @@ add_executable(executor_tests
   run/exec_stream_test.cpp
   run/joint_move_test.cpp
   run/run_log_test.cpp
-  run/run_scara_exec_test.cpp
   setup/exec_setup_protocol2_test.cpp
   setup/exec_setup_test.cpp
   sim/protocol1_servo_test.cpp

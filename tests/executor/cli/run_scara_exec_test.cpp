@@ -9,7 +9,7 @@
 #include "base/exit_codes.hpp"
 #include "exec_process.hpp"
 #include "executor/run/failure.hpp"
-#include "executor/run/scara_exec.hpp"
+#include "executor/cli/scara_exec.hpp"
 #include "executor/sim/scara_sim.hpp"
 
 namespace scara::executor {

@@ -1,5 +1,5 @@
 // scara-exec's command line: the run of a program, or `setup`.
-#include "executor/run/scara_exec.hpp"
+#include "executor/cli/scara_exec.hpp"
 
 #include <boost/program_options.hpp>
 #include <sys/mman.h>
