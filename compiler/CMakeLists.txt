@@ -17,7 +17,9 @@ target_link_libraries(scara_compiler
   PUBLIC scara::formats scara::robot scara::geometry ${OpenCV_LIBS}
   PRIVATE scara_warnings JPEG::JPEG PNG::PNG TIFF::TIFF PkgConfig::WEBP)
 
+include(${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/vision.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/calibration.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planning.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/verify.cmake)

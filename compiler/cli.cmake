@@ -37,3 +37,13 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc.cpp)
 add_executable(scara-cc ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc_main.cpp)
 target_link_libraries(scara-cc PRIVATE scara::compiler Boost::program_options scara_warnings)
+
+# scara-calib: its logic is compiled into scara_compiler (it needs the calibration and planning stages).
+target_sources(scara_compiler PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/cli/marks_program.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_arm.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_marks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_target.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_options.cpp)
+add_executable(scara-calib ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_main.cpp)
+target_link_libraries(scara-calib PRIVATE scara::compiler Boost::program_options scara_warnings)

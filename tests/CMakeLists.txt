@@ -31,3 +31,6 @@ endif()
 foreach(dir IN LISTS scara_test_dirs)
   add_subdirectory(${dir})
 endforeach()
+
+# Every include points down the folders' layers (no cycle, nothing upward): include_layers.cmake.
+add_test(NAME include_layers COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.cmake)

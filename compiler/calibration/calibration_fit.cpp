@@ -208,22 +208,6 @@ Residual residual_at(const Calibration& c, const PointPair& p) {
 
 }  // namespace
 
-const char* to_string(PlaneModel model) {
-  switch (model) {
-    case PlaneModel::kPaper: return "paper";
-    case PlaneModel::kAffine: return "affine";
-    case PlaneModel::kHomography: return "homography";
-  }
-  return "?";
-}
-
-std::optional<PlaneModel> plane_model_from_string(const std::string& text) {
-  if (text == "paper") return PlaneModel::kPaper;
-  if (text == "affine") return PlaneModel::kAffine;
-  if (text == "homography") return PlaneModel::kHomography;
-  return std::nullopt;
-}
-
 int minimum_points(PlaneModel model) {
   switch (model) {
     case PlaneModel::kPaper: return 2;

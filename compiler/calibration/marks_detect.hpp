@@ -14,7 +14,7 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/line_fit.hpp"
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/pixel_point.hpp"
 #include "base/expected.hpp"
 
 namespace scara::compiler {

@@ -2,7 +2,7 @@
 // Where a ring's corners lie between straight edges, and their edges' lines (internal).
 #include <vector>
 
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/pixel_point.hpp"
 #include "compiler/vision/corner_sharpening.hpp"
 #include "compiler/vision/edge_lines.hpp"
 

@@ -3,7 +3,7 @@
 #include <functional>
 #include <optional>
 
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/pixel_point.hpp"
 #include "compiler/vision/fillet_fit.hpp"
 
 namespace scara::compiler::vision {

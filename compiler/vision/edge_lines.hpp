@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/pixel_point.hpp"
 
 namespace scara::compiler::vision {
 

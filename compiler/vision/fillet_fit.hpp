@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/pixel_point.hpp"
 #include "compiler/vision/wedge_fit.hpp"
 
 namespace scara::compiler::vision {

@@ -3,7 +3,7 @@
 // below the photo's resolution are reported, never lost silently.
 #include <vector>
 
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/pixel_point.hpp"
 
 namespace scara::compiler::vision {
 

@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "compiler/calibration/tone_curve.hpp"
+#include "compiler/camera/tone_curve.hpp"
 #include "compiler/vision/mid_level_mask.hpp"
 
 namespace scara::compiler::vision {

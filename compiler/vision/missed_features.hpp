@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/pixel_point.hpp"
 
 namespace scara::compiler::vision {
 

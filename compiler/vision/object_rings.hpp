@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "compiler/calibration/calibration.hpp"
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/lens.hpp"
+#include "compiler/camera/pixel_point.hpp"
 #include "compiler/vision/lost_features.hpp"
 #include "compiler/vision/missed_features.hpp"
 #include "compiler/vision/pipeline.hpp"

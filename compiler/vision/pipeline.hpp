@@ -12,8 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "compiler/calibration/calibration.hpp"
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/lens.hpp"
+#include "compiler/camera/plane_mapping.hpp"
+#include "compiler/camera/pixel_point.hpp"
 #include "compiler/option_error.hpp"
 #include "geometry/polygon.hpp"
 #include "base/expected.hpp"

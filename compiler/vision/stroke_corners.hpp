@@ -4,7 +4,7 @@
 // turn, the points near the turn are replaced by the intersection of the runs' lines.
 #include <vector>
 
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/pixel_point.hpp"
 
 namespace scara::compiler::vision {
 

@@ -11,8 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/calibration/calibration.hpp"
-#include "compiler/calibration/pixel_point.hpp"
+#include "compiler/camera/lens.hpp"
+#include "compiler/camera/plane_mapping.hpp"
+#include "compiler/camera/pixel_point.hpp"
 #include "geometry/polygon.hpp"
 #include "base/expected.hpp"
 

@@ -55,9 +55,10 @@ foreach(reader calibration_yaml camera_yaml point_csv)
   scara_add_fuzzer(${reader}_fuzz SOURCES ${reader}_fuzz.cpp
     ${PROJECT_SOURCE_DIR}/compiler/calibration/calibration_files.cpp
     ${PROJECT_SOURCE_DIR}/compiler/calibration/calibration_fit.cpp
-    ${PROJECT_SOURCE_DIR}/compiler/calibration/calibration_mapping.cpp
+    ${PROJECT_SOURCE_DIR}/compiler/camera/plane_mapping.cpp
+    ${PROJECT_SOURCE_DIR}/compiler/camera/lens.cpp
     ${PROJECT_SOURCE_DIR}/compiler/calibration/point_pairs_csv.cpp
-    ${PROJECT_SOURCE_DIR}/compiler/calibration/tone_curve.cpp
+    ${PROJECT_SOURCE_DIR}/compiler/camera/tone_curve.cpp
     LIBRARIES scara::formats scara::robot yaml-cpp ${OpenCV_LIBS})
   if(TARGET ${reader}_fuzz)
     target_include_directories(${reader}_fuzz PRIVATE ${PROJECT_SOURCE_DIR})

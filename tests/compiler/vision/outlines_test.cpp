@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "compiler/calibration/tone_curve.hpp"
+#include "compiler/camera/tone_curve.hpp"
 #include "compiler/vision/pipeline.hpp"
 #include "compiler/vision/rings_csv.hpp"
 #include "geometry/ring_ops.hpp"

@@ -13,9 +13,9 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/fit_report_text.hpp"
-#include "compiler/calibration/scara_calib_marks.hpp"
-#include "compiler/calibration/scara_calib_options.hpp"
-#include "compiler/calibration/scara_calib_target.hpp"
+#include "compiler/cli/scara_calib_marks.hpp"
+#include "compiler/cli/scara_calib_options.hpp"
+#include "compiler/cli/scara_calib_target.hpp"
 #include "compiler/cli/failure_exit_codes.hpp"
 #include "formats/atomic_file.hpp"
 #include "base/out_of_memory.hpp"

@@ -1,11 +1,11 @@
-#include "compiler/calibration/scara_calib_arm.hpp"
+#include "compiler/cli/scara_calib_arm.hpp"
 
 #include <cmath>
 #include <iostream>
 
 #include "compiler/calibration/arm_fit.hpp"
 #include "compiler/calibration/fit_judgement.hpp"
-#include "compiler/calibration/scara_calib_options.hpp"
+#include "compiler/cli/scara_calib_options.hpp"
 #include "formats/atomic_file.hpp"
 #include "base/number_text.hpp"
 #include "robot/description_write.hpp"

@@ -1,4 +1,4 @@
-#include "compiler/calibration/scara_calib_marks.hpp"
+#include "compiler/cli/scara_calib_marks.hpp"
 
 
 #include <boost/program_options.hpp>
@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "compiler/calibration/fit_judgement.hpp"
-#include "compiler/calibration/scara_calib_arm.hpp"
+#include "compiler/cli/scara_calib_arm.hpp"
 #include "compiler/calibration/fit_report_text.hpp"
 #include "compiler/calibration/marks_detect.hpp"
 #include "compiler/calibration/marks_match.hpp"
-#include "compiler/calibration/marks_program.hpp"
-#include "compiler/calibration/scara_calib_options.hpp"
+#include "compiler/cli/marks_program.hpp"
+#include "compiler/cli/scara_calib_options.hpp"
 #include "compiler/vision/photo_file.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"

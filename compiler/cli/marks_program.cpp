@@ -1,5 +1,5 @@
 // The marks program: crosses through the planner, commanded centres from the written ticks.
-#include "compiler/calibration/marks_program.hpp"
+#include "compiler/cli/marks_program.hpp"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // Tone curves and linear photos (see tone_curve.hpp).
-#include "compiler/calibration/tone_curve.hpp"
+#include "compiler/camera/tone_curve.hpp"
 
 #include <opencv2/core.hpp>
 

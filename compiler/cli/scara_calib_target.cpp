@@ -1,4 +1,4 @@
-#include "compiler/calibration/scara_calib_target.hpp"
+#include "compiler/cli/scara_calib_target.hpp"
 
 
 #include <boost/program_options.hpp>
@@ -6,8 +6,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "compiler/calibration/scara_calib_marks.hpp"
-#include "compiler/calibration/scara_calib_options.hpp"
+#include "compiler/cli/scara_calib_marks.hpp"
+#include "compiler/cli/scara_calib_options.hpp"
 #include "compiler/calibration/target_detect.hpp"
 #include "compiler/vision/photo_file.hpp"
 #include "formats/atomic_file.hpp"

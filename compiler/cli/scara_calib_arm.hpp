@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "compiler/calibration/marks_layout.hpp"
-#include "compiler/calibration/scara_calib_marks.hpp"
+#include "compiler/cli/scara_calib_marks.hpp"
 #include "formats/program.hpp"
 
 namespace scara::compiler {

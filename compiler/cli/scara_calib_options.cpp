@@ -1,4 +1,4 @@
-#include "compiler/calibration/scara_calib_options.hpp"
+#include "compiler/cli/scara_calib_options.hpp"
 
 #include <boost/program_options/parsers.hpp>
 
