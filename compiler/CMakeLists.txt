@@ -20,6 +20,7 @@ target_link_libraries(scara_compiler
 include(${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/vision.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/calibration.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/outline.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planning.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/verify.cmake)

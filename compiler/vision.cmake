@@ -26,9 +26,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/pipeline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_failure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_options.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/rings_csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/skeleton_graph.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/stroke_corners.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/stroke_assembly.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/strokes.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/centerline_outlines.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/vision/strokes.cpp)

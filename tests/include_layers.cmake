@@ -5,7 +5,7 @@ cmake_minimum_required(VERSION 3.20)
 # A folder is compiler/<stage> inside compiler/, else the top folder. Its rank is its place in
 # these lists; it may include a folder of lower rank, its own, and compiler/'s own files.
 set(top_ranks base "geometry|robot" formats "compiler|executor")
-set(compiler_ranks camera vision calibration toolpath planning cli verify)
+set(compiler_ranks camera vision calibration outline toolpath planning cli verify)
 
 function(rank_of list name out)
   set(i 0)

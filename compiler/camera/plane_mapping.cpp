@@ -42,6 +42,18 @@ geometry::RingMm px_to_mm(const Calibration& c, const RingPx& ring) {
   return out;
 }
 
+std::optional<geometry::RingMm> px_to_mm_in_reach(const Calibration& c, const std::vector<PointPx>& points) {
+  geometry::RingMm ring;
+  ring.points.reserve(points.size());
+  for (const PointPx& p : points) {
+    if (!maps_forward(c, p)) return std::nullopt;
+    ring.points.push_back(px_to_mm(c, p));
+    if (!(std::abs(ring.points.back().x_mm) <= kMaxAbsMm && std::abs(ring.points.back().y_mm) <= kMaxAbsMm))
+      return std::nullopt;
+  }
+  return ring;
+}
+
 bool is_singular(const std::array<double, 9>& h) {
   const double det = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) + h[2] * (h[3] * h[7] - h[4] * h[6]);
   return !(std::abs(det) > 1e-12);

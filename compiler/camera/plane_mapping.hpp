@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "compiler/camera/pixel_point.hpp"
 #include "geometry/polygon.hpp"
@@ -65,6 +66,9 @@ geometry::PointMm px_to_mm(const Calibration& calibration, PointPx p_img_px);
 bool is_singular(const std::array<double, 9>& px_to_mm);
 //! Maps a ring of undistorted pixels to mm (orientation unchanged, may be reversed in mm).
 geometry::RingMm px_to_mm(const Calibration& calibration, const RingPx& ring_px);
+//! Maps undistorted pixels to mm; nothing when a point lies behind the horizon or maps beyond
+//! kMaxAbsMm (next to the horizon: as unusable as behind it).
+std::optional<geometry::RingMm> px_to_mm_in_reach(const Calibration& calibration, const std::vector<PointPx>& points_px);
 //! The inverse mapping mm -> undistorted px; nothing when the matrix is singular.
 std::optional<PointPx> mm_to_px(const Calibration& calibration, geometry::PointMm p_mm);
 //! True when the point lies on the camera's side of the homography's horizon (w > 0).

@@ -8,7 +8,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "compiler/toolpath/toolpath.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "robot/description.hpp"
 
 namespace scara::compiler::cli {

@@ -1,4 +1,4 @@
-// The vision stage: photo -> outlines in robot mm (see pipeline.hpp for the stages).
+// The vision stage: photo -> outlines in px (see pipeline.hpp for the stages).
 #include "compiler/vision/pipeline.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "compiler/vision/centerline_outlines.hpp"
 #include "compiler/vision/harris_outline.hpp"
 #include "compiler/vision/mask.hpp"
 #include "compiler/vision/mid_level_mask.hpp"
@@ -18,7 +17,6 @@
 #include "compiler/vision/work_budget.hpp"
 #include "geometry/ring_ops.hpp"
 #include "base/number_text.hpp"
-#include "geometry/simplify.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -68,19 +66,6 @@ std::optional<std::string> check_options(const VisionOptions& o) {
   if (!(o.harris_max_offset_px >= 0.5)) return "harris_max_offset_px must be >= 0.5";
   if (!(o.harris_max_deviation_px > 0)) return "harris_max_deviation_px must be > 0";
   return std::nullopt;
-}
-
-// Undistorted pixels -> mm; nothing if a point lies behind the horizon.
-std::optional<geometry::RingMm> ring_to_mm(const std::vector<PointPx>& ideal, const Calibration& calibration) {
-  geometry::RingMm ring;
-  ring.points.reserve(ideal.size());
-  for (const PointPx& p : ideal) {
-    if (!maps_forward(calibration, p)) return std::nullopt;
-    ring.points.push_back(px_to_mm(calibration, p));
-    if (!(std::abs(ring.points.back().x_mm) <= kMaxAbsMm && std::abs(ring.points.back().y_mm) <= kMaxAbsMm))
-      return std::nullopt;  // next to the horizon: as unusable as behind it
-  }
-  return ring;
 }
 
 // Area of one pixel at the photo's centre, mm² (for px areas from the mm² options).
@@ -148,13 +133,12 @@ Objects find_objects(const cv::Mat& mask) {
   return found;
 }
 
-// An object the stage keeps: its rings in ideal px and in mm (the same rings, mapped once).
+// An object the stage keeps: its rings in ideal px.
 struct Kept {
   int number = 0;
   const std::vector<cv::Point>* outer_contour = nullptr;
   std::vector<const std::vector<cv::Point>*> hole_contours;  // of the kept holes
   ShapePx shape_px;
-  geometry::ShapeMm shape_mm;
 };
 
 std::string lost_features_note(int number, const std::vector<vision::LostFeature>& lost) {
@@ -182,16 +166,15 @@ Expected<std::optional<Kept>, Failure> keep_object(int number, const vision::Obj
                                                    vision::ObjectRings rings, cv::Size photo_size,
                                                    const Calibration& calibration, const VisionOptions& options,
                                                    VisionReport& report) {
-  Kept k{number, object.outer, {}, {std::move(rings.outer), {}}, {}};
-  auto outer_mm = ring_to_mm(k.shape_px.outer.points, calibration);
+  Kept k{number, object.outer, {}, {std::move(rings.outer), {}}};
+  const auto outer_mm = px_to_mm_in_reach(calibration, k.shape_px.outer.points);
   if (!outer_mm)
     return failure(Kind::kBadMapping,
                    "object " + std::to_string(number) + " lies partly behind the horizon of the calibration's homography",
                    number);
   double area = std::abs(geometry::signed_area_mm2(*outer_mm));
-  k.shape_mm.outer = std::move(*outer_mm);
   for (std::size_t h = 0; h < rings.holes.size(); ++h) {
-    auto hole_mm = ring_to_mm(rings.holes[h].points, calibration);
+    const auto hole_mm = px_to_mm_in_reach(calibration, rings.holes[h].points);
     if (!hole_mm)
       return failure(Kind::kBadMapping, "a hole of object " + std::to_string(number) + " maps behind the horizon", number);
     const double hole_area = std::abs(geometry::signed_area_mm2(*hole_mm));
@@ -202,7 +185,6 @@ Expected<std::optional<Kept>, Failure> keep_object(int number, const vision::Obj
     area -= hole_area;
     k.hole_contours.push_back(object.holes[h]);
     k.shape_px.holes.push_back(std::move(rings.holes[h]));
-    k.shape_mm.holes.push_back(std::move(*hole_mm));
   }
   if (area < options.min_area_mm2) {
     ++report.removed_small;
@@ -252,8 +234,8 @@ std::optional<Failure> leave_out_flat_objects(std::vector<Kept>& kept, const std
   return std::nullopt;
 }
 
-// Harris mode: each kept ring becomes the polygon of the Harris corners on it (mapped to mm
-// again), or stays the sub-pixel outline; returns how many stayed.
+// Harris mode: each kept ring becomes the polygon of the Harris corners on it (which must map in
+// front of the horizon), or stays the sub-pixel outline; returns how many stayed.
 Expected<int, Failure> harris_polygons(std::vector<Kept>& kept, const cv::Mat& grey,
                                        const std::optional<CameraModel>& camera, const Calibration& calibration,
                                        const VisionOptions& options) {
@@ -272,21 +254,20 @@ Expected<int, Failure> harris_polygons(std::vector<Kept>& kept, const cv::Mat& g
   }
   int fallbacks = 0;
   for (Kept& k : kept) {
-    const auto polygon_of = [&](RingPx& ring_px, geometry::RingMm& ring_mm) -> std::optional<Failure> {
+    const auto polygon_of = [&](RingPx& ring_px) -> std::optional<Failure> {
       auto polygon = vision::harris_polygon(ring_px, corners, options);
       if (!polygon) {
         ++fallbacks;
         return std::nullopt;
       }
-      auto mm = ring_to_mm(polygon->points, calibration);
-      if (!mm) return Failure{Kind::kBadMapping, "object " + std::to_string(k.number) + " maps behind the horizon", k.number};
+      if (!px_to_mm_in_reach(calibration, polygon->points))
+        return Failure{Kind::kBadMapping, "object " + std::to_string(k.number) + " maps behind the horizon", k.number};
       ring_px = std::move(*polygon);
-      ring_mm = std::move(*mm);
       return std::nullopt;
     };
-    if (auto f = polygon_of(k.shape_px.outer, k.shape_mm.outer)) return Unexpected(std::move(*f));
-    for (std::size_t h = 0; h < k.shape_px.holes.size(); ++h)
-      if (auto f = polygon_of(k.shape_px.holes[h], k.shape_mm.holes[h])) return Unexpected(std::move(*f));
+    if (auto f = polygon_of(k.shape_px.outer)) return Unexpected(std::move(*f));
+    for (RingPx& hole : k.shape_px.holes)
+      if (auto f = polygon_of(hole)) return Unexpected(std::move(*f));
   }
   return fallbacks;
 }
@@ -333,42 +314,25 @@ std::optional<Failure> input_problem(const cv::Mat& photo, const Calibration& ca
   return std::nullopt;
 }
 
-// A note when outlines lie outside the area the calibration covers, with the farthest distance.
-void add_area_note(const Calibration& calibration, ContourResult& result) {
-  if (!calibration.area_mm) return;
-  double farthest = 0;
-  int outside = 0, total = 0;
-  const auto visit = [&](const std::vector<geometry::PointMm>& points) {
-    double d = 0;
-    for (const geometry::PointMm& p : points) d = std::max(d, distance_outside_area_mm(calibration, p));
-    farthest = std::max(farthest, d);
-    outside += d > 0;
-    ++total;
-  };
-  for (const geometry::ShapeMm& shape : result.shapes_mm) visit(shape.outer.points);
-  for (const auto& path : result.open_paths_mm) visit(path);
-  if (outside == 0) return;
-  const auto& a = *calibration.area_mm;
-  result.report.checks.push_back(
-      std::to_string(outside) + " of " + std::to_string(total) + " outlines reach outside the area the calibration covers (x " +
-      scara::format_fixed(a[0], 1) + ".." + scara::format_fixed(a[2], 1) + ", y " + scara::format_fixed(a[1], 1) + ".." +
-      scara::format_fixed(a[3], 1) + " mm), up to " + scara::format_fixed(farthest, 1) +
-      " mm: the mapping extrapolates there; if that part must be accurate, calibrate with marks that cover it");
+// Centerline mode: the photo's strokes, in its px.
+Expected<OutlinesPx, Failure> find_centerlines(const cv::Mat& photo) {
+  auto strokes = find_strokes(photo, StrokeOptions{});
+  if (!strokes) return failure(Kind::kNoObject, strokes.error().message);
+  OutlinesPx out;
+  out.centerlines = true;
+  out.strokes = std::move(strokes->strokes);
+  out.junction_count = static_cast<int>(strokes->junctions.size());
+  return out;
 }
 
 }  // namespace
 
-Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, const Calibration& calibration,
-                                                        const std::optional<CameraModel>& camera,
-                                                        const VisionOptions& options) {
+Expected<OutlinesPx, VisionFailure> find_outlines(const cv::Mat& photo, const Calibration& calibration,
+                                                  const std::optional<CameraModel>& camera, const VisionOptions& options) {
   if (auto problem = input_problem(photo, calibration, camera, options)) return Unexpected(std::move(*problem));
-  if (options.outline == OutlineMode::kCenterline) {
-    auto lines = vision::extract_centerlines(vision::eight_bit(photo), calibration, camera, options);
-    if (lines) add_area_note(calibration, *lines);
-    return lines;
-  }
+  if (options.outline == OutlineMode::kCenterline) return find_centerlines(vision::eight_bit(photo));
 
-  ContourResult result;
+  OutlinesPx result;
   VisionReport& report = result.report;
   const cv::Mat grey = vision::to_grey(photo);
   auto mask = mid_level_objects_mask(photo, grey, options, report);
@@ -417,10 +381,9 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     harris_fallbacks = *fallbacks;
   }
 
-  std::vector<geometry::ShapeMm> shapes_mm;
   for (Kept& k : kept) {
-    report.holes_found += static_cast<int>(k.shape_mm.holes.size());
-    shapes_mm.push_back(geometry::oriented(std::move(k.shape_mm)));
+    report.holes_found += static_cast<int>(k.shape_px.holes.size());
+    result.shapes_ideal_px.push_back(k.shape_px);
     if (camera) {  // back to the photo's pixels for previews
       k.shape_px.outer.points = distort(*camera, k.shape_px.outer.points);
       for (RingPx& hole : k.shape_px.holes) hole.points = distort(*camera, hole.points);
@@ -428,8 +391,6 @@ Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo, co
     result.shapes_px.push_back(std::move(k.shape_px));
   }
   add_refinement_notes(totals, mask->mid_level, harris_fallbacks, report);
-  result.shapes_mm = geometry::simplify(shapes_mm, options.simplify_tolerance_mm);
-  add_area_note(calibration, result);
   return result;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
-// Stage 1 of scara-cc: a photo of dark parts on a light ground -> outlines in robot mm.
+// Stage 1 of scara-cc: a photo of dark parts on a light ground -> outlines in px.
 //
 //   photo (BGR or grey) -> object mask (threshold, clean-up) -> objects with holes (contour
 //   hierarchy) -> edges refined to sub-pixel (grey-level iso-line) or Harris corners ->
-//   undistort (CameraModel) -> plane mapping (Calibration) -> orient -> simplify (CGAL).
+//   undistort (CameraModel). compiler/outline maps them to mm and simplifies them.
 #include <opencv2/core/mat.hpp>
 
 #include <optional>
@@ -15,6 +15,7 @@
 #include "compiler/camera/lens.hpp"
 #include "compiler/camera/plane_mapping.hpp"
 #include "compiler/camera/pixel_point.hpp"
+#include "compiler/vision/strokes.hpp"
 #include "compiler/option_error.hpp"
 #include "geometry/polygon.hpp"
 #include "base/expected.hpp"
@@ -142,22 +143,21 @@ struct VisionReport {
   std::vector<std::string> checks;
 };
 
-//! The stage's result: outlines in mm and the same outlines in (distorted) image pixels.
-struct ContourResult {
-  std::vector<geometry::ShapeMm> shapes_mm;  //!< robot mm, outer CCW, holes CW, simplified
-  std::vector<ShapePx> shapes_px;            //!< the same outlines in the photo's px, for previews (before simplification)
-  //! kCenterline: the strokes with two ends, robot mm, simplified (closed strokes are shapes_mm
-  //! without holes), and the same in the photo's px for previews.
-  std::vector<std::vector<geometry::PointMm>> open_paths_mm;
-  std::vector<std::vector<PointPx>> open_paths_px;
+//! The stage's result: outlines in pixels, in a fixed order (objects by the top-left corner of
+//! their bounding box in the image, y then x), or with kCenterline the photo's strokes.
+struct OutlinesPx {
+  std::vector<ShapePx> shapes_ideal_px;  //!< undistorted px (the plane mapping's input), orientation as found
+  std::vector<ShapePx> shapes_px;        //!< the same outlines in the photo's px, for previews
+  bool centerlines = false;              //!< kCenterline: strokes, not shapes
+  std::vector<StrokePx> strokes;         //!< kCenterline: the strokes in the photo's px (vision/strokes.hpp)
+  int junction_count = 0;                //!< kCenterline: where three or more strokes meet
   VisionReport report;
 };
 
-//! Runs the whole stage on an 8-bit BGR or grey photo. Objects come in a fixed order:
-//! by the top-left corner of their bounding box in the image (y, then x).
-Expected<ContourResult, VisionFailure> extract_outlines(const cv::Mat& photo_bgr_or_grey,
-                                                        const Calibration& calibration,
-                                                        const std::optional<CameraModel>& camera,
-                                                        const VisionOptions& options);
+//! Runs the stage on an 8-bit BGR or grey photo (or linear 16-bit from linear_photo). The
+//! calibration is read only to refuse a photo it cannot map and to measure areas against the
+//! mm² options; the outlines stay in px.
+Expected<OutlinesPx, VisionFailure> find_outlines(const cv::Mat& photo_bgr_or_grey, const Calibration& calibration,
+                                                  const std::optional<CameraModel>& camera, const VisionOptions& options);
 
 }  // namespace scara::compiler

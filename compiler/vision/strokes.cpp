@@ -268,27 +268,4 @@ Expected<StrokeResult, StrokeFailure> find_strokes(const cv::Mat& image, const S
   return result;
 }
 
-std::vector<StrokeMm> strokes_to_mm(const std::vector<StrokePx>& strokes, const Calibration& calibration,
-                                    const std::optional<CameraModel>& camera) {
-  std::vector<StrokeMm> out;
-  for (const StrokePx& s : strokes) {
-    const std::vector<PointPx> px = camera ? undistort(*camera, s.points) : s.points;
-    StrokeMm m;
-    m.closed = s.closed;
-    for (std::size_t i = 0; i < px.size(); ++i) {
-      const PointPx a = px[i > 0 ? i - 1 : i], b = px[i + 1 < px.size() ? i + 1 : i];
-      Vec t = unit({b.x_px - a.x_px, b.y_px - a.y_px});
-      if (norm(t) == 0) t = {1, 0};
-      const double h = 0.5 * s.width_px[i];
-      const geometry::PointMm centre = px_to_mm(calibration, px[i]);
-      const geometry::PointMm left = px_to_mm(calibration, {px[i].x_px - t.y * h, px[i].y_px + t.x * h});
-      const geometry::PointMm right = px_to_mm(calibration, {px[i].x_px + t.y * h, px[i].y_px - t.x * h});
-      m.points.push_back(centre);
-      m.width_mm.push_back(std::hypot(left.x_mm - right.x_mm, left.y_mm - right.y_mm));
-    }
-    out.push_back(std::move(m));
-  }
-  return out;
-}
-
 }  // namespace scara::compiler

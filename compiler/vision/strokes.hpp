@@ -4,17 +4,14 @@
 //   grey -> darkness above the local background (grey closing) -> mask -> skeleton (topology:
 //   ends, junctions, loops) -> every skeleton point moved across the stroke to the centroid of
 //   the darkness profile (the grey-level valley), width = profile area / ink contrast.
-// Pure function of the image; pixels become mm only through compiler/calibration (strokes_to_mm).
+// Pure function of the image; compiler/outline/strokes_mm.hpp maps strokes to mm.
 #include <opencv2/core/mat.hpp>
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "compiler/camera/lens.hpp"
-#include "compiler/camera/plane_mapping.hpp"
 #include "compiler/camera/pixel_point.hpp"
-#include "geometry/polygon.hpp"
 #include "base/expected.hpp"
 
 namespace scara::compiler {
@@ -59,17 +56,5 @@ struct StrokeFailure {
 //! Finds the strokes of an 8-bit grey or BGR image. At a crossing (two strokes through one
 //! junction in roughly opposite directions) the strokes continue through it.
 Expected<StrokeResult, StrokeFailure> find_strokes(const cv::Mat& image, const StrokeOptions& options);
-
-//! A stroke in robot mm.
-struct StrokeMm {
-  std::vector<geometry::PointMm> points;
-  std::vector<double> width_mm;
-  bool closed = false;
-};
-
-//! Undistorts (when a camera is given) and maps every point through the calibration; widths
-//! are scaled by the local size of a pixel across the stroke.
-std::vector<StrokeMm> strokes_to_mm(const std::vector<StrokePx>& strokes, const Calibration& calibration,
-                                    const std::optional<CameraModel>& camera);
 
 }  // namespace scara::compiler

@@ -1,4 +1,4 @@
 # Each stage owns its test folder.
-foreach(dir vision planning cli verify calibration)
+foreach(dir vision outline planning cli verify calibration)
   add_subdirectory(${dir})
 endforeach()

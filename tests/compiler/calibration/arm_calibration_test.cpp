@@ -13,7 +13,7 @@
 
 #include "calib_cli.hpp"
 #include "compiler/calibration/marks_layout.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "marks_photo.hpp"

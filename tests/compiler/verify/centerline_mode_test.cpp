@@ -7,7 +7,7 @@
 #include "after_photo.hpp"
 #include "compiler/planning/plan.hpp"
 #include "compiler/verify/segment_index.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "robot/description_yaml.hpp"
 
 namespace scara::testing {

@@ -8,7 +8,7 @@
 #include "after_photo.hpp"
 #include "compiler/verify/path_error.hpp"
 #include "compiler/verify/verify_report.hpp"
-#include "compiler/vision/strokes.hpp"
+#include "compiler/outline/strokes_mm.hpp"
 #include "formats/jprog.hpp"
 #include "robot/description_yaml.hpp"
 

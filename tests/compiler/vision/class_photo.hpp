@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
 

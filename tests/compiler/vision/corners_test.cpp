@@ -10,7 +10,7 @@
 #include "compiler/vision/corner_model.hpp"
 #include "compiler/vision/edge_lines.hpp"
 #include "compiler/vision/fillet_fit.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "class_photo.hpp"
 #include "shape_classes.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "compiler/planning/plan.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "../planning/planning_test_robot.hpp"
 #include "geometry/ring_ops.hpp"
 #include "robot/kinematics.hpp"

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "compiler/calibration/calibration.hpp"
-#include "compiler/vision/rings_csv.hpp"
+#include "compiler/outline/rings_csv.hpp"
 #include "formats/atomic_file.hpp"
 #include "synthetic_photo.hpp"
 

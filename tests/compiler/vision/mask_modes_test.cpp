@@ -5,7 +5,7 @@
 
 #include <numbers>
 
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "synthetic_photo.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "class_photo.hpp"
 #include "shape_classes.hpp"

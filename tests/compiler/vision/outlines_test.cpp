@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "compiler/camera/tone_curve.hpp"
-#include "compiler/vision/pipeline.hpp"
-#include "compiler/vision/rings_csv.hpp"
+#include "compiler/outline/outlines_mm.hpp"
+#include "compiler/outline/rings_csv.hpp"
 #include "geometry/ring_ops.hpp"
 #include "synthetic_photo.hpp"
 

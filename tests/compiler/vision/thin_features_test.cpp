@@ -9,7 +9,7 @@
 #include <string>
 
 #include "compiler/vision/normal_cdf.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "compiler/vision/thin_bars.hpp"
 #include "geometry/ring_ops.hpp"
 #include "class_photo.hpp"

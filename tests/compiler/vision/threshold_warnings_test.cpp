@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "synthetic_photo.hpp"
 

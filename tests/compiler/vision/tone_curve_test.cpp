@@ -9,7 +9,7 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/chessboard_tone.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "synthetic_photo.hpp"
 

@@ -18,7 +18,7 @@
 #include <optional>
 #include <string>
 
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"

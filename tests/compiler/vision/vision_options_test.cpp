@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 
 namespace scara::compiler {
 namespace {

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "compiler/vision/photo_file.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 
 namespace {
 

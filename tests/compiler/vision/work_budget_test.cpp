@@ -10,7 +10,7 @@
 #include <string>
 
 #include "compiler/cli/failure_exit_codes.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "base/exit_codes.hpp"
 
 namespace scara::compiler {

@@ -1,4 +1,4 @@
-#include "compiler/vision/rings_csv.hpp"
+#include "compiler/outline/rings_csv.hpp"
 
 #include "base/number_text.hpp"
 
