@@ -1,32 +1,32 @@
 # compiler/vision: a photo -> outlines and strokes.
 target_sources(scara_compiler PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/vision/mask.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/subpixel_edges.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/thin_bars.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/edge_crossing.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/corner_edges.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/corner_sharpening.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/edge_lines.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/corner_model.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/mask/mask.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/edges/subpixel_edges.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/edges/spikes_and_slots.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/edges/edge_crossing.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/corners/corner_edges.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/corners/corner_sharpening.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/corners/edge_lines.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/corners/corner_model.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/normal_cdf.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/wedge_fit.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/fillet_fit.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/mid_level_mask.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/corners/wedge_fit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/corners/fillet_fit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/mask/mid_level_mask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/object_rings.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/threshold_check.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/lost_features.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/missed_features.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/harris_outline.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file_jpeg.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file_png.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file_tiff.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/photo_file_webp.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/checks/threshold_check.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/checks/outline_vs_mask.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/checks/outline_vs_photo.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/corners/harris_outline.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo/photo_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo/photo_file_jpeg.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo/photo_file_png.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo/photo_file_tiff.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/photo/photo_file_webp.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/parallel_work.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/pipeline.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_failure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/vision_options.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/skeleton_graph.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/stroke_corners.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/stroke_assembly.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/vision/strokes.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/vision/strokes/skeleton_graph.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/strokes/stroke_corners.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/strokes/stroke_assembly.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/strokes/strokes.cpp)

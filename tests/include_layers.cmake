@@ -20,7 +20,7 @@ function(rank_of list name out)
   set(${out} -1 PARENT_SCOPE)
 endfunction()
 
-# "compiler/vision/mask.hpp" -> top "compiler", stage "vision"; "compiler/generator.hpp" -> stage "".
+# "compiler/vision/mask/mask.hpp" -> top "compiler", stage "vision"; "compiler/generator.hpp" -> stage "".
 function(split_path path top_out stage_out)
   string(REPLACE "/" ";" parts "${path}")
   list(GET parts 0 top)

@@ -7,7 +7,7 @@
 
 #include "compiler/calibration/calibration.hpp"
 #include "compiler/calibration/chessboard_tone.hpp"
-#include "compiler/vision/photo_file.hpp"
+#include "compiler/vision/photo/photo_file.hpp"
 
 namespace scara::compiler {
 

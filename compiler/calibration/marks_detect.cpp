@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "compiler/vision/strokes.hpp"
+#include "compiler/vision/strokes/strokes.hpp"
 #include "base/number_text.hpp"
 
 namespace scara::compiler {

@@ -7,7 +7,7 @@
 #include "compiler/generator.hpp"
 #include "compiler/planning/plan_report_text.hpp"
 #include "compiler/toolpath/toolpath_csv.hpp"
-#include "compiler/vision/photo_file.hpp"
+#include "compiler/vision/photo/photo_file.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 #include "compiler/outline/rings_csv.hpp"
 #include "formats/jprog.hpp"

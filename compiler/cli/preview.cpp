@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "compiler/vision/photo_file.hpp"
+#include "compiler/vision/photo/photo_file.hpp"
 #include "base/number_text.hpp"
 #include "formats/svg.hpp"
 #include "robot/kinematics.hpp"

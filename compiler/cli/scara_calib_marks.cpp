@@ -14,7 +14,7 @@
 #include "compiler/calibration/marks_match.hpp"
 #include "compiler/cli/marks_program.hpp"
 #include "compiler/cli/scara_calib_options.hpp"
-#include "compiler/vision/photo_file.hpp"
+#include "compiler/vision/photo/photo_file.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "base/number_text.hpp"

@@ -9,7 +9,7 @@
 #include "compiler/cli/scara_calib_marks.hpp"
 #include "compiler/cli/scara_calib_options.hpp"
 #include "compiler/calibration/target_detect.hpp"
-#include "compiler/vision/photo_file.hpp"
+#include "compiler/vision/photo/photo_file.hpp"
 #include "formats/atomic_file.hpp"
 #include "base/number_text.hpp"
 #include "base/exit_codes.hpp"

@@ -5,7 +5,7 @@
 
 #include "compiler/camera/lens.hpp"
 #include "compiler/camera/plane_mapping.hpp"
-#include "compiler/vision/strokes.hpp"
+#include "compiler/vision/strokes/strokes.hpp"
 #include "geometry/polygon.hpp"
 
 namespace scara::compiler {

@@ -7,7 +7,7 @@
 #include "compiler/verify/path_error.hpp"
 #include "compiler/verify/run_log_path.hpp"
 #include "compiler/verify/verify_report.hpp"
-#include "compiler/vision/photo_file.hpp"
+#include "compiler/vision/photo/photo_file.hpp"
 #include "compiler/outline/strokes_mm.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"

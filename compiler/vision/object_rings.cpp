@@ -1,9 +1,9 @@
 #include "compiler/vision/object_rings.hpp"
 
-#include "compiler/vision/corner_sharpening.hpp"
-#include "compiler/vision/fillet_fit.hpp"
-#include "compiler/vision/missed_features.hpp"
-#include "compiler/vision/wedge_fit.hpp"
+#include "compiler/vision/corners/corner_sharpening.hpp"
+#include "compiler/vision/corners/fillet_fit.hpp"
+#include "compiler/vision/checks/outline_vs_photo.hpp"
+#include "compiler/vision/corners/wedge_fit.hpp"
 
 #include <cmath>
 #include <tuple>

@@ -8,10 +8,10 @@
 
 #include "compiler/camera/lens.hpp"
 #include "compiler/camera/pixel_point.hpp"
-#include "compiler/vision/lost_features.hpp"
-#include "compiler/vision/missed_features.hpp"
+#include "compiler/vision/checks/outline_vs_mask.hpp"
+#include "compiler/vision/checks/outline_vs_photo.hpp"
 #include "compiler/vision/pipeline.hpp"
-#include "compiler/vision/subpixel_edges.hpp"
+#include "compiler/vision/edges/subpixel_edges.hpp"
 
 namespace scara::compiler::vision {
 

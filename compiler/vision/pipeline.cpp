@@ -8,12 +8,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "compiler/vision/harris_outline.hpp"
-#include "compiler/vision/mask.hpp"
-#include "compiler/vision/mid_level_mask.hpp"
+#include "compiler/vision/corners/harris_outline.hpp"
+#include "compiler/vision/mask/mask.hpp"
+#include "compiler/vision/mask/mid_level_mask.hpp"
 #include "compiler/vision/object_rings.hpp"
 #include "compiler/vision/parallel_work.hpp"
-#include "compiler/vision/threshold_check.hpp"
+#include "compiler/vision/checks/threshold_check.hpp"
 #include "compiler/vision/work_budget.hpp"
 #include "geometry/ring_ops.hpp"
 #include "base/number_text.hpp"

@@ -15,7 +15,7 @@
 #include "compiler/camera/lens.hpp"
 #include "compiler/camera/plane_mapping.hpp"
 #include "compiler/camera/pixel_point.hpp"
-#include "compiler/vision/strokes.hpp"
+#include "compiler/vision/strokes/strokes.hpp"
 #include "compiler/option_error.hpp"
 #include "geometry/polygon.hpp"
 #include "base/expected.hpp"

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <regex>
 
+#include "compiler/calibration/calibration.hpp"
 #include "calib_cli.hpp"
 #include "compiler/calibration/marks_layout.hpp"
 #include "compiler/outline/outlines_mm.hpp"

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "compiler/calibration/calibration.hpp"
 #include "calib_cli.hpp"
 #include "compiler/calibration/marks_layout.hpp"
 #include "formats/atomic_file.hpp"

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "compiler/calibration/calibration.hpp"
 #include "calib_cli.hpp"
 #include "compiler/calibration/target_pattern.hpp"
 #include "formats/atomic_file.hpp"

@@ -3,7 +3,7 @@ add_library(scara_verify_testkit STATIC after_photo.cpp)
 target_include_directories(scara_verify_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scara_verify_testkit PUBLIC scara_vision_testkit PRIVATE scara_warnings)
 
-add_executable(verify_tests verify_photo_test.cpp strokes_test.cpp scara_verify_cli_test.cpp centerline_mode_test.cpp centerline_cli_test.cpp)
+add_executable(verify_tests verify_photo_test.cpp scara_verify_cli_test.cpp centerline_mode_test.cpp centerline_cli_test.cpp)
 target_link_libraries(verify_tests PRIVATE scara_verify_testkit GTest::gtest_main scara_warnings)
 target_compile_definitions(verify_tests PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 gtest_discover_tests(verify_tests)

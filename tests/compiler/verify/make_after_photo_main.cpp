@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "compiler/calibration/calibration.hpp"
 #include "after_photo.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"

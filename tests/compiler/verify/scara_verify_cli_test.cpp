@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "compiler/calibration/calibration.hpp"
 #include "after_photo.hpp"
 #include "compiler/verify/scara_verify.hpp"
 #include "formats/atomic_file.hpp"

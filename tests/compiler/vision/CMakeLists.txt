@@ -1,4 +1,4 @@
-# Vision and calibration tests, the synthetic-photo kit, the sample-photo writer and the
+# Vision tests (in folders as compiler/vision), the synthetic-photo kit, the sample-photo writer and the
 # accuracy benchmark.
 # The kit writes its photos with OpenCV's codecs (JPEG at a chosen quality); the product has
 # only a reader and a PNG writer, and never links imgcodecs.
@@ -8,20 +8,19 @@ target_include_directories(scara_vision_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(scara_vision_testkit PUBLIC scara::compiler opencv_imgcodecs PRIVATE yaml-cpp scara_warnings)
 
 add_executable(vision_tests
-  calibration_fit_test.cpp
-  calibration_files_test.cpp
-  corners_test.cpp
-  lost_features_test.cpp
-  missed_features_test.cpp
-  wedge_fit_test.cpp
+  photo/photo_file_test.cpp
+  mask/mask_modes_test.cpp
+  mask/region_equivalence_test.cpp
+  edges/spikes_and_slots_test.cpp
+  corners/corners_test.cpp
+  corners/wedge_fit_test.cpp
+  checks/outline_vs_mask_test.cpp
+  checks/outline_vs_photo_test.cpp
+  checks/threshold_check_test.cpp
+  strokes/skeleton_graph_test.cpp
+  strokes/strokes_test.cpp
   end_to_end_test.cpp
-  mask_modes_test.cpp
   outlines_test.cpp
-  photo_file_test.cpp
-  region_equivalence_test.cpp
-  skeleton_graph_test.cpp
-  thin_features_test.cpp
-  threshold_warnings_test.cpp
   vision_options_test.cpp
   work_budget_test.cpp
   tone_curve_test.cpp
@@ -38,7 +37,7 @@ gtest_discover_tests(vision_tests)
 add_executable(scara-make-sample-photos make_sample_photos_main.cpp)
 target_link_libraries(scara-make-sample-photos PRIVATE scara_vision_testkit scara_warnings)
 
-add_executable(fillet_fit_bench fillet_fit_bench.cpp)
+add_executable(fillet_fit_bench corners/fillet_fit_bench.cpp)
 target_link_libraries(fillet_fit_bench PRIVATE scara_vision_testkit scara_warnings)
 
 add_executable(vision_work_bench vision_work_bench.cpp)
@@ -48,22 +47,6 @@ target_compile_definitions(vision_work_bench PRIVATE SCARA_SAMPLES_DIR="${PROJEC
 add_executable(vision_accuracy_bench vision_accuracy_bench.cpp)
 target_link_libraries(vision_accuracy_bench PRIVATE scara_vision_testkit scara_warnings)
 target_compile_definitions(vision_accuracy_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
-
-# The calibration readers alone (no CGAL, no vision): plane calibration, camera model, point CSV.
-find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
-foreach(reader calibration_yaml camera_yaml point_csv)
-  scara_add_fuzzer(${reader}_fuzz SOURCES ${reader}_fuzz.cpp
-    ${PROJECT_SOURCE_DIR}/compiler/calibration/calibration_files.cpp
-    ${PROJECT_SOURCE_DIR}/compiler/calibration/calibration_fit.cpp
-    ${PROJECT_SOURCE_DIR}/compiler/camera/plane_mapping.cpp
-    ${PROJECT_SOURCE_DIR}/compiler/camera/lens.cpp
-    ${PROJECT_SOURCE_DIR}/compiler/calibration/point_pairs_csv.cpp
-    ${PROJECT_SOURCE_DIR}/compiler/camera/tone_curve.cpp
-    LIBRARIES scara::formats scara::robot yaml-cpp ${OpenCV_LIBS})
-  if(TARGET ${reader}_fuzz)
-    target_include_directories(${reader}_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
-  endif()
-endforeach()
 
 add_executable(real_photo_bench real_photo_bench.cpp)
 target_link_libraries(real_photo_bench PRIVATE scara_vision_testkit scara_warnings)

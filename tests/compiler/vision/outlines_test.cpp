@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "compiler/calibration/calibration.hpp"
 #include "compiler/camera/tone_curve.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 #include "compiler/outline/rings_csv.hpp"

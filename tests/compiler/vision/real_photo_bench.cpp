@@ -1,4 +1,4 @@
-// Real photos and the tone curve, figures for compiler/vision/README.md:
+// Real photos and the tone curve, figures for docs/vision-accuracy.md:
 // 1. samples/real-photos (printed dots and markers on desks, with clutter at the border), default
 //    options: per photo and per set, the features found of the truth (centres.json) and the kept
 //    rings that match no feature; a photo "exits 0 with a wrong result" when the stage succeeds
@@ -17,6 +17,7 @@
 #include <map>
 #include <string>
 
+#include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "real_photos.hpp"
 #include "synthetic_photo.hpp"

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <limits>
 
-#include "compiler/vision/photo_file.hpp"
+#include "compiler/calibration/calibration.hpp"
+#include "compiler/outline/outlines_mm.hpp"
+#include "compiler/vision/photo/photo_file.hpp"
 
 namespace scara::testing {
 namespace {

@@ -3,6 +3,7 @@
 // every photo, and a mode that finds nothing names the mode to try.
 #include <gtest/gtest.h>
 
+#include "compiler/outline/outlines_mm.hpp"
 #include "real_photos.hpp"
 
 namespace scara::compiler {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "compiler/calibration/calibration.hpp"
-#include "compiler/vision/wedge_fit.hpp"
+#include "compiler/vision/corners/wedge_fit.hpp"
 #include "geometry/polygon.hpp"
 
 namespace scara::testing {

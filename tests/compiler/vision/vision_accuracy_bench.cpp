@@ -6,7 +6,8 @@
 // pattern), tilts and blur levels, per class and mode; then the two sample scenes.
 // Then the real photo samples/photos/pca_test1.jpg (six nominally identical parts): no
 // truth, so it prints the spread of area and perimeter across the six parts and the
-// distance between the outlines of two threshold modes.
+// distance between the outlines of two threshold modes. The output is markdown
+// (docs/vision-accuracy.md is this output).
 //   vision_accuracy_bench [SEEDS [--classes [NAME]]]   (default 5 seeds per condition; --classes: the class
 //   table only, NAME: only that class)
 #include <opencv2/imgcodecs.hpp>
@@ -18,6 +19,7 @@
 #include <optional>
 #include <string>
 
+#include "compiler/calibration/calibration.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "shape_classes.hpp"
@@ -48,11 +50,11 @@ struct Mode {
 void class_table(int seeds, const std::string& only) {
   const testing::Imaging conditions[] = {testing::kMildImaging, testing::kTiltedLensImaging, testing::kHardImaging};
   const char* modes[] = {"auto", "paper"};
-  std::printf("part classes: %d seeds per row (rotation 0.37 rad x seed); default threshold %s;"
-              " o->t = outline to truth, t->o = truth to outline\n",
+  std::printf("## Part classes\n\n%d seeds per row (rotation 0.37 rad × seed); default threshold %s;"
+              " o→t = outline to truth, t→o = truth to outline, mm\n\n",
               seeds, compiler::threshold_name(compiler::VisionOptions{}.threshold));
-  std::printf("%-13s %-44s %-8s %8s %8s %8s %8s %-10s %s\n", "class", "condition", "mode", "o->t rms", "o->t max", "t->o rms",
-              "t->o max", "worst seed", "missed-feature reports");
+  std::printf("| class | condition | mode | o→t rms | o→t max | t→o rms | t→o max | worst seed | missed-feature reports |\n"
+              "|---|---|---|---:|---:|---:|---:|---:|---:|\n");
   const auto names = testing::shape_classes(0);
   for (std::size_t c = 0; c < names.size(); ++c)
     for (const testing::Imaging& cond : conditions)
@@ -85,10 +87,10 @@ void class_table(int seeds, const std::string& only) {
           ++runs;
         }
         if (!failure.empty()) {
-          std::printf("%-13s %-44s %-8s FAILED: %s\n", names[c].name.c_str(), cond.name, mode, failure.c_str());
+          std::printf("| %s | %s | %s | FAILED: %s | | | | | |\n", names[c].name.c_str(), cond.name, mode, failure.c_str());
           continue;
         }
-        std::printf("%-13s %-44s %-8s %8.3f %8.3f %8.3f %8.3f %-10d %d\n", names[c].name.c_str(), cond.name, mode,
+        std::printf("| %s | %s | %s | %.3f | %.3f | %.3f | %.3f | %d | %d |\n", names[c].name.c_str(), cond.name, mode,
                     std::sqrt(ot_rms2 / runs), ot_max, std::sqrt(to_rms2 / runs), to_max, worst_seed, reported);
       }
   std::printf("\n");
@@ -132,10 +134,9 @@ int main(int argc, char** argv) {
   };
   const SceneDef scenes[] = {{"part-with-hole", testing::part_with_hole_mm()},
                              {"several-objects", testing::several_objects_mm()}};
-  std::printf("scale: reference camera, %s; %d seeds per row; distances sampled every 0.05 mm\n",
+  std::printf("## The sample scenes\n\nscale: reference camera, %s; %d seeds per row; distances sampled every 0.05 mm\n\n",
               "about 0.565 mm/px with a 6 px keystone", seeds);
-  std::printf("%-16s %-48s %-42s %9s %9s %9s %9s\n", "scene", "condition", "mode", "o->t rms", "o->t max",
-              "t->o rms", "t->o max");
+  std::printf("| scene | condition | mode | o→t rms | o→t max | t→o rms | t→o max |\n|---|---|---|---:|---:|---:|---:|\n");
   for (const SceneDef& scene_def : scenes) {
     for (const Condition& cond : conditions) {
       for (const Mode& mode : modes) {
@@ -176,10 +177,10 @@ int main(int argc, char** argv) {
           ++runs;
         }
         if (!failure.empty()) {
-          std::printf("%-16s %-48s %-42s FAILED: %s\n", scene_def.name, cond.name, mode.name, failure.c_str());
+          std::printf("| %s | %s | %s | FAILED: %s | | | |\n", scene_def.name, cond.name, mode.name, failure.c_str());
           continue;
         }
-        std::printf("%-16s %-48s %-42s %9.3f %9.3f %9.3f %9.3f\n", scene_def.name, cond.name, mode.name,
+        std::printf("| %s | %s | %s | %.3f | %.3f | %.3f | %.3f |\n", scene_def.name, cond.name, mode.name,
                     std::sqrt(ot_rms2 / runs), ot_max, std::sqrt(to_rms2 / runs), to_max);
       }
     }
@@ -214,9 +215,9 @@ int main(int argc, char** argv) {
   const double sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
   const double psd = std::sqrt(std::max(0.0, psum2 / n - pmean * pmean));
   const auto ab = geometry::boundary_distance(a->shapes_mm, b->shapes_mm, 0.05);
-  std::printf("\npca_test1.jpg (real, 0.23 mm/px): %zu parts; area %.1f mm² ± %.1f (sd), perimeter %.2f mm ± %.2f;"
+  std::printf("\n## A real photo\n\n- pca_test1.jpg (real, 0.23 mm/px): %zu parts; area %.1f mm² ± %.1f (sd), perimeter %.2f mm ± %.2f;"
               " equivalent edge spread sd(area)/perimeter = %.3f mm\n",
               a->shapes_mm.size(), mean, sd, pmean, psd, sd / pmean);
-  std::printf("pca_test1.jpg: auto vs otsu outlines: rms %.3f mm, max %.3f mm\n", ab.rms_mm, ab.max_mm);
+  std::printf("- pca_test1.jpg: auto vs otsu outlines: rms %.3f mm, max %.3f mm\n", ab.rms_mm, ab.max_mm);
   return 0;
 }

@@ -12,7 +12,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "compiler/vision/photo_file.hpp"
+#include "compiler/calibration/calibration.hpp"
+#include "compiler/vision/photo/photo_file.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 
 namespace {

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "compiler/calibration/calibration.hpp"
 #include "compiler/cli/failure_exit_codes.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 #include "base/exit_codes.hpp"

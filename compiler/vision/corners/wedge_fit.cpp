@@ -1,0 +1,221 @@
+// The blurred-wedge fit (see wedge_fit.hpp).
+//
+// A wedge of opening β with its vertex at the origin and its bisector along +x covers
+// {x > 0, |y| < x tan(β/2)}; blurred with a Gaussian of σ its share at (x, y) is
+//   ∫ φσ(u - x) (Φ((u tan(β/2) - y)/σ) + Φ((u tan(β/2) + y)/σ) - 1) du   over u > 0
+// (the Gaussian's integral across the wedge is exact at each u), here by 24-point
+// Gauss-Legendre over u within 6σ of x. A pixel's grey level is B + (A - B) share, the pixel's
+// box folded into σ. The parameters: the vertex, the two edges' angles, σ, A and B.
+#include "compiler/vision/corners/wedge_fit.hpp"
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/LevenbergMarquardt>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "compiler/vision/normal_cdf.hpp"
+
+namespace scara::compiler::vision {
+namespace {
+
+constexpr int kNodes = 24;
+constexpr double kMinContrast = 8;  // grey levels, as the refinement's edges (subpixel_edges.hpp)
+
+struct Quadrature {
+  std::array<double, kNodes> x{}, w{};  // on [-1, 1]
+};
+
+// Gauss-Legendre nodes and weights by Newton's method on the Legendre polynomial.
+const Quadrature& gauss_legendre() {
+  static const Quadrature q = [] {
+    Quadrature r;
+    for (int i = 0; i < kNodes; ++i) {
+      double z = std::cos(std::numbers::pi * (i + 0.75) / (kNodes + 0.5));
+      double derivative = 1;
+      for (int iteration = 0; iteration < 100; ++iteration) {
+        double p0 = 1, p1 = z;
+        for (int k = 2; k <= kNodes; ++k) {
+          const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        derivative = kNodes * (z * p1 - p0) / (z * z - 1);
+        const double step = p1 / derivative;
+        z -= step;
+        if (std::abs(step) < 1e-15) break;
+      }
+      r.x[static_cast<std::size_t>(i)] = z;
+      r.w[static_cast<std::size_t>(i)] = 2 / ((1 - z * z) * derivative * derivative);
+    }
+    return r;
+  }();
+  return q;
+}
+
+constexpr std::size_t kParams = 7;  // vx, vy, angle of edge a, angle of edge b, σ, A, B
+using Params = Eigen::Matrix<double, kParams, 1>;
+
+struct Pixel {
+  double x, y, level;
+};
+
+// Share of the wedge of parameters p seen at pixel (x, y).
+double share_at(const Params& p, double x, double y) {
+  const double opening = p[3] - p[2];
+  const double bisector = p[2] + opening / 2;
+  const double c = std::cos(bisector), s = std::sin(bisector);
+  const double dx = x - p[0], dy = y - p[1];
+  return blurred_wedge_share(opening, p[4], dx * c + dy * s, -dx * s + dy * c);
+}
+
+double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2 * std::numbers::pi)); }
+
+// The photo's levels minus the wedge's at the pixels, for Eigen's Levenberg-Marquardt; σ and
+// the opening kept within what is still a blurred wedge.
+struct Residuals : Eigen::DenseFunctor<double> {
+  const std::vector<Pixel>& pixels;
+  explicit Residuals(const std::vector<Pixel>& px)
+      : Eigen::DenseFunctor<double>(static_cast<int>(kParams), static_cast<int>(px.size())), pixels(px) {}
+  static Params kept_a_wedge(Params p) {
+    p[4] = std::clamp(p[4], 0.3, 4.0);
+    p[3] = std::clamp(p[3], p[2] + 0.02, p[2] + std::numbers::pi - 0.02);
+    return p;
+  }
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
+    const Params q = kept_a_wedge(x);
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+      r[static_cast<Eigen::Index>(i)] = pixels[i].level - (q[6] + (q[5] - q[6]) * share_at(q, pixels[i].x, pixels[i].y));
+    return 0;
+  }
+  // Forward differences in the vertex, the angles and σ; the levels enter linearly.
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian) const {
+    static constexpr std::array<double, 5> kSteps{1e-4, 1e-4, 1e-5, 1e-5, 1e-4};
+    const Params q = kept_a_wedge(x);
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      const double share = share_at(q, pixels[i].x, pixels[i].y);
+      for (std::size_t j = 0; j < kSteps.size(); ++j) {
+        Params shifted = q;
+        shifted[static_cast<Eigen::Index>(j)] += kSteps[j];
+        jacobian(k, static_cast<Eigen::Index>(j)) =
+            -(q[5] - q[6]) * (share_at(shifted, pixels[i].x, pixels[i].y) - share) / kSteps[j];
+      }
+      jacobian(k, 5) = -share;
+      jacobian(k, 6) = share - 1;
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px) {
+  const double hi = x_px + 6 * sigma_px;
+  if (hi <= 0) return 0;
+  const double lo = std::max(0.0, x_px - 6 * sigma_px);
+  const double slope = std::tan(wedge_rad / 2);
+  if (std::abs(y_px) - hi * slope > 6 * sigma_px) return 0;
+  const Quadrature& q = gauss_legendre();
+  const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
+  double sum = 0;
+  for (int i = 0; i < kNodes; ++i) {
+    const double u = mid + half * q.x[static_cast<std::size_t>(i)];
+    const double z = (u - x_px) / sigma_px;
+    const double across = normal_cdf((u * slope - y_px) / sigma_px) + normal_cdf((u * slope + y_px) / sigma_px) - 1;
+    sum += q.w[static_cast<std::size_t>(i)] * std::exp(-0.5 * z * z) * across;
+  }
+  return sum * half / (sigma_px * std::sqrt(2 * std::numbers::pi));
+}
+
+std::optional<WedgeAngles> wedge_angles(const CornerRays& corner) {
+  double angle_a = std::atan2(corner.a_dy, corner.a_dx), angle_b = std::atan2(corner.b_dy, corner.b_dx);
+  double opening = std::remainder(angle_b - angle_a, 2 * std::numbers::pi);
+  if (opening < 0) {
+    std::swap(angle_a, angle_b);
+    opening = -opening;
+  }
+  if (opening < 0.05 || opening > std::numbers::pi - 0.05) return std::nullopt;
+  return WedgeAngles{angle_a, opening};
+}
+
+std::vector<GreyPixel> wedge_window(const cv::Mat& grey, PointPx vertex_px, double angle_a_rad, double angle_b_rad,
+                                    double window_px, double band_px) {
+  auto distance_to_ray = [&](double x, double y, double angle) {
+    const double dx = x - vertex_px.x_px, dy = y - vertex_px.y_px;
+    const double along = dx * std::cos(angle) + dy * std::sin(angle);
+    return along <= 0 ? std::hypot(dx, dy) : std::abs(-dx * std::sin(angle) + dy * std::cos(angle));
+  };
+  std::vector<GreyPixel> pixels;
+  const int r = static_cast<int>(std::ceil(std::max(0.0, window_px)));
+  const int cx = static_cast<int>(std::lround(vertex_px.x_px)), cy = static_cast<int>(std::lround(vertex_px.y_px));
+  for (int y = cy - r; y <= cy + r; ++y) {
+    if (y < 0 || y >= grey.rows) continue;
+    const auto* row = grey.ptr<unsigned char>(y);
+    for (int x = cx - r; x <= cx + r; ++x) {
+      if (x < 0 || x >= grey.cols) continue;
+      if (distance_px({static_cast<double>(x), static_cast<double>(y)}, vertex_px) > window_px) continue;
+      if (std::min(distance_to_ray(x, y, angle_a_rad), distance_to_ray(x, y, angle_b_rad)) > band_px) continue;
+      pixels.push_back({x, y, static_cast<double>(row[x])});
+    }
+  }
+  return pixels;
+}
+
+std::optional<WedgeFit> fit_wedge(const cv::Mat& grey, const WedgeSeed& seed) {
+  const auto angles = wedge_angles(seed.corner);
+  if (!angles) return std::nullopt;
+  const double angle_a = angles->first_rad, opening = angles->opening_rad;
+  Params p;
+  p << seed.corner.vertex_px.x_px, seed.corner.vertex_px.y_px, angle_a, angle_a + opening, seed.sigma_px, 0, 0;
+  // The window: pixels within the reach of the vertex and within 3σ + 1.5 px of an edge.
+  const double band = 3 * seed.sigma_px + 1.5;
+  std::vector<Pixel> pixels;
+  for (const GreyPixel& g : wedge_window(grey, seed.corner.vertex_px, p[2], p[3], seed.reach_px, band))
+    pixels.push_back({static_cast<double>(g.column), static_cast<double>(g.row), g.level});
+  if (pixels.size() < 20) return std::nullopt;
+  // The levels: means of the pixels the seed puts well inside and well outside.
+  double inside = 0, outside = 0;
+  int n_in = 0, n_out = 0;
+  for (const Pixel& px : pixels) {
+    const double share = share_at(p, px.x, px.y);
+    if (share > 0.9) inside += px.level, ++n_in;
+    if (share < 0.1) outside += px.level, ++n_out;
+  }
+  if (n_in == 0 || n_out == 0) return std::nullopt;
+  p[5] = inside / n_in;
+  p[6] = outside / n_out;
+  const std::size_t m = pixels.size();
+  Residuals residuals(pixels);
+  Eigen::VectorXd fitted = p;
+  Eigen::LevenbergMarquardt<Residuals> solver(residuals);
+  solver.setMaxfev(60 * static_cast<Eigen::Index>(kParams));
+  const Eigen::LevenbergMarquardtSpace::Status status = solver.minimize(fitted);
+  const bool converged = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall;
+  p = Residuals::kept_a_wedge(fitted);
+  Eigen::VectorXd residual(static_cast<Eigen::Index>(m));
+  residuals(p, residual);
+  const double cost = residual.squaredNorm();
+  if (!converged || std::abs(p[5] - p[6]) < kMinContrast) return std::nullopt;
+  WedgeFit fit;
+  fit.vertex_px = {p[0], p[1]};
+  fit.opening_rad = p[3] - p[2];
+  fit.sigma_px = p[4];
+  fit.inside_level = p[5];
+  fit.outside_level = p[6];
+  fit.rms_level = std::sqrt(cost / static_cast<double>(m));
+  fit.pixels = static_cast<int>(m);
+  constexpr double kTurn = 10 * std::numbers::pi / 180;
+  if (angle_between(p[2], angle_a) > kTurn || angle_between(p[3], angle_a + opening) > kTurn) return std::nullopt;
+  if (fit.sigma_px < seed.sigma_px / 2 || fit.sigma_px > 2 * seed.sigma_px + 0.5) return std::nullopt;
+  if (distance_px({p[0], p[1]}, seed.corner.vertex_px) > 3 * seed.sigma_px) return std::nullopt;
+  return fit;
+}
+
+}  // namespace scara::compiler::vision

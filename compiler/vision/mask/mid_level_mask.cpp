@@ -1,0 +1,177 @@
+// Per-object re-thresholding at the half-contrast level (see mid_level_mask.hpp).
+#include "compiler/vision/mask/mid_level_mask.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstdint>
+#include <vector>
+
+namespace scara::compiler::vision {
+namespace {
+
+// Median of grey where `where` is set, of |grey - centre| when centre >= 0; -1 if none.
+int median_of(const cv::Mat& grey, const cv::Mat& where, int centre = -1) {
+  int histogram[256] = {};
+  int count = 0;
+  for (int y = 0; y < grey.rows; ++y) {
+    const std::uint8_t* g = grey.ptr<std::uint8_t>(y);
+    const std::uint8_t* w = where.ptr<std::uint8_t>(y);
+    for (int x = 0; x < grey.cols; ++x)
+      if (w[x]) {
+        ++histogram[centre < 0 ? g[x] : std::abs(g[x] - centre)];
+        ++count;
+      }
+  }
+  if (count == 0) return -1;
+  int seen = 0;
+  for (int v = 0; v < 256; ++v)
+    if ((seen += histogram[v]) * 2 >= count) return v;
+  return 255;
+}
+
+cv::Mat disc(int radius) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)); }
+
+// Pixels on the crest of a dip towards `towards` (a level) across a bar a few px wide: nearer
+// that level than both pixels 2 px away on one of the four axes, by `margin` grey levels, and
+// at least a quarter of the contrast from `from` (the other level).
+cv::Mat crest(const cv::Mat& grey, double towards, double from, double margin) {
+  cv::Mat out = cv::Mat::zeros(grey.size(), CV_8U);
+  const double sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
+  const double floor = sign * (from + 0.25 * (towards - from));
+  const int steps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
+  for (int y = 2; y + 2 < grey.rows; ++y)
+    for (int x = 2; x + 2 < grey.cols; ++x) {
+      const double g = sign * grey.at<std::uint8_t>(y, x);
+      if (g < floor) continue;
+      for (const auto& d : steps) {
+        const double a = sign * grey.at<std::uint8_t>(y - d[1], x - d[0]);
+        const double b = sign * grey.at<std::uint8_t>(y + d[1], x + d[0]);
+        if (g >= std::max(a, b) + margin) {
+          out.at<std::uint8_t>(y, x) = 255;
+          break;
+        }
+      }
+    }
+  return out;
+}
+
+// Where a bar thinner than the blur dips to within the noise of the mid level, its pixel centres
+// fall either side of it and the bar breaks into pieces (a 2 px spike cut off, a 2 px slot
+// closed into holes). The crest pixels that join two pieces of `pieces` are given to them.
+void join_pieces_along_crests(cv::Mat& pieces, const cv::Mat& crests) {
+  cv::Mat piece_labels, crest_labels;
+  cv::connectedComponents(pieces, piece_labels, 8, CV_32S);
+  const int crest_count = cv::connectedComponents(crests, crest_labels, 8, CV_32S);
+  std::vector<int> first(static_cast<std::size_t>(crest_count), 0);
+  std::vector<bool> joins(static_cast<std::size_t>(crest_count), false);
+  for (int y = 0; y < pieces.rows; ++y)
+    for (int x = 0; x < pieces.cols; ++x) {
+      const int c = crest_labels.at<int>(y, x), p = piece_labels.at<int>(y, x);
+      if (c == 0 || p == 0) continue;
+      int& f = first[static_cast<std::size_t>(c)];
+      if (f == 0) f = p;
+      else if (f != p) joins[static_cast<std::size_t>(c)] = true;
+    }
+  for (int y = 0; y < pieces.rows; ++y)
+    for (int x = 0; x < pieces.cols; ++x)
+      if (joins[static_cast<std::size_t>(crest_labels.at<int>(y, x))]) pieces.at<std::uint8_t>(y, x) = 255;
+}
+
+// The contours trace parts 8-connected and gaps 4-connected: a gap whose crest steps diagonally
+// would be closed where it steps. The pixel across each such step nearer the gap's level joins
+// it, unless it lies on a part's crest (`keep`: where a thin part's crest dips, it is a crest of
+// the gap's level along the part; a pixel beside a gap stepping diagonally is a weak crest of the
+// part's level along the gap, kept out by a stronger margin).
+void open_diagonal_steps(cv::Mat& gap, const cv::Mat& crests, const cv::Mat& keep, const cv::Mat& grey, bool gap_is_dark) {
+  auto nearer = [&](cv::Point a, cv::Point b) {
+    return (grey.at<std::uint8_t>(a) < grey.at<std::uint8_t>(b)) == gap_is_dark ? a : b;
+  };
+  for (int y = 0; y + 1 < gap.rows; ++y)
+    for (int x = 0; x + 1 < gap.cols; ++x)
+      for (const int dx : {1, -1}) {
+        const cv::Point p(x, y), q(x + dx, y + 1), across1(x + dx, y), across2(x, y + 1);
+        if (q.x < 0 || q.x >= gap.cols || !gap.at<std::uint8_t>(p) || !gap.at<std::uint8_t>(q)) continue;
+        if (!crests.at<std::uint8_t>(p) && !crests.at<std::uint8_t>(q)) continue;
+        if (gap.at<std::uint8_t>(across1) || gap.at<std::uint8_t>(across2)) continue;
+        const cv::Point opened = nearer(across1, across2);
+        if (!keep.at<std::uint8_t>(opened)) gap.at<std::uint8_t>(opened) = 255;
+      }
+}
+
+}  // namespace
+
+bool ObjectLevels::stands_out() const {
+  return object_level >= 0 && ground_level >= 0 && contrast() >= std::max(8.0, 5 * ground_noise);
+}
+
+ObjectLevels object_levels(const cv::Mat& grey, const cv::Mat& object) {
+  cv::Mat inner, near, far;
+  cv::erode(object, inner, disc(3));
+  if (cv::countNonZero(inner) == 0) inner = object;
+  cv::dilate(object, near, disc(4));
+  cv::dilate(object, far, disc(8));
+  const cv::Mat ring = far & ~near;
+  ObjectLevels levels;
+  levels.object_level = median_of(grey, inner);
+  levels.ground_level = median_of(grey, ring);
+  if (levels.ground_level >= 0) levels.ground_noise = 1.4826 * median_of(grey, ring, levels.ground_level);
+  return levels;
+}
+
+cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int reach_px, MidLevelStats& stats) {
+  constexpr int kMinPixels = 16;
+  cv::Mat labels, boxes, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, boxes, centroids, 8, CV_32S);
+  cv::Mat out = mask.clone();
+  const int margin = reach_px + 9;  // the ground ring reaches 8 px out, the blur/dilation 1 more
+  const cv::Rect image(0, 0, mask.cols, mask.rows);
+  for (int label = 1; label < count; ++label) {
+    if (boxes.at<int>(label, cv::CC_STAT_AREA) < kMinPixels) continue;
+    const cv::Rect box(boxes.at<int>(label, cv::CC_STAT_LEFT), boxes.at<int>(label, cv::CC_STAT_TOP),
+                       boxes.at<int>(label, cv::CC_STAT_WIDTH), boxes.at<int>(label, cv::CC_STAT_HEIGHT));
+    const cv::Rect around = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) & image;
+    const cv::Mat object = labels(around) == label;
+    const cv::Mat g = grey(around);
+    const ObjectLevels levels = object_levels(g, object);
+    if (!levels.stands_out()) continue;  // e.g. a blob of background texture: left as it is
+    const double mid = (levels.object_level + levels.ground_level) / 2.0;
+    cv::Mat side;  // pixels on the object's side of the mid level
+    cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+    // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
+    const double margin = std::max(8.0, 3 * levels.ground_noise);
+    const cv::Mat spike_crests = crest(g, levels.object_level, levels.ground_level, margin);
+    const cv::Mat slot_crests = crest(g, levels.ground_level, levels.object_level, margin);
+    cv::Mat ground_side = ~side;
+    join_pieces_along_crests(ground_side, slot_crests);
+    const double strong = std::max(margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
+    open_diagonal_steps(ground_side, slot_crests, crest(g, levels.object_level, levels.ground_level, strong), g,
+                        levels.ground_level < levels.object_level);
+    side = ~ground_side;
+    join_pieces_along_crests(side, spike_crests);
+    cv::Mat within;
+    cv::dilate(object, within, disc(reach_px));
+    side &= within;
+    // Keep what is connected to the object's own pixels on that side (grown one px at a time).
+    cv::Mat grown = side & object;
+    if (cv::countNonZero(grown) == 0) continue;
+    const cv::Mat step = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+    for (int i = 0; i < 4 * reach_px + 4 * std::max(box.width, box.height); ++i) {
+      cv::Mat next;
+      cv::dilate(grown, next, step);
+      next &= side;
+      if (cv::countNonZero(next != grown) == 0) break;
+      grown = next;
+    }
+    ++stats.objects;
+    stats.pixels_added += cv::countNonZero(grown & ~object);
+    stats.pixels_removed += cv::countNonZero(object & ~grown);
+    cv::Mat target = out(around);
+    target.setTo(0, object);
+    target.setTo(255, grown);
+  }
+  return out;
+}
+
+}  // namespace scara::compiler::vision
