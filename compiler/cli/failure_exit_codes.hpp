@@ -6,7 +6,7 @@
 #include <string>
 
 #include "compiler/planning/plan.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/vision/vision_failure.hpp"
 
 namespace scara::compiler::cli {
 

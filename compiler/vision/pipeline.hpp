@@ -16,6 +16,7 @@
 #include "compiler/camera/plane_mapping.hpp"
 #include "compiler/camera/pixel_point.hpp"
 #include "compiler/vision/strokes/strokes.hpp"
+#include "compiler/vision/vision_failure.hpp"
 #include "compiler/option_error.hpp"
 #include "geometry/polygon.hpp"
 #include "base/expected.hpp"
@@ -102,27 +103,6 @@ std::optional<OptionError> set_vision_option(VisionOptions& options, std::string
 
 //! Canonical key/value pairs of all options, in a fixed order (for the program header).
 std::vector<std::pair<std::string, std::string>> vision_options_text(const VisionOptions& options);
-
-//! Why the vision stage produced nothing.
-struct VisionFailure {
-  enum class Kind {
-    kBadImage,        //!< empty image or unsupported type
-    kBadOptions,      //!< an option is out of range
-    kEmptyMask,       //!< the threshold selected no pixel
-    kFullMask,        //!< the threshold selected (nearly) the whole image
-    kNoObject,        //!< nothing left above the minimum area / away from the border
-    kBorderObject,    //!< an object touches the border and the policy is kFail
-    kOutlineFailed,   //!< an outline could not be made (e.g. too few Harris corners)
-    kBadMapping,      //!< a pixel maps behind the homography's horizon
-  };
-  Kind kind = Kind::kNoObject;
-  std::string message;  //!< says what and where, e.g. "object 2 touches the image border"
-  int object = -1;      //!< the object concerned, numbered from 1 in found order, or -1
-
-  //! One line for people: what failed and where, e.g. "object 2 (31.0 mm², bounding box at x
-  //! 0..40 px, y 12..60 px) touches the image border" (the message names the object).
-  std::string describe() const;
-};
 
 //! Counts and notes of what the stage did (for the report and the program header).
 struct VisionReport {

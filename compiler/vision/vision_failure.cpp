@@ -1,5 +1,5 @@
-// How a vision failure is told (see pipeline.hpp; the CLI maps it to an exit code).
-#include "compiler/vision/pipeline.hpp"
+// How a vision failure is told (see vision_failure.hpp; the CLI maps it to an exit code).
+#include "compiler/vision/vision_failure.hpp"
 
 namespace scara::compiler {
 

@@ -51,3 +51,9 @@ target_compile_definitions(vision_accuracy_bench PRIVATE SCARA_SAMPLES_DIR="${PR
 add_executable(real_photo_bench real_photo_bench.cpp)
 target_link_libraries(real_photo_bench PRIVATE scara_vision_testkit scara_warnings)
 target_compile_definitions(real_photo_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+
+# The vision failure header stands without OpenCV (an exit-code table may include it): this
+# object library sees the repository's headers and no OpenCV include path.
+add_library(vision_failure_header_check OBJECT vision_failure_header_check.cpp)
+target_include_directories(vision_failure_header_check PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(vision_failure_header_check PRIVATE scara_warnings)
