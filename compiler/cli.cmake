@@ -41,6 +41,7 @@ target_link_libraries(scara-cc PRIVATE scara::compiler Boost::program_options sc
 # scara-calib: its logic is compiled into scara_compiler (it needs the calibration and planning stages).
 target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cli/marks_program.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_arm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_marks.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_target.cpp

@@ -29,16 +29,16 @@ const char* unit(int parameter) { return parameter == kL3 || parameter == kL4 ? 
 
 }  // namespace
 
-int fit_arm_report_and_write(const std::vector<MatchedMark>& marks, const MarkSet& set, const formats::ProgramHeader& header,
+int fit_arm_report_and_write(std::ostream& out, std::ostream& err, const std::vector<MatchedMark>& marks, const MarkSet& set, const formats::ProgramHeader& header,
                              const PhotoPoints& photo, const std::string& robot_path, const std::string& robot_out_path,
                              const std::string& provenance, const std::string& output_path) {
   if (!set.grid.both_elbows)
-    return calib_failure(kExitBadInput, "--fit-arm: the marks program draws every mark as the planner chose: a photo of it cannot "
+    return calib_failure(err, kExitBadInput, "--fit-arm: the marks program draws every mark as the planner chose: a photo of it cannot "
                                         "tell the arm's geometry from the camera's mapping (make it with scara-calib marks --elbows both)");
   auto robot = robot::load_robot_description(robot_path);
-  if (!robot) return calib_failure(kExitBadInput, robot.error().describe());
+  if (!robot) return calib_failure(err, kExitBadInput, robot.error().describe());
   if (robot->fingerprint != header.robot_fingerprint)
-    return calib_failure(kExitBadInput, concat("--fit-arm: the marks program was made for robot '", header.robot_name,
+    return calib_failure(err, kExitBadInput, concat("--fit-arm: the marks program was made for robot '", header.robot_name,
                                                "' (another fingerprint), not for ", robot_path,
                                                ": fit the description the marks were drawn with"));
   std::vector<ArmObservation> observations;
@@ -48,36 +48,36 @@ int fit_arm_report_and_write(const std::vector<MatchedMark>& marks, const MarkSe
                                m.mark->phi_rad.value_or(0)};
     auto q = robot::inverse_kinematics(*robot, pose, m.mark->elbow);
     if (!q)
-      return calib_failure(kExitBadInput, concat("mark ", mark_name(m.mark->i, m.mark->j), ": its recorded pose has no joint solution: ",
+      return calib_failure(err, kExitBadInput, concat("mark ", mark_name(m.mark->i, m.mark->j), ": its recorded pose has no joint solution: ",
                                                  q.error().describe()));
     observations.push_back({m.p_img_px, *q, m.mark->commanded_mm});
     elbows.push_back(m.mark->elbow);
   }
   auto fitted = fit_arm(*robot, observations, elbows);
-  if (!fitted) return calib_failure(kExitBadInput, concat("--fit-arm: ", fitted.error()));
+  if (!fitted) return calib_failure(err, kExitBadInput, concat("--fit-arm: ", fitted.error()));
   fitted->calibration.image_width_px = photo.width_px;
   fitted->calibration.image_height_px = photo.height_px;
   std::vector<PointPair> pairs;
   for (const MatchedMark& m : marks) pairs.push_back({m.p_img_px, m.mark->commanded_mm});
   fitted->calibration.area_mm = covered_area(pairs, photo.area_margin_mm);
 
-  std::string out = concat("model homography and the arm, ", std::to_string(marks.size()), " marks\n");
-  out += " mark elbow        px        py    x_mm    y_mm   dx_mm   dy_mm  resid_mm\n";
+  std::string report = concat("model homography and the arm, ", std::to_string(marks.size()), " marks\n");
+  report += " mark elbow        px        py    x_mm    y_mm   dx_mm   dy_mm  resid_mm\n";
   for (std::size_t k = 0; k < marks.size(); ++k) {
     const Mark& m = *marks[k].mark;
     const geometry::PointMm& e = fitted->residual_mm[k];
-    out += concat(right_aligned(mark_name(m.i, m.j), 5), " ", right_aligned(m.elbow == robot::Elbow::positive ? "pos" : "neg", 5), " ",
+    report += concat(right_aligned(mark_name(m.i, m.j), 5), " ", right_aligned(m.elbow == robot::Elbow::positive ? "pos" : "neg", 5), " ",
                   cell(marks[k].p_img_px.x_px, 2, 9), " ", cell(marks[k].p_img_px.y_px, 2, 9), " ", cell(m.commanded_mm.x_mm, 2, 7),
                   " ", cell(m.commanded_mm.y_mm, 2, 7), " ", cell(e.x_mm, 3, 7), " ", cell(e.y_mm, 3, 7), " ",
                   cell(std::hypot(e.x_mm, e.y_mm), 3, 9), "\n");
   }
   const Calibration& c = fitted->calibration;
-  out += concat("rms ", format_fixed(c.rms_mm, 3), " mm, max ", format_fixed(c.max_mm, 3), " mm\n");
+  report += concat("rms ", format_fixed(c.rms_mm, 3), " mm, max ", format_fixed(c.max_mm, 3), " mm\n");
   std::vector<PointPx> pixels;
   for (const MatchedMark& m : marks) pixels.push_back(m.p_img_px);
   const FitJudgement judgement =
       judge_fit(c.rms_mm, photo.sigma_px.empty() ? 0 : expected_rms_mm(c, pixels, photo.sigma_px, 8 + kArmParameterCount));
-  if (judgement.expected_rms_mm > 0) out += judgement_line(judgement) + "\n";
+  if (judgement.expected_rms_mm > 0) report += judgement_line(judgement) + "\n";
   const robot::Links& nominal = robot->links;
   const double nominal_value[kArmParameterCount] = {nominal.l3_mm, nominal.l4_mm, 0, 0};
   std::string comment = concat("Fitted by scara-calib --fit-arm (", provenance, ")\nfrom ", robot_path, " (fingerprint ",
@@ -91,33 +91,33 @@ int fit_arm_report_and_write(const std::vector<MatchedMark>& marks, const MarkSe
                             format_fixed(shown(k, fitted->standard_error[i]), 4), " ", unit(k), ": zero_tick ",
                             format_fixed(fitted->zero_tick[k == kZero3 ? 2 : 3], 3), " (was ",
                             format_fixed(robot->joints[k == kZero3 ? 2 : 3].servo.zero_tick, 3), ")");
-    out += line + "\n";
+    report += line + "\n";
     comment += line + "\n";
   }
   const double pen_turn = fitted->value[kZero4];
   const std::string pen = concat("the pen: ", format_fixed(fitted->value[kL4] * std::cos(pen_turn), 4), " mm along link 4, ",
                                  format_fixed(fitted->value[kL4] * std::sin(pen_turn), 4),
                                  " mm to its left (l4 and theta4's zero together; a pen off the link's line turns theta4's zero)");
-  out += pen + "\n";
+  report += pen + "\n";
   comment += pen + "\n";
   const std::string unseen =
       "kept as given (a photo cannot see them; the camera mapping takes them): l2_mm sets the overall scale, l1_mm the base's "
       "place, theta2's zero_tick the base's rotation";
-  out += unseen + "\n";
+  report += unseen + "\n";
   comment += unseen + "\n";
   comment += concat("fit rms ", format_fixed(c.rms_mm, 4), " mm over ", std::to_string(marks.size()), " marks",
                     judgement.expected_rms_mm > 0 ? concat(", ", format_fixed(judgement.expected_rms_mm, 4), " mm expected from the photo's noise")
                                                   : std::string(),
                     "\nstandard errors from the fit's residuals; use this file with the calibration written beside it");
-  std::cout << out;
-  if (auto warning = judgement_warning(judgement, true)) std::cerr << "scara-calib: warning: " << *warning << "\n";
+  out << report;
+  if (auto warning = judgement_warning(judgement, true)) err << "scara-calib: warning: " << *warning << "\n";
 
   const std::string text = robot::description_yaml(*robot, fitted->links, fitted->zero_tick, comment);
   auto check = robot::parse_robot_description(text, robot_out_path);
   if (!check)
-    return calib_failure(kExitBadInput, concat("--fit-arm: the fitted description is not a valid one: ", check.error().describe()));
-  if (auto problem = formats::write_file_atomically(robot_out_path, text)) return calib_failure(kExitOutput, *problem);
-  if (auto problem = formats::write_file_atomically(output_path, calibration_yaml(c))) return calib_failure(kExitOutput, *problem);
+    return calib_failure(err, kExitBadInput, concat("--fit-arm: the fitted description is not a valid one: ", check.error().describe()));
+  if (auto problem = formats::write_file_atomically(robot_out_path, text)) return calib_failure(err, kExitOutput, *problem);
+  if (auto problem = formats::write_file_atomically(output_path, calibration_yaml(c))) return calib_failure(err, kExitOutput, *problem);
   return kExitOk;
 }
 

@@ -44,7 +44,7 @@ bool parse_point(const std::string& text, geometry::PointMm& p) {
 
 }  // namespace
 
-int run_marks_command(int argc, char** argv) {
+int run_marks_command(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   const MarkGrid defaults;
   po::options_description options(
       "scara-calib marks: a program drawing a grid of crosses for calibration from a photo\n"
@@ -63,85 +63,85 @@ int run_marks_command(int argc, char** argv) {
       "(for --fit-arm)")(
       "output,o", po::value<std::string>(), "the marks program (JPROG, written atomically)");
   po::variables_map vm;
-  if (auto done = parse_calib_command_line(
+  if (auto done = parse_calib_command_line(out, err, 
           argc, argv, options, vm, "\nExit codes: 0 ok, 2 usage, 3 bad input, 5 a mark out of reach, 6 validation, 7 output not written.\n"))
     return *done;
-  if (!vm.count("robot")) return calib_failure(kExitUsage, "marks: --robot R.yaml is required");
-  if (!vm.count("output")) return calib_failure(kExitUsage, "marks: -o MARKS.jprog is required");
+  if (!vm.count("robot")) return calib_failure(err, kExitUsage, "marks: --robot R.yaml is required");
+  if (!vm.count("output")) return calib_failure(err, kExitUsage, "marks: -o MARKS.jprog is required");
   MarkGrid grid;
-  if (!parse_grid(vm["grid"].as<std::string>(), grid)) return calib_failure(kExitUsage, "--grid must be NXxNY, e.g. 5x4");
-  if (!parse_point(vm["center"].as<std::string>(), grid.centre_mm)) return calib_failure(kExitUsage, "--center must be X_MM,Y_MM");
+  if (!parse_grid(vm["grid"].as<std::string>(), grid)) return calib_failure(err, kExitUsage, "--grid must be NXxNY, e.g. 5x4");
+  if (!parse_point(vm["center"].as<std::string>(), grid.centre_mm)) return calib_failure(err, kExitUsage, "--center must be X_MM,Y_MM");
   grid.pitch_mm = vm["pitch-mm"].as<double>();
   grid.mark_mm = vm["mark-mm"].as<double>();
   const std::string elbows = vm["elbows"].as<std::string>();
-  if (elbows != "one" && elbows != "both") return calib_failure(kExitUsage, "--elbows must be one or both");
+  if (elbows != "one" && elbows != "both") return calib_failure(err, kExitUsage, "--elbows must be one or both");
   grid.both_elbows = elbows == "both";
-  if (auto problem = grid_problem(grid)) return calib_failure(kExitUsage, *problem);
+  if (auto problem = grid_problem(grid)) return calib_failure(err, kExitUsage, *problem);
   auto robot = robot::load_robot_description(vm["robot"].as<std::string>());
-  if (!robot) return calib_failure(kExitBadInput, robot.error().describe());
+  if (!robot) return calib_failure(err, kExitBadInput, robot.error().describe());
   auto made = marks_program(*robot, grid, vm.count("skip-unreachable") > 0);
-  if (!made) return calib_failure(made.error().exit_code, made.error().message);
+  if (!made) return calib_failure(err, made.error().exit_code, made.error().message);
   auto text = formats::write_jprog(made->program);
-  if (!text) return calib_failure(kExitInternal, text.error().describe());
+  if (!text) return calib_failure(err, kExitInternal, text.error().describe());
   // What is checked is what the executor will read.
   const auto read_back = formats::read_jprog(*text, "<written program>");
-  if (!read_back) return calib_failure(kExitInternal, read_back.error().describe());
+  if (!read_back) return calib_failure(err, kExitInternal, read_back.error().describe());
   if (const auto violation = robot::check_program(*robot, read_back->body))
-    return calib_failure(kExitValidation, concat("the written program fails validation: ", violation->describe()));
-  if (auto problem = formats::write_file_atomically(vm["output"].as<std::string>(), *text)) return calib_failure(kExitOutput, *problem);
-  for (const std::string& why : made->left_out) std::cout << "left out: " << why << "\n";
-  std::cout << made->marks.marks.size() - made->left_out.size() << " marks, duration " << format_fixed(made->program.header.summary.duration_s, 1)
+    return calib_failure(err, kExitValidation, concat("the written program fails validation: ", violation->describe()));
+  if (auto problem = formats::write_file_atomically(vm["output"].as<std::string>(), *text)) return calib_failure(err, kExitOutput, *problem);
+  for (const std::string& why : made->left_out) out << "left out: " << why << "\n";
+  out << made->marks.marks.size() - made->left_out.size() << " marks, duration " << format_fixed(made->program.header.summary.duration_s, 1)
             << " s, quantization error max " << format_fixed(made->program.header.summary.quantization_error_max_mm, 3) << " mm\n";
   return kExitOk;
 }
 
-int run_marks_photo(const po::variables_map& vm) {
-  if (!vm.count("marks")) return calib_failure(kExitUsage, "--marks-photo needs --marks MARKS.jprog");
+int run_marks_photo(const po::variables_map& vm, std::ostream& out, std::ostream& err) {
+  if (!vm.count("marks")) return calib_failure(err, kExitUsage, "--marks-photo needs --marks MARKS.jprog");
   if (vm.count("fit-arm") && (!vm.count("robot") || !vm.count("robot-out")))
-    return calib_failure(kExitUsage, "--fit-arm needs --robot R.yaml (the description the marks were drawn with) and --robot-out R2.yaml");
+    return calib_failure(err, kExitUsage, "--fit-arm needs --robot R.yaml (the description the marks were drawn with) and --robot-out R2.yaml");
   if (!vm.count("fit-arm") && (vm.count("robot") || vm.count("robot-out")))
-    return calib_failure(kExitUsage, "--robot and --robot-out go with --fit-arm");
-  if (vm.count("fit-arm") && vm.count("model")) return calib_failure(kExitUsage, "--fit-arm fits a homography with the arm: no --model");
+    return calib_failure(err, kExitUsage, "--robot and --robot-out go with --fit-arm");
+  if (vm.count("fit-arm") && vm.count("model")) return calib_failure(err, kExitUsage, "--fit-arm fits a homography with the arm: no --model");
   auto program = formats::load_jprog(vm["marks"].as<std::string>());
-  if (!program) return calib_failure(kExitBadInput, program.error().describe());
+  if (!program) return calib_failure(err, kExitBadInput, program.error().describe());
   auto marks = marks_from_options(program->header.options);
-  if (!marks) return calib_failure(kExitBadInput, concat(vm["marks"].as<std::string>(), ": ", marks.error()));
+  if (!marks) return calib_failure(err, kExitBadInput, concat(vm["marks"].as<std::string>(), ": ", marks.error()));
   std::optional<CameraModel> camera;
   if (vm.count("camera")) {
     auto c = load_camera(vm["camera"].as<std::string>());
-    if (!c) return calib_failure(kExitBadInput, c.error());
+    if (!c) return calib_failure(err, kExitBadInput, c.error());
     camera = *c;
   }
   const auto model_given = photo_model(vm);
-  if (!model_given) return calib_failure(kExitUsage, "--model must be affine or homography with a photo");
+  if (!model_given) return calib_failure(err, kExitUsage, "--model must be affine or homography with a photo");
   const PlaneModel model = *model_given;
   const std::string photo_path = vm["marks-photo"].as<std::string>();
   auto loaded = load_photo(photo_path, true);
-  if (!loaded) return calib_failure(kExitBadInput, loaded.error());
+  if (!loaded) return calib_failure(err, kExitBadInput, loaded.error());
   const cv::Mat photo = std::move(*loaded);
   if (camera && (photo.cols != camera->image_width_px || photo.rows != camera->image_height_px))
-    return calib_failure(kExitBadInput, concat(photo_path, ": the photo is ", std::to_string(photo.cols), "x", std::to_string(photo.rows),
+    return calib_failure(err, kExitBadInput, concat(photo_path, ": the photo is ", std::to_string(photo.cols), "x", std::to_string(photo.rows),
                                       " px, the camera model is for ", std::to_string(camera->image_width_px), "x",
                                       std::to_string(camera->image_height_px)));
   auto finding = find_crosses(photo, camera);
-  if (!finding) return calib_failure(kExitNothingFound, concat(photo_path, ": ", finding.error()));
+  if (!finding) return calib_failure(err, kExitNothingFound, concat(photo_path, ": ", finding.error()));
   const auto at = [](PointPx p) { return concat("(", format_fixed(p.x_px, 1), ", ", format_fixed(p.y_px, 1), ") px"); };
-  for (const RejectedBlot& r : finding->rejected) std::cout << "left out: a blot at " << at(r.photo_px) << ": " << r.why << "\n";
+  for (const RejectedBlot& r : finding->rejected) out << "left out: a blot at " << at(r.photo_px) << ": " << r.why << "\n";
   Expected<MarkMatch, std::string> match = Unexpected(std::string());
   if (vm.count("calib")) {
     auto prior = load_calibration(vm["calib"].as<std::string>());
-    if (!prior) return calib_failure(kExitBadInput, prior.error());
+    if (!prior) return calib_failure(err, kExitBadInput, prior.error());
     match = match_by_prior(finding->crosses, *marks, *prior);
   } else {
     match = match_by_grid(finding->crosses, *marks);
   }
-  if (!match) return calib_failure(kExitBadInput, concat(photo_path, ": ", match.error()));
-  for (const RejectedBlot& r : match->left_out) std::cout << "left out: a cross at " << at(r.photo_px) << ": " << r.why << "\n";
+  if (!match) return calib_failure(err, kExitBadInput, concat(photo_path, ": ", match.error()));
+  for (const RejectedBlot& r : match->left_out) out << "left out: a cross at " << at(r.photo_px) << ": " << r.why << "\n";
   for (std::size_t k : match->missing)
-    std::cout << "missing: mark " << mark_name(marks->marks[k].i, marks->marks[k].j) << " was not found\n";
+    out << "missing: mark " << mark_name(marks->marks[k].i, marks->marks[k].j) << " was not found\n";
   const int needed = minimum_points(model) + 2;
   if (static_cast<int>(match->pairs.size()) < needed)
-    return calib_failure(kExitBadInput, concat(photo_path, ": ", std::to_string(match->pairs.size()),
+    return calib_failure(err, kExitBadInput, concat(photo_path, ": ", std::to_string(match->pairs.size()),
                                       " marks found, ", to_string(model), " needs at least ", std::to_string(needed),
                                       " (its minimum and two to check it)"));
   std::vector<PointPair> pairs;
@@ -155,11 +155,11 @@ int run_marks_photo(const po::variables_map& vm) {
   if (vm.count("fit-arm")) {
     std::vector<MatchedMark> matched;
     for (auto [c, k] : match->pairs) matched.push_back({finding->crosses[c].centre_px, &marks->marks[k]});
-    return fit_arm_report_and_write(matched, *marks, program->header, points, vm["robot"].as<std::string>(), vm["robot-out"].as<std::string>(),
+    return fit_arm_report_and_write(out, err, matched, *marks, program->header, points, vm["robot"].as<std::string>(), vm["robot-out"].as<std::string>(),
                                     concat("photo ", photo_path, ", marks program ", vm["marks"].as<std::string>()),
                                     vm["output"].as<std::string>());
   }
-  return fit_report_and_write(pairs, labels, model, points, vm["output"].as<std::string>());
+  return fit_report_and_write(out, err, pairs, labels, model, points, vm["output"].as<std::string>());
 }
 
 std::array<double, 4> covered_area(const std::vector<PointPair>& pairs, double margin_mm) {
@@ -180,25 +180,25 @@ std::optional<PlaneModel> photo_model(const po::variables_map& vm) {
   return m;
 }
 
-int fit_report_and_write(const std::vector<PointPair>& pairs, const std::vector<std::string>& labels, PlaneModel model,
+int fit_report_and_write(std::ostream& out, std::ostream& err, const std::vector<PointPair>& pairs, const std::vector<std::string>& labels, PlaneModel model,
                          const PhotoPoints& photo, const std::string& output_path) {
   auto report = fit(pairs, model);
-  if (!report) return calib_failure(kExitBadInput, report.error().message);
+  if (!report) return calib_failure(err, kExitBadInput, report.error().message);
   report->calibration.image_width_px = photo.width_px;
   report->calibration.image_height_px = photo.height_px;
   report->calibration.area_mm = covered_area(pairs, photo.area_margin_mm);
-  std::cout << fit_report_text(*report, pairs, labels);
-  for (const auto& w : report->warnings) std::cerr << "scara-calib: warning: " << w << "\n";
+  out << fit_report_text(*report, pairs, labels);
+  for (const auto& w : report->warnings) err << "scara-calib: warning: " << w << "\n";
   if (!photo.sigma_px.empty()) {
     std::vector<PointPx> pixels;
     for (const auto& p : pairs) pixels.push_back(p.p_img_px);
     const FitJudgement judgement =
         judge_fit(report->calibration.rms_mm, expected_rms_mm(report->calibration, pixels, photo.sigma_px, parameter_count(model)));
-    std::cout << judgement_line(judgement) << "\n";
-    if (auto warning = judgement_warning(judgement, false)) std::cerr << "scara-calib: warning: " << *warning << "\n";
+    out << judgement_line(judgement) << "\n";
+    if (auto warning = judgement_warning(judgement, false)) err << "scara-calib: warning: " << *warning << "\n";
   }
   if (auto problem = formats::write_file_atomically(output_path, calibration_yaml(report->calibration)))
-    return calib_failure(kExitOutput, *problem);
+    return calib_failure(err, kExitOutput, *problem);
   return kExitOk;
 }
 

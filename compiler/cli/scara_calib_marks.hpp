@@ -5,6 +5,7 @@
 
 #include <array>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -14,10 +15,10 @@ namespace scara::compiler {
 
 //! `scara-calib marks --robot R.yaml [--grid NXxNY] [--pitch-mm P] [--center X,Y] [--mark-mm M] -o MARKS.jprog`
 //! (argv[0] is "marks"). Returns the exit code.
-int run_marks_command(int argc, char** argv);
+int run_marks_command(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 
 //! `--marks-photo PHOTO --marks MARKS.jprog [--camera CAM.yaml] [--model M] [--calib OLD.yaml] -o CALIB.yaml`.
-int run_marks_photo(const boost::program_options::variables_map& vm);
+int run_marks_photo(const boost::program_options::variables_map& vm, std::ostream& out, std::ostream& err);
 
 //! What a photo tells about its points beside their pixels.
 struct PhotoPoints {
@@ -32,7 +33,7 @@ std::array<double, 4> covered_area(const std::vector<PointPair>& pairs, double m
 
 //! Fits the pairs, prints the report (labels name them) and its judgement against the photo's
 //! noise, writes CALIB.yaml. Returns the exit code.
-int fit_report_and_write(const std::vector<PointPair>& pairs, const std::vector<std::string>& labels, PlaneModel model,
+int fit_report_and_write(std::ostream& out, std::ostream& err, const std::vector<PointPair>& pairs, const std::vector<std::string>& labels, PlaneModel model,
                          const PhotoPoints& photo, const std::string& output_path);
 
 //! The model of --model, homography when not given; nothing for paper or a bad name.

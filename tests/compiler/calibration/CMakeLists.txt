@@ -11,7 +11,7 @@ add_dependencies(marks_tests scara-calib scara-prog scara-exec scara-verify)
 gtest_discover_tests(marks_tests)
 
 # The plane mapping's fit, the calibration files and scara-calib's point and chessboard modes.
-add_executable(calibration_tests calibration_fit_test.cpp calibration_files_test.cpp)
+add_executable(calibration_tests calibration_fit_test.cpp calibration_files_test.cpp run_scara_calib_test.cpp)
 target_link_libraries(calibration_tests PRIVATE scara::compiler GTest::gtest_main scara_warnings)
 target_compile_definitions(calibration_tests PRIVATE
   SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
