@@ -1,5 +1,5 @@
 #pragma once
-// Strokes (compiler/vision/strokes.hpp, px) in robot mm: through the lens and the plane mapping.
+// Strokes (compiler/vision/strokes/strokes.hpp, px) in robot mm: through the lens and the plane mapping.
 #include <optional>
 #include <vector>
 

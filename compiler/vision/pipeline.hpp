@@ -49,7 +49,7 @@ enum class BorderPolicy {
 enum class OutlineMode {
   kSubpixel,  //!< every boundary pixel moved to the grey-level iso-line (default)
   kHarris,    //!< Harris corners refined with cornerSubPix, ordered along the outline (paper)
-  kCenterline,//!< line art: the centerline of every thin dark line, a single stroke (vision/strokes.hpp)
+  kCenterline,//!< line art: the centerline of every thin dark line, a single stroke (vision/strokes/strokes.hpp)
 };
 
 //! Every option of the vision stage (printed into the program header by vision_options_text).
@@ -129,7 +129,7 @@ struct OutlinesPx {
   std::vector<ShapePx> shapes_ideal_px;  //!< undistorted px (the plane mapping's input), orientation as found
   std::vector<ShapePx> shapes_px;        //!< the same outlines in the photo's px, for previews
   bool centerlines = false;              //!< kCenterline: strokes, not shapes
-  std::vector<StrokePx> strokes;         //!< kCenterline: the strokes in the photo's px (vision/strokes.hpp)
+  std::vector<StrokePx> strokes;         //!< kCenterline: the strokes in the photo's px (vision/strokes/strokes.hpp)
   int junction_count = 0;                //!< kCenterline: where three or more strokes meet
   VisionReport report;
 };

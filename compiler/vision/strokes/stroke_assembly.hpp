@@ -1,6 +1,6 @@
 #pragma once
 // Refined pieces of centerline joined through their junctions into strokes (internal to the
-// stroke finder, compiler/vision/strokes.hpp).
+// stroke finder, compiler/vision/strokes/strokes.hpp).
 #include <opencv2/core/types.hpp>
 
 #include <vector>
