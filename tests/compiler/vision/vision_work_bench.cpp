@@ -2,7 +2,7 @@
 // (against the budget a photo's size gives, pipeline.cpp) and the stage's time in-process,
 // the fastest of RUNS, on one thread and on all (cv::getNumThreads()). Prints figures, asserts
 // nothing. Whole-process times against the decode-threshold-trace floor:
-// tests/compiler/cli/bench_scara_cc.sh.
+// tests/compiler/cli/bench_scara_cc.sh. The table is markdown (docs/vision-accuracy.md).
 //   vision_work_bench [RUNS]
 #include <opencv2/core/utility.hpp>
 
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int all = cv::getNumThreads();
-  std::printf("%-22s %10s %14s %12s %12s\n", "photo", "size", "fit eval/px", "1 thread ms", std::to_string(all).append(" threads ms").c_str());
+  std::printf("| photo | size | fit evaluations / px | 1 thread, ms | %d threads, ms |\n|---|---|---:|---:|---:|\n", all);
   for (const Sample& s : kSamplesToRun) {
     const auto loaded = load_photo(kSamples + "/photos/" + s.photo);
     const auto calibration = load_calibration(kSamples + "/calib/" + s.calib);
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     }
     cv::setNumThreads(all);
     const std::string size = std::to_string(photo.cols) + "x" + std::to_string(photo.rows);
-    std::printf("%-22s %10s %14.1f %12.0f %12.0f\n", s.photo, size.c_str(),
+    std::printf("| %s | %s | %.1f | %.0f | %.0f |\n", s.photo, size.c_str(),
                 static_cast<double>(evaluations) / static_cast<double>(photo.total()), fastest[0], fastest[1]);
   }
   return 0;
