@@ -33,3 +33,11 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cli/failure_exit_codes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/preview.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cli/scara_cc.cpp)
+# scara-calib: its logic is compiled into scara_compiler (it needs the calibration and planning stages).
+target_sources(scara_compiler PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/cli/marks_program.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_arm.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_marks.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_target.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cli/scara_calib_options.cpp)

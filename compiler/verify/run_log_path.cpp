@@ -89,9 +89,12 @@ Expected<LoggedPath, LogFailure> logged_path(std::string_view text, const std::s
       if (f[8 + k].empty()) continue;
       const auto present = scara::parse_int(f[8 + k], -(1LL << 40), 1LL << 40);
       if (!present) return fail(LogFailure::Kind::kMalformed, line_number, "bad present tick");
-      if (!readings[k].empty() && *t <= readings[k].back().t_s)
-        return fail(LogFailure::Kind::kMalformed, line_number, "t_s does not increase");
-      readings[k].push_back({*t, robot::tick_to_joint(robot.joints[k], *present)});
+      const double value = robot::tick_to_joint(robot.joints[k], *present);
+      if (!readings[k].empty() && *t < readings[k].back().t_s)
+        return fail(LogFailure::Kind::kMalformed, line_number, "t_s decreases");
+      // A sample sent again while the timeline waited: its latest reading stands for it.
+      if (!readings[k].empty() && *t == readings[k].back().t_s) readings[k].back().value = value;
+      else readings[k].push_back({*t, value});
     }
     rows.push_back({static_cast<std::size_t>(*sample), *t});
   }

@@ -1,4 +1,4 @@
 # Each stage owns its test folder.
-foreach(dir vision toolpath planning cli verify calibration)
+foreach(dir vision outline toolpath planning cli verify calibration)
   add_subdirectory(${dir})
 endforeach()

@@ -11,9 +11,10 @@
 #include <numbers>
 #include <regex>
 
+#include "compiler/calibration/calibration.hpp"
 #include "calib_cli.hpp"
 #include "compiler/calibration/marks_layout.hpp"
-#include "compiler/vision/pipeline.hpp"
+#include "compiler/outline/outlines_mm.hpp"
 #include "formats/atomic_file.hpp"
 #include "formats/jprog.hpp"
 #include "marks_photo.hpp"

@@ -7,9 +7,10 @@
 #include <numbers>
 #include <sstream>
 
-#include "compiler/calibration/tone_curve.hpp"
-#include "compiler/vision/pipeline.hpp"
-#include "compiler/vision/rings_csv.hpp"
+#include "compiler/calibration/calibration.hpp"
+#include "compiler/camera/tone_curve.hpp"
+#include "compiler/outline/outlines_mm.hpp"
+#include "compiler/outline/rings_csv.hpp"
 #include "geometry/ring_ops.hpp"
 #include "synthetic_photo.hpp"
 
