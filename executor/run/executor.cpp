@@ -39,6 +39,18 @@ constexpr int kTorqueTurnaroundUs = 20000;
 constexpr std::uint8_t kStatusReturnAll = 2;
 
 constexpr std::array<bool, kJointCount> kAllServos{true, true, true, true};
+
+// One line of progress before streaming (pre-flight, the approach); like the progress bar, a
+// failed write is not worth failing the run.
+void progress_line(const ExecuteOptions& options, const std::string& line) {
+  if (!options.progress) return;
+  std::fputs((line + "\n").c_str(), options.progress);
+  std::fflush(options.progress);
+}
+
+double duration_s(const robot::SampledProgram& approach, double period_s) {
+  return static_cast<double>(approach.samples.size()) * period_s;
+}
 // The hold's Moving Speed, as a fraction of the joint's velocity limit: a servo already near its
 // present position gets there gently.
 constexpr double kHoldSpeedFraction = 0.1;
@@ -198,9 +210,18 @@ Streamed stream_approach_and_program(Bus& bus, const robot::RobotDescription& ro
   StreamOptions stream = stream_options(options, body.period_s);
   log.set_phase("approach");
   stream.sample_label = "approach step";
+  CycleFanout approach_observers;
+  approach_observers.add(&log);
+  std::optional<ProgressDisplay> approach_progress;
+  if (options.progress) {
+    approach_progress.emplace(options.progress, options.progress_is_terminal, 0, approach.samples.size(), body.period_s,
+                              "approach step");
+    approach_observers.add(&*approach_progress);
+  }
   Streamed streamed;
-  streamed.last = stream_samples(bus, robot, approach.samples, stream, &log);
+  streamed.last = stream_samples(bus, robot, approach.samples, stream, &approach_observers);
   streamed.stalls = streamed.last.stalls;
+  if (approach_progress) approach_progress->finish();
   if (streamed.last.stop) return streamed;
 
   log.set_phase("program");
@@ -291,8 +312,12 @@ ExecuteOutcome execute_program(SerialPort& port, const robot::RobotDescription& 
 
   const RealtimeScope realtime(options.realtime_priority);
   Bus bus(port, timing, robot.bus.protocol);
+  progress_line(options, concat("pre-flight: reading the ", std::to_string(kJointCount),
+                                " servos (model, mode, limits, voltage, temperature, errors, present pose)"));
   auto cleared = preflight(bus, robot, body, options);
   if (!cleared) return refused(cleared.error(), realtime.note());
+  progress_line(options, concat("pre-flight passed; approach: ", format_fixed(duration_s(cleared->approach, body.period_s), 1),
+                                " s from the present pose to sample ", std::to_string(options.from_sample), " with the pen up"));
   if (csv.get())
     if (auto problem = csv.start()) return refused({FailureKind::log_unwritable, *problem}, realtime.note());
   if (auto refusal = torque_on(bus, robot, cleared->report, cleared->approach.samples.front().moving_speed, options.turnaround_us))
@@ -329,6 +354,23 @@ ExecuteOutcome dry_run(const robot::RobotDescription& robot, const formats::Prog
   const ReplyTiming timing{baud_rate, 0, options.turnaround_us};
   const robot::SampledProgram& body = program.body;
   const auto at_s = [&](std::size_t sample) { return format_fixed(static_cast<double>(sample) * body.period_s, 2); };
+  if (options.from_sample < body.samples.size()) {
+    // The approach is planned at run time from the present pose: its longest, from the pose
+    // within the limits farthest from the first sample, joint by joint.
+    const robot::ProgramSample& first = body.samples[options.from_sample];
+    const std::array<double, kJointCount> target = first.q.as_array();
+    std::array<double, kJointCount> farthest{};
+    for (std::size_t k = 0; k < kJointCount; ++k) {
+      const robot::JointLimits& limits = robot.joints[k].limits;
+      farthest[k] = std::abs(limits.min - target[k]) > std::abs(limits.max - target[k]) ? limits.min : limits.max;
+    }
+    const robot::JointVector from{farthest[0], farthest[1], farthest[2], farthest[3]};
+    const double longest_s =
+        approach_duration_s(robot, from, first.q, pen_up_d1_mm(robot, body, from.d1_mm), options.approach_fraction);
+    report += concat("approach: before sample ", std::to_string(options.from_sample), ", pen up, from the present pose at --approach-fraction ",
+                     format_fixed(options.approach_fraction, 2), ": at most ", format_fixed(longest_s, 1),
+                     " s (from the farthest pose within the limits)\n");
+  }
   report += concat("program: ", std::to_string(body.samples.size()), " samples at ", format_fixed(body.period_s * kMsPerS, 1),
                    " ms (", at_s(body.samples.size()), " s), robot '", program.header.robot_name, "'\n");
   for (const robot::ProgramSegment& s : body.segments) {

@@ -178,8 +178,8 @@ RunSummary RunLog::summary() const {
 }
 
 ProgressDisplay::ProgressDisplay(std::FILE* out, bool terminal, std::size_t first_sample, std::size_t sample_count,
-                                 double period_s)
-    : out_(out), terminal_(terminal), first_(first_sample), count_(sample_count), period_s_(period_s) {}
+                                 double period_s, std::string label)
+    : out_(out), terminal_(terminal), first_(first_sample), count_(sample_count), period_s_(period_s), label_(std::move(label)) {}
 
 void ProgressDisplay::on_cycle(const CycleRecord& r) {
   if (failed_) return;
@@ -194,9 +194,10 @@ void ProgressDisplay::on_cycle(const CycleRecord& r) {
   if (terminal_) {
     const std::size_t filled =
         std::min(kBarWidth, static_cast<std::size_t>(static_cast<double>(kBarWidth * done) / static_cast<double>(count_)));
-    std::fputs(concat("\r[", std::string(filled, '#'), std::string(kBarWidth - filled, ' '), "] ", counts, " ").c_str(), out_);
+    std::fputs(concat("\r", label_ == "sample" ? "" : label_ + " ", "[", std::string(filled, '#'), std::string(kBarWidth - filled, ' '),
+                      "] ", counts, " ").c_str(), out_);
   } else {
-    std::fputs(concat("sample ", counts, "\n").c_str(), out_);
+    std::fputs(concat(label_, " ", counts, "\n").c_str(), out_);
   }
   // A reader gone (EPIPE) or a full disk: progress is not worth a failing write per cycle.
   if (std::fflush(out_) != 0 || std::ferror(out_)) failed_ = true;

@@ -93,7 +93,9 @@ class RunLog : public CycleObserver {
 //! A bar with sample count, elapsed and remaining time on a terminal; plain lines otherwise.
 class ProgressDisplay : public CycleObserver {
  public:
-  ProgressDisplay(std::FILE* out, bool terminal, std::size_t first_sample, std::size_t sample_count, double period_s);
+  //! label names a cycle's step off a terminal: "sample 120/437 ...", "approach step 12/80 ...".
+  ProgressDisplay(std::FILE* out, bool terminal, std::size_t first_sample, std::size_t sample_count, double period_s,
+                  std::string label = "sample");
   void on_cycle(const CycleRecord& record) override;
   //! Ends the bar's line.
   void finish();
@@ -103,6 +105,7 @@ class ProgressDisplay : public CycleObserver {
   bool terminal_;
   std::size_t first_, count_;
   double period_s_;
+  std::string label_;
   std::size_t cycles_ = 0;
   bool failed_ = false;  //!< a write to out_ failed: no more output
 };

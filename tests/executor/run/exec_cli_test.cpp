@@ -31,6 +31,17 @@ TEST(ExecCli, StreamsAJprogOnTheInProcessSimulatorAndLogsEveryCycle) {
   EXPECT_NE(r.out.find("lateness over"), std::string::npos) << r.out;
   const std::string n = std::to_string(sample_program(sample_robot()).body.samples.size());
   EXPECT_NE(r.out.find("sample " + n + "/" + n), std::string::npos) << "plain progress lines off a terminal: " << r.out;
+  // No silence before the program: a line as pre-flight starts, one when it passed, the approach's steps.
+  const auto preflight = r.out.find("pre-flight: reading the 4 servos");
+  const auto passed = r.out.find("pre-flight passed; approach: ");
+  const auto approach = r.out.find("approach step ");
+  const auto program_line = r.out.find("\nsample ");
+  ASSERT_NE(preflight, std::string::npos) << r.out;
+  ASSERT_NE(passed, std::string::npos) << r.out;
+  ASSERT_NE(approach, std::string::npos) << r.out;
+  EXPECT_LT(preflight, passed);
+  EXPECT_LT(passed, approach);
+  EXPECT_LT(approach, program_line);
   const std::string log = slurp(csv);
   EXPECT_NE(log.find("\nprogram," + std::to_string(std::stoi(n) - 1) + ","), std::string::npos);
   EXPECT_NE(log.find("\napproach,0,"), std::string::npos);
@@ -51,6 +62,18 @@ TEST(ExecCli, DryRunPrintsScheduleBudgetAndChecks) {
   EXPECT_NE(r.out.find("program: " + std::to_string(n) + " samples at 10.0 ms"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("bus per cycle at 1000000 bps (Protocol 1.0): SYNC_WRITE 28 bytes 280 us"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("check: fingerprint matches"), std::string::npos) << r.out;
+  // The schedule starts with the approach, bounded from the farthest pose within the limits; at
+  // the full limits it is shorter.
+  const auto bound_s = [](const std::string& out) {
+    const std::string key = ": at most ";
+    const auto at = out.find(key, out.find("approach: before sample 0, pen up"));
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + key.size()));
+  };
+  EXPECT_LT(r.out.find("approach: before sample 0, pen up"), r.out.find("program: ")) << r.out;
+  const Result fast = run({SCARA_EXEC_PATH, write_program("dry-fast.jprog"), "--robot", kRobot, "--dry-run", "--approach-fraction", "1"});
+  EXPECT_GT(bound_s(r.out), 0) << r.out;
+  EXPECT_GT(bound_s(fast.out), 0) << fast.out;
+  EXPECT_LT(bound_s(fast.out), bound_s(r.out));
 }
 
 TEST(ExecCli, EditedJprogFailsItsChecksum) {
