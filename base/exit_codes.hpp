@@ -17,7 +17,7 @@ enum ExitCode : int {
   kExitServoSilent = 11,      //!< scara-exec: a servo stopped answering
   kExitCorruptReplies = 12,   //!< scara-exec: repeated corrupt replies
   kExitServoError = 13,       //!< scara-exec: a servo raised an error bit
-  kExitFollowingError = 14,   //!< scara-exec: following error over its limit
+  kExitFollowingError = 14,   //!< scara-exec: following error over its limit, or a servo that does not close the gap
   kExitInterrupted = 15,      //!< scara-exec: stopped by SIGINT or SIGTERM
   kExitStalled = 16,          //!< scara-exec: the host or the serial link stalled past the survivable limit
   kExitSetupWrite = 17,       //!< scara-exec setup: a servo refused a setting, or it did not read back as written
