@@ -34,8 +34,10 @@ scara_executor_tests(executor_setup_tests
 # only scans and writes, at generous reply allowances, so it runs beside one stream and the
 # tests that do not touch a pty (ctest -j2). A parallel build can still stall a pty long enough
 # to look like a silent servo: run the suite on a quiet machine.
-gtest_discover_tests(executor_tests PROPERTIES RESOURCE_LOCK scara_pty)
-gtest_discover_tests(executor_setup_tests PROPERTIES RESOURCE_LOCK scara_setup_pty)
+# COST: the pty chains are the suite's longest path, so ctest starts them first even without the
+# timings of an earlier run (a fresh clone).
+gtest_discover_tests(executor_tests PROPERTIES RESOURCE_LOCK scara_pty COST 20)
+gtest_discover_tests(executor_setup_tests PROPERTIES RESOURCE_LOCK scara_setup_pty COST 40)
 
 # Streaming benchmark (prints figures); ctest runs it only for 2 s to keep it building and working.
 add_executable(exec_bench run/exec_bench.cpp)

@@ -22,6 +22,7 @@ set_tests_properties(cli_hostile_inputs PROPERTIES ENVIRONMENT "SCARA_SANITIZED=
 add_test(NAME cli_no_internal_error
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_internal_error_test.sh $<TARGET_FILE_DIR:scara-cc>
           $<TARGET_FILE_DIR:scara-robot> ${PROJECT_SOURCE_DIR}/samples)
+set_tests_properties(cli_no_internal_error PROPERTIES COST 30)  # one of the longest: start it early
 
 # Golden programs: one ctest golden_NAME per line of samples/golden/cases.txt
 #   NAME | PHOTO (under samples/) | CALIB (under samples/) | scara-cc options [| ROBOT (under samples/)]

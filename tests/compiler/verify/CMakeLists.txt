@@ -17,7 +17,7 @@ target_compile_definitions(verify_log_tests PRIVATE
   SCARA_EXEC_EXE="$<TARGET_FILE:scara-exec>")
 add_dependencies(verify_log_tests scara-exec)
 add_test(NAME verify_log_tests COMMAND verify_log_tests)
-set_tests_properties(verify_log_tests PROPERTIES RESOURCE_LOCK scara_pty)
+set_tests_properties(verify_log_tests PROPERTIES RESOURCE_LOCK scara_pty COST 40)
 
 # A synthetic after-photo with its calibration and camera (for trying scara-verify, and its benchmark):
 #   scara-make-after-photo PROG.jprog R.yaml OUT_DIR [DX_MM DY_MM]
