@@ -7,10 +7,12 @@
 
 #include <atomic>
 #include <charconv>
+#include <memory>
 #include <optional>
 #include <csignal>
 #include <cstdio>
 #include <ostream>
+#include <vector>
 
 #include "executor/run/executor.hpp"
 #include "executor/run/preflight.hpp"
@@ -70,10 +72,38 @@ int jprog_exit_code(const formats::JprogError& e) {
   return e.kind == formats::JprogError::Kind::integrity ? kExitValidation : kExitBadInput;
 }
 
+// `setup --sim`: the description's servos on the in-process simulator, rewired at each prompt.
+class SetupSimulator final : public executor::SimulatedChain {
+ public:
+  explicit SetupSimulator(std::unique_ptr<executor::PtySimulator> sim) : sim_(std::move(sim)) {}
+  std::string device() const override { return sim_->device_path(); }
+  void connect(std::optional<std::size_t> only_joint) override {
+    std::vector<std::size_t> servos;
+    for (std::size_t k = 0; k < robot::kJointCount; ++k)
+      if (!only_joint || *only_joint == k) servos.push_back(k);
+    sim_->connect_only(servos);
+  }
+
+ private:
+  std::unique_ptr<executor::PtySimulator> sim_;
+};
+
+Expected<std::unique_ptr<executor::SimulatedChain>, std::string> start_setup_simulator(const robot::RobotDescription& robot,
+                                                                                     bool factory) {
+  std::vector<executor::SimServoSpec> servos = executor::sim_servos_for(robot);
+  for (executor::SimServoSpec& s : servos) s.factory_default = factory;
+  executor::PtySimOptions options;
+  options.baud_rate = robot.bus.baud_rate;
+  auto started = executor::PtySimulator::start(servos, options);
+  if (!started) return Unexpected(started.error());
+  return std::unique_ptr<executor::SimulatedChain>(std::make_unique<SetupSimulator>(std::move(*started)));
+}
+
 }  // namespace
 
 int scara::executor::run_scara_exec(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  if (argc > 1 && std::string_view(argv[1]) == "setup") return executor::run_setup_command(argc - 1, argv + 1, out, err);
+  if (argc > 1 && std::string_view(argv[1]) == "setup")
+    return executor::run_setup_command(argc - 1, argv + 1, out, err, start_setup_simulator);
   std::string program_path, robot_path, port_path;
   long long baud = 0;
   std::string from_sample_text;

@@ -106,6 +106,7 @@ std::optional<SetupFailure> apply_one_at_a_time(SetupBus& bus, const robot::Robo
     const std::size_t k = j->joint;
     const robot::ServoConfig& want = robot.joints[k].servo;
     for (;;) {
+      person.connecting(k);
       if (!person.wait_for(concat("Connect ONLY ", servo_to_connect(robot, k), "; every other servo off the bus.")))
         return failure(FailureKind::interrupted, concat("stopped before ", robot::kJointNames[k], " was set up; run setup again to go on"));
       person.say("scanning...");
@@ -141,6 +142,7 @@ std::optional<SetupFailure> apply_one_at_a_time(SetupBus& bus, const robot::Robo
       break;
     }
   }
+  person.connecting(std::nullopt);
   if (!person.wait_for("Connect every servo of the arm again."))
     return failure(FailureKind::interrupted, "stopped before the whole chain was checked; run setup again to check it");
   person.say("checking the chain:");

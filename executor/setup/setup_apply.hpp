@@ -17,6 +17,9 @@ class SetupOperator {
   virtual void say(const std::string& line) = 0;
   //! Shows what to do and waits until they confirm it is done; false: they stopped.
   virtual bool wait_for(const std::string& instruction) = 0;
+  //! Called before wait_for when the person is asked to connect only joint k's servo, or every
+  //! servo (nullopt): a simulated chain (`setup --sim`) is rewired here, as the person would.
+  virtual void connecting(std::optional<std::size_t> only_joint) { (void)only_joint; }
 };
 
 //! Writes each change of one servo (found at its rate and ID) and reads it back. The exit code

@@ -26,8 +26,8 @@ using scara::concat;
 namespace {
 
 const char* kSetupUsage =
-    "usage: scara-exec setup --robot R.yaml --port DEV [--apply [--yes]] [--baud-rates BPS,BPS...]\n"
-    "                        [--turnaround-us N]\n"
+    "usage: scara-exec setup --robot R.yaml (--port DEV | --sim [--factory]) [--apply [--yes]]\n"
+    "                        [--baud-rates BPS,BPS...] [--turnaround-us N]\n"
     "Scans the bus at every standard rate for IDs 0-252 in both protocols (1.0: a PING per ID; 2.0: one\n"
     "broadcast PING), lists the servos found, and shows what must change for the chain to match R.yaml\n"
     "(ID, baud rate, return delay, mode and limits: angle limits in 1.0, Operating Mode and position\n"
@@ -37,6 +37,10 @@ const char* kSetupUsage =
     "  --apply             make the changes (servos whose IDs collide are set up one at a time: it says\n"
     "                      which servo to connect and waits for Enter)\n"
     "  --yes               do not ask before applying (one-at-a-time set-up still needs a terminal)\n"
+    "  --sim               try it on the servo simulator (in-process, on a pty) instead of a port: at each\n"
+    "                      'Connect ONLY ...' prompt the simulator connects that servo alone, then waits\n"
+    "                      for Enter like the real bus\n"
+    "  --factory           with --sim: every simulated servo as it left the factory (ID 1, factory rate)\n"
     "  --baud-rates LIST   scan only these rates, e.g. 57600,1000000 (default: all standard rates)\n"
     "  --turnaround-us N   USB/OS latency allowed per reply (default 3000)\n"
     "Exit codes: 0 done (or nothing to change), 2 usage (also: asked to apply without a terminal and\n"
@@ -46,8 +50,11 @@ const char* kSetupUsage =
 
 class TerminalOperator final : public SetupOperator {
  public:
-  explicit TerminalOperator(std::ostream& out) : out_(out) {}
+  explicit TerminalOperator(std::ostream& out, SimulatedChain* sim = nullptr) : out_(out), sim_(sim) {}
   void say(const std::string& line) override { out_ << line << "\n" << std::flush; }
+  void connecting(std::optional<std::size_t> only_joint) override {
+    if (sim_) sim_->connect(only_joint);
+  }
   bool wait_for(const std::string& instruction) override {
     out_ << instruction << " Press Enter when done (q to stop): " << std::flush;
     std::string answer;
@@ -57,6 +64,7 @@ class TerminalOperator final : public SetupOperator {
 
  private:
   std::ostream& out_;
+  SimulatedChain* sim_;  // --sim: rewired at each prompt before the person confirms
 };
 
 bool ask_yes(std::ostream& out, const std::string& question) {
@@ -85,13 +93,15 @@ int report(std::ostream& err, const SetupFailure& f) {
 
 }  // namespace
 
-int run_setup_command(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+int run_setup_command(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
+                      const SimulatedChainStarter& start_sim) {
   std::string robot_path, port_path, rates_text;
   int turnaround_us = 3000;
   po::options_description desc("setup options");
   desc.add_options()("help,h", "usage")("robot", po::value(&robot_path), "robot description")(
       "port", po::value(&port_path), "serial device")("apply", "write")("yes", "do not ask")(
-      "baud-rates", po::value(&rates_text), "rates")("turnaround-us", po::value(&turnaround_us), "us");
+      "baud-rates", po::value(&rates_text), "rates")("turnaround-us", po::value(&turnaround_us), "us")(
+      "sim", "simulator")("factory", "factory servos");
   po::variables_map vm;
   if (auto problem = unusable_argument(argc, argv)) {
     err << "scara-exec setup: " << *problem << "\n";
@@ -108,8 +118,17 @@ int run_setup_command(int argc, const char* const* argv, std::ostream& out, std:
     out << kSetupUsage;
     return kExitOk;
   }
-  if (robot_path.empty() || port_path.empty()) {
-    err << "scara-exec setup: need --robot and --port\n" << kSetupUsage;
+  const bool sim = vm.count("sim") > 0;
+  if (robot_path.empty() || sim == !port_path.empty()) {
+    err << "scara-exec setup: need --robot and exactly one of --port or --sim\n" << kSetupUsage;
+    return kExitUsage;
+  }
+  if (vm.count("factory") && !sim) {
+    err << "scara-exec setup: --factory needs --sim (it is how the simulated servos start)\n";
+    return kExitUsage;
+  }
+  if (sim && !start_sim) {
+    err << "scara-exec setup: --sim: no simulator in this build\n";
     return kExitUsage;
   }
   const bool apply = vm.count("apply") > 0;
@@ -138,6 +157,18 @@ int run_setup_command(int argc, const char* const* argv, std::ostream& out, std:
   if (!robot) {
     err << "scara-exec setup: " << robot.error().describe() << "\n";
     return kExitBadInput;
+  }
+  std::unique_ptr<SimulatedChain> chain;
+  if (sim) {
+    auto started = start_sim(*robot, vm.count("factory") > 0);
+    if (!started) {
+      err << "scara-exec setup: simulator: " << started.error() << "\n";
+      return kExitBadInput;  // like a port that cannot be opened
+    }
+    chain = std::move(*started);
+    port_path = chain->device();
+    err << "scara-exec setup: simulator on " << port_path << (vm.count("factory") ? ", every servo as from the factory" : "")
+        << "; at each prompt it connects what is asked\n";
   }
   auto port = SerialPort::open(port_path, robot->bus.baud_rate);
   if (!port) {
@@ -189,7 +220,7 @@ int run_setup_command(int argc, const char* const* argv, std::ostream& out, std:
     out << "nothing written\n";
     return kExitOk;
   }
-  TerminalOperator person(out);
+  TerminalOperator person(out, chain.get());
   const auto failed = alone ? apply_one_at_a_time(bus, *robot, *plan, scope, person)
                             : apply_in_place(bus, *robot, *scan, *plan, person);
   if (failed) return report(err, *failed);

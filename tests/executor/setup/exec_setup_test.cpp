@@ -312,3 +312,48 @@ TEST(SetupCli, ATorqueOnOrALockedEepromIsRefusedBeforeAnyWrite) {
 
 }  // namespace
 }  // namespace scara::executor
+
+namespace scara::executor {
+namespace {
+
+using namespace testing;
+
+// `setup --sim --factory`: a new user tries the one-at-a-time set-up without servos. The simulator
+// connects the servo each prompt names, so a person who only presses Enter sets up the whole
+// chain; a second run on that chain would find nothing to change, which the final check shows.
+TEST(SetupSimCli, AFactoryChainIsSetUpOnTheSimulatorWithEnterAtEachPrompt) {
+  const std::vector<std::string> args{SCARA_EXEC_PATH, "setup", "--robot", kRobotPath, "--sim", "--factory", "--apply",
+                                      "--baud-rates", "57600,1000000", "--turnaround-us", std::to_string(kTestTurnaroundUs)};
+  int connects = 0;
+  const Result r = run_on_terminal(
+      args,
+      [&](const std::string& text) -> std::string {
+        const std::string last = text.substr(text.rfind('\n') + 1);
+        // The answer is not echoed, so a prompt ends the line of the one before: "Connect" first.
+        if (last.find("Connect ") != std::string::npos) {
+          ++connects;
+          return "";  // Enter: the simulator has already connected what was asked
+        }
+        if (last.find("Set up the servos one at a time") != std::string::npos) return "y";
+        ADD_FAILURE() << "unexpected prompt: " << last;
+        return "q";
+      },
+      8);
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
+  EXPECT_NE(r.err.find("simulator on "), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("Connect ONLY theta2's servo"), std::string::npos) << r.out;
+  EXPECT_EQ(connects, 5) << "four servos alone, then every servo again: " << r.out;
+  EXPECT_NE(r.out.find("done: the chain matches the description"), std::string::npos) << r.out;
+}
+
+TEST(SetupSimCli, FactoryNeedsSimAndSimExcludesAPort) {
+  const Result no_sim = run_setup({SCARA_EXEC_PATH, "setup", "--robot", kRobotPath, "--port", "/dev/null", "--factory"});
+  EXPECT_EQ(no_sim.exit_code, kExitUsage);
+  EXPECT_NE(no_sim.err.find("--factory needs --sim"), std::string::npos) << no_sim.err;
+  const Result both = run_setup({SCARA_EXEC_PATH, "setup", "--robot", kRobotPath, "--port", "/dev/null", "--sim"});
+  EXPECT_EQ(both.exit_code, kExitUsage);
+  EXPECT_NE(both.err.find("exactly one of --port or --sim"), std::string::npos) << both.err;
+}
+
+}  // namespace
+}  // namespace scara::executor
