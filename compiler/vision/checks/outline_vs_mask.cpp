@@ -71,8 +71,7 @@ class DrawnOutline {
 }  // namespace
 
 std::vector<LostFeature> lost_features(const std::vector<PointPx>& mask, const RingPx& outline, double max_gap_px) {
-  std::vector<LostFeature> lost;
-  if (mask.empty() || outline.points.size() < 3) return lost;
+  if (mask.empty() || outline.points.size() < 3) return {};
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
   for (const auto* ring : {&mask, &outline.points})
     for (const PointPx& p : *ring) {
@@ -93,8 +92,13 @@ std::vector<LostFeature> lost_features(const std::vector<PointPx>& mask, const R
     const int y = std::clamp(cvRound((p.y_px - oy) * kScale), 0, size.height - 1);
     return drawn.distance({x, y}) / kScale;
   };
+  return runs_away_from_outline(mask, gap, max_gap_px);
+}
+
+std::vector<LostFeature> runs_away_from_outline(const std::vector<PointPx>& mask,
+                                                const std::function<double(const PointPx&)>& gap, double max_gap_px) {
+  std::vector<LostFeature> lost;
   const std::size_t n = mask.size();
-  // Start the scan at a point near the outline, so no run is split by the ring's seam.
   std::size_t start = 0;
   while (start < n && gap(mask[start]) > max_gap_px) ++start;
   if (start == n) return lost;

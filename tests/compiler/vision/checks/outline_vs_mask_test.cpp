@@ -32,24 +32,7 @@ std::vector<LostFeature> over_the_whole_box(const std::vector<PointPx>& mask, co
   auto gap = [&](const PointPx& p) {
     return distance.at<float>(cvRound((p.y_px - oy) * 4), cvRound((p.x_px - ox) * 4)) / 4;
   };
-  std::vector<LostFeature> lost;
-  const std::size_t n = mask.size();
-  std::size_t start = 0;
-  while (start < n && gap(mask[start]) > max_gap_px) ++start;
-  if (start == n) return lost;
-  bool in_run = false;
-  for (std::size_t k = 1; k <= n; ++k) {
-    const PointPx& p = mask[(start + k) % n];
-    const double d = gap(p);
-    if (d > max_gap_px) {
-      if (!in_run) lost.push_back({p, d});
-      else if (d > lost.back().depth_px) lost.back() = {p, d};
-      in_run = true;
-    } else {
-      in_run = false;
-    }
-  }
-  return lost;
+  return runs_away_from_outline(mask, gap, max_gap_px);
 }
 
 TEST(LostFeatures, DistancesAreTheWholeBoxTransforms) {
