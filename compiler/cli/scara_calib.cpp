@@ -18,9 +18,7 @@
 #include "compiler/cli/scara_calib_marks.hpp"
 #include "compiler/cli/scara_calib_options.hpp"
 #include "compiler/cli/scara_calib_target.hpp"
-#include "compiler/cli/failure_exit_codes.hpp"
 #include "formats/atomic_file.hpp"
-#include "base/out_of_memory.hpp"
 #include "base/number_text.hpp"
 #include "base/exit_codes.hpp"
 #include "base/option_placeholders.hpp"
@@ -126,9 +124,9 @@ int run_scara_calib(int argc, const char* const* argv, std::ostream& out, std::o
     return kExitUsage;
   }
   if (argc >= 2 && std::string(argv[1]) == "marks")
-    return scara::run_guarded("scara-calib", err, [&] { return run_marks_command(argc - 1, argv + 1, out, err); }, cli::opencv_out_of_memory);
+    return run_marks_command(argc - 1, argv + 1, out, err);
   if (argc >= 2 && std::string(argv[1]) == "target")
-    return scara::run_guarded("scara-calib", err, [&] { return run_target_command(argc - 1, argv + 1, out, err); }, cli::opencv_out_of_memory);
+    return run_target_command(argc - 1, argv + 1, out, err);
   po::options_description options(
       "scara-calib: pixel -> mm calibration\n"
       "  scara-calib --points PAIRS.csv [--model paper|affine|homography] [--camera CAMERA.yaml] -o CALIB.yaml\n"
@@ -183,16 +181,9 @@ int run_scara_calib(int argc, const char* const* argv, std::ostream& out, std::o
     inputs.push_back(vm["output"].as<std::string>());
     if (collides(err, inputs, vm["robot-out"].as<std::string>())) return kExitUsage;
   }
-  const int code = scara::run_guarded("scara-calib", err, [&] {
-    if (vm.count("marks-photo")) return run_marks_photo(vm, out, err);
-    if (vm.count("target")) return run_target_photo(vm, out, err);
-    return vm.count("points") ? run_points(vm, out, err) : run_chessboard(vm, out, err);
-  }, cli::opencv_out_of_memory);
-  if (const auto error = formats::flush_output(out)) {
-    err << "scara-calib: " << *error << "\n";
-    return code == kExitOk ? kExitOutput : code;
-  }
-  return code;
+  if (vm.count("marks-photo")) return run_marks_photo(vm, out, err);
+  if (vm.count("target")) return run_target_photo(vm, out, err);
+  return vm.count("points") ? run_points(vm, out, err) : run_chessboard(vm, out, err);
 }
 
 }  // namespace cli
