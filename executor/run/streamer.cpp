@@ -100,7 +100,6 @@ class StreamRun {
         period_ns_(static_cast<std::int64_t>(std::llround(options.period_s * kNsPerS))),
         max_stall_ns_(static_cast<std::int64_t>(std::llround(options.max_stall_s * kNsPerS))) {
     if (!options_.active[next_read_]) advance_read();
-    if (!samples_.empty()) last_sent_goal_ = samples_.front().goal_tick;
   }
 
   StreamResult run(CycleObserver* observer) {
@@ -171,7 +170,7 @@ class StreamRun {
   // sent in the cycle before (the bus matches each reply to its own READ, so the position is fresh).
   double following_error(std::size_t k, std::int32_t present_tick) const {
     const robot::JointDescription& joint = robot_.joints[k];
-    return std::abs(robot::tick_to_joint(joint, present_tick) - robot::tick_to_joint(joint, followed_goal_[k]));
+    return std::abs(robot::tick_to_joint(joint, present_tick) - robot::tick_to_joint(joint, samples_[followed_sample_].goal_tick[k]));
   }
 
   // Cycle i found a servo behind: the next cycle sends sample i again, one period later (so
@@ -310,7 +309,7 @@ class StreamRun {
     const robot::ProgramSample& sample = samples_[i];
     record.goal_tick = sample.goal_tick;
     record.pen_down = sample.pen_down;
-    followed_goal_ = last_sent_goal_;
+    followed_sample_ = last_sent_sample_;
     const auto speeds = catch_up_.holding() ? catch_up_.speeds(sample.moving_speed) : sample.moving_speed;
     if (!send_goals(bus_, robot_, sample.goal_tick, speeds, options_.active, entries_)) {
       stop(i, StopReason::Kind::io, std::nullopt, "serial port I/O error (" + bus_.port_error() + ") sending the goals");
@@ -318,7 +317,8 @@ class StreamRun {
     }
     ++cycles_sent_;
     if (i == result_.samples_sent) ++result_.samples_sent;  // a held sample is sent again, counted once
-    result_.last_goal_tick = last_sent_goal_ = sample.goal_tick;
+    last_sent_sample_ = i;
+    result_.last_goal_tick = sample.goal_tick;
 
     unanswered_ = true;
     if (bus_.protocol() == robot::Protocol::v2) read_all(i, record);
@@ -410,8 +410,8 @@ class StreamRun {
   CatchUp catch_up_{robot_};
   std::size_t cycles_sent_ = 0;        // cycles whose goals went out, held ones included
   int hold_cycles_ = 0;                // cycles the present hold has sent the same sample
-  std::array<std::int32_t, robot::kJointCount> last_sent_goal_{};  // the goals of the last SYNC_WRITE
-  std::array<std::int32_t, robot::kJointCount> followed_goal_{};   // ... before this cycle's
+  std::size_t last_sent_sample_ = 0;   // the sample of the last SYNC_WRITE (a held one repeats)
+  std::size_t followed_sample_ = 0;    // ... before this cycle's: the goal the servos were following
   std::array<double, robot::kJointCount> last_error_{};            // each joint's last following error
   std::int64_t last_reply_ns_ = 0;     // when any servo last answered
   bool unanswered_ = false;            // no servo answered this cycle's read in time
