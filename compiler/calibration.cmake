@@ -9,6 +9,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/calibration/fit_judgement.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/fit_report_text.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/line_fit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration/marks_cover.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/marks_layout.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/marks_detect.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration/marks_match.cpp

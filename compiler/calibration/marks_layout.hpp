@@ -42,6 +42,12 @@ struct Mark {
   std::optional<double> phi_rad;
 };
 
+//! A mark left out of a grid's drawing, and why.
+struct LeftOutMark {
+  std::size_t index = 0;  //!< into grid_marks(grid)
+  std::string why;        //!< "mark I,J (X, Y) mm: ..."
+};
+
 //! The grid and its marks, as a marks program's header holds them.
 struct MarkSet {
   MarkGrid grid;

@@ -109,7 +109,8 @@ Expected<MarkMatch, std::string> match_by_grid(const std::vector<FoundCross>& cr
   }
   const Xy step[2] = {scaled(axis[0], pitch_px[0]), scaled(axis[1], pitch_px[1])};
   const double det = step[0][0] * step[1][1] - step[0][1] * step[1][0];
-  // Walk from the cross nearest the middle to neighbours one step away.
+  // Walk from the cross nearest the middle to neighbours one step away, diagonals too (a mark
+  // whose row and column neighbours were out of reach still has a corner neighbour).
   double mx = 0, my = 0;
   for (const FoundCross& c : crosses) {
     mx += c.centre_px.x_px / static_cast<double>(crosses.size());
@@ -130,7 +131,7 @@ Expected<MarkMatch, std::string> match_by_grid(const std::vector<FoundCross>& cr
       const double dx = crosses[b].centre_px.x_px - crosses[a].centre_px.x_px, dy = crosses[b].centre_px.y_px - crosses[a].centre_px.y_px;
       const double s = (dx * step[1][1] - dy * step[1][0]) / det, t = (step[0][0] * dy - step[0][1] * dx) / det;
       const double rs = std::round(s), rt = std::round(t);
-      if (std::abs(rs) + std::abs(rt) != 1 || std::abs(s - rs) > kStepTolerance || std::abs(t - rt) > kStepTolerance) continue;
+      if ((rs == 0 && rt == 0) || std::abs(rs) > 1 || std::abs(rt) > 1 || std::abs(s - rs) > kStepTolerance || std::abs(t - rt) > kStepTolerance) continue;
       const std::array<int, 2> at{(*cell[a])[0] + static_cast<int>(rs), (*cell[a])[1] + static_cast<int>(rt)};
       if (cell[b]) {
         if (*cell[b] != at)

@@ -115,15 +115,21 @@ std::optional<geometry::PointMm> commanded_centre(const std::vector<geometry::Po
 }
 
 Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDescription& robot, const MarkGrid& grid,
-                                                         bool skip_unreachable, const PlanOptions& options) {
+                                                         bool skip_unreachable, const PlanOptions& options,
+                                                         const std::vector<LeftOutMark>& not_drawn) {
   if (auto problem = grid_problem(grid)) return Unexpected(failed(*problem, kExitUsage));
   MarksProgram out;
   out.marks.grid = grid;
   out.marks.marks = grid_marks(grid);
+  for (const LeftOutMark& m : not_drawn) {
+    out.marks.marks.at(m.index).drawn = false;
+    out.left_out.push_back(m.why);
+  }
   const std::vector<std::size_t> drawing_order = grid.both_elbows ? both_elbows_order(grid) : serpentine_order(grid);
   if (grid.both_elbows)
     for (std::size_t index : drawing_order) {
       Mark& m = out.marks.marks[index];
+      if (!m.drawn) continue;
       auto pose = mark_pose(robot, grid, m, -1, options);  // no ring number: the message names the mark
       if (!pose) {
         const std::string why = concat(mark_place(m), ", drawn with the ", mark_elbow(m.i, m.j) == robot::Elbow::positive ? "positive" : "negative",

@@ -33,9 +33,11 @@ PlanOptions marks_plan_options();
 //! the FK of the goal ticks of its pen-down samples on the x arms and on the y arms (the centre
 //! third of the short arms left out), so quantization is accounted for as a photo will see it.
 //! A mark out of reach fails naming it, or with skip_unreachable is left out (not drawn) and listed.
+//! The marks in not_drawn are left out and listed from the start (a cover grid's, marks_cover.hpp).
 Expected<MarksProgram, MarksProgramFailure> marks_program(const robot::RobotDescription& robot, const MarkGrid& grid,
                                                          bool skip_unreachable = false,
-                                                         const PlanOptions& options = marks_plan_options());
+                                                         const PlanOptions& options = marks_plan_options(),
+                                                         const std::vector<LeftOutMark>& not_drawn = {});
 
 //! The commanded centre of one mark from FK of ticks (see marks_program); nothing when either
 //! arm has fewer than two samples.

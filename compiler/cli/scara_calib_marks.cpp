@@ -10,6 +10,7 @@
 #include "compiler/calibration/fit_judgement.hpp"
 #include "compiler/cli/scara_calib_arm.hpp"
 #include "compiler/calibration/fit_report_text.hpp"
+#include "compiler/calibration/marks_cover.hpp"
 #include "compiler/calibration/marks_detect.hpp"
 #include "compiler/calibration/marks_match.hpp"
 #include "compiler/cli/marks_program.hpp"
@@ -42,6 +43,19 @@ bool parse_point(const std::string& text, geometry::PointMm& p) {
   return static_cast<bool>(in >> p.x_mm >> comma >> p.y_mm) && comma == ',' && in.eof();
 }
 
+// The photo --cover lays the grid in: the calibration, and the lens it was fitted through.
+Expected<CoverView, std::string> cover_view(const po::variables_map& vm) {
+  auto calibration = load_calibration(vm["cover"].as<std::string>());
+  if (!calibration) return Unexpected(calibration.error());
+  CoverView view{*calibration, std::nullopt};
+  if (vm.count("camera")) {
+    auto camera = load_camera(vm["camera"].as<std::string>());
+    if (!camera) return Unexpected(camera.error());
+    view.camera = *camera;
+  }
+  return view;
+}
+
 }  // namespace
 
 int run_marks_command(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -50,6 +64,7 @@ int run_marks_command(int argc, const char* const* argv, std::ostream& out, std:
       "scara-calib marks: a program drawing a grid of crosses for calibration from a photo\n"
       "  scara-calib marks --robot R.yaml [--grid 5x4] [--pitch-mm 25] [--center 60,165] [--mark-mm 12]\n"
       "                    [--skip-unreachable] [--elbows one|both] -o MARKS.jprog\n"
+      "  scara-calib marks --robot R.yaml --cover CALIB.yaml [--camera CAM.yaml] [--mark-mm 12] [--elbows one|both] -o MARKS.jprog\n"
       "Options");
   options.add_options()("help,h", "show this help")("robot", po::value<std::string>(), "robot description YAML")(
       "grid", po::value<std::string>()->default_value("5x4"), "marks along robot x by marks along robot y")(
@@ -58,6 +73,10 @@ int run_marks_command(int argc, const char* const* argv, std::ostream& out, std:
       "mark-mm", po::value<double>()->default_value(defaults.mark_mm),
       "+x arm of a cross, mm (+y arm 3/4, -x and -y arms 1/2 of it)")(
       "skip-unreachable", "leave out (and list) the marks the arm cannot reach instead of failing")(
+      "cover", po::value<std::string>(),
+      "lay about 24 marks over all the arm reaches in the photo of this calibration (grid, pitch and centre chosen, "
+      "marks out of reach or out of the photo left out)")(
+      "camera", po::value<std::string>(), "with --cover: the lens the calibration's photo was undistorted with")(
       "elbows", po::value<std::string>()->default_value("one"),
       "one: every mark as the planner chooses; both: a checkerboard of the two elbows, odd rows with the wrist turned "
       "(for --fit-arm)")(
@@ -76,10 +95,29 @@ int run_marks_command(int argc, const char* const* argv, std::ostream& out, std:
   const std::string elbows = vm["elbows"].as<std::string>();
   if (elbows != "one" && elbows != "both") return calib_failure(err, kExitUsage, "--elbows must be one or both");
   grid.both_elbows = elbows == "both";
+  const bool cover = vm.count("cover") > 0;
+  for (const char* chosen : {"grid", "pitch-mm", "center", "skip-unreachable"})
+    if (cover && vm.count(chosen) && !vm[chosen].defaulted())
+      return calib_failure(err, kExitUsage, concat("--cover chooses the grid and leaves out what the arm cannot reach: no --", chosen));
+  if (!cover && vm.count("camera")) return calib_failure(err, kExitUsage, "marks: --camera goes with --cover");
   if (auto problem = grid_problem(grid)) return calib_failure(err, kExitUsage, *problem);
   auto robot = robot::load_robot_description(vm["robot"].as<std::string>());
   if (!robot) return calib_failure(err, kExitBadInput, robot.error().describe());
-  auto made = marks_program(*robot, grid, vm.count("skip-unreachable") > 0);
+  std::vector<LeftOutMark> not_drawn;
+  if (cover) {
+    auto view = cover_view(vm);
+    if (!view) return calib_failure(err, kExitBadInput, view.error());
+    auto layout = cover_layout(*robot, *view, grid);
+    if (!layout) return calib_failure(err, kExitBadInput, concat(vm["cover"].as<std::string>(), ": ", layout.error()));
+    grid = layout->grid;
+    not_drawn = std::move(layout->left_out);
+    const auto& b = layout->reach_box_mm;
+    out << "cover: the arm reaches x " << format_fixed(b[0], 0) << ".." << format_fixed(b[2], 0) << ", y " << format_fixed(b[1], 0) << ".."
+        << format_fixed(b[3], 0) << " mm in the photo; a " << grid.count_x << "x" << grid.count_y << " grid at pitch "
+        << format_fixed(grid.pitch_mm, 1) << " mm centred at " << format_fixed(grid.centre_mm.x_mm, 1) << ","
+        << format_fixed(grid.centre_mm.y_mm, 1) << "\n";
+  }
+  auto made = marks_program(*robot, grid, cover || vm.count("skip-unreachable") > 0, marks_plan_options(), not_drawn);
   if (!made) return calib_failure(err, made.error().exit_code, made.error().message);
   auto text = formats::write_jprog(made->program);
   if (!text) return calib_failure(err, kExitInternal, text.error().describe());

@@ -354,7 +354,9 @@ TEST(ArmFit, MarksOfOneElbowAreRefused) {
   fs::remove_all(p.dir);
 }
 
-void expect_arm_recovered(const std::string& grid_args, const ArmErrors& e, std::uint64_t seed) {
+// theta4_zero_too: theta4's zero alone to 0.02 deg as well (a grid over the whole reach turns
+// the wrist through angles far enough apart to see it; the default grid's do not).
+void expect_arm_recovered(const std::string& grid_args, const ArmErrors& e, std::uint64_t seed, bool theta4_zero_too = false) {
   const Photo p = marks_photo("arm-" + std::to_string(seed), "--elbows both " + grid_args, e, seed);
   const CliRun r = fit_with_arm(p);
   ASSERT_EQ(r.code, kExitOk) << r.out;
@@ -385,6 +387,9 @@ void expect_arm_recovered(const std::string& grid_args, const ArmErrors& e, std:
   EXPECT_LT(std::abs(zero3_error), 0.02);
   EXPECT_LT(pen_error, 0.05);
   EXPECT_LT(std::abs(l4_error), 0.05);
+  if (theta4_zero_too) {
+    EXPECT_LT(std::abs(zero4_error), 0.02);
+  }
   EXPECT_EQ(fitted->links.l1_mm, nominal().links.l1_mm);
   EXPECT_EQ(fitted->links.l2_mm, nominal().links.l2_mm);
   EXPECT_EQ(fitted->joints[1].servo.zero_tick, nominal().joints[1].servo.zero_tick);
@@ -417,12 +422,38 @@ void expect_arm_recovered(const std::string& grid_args, const ArmErrors& e, std:
 
 TEST(ArmFit, InjectedLinkZeroAndPenErrorsComeBack) { expect_arm_recovered("", injected(), 3); }
 
-TEST(ArmFit, InjectedErrorsOtherSignsAndSeed) {
+// A first fit's calibration of the reference camera with its lens, and the lens, as files for
+// scara-calib marks --cover.
+std::string cover_args(const fs::path& dir) {
+  MarksCamera cam;
+  cam.lens = reference_lens();
+  const SyntheticScene empty = marks_scene({}, cam);
+  compiler::Calibration first = truth_calibration(empty);  // as a default grid's fit, 3 mm off
+  first.px_to_mm[2] -= 3;
+  first.px_to_mm[5] += 3;
+  first.image_width_px = empty.width_px;
+  first.image_height_px = empty.height_px;
+  fs::create_directories(dir);
+  formats::write_file_atomically((dir / "first.yaml").string(), compiler::calibration_yaml(first));
+  formats::write_file_atomically((dir / "camera.yaml").string(), compiler::camera_yaml(*cam.lens));
+  return "--cover " + (dir / "first.yaml").string() + " --camera " + (dir / "camera.yaml").string();
+}
+
+ArmErrors other_signs() {
   ArmErrors e = injected();
   e.dl = {0, -0.5, 0.5, -0.3};
   e.offset_rad = {0, robot::deg_to_rad(-0.3), robot::deg_to_rad(0.3), robot::deg_to_rad(-0.2)};
   e.pen_lateral_mm = -0.4;
-  expect_arm_recovered("", e, 11);
+  return e;
+}
+
+TEST(ArmFit, InjectedErrorsOtherSignsAndSeed) { expect_arm_recovered("", other_signs(), 11); }
+
+TEST(ArmFit, OnACoverGridTheta4sZeroComesBackToo) {
+  const fs::path d = temp_dir("cover-arm");
+  expect_arm_recovered(cover_args(d), injected(), 3, true);
+  expect_arm_recovered(cover_args(d), other_signs(), 11, true);
+  fs::remove_all(d);
 }
 
 }  // namespace

@@ -174,6 +174,26 @@ TEST(MarksProgram, BadGridsAreUsageErrors) {
   fs::remove_all(d);
 }
 
+TEST(MarksProgram, CoverRefusesAChosenGridAndACalibrationWithoutImageSize) {
+  const fs::path d = temp_dir("cover-usage");
+  const std::string out = " -o " + (d / "m.jprog").string();
+  const std::string calib = SCARA_SAMPLES_DIR "/calib/pca_test1.yaml";  // hand-measured points: no image size
+  for (const char* chosen : {"--grid 5x4", "--pitch-mm 30", "--center 0,0", "--skip-unreachable"}) {
+    const CliRun r = run("marks --robot " + kRobot + " --cover " + calib + " " + chosen + out, d);
+    EXPECT_EQ(r.code, kExitUsage) << chosen << ": " << r.out;
+    EXPECT_NE(r.out.find("--cover chooses the grid"), std::string::npos) << r.out;
+  }
+  const CliRun lens_alone = run("marks --robot " + kRobot + " --camera " SCARA_SAMPLES_DIR "/calib/reference-camera.yaml" + out, d);
+  EXPECT_EQ(lens_alone.code, kExitUsage) << lens_alone.out;
+  const CliRun no_size = run("marks --robot " + kRobot + " --cover " + calib + out, d);
+  EXPECT_EQ(no_size.code, kExitBadInput) << no_size.out;
+  EXPECT_NE(no_size.out.find("records no image size"), std::string::npos) << no_size.out;
+  const CliRun missing = run("marks --robot " + kRobot + " --cover " + (d / "none.yaml").string() + out, d);
+  EXPECT_EQ(missing.code, kExitBadInput) << missing.out;
+  EXPECT_FALSE(fs::exists(d / "m.jprog"));
+  fs::remove_all(d);
+}
+
 TEST(MarksProgram, SameInputsSameBytes) {
   const fs::path d = temp_dir("again");
   ASSERT_EQ(run("marks --robot " + kRobot + " -o " + (d / "again.jprog").string(), d).code, kExitOk);
@@ -282,6 +302,40 @@ TEST(MarksPhoto, AGridAroundTheArmWithTheUnreachableMarksLeftOut) {
   const Calibrated c = calibrate("around-photo", cam, drawn_marks(default_marks().robot, program.body, 0.8), {}, "", around);
   expect_within(c, 0.1, "11x11 grid x -140..110, y -125..125 without the marks out of reach, lens", grid, true);
   EXPECT_NE(c.run.out.find("model homography, " + std::to_string(121 - not_drawn) + " points"), std::string::npos) << c.run.out;
+  EXPECT_EQ(c.run.out.find("missing"), std::string::npos) << c.run.out;
+  fs::remove_all(d);
+}
+
+// The cover grid from a first fit's calibration: the whole area the arm reaches in the photo to
+// 0.1 mm, drawn in under 3 minutes.
+TEST(MarksPhoto, ACoverGridCoversAllTheArmReachesInThePhotoInUnderThreeMinutes) {
+  const fs::path d = temp_dir("cover");
+  MarksCamera cam;
+  cam.lens = reference_lens();
+  // The first fit's calibration: the truth 3 mm off, as a default grid's fit extrapolates.
+  const SyntheticScene empty = marks_scene({}, cam);
+  compiler::Calibration first = truth_calibration(empty);
+  first.px_to_mm[2] += 3;
+  first.px_to_mm[5] -= 3;
+  first.image_width_px = empty.width_px;
+  first.image_height_px = empty.height_px;
+  const std::string first_path = (d / "first.yaml").string(), camera_path = (d / "camera.yaml").string();
+  formats::write_file_atomically(first_path, compiler::calibration_yaml(first));
+  formats::write_file_atomically(camera_path, compiler::camera_yaml(*cam.lens));
+  const std::string cover = (d / "cover.jprog").string();
+  const CliRun made = run("marks --robot " + kRobot + " --cover " + first_path + " --camera " + camera_path + " -o " + cover, d);
+  ASSERT_EQ(made.code, kExitOk) << made.out;
+  std::printf("[ figures ] %s", made.out.substr(0, made.out.find('\n') + 1).c_str());
+  const auto program = *formats::load_jprog(cover);
+  EXPECT_LT(program.header.summary.duration_s, 180) << made.out;
+  const auto set = compiler::marks_from_options(program.header.options);
+  ASSERT_TRUE(set) << set.error();
+  std::size_t drawn = 0;
+  for (const auto& m : set->marks) drawn += m.drawn;
+  std::printf("[ figures ] cover grid: %zu marks drawn, duration %.1f s\n", drawn, program.header.summary.duration_s);
+  const Calibrated c = calibrate("cover-photo", cam, drawn_marks(default_marks().robot, program.body, 0.8), {}, "", cover);
+  expect_within(c, 0.1, "cover grid from a first calibration 3 mm off, lens", set->grid, true);
+  EXPECT_NE(c.run.out.find("model homography, " + std::to_string(drawn) + " points"), std::string::npos) << c.run.out;
   EXPECT_EQ(c.run.out.find("missing"), std::string::npos) << c.run.out;
   fs::remove_all(d);
 }
