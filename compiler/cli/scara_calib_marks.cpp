@@ -100,6 +100,10 @@ int run_marks_command(int argc, const char* const* argv, std::ostream& out, std:
     if (cover && vm.count(chosen) && !vm[chosen].defaulted())
       return calib_failure(err, kExitUsage, concat("--cover chooses the grid and leaves out what the arm cannot reach: no --", chosen));
   if (!cover && vm.count("camera")) return calib_failure(err, kExitUsage, "marks: --camera goes with --cover");
+  std::vector<std::string> inputs{vm["robot"].as<std::string>()};
+  for (const char* input : {"cover", "camera"})
+    if (vm.count(input)) inputs.push_back(vm[input].as<std::string>());
+  if (auto collision = formats::output_collision(inputs, {vm["output"].as<std::string>()})) return calib_failure(err, kExitUsage, *collision);
   if (auto problem = grid_problem(grid)) return calib_failure(err, kExitUsage, *problem);
   auto robot = robot::load_robot_description(vm["robot"].as<std::string>());
   if (!robot) return calib_failure(err, kExitBadInput, robot.error().describe());

@@ -194,6 +194,22 @@ TEST(MarksProgram, CoverRefusesAChosenGridAndACalibrationWithoutImageSize) {
   fs::remove_all(d);
 }
 
+TEST(MarksProgram, AnOutputOverAnInputIsRefusedAndTheInputKept) {
+  const fs::path d = temp_dir("over-input");
+  const std::string robot = (d / "robot.yaml").string(), calib = (d / "calib.yaml").string();
+  fs::copy_file(kRobot, robot);
+  fs::copy_file(SCARA_SAMPLES_DIR "/calib/pca_test1.yaml", calib);
+  const auto robot_text = formats::read_file(robot), calib_text = formats::read_file(calib);
+  ASSERT_TRUE(robot_text && calib_text);
+  const CliRun over_robot = run("marks --robot " + robot + " -o " + robot, d);
+  EXPECT_EQ(over_robot.code, kExitUsage) << over_robot.out;
+  const CliRun over_cover = run("marks --robot " + robot + " --cover " + calib + " -o " + calib, d);
+  EXPECT_EQ(over_cover.code, kExitUsage) << over_cover.out;
+  EXPECT_EQ(formats::read_file(robot), robot_text);
+  EXPECT_EQ(formats::read_file(calib), calib_text);
+  fs::remove_all(d);
+}
+
 TEST(MarksProgram, SameInputsSameBytes) {
   const fs::path d = temp_dir("again");
   ASSERT_EQ(run("marks --robot " + kRobot + " -o " + (d / "again.jprog").string(), d).code, kExitOk);
