@@ -65,6 +65,7 @@ for f in $(damaged "$robot"); do run "robot $f" "$bin/scara-cc" "$photo" --robot
 for f in $(damaged "$robot"); do run "scara-robot info $f" "$robot_bin/scara-robot" info "$f"; done
 for f in $(damaged "$calib"); do run "calibration $f" "$bin/scara-cc" "$photo" --robot "$robot" --calib "$f" -o "$tmp/x.jprog"; done
 for f in $(damaged "$camera"); do run "camera $f" "$bin/scara-calib" --points "$points" --camera "$f" -o "$tmp/c.yaml"; done
+for f in $(damaged "$calib"); do run "marks --cover $f" "$bin/scara-calib" marks --robot "$robot" --cover "$f" -o "$tmp/m.jprog"; done
 for f in $(damaged "$points"); do run "points $f" "$bin/scara-calib" --points "$f" -o "$tmp/c.yaml"; done
 for f in $(damaged "$program"); do
   for command in info csv; do run "scara-prog $command $f" "$bin/scara-prog" "$command" "$f"; done
