@@ -328,13 +328,10 @@ TEST(MarksPhoto, ACoverGridCoversAllTheArmReachesInThePhotoInUnderThreeMinutes) 
   const fs::path d = temp_dir("cover");
   MarksCamera cam;
   cam.lens = reference_lens();
-  // The first fit's calibration: the truth 3 mm off, as a default grid's fit extrapolates.
-  const SyntheticScene empty = marks_scene({}, cam);
-  compiler::Calibration first = truth_calibration(empty);
-  first.px_to_mm[2] += 3;
-  first.px_to_mm[5] -= 3;
-  first.image_width_px = empty.width_px;
-  first.image_height_px = empty.height_px;
+  // The first round: the default grid's fit, which extrapolates beyond its own area.
+  const Calibrated default_fit = calibrate("cover-first", cam, all_marks());
+  ASSERT_TRUE(default_fit.calibration) << default_fit.run.out;
+  const compiler::Calibration& first = *default_fit.calibration;
   const std::string first_path = (d / "first.yaml").string(), camera_path = (d / "camera.yaml").string();
   formats::write_file_atomically(first_path, compiler::calibration_yaml(first));
   formats::write_file_atomically(camera_path, compiler::camera_yaml(*cam.lens));
@@ -350,7 +347,7 @@ TEST(MarksPhoto, ACoverGridCoversAllTheArmReachesInThePhotoInUnderThreeMinutes) 
   for (const auto& m : set->marks) drawn += m.drawn;
   std::printf("[ figures ] cover grid: %zu marks drawn, duration %.1f s\n", drawn, program.header.summary.duration_s);
   const Calibrated c = calibrate("cover-photo", cam, drawn_marks(default_marks().robot, program.body, 0.8), {}, "", cover);
-  expect_within(c, 0.1, "cover grid from a first calibration 3 mm off, lens", set->grid, true);
+  expect_within(c, 0.1, "cover grid from the default grid's fit, lens", set->grid, true);
   EXPECT_NE(c.run.out.find("model homography, " + std::to_string(drawn) + " points"), std::string::npos) << c.run.out;
   EXPECT_EQ(c.run.out.find("missing"), std::string::npos) << c.run.out;
   fs::remove_all(d);
