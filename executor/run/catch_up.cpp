@@ -31,4 +31,17 @@ std::array<std::uint16_t, robot::kJointCount> CatchUp::speeds(const std::array<s
   return out;
 }
 
+void ResumeRamp::start() {
+  cycle_ = 0;
+  progress_ = kResumeRampPeriods;  // half a sample ahead: the ramp's first cycle moves on
+}
+
+bool ResumeRamp::advance() {
+  if (!active()) return true;
+  progress_ += kResumeRampPeriods + cycle_++;
+  if (progress_ < 2 * kResumeRampPeriods) return false;
+  progress_ -= 2 * kResumeRampPeriods;
+  return true;
+}
+
 }  // namespace scara::executor

@@ -6,6 +6,13 @@
 // the streamer sends the same sample's goals again, each servo behind at its joint's velocity
 // limit, until every servo behind has been read within kReleaseShare of its limit. The tool
 // keeps to its path (every joint waits at one sample); only the rest of the timeline moves.
+//
+// Resuming (ResumeRamp): after the timeline waited (a host stall, a cycle no servo answered, a
+// hold), the servos stand at the last goal while the plan moves on at full speed, and a servo
+// that cannot go faster than planned never meets it again. So the timeline restarts at half the
+// planned rate, rising to it over kResumeRampPeriods: some samples are sent for two cycles, none
+// is skipped, every goal and Moving Speed is the program's own. The servos close the gap at the
+// planned speed while the goals advance slower.
 #include <array>
 #include <cstdint>
 
@@ -16,6 +23,9 @@ namespace scara::executor {
 
 inline constexpr double kHoldShare = 0.5;      //!< of a joint's following-error limit: a hold starts
 inline constexpr double kReleaseShare = 0.25;  //!< ... and ends when every servo behind is within this
+//! The resume's length in periods: the goals fall 5 periods of motion behind the plan, more than
+//! a servo released at kReleaseShare trails, restarted from rest after a bus that drains late goals.
+inline constexpr int kResumeRampPeriods = 20;
 
 class CatchUp {
  public:
@@ -38,6 +48,26 @@ class CatchUp {
   std::array<double, robot::kJointCount> limit_{};
   std::array<std::uint16_t, robot::kJointCount> catch_up_speed_{};
   std::array<bool, robot::kJointCount> behind_{};
+};
+
+//! The timeline's rate after a wait: cycle n of the ramp moves on by (N + n) / 2N of a sample
+//! (N = kResumeRampPeriods), in whole samples: an accumulator decides each cycle whether the next
+//! sends the next sample or this one again. Integer arithmetic: the same pattern on every run.
+class ResumeRamp {
+ public:
+  //! The timeline waited: the ramp starts (again) from half the rate.
+  void start();
+  //! One cycle on: true to send the next sample, false to send this one again. Always true
+  //! outside a ramp.
+  bool advance();
+  //! Whether a ramp is running.
+  bool active() const { return cycle_ < kResumeRampPeriods; }
+  //! Cycles into the present ramp (kResumeRampPeriods outside one).
+  int cycles() const { return cycle_; }
+
+ private:
+  int cycle_ = kResumeRampPeriods;
+  int progress_ = 0;  //!< in 1/2N of a sample
 };
 
 }  // namespace scara::executor

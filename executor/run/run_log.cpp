@@ -78,6 +78,11 @@ std::string format_stalls(const StallStats& stalls) {
     text += concat("caught up: the timeline waited ", std::to_string(stalls.catch_up_holds),
                    " times for a servo behind its goal (longest ", format_fixed(stalls.longest_catch_up_s * kMsPerS, 1),
                    " ms)\n");
+  if (stalls.resume_ramps > 0)
+    text += concat("resumed slower: ", std::to_string(stalls.resume_ramps),
+                   " times after the timeline waited, from half the planned rate up to it (longest ramp ",
+                   format_fixed(stalls.longest_resume_ramp_s * kMsPerS, 1), " ms, adding ",
+                   format_fixed(stalls.resume_delay_s * kMsPerS, 1), " ms to the run)\n");
   return text;
 }
 

@@ -37,7 +37,8 @@ struct RunSummary {
 //! following error is over half its limit says so, with the sample and the pen's state.
 std::string format_summary(const RunSummary& summary);
 
-//! One line: the host stalls and bus silences ridden through ("stalls: none" without any).
+//! One line: the host stalls and bus silences ridden through ("stalls: none" without any); then
+//! a line for the catch-up holds and one for the resume ramps, if any.
 std::string format_stalls(const StallStats& stalls);
 
 //! The --log file. Opened before the bus, so an unwritable path is refused first, but emptied

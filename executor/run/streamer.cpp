@@ -47,6 +47,9 @@ void StallStats::add(const StallStats& other) {
   timeline_shift_s += other.timeline_shift_s;
   catch_up_holds += other.catch_up_holds;
   longest_catch_up_s = std::max(longest_catch_up_s, other.longest_catch_up_s);
+  resume_ramps += other.resume_ramps;
+  longest_resume_ramp_s = std::max(longest_resume_ramp_s, other.longest_resume_ramp_s);
+  resume_delay_s += other.resume_delay_s;
   bus_silences += other.bus_silences;
   longest_bus_silence_s = std::max(longest_bus_silence_s, other.longest_bus_silence_s);
 }
@@ -112,10 +115,12 @@ class StreamRun {
       if (observer && cycles_sent_ > cycles_before) observer->on_cycle(record);
       if (result_.stop) break;
       if (catch_up_.holding()) hold(i);
-      else if (unanswered_) shift_ns_ += period_ns_;  // no servo answered: the same goals again
-      else {
+      else if (unanswered_) {  // no servo answered: the same goals again
+        shift_ns_ += period_ns_;
+        waited_ = true;
+      } else {
         end_hold();
-        ++i;
+        if (resume()) ++i;
       }
     }
     end_hold();
@@ -163,6 +168,7 @@ class StreamRun {
       return false;
     }
     shift_ns_ += late_ns;
+    waited_ = true;
     return true;
   }
 
@@ -180,6 +186,7 @@ class StreamRun {
   void hold(std::size_t i) {
     if (hold_cycles_++ == 0) ++result_.stalls.catch_up_holds;
     shift_ns_ += period_ns_;
+    waited_ = true;
     const double held_s = static_cast<double>(hold_cycles_) * options_.period_s;
     result_.stalls.longest_catch_up_s = std::max(result_.stalls.longest_catch_up_s, held_s);
     if (held_s <= options_.max_stall_s) return;
@@ -194,6 +201,24 @@ class StreamRun {
   }
 
   void end_hold() { hold_cycles_ = 0; }
+
+  // After the timeline waited, the resume ramp (catch_up.hpp): whether the next cycle sends the
+  // next sample; if not, this one again a period later.
+  bool resume() {
+    StallStats& stalls = result_.stalls;
+    if (waited_) {
+      waited_ = false;
+      ramp_.start();
+      ++stalls.resume_ramps;
+    }
+    if (!ramp_.active()) return true;
+    const bool next = ramp_.advance();
+    stalls.longest_resume_ramp_s = std::max(stalls.longest_resume_ramp_s, ramp_.cycles() * options_.period_s);
+    if (next) return true;
+    shift_ns_ += period_ns_;
+    stalls.resume_delay_s += options_.period_s;
+    return false;
+  }
 
   // The answered read of servo k in cycle i: error bit, following error.
   void on_reply(std::size_t i, std::size_t k, const StatusReply& reply, CycleRecord& record) {
@@ -408,6 +433,8 @@ class StreamRun {
   std::int64_t t0_ns_ = 0;
   std::int64_t shift_ns_ = 0;          // the timeline's delay after host stalls and catch-up holds
   CatchUp catch_up_{robot_};
+  ResumeRamp ramp_;
+  bool waited_ = false;                // the timeline waited since the last sample moved on: a ramp follows
   std::size_t cycles_sent_ = 0;        // cycles whose goals went out, held ones included
   int hold_cycles_ = 0;                // cycles the present hold has sent the same sample
   std::size_t last_sent_sample_ = 0;   // the sample of the last SYNC_WRITE (a held one repeats)

@@ -78,6 +78,9 @@ struct StallStats {
   double timeline_shift_s = 0;       //!< how much later the stream ended than planned
   std::size_t catch_up_holds = 0;    //!< times the timeline waited for a servo behind its goal (catch_up.hpp)
   double longest_catch_up_s = 0;     //!< the longest such wait
+  std::size_t resume_ramps = 0;      //!< times the timeline resumed slower after a wait (catch_up.hpp)
+  double longest_resume_ramp_s = 0;  //!< the longest such ramp (shorter when a wait or the end cut it)
+  double resume_delay_s = 0;         //!< what the ramps added to the timeline (part of timeline_shift_s)
   std::size_t bus_silences = 0;      //!< episodes with no servo answering (witness failed too)
   double longest_bus_silence_s = 0;  //!< time from the last reply to the next, over those episodes
   //! Counts add up, longest of each kind kept.

@@ -85,8 +85,8 @@ inline Result run(std::vector<std::string> args) {
 
 // Starts scara-sim with extra arguments and returns its pid and pty path.
 inline std::pair<pid_t, std::string> start_scara_sim(const std::vector<std::string>& extra, const std::string& out,
-                                              const std::string& err) {
-  std::vector<std::string> args{SCARA_SIM_PATH, "--robot", kRobotPath};
+                                              const std::string& err, const std::string& robot_path = kRobotPath) {
+  std::vector<std::string> args{SCARA_SIM_PATH, "--robot", robot_path};
   args.insert(args.end(), extra.begin(), extra.end());
   const pid_t pid = spawn(args, out, err);
   std::string device;

@@ -1,10 +1,16 @@
-// Goals that reach the servos late must not leave a servo behind. The simulator's backlog fault
-// holds the host's writes (and reads) in the pty for 80 ms and then delivers them at once, as a
-// stalled USB stack does; the run is at full speed, where a servo behind can never close the
-// gap at the planned speed. The streamer holds the timeline while no servo answers (catch_up.hpp).
+// Goals that reach the servos late must not leave a servo behind, nor may a timeline that waited.
+// The simulator's backlog fault holds the host's writes (and reads) in the pty for 80 ms and then
+// delivers them at once, as a stalled USB stack does; a SIGSTOP of scara-exec for 80 ms is a
+// stalled host. The run is at full speed, where a servo behind can never close the gap at the
+// planned speed: the streamer holds the timeline while no servo answers or one is far behind,
+// then resumes slower than planned (catch_up.hpp), and every revolute joint is back under a
+// tenth of its following-error limit within kBackWithinS of the wait.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -16,6 +22,7 @@
 #include "exec_process.hpp"
 #include "executor/dynamixel/control_table.hpp"
 #include "executor/run/catch_up.hpp"
+#include "formats/jprog.hpp"
 #include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
@@ -23,10 +30,17 @@ namespace {
 
 using namespace testing;
 
-// A long move at the joints' full velocity limits: theta2 and theta3 over 120 degrees.
+// After a wait, every revolute joint is back under this share of its following-error limit ...
+constexpr double kBackShare = 0.1;
+// ... within this time of the first cycle after it (half the resume ramp: the rest of the ramp
+// is margin for this shared test machine).
+constexpr double kBackWithinS = 0.1;
+
+// A long move at the joints' full velocity limits: theta2, theta3 and theta4 over 120 degrees
+// (theta4 at theta3's pace, three quarters of its own limit).
 formats::Program full_speed_program(const robot::RobotDescription& robot) {
   formats::Program p = sample_program(robot, 1.0);
-  const robot::JointVector a{10.0, -60 * kDeg, -60 * kDeg, 0}, b{10.0, 60 * kDeg, 60 * kDeg, 0};
+  const robot::JointVector a{10.0, -60 * kDeg, -60 * kDeg, -60 * kDeg}, b{10.0, 60 * kDeg, 60 * kDeg, 60 * kDeg};
   p.body.samples.clear();
   for (robot::ProgramSample s : plan_joint_move(robot, a, b, 1.0, p.body.period_s)) {
     s.t_s = static_cast<double>(p.body.samples.size()) * p.body.period_s;
@@ -38,6 +52,7 @@ formats::Program full_speed_program(const robot::RobotDescription& robot) {
 
 struct LogRow {
   std::string phase;
+  double lateness_us = 0;
   std::array<std::string, robot::kJointCount> goal, present;
   double following_error = 0;
 };
@@ -54,6 +69,7 @@ std::vector<LogRow> read_log(const std::string& path) {
     if (line.ends_with(',')) f.emplace_back();
     LogRow r;
     r.phase = f.at(0);
+    r.lateness_us = std::stod(f.at(3));
     for (std::size_t k = 0; k < robot::kJointCount; ++k) {
       r.goal[k] = f.at(4 + k);
       r.present[k] = f.at(8 + k);
@@ -75,6 +91,58 @@ double worst_theta3_error(const robot::JointDescription& theta3, const std::vect
       worst = std::max(worst, std::abs(robot::tick_to_joint(theta3, std::stoi(rows[n].present[2])) -
                                        robot::tick_to_joint(theta3, std::stoi(rows[n - 1].goal[2]))));
   return worst;
+}
+
+// Joint k's following error in row n, rad: its present position against the goal of the cycle
+// before, as the streamer measures it; none when k was not read (Protocol 1.0 reads one servo a cycle).
+std::optional<double> joint_error(const robot::JointDescription& joint, const std::vector<LogRow>& rows, std::size_t n,
+                                  std::size_t k) {
+  if (n == 0 || rows[n].phase != "program" || rows[n - 1].phase != "program" || rows[n].present[k].empty()) return std::nullopt;
+  return std::abs(robot::tick_to_joint(joint, std::stoi(rows[n].present[k])) - robot::tick_to_joint(joint, std::stoi(rows[n - 1].goal[k])));
+}
+
+// How the revolute joints came back after a wait that ended at row `from`.
+struct Recovery {
+  std::array<double, robot::kJointCount> worst_rad{};  //!< max following error from `from` on
+  double back_s = 0;                 //!< cycles from `from` to the first after the last read over kBackShare, s
+  std::size_t reads_after_back = 0;  //!< revolute joints' reads after back_s: what the bound rests on
+};
+
+Recovery recovery(const robot::RobotDescription& robot, const std::vector<LogRow>& rows, std::size_t from, double period_s) {
+  Recovery r;
+  std::size_t last_over = 0;
+  bool over = false;
+  for (std::size_t n = from; n < rows.size(); ++n)
+    for (std::size_t k = 1; k < robot::kJointCount; ++k)
+      if (const auto e = joint_error(robot.joints[k], rows, n, k)) {
+        r.worst_rad[k] = std::max(r.worst_rad[k], *e);
+        if (*e >= kBackShare * robot.joints[k].limits.following_error) last_over = n, over = true;
+      }
+  const std::size_t back = over ? last_over + 1 : from;
+  r.back_s = static_cast<double>(back - from) * period_s;
+  for (std::size_t n = back; n < rows.size(); ++n)
+    for (std::size_t k = 1; k < robot::kJointCount; ++k) r.reads_after_back += joint_error(robot.joints[k], rows, n, k).has_value();
+  return r;
+}
+
+// The premise: theta3 moved at over half its velocity limit into row n.
+void expect_theta3_fast_at(const robot::RobotDescription& robot, const std::vector<LogRow>& rows, std::size_t n, double period_s) {
+  ASSERT_GE(n, 1u);
+  const robot::JointDescription& theta3 = robot.joints[2];
+  const double step_rad = std::abs(robot::tick_to_joint(theta3, std::stoi(rows[n].goal[2])) -
+                                   robot::tick_to_joint(theta3, std::stoi(rows[n - 1].goal[2])));
+  EXPECT_GT(step_rad / period_s, 0.5 * theta3.limits.velocity) << "the wait came while theta3 was slow";
+}
+
+// The figures, then the bound: every revolute joint back under kBackShare within kBackWithinS.
+void report_and_check(const char* what, const robot::RobotDescription& robot, const Recovery& r, double later_s) {
+  std::printf("[ figures ] %s: max following error after it theta2 %.3f, theta3 %.3f, theta4 %.3f deg (limit 5.00 deg); "
+              "every revolute joint under %.0f %% of its limit %.0f ms after it; the run ended %.0f ms later than planned\n",
+              what, r.worst_rad[1] / kDeg, r.worst_rad[2] / kDeg, r.worst_rad[3] / kDeg, kBackShare * 100, r.back_s * 1e3,
+              later_s * 1e3);
+  EXPECT_LE(r.back_s, kBackWithinS);
+  EXPECT_GE(r.reads_after_back, 30u) << "too few reads after the recovery to show it";
+  for (std::size_t k = 1; k < robot::kJointCount; ++k) EXPECT_LT(r.worst_rad[k], robot.joints[k].limits.following_error);
 }
 
 SimRun run_logged(const robot::RobotDescription& robot, const formats::Program& program, std::initializer_list<const char*> faults,
@@ -114,10 +182,7 @@ TEST_P(CatchUpOnArm, GoalsHeldBackByTheLinkLeaveNoServoBehind) {
   ASSERT_GE(best_length, 5u) << "no silence of 80 ms in the log";
   // The premise: theta3 was moving at over half its velocity limit when the silence began.
   const std::size_t start = best_end + 1 - best_length;
-  ASSERT_GE(start, 1u);
-  const double step_rad = std::abs(robot::tick_to_joint(theta3, std::stoi(rows[start].goal[2])) -
-                                   robot::tick_to_joint(theta3, std::stoi(rows[start - 1].goal[2])));
-  EXPECT_GT(step_rad / program.body.period_s, 0.5 * theta3.limits.velocity) << "the backlog came while theta3 was slow";
+  expect_theta3_fast_at(robot, rows, start, program.body.period_s);
 
   // After the silence theta3 is never over half its limit (the summary's flag). Without the hold
   // it came out 80 ms of full-speed motion behind, over its limit: the run stopped (exit 14).
@@ -132,8 +197,72 @@ TEST_P(CatchUpOnArm, GoalsHeldBackByTheLinkLeaveNoServoBehind) {
               period_of_motion / kDeg, run.outcome.stalls.timeline_shift_s * 1e3);
   EXPECT_LT(worst, 0.5 * theta3.limits.following_error);
   EXPECT_LE(settled, lag + 2 * period_of_motion);
+  // The resume: slower than planned after the silence, then every servo back on its goal.
+  EXPECT_GE(run.outcome.stalls.resume_ramps, 1u);
+  EXPECT_NE(run.outcome.summary.find("resumed slower: "), std::string::npos) << run.outcome.summary;
+  report_and_check((std::string(GetParam().name) + ", an 80 ms backlog").c_str(), robot,
+                   recovery(robot, rows, best_end + 1, program.body.period_s), run.outcome.stalls.timeline_shift_s);
   if (!HasFailure()) std::remove(log.c_str());
   std::remove(clean_log.c_str());
+}
+
+// scara-exec's own process stopped for 80 ms (a real host stall) while theta3 cruises, against
+// a separate scara-sim: the timeline waits at the last goal, then resumes slower.
+TEST_P(CatchUpOnArm, AfterTheExecutorStoppedFor80MsEveryJointIsBackUnderATenthWithin100Ms) {
+  const robot::RobotDescription robot = sample_robot(GetParam().path);
+  const formats::Program program = full_speed_program(robot);
+  const std::string name = std::string("sigstop-") + GetParam().name;
+  const std::string jprog = temp(name + ".jprog"), log = temp(name + ".csv");
+  {
+    auto text = formats::write_jprog(program);
+    ASSERT_TRUE(text) << text.error().describe();
+    std::ofstream(jprog) << *text;
+  }
+  std::remove(log.c_str());
+  std::vector<std::string> at_start;  // the servos rest at the first sample: the approach is one step
+  for (std::size_t k = 0; k < robot::kJointCount; ++k)
+    at_start.insert(at_start.end(), {"--fault", "position=" + std::to_string(robot.joints[k].servo.id) + ":" +
+                                                    std::to_string(program.body.samples.front().goal_tick[k])});
+  const std::string sim_out = temp(name + "-sim.out"), sim_err = temp(name + "-sim.err");
+  const auto [sim, device] = start_scara_sim(at_start, sim_out, sim_err, GetParam().path);
+  ASSERT_FALSE(device.empty()) << slurp(sim_err);
+  const std::string out = temp(name + ".out"), err = temp(name + ".err");
+  const pid_t exec = spawn({SCARA_EXEC_PATH, jprog, "--robot", GetParam().path, "--port", device, "--log", log,
+                            "--approach-fraction", "1"},
+                           out, err);
+  ASSERT_GT(exec, 0);
+  // 0.5 s into the program (its rows are flushed as they go): theta3 cruises at its limit.
+  const auto program_rows = [&] {
+    const std::string text = slurp(log);
+    std::size_t n = 0;
+    for (std::size_t at = text.find("\nprogram,"); at != std::string::npos; at = text.find("\nprogram,", at + 1)) ++n;
+    return n;
+  };
+  for (int waited_ms = 0; program_rows() < 50 && waited_ms < 20000; waited_ms += 2)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(exec, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(80));
+  kill(exec, SIGCONT);
+  const Result r = wait_for(exec, out, err);
+  kill(sim, SIGTERM);
+  wait_for(sim, sim_out, sim_err);
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("resumed slower: "), std::string::npos) << r.out;
+
+  const std::vector<LogRow> rows = read_log(log);
+  // The stall: the program cycle that woke latest, at least 60 ms late.
+  std::size_t stalled = 0;
+  for (std::size_t n = 0; n < rows.size(); ++n)
+    if (rows[n].phase == "program" && rows[n].lateness_us > rows[stalled].lateness_us) stalled = n;
+  ASSERT_GE(rows[stalled].lateness_us, 60e3) << "the stop was not seen";
+  expect_theta3_fast_at(robot, rows, stalled, program.body.period_s);
+  const std::string ended = "the run ended ";
+  const std::size_t at = r.out.find(ended);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  report_and_check((std::string(GetParam().name) + ", scara-exec stopped 80 ms").c_str(), robot,
+                   recovery(robot, rows, stalled, program.body.period_s), std::stod(r.out.substr(at + ended.size())) / 1e3);
+  if (!HasFailure()) std::remove(log.c_str());
+  std::remove(jprog.c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, CatchUpOnArm, ::testing::Values(kArmV1, kArmV2),
