@@ -4,7 +4,7 @@
 // stalled host. The run is at full speed, where a servo behind can never close the gap at the
 // planned speed: the streamer holds the timeline while no servo answers or one is far behind,
 // then resumes slower than planned (catch_up.hpp), and every revolute joint is back under a
-// tenth of its following-error limit within kBackWithinS of the wait.
+// tenth of its following-error limit within kBackWithinS (100 ms) of the wait.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -36,11 +36,12 @@ constexpr double kBackShare = 0.1;
 // is margin for this shared test machine).
 constexpr double kBackWithinS = 0.1;
 
-// A long move at the joints' full velocity limits: theta2, theta3 and theta4 over 120 degrees
-// (theta4 at theta3's pace, three quarters of its own limit).
+// A long move at the joints' full velocity limits: theta2 and theta3 over 120 degrees, theta4
+// over 40 at a third of their pace (on the Protocol 1.0 arm an AX-12A, 0.29 deg a tick: a tenth
+// of its limit is 1.7 ticks, and at full pace its goals' tick rounding alone lags it by 2).
 formats::Program full_speed_program(const robot::RobotDescription& robot) {
   formats::Program p = sample_program(robot, 1.0);
-  const robot::JointVector a{10.0, -60 * kDeg, -60 * kDeg, -60 * kDeg}, b{10.0, 60 * kDeg, 60 * kDeg, 60 * kDeg};
+  const robot::JointVector a{10.0, -60 * kDeg, -60 * kDeg, -20 * kDeg}, b{10.0, 60 * kDeg, 60 * kDeg, 20 * kDeg};
   p.body.samples.clear();
   for (robot::ProgramSample s : plan_joint_move(robot, a, b, 1.0, p.body.period_s)) {
     s.t_s = static_cast<double>(p.body.samples.size()) * p.body.period_s;
@@ -297,6 +298,52 @@ TEST(CatchUp, TheServoBehindGoesAtItsVelocityLimitTheOthersAsPlanned) {
   const double limit_units = robot::joint_speed_to_moving_speed(robot.joints[2], robot.joints[2].limits.velocity);
   EXPECT_LE(speeds[2], limit_units);
   EXPECT_GT(speeds[2], limit_units - 1);
+}
+
+// The pattern a resume ramp sends: true moves on to the next sample, false sends this one again.
+std::vector<bool> ramp_pattern(ResumeRamp& ramp, int cycles) {
+  std::vector<bool> out;
+  for (int n = 0; n < cycles; ++n) out.push_back(ramp.advance());
+  return out;
+}
+
+TEST(ResumeRamp, OutsideARampEveryCycleMovesOn) {
+  ResumeRamp ramp;
+  EXPECT_FALSE(ramp.active());
+  for (bool next : ramp_pattern(ramp, 50)) EXPECT_TRUE(next);
+}
+
+// Rate 1/2 rising to 1: 15 of the ramp's 20 cycles move on (N + sum of N + n, over 2N), the first
+// does, none is skipped (one sample a cycle at most), no two repeats in a row (never under half
+// the rate), more repeats early than late; then every cycle moves on.
+TEST(ResumeRamp, HalfTheRateRisingToAllOfItOverTheRamp) {
+  ResumeRamp ramp;
+  ramp.start();
+  EXPECT_TRUE(ramp.active());
+  const std::vector<bool> pattern = ramp_pattern(ramp, kResumeRampPeriods);
+  EXPECT_FALSE(ramp.active());
+  const long moved_on = std::count(pattern.begin(), pattern.end(), true);
+  const int n = kResumeRampPeriods;
+  EXPECT_EQ(moved_on, (n + n * n + n * (n - 1) / 2) / (2 * n));
+  EXPECT_EQ(moved_on, 15);
+  EXPECT_TRUE(pattern.front());
+  for (std::size_t c = 1; c < pattern.size(); ++c) EXPECT_TRUE(pattern[c] || pattern[c - 1]) << "two repeats at cycle " << c;
+  const auto half = pattern.begin() + n / 2;
+  EXPECT_GT(std::count(pattern.begin(), half, false), std::count(half, pattern.end(), false));
+  for (bool next : ramp_pattern(ramp, 50)) EXPECT_TRUE(next);
+}
+
+// A wait during a ramp starts it again from half the rate; the pattern is the same every time.
+TEST(ResumeRamp, AWaitStartsItAgainAndThePatternRepeats) {
+  ResumeRamp ramp;
+  ramp.start();
+  const std::vector<bool> first = ramp_pattern(ramp, kResumeRampPeriods);
+  ramp.start();
+  ramp_pattern(ramp, 7);
+  EXPECT_EQ(ramp.cycles(), 7);
+  ramp.start();
+  EXPECT_EQ(ramp.cycles(), 0);
+  EXPECT_EQ(ramp_pattern(ramp, kResumeRampPeriods), first);
 }
 
 }  // namespace

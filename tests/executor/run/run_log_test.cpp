@@ -82,6 +82,26 @@ TEST(RunLog, TheSummaryFlagsAFollowingErrorOverHalfItsLimit) {
   EXPECT_EQ(text.find("OVER HALF"), text.rfind("OVER HALF")) << "one joint flagged, once: " << text;
 }
 
+// The stalls' lines: the catch-up holds and the resume ramps each get theirs, only when there were any.
+TEST(RunLog, TheStallsSayHowLongTheTimelineWaitedAndResumedSlower) {
+  StallStats stalls;
+  EXPECT_EQ(format_stalls(stalls), "stalls: none\n");
+  stalls.bus_silences = 2;
+  stalls.longest_bus_silence_s = 0.0812;
+  stalls.timeline_shift_s = 0.13;
+  stalls.catch_up_holds = 1;
+  stalls.longest_catch_up_s = 0.02;
+  stalls.resume_ramps = 3;
+  stalls.longest_resume_ramp_s = 0.2;
+  stalls.resume_delay_s = 0.12;
+  EXPECT_EQ(format_stalls(stalls),
+            "stalls ridden through: host 0 (longest 0.0 ms, the run ended 130.0 ms later than planned), bus silent 2 "
+            "(longest 81.2 ms)\n"
+            "caught up: the timeline waited 1 times for a servo behind its goal (longest 20.0 ms)\n"
+            "resumed slower: 3 times after the timeline waited, from half the planned rate up to it (longest ramp "
+            "200.0 ms, adding 120.0 ms to the run)\n");
+}
+
 TEST(RunLog, ProgressIsABarOnATerminalAndLinesOtherwise) {
   std::FILE* tty = std::tmpfile();
   ProgressDisplay bar(tty, true, 0, 20, 0.01);
