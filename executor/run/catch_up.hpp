@@ -8,11 +8,11 @@
 // keeps to its path (every joint waits at one sample); only the rest of the timeline moves.
 //
 // Resuming (ResumeRamp): after the timeline waited (a host stall, a cycle no servo answered, a
-// hold), the servos stand at the last goal while the plan moves on at full speed, and a servo
-// that cannot go faster than planned never meets it again. So the timeline restarts at half the
-// planned rate, rising to it over kResumeRampPeriods: some samples are sent for two cycles, none
-// is skipped, every goal and Moving Speed is the program's own. The servos close the gap at the
-// planned speed while the goals advance slower.
+// hold), a servo restarts from rest, or from behind when the link delivers goals late, and at
+// no more than the planned speed it would trail by that gap until the move slows. So the
+// timeline restarts at half the planned rate, rising to it over kResumeRampPeriods: some samples
+// are sent for two cycles, none is skipped, every goal and Moving Speed is the program's own. The
+// servos close the gap at the planned speed while the goals advance slower.
 #include <array>
 #include <cstdint>
 
@@ -23,8 +23,9 @@ namespace scara::executor {
 
 inline constexpr double kHoldShare = 0.5;      //!< of a joint's following-error limit: a hold starts
 inline constexpr double kReleaseShare = 0.25;  //!< ... and ends when every servo behind is within this
-//! The resume's length in periods: the goals fall 5 periods of motion behind the plan, more than
-//! a servo released at kReleaseShare trails, restarted from rest after a bus that drains late goals.
+//! The resume's length in periods. Over it the goals fall 5 periods behind the plan, which a servo
+//! at the planned speed gains: more than one released at kReleaseShare trails (1.4 periods at the
+//! sample arm's full speed) plus the 2 of a bus still draining goals held back.
 inline constexpr int kResumeRampPeriods = 20;
 
 class CatchUp {

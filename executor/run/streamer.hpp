@@ -6,7 +6,8 @@
 //
 // Stalls (README "Stalls"): the host may stop this thread, and the kernel's tty layer may hold
 // received bytes, for tens of ms. A cycle that wakes more than a period late shifts the rest of
-// the timeline by its lateness (the arm waits at the last goal; no sample is skipped or crammed).
+// the timeline by its lateness (the arm waits at the last goal; no sample is skipped or crammed);
+// after any wait the timeline resumes slower than planned (catch_up.hpp).
 // A servo is declared silent only while another servo answers (a witness read in the same
 // cycle): when every servo is silent at once, the bus or the host is stalled, and that is ridden
 // through up to max_stall_s, then stopped as a stall.
