@@ -187,8 +187,8 @@ TEST_P(CatchUpOnArm, GoalsHeldBackByTheLinkLeaveNoServoBehind) {
 
   // After the silence theta3 is never over half its limit (the summary's flag). Without the hold
   // it came out 80 ms of full-speed motion behind, over its limit: the run stopped (exit 14).
-  // What stays: a servo restarted from rest trails by about a period more than before while it
-  // cruises at the planned speed (catch_up.hpp), which the bound below covers.
+  // From 100 ms on it is within two periods of motion of its lag without the fault (without the
+  // slower resume a Protocol 2.0 servo kept trailing by more than a period until the move slowed).
   const double worst = worst_theta3_error(theta3, rows, start), settled = worst_theta3_error(theta3, rows, best_end + 10);
   const double period_of_motion = theta3.limits.velocity * program.body.period_s;
   std::printf("[ figures ] %s: silence %zu cycles; theta3 following error after it: max %.3f deg, from 100 ms on %.3f deg; "
