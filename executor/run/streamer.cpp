@@ -431,7 +431,7 @@ class StreamRun {
   const std::int64_t max_stall_ns_;
   StreamResult result_;
   std::int64_t t0_ns_ = 0;
-  std::int64_t shift_ns_ = 0;          // the timeline's delay after host stalls and catch-up holds
+  std::int64_t shift_ns_ = 0;          // the timeline's delay after host stalls, silences, holds and resume ramps
   CatchUp catch_up_{robot_};
   ResumeRamp ramp_;
   bool waited_ = false;                // the timeline waited since the last sample moved on: a ramp follows
