@@ -13,11 +13,13 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "base/exit_codes.hpp"
+#include "exec_checks.hpp"
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
 #include "executor/dynamixel/control_table.hpp"
@@ -53,6 +55,7 @@ formats::Program full_speed_program(const robot::RobotDescription& robot) {
 
 struct LogRow {
   std::string phase;
+  std::size_t sample = 0;
   double lateness_us = 0;
   std::array<std::string, robot::kJointCount> goal, present;
   double following_error = 0;
@@ -70,6 +73,7 @@ std::vector<LogRow> read_log(const std::string& path) {
     if (line.ends_with(',')) f.emplace_back();
     LogRow r;
     r.phase = f.at(0);
+    r.sample = std::stoul(f.at(1));
     r.lateness_us = std::stod(f.at(3));
     for (std::size_t k = 0; k < robot::kJointCount; ++k) {
       r.goal[k] = f.at(4 + k);
@@ -133,6 +137,21 @@ void expect_theta3_fast_at(const robot::RobotDescription& robot, const std::vect
   const double step_rad = std::abs(robot::tick_to_joint(theta3, std::stoi(rows[n].goal[2])) -
                                    robot::tick_to_joint(theta3, std::stoi(rows[n - 1].goal[2])));
   EXPECT_GT(step_rad / period_s, 0.5 * theta3.limits.velocity) << "the wait came while theta3 was slow";
+}
+
+// The timeline never ran faster than planned: the program's rows go through every sample in
+// order, each sent once or more, none skipped, each row's goals its sample's own.
+void expect_samples_in_order(const formats::Program& program, const std::vector<LogRow>& rows) {
+  std::optional<std::size_t> last;
+  for (const LogRow& r : rows) {
+    if (r.phase != "program") continue;
+    ASSERT_LT(r.sample, program.body.samples.size());
+    EXPECT_TRUE(last ? r.sample == *last || r.sample == *last + 1 : r.sample == 0) << "sample " << r.sample << " after " << (last ? std::to_string(*last) : "none");
+    for (std::size_t k = 0; k < robot::kJointCount; ++k)
+      EXPECT_EQ(r.goal[k], std::to_string(program.body.samples[r.sample].goal_tick[k])) << "sample " << r.sample;
+    last = r.sample;
+  }
+  EXPECT_EQ(last, program.body.samples.size() - 1);
 }
 
 // The figures, then the bound: every revolute joint back under kBackShare within kBackWithinS.
@@ -199,6 +218,8 @@ TEST_P(CatchUpOnArm, GoalsHeldBackByTheLinkLeaveNoServoBehind) {
   EXPECT_LT(worst, 0.5 * theta3.limits.following_error);
   EXPECT_LE(settled, lag + 2 * period_of_motion);
   // The resume: slower than planned after the silence, then every servo back on its goal.
+  expect_samples_in_order(program, rows);
+  expect_safe_writes(robot, run.log);
   EXPECT_GE(run.outcome.stalls.resume_ramps, 1u);
   EXPECT_NE(run.outcome.summary.find("resumed slower: "), std::string::npos) << run.outcome.summary;
   report_and_check((std::string(GetParam().name) + ", an 80 ms backlog").c_str(), robot,
@@ -251,6 +272,7 @@ TEST_P(CatchUpOnArm, AfterTheExecutorStoppedFor80MsEveryJointIsBackUnderATenthWi
   EXPECT_NE(r.out.find("resumed slower: "), std::string::npos) << r.out;
 
   const std::vector<LogRow> rows = read_log(log);
+  expect_samples_in_order(program, rows);
   // The stall: the program cycle that woke latest, at least 60 ms late.
   std::size_t stalled = 0;
   for (std::size_t n = 0; n < rows.size(); ++n)
