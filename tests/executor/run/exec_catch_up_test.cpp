@@ -1,21 +1,30 @@
-// Goals that reach the servos late must not leave a servo behind. The simulator's backlog fault
-// holds the host's writes (and reads) in the pty for 80 ms and then delivers them at once, as a
-// stalled USB stack does; the run is at full speed, where a servo behind can never close the
-// gap at the planned speed. The streamer holds the timeline while no servo answers (catch_up.hpp).
+// Goals that reach the servos late must not leave a servo behind, nor may a timeline that waited.
+// The simulator's backlog fault holds the host's writes (and reads) in the pty for 80 ms and then
+// delivers them at once, as a stalled USB stack does; a SIGSTOP of scara-exec for 80 ms is a
+// stalled host. The run is at full speed, where a servo behind can never close the gap at the
+// planned speed: the streamer holds the timeline while no servo answers or one is far behind,
+// then resumes slower than planned (catch_up.hpp), and every revolute joint is back under a
+// tenth of its following-error limit within kBackWithinS (100 ms) of the wait.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "base/exit_codes.hpp"
+#include "exec_checks.hpp"
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
 #include "executor/dynamixel/control_table.hpp"
 #include "executor/run/catch_up.hpp"
+#include "formats/jprog.hpp"
 #include "robot/servo_conversion.hpp"
 
 namespace scara::executor {
@@ -23,10 +32,18 @@ namespace {
 
 using namespace testing;
 
-// A long move at the joints' full velocity limits: theta2 and theta3 over 120 degrees.
+// After a wait, every revolute joint is back under this share of its following-error limit ...
+constexpr double kBackShare = 0.1;
+// ... within this time of the first cycle after it (half the resume ramp: the rest of the ramp
+// is margin for this shared test machine).
+constexpr double kBackWithinS = 0.1;
+
+// A long move at the joints' full velocity limits: theta2 and theta3 over 120 degrees, theta4
+// over 40 at a third of their pace (on the Protocol 1.0 arm an AX-12A, 0.29 deg a tick: a tenth
+// of its limit is 1.7 ticks, and at full pace its goals' tick rounding alone lags it by 2).
 formats::Program full_speed_program(const robot::RobotDescription& robot) {
   formats::Program p = sample_program(robot, 1.0);
-  const robot::JointVector a{10.0, -60 * kDeg, -60 * kDeg, 0}, b{10.0, 60 * kDeg, 60 * kDeg, 0};
+  const robot::JointVector a{10.0, -60 * kDeg, -60 * kDeg, -20 * kDeg}, b{10.0, 60 * kDeg, 60 * kDeg, 20 * kDeg};
   p.body.samples.clear();
   for (robot::ProgramSample s : plan_joint_move(robot, a, b, 1.0, p.body.period_s)) {
     s.t_s = static_cast<double>(p.body.samples.size()) * p.body.period_s;
@@ -38,6 +55,8 @@ formats::Program full_speed_program(const robot::RobotDescription& robot) {
 
 struct LogRow {
   std::string phase;
+  std::size_t sample = 0;
+  double lateness_us = 0;
   std::array<std::string, robot::kJointCount> goal, present;
   double following_error = 0;
 };
@@ -54,6 +73,8 @@ std::vector<LogRow> read_log(const std::string& path) {
     if (line.ends_with(',')) f.emplace_back();
     LogRow r;
     r.phase = f.at(0);
+    r.sample = std::stoul(f.at(1));
+    r.lateness_us = std::stod(f.at(3));
     for (std::size_t k = 0; k < robot::kJointCount; ++k) {
       r.goal[k] = f.at(4 + k);
       r.present[k] = f.at(8 + k);
@@ -75,6 +96,73 @@ double worst_theta3_error(const robot::JointDescription& theta3, const std::vect
       worst = std::max(worst, std::abs(robot::tick_to_joint(theta3, std::stoi(rows[n].present[2])) -
                                        robot::tick_to_joint(theta3, std::stoi(rows[n - 1].goal[2]))));
   return worst;
+}
+
+// Joint k's following error in row n, rad: its present position against the goal of the cycle
+// before, as the streamer measures it; none when k was not read (Protocol 1.0 reads one servo a cycle).
+std::optional<double> joint_error(const robot::JointDescription& joint, const std::vector<LogRow>& rows, std::size_t n,
+                                  std::size_t k) {
+  if (n == 0 || rows[n].phase != "program" || rows[n - 1].phase != "program" || rows[n].present[k].empty()) return std::nullopt;
+  return std::abs(robot::tick_to_joint(joint, std::stoi(rows[n].present[k])) - robot::tick_to_joint(joint, std::stoi(rows[n - 1].goal[k])));
+}
+
+// How the revolute joints came back after a wait that ended at row `from`.
+struct Recovery {
+  std::array<double, robot::kJointCount> worst_rad{};  //!< max following error from `from` on
+  double back_s = 0;                 //!< cycles from `from` to the first after the last read over kBackShare, s
+  std::size_t reads_after_back = 0;  //!< revolute joints' reads after back_s: what the bound rests on
+};
+
+Recovery recovery(const robot::RobotDescription& robot, const std::vector<LogRow>& rows, std::size_t from, double period_s) {
+  Recovery r;
+  std::size_t last_over = 0;
+  bool over = false;
+  for (std::size_t n = from; n < rows.size(); ++n)
+    for (std::size_t k = 1; k < robot::kJointCount; ++k)
+      if (const auto e = joint_error(robot.joints[k], rows, n, k)) {
+        r.worst_rad[k] = std::max(r.worst_rad[k], *e);
+        if (*e >= kBackShare * robot.joints[k].limits.following_error) last_over = n, over = true;
+      }
+  const std::size_t back = over ? last_over + 1 : from;
+  r.back_s = static_cast<double>(back - from) * period_s;
+  for (std::size_t n = back; n < rows.size(); ++n)
+    for (std::size_t k = 1; k < robot::kJointCount; ++k) r.reads_after_back += joint_error(robot.joints[k], rows, n, k).has_value();
+  return r;
+}
+
+// The premise: theta3 moved at over half its velocity limit into row n.
+void expect_theta3_fast_at(const robot::RobotDescription& robot, const std::vector<LogRow>& rows, std::size_t n, double period_s) {
+  ASSERT_GE(n, 1u);
+  const robot::JointDescription& theta3 = robot.joints[2];
+  const double step_rad = std::abs(robot::tick_to_joint(theta3, std::stoi(rows[n].goal[2])) -
+                                   robot::tick_to_joint(theta3, std::stoi(rows[n - 1].goal[2])));
+  EXPECT_GT(step_rad / period_s, 0.5 * theta3.limits.velocity) << "the wait came while theta3 was slow";
+}
+
+// The timeline never ran faster than planned: the program's rows go through every sample in
+// order, each sent once or more, none skipped, each row's goals its sample's own.
+void expect_samples_in_order(const formats::Program& program, const std::vector<LogRow>& rows) {
+  std::optional<std::size_t> last;
+  for (const LogRow& r : rows) {
+    if (r.phase != "program") continue;
+    ASSERT_LT(r.sample, program.body.samples.size());
+    EXPECT_TRUE(last ? r.sample == *last || r.sample == *last + 1 : r.sample == 0) << "sample " << r.sample << " after " << (last ? std::to_string(*last) : "none");
+    for (std::size_t k = 0; k < robot::kJointCount; ++k)
+      EXPECT_EQ(r.goal[k], std::to_string(program.body.samples[r.sample].goal_tick[k])) << "sample " << r.sample;
+    last = r.sample;
+  }
+  EXPECT_EQ(last, program.body.samples.size() - 1);
+}
+
+// The figures, then the bound: every revolute joint back under kBackShare within kBackWithinS.
+void report_and_check(const char* what, const robot::RobotDescription& robot, const Recovery& r, double later_s) {
+  std::printf("[ figures ] %s: max following error after it theta2 %.3f, theta3 %.3f, theta4 %.3f deg (limit 5.00 deg); "
+              "every revolute joint under %.0f %% of its limit %.0f ms after it; the run ended %.0f ms later than planned\n",
+              what, r.worst_rad[1] / kDeg, r.worst_rad[2] / kDeg, r.worst_rad[3] / kDeg, kBackShare * 100, r.back_s * 1e3,
+              later_s * 1e3);
+  EXPECT_LE(r.back_s, kBackWithinS);
+  EXPECT_GE(r.reads_after_back, 30u) << "too few reads after the recovery to show it";
+  for (std::size_t k = 1; k < robot::kJointCount; ++k) EXPECT_LT(r.worst_rad[k], robot.joints[k].limits.following_error);
 }
 
 SimRun run_logged(const robot::RobotDescription& robot, const formats::Program& program, std::initializer_list<const char*> faults,
@@ -114,15 +202,12 @@ TEST_P(CatchUpOnArm, GoalsHeldBackByTheLinkLeaveNoServoBehind) {
   ASSERT_GE(best_length, 5u) << "no silence of 80 ms in the log";
   // The premise: theta3 was moving at over half its velocity limit when the silence began.
   const std::size_t start = best_end + 1 - best_length;
-  ASSERT_GE(start, 1u);
-  const double step_rad = std::abs(robot::tick_to_joint(theta3, std::stoi(rows[start].goal[2])) -
-                                   robot::tick_to_joint(theta3, std::stoi(rows[start - 1].goal[2])));
-  EXPECT_GT(step_rad / program.body.period_s, 0.5 * theta3.limits.velocity) << "the backlog came while theta3 was slow";
+  expect_theta3_fast_at(robot, rows, start, program.body.period_s);
 
   // After the silence theta3 is never over half its limit (the summary's flag). Without the hold
   // it came out 80 ms of full-speed motion behind, over its limit: the run stopped (exit 14).
-  // What stays: a servo restarted from rest trails by about a period more than before while it
-  // cruises at the planned speed (catch_up.hpp), which the bound below covers.
+  // From 100 ms on it is within two periods of motion of its lag without the fault (without the
+  // slower resume a Protocol 2.0 servo kept trailing by more than a period until the move slowed).
   const double worst = worst_theta3_error(theta3, rows, start), settled = worst_theta3_error(theta3, rows, best_end + 10);
   const double period_of_motion = theta3.limits.velocity * program.body.period_s;
   std::printf("[ figures ] %s: silence %zu cycles; theta3 following error after it: max %.3f deg, from 100 ms on %.3f deg; "
@@ -132,8 +217,75 @@ TEST_P(CatchUpOnArm, GoalsHeldBackByTheLinkLeaveNoServoBehind) {
               period_of_motion / kDeg, run.outcome.stalls.timeline_shift_s * 1e3);
   EXPECT_LT(worst, 0.5 * theta3.limits.following_error);
   EXPECT_LE(settled, lag + 2 * period_of_motion);
+  // The resume: slower than planned after the silence, then every servo back on its goal.
+  expect_samples_in_order(program, rows);
+  expect_safe_writes(robot, run.log);
+  EXPECT_GE(run.outcome.stalls.resume_ramps, 1u);
+  EXPECT_NE(run.outcome.summary.find("resumed slower: "), std::string::npos) << run.outcome.summary;
+  report_and_check((std::string(GetParam().name) + ", an 80 ms backlog").c_str(), robot,
+                   recovery(robot, rows, best_end + 1, program.body.period_s), run.outcome.stalls.timeline_shift_s);
   if (!HasFailure()) std::remove(log.c_str());
   std::remove(clean_log.c_str());
+}
+
+// scara-exec's own process stopped for 80 ms (a real host stall) while theta3 cruises, against
+// a separate scara-sim: the timeline waits at the last goal, then resumes slower.
+TEST_P(CatchUpOnArm, AfterTheExecutorStoppedFor80MsEveryJointIsBackUnderATenthWithin100Ms) {
+  const robot::RobotDescription robot = sample_robot(GetParam().path);
+  const formats::Program program = full_speed_program(robot);
+  const std::string name = std::string("sigstop-") + GetParam().name;
+  const std::string jprog = temp(name + ".jprog"), log = temp(name + ".csv");
+  {
+    auto text = formats::write_jprog(program);
+    ASSERT_TRUE(text) << text.error().describe();
+    std::ofstream(jprog) << *text;
+  }
+  std::remove(log.c_str());
+  std::vector<std::string> at_start;  // the servos rest at the first sample: the approach is one step
+  for (std::size_t k = 0; k < robot::kJointCount; ++k)
+    at_start.insert(at_start.end(), {"--fault", "position=" + std::to_string(robot.joints[k].servo.id) + ":" +
+                                                    std::to_string(program.body.samples.front().goal_tick[k])});
+  const std::string sim_out = temp(name + "-sim.out"), sim_err = temp(name + "-sim.err");
+  const auto [sim, device] = start_scara_sim(at_start, sim_out, sim_err, GetParam().path);
+  ASSERT_FALSE(device.empty()) << slurp(sim_err);
+  const std::string out = temp(name + ".out"), err = temp(name + ".err");
+  const pid_t exec = spawn({SCARA_EXEC_PATH, jprog, "--robot", GetParam().path, "--port", device, "--log", log,
+                            "--approach-fraction", "1"},
+                           out, err);
+  ASSERT_GT(exec, 0);
+  // 0.5 s into the program (its rows are flushed as they go): theta3 cruises at its limit.
+  const auto program_rows = [&] {
+    const std::string text = slurp(log);
+    std::size_t n = 0;
+    for (std::size_t at = text.find("\nprogram,"); at != std::string::npos; at = text.find("\nprogram,", at + 1)) ++n;
+    return n;
+  };
+  for (int waited_ms = 0; program_rows() < 50 && waited_ms < 20000; waited_ms += 2)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(exec, SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(80));
+  kill(exec, SIGCONT);
+  const Result r = wait_for(exec, out, err);
+  kill(sim, SIGTERM);
+  wait_for(sim, sim_out, sim_err);
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("resumed slower: "), std::string::npos) << r.out;
+
+  const std::vector<LogRow> rows = read_log(log);
+  expect_samples_in_order(program, rows);
+  // The stall: the program cycle that woke latest, at least 60 ms late.
+  std::size_t stalled = 0;
+  for (std::size_t n = 0; n < rows.size(); ++n)
+    if (rows[n].phase == "program" && rows[n].lateness_us > rows[stalled].lateness_us) stalled = n;
+  ASSERT_GE(rows[stalled].lateness_us, 60e3) << "the stop was not seen";
+  expect_theta3_fast_at(robot, rows, stalled, program.body.period_s);
+  const std::string ended = "the run ended ";
+  const std::size_t at = r.out.find(ended);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  report_and_check((std::string(GetParam().name) + ", scara-exec stopped 80 ms").c_str(), robot,
+                   recovery(robot, rows, stalled, program.body.period_s), std::stod(r.out.substr(at + ended.size())) / 1e3);
+  if (!HasFailure()) std::remove(log.c_str());
+  std::remove(jprog.c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, CatchUpOnArm, ::testing::Values(kArmV1, kArmV2),
@@ -168,6 +320,52 @@ TEST(CatchUp, TheServoBehindGoesAtItsVelocityLimitTheOthersAsPlanned) {
   const double limit_units = robot::joint_speed_to_moving_speed(robot.joints[2], robot.joints[2].limits.velocity);
   EXPECT_LE(speeds[2], limit_units);
   EXPECT_GT(speeds[2], limit_units - 1);
+}
+
+// The pattern a resume ramp sends: true moves on to the next sample, false sends this one again.
+std::vector<bool> ramp_pattern(ResumeRamp& ramp, int cycles) {
+  std::vector<bool> out;
+  for (int n = 0; n < cycles; ++n) out.push_back(ramp.advance());
+  return out;
+}
+
+TEST(ResumeRamp, OutsideARampEveryCycleMovesOn) {
+  ResumeRamp ramp;
+  EXPECT_FALSE(ramp.active());
+  for (bool next : ramp_pattern(ramp, 50)) EXPECT_TRUE(next);
+}
+
+// Rate 1/2 rising to 1: 15 of the ramp's 20 cycles move on (N + sum of N + n, over 2N), the first
+// does, none is skipped (one sample a cycle at most), no two repeats in a row (never under half
+// the rate), more repeats early than late; then every cycle moves on.
+TEST(ResumeRamp, HalfTheRateRisingToAllOfItOverTheRamp) {
+  ResumeRamp ramp;
+  ramp.start();
+  EXPECT_TRUE(ramp.active());
+  const std::vector<bool> pattern = ramp_pattern(ramp, kResumeRampPeriods);
+  EXPECT_FALSE(ramp.active());
+  const long moved_on = std::count(pattern.begin(), pattern.end(), true);
+  const int n = kResumeRampPeriods;
+  EXPECT_EQ(moved_on, (n + n * n + n * (n - 1) / 2) / (2 * n));
+  EXPECT_EQ(moved_on, 15);
+  EXPECT_TRUE(pattern.front());
+  for (std::size_t c = 1; c < pattern.size(); ++c) EXPECT_TRUE(pattern[c] || pattern[c - 1]) << "two repeats at cycle " << c;
+  const auto half = pattern.begin() + n / 2;
+  EXPECT_GT(std::count(pattern.begin(), half, false), std::count(half, pattern.end(), false));
+  for (bool next : ramp_pattern(ramp, 50)) EXPECT_TRUE(next);
+}
+
+// A wait during a ramp starts it again from half the rate; the pattern is the same every time.
+TEST(ResumeRamp, AWaitStartsItAgainAndThePatternRepeats) {
+  ResumeRamp ramp;
+  ramp.start();
+  const std::vector<bool> first = ramp_pattern(ramp, kResumeRampPeriods);
+  ramp.start();
+  ramp_pattern(ramp, 7);
+  EXPECT_EQ(ramp.cycles(), 7);
+  ramp.start();
+  EXPECT_EQ(ramp.cycles(), 0);
+  EXPECT_EQ(ramp_pattern(ramp, kResumeRampPeriods), first);
 }
 
 }  // namespace
