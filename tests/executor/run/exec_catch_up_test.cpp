@@ -22,6 +22,7 @@
 #include "exec_checks.hpp"
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
+#include "run_log_rows.hpp"
 #include "executor/dynamixel/control_table.hpp"
 #include "executor/run/catch_up.hpp"
 #include "formats/jprog.hpp"
@@ -51,38 +52,6 @@ formats::Program full_speed_program(const robot::RobotDescription& robot) {
   }
   p.body.segments = {{robot::SegmentKind::travel, -1, 0, p.body.samples.size()}};
   return p;
-}
-
-struct LogRow {
-  std::string phase;
-  std::size_t sample = 0;
-  double lateness_us = 0;
-  std::array<std::string, robot::kJointCount> goal, present;
-  double following_error = 0;
-};
-
-std::vector<LogRow> read_log(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<LogRow> rows;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    if (line.ends_with(',')) f.emplace_back();
-    LogRow r;
-    r.phase = f.at(0);
-    r.sample = std::stoul(f.at(1));
-    r.lateness_us = std::stod(f.at(3));
-    for (std::size_t k = 0; k < robot::kJointCount; ++k) {
-      r.goal[k] = f.at(4 + k);
-      r.present[k] = f.at(8 + k);
-    }
-    r.following_error = f.at(12).empty() ? 0 : std::stod(f.at(12));
-    rows.push_back(r);
-  }
-  return rows;
 }
 
 class CatchUpOnArm : public ::testing::TestWithParam<Arm> {};
@@ -137,21 +106,6 @@ void expect_theta3_fast_at(const robot::RobotDescription& robot, const std::vect
   const double step_rad = std::abs(robot::tick_to_joint(theta3, std::stoi(rows[n].goal[2])) -
                                    robot::tick_to_joint(theta3, std::stoi(rows[n - 1].goal[2])));
   EXPECT_GT(step_rad / period_s, 0.5 * theta3.limits.velocity) << "the wait came while theta3 was slow";
-}
-
-// The timeline never ran faster than planned: the program's rows go through every sample in
-// order, each sent once or more, none skipped, each row's goals its sample's own.
-void expect_samples_in_order(const formats::Program& program, const std::vector<LogRow>& rows) {
-  std::optional<std::size_t> last;
-  for (const LogRow& r : rows) {
-    if (r.phase != "program") continue;
-    ASSERT_LT(r.sample, program.body.samples.size());
-    EXPECT_TRUE(last ? r.sample == *last || r.sample == *last + 1 : r.sample == 0) << "sample " << r.sample << " after " << (last ? std::to_string(*last) : "none");
-    for (std::size_t k = 0; k < robot::kJointCount; ++k)
-      EXPECT_EQ(r.goal[k], std::to_string(program.body.samples[r.sample].goal_tick[k])) << "sample " << r.sample;
-    last = r.sample;
-  }
-  EXPECT_EQ(last, program.body.samples.size() - 1);
 }
 
 // The figures, then the bound: every revolute joint back under kBackShare within kBackWithinS.

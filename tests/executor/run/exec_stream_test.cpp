@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "exec_checks.hpp"
+#include "run_log_rows.hpp"
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
 #include "executor/dynamixel/control_table.hpp"
@@ -42,30 +43,29 @@ TEST_P(ExecStreamOnArm, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
   EXPECT_EQ(run.outcome.samples_streamed, program.body.samples.size());
   expect_safe_writes(robot, run.log);
   const std::size_t n = program.body.samples.size();
+  // The CSV has a header and one row per cycle: every sample in order, none skipped; a sample
+  // sent again after a wait (a host stall here would do it, catch_up.hpp) repeats its row.
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("phase,sample,t_s,lateness_us", 0), 0u);
+  std::vector<LogRow> rows;
+  for (const LogRow& r : read_log(csv))
+    if (r.phase == "program") rows.push_back(r);
+  expect_samples_in_order(program, rows);
+  ASSERT_GE(rows.size(), n);
   for (std::size_t k = 0; k < robot.joints.size(); ++k) {
     const std::vector<std::int32_t> goals = goals_of(run.log, robot.joints[k].servo.id);
-    ASSERT_GE(goals.size(), n);
-    // The program's goals are the last n written, in sample order.
-    for (std::size_t i = 0; i < n; ++i)
-      ASSERT_EQ(goals[goals.size() - n + i], program.body.samples[i].goal_tick[k]) << "joint " << k << " sample " << i;
+    ASSERT_GE(goals.size(), rows.size());
+    // The servos received the program's goals last, one cycle per row, in the rows' order.
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      ASSERT_EQ(goals[goals.size() - rows.size() + r], program.body.samples[rows[r].sample].goal_tick[k]) << "joint " << k << " row " << r;
     // The run ends when the last sample is sent; the servo is then within its following-error limit.
     const double limit_ticks = robot.joints[k].limits.following_error / robot::joint_units_per_tick(robot.joints[k]);
     EXPECT_NEAR(run.final_position_tick[k], program.body.samples.back().goal_tick[k], limit_ticks) << "joint " << k;
   }
   // Torque was enabled once per servo, after pre-flight.
   EXPECT_TRUE(wrote_address(run.log, motion_registers(robot.bus.protocol).torque_enable));
-  // The CSV has a header and one row per cycle, the program's rows numbered in order.
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line.rfind("phase,sample,t_s,lateness_us", 0), 0u);
-  std::size_t program_rows = 0;
-  while (std::getline(in, line))
-    if (line.rfind("program,", 0) == 0) {
-      EXPECT_EQ(line.rfind("program," + std::to_string(program_rows) + ",", 0), 0u) << line;
-      ++program_rows;
-    }
-  EXPECT_EQ(program_rows, n);
   EXPECT_NE(run.outcome.summary.find("max following error theta2"), std::string::npos);
 }
 
