@@ -27,8 +27,7 @@ constexpr std::int32_t kTargetDriveMode = 0;
 constexpr std::int32_t kTargetHomingOffset = 0;
 // The status of a PING: header, ID, length, instruction, error, model number, firmware, CRC.
 constexpr std::size_t kPingStatusBytes = 14;
-// DynamixelSDK's broadcast PING allowance per possible ID, and once (Protocol2PacketHandler::broadcastPing).
-constexpr double kBroadcastSlotUs = 3000;
+// DynamixelSDK's broadcast PING allowance once, beside the slot per ID (Protocol2PacketHandler::broadcastPing).
 constexpr double kBroadcastExtraUs = 16000;
 constexpr int kPossibleIds = protocol2::kMaxServoId + 1;
 
@@ -92,8 +91,8 @@ std::vector<int> Protocol2SetupBus::baud_rates() const {
   return {9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000};
 }
 
-double Protocol2SetupBus::broadcast_window_us(int bps) {
-  return kPossibleIds * (wire_time_us(kPingStatusBytes, bps) + kBroadcastSlotUs) + kBroadcastExtraUs;
+double Protocol2SetupBus::broadcast_window_us(int bps, int slot_us) {
+  return kPossibleIds * (wire_time_us(kPingStatusBytes, bps) + slot_us) + kBroadcastExtraUs;
 }
 
 std::optional<std::string> Protocol2SetupBus::use_baud(int bps) {
@@ -112,7 +111,8 @@ std::optional<std::vector<PingHit>> Protocol2SetupBus::broadcast_ping() {
   const auto start = MonotonicClock::now();
   if (!port_.write_all(ping)) return std::nullopt;
   const auto deadline = start + std::chrono::microseconds(static_cast<std::int64_t>(
-                                    wire_time_us(ping.size(), bps_) + broadcast_window_us(bps_) + turnaround_us_));
+                                    wire_time_us(ping.size(), bps_) + broadcast_window_us(bps_, scan_wait_us_.value_or(kBroadcastSlotUs)) +
+                                    turnaround_us_));
   // The servo's framing: a status whose CRC fails is still returned, with the ID it names, so
   // that two servos answering at once are told from silence.
   protocol2::PacketFramer framer(protocol2::PacketFramer::Mode::consume);

@@ -11,8 +11,10 @@ namespace scara::executor {
 
 class Protocol2SetupBus final : public SetupBus {
  public:
-  //! turnaround_us: USB and OS allowance per reply, as for scara-exec.
-  Protocol2SetupBus(SerialPort& port, int turnaround_us) : port_(port), turnaround_us_(turnaround_us) {}
+  //! turnaround_us: USB and OS allowance per reply, as for scara-exec. scan_wait_us: the
+  //! broadcast PING's slot per possible ID beyond its status's wire time; nothing: kBroadcastSlotUs.
+  Protocol2SetupBus(SerialPort& port, int turnaround_us, std::optional<int> scan_wait_us = std::nullopt)
+      : port_(port), turnaround_us_(turnaround_us), scan_wait_us_(scan_wait_us) {}
   std::string_view protocol() const override { return "Protocol 2.0"; }
   std::vector<int> baud_rates() const override;
   std::optional<std::string> use_baud(int bps) override;
@@ -27,15 +29,18 @@ class Protocol2SetupBus final : public SetupBus {
   std::string describe_mode(const FoundServo& servo) const override;
   std::string describe_value(Setting setting, std::int32_t value, const robot::ServoModel& model) const override;
 
+  //! DynamixelSDK's broadcast PING slot per possible ID (docs/dynamixel.md).
+  static constexpr int kBroadcastSlotUs = 3000;
   //! How long the statuses to one broadcast PING may take at bps: the wire time of a PING status
-  //! per possible ID plus 3 ms per ID and 16 ms, DynamixelSDK's allowance (docs/dynamixel.md).
-  static double broadcast_window_us(int bps);
+  //! and slot_us per possible ID, and 16 ms; with kBroadcastSlotUs, DynamixelSDK's allowance.
+  static double broadcast_window_us(int bps, int slot_us = kBroadcastSlotUs);
 
  private:
   //! The IDs whose status to one broadcast PING came, and those whose status came damaged.
   std::optional<std::vector<PingHit>> broadcast_ping();
   SerialPort& port_;
   int turnaround_us_;
+  std::optional<int> scan_wait_us_;
   int bps_ = 0;
   std::optional<Bus> bus_;  //!< at bps_; set by use_baud(), which comes first
 };

@@ -145,10 +145,17 @@ std::string_view Protocol1SetupBus::discovery_method() const {
 }
 
 Expected<std::vector<PingHit>, std::string> Protocol1SetupBus::discover(std::span<const std::uint8_t> ids) {
-  // One pass at the usual timeouts; `late` says bytes came after their PING's timeout (a slow
-  // host or USB link), so that an answer may have been missed.
+  // One pass at the scan's wait (the usual timeouts unless scan_wait_us); `late` says bytes came
+  // after their PING's timeout (a slow host or USB link, a long Return Delay Time), so that an
+  // answer may have been missed: also one that came while the next ID's PING was answered.
   const auto pass = [&](Bus& bus, bool& late) -> Expected<std::vector<PingHit>, std::string> {
     std::vector<PingHit> hits;
+    const auto late_replies = [&] {
+      std::size_t n = 0;
+      for (std::uint8_t id : ids) n += bus.late_replies(id);
+      return n;
+    };
+    const std::size_t late_before = late_replies();
     for (std::uint8_t id : ids) {
       const std::size_t bytes_before = bus.traffic().bytes_in;
       auto r = bus.ping(id);
@@ -158,15 +165,19 @@ Expected<std::vector<PingHit>, std::string> Protocol1SetupBus::discover(std::spa
       else if (r.error().kind == BusFailure::Kind::io) return Unexpected(r.error().describe());
       else if (bus.traffic().bytes_in > bytes_before || bus.late_replies(id) > 0) late = true;
     }
+    if (late_replies() > late_before) late = true;
     return hits;
   };
   bool late = false;
+  const ReplyTiming usual{bps_, kLongestReturnDelayUs, turnaround_us_};
+  if (scan_wait_us_) bus_.emplace(port_, ReplyTiming{bps_, 0, *scan_wait_us_});
   auto hits = pass(*bus_, late);
+  if (scan_wait_us_) bus_.emplace(port_, usual);
   if (!hits || !late) return hits;
   // The pass again, waiting longer: slower, and only when the first one met a late reply.
   bus_.emplace(port_, ReplyTiming{bps_, kLongestReturnDelayUs, kPatientTurnaroundUs + 4 * turnaround_us_});
   hits = pass(*bus_, late);
-  bus_.emplace(port_, ReplyTiming{bps_, kLongestReturnDelayUs, turnaround_us_});
+  bus_.emplace(port_, usual);
   return hits;
 }
 
