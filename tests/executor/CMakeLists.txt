@@ -26,18 +26,20 @@ scara_executor_tests(executor_tests
   sim/protocol2_servo_test.cpp
   sim/sim_faults_test.cpp
   sim/sim_pty_test.cpp)
-scara_executor_tests(executor_setup_tests setup/exec_setup_test.cpp)
-scara_executor_tests(executor_setup_protocol2_tests setup/exec_setup_protocol2_test.cpp)
+scara_executor_tests(executor_setup_tests
+  setup/exec_setup_cli_test.cpp
+  setup/exec_setup_test.cpp
+  setup/exec_setup_protocol2_test.cpp)
 # One streaming run over a pty at a time (RESOURCE_LOCK scara_pty): two simulated buses and
-# their executors would race for the cores at 10 ms periods. Set-up over a pty (a lock per
-# protocol) only scans and writes, at generous reply allowances, so it runs beside another pty
-# test and the tests that do not touch one (ctest -j2). A parallel build can still stall a pty
-# long enough to look like a silent servo: run the suite on a quiet machine.
-# COST: the pty chains are the suite's longest path, so ctest starts them first even without the
-# timings of an earlier run (a fresh clone).
+# their executors would race for the cores at 10 ms periods. A set-up test only scans and
+# writes, at generous reply allowances (a reply that comes late makes a scan repeat patiently),
+# on a simulator and pty of its own with files named by its process: no lock, so it runs beside
+# any other test, set-up or streaming (ctest -j2). A parallel build can still stall a pty long
+# enough to look like a silent servo: run the suite on a quiet machine.
+# COST: the pty chains and the longest set-up tests are the suite's longest path, so ctest starts
+# them first even without the timings of an earlier run (a fresh clone).
 gtest_discover_tests(executor_tests PROPERTIES RESOURCE_LOCK scara_pty COST 20)
-gtest_discover_tests(executor_setup_tests PROPERTIES RESOURCE_LOCK scara_setup_pty COST 40)
-gtest_discover_tests(executor_setup_protocol2_tests PROPERTIES RESOURCE_LOCK scara_setup2_pty COST 40)
+gtest_discover_tests(executor_setup_tests PROPERTIES COST 40)
 
 # Streaming benchmark (prints figures); ctest runs it only for 2 s to keep it building and working.
 add_executable(exec_bench run/exec_bench.cpp)

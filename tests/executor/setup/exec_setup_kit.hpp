@@ -1,10 +1,12 @@
 #pragma once
-// Shared by the `scara-exec setup` tests (exec_setup_test.cpp, exec_setup_protocol2_test.cpp): the
-// simulator on a pty, the CLI run with stdin from /dev/null or a terminal, the instruction log.
+// Shared by the `scara-exec setup` tests (exec_setup_cli_test.cpp over both protocols,
+// exec_setup_test.cpp, exec_setup_protocol2_test.cpp): the simulator on a pty, the CLI run with
+// stdin from /dev/null or a terminal, the instruction log, the checks of a set-up chain.
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <pty.h>
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <thread>
@@ -12,11 +14,33 @@
 #include "exec_fixture.hpp"
 #include "exec_process.hpp"
 #include "base/exit_codes.hpp"
+#include "executor/dynamixel/control_table.hpp"
+#include "executor/run/preflight.hpp"
+#include "formats/jprog.hpp"
 #include "robot/joints.hpp"
 
 namespace scara::executor::testing {
 
 using namespace std::chrono_literals;
+
+//! The scan's wait per ID (--scan-wait-us) in the tests: the simulator's servos answer within
+//! their Return Delay Time (500 us from the factory) and a pty's latency, so neither the default
+//! 508 us plus turnaround per PING nor the broadcast's 3 ms per ID is what a test checks; the
+//! defaults run in SetupCli.DecliningAtThePromptWritesNothing.
+inline constexpr int kTestScanWaitUs = 2000;
+
+//! `scara-exec setup` on the pty of sim with the description robot_path, the test allowances
+//! (the scan's wait unless extra gives one) and two rates (every servo the tests make is at one
+//! of them), then extra.
+inline std::vector<std::string> setup_args(const std::string& robot_path, const PtySimulator& sim,
+                                           const std::vector<std::string>& extra, const std::string& rates = "57600,1000000") {
+  std::vector<std::string> args{SCARA_EXEC_PATH, "setup", "--robot", robot_path, "--port", sim.device_path(),
+                                "--baud-rates", rates, "--turnaround-us", std::to_string(kTestTurnaroundUs)};
+  if (std::find(extra.begin(), extra.end(), "--scan-wait-us") == extra.end())
+    args.insert(args.end(), {"--scan-wait-us", std::to_string(kTestScanWaitUs)});
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
 
 inline std::unique_ptr<PtySimulator> start_sim(std::vector<SimServoSpec> servos) {
   PtySimOptions o;
@@ -115,6 +139,58 @@ class OneAtATimePerson {
   std::map<std::size_t, std::vector<std::vector<std::size_t>>> wrong_first_;
   std::map<std::size_t, std::size_t> asked_;
 };
+
+// Nothing moved: no goal, no torque, no speed or profile ever written.
+inline void expect_nothing_moved(const PtySimulator& sim, robot::Protocol protocol) {
+  const std::vector<LoggedInstruction> log = sim.instructions();
+  EXPECT_TRUE(goals_written(log).empty());
+  const std::vector<std::uint16_t> never = protocol == robot::Protocol::v1
+                                               ? std::vector<std::uint16_t>{reg::kTorqueEnable, reg::kMovingSpeed}
+                                               : std::vector<std::uint16_t>{reg2::kTorqueEnable, reg2::kGoalPosition, reg2::kProfileVelocity};
+  for (const std::uint16_t address : never) EXPECT_FALSE(wrote_address(log, address)) << "address " << address;
+}
+
+// The chain passes scara-exec's pre-flight (reads only) with a program for the description:
+// 1.0 the sample program, 2.0 the golden compiled for scara-x.yaml.
+inline void expect_preflight_passes(const PtySimulator& sim, const std::string& robot_path) {
+  const robot::RobotDescription robot = sample_robot(robot_path.c_str());
+  formats::Program program;
+  if (robot.bus.protocol == robot::Protocol::v2) {
+    auto golden = formats::load_jprog(SCARA_SAMPLES_DIR "/golden/part-with-hole-x.jprog");
+    ASSERT_TRUE(golden) << golden.error().describe();
+    program = std::move(*golden);
+  } else {
+    program = sample_program(robot);
+  }
+  auto port = SerialPort::open(sim.device_path(), robot.bus.baud_rate);
+  ASSERT_TRUE(port);
+  Bus bus(*port, {robot.bus.baud_rate, 0, kTestTurnaroundUs}, robot.bus.protocol);
+  auto report = check_servos(bus, robot, program.body);
+  EXPECT_TRUE(report) << (report ? "" : report.error().message);
+}
+
+// A register of servo k (chain order) as the servo holds it; the 4-byte ones are signed.
+inline std::int64_t reg_of(PtySimulator& sim, robot::Protocol protocol, std::size_t k, std::uint16_t address, std::uint16_t size) {
+  std::vector<std::uint8_t> bytes;
+  if (protocol == robot::Protocol::v1)
+    sim.with_chain([&](Protocol1SimChain& chain) {
+      return chain.servos()[k].read(static_cast<std::uint8_t>(address), static_cast<std::uint8_t>(size), bytes);
+    });
+  else
+    sim.with_chain([&](Protocol2SimChain& chain) { return chain.servos()[k].read(address, size, bytes); });
+  if (bytes.size() != size) throw std::runtime_error("register out of the control table");
+  std::uint32_t raw = 0;
+  for (std::size_t i = size; i-- > 0;) raw = (raw << 8) | bytes[i];
+  return size == 4 ? static_cast<std::int64_t>(static_cast<std::int32_t>(raw)) : static_cast<std::int64_t>(raw);
+}
+
+// Writes one byte into servo k's control table behind the bus's back (as a person with another tool would).
+inline void poke(PtySimulator& sim, robot::Protocol protocol, std::size_t k, std::uint16_t address, std::uint8_t value) {
+  if (protocol == robot::Protocol::v1)
+    sim.with_chain([&](Protocol1SimChain& chain) { return chain.servos()[k].write(static_cast<std::uint8_t>(address), std::span(&value, 1)); });
+  else
+    sim.with_chain([&](Protocol2SimChain& chain) { return chain.servos()[k].write(address, std::span(&value, 1)); });
+}
 
 // A second run with the same arguments finds nothing to change and writes nothing.
 inline void expect_second_run_changes_nothing(const PtySimulator& sim, const std::vector<std::string>& args) {
