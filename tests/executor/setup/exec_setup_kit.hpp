@@ -26,7 +26,7 @@ using namespace std::chrono_literals;
 //! The scan's wait per ID (--scan-wait-us) in the tests: the simulator's servos answer within
 //! their Return Delay Time (500 us from the factory) and a pty's latency, so neither the default
 //! 508 us plus turnaround per PING nor the broadcast's 3 ms per ID is what a test checks; the
-//! defaults run in SetupCli.DecliningAtThePromptWritesNothing.
+//! defaults run in SetupCli.AServoNotInTheDescriptionIsListedAndLeftAlone.
 inline constexpr int kTestScanWaitUs = 2000;
 
 //! `scara-exec setup` on the pty of sim with the description robot_path, the test allowances

@@ -122,10 +122,16 @@ TEST(SetupCli, AServoNotInTheDescriptionIsListedAndLeftAlone) {
   spare.id = 9;
   servos.push_back(spare);
   auto sim = start_sim(servos);
-  const Result r = run_setup(setup_args(kRobotPath, *sim, {"--apply", "--yes"}, "1000000"));
+  // At the scan's default waits (508 us and the turnaround per PING, 3 ms per ID of the broadcast).
+  std::vector<std::string> args = setup_args(kRobotPath, *sim, {"--apply", "--yes"}, "1000000");
+  const auto wait = std::find(args.begin(), args.end(), "--scan-wait-us");
+  ASSERT_NE(wait, args.end());
+  args.erase(wait, wait + 2);
+  const Result r = run_setup(args);
   ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
   EXPECT_NE(r.out.find("not in the description: the AX-12A answering as ID 9 at 1000000 bps (left as it is)"), std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("done: the chain matches the description"), std::string::npos) << r.out;
   for (const LoggedInstruction& e : sim->instructions())
     EXPECT_FALSE(e.packet.id == 9 && e.packet.code == static_cast<std::uint8_t>(Instruction::write)) << format_instruction(e);
 }
@@ -140,16 +146,10 @@ TEST(SetupCli, StoppingAtAPromptExitsInterrupted) {
 }
 
 TEST(SetupCli, DecliningAtThePromptWritesNothing) {
-  // The scan's default waits (508 us and the turnaround per PING, 3 ms per ID of the broadcast).
   auto sim = start_sim(arm({"factory=1", "factory=4"}));
-  std::vector<std::string> args = setup_args(kRobotPath, *sim, {"--apply"});
-  const auto wait = std::find(args.begin(), args.end(), "--scan-wait-us");
-  args.erase(wait, wait + 2);
-  const Result r = run_on_terminal(args, [](const std::string&) -> std::string { return "n"; }, 1);
+  const Result r = run_on_terminal(setup_args(kRobotPath, *sim, {"--apply"}), [](const std::string&) -> std::string { return "n"; }, 1);
   EXPECT_EQ(r.exit_code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("Write these changes to the servos? [y/N] nothing written"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("found: ID 1 at 57600 bps: MX-28"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("found: ID 2 at 1000000 bps: MX-28"), std::string::npos) << r.out;
   EXPECT_FALSE(wrote_anything(sim->instructions()));
 }
 
