@@ -52,7 +52,7 @@ protocol2::Packet reply(const std::vector<SimReply>& replies) {
   return s.at(0);
 }
 
-TEST(ServoSim2, PingGivesModelAndFirmwareAndReadsUseTheTable) {
+TEST(ServoSim, PingGivesModelAndFirmwareAndReadsUseTheTable) {
   Protocol2SimChain chain({spec(1, "XL430-W250", 0, true), spec(2, "XM430-W350", 2048)});
   const protocol2::Packet ping = reply(chain.execute(instruction(2, Instruction2::ping, {}), 0));
   EXPECT_TRUE(ping.is_status());
@@ -63,7 +63,7 @@ TEST(ServoSim2, PingGivesModelAndFirmwareAndReadsUseTheTable) {
   EXPECT_EQ(int32_of(limit.parameters), 350);
 }
 
-TEST(ServoSim2, MovesAtProfileVelocityInExtendedPositionMode) {
+TEST(ServoSim, MovesAtProfileVelocityInExtendedPositionMode) {
   Protocol2SimChain chain({spec(1, "XL430-W250", 0, true)});
   EXPECT_EQ(reply(chain.execute(instruction(1, Instruction2::write, write_params(reg2::kTorqueEnable, 1, 1)), 0)).error, 0);
   // Profile Velocity 131 (30 rpm) and Goal Position -8192 (two turns back) in one write.
@@ -78,7 +78,7 @@ TEST(ServoSim2, MovesAtProfileVelocityInExtendedPositionMode) {
   EXPECT_LT(int32_of(present.parameters), -2000) << "signed in Extended Position mode";
 }
 
-TEST(ServoSim2, ErrorNumbersForBadWrites) {
+TEST(ServoSim, ErrorNumbersForBadWrites) {
   Protocol2SimChain chain({spec(2, "XM430-W350", 2048)});
   const auto write = [&](Bytes p) { return reply(chain.execute(instruction(2, Instruction2::write, std::move(p)), 0)).error; };
   EXPECT_EQ(write(write_params(reg2::kGoalPosition, 5000, 4)), static_cast<std::uint8_t>(ErrorNumber::data_range)) << "Position mode: 0..4095";
@@ -92,7 +92,7 @@ TEST(ServoSim2, ErrorNumbersForBadWrites) {
   EXPECT_EQ(unknown.error, static_cast<std::uint8_t>(ErrorNumber::instruction));
 }
 
-TEST(ServoSim2, OverloadRaisesTheAlertAndShutsDownUntilReboot) {
+TEST(ServoSim, OverloadRaisesTheAlertAndShutsDownUntilReboot) {
   SimServoSpec s = spec(3, "XM430-W350", 2048);
   s.faults.overload_at_s = 0.5;
   Protocol2SimChain chain({s});
@@ -105,7 +105,7 @@ TEST(ServoSim2, OverloadRaisesTheAlertAndShutsDownUntilReboot) {
             protocol2::kAlertBit | static_cast<std::uint8_t>(ErrorNumber::result_fail));
 }
 
-TEST(ServoSim2, SyncReadAnswersInListedOrderAndASilentServoHoldsBackTheRest) {
+TEST(ServoSim, SyncReadAnswersInListedOrderAndASilentServoHoldsBackTheRest) {
   SimServoSpec silent = spec(2, "XM430-W350", 2048);
   silent.faults.silent_after_s = 1.0;
   Protocol2SimChain chain({spec(1, "XL430-W250", 100, true), silent, spec(3, "XM430-W350", 3000)});
@@ -123,7 +123,7 @@ TEST(ServoSim2, SyncReadAnswersInListedOrderAndASilentServoHoldsBackTheRest) {
   EXPECT_EQ(after[0].id, 1);
 }
 
-TEST(ServoSim2, ABadCrcIsAnsweredWithTheCrcError) {
+TEST(ServoSim, ABadCrcIsAnsweredWithTheCrcError) {
   Protocol2SimChain chain({spec(4, "XL430-W250", 2048)});
   const protocol2::Packet r = reply(chain.answer_bad_crc(instruction(4, Instruction2::read, read_params(132, 4)), 0));
   EXPECT_EQ(r.error, static_cast<std::uint8_t>(ErrorNumber::crc));
