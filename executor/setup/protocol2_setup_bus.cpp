@@ -111,8 +111,8 @@ std::optional<std::vector<PingHit>> Protocol2SetupBus::broadcast_ping() {
   const auto start = MonotonicClock::now();
   if (!port_.write_all(ping)) return std::nullopt;
   const auto deadline = start + std::chrono::microseconds(static_cast<std::int64_t>(
-                                    wire_time_us(ping.size(), bps_) + broadcast_window_us(bps_, scan_wait_us_.value_or(kBroadcastSlotUs)) +
-                                    turnaround_us_));
+                                    wire_time_us(ping.size(), bps_) +
+                                    broadcast_window_us(bps_, broadcast_slot_us_.value_or(kBroadcastSlotUs)) + turnaround_us_));
   // The servo's framing: a status whose CRC fails is still returned, with the ID it names, so
   // that two servos answering at once are told from silence.
   protocol2::PacketFramer framer(protocol2::PacketFramer::Mode::consume);

@@ -11,10 +11,10 @@ namespace scara::executor {
 
 class Protocol2SetupBus final : public SetupBus {
  public:
-  //! turnaround_us: USB and OS allowance per reply, as for scara-exec. scan_wait_us: the
-  //! broadcast PING's slot per possible ID beyond its status's wire time; nothing: kBroadcastSlotUs.
-  Protocol2SetupBus(SerialPort& port, int turnaround_us, std::optional<int> scan_wait_us = std::nullopt)
-      : port_(port), turnaround_us_(turnaround_us), scan_wait_us_(scan_wait_us) {}
+  //! turnaround_us: USB and OS allowance per reply, as for scara-exec. broadcast_slot_us:
+  //! the broadcast PING's wait per possible ID beyond its status's wire time; nothing: kBroadcastSlotUs.
+  Protocol2SetupBus(SerialPort& port, int turnaround_us, std::optional<int> broadcast_slot_us = std::nullopt)
+      : port_(port), turnaround_us_(turnaround_us), broadcast_slot_us_(broadcast_slot_us) {}
   std::string_view protocol() const override { return "Protocol 2.0"; }
   std::vector<int> baud_rates() const override;
   std::optional<std::string> use_baud(int bps) override;
@@ -40,7 +40,7 @@ class Protocol2SetupBus final : public SetupBus {
   std::optional<std::vector<PingHit>> broadcast_ping();
   SerialPort& port_;
   int turnaround_us_;
-  std::optional<int> scan_wait_us_;
+  std::optional<int> broadcast_slot_us_;
   int bps_ = 0;
   std::optional<Bus> bus_;  //!< at bps_; set by use_baud(), which comes first
 };

@@ -145,7 +145,7 @@ std::string_view Protocol1SetupBus::discovery_method() const {
 }
 
 Expected<std::vector<PingHit>, std::string> Protocol1SetupBus::discover(std::span<const std::uint8_t> ids) {
-  // One pass at the scan's wait (the usual timeouts unless scan_wait_us); `late` says bytes came
+  // One pass at the PING wait (the usual timeouts unless ping_wait_us); `late` says bytes came
   // after their PING's timeout (a slow host or USB link, a long Return Delay Time), so that an
   // answer may have been missed: also one that came while the next ID's PING was answered.
   const auto pass = [&](Bus& bus, bool& late) -> Expected<std::vector<PingHit>, std::string> {
@@ -170,9 +170,9 @@ Expected<std::vector<PingHit>, std::string> Protocol1SetupBus::discover(std::spa
   };
   bool late = false;
   const ReplyTiming usual{bps_, kLongestReturnDelayUs, turnaround_us_};
-  if (scan_wait_us_) bus_.emplace(port_, ReplyTiming{bps_, 0, *scan_wait_us_});
+  if (ping_wait_us_) bus_.emplace(port_, ReplyTiming{bps_, 0, *ping_wait_us_});
   auto hits = pass(*bus_, late);
-  if (scan_wait_us_) bus_.emplace(port_, usual);
+  if (ping_wait_us_) bus_.emplace(port_, usual);
   if (!hits || !late) return hits;
   // The pass again, waiting longer: slower, and only when the first one met a late reply.
   bus_.emplace(port_, ReplyTiming{bps_, kLongestReturnDelayUs, kPatientTurnaroundUs + 4 * turnaround_us_});

@@ -118,11 +118,11 @@ const robot::ServoModel* model_on(robot::Protocol protocol, std::uint16_t model_
 //! Protocol 1.0 through the Bus (executor/dynamixel/bus.hpp) on an open serial port.
 class Protocol1SetupBus final : public SetupBus {
  public:
-  //! turnaround_us: USB and OS allowance per reply, as for scara-exec. scan_wait_us: how long
-  //! discover() waits for each ID beyond the PING's wire time; nothing: the longest Return Delay
-  //! Time plus the turnaround.
-  Protocol1SetupBus(SerialPort& port, int turnaround_us, std::optional<int> scan_wait_us = std::nullopt)
-      : port_(port), turnaround_us_(turnaround_us), scan_wait_us_(scan_wait_us) {}
+  //! turnaround_us: USB and OS allowance per reply, as for scara-exec. ping_wait_us: how long
+  //! each PING of discover() waits beyond its and its status's wire time; nothing: the longest
+  //! Return Delay Time plus the turnaround.
+  Protocol1SetupBus(SerialPort& port, int turnaround_us, std::optional<int> ping_wait_us = std::nullopt)
+      : port_(port), turnaround_us_(turnaround_us), ping_wait_us_(ping_wait_us) {}
   std::string_view protocol() const override { return "Protocol 1.0"; }
   std::vector<int> baud_rates() const override;
   std::optional<std::string> use_baud(int bps) override;
@@ -140,7 +140,7 @@ class Protocol1SetupBus final : public SetupBus {
  private:
   SerialPort& port_;
   int turnaround_us_;
-  std::optional<int> scan_wait_us_;
+  std::optional<int> ping_wait_us_;
   int bps_ = 0;
   std::optional<Bus> bus_;  //!< at bps_; set by use_baud(), which comes first
 };

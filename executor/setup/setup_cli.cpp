@@ -27,7 +27,8 @@ namespace {
 
 const char* kSetupUsage =
     "usage: scara-exec setup --robot R.yaml (--port DEV | --sim [--factory]) [--apply [--yes]]\n"
-    "                        [--baud-rates BPS,BPS...] [--turnaround-us N] [--scan-wait-us N]\n"
+    "                        [--baud-rates BPS,BPS...] [--turnaround-us N]\n"
+    "                        [--ping-wait-us N] [--broadcast-slot-us N]\n"
     "Scans the bus at every standard rate for IDs 0-252 in both protocols (1.0: a PING per ID; 2.0: one\n"
     "broadcast PING), lists the servos found, and shows what must change for the chain to match R.yaml\n"
     "(ID, baud rate, return delay, mode and limits: angle limits in 1.0, Operating Mode and position\n"
@@ -43,11 +44,12 @@ const char* kSetupUsage =
     "  --factory           with --sim: every simulated servo as it left the factory (ID 1, factory rate)\n"
     "  --baud-rates LIST   scan only these rates, e.g. 57600,1000000 (default: all standard rates)\n"
     "  --turnaround-us N   USB/OS latency allowed per reply (default 3000)\n"
-    "  --scan-wait-us N    how long the scan waits for each ID beyond the wire time (default: 1.0 the\n"
-    "                      longest return delay 508 plus the turnaround per PING; 2.0 the broadcast's 3000\n"
-    "                      per ID). Shorter scans faster for servos known to answer at once; a 1.0 reply\n"
-    "                      that comes late makes the rate scanned again patiently, a 2.0 servo answering\n"
-    "                      after the window is missed\n"
+    "  --ping-wait-us N    1.0 scan: how long each PING waits beyond the wire time (default: the longest\n"
+    "                      return delay, 508, plus the turnaround); a reply that comes later makes that\n"
+    "                      rate's scan run again, waiting 20 ms and four turnarounds per ID\n"
+    "  --broadcast-slot-us N  2.0 scan: the broadcast PING's wait per possible ID beyond the wire time\n"
+    "                      (default 3000, DynamixelSDK's); a status after the window is missed\n"
+    "                      (both shorter: a quicker scan for servos known to answer at once)\n"
     "Exit codes: 0 done (or nothing to change), 2 usage (also: asked to apply without a terminal and\n"
     "without --yes), 3 bad description or port, 10 a servo that cannot be set up (unknown model, torque\n"
     "on, EEPROM locked, colliding servos not in the description), 11 no servo found or a needed servo\n"
@@ -102,12 +104,12 @@ int run_setup_command(int argc, const char* const* argv, std::ostream& out, std:
                       const SimulatedChainStarter& start_sim) {
   std::string robot_path, port_path, rates_text;
   int turnaround_us = 3000;
-  std::optional<int> scan_wait_us;
+  std::optional<int> ping_wait_us, broadcast_slot_us;
   po::options_description desc("setup options");
   desc.add_options()("help,h", "usage")("robot", po::value(&robot_path), "robot description")(
       "port", po::value(&port_path), "serial device")("apply", "write")("yes", "do not ask")(
       "baud-rates", po::value(&rates_text), "rates")("turnaround-us", po::value(&turnaround_us), "us")(
-      "scan-wait-us", po::value<int>(), "us")(
+      "ping-wait-us", po::value<int>(), "us")("broadcast-slot-us", po::value<int>(), "us")(
       "sim", "simulator")("factory", "factory servos");
   po::variables_map vm;
   if (auto problem = unusable_argument(argc, argv)) {
@@ -148,10 +150,11 @@ int run_setup_command(int argc, const char* const* argv, std::ostream& out, std:
     err << "scara-exec setup: --turnaround-us must be within 0..1000000\n";
     return kExitUsage;
   }
-  if (vm.count("scan-wait-us")) {
-    scan_wait_us = vm["scan-wait-us"].as<int>();
-    if (*scan_wait_us < 0 || *scan_wait_us > 1000000) {
-      err << "scara-exec setup: --scan-wait-us must be within 0..1000000\n";
+  for (auto [name, wait] : {std::pair{"ping-wait-us", &ping_wait_us}, std::pair{"broadcast-slot-us", &broadcast_slot_us}}) {
+    if (!vm.count(name)) continue;
+    *wait = vm[name].as<int>();
+    if (**wait < 0 || **wait > 1000000) {
+      err << "scara-exec setup: --" << name << " must be within 0..1000000\n";
       return kExitUsage;
     }
   }
@@ -191,8 +194,8 @@ int run_setup_command(int argc, const char* const* argv, std::ostream& out, std:
   }
   // The description's protocol is set up; the other one's servos are looked for too, listed and
   // left alone (a bus may hold both; the description cannot).
-  Protocol1SetupBus bus1(*port, turnaround_us, scan_wait_us);
-  Protocol2SetupBus bus2(*port, turnaround_us, scan_wait_us);
+  Protocol1SetupBus bus1(*port, turnaround_us, ping_wait_us);
+  Protocol2SetupBus bus2(*port, turnaround_us, broadcast_slot_us);
   const bool v2 = robot->bus.protocol == robot::Protocol::v2;
   SetupBus& bus = v2 ? static_cast<SetupBus&>(bus2) : bus1;
   SetupBus& other_bus = v2 ? static_cast<SetupBus&>(bus1) : bus2;

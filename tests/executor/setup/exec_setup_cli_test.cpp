@@ -287,7 +287,8 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{&kProtocol1, "AskWithoutTerminal", {}, {"--apply"}, kExitUsage, "refusing to ask on a standard input that is not a terminal"},
         Refusal{&kProtocol1, "YesWithoutApply", {}, {"--yes"}, kExitUsage, "--yes only goes with --apply"},
         Refusal{&kProtocol1, "BadRates", {}, {}, kExitUsage, "--baud-rates must be rates in bps", "57600,fast"},
-        Refusal{&kProtocol1, "BadScanWait", {}, {"--scan-wait-us", "2000000"}, kExitUsage, "--scan-wait-us must be within 0..1000000"}),
+        Refusal{&kProtocol1, "BadPingWait", {}, {"--ping-wait-us", "2000000"}, kExitUsage, "--ping-wait-us must be within 0..1000000"},
+        Refusal{&kProtocol1, "BadBroadcastSlot", {}, {"--broadcast-slot-us", "1000001"}, kExitUsage, "--broadcast-slot-us must be within 0..1000000"}),
     [](const ::testing::TestParamInfo<Refusal>& info) { return std::string(info.param.arm->name) + "_" + info.param.name; });
 
 }  // namespace

@@ -23,21 +23,24 @@ namespace scara::executor::testing {
 
 using namespace std::chrono_literals;
 
-//! The scan's wait per ID (--scan-wait-us) in the tests: the simulator's servos answer within
-//! their Return Delay Time (500 us from the factory) and a pty's latency, so neither the default
-//! 508 us plus turnaround per PING nor the broadcast's 3 ms per ID is what a test checks; the
-//! defaults run in SetupCli.AServoNotInTheDescriptionIsListedAndLeftAlone.
-inline constexpr int kTestScanWaitUs = 2000;
+//! The scan's waits in the tests, as neither the default 508 us plus turnaround per PING nor the
+//! broadcast's 3 ms per ID is what a test checks (the defaults run in
+//! SetupCli.AServoNotInTheDescriptionIsListedAndLeftAlone). A 1.0 PING (--ping-wait-us) waits
+//! for a Return Delay Time of 500 us (the factory's) and a pty's latency on a loaded machine: a
+//! reply after it costs a patient pass of about 10 s. The broadcast (--broadcast-slot-us) has
+//! one deadline for all its statuses, which the simulator sends at once in ID order.
+inline constexpr int kTestPingWaitUs = 3000;
+inline constexpr int kTestBroadcastSlotUs = 500;
 
 //! `scara-exec setup` on the pty of sim with the description robot_path, the test allowances
-//! (the scan's wait unless extra gives one) and two rates (every servo the tests make is at one
+//! (the scan's waits unless extra gives one) and two rates (every servo the tests make is at one
 //! of them), then extra.
 inline std::vector<std::string> setup_args(const std::string& robot_path, const PtySimulator& sim,
                                            const std::vector<std::string>& extra, const std::string& rates = "57600,1000000") {
   std::vector<std::string> args{SCARA_EXEC_PATH, "setup", "--robot", robot_path, "--port", sim.device_path(),
                                 "--baud-rates", rates, "--turnaround-us", std::to_string(kTestTurnaroundUs)};
-  if (std::find(extra.begin(), extra.end(), "--scan-wait-us") == extra.end())
-    args.insert(args.end(), {"--scan-wait-us", std::to_string(kTestScanWaitUs)});
+  for (const auto& [option, us] : {std::pair{"--ping-wait-us", kTestPingWaitUs}, std::pair{"--broadcast-slot-us", kTestBroadcastSlotUs}})
+    if (std::find(extra.begin(), extra.end(), option) == extra.end()) args.insert(args.end(), {option, std::to_string(us)});
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }

@@ -119,7 +119,7 @@ TEST(SetupSim, TheDiscoveryFindsEveryServoAtARateAndTellsACollisionFromNoise) {
   auto sim = start_sim(arm_x({"factory=2", "factory=3", "baud=4:1"}));
   auto port = SerialPort::open(sim->device_path(), 57600);
   ASSERT_TRUE(port);
-  Protocol2SetupBus bus(*port, kTestTurnaroundUs, kTestScanWaitUs);
+  Protocol2SetupBus bus(*port, kTestTurnaroundUs, kTestBroadcastSlotUs);
   ASSERT_FALSE(bus.use_baud(57600));
   const std::vector<std::uint8_t> ids = scan_ids(sample_robot(kArmV2.path));
   const auto found = bus.discover(ids);

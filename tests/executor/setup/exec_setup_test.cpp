@@ -124,9 +124,11 @@ TEST(SetupCli, AServoNotInTheDescriptionIsListedAndLeftAlone) {
   auto sim = start_sim(servos);
   // At the scan's default waits (508 us and the turnaround per PING, 3 ms per ID of the broadcast).
   std::vector<std::string> args = setup_args(kRobotPath, *sim, {"--apply", "--yes"}, "1000000");
-  const auto wait = std::find(args.begin(), args.end(), "--scan-wait-us");
-  ASSERT_NE(wait, args.end());
-  args.erase(wait, wait + 2);
+  for (const char* option : {"--ping-wait-us", "--broadcast-slot-us"}) {
+    const auto wait = std::find(args.begin(), args.end(), option);
+    ASSERT_NE(wait, args.end());
+    args.erase(wait, wait + 2);
+  }
   const Result r = run_setup(args);
   ASSERT_EQ(r.exit_code, kExitOk) << r.err << r.out;
   EXPECT_NE(r.out.find("not in the description: the AX-12A answering as ID 9 at 1000000 bps (left as it is)"), std::string::npos)
@@ -190,7 +192,8 @@ using namespace testing;
 TEST(SetupSimCli, AFactoryChainIsSetUpOnTheSimulatorWithEnterAtEachPrompt) {
   const std::vector<std::string> args{SCARA_EXEC_PATH, "setup", "--robot", kRobotPath, "--sim", "--factory", "--apply",
                                       "--baud-rates", "57600,1000000", "--turnaround-us", std::to_string(kTestTurnaroundUs),
-                                      "--scan-wait-us", std::to_string(kTestScanWaitUs)};
+                                      "--ping-wait-us", std::to_string(kTestPingWaitUs),
+                                      "--broadcast-slot-us", std::to_string(kTestBroadcastSlotUs)};
   int connects = 0;
   const Result r = run_on_terminal(
       args,
