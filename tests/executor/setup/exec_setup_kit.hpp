@@ -23,13 +23,14 @@ namespace scara::executor::testing {
 
 using namespace std::chrono_literals;
 
-//! The scan's waits in the tests, as neither the default 508 us plus turnaround per PING nor the
-//! broadcast's 3 ms per ID is what a test checks (the defaults run in
+//! The scan's waits in the tests, as neither the default 508 us plus turnaround per PING (5508
+//! here) nor the broadcast's 3 ms per ID is what a test checks (the defaults run in
 //! SetupCli.AServoNotInTheDescriptionIsListedAndLeftAlone). A 1.0 PING (--ping-wait-us) waits
 //! for a Return Delay Time of 500 us (the factory's) and a pty's latency on a loaded machine: a
-//! reply after it costs a patient pass of about 10 s. The broadcast (--broadcast-slot-us) has
-//! one deadline for all its statuses, which the simulator sends at once in ID order.
-inline constexpr int kTestPingWaitUs = 3000;
+//! reply after it costs a patient pass of about 10 s (beside a CPU hog, 3000 us gave 2 in 12
+//! factory-chain scans, 4000 us none in 16). The broadcast (--broadcast-slot-us) has one
+//! deadline for all its statuses, which the simulator sends at once in ID order.
+inline constexpr int kTestPingWaitUs = 4000;
 inline constexpr int kTestBroadcastSlotUs = 500;
 
 //! `scara-exec setup` on the pty of sim with the description robot_path, the test allowances
