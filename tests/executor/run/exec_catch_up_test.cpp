@@ -75,26 +75,39 @@ std::optional<double> joint_error(const robot::JointDescription& joint, const st
   return std::abs(robot::tick_to_joint(joint, std::stoi(rows[n].present[k])) - robot::tick_to_joint(joint, std::stoi(rows[n - 1].goal[k])));
 }
 
-// How the revolute joints came back after a wait that ended at row `from`.
+// Whether the timeline waited at row n: the cycle woke over a period late (the host stalled) or
+// no servo answered in it. A loaded machine adds such waits of its own after the one a test makes.
+bool waited_at(const LogRow& row, double period_s) {
+  const bool read = std::any_of(row.present.begin(), row.present.end(), [](const std::string& s) { return !s.empty(); });
+  return row.phase == "program" && (row.lateness_us > period_s * 1e6 || !read);
+}
+
+// How the revolute joints came back after the wait that ended at row `from`, and after every
+// wait the machine added later.
 struct Recovery {
   std::array<double, robot::kJointCount> worst_rad{};  //!< max following error from `from` on
-  double back_s = 0;                 //!< cycles from `from` to the first after the last read over kBackShare, s
-  std::size_t reads_after_back = 0;  //!< revolute joints' reads after back_s: what the bound rests on
+  //! The longest time from a wait (the one at `from` or a later one) to the first cycle after the
+  //! last read over kBackShare that followed it, s.
+  double back_s = 0;
+  std::size_t later_waits = 0;       //!< cycles after `from` in which the timeline waited again
+  std::size_t reads_after_back = 0;  //!< revolute joints' reads after the last read over kBackShare
 };
 
 Recovery recovery(const robot::RobotDescription& robot, const std::vector<LogRow>& rows, std::size_t from, double period_s) {
   Recovery r;
-  std::size_t last_over = 0;
+  std::size_t last_wait = from, last_over = from;
   bool over = false;
-  for (std::size_t n = from; n < rows.size(); ++n)
+  for (std::size_t n = from; n < rows.size(); ++n) {
+    if (n > from && waited_at(rows[n], period_s)) last_wait = n, ++r.later_waits;
     for (std::size_t k = 1; k < robot::kJointCount; ++k)
       if (const auto e = joint_error(robot.joints[k], rows, n, k)) {
         r.worst_rad[k] = std::max(r.worst_rad[k], *e);
-        if (*e >= kBackShare * robot.joints[k].limits.following_error) last_over = n, over = true;
+        if (*e < kBackShare * robot.joints[k].limits.following_error) continue;
+        last_over = n, over = true;
+        r.back_s = std::max(r.back_s, static_cast<double>(n + 1 - last_wait) * period_s);
       }
-  const std::size_t back = over ? last_over + 1 : from;
-  r.back_s = static_cast<double>(back - from) * period_s;
-  for (std::size_t n = back; n < rows.size(); ++n)
+  }
+  for (std::size_t n = over ? last_over + 1 : from; n < rows.size(); ++n)
     for (std::size_t k = 1; k < robot::kJointCount; ++k) r.reads_after_back += joint_error(robot.joints[k], rows, n, k).has_value();
   return r;
 }
@@ -111,9 +124,10 @@ void expect_theta3_fast_at(const robot::RobotDescription& robot, const std::vect
 // The figures, then the bound: every revolute joint back under kBackShare within kBackWithinS.
 void report_and_check(const char* what, const robot::RobotDescription& robot, const Recovery& r, double later_s) {
   std::printf("[ figures ] %s: max following error after it theta2 %.3f, theta3 %.3f, theta4 %.3f deg (limit 5.00 deg); "
-              "every revolute joint under %.0f %% of its limit %.0f ms after it; the run ended %.0f ms later than planned\n",
+              "every revolute joint under %.0f %% of its limit %.0f ms after it (or after any of the %zu later cycles the machine "
+              "made wait); the run ended %.0f ms later than planned\n",
               what, r.worst_rad[1] / kDeg, r.worst_rad[2] / kDeg, r.worst_rad[3] / kDeg, kBackShare * 100, r.back_s * 1e3,
-              later_s * 1e3);
+              r.later_waits, later_s * 1e3);
   EXPECT_LE(r.back_s, kBackWithinS);
   EXPECT_GE(r.reads_after_back, 30u) << "too few reads after the recovery to show it";
   for (std::size_t k = 1; k < robot::kJointCount; ++k) EXPECT_LT(r.worst_rad[k], robot.joints[k].limits.following_error);
