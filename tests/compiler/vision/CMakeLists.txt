@@ -48,6 +48,9 @@ add_executable(vision_accuracy_bench vision_accuracy_bench.cpp)
 target_link_libraries(vision_accuracy_bench PRIVATE scara_vision_testkit scara_warnings)
 target_compile_definitions(vision_accuracy_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 
+add_executable(vision_growth_bench vision_growth_bench.cpp)
+target_link_libraries(vision_growth_bench PRIVATE scara_vision_testkit scara_warnings)
+
 add_executable(real_photo_bench real_photo_bench.cpp)
 target_link_libraries(real_photo_bench PRIVATE scara_vision_testkit scara_warnings)
 target_compile_definitions(real_photo_bench PRIVATE SCARA_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
