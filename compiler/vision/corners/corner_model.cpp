@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -46,19 +47,35 @@ double blurred_wedge_level(double wedge_rad, double sigma_px, double s_px) {
 
 double sharp_corner_recession_px(double wedge_rad, double sigma_px) {
   // The profile outward along the bisector, ground = 1, object = 0 (the refinement's view),
-  // sampled every 0.05 px from 12 px inside to 6 px outside.
+  // sampled every 0.05 px from 12 px inside to 6 px outside: each sample where it is read (NaN
+  // until then), as the whole profile costs 361 integrals.
   constexpr double kStep = 0.05, kFrom = -12, kTo = 6;
   constexpr int kSamples = static_cast<int>((kTo - kFrom) / kStep) + 1;
   float profile[kSamples];
-  for (int i = 0; i < kSamples; ++i)
-    profile[i] = static_cast<float>(1 - blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
-  // Start where the global half level lies (where a mask at mid contrast ends).
+  std::fill(profile, profile + kSamples, std::numeric_limits<float>::quiet_NaN());
+  const auto sample = [&](int i) {
+    if (std::isnan(profile[i])) profile[i] = static_cast<float>(1 - blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
+    return profile[i];
+  };
+  // Start where the global half level lies (where a mask at mid contrast ends): the blurred
+  // wedge's level falls monotonically outward, so the samples under 0.5 come first and their
+  // last one is found by bisection.
   double s = 0;
-  for (int i = 0; i + 1 < kSamples; ++i)
-    if (profile[i] < 0.5 && profile[i + 1] >= 0.5) s = kFrom + (i + (0.5 - profile[i]) / (profile[i + 1] - profile[i])) * kStep;
+  if (sample(0) < 0.5 && sample(kSamples - 1) >= 0.5) {
+    int below = 0, above = kSamples - 1;
+    while (above - below > 1) {
+      const int mid = (below + above) / 2;
+      (sample(mid) < 0.5 ? below : above) = mid;
+    }
+    s = kFrom + (below + (0.5 - profile[below]) / (profile[above] - profile[below])) * kStep;
+  }
+  const auto index_of = [&](double px) { return std::clamp(static_cast<int>(std::lround((px - kFrom) / kStep)), 0, kSamples - 1); };
   const EdgeProfile along{profile, kSamples, kFrom, kStep};
-  for (int pass = 0; pass < 2; ++pass)
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = std::max(0, index_of(s - kEdgeCrossingReachPx) - 1); i <= std::min(kSamples - 1, index_of(s + kEdgeCrossingReachPx) + 1); ++i)
+      sample(i);
     if (const auto next = edge_crossing(along, s, s, 0.0)) s = next->s_px;
+  }
   return -s;
 }
 

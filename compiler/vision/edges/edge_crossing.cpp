@@ -18,6 +18,7 @@ namespace {
 
 constexpr double kBalanceHalfWidthPx = 1.5;
 constexpr int kBalanceSteps = 3;
+static_assert(kEdgeCrossingReachPx >= 2 + kBalanceHalfWidthPx && kEdgeCrossingReachPx >= 3);
 
 }  // namespace
 

@@ -31,4 +31,8 @@ struct EdgeCrossing {
 std::optional<EdgeCrossing> edge_crossing(const EdgeProfile& profile, double centre_px, double expected_px,
                                           double min_contrast);
 
+//! edge_crossing reads the profile within this of centre_px (its levels 3 px out, the balance's
+//! ±1.5 px about a crossing kept within ±2 px), plus the sample rounding.
+inline constexpr double kEdgeCrossingReachPx = 3.5;
+
 }  // namespace scara::compiler::vision

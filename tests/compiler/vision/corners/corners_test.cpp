@@ -2,14 +2,19 @@
 // tests over the part classes of shape_classes.hpp, and the blurred-corner model itself.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "compiler/vision/corners/corner_model.hpp"
 #include "compiler/vision/corners/edge_lines.hpp"
 #include "compiler/vision/corners/fillet_fit.hpp"
+#include "compiler/vision/edges/edge_crossing.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "class_photo.hpp"
@@ -254,6 +259,37 @@ TEST(CornerModel, LevelsOfBlurredWedges) {
     previous = d;
     // A 3 px fillet recedes farther than the blur alone, so the two can be told apart.
     EXPECT_GT(vision::fillet_recession_px(wedge_deg * kPi / 180, 3.0, 1.0), d) << wedge_deg;
+  }
+}
+
+// The recession reads its profile only where the half-level search and the crossing rule look:
+// the same value, to the bit, as from the whole profile (361 samples, the last half-level
+// crossing, the rule twice), over openings, blurs down to the step function and pathological ones.
+double recession_from_the_whole_profile(double wedge_rad, double sigma_px) {
+  constexpr double kStep = 0.05, kFrom = -12;
+  constexpr int kSamples = 361;
+  float profile[kSamples];
+  for (int i = 0; i < kSamples; ++i)
+    profile[i] = static_cast<float>(1 - vision::blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
+  double s = 0;
+  for (int i = 0; i + 1 < kSamples; ++i)
+    if (profile[i] < 0.5 && profile[i + 1] >= 0.5) s = kFrom + (i + (0.5 - profile[i]) / (profile[i + 1] - profile[i])) * kStep;
+  const vision::EdgeProfile along{profile, kSamples, kFrom, kStep};
+  for (int pass = 0; pass < 2; ++pass)
+    if (const auto next = vision::edge_crossing(along, s, s, 0.0)) s = next->s_px;
+  return -s;
+}
+
+TEST(CornerModel, RecessionReadsOnlyWhatTheRuleLooksAt) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> wedge_deg(5, 175), sigma_px(0.3, 2.5);
+  std::vector<std::pair<double, double>> cases{{90, 1}, {20, 0.7}, {160, 1.2}, {90, 1e-7}, {1, 1}, {179, 3}, {90, 8}};
+  for (int k = 0; k < 60; ++k) cases.emplace_back(wedge_deg(random), sigma_px(random));
+  for (const auto& [deg, sigma] : cases) {
+    const double whole = recession_from_the_whole_profile(deg * kPi / 180, sigma);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(vision::sharp_corner_recession_px(deg * kPi / 180, sigma)),
+              std::bit_cast<std::uint64_t>(whole))
+        << deg << "° σ " << sigma << ": " << whole;
   }
 }
 
