@@ -27,21 +27,11 @@
 namespace scara::compiler::vision {
 namespace {
 
-constexpr int kIntervals = 12;      // Simpson's rule, per piece
 constexpr double kMinContrast = 8;  // grey levels, as the wedge fit's (wedge_fit.hpp)
 constexpr double kRadiusStep = 0.25;
 // The interval's half width in standard errors: a part has tens of corners, and at 2 one sharp
 // corner in 40 would read as a fillet; at 3, one in 700.
 constexpr double kStandardErrors = 3;
-
-template <class F>
-double simpson(F f, double a, double b) {
-  if (b <= a) return 0;
-  const double h = (b - a) / kIntervals;
-  double sum = f(a) + f(b);
-  for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * h);
-  return sum * h / 3;
-}
 
 constexpr int kMoves = 5;  // the vertex (x, y), σ, the two edges' angles
 constexpr int kUnknowns = 2 + kMoves;
@@ -65,7 +55,8 @@ Caps cap_shares(const std::vector<Pixel>& pixels, double opening, double sigma, 
   cost += kCapCost * static_cast<std::int64_t>(pixels.size());
   Caps caps;
   caps.reserve(pixels.size());
-  for (const Pixel& p : pixels) caps.push_back(blurred_fillet_cap_share(opening, radius, sigma, p.x, p.y));
+  const BlurredFilletCap cap(opening, radius, sigma);
+  for (const Pixel& p : pixels) caps.push_back(cap.share(p.x, p.y));
   return caps;
 }
 
@@ -260,29 +251,66 @@ double contrast(const std::vector<Pixel>& pixels) {
 
 }  // namespace
 
-double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px) {
-  if (radius_px <= 0) return 0;
+BlurredFilletCap::BlurredFilletCap(double wedge_rad, double radius_px, double sigma_px) : sigma_(sigma_px) {
+  if (radius_px <= 0) return;
   const double h = wedge_rad / 2, s = std::sin(h), c = std::cos(h), slope = std::tan(h);
-  const double centre = radius_px / s, apex = centre - radius_px, tangent_x = radius_px * c * c / s;
-  const double reach = 6 * sigma_px;
-  if (x_px < -reach || x_px > tangent_x + reach || std::abs(y_px) > radius_px * c + reach) return 0;
-  auto weight = [&](double u) {
-    const double z = (u - x_px) / sigma_px;
+  const double centre = radius_px / s, apex = centre - radius_px;
+  cap_ = true;
+  tangent_x_ = radius_px * c * c / s;
+  half_chord_ = radius_px * c;
+  // The nodes where Simpson's rule over [0, b] takes them: the ends exact, i times the step between.
+  const auto nodes = [&](double b, std::array<Node, kNodes>& out, auto at) {
+    const double step = (b - 0) / kIntervals;
+    for (int i = 0; i < kNodes; ++i) out[static_cast<std::size_t>(i)] = at(i == kIntervals ? b : 0 + i * step);
+    return step;
+  };
+  if (!(apex <= 0)) open_step_ = nodes(apex, open_, [&](double u) { return Node{u, u * slope, 0}; });
+  const double end = std::numbers::pi / 2 - h;
+  if (!(end <= 0))
+    arc_step_ = nodes(end, arc_, [&](double theta) {
+      const double u = centre - radius_px * std::cos(theta);
+      return Node{u, u * slope, radius_px * std::sin(theta)};
+    });
+}
+
+double BlurredFilletCap::share(double x_px, double y_px) const {
+  const double sigma = sigma_, reach = 6 * sigma;
+  if (!cap_ || x_px < -reach || x_px > tangent_x_ + reach || std::abs(y_px) > half_chord_ + reach) return 0;
+  const auto weight = [&](const Node& n) {
+    const double z = (n.u - x_px) / sigma;
     return std::exp(-0.5 * z * z);
   };
-  auto across = [&](double u, double disk) {
-    const double w = u * slope;
-    return fast_normal_cdf((w - y_px) / sigma_px) - fast_normal_cdf((disk - y_px) / sigma_px) +
-           fast_normal_cdf((-disk - y_px) / sigma_px) - fast_normal_cdf((-w - y_px) / sigma_px);
+  const auto phi = [&](double t) { return fast_normal_cdf((t - y_px) / sigma); };
+  const auto simpson = [](const std::array<double, kNodes>& f, double step) {
+    double sum = f[0] + f[kNodes - 1];
+    for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f[static_cast<std::size_t>(i)];
+    return sum * step / 3;
   };
-  const double open = simpson([&](double u) { return weight(u) * across(u, 0); }, 0, apex);
-  const double arc = simpson(
-      [&](double theta) {
-        const double u = centre - radius_px * std::cos(theta), disk = radius_px * std::sin(theta);
-        return weight(u) * across(u, disk) * disk;
-      },
-      0, std::numbers::pi / 2 - h);
-  return (open + arc) / (sigma_px * std::sqrt(2 * std::numbers::pi));
+  std::array<double, kNodes> f{};
+  std::optional<double> apex_term;
+  double open = 0, arc = 0;
+  if (open_step_ > 0) {
+    // No disk yet: Φ at its -y and +y edges is one value, (0 - y)/σ and (-0 - y)/σ being equal.
+    const double centre = phi(0.0);
+    for (std::size_t i = 0; i < kNodes; ++i) {
+      const Node& n = open_[i];
+      f[i] = weight(n) * (phi(n.w) - centre + centre - phi(-n.w));
+    }
+    open = simpson(f, open_step_);
+    apex_term = f[kNodes - 1];
+  }
+  if (arc_step_ > 0) {
+    const auto term = [&](const Node& n) { return weight(n) * (phi(n.w) - phi(n.disk) + phi(-n.disk) - phi(-n.w)) * n.disk; };
+    // The arc starts at the apex with no disk: the open piece's last term, times that 0.
+    f[0] = apex_term ? *apex_term * arc_[0].disk : term(arc_[0]);
+    for (std::size_t i = 1; i < kNodes; ++i) f[i] = term(arc_[i]);
+    arc = simpson(f, arc_step_);
+  }
+  return (open + arc) / (sigma * std::sqrt(2 * std::numbers::pi));
+}
+
+double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px) {
+  return BlurredFilletCap(wedge_rad, radius_px, sigma_px).share(x_px, y_px);
 }
 
 namespace {

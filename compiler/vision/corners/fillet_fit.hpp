@@ -3,6 +3,7 @@
 // minus its fillet's cap, its edges held where the edge lines put them, fitted to the photo.
 #include <opencv2/core/mat.hpp>
 
+#include <array>
 #include <optional>
 
 #include "compiler/camera/pixel_point.hpp"
@@ -34,6 +35,26 @@ struct FilletFit {
 //! vertex, the two tangent points and the arc), blurred with a Gaussian of σ sigma_px, at
 //! (x_px, y_px). The filleted wedge's share is blurred_wedge_share (wedge_fit.hpp) minus this.
 double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px);
+
+//! The same share for one fillet and blur at many points: what depends on the fillet alone (the
+//! quadrature's depths and widths) is worked out once; share() is blurred_fillet_cap_share to the bit.
+class BlurredFilletCap {
+ public:
+  BlurredFilletCap(double wedge_rad, double radius_px, double sigma_px);
+  double share(double x_px, double y_px) const;
+
+  static constexpr int kIntervals = 12;  //!< Simpson's rule, per piece (before the disk, along the arc)
+  static constexpr int kNodes = kIntervals + 1;
+
+ private:
+  struct Node {
+    double u = 0, w = 0, disk = 0;  // depth along the bisector, the wedge's and the disk's half-widths
+  };
+  bool cap_ = false;
+  double sigma_ = 1, tangent_x_ = 0, half_chord_ = 0;
+  double open_step_ = 0, arc_step_ = 0;  // 0: that piece is empty
+  std::array<Node, kNodes> open_{}, arc_{};
+};
 
 //! Fits B + (A - B) (wedge - cap(R)) to the CV_8U grey pixels within seed.clear_px of the vertex
 //! (and the tangent points of a fillet of half the largest radius, plus the band) and within

@@ -15,6 +15,7 @@
 #include "compiler/vision/corners/edge_lines.hpp"
 #include "compiler/vision/corners/fillet_fit.hpp"
 #include "compiler/vision/edges/edge_crossing.hpp"
+#include "compiler/vision/shared/normal_cdf.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "class_photo.hpp"
@@ -312,6 +313,59 @@ TEST(CornerModel, BlurredFilletCap) {
     }
   // 6 px at 90°: the arc 2.49 px from the vertex; halfway, 4σ from the arc and 2.9σ from the edges.
   EXPECT_GT(vision::blurred_fillet_cap_share(kPi / 2, 6.0, 0.3, 1.24, 0), 0.99);
+}
+
+// The cap's share with its nodes worked out once per fillet, against the integral written out
+// at each point (Simpson's rule on 12 intervals before the disk and along the arc, Φ from the
+// table): the same value to the bit.
+double cap_share_written_out(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px) {
+  if (radius_px <= 0) return 0;
+  const double h = wedge_rad / 2, s = std::sin(h), c = std::cos(h), slope = std::tan(h);
+  const double centre = radius_px / s, apex = centre - radius_px, tangent_x = radius_px * c * c / s;
+  const double reach = 6 * sigma_px;
+  if (x_px < -reach || x_px > tangent_x + reach || std::abs(y_px) > radius_px * c + reach) return 0;
+  const auto simpson = [](auto f, double a, double b) {
+    if (b <= a) return 0.0;
+    const double step = (b - a) / 12;
+    double sum = f(a) + f(b);
+    for (int i = 1; i < 12; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * step);
+    return sum * step / 3;
+  };
+  const auto weight = [&](double u) { return std::exp(-0.5 * ((u - x_px) / sigma_px) * ((u - x_px) / sigma_px)); };
+  const auto across = [&](double u, double disk) {
+    const double w = u * slope;
+    return vision::fast_normal_cdf((w - y_px) / sigma_px) - vision::fast_normal_cdf((disk - y_px) / sigma_px) +
+           vision::fast_normal_cdf((-disk - y_px) / sigma_px) - vision::fast_normal_cdf((-w - y_px) / sigma_px);
+  };
+  const double open = simpson([&](double u) { return weight(u) * across(u, 0); }, 0, apex);
+  const double arc = simpson(
+      [&](double theta) {
+        const double u = centre - radius_px * std::cos(theta), disk = radius_px * std::sin(theta);
+        return weight(u) * across(u, disk) * disk;
+      },
+      0, kPi / 2 - h);
+  return (open + arc) / (sigma_px * std::sqrt(2 * kPi));
+}
+
+TEST(CornerModel, BlurredFilletCapIsTheIntegralWrittenOut) {
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> wedge_deg(20, 170), radius_px(0.1, 12), sigma_px(0.4, 2), offset(-1, 1);
+  int inside = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double wedge = wedge_deg(random) * kPi / 180, radius = radius_px(random), sigma = sigma_px(random);
+    const vision::BlurredFilletCap cap(wedge, radius, sigma);
+    for (int j = 0; j < 25; ++j) {
+      const double x = (radius + 8 * sigma) * offset(random), y = (radius + 8 * sigma) * offset(random);
+      const double expected = cap_share_written_out(wedge, radius, sigma, x, y);
+      inside += expected != 0;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(cap.share(x, y)), std::bit_cast<std::uint64_t>(expected))
+          << wedge << " rad, r " << radius << ", σ " << sigma << " at " << x << "," << y;
+    }
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(cap.share(0.0, 0.0)),
+              std::bit_cast<std::uint64_t>(cap_share_written_out(wedge, radius, sigma, 0.0, 0.0)));
+  }
+  EXPECT_GT(inside, 3000);  // a third of the points or more see the cap's blur
+  EXPECT_EQ(vision::BlurredFilletCap(kPi / 2, 0.0, 1.0).share(0.5, 0.0), 0.0);
 }
 
 // The standard error a fitted edge line reports is its real scatter, at its centroid and where
