@@ -218,14 +218,14 @@ std::vector<Pixel> window_pixels(const cv::Mat& grey, const Wedge& w, double win
     const double a = w.angle_a + m[3], b = w.angle_a + w.opening + m[4], bi = (a + b) / 2;
     const double ex = dx - m[0], ey = dy - m[1];
     return blurred_wedge_share(b - a, w.sigma + m[2], ex * std::cos(bi) + ey * std::sin(bi),
-                               -ex * std::sin(bi) + ey * std::cos(bi));
+                               -ex * std::sin(bi) + ey * std::cos(bi), NormalCdf::kTable);
   };
   static constexpr std::array<double, kMoves> kSteps{0.05, 0.05, 0.05, 0.005, 0.005};
   std::vector<Pixel> pixels;
   for (const GreyPixel& g : wedge_window(grey, {w.vx, w.vy}, w.angle_a, w.angle_a + w.opening, window, band)) {
     const double dx = g.column - w.vx, dy = g.row - w.vy;
     const double u = dx * cb + dy * sb, v = -dx * sb + dy * cb;
-    Pixel p{g.column, g.row, u, v, g.level, blurred_wedge_share(w.opening, w.sigma, u, v), {}};
+    Pixel p{g.column, g.row, u, v, g.level, blurred_wedge_share(w.opening, w.sigma, u, v, NormalCdf::kTable), {}};
     for (std::size_t k = 0; k < kMoves; ++k) {
       std::array<double, kMoves> plus{}, minus{};
       plus[k] = kSteps[k];

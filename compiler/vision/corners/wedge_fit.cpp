@@ -113,7 +113,10 @@ struct Residuals : Eigen::DenseFunctor<double> {
 
 }  // namespace
 
-double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px) {
+namespace {
+
+template <class Phi>
+double wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, Phi phi) {
   const double hi = x_px + 6 * sigma_px;
   if (hi <= 0) return 0;
   const double lo = std::max(0.0, x_px - 6 * sigma_px);
@@ -125,10 +128,17 @@ double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, doubl
   for (int i = 0; i < kNodes; ++i) {
     const double u = mid + half * q.x[static_cast<std::size_t>(i)];
     const double z = (u - x_px) / sigma_px;
-    const double across = normal_cdf((u * slope - y_px) / sigma_px) + normal_cdf((u * slope + y_px) / sigma_px) - 1;
+    const double across = phi((u * slope - y_px) / sigma_px) + phi((u * slope + y_px) / sigma_px) - 1;
     sum += q.w[static_cast<std::size_t>(i)] * std::exp(-0.5 * z * z) * across;
   }
   return sum * half / (sigma_px * std::sqrt(2 * std::numbers::pi));
+}
+
+}  // namespace
+
+double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, NormalCdf cdf) {
+  if (cdf == NormalCdf::kTable) return wedge_share(wedge_rad, sigma_px, x_px, y_px, fast_normal_cdf);
+  return wedge_share(wedge_rad, sigma_px, x_px, y_px, normal_cdf);
 }
 
 std::optional<WedgeAngles> wedge_angles(const CornerRays& corner) {

@@ -36,9 +36,14 @@ struct WedgeFit {
   int pixels = 0;             //!< pixels fitted
 };
 
+//! Where a blurred model takes Φ from: erfc, or the table (normal_cdf.hpp, within 6e-16 of it).
+enum class NormalCdf { kErfc, kTable };
+
 //! Grey level share (0 outside, 1 inside) of a wedge of opening wedge_rad with its vertex at the
 //! origin and its bisector along +x, blurred with a Gaussian of σ sigma_px, at (x_px, y_px).
-double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px);
+//! The wedge fit takes Φ from erfc (its vertex moves the sample programs' last digits with Φ's);
+//! the fillet fit's 11 shares a pixel from the table.
+double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, NormalCdf cdf = NormalCdf::kErfc);
 
 //! A wedge between two edge directions (image axes), counter-clockwise from its first edge.
 struct WedgeAngles {

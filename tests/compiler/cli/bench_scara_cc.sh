@@ -2,6 +2,11 @@
 # Whole-process speed of scara-cc against the floor program (decode, threshold, trace; linked the
 # same way), and batch throughput. Prints figures; asserts nothing.
 #   tests/compiler/cli/bench_scara_cc.sh BUILD_DIR [PHOTO] [CALIB] [RUNS]
+# With SCARA_CC_BEFORE set to another scara-cc (e.g. a build of main), instead one markdown row
+# of CPU times (user + system, ms) of `--emit contours`: the floor, that scara-cc and this one,
+# run in turn RUNS times (paired, so that the machine's load weighs on both alike); medians with
+# the range of each.
+#   SCARA_CC_BEFORE=OTHER/bin/scara-cc tests/compiler/cli/bench_scara_cc.sh BUILD_DIR PHOTO CALIB RUNS
 set -euo pipefail
 build=${1:?usage: bench_scara_cc.sh BUILD_DIR [PHOTO] [CALIB] [RUNS]}
 root=$(cd "$(dirname "$0")/../../.." && pwd)
@@ -28,6 +33,33 @@ median_ms() {
   local med='{a[NR]=$1} END {printf "%.0f", (NR % 2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'
   echo "$(printf '%s\n' "${walls[@]}" | sort -n | awk "$med") $(printf '%s\n' "${cpus[@]}" | sort -n | awk "$med")"
 }
+
+if [ -n "${SCARA_CC_BEFORE:-}" ]; then
+  TIMEFORMAT='%3U %3S'
+  cpu_ms() {  # user + system of one run, ms (getrusage: 1 ms resolution)
+    local t
+    t=$( { time "$@" >/dev/null 2>&1; } 2>&1 ) || true
+    awk '{printf "%d\n", ($1 + $2) * 1000 + 0.5}' <<<"$t"
+  }
+  floors=() befores=() afters=()
+  for _ in $(seq "$runs"); do
+    floors+=("$(cpu_ms "$floor" "$photo")")
+    befores+=("$(cpu_ms "$SCARA_CC_BEFORE" "$photo" -o "$work/b.csv" --robot "$robot" --calib "$calib" --emit contours)")
+    afters+=("$(cpu_ms "$cc" "$photo" -o "$work/a.csv" --robot "$robot" --calib "$calib" --emit contours)")
+  done
+  stats() {  # "median min max"
+    printf '%s\n' "$@" | sort -n | awk '{a[NR]=$1} END {printf "%d %d %d", (NR % 2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2), a[1], a[NR]}'
+  }
+  read -r fm f0 f1 <<<"$(stats "${floors[@]}")"
+  read -r bm b0 b1 <<<"$(stats "${befores[@]}")"
+  read -r am a0 a1 <<<"$(stats "${afters[@]}")"
+  same=$(cmp -s "$work/b.csv" "$work/a.csv" && echo same || echo DIFFERENT)
+  awk -v n="$(basename "$photo")" -v fm="$fm" -v f0="$f0" -v f1="$f1" -v bm="$bm" -v b0="$b0" -v b1="$b1" \
+      -v am="$am" -v a0="$a0" -v a1="$a1" -v same="$same" 'BEGIN {
+    printf "| %s | %d (%d-%d) | %d (%d-%d) | %d (%d-%d) | %.2f | %.1f | %.1f | %s |\n", n, fm, f0, f1, bm, b0, b1, am, a0, a1,
+           am / bm, bm / fm, am / fm, same }'
+  exit 0
+fi
 
 echo "photo: $photo ($(identify -format '%wx%h' "$photo" 2>/dev/null || echo 'size unknown'))"
 echo "runs: $runs (medians, whole process; /usr/bin/time resolution 10 ms)"
