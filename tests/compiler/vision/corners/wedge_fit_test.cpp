@@ -103,6 +103,13 @@ TEST(CornerFilletFit, TabledNormalCdfIsErfcs) {
   EXPECT_TRUE(std::isnan(vision::fast_normal_cdf(std::nan(""))));
   EXPECT_EQ(vision::fast_normal_cdf(-INFINITY), 0);
   EXPECT_EQ(vision::fast_normal_cdf(INFINITY), 1);
+  // At its inner nodes the table is erfc's to the bit: computed by the C library, as every other
+  // Φ, not by the compiler's folding (which differs in the last bits, and so the sample programs).
+  using namespace vision::normal_cdf_table;
+  for (int i = 1; i + 1 < kNodes; ++i) {
+    const double z = kFrom + i / kPerUnit;
+    ASSERT_EQ(vision::fast_normal_cdf(z), vision::normal_cdf(z)) << z;
+  }
 }
 
 // A rectangle's four corners rounded with radius_px (at about the reference camera's
