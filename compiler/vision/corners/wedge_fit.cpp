@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "compiler/vision/shared/normal_cdf.hpp"
@@ -87,17 +89,30 @@ struct Residuals : Eigen::DenseFunctor<double> {
   }
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
     const Params q = kept_a_wedge(x);
+    const std::vector<double>& share = shares(q);
     for (std::size_t i = 0; i < pixels.size(); ++i)
-      r[static_cast<Eigen::Index>(i)] = pixels[i].level - (q[6] + (q[5] - q[6]) * share_at(q, pixels[i].x, pixels[i].y));
+      r[static_cast<Eigen::Index>(i)] = pixels[i].level - (q[6] + (q[5] - q[6]) * share[i]);
     return 0;
   }
+  // The wedge's shares at the pixels for q, kept for the last q: the solver asks for the
+  // Jacobian where it last evaluated the residuals, and both need them.
+  const std::vector<double>& shares(const Params& q) const {
+    if (shares_for_ && std::memcmp(shares_for_->data(), q.data(), sizeof(double) * kParams) == 0) return shares_;
+    shares_.resize(pixels.size());
+    for (std::size_t i = 0; i < pixels.size(); ++i) shares_[i] = share_at(q, pixels[i].x, pixels[i].y);
+    shares_for_ = q;
+    return shares_;
+  }
+  mutable std::optional<Params> shares_for_;
+  mutable std::vector<double> shares_;
   // Forward differences in the vertex, the angles and σ; the levels enter linearly.
   int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian) const {
     static constexpr std::array<double, 5> kSteps{1e-4, 1e-4, 1e-5, 1e-5, 1e-4};
     const Params q = kept_a_wedge(x);
+    const std::vector<double>& shares_at_q = shares(q);
     for (std::size_t i = 0; i < pixels.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      const double share = share_at(q, pixels[i].x, pixels[i].y);
+      const double share = shares_at_q[i];
       for (std::size_t j = 0; j < kSteps.size(); ++j) {
         Params shifted = q;
         shifted[static_cast<Eigen::Index>(j)] += kSteps[j];
