@@ -1,12 +1,13 @@
 // How the vision stage's cost grows: with the photo's size (one scene of four parts rendered at
 // 0.5x..3x the reference camera's px/mm), with the number of parts (1..16 copies of one part)
-// and with the corners of one part (stars of 4..32 tips). Scenes come from the synthetic-photo
+// and with the corners of one part (a bar with 2..32 square teeth, every corner 90°; stars of
+// 4..32 tips, whose inner corners sharpen as tips are added). Scenes come from the synthetic-photo
 // kit, so every row is checked against its truth: the stage must find every part. Prints
 // markdown tables of the stage's CPU time on one thread (the fastest of RUNS, and the spread
 // over them), the same stage without the edge refinement (mask and trace only), the model fits'
 // evaluations, the cost per unit, and the fitted exponent k of cost ~ n^k. Asserts nothing.
 // The tables are docs/vision-speed.md.
-//   vision_growth_bench [RUNS] [size|parts|corners]   (default 3 runs, every sweep)
+//   vision_growth_bench [RUNS] [size|parts|corners|stars]   (default 3 runs, every sweep)
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "compiler/vision/pipeline.hpp"
+#include "geometry/ring_ops.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
 
@@ -65,6 +67,21 @@ const geometry::ShapeMm& part_class(const std::vector<testing::ShapeClass>& clas
 geometry::ShapeMm on_grid(const geometry::ShapeMm& part, int k, int columns, double pitch_mm) {
   constexpr double kX0 = -220, kY0 = 40;  // the grid's first cell, mm
   return moved(part, kX0 + pitch_mm * (k / columns) - 62, kY0 + pitch_mm * (k % columns) - 165);
+}
+
+// A bar along y (photo columns) from y = -190 mm, 30 mm across, with `teeth` square teeth on its
+// +x side.
+geometry::ShapeMm toothed_bar(int teeth) {
+  constexpr double kX0 = -150, kWidth = 30, kPitch = 16, kTooth = 8, kY0 = -190;
+  const double x1 = kX0 + kWidth, y1 = kY0 + teeth * kPitch;
+  geometry::RingMm ring{{{kX0, kY0}, {kX0, y1}, {x1, y1}}};
+  for (int k = teeth - 1; k >= 0; --k) {
+    const double top = kY0 + k * kPitch + 0.75 * kPitch, bottom = kY0 + k * kPitch + 0.25 * kPitch;
+    ring.points.insert(ring.points.end(), {{x1, top}, {x1 + kTooth, top}, {x1 + kTooth, bottom}, {x1, bottom}});
+  }
+  ring.points.push_back({x1, kY0});
+  if (geometry::signed_area_mm2(ring) < 0) ring = testing::reversed(std::move(ring));
+  return {ring, {}};
 }
 
 struct Row {
@@ -179,8 +196,8 @@ void print_growths(const char* what, const std::vector<Row>& rows, double (*x)(c
 int main(int argc, char** argv) {
   const long runs = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 3;
   const std::string only = argc > 2 ? argv[2] : "";
-  if (runs < 1 || runs > 100 || argc > 3 || (only != "" && only != "size" && only != "parts" && only != "corners")) {
-    std::fprintf(stderr, "usage: vision_growth_bench [RUNS] [size|parts|corners]   (RUNS 1-100)\n");
+  if (runs < 1 || runs > 100 || argc > 3 || (only != "" && only != "size" && only != "parts" && only != "corners" && only != "stars")) {
+    std::fprintf(stderr, "usage: vision_growth_bench [RUNS] [size|parts|corners|stars]   (RUNS 1-100)\n");
     return 2;
   }
   const auto sweep = [&](const char* name) { return only.empty() || only == name; };
@@ -221,17 +238,31 @@ int main(int argc, char** argv) {
     print_growths("parts", by_parts, parts);
   }
 
-  // Corners: one star of n tips at 45°, its radius growing with n so that every tip is as long.
+  // Corners: a bar 30 mm wide with `teeth` square teeth (8 x 8 mm, one every 16 mm) on one side:
+  // 4 teeth + 4 corners, all of 90°, the outline's length growing with them.
   std::vector<Row> by_corners;
-  for (int tips : {4, 8, 16, 32}) {
+  for (int teeth : {2, 4, 8, 16, 32}) {
     if (!sweep("corners")) break;
-    const double r_mm = 25.0 * tips / (2 * 3.14159265358979);
-    const geometry::ShapeMm star{testing::star(-75, 140, std::max(r_mm, 16.0), tips, 45), {}};
-    by_corners.push_back(measure("star of " + std::to_string(tips) + " tips", scene_of({star}, 1.0), 2 * tips, runs));
+    by_corners.push_back(measure("bar with " + std::to_string(teeth) + " teeth", scene_of({toothed_bar(teeth)}, 1.0),
+                                 4 * teeth + 4, runs));
   }
   if (sweep("corners")) {
-    print_table("Corners (one star of 45° tips, 1280x720)", "corner", by_corners, corners);
+    print_table("Corners (one bar with square teeth, 1280x720)", "corner", by_corners, corners);
     print_growths("corners", by_corners, corners);
+  }
+
+  // Stars of n tips at 45°, the radius growing with n so that every tip is as long: the inner
+  // corners' opening (the ground's wedge) narrows from 135° (4 tips) to 56° (32).
+  std::vector<Row> by_tips;
+  for (int tips : {4, 8, 16, 32}) {
+    if (!sweep("stars")) break;
+    const double r_mm = 25.0 * tips / (2 * 3.14159265358979);
+    const geometry::ShapeMm star{testing::star(-75, 140, std::max(r_mm, 16.0), tips, 45), {}};
+    by_tips.push_back(measure("star of " + std::to_string(tips) + " tips", scene_of({star}, 1.0), 2 * tips, runs));
+  }
+  if (sweep("stars")) {
+    print_table("Corners (one star of 45° tips, 1280x720)", "corner", by_tips, corners);
+    print_growths("corners", by_tips, corners);
   }
   return 0;
 }
