@@ -54,7 +54,8 @@ double sharp_corner_recession_px(double wedge_rad, double sigma_px) {
   float profile[kSamples];
   std::fill(profile, profile + kSamples, std::numeric_limits<float>::quiet_NaN());
   const auto sample = [&](int i) {
-    if (std::isnan(profile[i])) profile[i] = static_cast<float>(1 - blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
+    if (std::isnan(profile[i]))
+      profile[i] = static_cast<float>(1 - blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
     return profile[i];
   };
   // Start where the global half level lies (where a mask at mid contrast ends): the blurred
@@ -69,11 +70,14 @@ double sharp_corner_recession_px(double wedge_rad, double sigma_px) {
     }
     s = kFrom + (below + (0.5 - profile[below]) / (profile[above] - profile[below])) * kStep;
   }
-  const auto index_of = [&](double px) { return std::clamp(static_cast<int>(std::lround((px - kFrom) / kStep)), 0, kSamples - 1); };
+  const auto index_of = [&](double px) {
+    return std::clamp(static_cast<int>(std::lround((px - kFrom) / kStep)), 0, kSamples - 1);
+  };
   const EdgeProfile along{profile, kSamples, kFrom, kStep};
   for (int pass = 0; pass < 2; ++pass) {
-    for (int i = std::max(0, index_of(s - kEdgeCrossingReachPx) - 1); i <= std::min(kSamples - 1, index_of(s + kEdgeCrossingReachPx) + 1); ++i)
-      sample(i);
+    const int first = std::max(0, index_of(s - kEdgeCrossingReachPx) - 1);
+    const int last = std::min(kSamples - 1, index_of(s + kEdgeCrossingReachPx) + 1);
+    for (int i = first; i <= last; ++i) sample(i);  // what the rule reads about s
     if (const auto next = edge_crossing(along, s, s, 0.0)) s = next->s_px;
   }
   return -s;

@@ -126,10 +126,6 @@ struct Residuals : Eigen::DenseFunctor<double> {
   }
 };
 
-}  // namespace
-
-namespace {
-
 template <class Phi>
 double wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, Phi phi) {
   const double hi = x_px + 6 * sigma_px;
@@ -152,8 +148,9 @@ double wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, 
 }  // namespace
 
 double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, NormalCdf cdf) {
-  if (cdf == NormalCdf::kTable) return wedge_share(wedge_rad, sigma_px, x_px, y_px, fast_normal_cdf);
-  return wedge_share(wedge_rad, sigma_px, x_px, y_px, normal_cdf);
+  if (cdf == NormalCdf::kTable)
+    return wedge_share(wedge_rad, sigma_px, x_px, y_px, [](double z) { return fast_normal_cdf(z); });
+  return wedge_share(wedge_rad, sigma_px, x_px, y_px, [](double z) { return normal_cdf(z); });
 }
 
 std::optional<WedgeAngles> wedge_angles(const CornerRays& corner) {
