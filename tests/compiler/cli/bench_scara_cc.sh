@@ -2,10 +2,12 @@
 # Whole-process speed of scara-cc against the floor program (decode, threshold, trace; linked the
 # same way), and batch throughput. Prints figures; asserts nothing.
 #   tests/compiler/cli/bench_scara_cc.sh BUILD_DIR [PHOTO] [CALIB] [RUNS]
-# With SCARA_CC_BEFORE set to another scara-cc (e.g. a build of main), instead one markdown row
-# of CPU times (user + system, ms) of `--emit contours`: the floor, that scara-cc and this one,
-# run in turn RUNS times (paired, so that the machine's load weighs on both alike); medians with
-# the range of each.
+# With SCARA_CC_ROW=1, instead one markdown row of CPU times (user + system, ms) of the floor and
+# of scara-cc with SCARA_CC_OPTIONS (default `--emit contours`), run in turn RUNS times: medians
+# with the range of each and their ratio. With SCARA_CC_BEFORE set to another scara-cc (e.g. a
+# build of main), that one runs in turn with them too (paired, so that the machine's load weighs
+# on both alike): its times, the ratios, and whether the outputs are the same bytes.
+#   SCARA_CC_ROW=1 tests/compiler/cli/bench_scara_cc.sh BUILD_DIR PHOTO CALIB RUNS
 #   SCARA_CC_BEFORE=OTHER/bin/scara-cc tests/compiler/cli/bench_scara_cc.sh BUILD_DIR PHOTO CALIB RUNS
 set -euo pipefail
 build=${1:?usage: bench_scara_cc.sh BUILD_DIR [PHOTO] [CALIB] [RUNS]}
@@ -34,26 +36,32 @@ median_ms() {
   echo "$(printf '%s\n' "${walls[@]}" | sort -n | awk "$med") $(printf '%s\n' "${cpus[@]}" | sort -n | awk "$med")"
 }
 
-if [ -n "${SCARA_CC_BEFORE:-}" ]; then
+if [ -n "${SCARA_CC_BEFORE:-}" ] || [ "${SCARA_CC_ROW:-0}" = 1 ]; then
   TIMEFORMAT='%3U %3S'
   cpu_ms() {  # user + system of one run, ms (getrusage: 1 ms resolution)
     local t
     t=$( { time "$@" >/dev/null 2>&1; } 2>&1 ) || true
     awk '{printf "%d\n", ($1 + $2) * 1000 + 0.5}' <<<"$t"
   }
+  read -r -a options <<<"${SCARA_CC_OPTIONS:---emit contours}"
   floors=() befores=() afters=()
   for _ in $(seq "$runs"); do
     floors+=("$(cpu_ms "$floor" "$photo")")
-    befores+=("$(cpu_ms "$SCARA_CC_BEFORE" "$photo" -o "$work/b.csv" --robot "$robot" --calib "$calib" --emit contours)")
-    afters+=("$(cpu_ms "$cc" "$photo" -o "$work/a.csv" --robot "$robot" --calib "$calib" --emit contours)")
+    [ -n "${SCARA_CC_BEFORE:-}" ] && befores+=("$(cpu_ms "$SCARA_CC_BEFORE" "$photo" -o "$work/b.out" --robot "$robot" --calib "$calib" "${options[@]}")")
+    afters+=("$(cpu_ms "$cc" "$photo" -o "$work/a.out" --robot "$robot" --calib "$calib" "${options[@]}")")
   done
   stats() {  # "median min max"
     printf '%s\n' "$@" | sort -n | awk '{a[NR]=$1} END {printf "%d %d %d", (NR % 2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2), a[1], a[NR]}'
   }
   read -r fm f0 f1 <<<"$(stats "${floors[@]}")"
-  read -r bm b0 b1 <<<"$(stats "${befores[@]}")"
   read -r am a0 a1 <<<"$(stats "${afters[@]}")"
-  same=$(cmp -s "$work/b.csv" "$work/a.csv" && echo same || echo DIFFERENT)
+  if [ -z "${SCARA_CC_BEFORE:-}" ]; then
+    awk -v n="$(basename "$photo")" -v fm="$fm" -v f0="$f0" -v f1="$f1" -v am="$am" -v a0="$a0" -v a1="$a1" 'BEGIN {
+      printf "| %s | %d (%d-%d) | %d (%d-%d) | %.1f |\n", n, fm, f0, f1, am, a0, a1, am / fm }'
+    exit 0
+  fi
+  read -r bm b0 b1 <<<"$(stats "${befores[@]}")"
+  same=$(cmp -s "$work/b.out" "$work/a.out" && echo same || echo DIFFERENT)
   awk -v n="$(basename "$photo")" -v fm="$fm" -v f0="$f0" -v f1="$f1" -v bm="$bm" -v b0="$b0" -v b1="$b1" \
       -v am="$am" -v a0="$a0" -v a1="$a1" -v same="$same" 'BEGIN {
     printf "| %s | %d (%d-%d) | %d (%d-%d) | %d (%d-%d) | %.2f | %.1f | %.1f | %s |\n", n, fm, f0, f1, bm, b0, b1, am, a0, a1,
