@@ -315,10 +315,6 @@ double BlurredFilletCap::share(double x_px, double y_px) const {
   return (open + arc) / (sigma * std::sqrt(2 * std::numbers::pi));
 }
 
-double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px) {
-  return BlurredFilletCap(wedge_rad, radius_px, sigma_px).share(x_px, y_px);
-}
-
 namespace {
 
 // The fit (fit_fillet), adding the work it did to cost.

@@ -33,11 +33,9 @@ struct FilletFit {
 //! Grey level share (0 outside, 1 inside) of the cap a fillet of radius radius_px cuts from a
 //! wedge of opening wedge_rad (vertex at the origin, bisector along +x: the region between the
 //! vertex, the two tangent points and the arc), blurred with a Gaussian of σ sigma_px, at
-//! (x_px, y_px). The filleted wedge's share is blurred_wedge_share (wedge_fit.hpp) minus this.
-double blurred_fillet_cap_share(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px);
-
-//! The same share for one fillet and blur at many points: what depends on the fillet alone (the
-//! quadrature's depths and widths) is worked out once; share() is blurred_fillet_cap_share to the bit.
+//! share(x_px, y_px). The filleted wedge's share is blurred_wedge_share (wedge_fit.hpp) minus
+//! this. What depends on the fillet alone (the quadrature's depths and widths) is worked out
+//! once, for the many pixels of a fit.
 class BlurredFilletCap {
  public:
   BlurredFilletCap(double wedge_rad, double radius_px, double sigma_px);

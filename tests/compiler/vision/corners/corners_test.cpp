@@ -302,17 +302,18 @@ TEST(CornerModel, BlurredFilletCap) {
     for (double radius_px : {1.5, 3.0, 6.0}) {
       const double wedge = wedge_deg * kPi / 180, h = wedge / 2;
       const double area = radius_px * radius_px * (1 / std::tan(h) - (kPi / 2 - h));
+      const vision::BlurredFilletCap blurred(wedge, radius_px, 0.8), sharp(wedge, radius_px, 0.05);
       double sum = 0;
       constexpr double kStep = 0.1;
       for (double x = -6; x <= 25; x += kStep)
-        for (double y = -15; y <= 15; y += kStep) sum += vision::blurred_fillet_cap_share(wedge, radius_px, 0.8, x, y);
+        for (double y = -15; y <= 15; y += kStep) sum += blurred.share(x, y);
       EXPECT_NEAR(sum * kStep * kStep, area, 0.01 * area + 0.002) << wedge_deg << "° r " << radius_px;
       const double apex = radius_px * (1 / std::sin(h) - 1);  // the arc on the bisector
-      EXPECT_NEAR(vision::blurred_fillet_cap_share(wedge, radius_px, 0.05, apex + 0.3, 0), 0.0, 1e-6);
-      EXPECT_NEAR(vision::blurred_fillet_cap_share(wedge, radius_px, 0.05, -0.3, 0), 0.0, 1e-6);
+      EXPECT_NEAR(sharp.share(apex + 0.3, 0), 0.0, 1e-6);
+      EXPECT_NEAR(sharp.share(-0.3, 0), 0.0, 1e-6);
     }
   // 6 px at 90°: the arc 2.49 px from the vertex; halfway, 4σ from the arc and 2.9σ from the edges.
-  EXPECT_GT(vision::blurred_fillet_cap_share(kPi / 2, 6.0, 0.3, 1.24, 0), 0.99);
+  EXPECT_GT(vision::BlurredFilletCap(kPi / 2, 6.0, 0.3).share(1.24, 0), 0.99);
 }
 
 // The cap's share with its nodes worked out once per fillet, against the integral written out
