@@ -2,7 +2,7 @@
 // (against the budget a photo's size gives, pipeline.cpp) and the stage's time in-process,
 // the fastest of RUNS, on one thread and on all (cv::getNumThreads()). Prints figures, asserts
 // nothing. Whole-process times against the decode-threshold-trace floor:
-// tests/compiler/cli/bench_scara_cc.sh. The table is markdown (docs/vision-accuracy.md).
+// tests/compiler/cli/bench_scara_cc.sh. The table is markdown (docs/vision-speed.md).
 //   vision_work_bench [RUNS]
 #include <opencv2/core/utility.hpp>
 
