@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "compiler/vision/shared/normal_cdf.hpp"
@@ -87,17 +89,30 @@ struct Residuals : Eigen::DenseFunctor<double> {
   }
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
     const Params q = kept_a_wedge(x);
+    const std::vector<double>& share = shares(q);
     for (std::size_t i = 0; i < pixels.size(); ++i)
-      r[static_cast<Eigen::Index>(i)] = pixels[i].level - (q[6] + (q[5] - q[6]) * share_at(q, pixels[i].x, pixels[i].y));
+      r[static_cast<Eigen::Index>(i)] = pixels[i].level - (q[6] + (q[5] - q[6]) * share[i]);
     return 0;
   }
+  // The wedge's shares at the pixels for q, kept for the last q: the solver asks for the
+  // Jacobian where it last evaluated the residuals, and both need them.
+  const std::vector<double>& shares(const Params& q) const {
+    if (shares_for_ && std::memcmp(shares_for_->data(), q.data(), sizeof(double) * kParams) == 0) return shares_;
+    shares_.resize(pixels.size());
+    for (std::size_t i = 0; i < pixels.size(); ++i) shares_[i] = share_at(q, pixels[i].x, pixels[i].y);
+    shares_for_ = q;
+    return shares_;
+  }
+  mutable std::optional<Params> shares_for_;
+  mutable std::vector<double> shares_;
   // Forward differences in the vertex, the angles and σ; the levels enter linearly.
   int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian) const {
     static constexpr std::array<double, 5> kSteps{1e-4, 1e-4, 1e-5, 1e-5, 1e-4};
     const Params q = kept_a_wedge(x);
+    const std::vector<double>& shares_at_q = shares(q);
     for (std::size_t i = 0; i < pixels.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      const double share = share_at(q, pixels[i].x, pixels[i].y);
+      const double share = shares_at_q[i];
       for (std::size_t j = 0; j < kSteps.size(); ++j) {
         Params shifted = q;
         shifted[static_cast<Eigen::Index>(j)] += kSteps[j];
@@ -111,9 +126,8 @@ struct Residuals : Eigen::DenseFunctor<double> {
   }
 };
 
-}  // namespace
-
-double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px) {
+template <class Phi>
+double wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, Phi phi) {
   const double hi = x_px + 6 * sigma_px;
   if (hi <= 0) return 0;
   const double lo = std::max(0.0, x_px - 6 * sigma_px);
@@ -125,10 +139,18 @@ double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, doubl
   for (int i = 0; i < kNodes; ++i) {
     const double u = mid + half * q.x[static_cast<std::size_t>(i)];
     const double z = (u - x_px) / sigma_px;
-    const double across = normal_cdf((u * slope - y_px) / sigma_px) + normal_cdf((u * slope + y_px) / sigma_px) - 1;
+    const double across = phi((u * slope - y_px) / sigma_px) + phi((u * slope + y_px) / sigma_px) - 1;
     sum += q.w[static_cast<std::size_t>(i)] * std::exp(-0.5 * z * z) * across;
   }
   return sum * half / (sigma_px * std::sqrt(2 * std::numbers::pi));
+}
+
+}  // namespace
+
+double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, NormalCdf cdf) {
+  if (cdf == NormalCdf::kTable)
+    return wedge_share(wedge_rad, sigma_px, x_px, y_px, [](double z) { return fast_normal_cdf(z); });
+  return wedge_share(wedge_rad, sigma_px, x_px, y_px, [](double z) { return normal_cdf(z); });
 }
 
 std::optional<WedgeAngles> wedge_angles(const CornerRays& corner) {

@@ -2,14 +2,20 @@
 // tests over the part classes of shape_classes.hpp, and the blurred-corner model itself.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "compiler/vision/corners/corner_model.hpp"
 #include "compiler/vision/corners/edge_lines.hpp"
 #include "compiler/vision/corners/fillet_fit.hpp"
+#include "compiler/vision/edges/edge_crossing.hpp"
+#include "compiler/vision/shared/normal_cdf.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "class_photo.hpp"
@@ -257,6 +263,37 @@ TEST(CornerModel, LevelsOfBlurredWedges) {
   }
 }
 
+// The recession reads its profile only where the half-level search and the crossing rule look:
+// the same value, to the bit, as from the whole profile (361 samples, the last half-level
+// crossing, the rule twice), over openings, blurs down to the step function and pathological ones.
+double recession_from_the_whole_profile(double wedge_rad, double sigma_px) {
+  constexpr double kStep = 0.05, kFrom = -12;
+  constexpr int kSamples = 361;
+  float profile[kSamples];
+  for (int i = 0; i < kSamples; ++i)
+    profile[i] = static_cast<float>(1 - vision::blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
+  double s = 0;
+  for (int i = 0; i + 1 < kSamples; ++i)
+    if (profile[i] < 0.5 && profile[i + 1] >= 0.5) s = kFrom + (i + (0.5 - profile[i]) / (profile[i + 1] - profile[i])) * kStep;
+  const vision::EdgeProfile along{profile, kSamples, kFrom, kStep};
+  for (int pass = 0; pass < 2; ++pass)
+    if (const auto next = vision::edge_crossing(along, s, s, 0.0)) s = next->s_px;
+  return -s;
+}
+
+TEST(CornerModel, RecessionReadsOnlyWhatTheRuleLooksAt) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> wedge_deg(5, 175), sigma_px(0.3, 2.5);
+  std::vector<std::pair<double, double>> cases{{90, 1}, {20, 0.7}, {160, 1.2}, {90, 1e-7}, {1, 1}, {179, 3}, {90, 8}};
+  for (int k = 0; k < 60; ++k) cases.emplace_back(wedge_deg(random), sigma_px(random));
+  for (const auto& [deg, sigma] : cases) {
+    const double whole = recession_from_the_whole_profile(deg * kPi / 180, sigma);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(vision::sharp_corner_recession_px(deg * kPi / 180, sigma)),
+              std::bit_cast<std::uint64_t>(whole))
+        << deg << "° σ " << sigma << ": " << whole;
+  }
+}
+
 // The blurred fillet cap against what can be worked out by hand: its share summed over the
 // plane is the cap's area, R² (cot(β/2) - (π - β)/2); deep inside the cap (between the vertex
 // and the arc) it is 1 at a small blur, and nothing beyond the arc or behind the vertex.
@@ -265,17 +302,71 @@ TEST(CornerModel, BlurredFilletCap) {
     for (double radius_px : {1.5, 3.0, 6.0}) {
       const double wedge = wedge_deg * kPi / 180, h = wedge / 2;
       const double area = radius_px * radius_px * (1 / std::tan(h) - (kPi / 2 - h));
+      const vision::BlurredFilletCap blurred(wedge, radius_px, 0.8), sharp(wedge, radius_px, 0.05);
       double sum = 0;
       constexpr double kStep = 0.1;
       for (double x = -6; x <= 25; x += kStep)
-        for (double y = -15; y <= 15; y += kStep) sum += vision::blurred_fillet_cap_share(wedge, radius_px, 0.8, x, y);
+        for (double y = -15; y <= 15; y += kStep) sum += blurred.share(x, y);
       EXPECT_NEAR(sum * kStep * kStep, area, 0.01 * area + 0.002) << wedge_deg << "° r " << radius_px;
       const double apex = radius_px * (1 / std::sin(h) - 1);  // the arc on the bisector
-      EXPECT_NEAR(vision::blurred_fillet_cap_share(wedge, radius_px, 0.05, apex + 0.3, 0), 0.0, 1e-6);
-      EXPECT_NEAR(vision::blurred_fillet_cap_share(wedge, radius_px, 0.05, -0.3, 0), 0.0, 1e-6);
+      EXPECT_NEAR(sharp.share(apex + 0.3, 0), 0.0, 1e-6);
+      EXPECT_NEAR(sharp.share(-0.3, 0), 0.0, 1e-6);
     }
   // 6 px at 90°: the arc 2.49 px from the vertex; halfway, 4σ from the arc and 2.9σ from the edges.
-  EXPECT_GT(vision::blurred_fillet_cap_share(kPi / 2, 6.0, 0.3, 1.24, 0), 0.99);
+  EXPECT_GT(vision::BlurredFilletCap(kPi / 2, 6.0, 0.3).share(1.24, 0), 0.99);
+}
+
+// The cap's share with its nodes worked out once per fillet, against the integral written out
+// at each point (Simpson's rule on 12 intervals before the disk and along the arc, Φ from the
+// table): the same value to the bit.
+double cap_share_written_out(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px) {
+  if (radius_px <= 0) return 0;
+  const double h = wedge_rad / 2, s = std::sin(h), c = std::cos(h), slope = std::tan(h);
+  const double centre = radius_px / s, apex = centre - radius_px, tangent_x = radius_px * c * c / s;
+  const double reach = 6 * sigma_px;
+  if (x_px < -reach || x_px > tangent_x + reach || std::abs(y_px) > radius_px * c + reach) return 0;
+  const auto simpson = [](auto f, double a, double b) {
+    if (b <= a) return 0.0;
+    const double step = (b - a) / 12;
+    double sum = f(a) + f(b);
+    for (int i = 1; i < 12; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * step);
+    return sum * step / 3;
+  };
+  const auto weight = [&](double u) { return std::exp(-0.5 * ((u - x_px) / sigma_px) * ((u - x_px) / sigma_px)); };
+  const auto across = [&](double u, double disk) {
+    const double w = u * slope;
+    return vision::fast_normal_cdf((w - y_px) / sigma_px) - vision::fast_normal_cdf((disk - y_px) / sigma_px) +
+           vision::fast_normal_cdf((-disk - y_px) / sigma_px) - vision::fast_normal_cdf((-w - y_px) / sigma_px);
+  };
+  const double open = simpson([&](double u) { return weight(u) * across(u, 0); }, 0, apex);
+  const double arc = simpson(
+      [&](double theta) {
+        const double u = centre - radius_px * std::cos(theta), disk = radius_px * std::sin(theta);
+        return weight(u) * across(u, disk) * disk;
+      },
+      0, kPi / 2 - h);
+  return (open + arc) / (sigma_px * std::sqrt(2 * kPi));
+}
+
+TEST(CornerModel, BlurredFilletCapIsTheIntegralWrittenOut) {
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> wedge_deg(20, 170), radius_px(0.1, 12), sigma_px(0.4, 2), offset(-1, 1);
+  int inside = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double wedge = wedge_deg(random) * kPi / 180, radius = radius_px(random), sigma = sigma_px(random);
+    const vision::BlurredFilletCap cap(wedge, radius, sigma);
+    for (int j = 0; j < 25; ++j) {
+      const double x = (radius + 8 * sigma) * offset(random), y = (radius + 8 * sigma) * offset(random);
+      const double expected = cap_share_written_out(wedge, radius, sigma, x, y);
+      inside += expected != 0;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(cap.share(x, y)), std::bit_cast<std::uint64_t>(expected))
+          << wedge << " rad, r " << radius << ", σ " << sigma << " at " << x << "," << y;
+    }
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(cap.share(0.0, 0.0)),
+              std::bit_cast<std::uint64_t>(cap_share_written_out(wedge, radius, sigma, 0.0, 0.0)));
+  }
+  EXPECT_GT(inside, 3000);  // a third of the points or more see the cap's blur
+  EXPECT_EQ(vision::BlurredFilletCap(kPi / 2, 0.0, 1.0).share(0.5, 0.0), 0.0);
 }
 
 // The standard error a fitted edge line reports is its real scatter, at its centroid and where
