@@ -112,13 +112,16 @@ Recovery recovery(const robot::RobotDescription& robot, const std::vector<LogRow
   return r;
 }
 
-// The premise: theta3 moved at over half its velocity limit into row n.
-void expect_theta3_fast_at(const robot::RobotDescription& robot, const std::vector<LogRow>& rows, std::size_t n, double period_s) {
-  ASSERT_GE(n, 1u);
+// The premise: the program moves theta3 at over half its velocity limit into row n's sample (the
+// plan's, not the rows': the row before may be a sample sent again).
+void expect_theta3_fast_at(const robot::RobotDescription& robot, const formats::Program& program, const std::vector<LogRow>& rows,
+                           std::size_t n) {
+  ASSERT_GE(rows[n].sample, 1u);
   const robot::JointDescription& theta3 = robot.joints[2];
-  const double step_rad = std::abs(robot::tick_to_joint(theta3, std::stoi(rows[n].goal[2])) -
-                                   robot::tick_to_joint(theta3, std::stoi(rows[n - 1].goal[2])));
-  EXPECT_GT(step_rad / period_s, 0.5 * theta3.limits.velocity) << "the wait came while theta3 was slow";
+  const auto& samples = program.body.samples;
+  const double step_rad = std::abs(robot::tick_to_joint(theta3, samples[rows[n].sample].goal_tick[2]) -
+                                   robot::tick_to_joint(theta3, samples[rows[n].sample - 1].goal_tick[2]));
+  EXPECT_GT(step_rad / program.body.period_s, 0.5 * theta3.limits.velocity) << "the wait came while theta3 was slow";
 }
 
 // The figures, then the bound: every revolute joint back under kBackShare within kBackWithinS.
@@ -170,7 +173,7 @@ TEST_P(CatchUpOnArm, GoalsHeldBackByTheLinkLeaveNoServoBehind) {
   ASSERT_GE(best_length, 5u) << "no silence of 80 ms in the log";
   // The premise: theta3 was moving at over half its velocity limit when the silence began.
   const std::size_t start = best_end + 1 - best_length;
-  expect_theta3_fast_at(robot, rows, start, program.body.period_s);
+  expect_theta3_fast_at(robot, program, rows, start);
 
   // After the silence theta3 is never over half its limit (the summary's flag). Without the hold
   // it came out 80 ms of full-speed motion behind, over its limit: the run stopped (exit 14).
@@ -246,7 +249,7 @@ TEST_P(CatchUpOnArm, AfterTheExecutorStoppedFor80MsEveryJointIsBackUnderATenthWi
   for (std::size_t n = 0; n < rows.size(); ++n)
     if (rows[n].phase == "program" && rows[n].lateness_us > rows[stalled].lateness_us) stalled = n;
   ASSERT_GE(rows[stalled].lateness_us, 60e3) << "the stop was not seen";
-  expect_theta3_fast_at(robot, rows, stalled, program.body.period_s);
+  expect_theta3_fast_at(robot, program, rows, stalled);
   const std::string ended = "the run ended ";
   const std::size_t at = r.out.find(ended);
   ASSERT_NE(at, std::string::npos) << r.out;
