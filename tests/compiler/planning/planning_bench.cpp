@@ -16,6 +16,7 @@
 #include "compiler/planning/plan.hpp"
 #include "planning_shapes.hpp"
 #include "planning_test_robot.hpp"
+#include "tests/growth_exponent.hpp"
 
 namespace {
 
@@ -105,17 +106,6 @@ class RingsReporter : public benchmark::ConsoleReporter {
   }
 };
 
-// Least-squares slope of log(time) against log(rings).
-double fitted_exponent(const std::vector<std::pair<double, double>>& rings_and_ms) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& [n, ms] : rings_and_ms) {
-    const double x = std::log(n), y = std::log(ms);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  const auto count = static_cast<double>(rings_and_ms.size());
-  return (count * sxy - sx * sy) / (count * sxx - sx * sx);
-}
-
 void print_growth(const RingsReporter& reporter) {
   for (int order : {0, 1}) {
     std::vector<std::pair<double, double>> points;
@@ -123,9 +113,9 @@ void print_growth(const RingsReporter& reporter) {
       if (key.second == order) points.emplace_back(key.first, figures.cpu_ms);
     if (points.size() < 2) continue;
     std::printf("plan time with the ordering %s: ~ rings^%.2f over %g..%g rings; between neighbouring counts:",
-                order ? "on " : "off", fitted_exponent(points), points.front().first, points.back().first);
+                order ? "on " : "off", scara::testing::growth_exponent(points), points.front().first, points.back().first);
     for (std::size_t k = 1; k < points.size(); ++k)
-      std::printf(" %g-%g ^%.2f", points[k - 1].first, points[k].first, fitted_exponent({points[k - 1], points[k]}));
+      std::printf(" %g-%g ^%.2f", points[k - 1].first, points[k].first, scara::testing::growth_exponent({points[k - 1], points[k]}));
     std::printf("\n");
   }
   std::printf("%8s %14s %14s %14s %14s\n", "rings", "cpu_off_ms", "cpu_on_ms", "penup_off_s", "penup_on_s");

@@ -22,6 +22,7 @@
 #include "geometry/ring_ops.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
+#include "tests/growth_exponent.hpp"
 
 namespace {
 
@@ -140,17 +141,6 @@ Row measure(const std::string& label, const testing::SyntheticScene& scene, int 
           100 * (all.slowest_ms / all.fastest_ms - 1), mask.fastest_ms, all.result.report.fit_evaluations};
 }
 
-// Least-squares slope of log(y) against log(x).
-double exponent(const std::vector<std::pair<double, double>>& xy) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& [x, y] : xy) {
-    const double lx = std::log(x), ly = std::log(y);
-    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
-  }
-  const auto n = static_cast<double>(xy.size());
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
 // "~ what^k over a..b; between neighbours: ..." of one column against another.
 void print_growth(const char* cost, const char* what, const std::vector<Row>& rows, double (*x)(const Row&),
                   double (*y)(const Row&)) {
@@ -158,9 +148,9 @@ void print_growth(const char* cost, const char* what, const std::vector<Row>& ro
   for (const Row& r : rows)
     if (y(r) > 0) xy.emplace_back(x(r), y(r));
   if (xy.size() < 2) return;
-  std::printf("- %s ~ %s^%.2f over %g..%g; between neighbours:", cost, what, exponent(xy), xy.front().first,
+  std::printf("- %s ~ %s^%.2f over %g..%g; between neighbours:", cost, what, scara::testing::growth_exponent(xy), xy.front().first,
               xy.back().first);
-  for (std::size_t k = 1; k < xy.size(); ++k) std::printf(" %.2f", exponent({xy[k - 1], xy[k]}));
+  for (std::size_t k = 1; k < xy.size(); ++k) std::printf(" %.2f", scara::testing::growth_exponent({xy[k - 1], xy[k]}));
   std::printf("\n");
 }
 
