@@ -98,4 +98,15 @@ const ServoModel* find_servo_model(std::uint16_t model_number) {
   return nullptr;
 }
 
+const ServoModel* find_servo_model(Protocol protocol, std::uint16_t model_number) {
+  const ServoModel* m = find_servo_model(model_number);
+  return m && m->protocol == protocol ? m : nullptr;
+}
+
+std::string model_number_text(Protocol protocol, std::uint16_t model_number) {
+  const ServoModel* m = find_servo_model(protocol, model_number);
+  const std::string number = "model number " + std::to_string(model_number);
+  return m ? std::string(m->name) + " (" + number + ")" : number;
+}
+
 }  // namespace scara::robot

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace scara::robot {
@@ -54,5 +55,11 @@ std::span<const ServoModel> servo_models();
 const ServoModel* find_servo_model(std::string_view name);
 //! The model with this model number (as read from address 0), or nothing.
 const ServoModel* find_servo_model(std::uint16_t model_number);
+//! The same when the model speaks this protocol (an MX-28 with 2.0 firmware is not a Protocol
+//! 1.0 servo), else nothing.
+const ServoModel* find_servo_model(Protocol protocol, std::uint16_t model_number);
+//! How messages name a model number: "XL430-W250 (model number 1060)", or "model number 30" for a
+//! model the project does not drive on this protocol.
+std::string model_number_text(Protocol protocol, std::uint16_t model_number);
 
 }  // namespace scara::robot

@@ -18,11 +18,6 @@ namespace {
 constexpr int kPreflightAttempts = 3;
 constexpr int kPreflightTurnaroundUs = 20000;
 
-std::string model_text(std::uint16_t number) {
-  const robot::ServoModel* m = robot::find_servo_model(number);
-  return std::to_string(number) + (m ? " (" + std::string(m->name) + ")" : std::string(" (unknown)"));
-}
-
 }  // namespace
 
 std::string servo_name(const robot::RobotDescription& robot, std::size_t k) {
@@ -269,8 +264,8 @@ Expected<PreflightReport, PreflightFailure> check_servos(Bus& bus, const robot::
     if (!model) return fail(failure);
     s.model_number = make_word((*model)[0], (*model)[1]);
     if (s.model_number != joint.servo.model->model_number)
-      return fail(name + " is model " + model_text(s.model_number) + ", the description says " +
-                  model_text(joint.servo.model->model_number));
+      return fail(name + " is " + robot::model_number_text(protocol, s.model_number) + ", the description says " +
+                  robot::model_number_text(protocol, joint.servo.model->model_number));
     if (v2) {
       if (auto refusal = check_protocol2_registers(robot, k, program, read, failure, s)) return fail(*refusal);
       report.max_return_delay_us = std::max(report.max_return_delay_us, 2 * s.return_delay_raw);

@@ -194,7 +194,7 @@ Expected<FoundServo, std::string> Protocol2SetupBus::read_servo(std::uint8_t id)
   const std::vector<std::uint8_t>& e = *eeprom;
   s.model_number = make_word(e[reg2::kModelNumber], e[reg2::kModelNumber + 1]);
   s.firmware = e[reg2::kFirmwareVersion];
-  s.model = model_on(robot::Protocol::v2, s.model_number);
+  s.model = robot::find_servo_model(robot::Protocol::v2, s.model_number);
   if (!s.model) return s;
   for (Setting setting : kEepromSettings) {
     const Place p = place_of(setting);
@@ -271,7 +271,7 @@ int Protocol2SetupBus::baud_bps(std::int32_t baud_raw, const robot::ServoModel& 
 }
 
 std::string Protocol2SetupBus::describe_mode(const FoundServo& servo) const {
-  if (!servo.model) return concat(model_text(robot::Protocol::v2, servo.model_number), ", not a model scara-exec drives");
+  if (!servo.model) return concat(robot::model_number_text(robot::Protocol::v2, servo.model_number), ", not a model scara-exec drives");
   const std::int32_t mode = servo.get(Setting::operating_mode).value_or(-1);
   std::string text = concat(operating_mode_name(mode), " mode (Operating Mode ", std::to_string(mode));
   if (mode == reg2::kPositionMode)

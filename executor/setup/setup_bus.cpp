@@ -69,15 +69,6 @@ std::optional<std::string> set_line_rate(SerialPort& port, int bps) {
   return std::nullopt;
 }
 
-std::string model_text(robot::Protocol protocol, std::uint16_t number) {
-  const robot::ServoModel* m = model_on(protocol, number);
-  return m ? concat(m->name, " (model number ", std::to_string(number), ")") : concat("model number ", std::to_string(number));
-}
-
-const robot::ServoModel* model_on(robot::Protocol protocol, std::uint16_t model_number) {
-  const robot::ServoModel* m = robot::find_servo_model(model_number);
-  return m && m->protocol == protocol ? m : nullptr;
-}
 
 namespace {
 
@@ -204,7 +195,7 @@ Expected<FoundServo, std::string> Protocol1SetupBus::read_servo(std::uint8_t id)
   const std::vector<std::uint8_t>& e = *eeprom;
   s.model_number = make_word(e[reg::kModelNumber], e[reg::kModelNumber + 1]);
   s.firmware = e[reg::kFirmwareVersion];
-  s.model = model_on(robot::Protocol::v1, s.model_number);
+  s.model = robot::find_servo_model(robot::Protocol::v1, s.model_number);
   if (!s.model) return s;
   for (Setting setting : settings_of(*s.model)) {
     const Place p = place_of(setting);
@@ -281,7 +272,7 @@ int Protocol1SetupBus::baud_bps(std::int32_t baud_raw, const robot::ServoModel& 
 }
 
 std::string Protocol1SetupBus::describe_mode(const FoundServo& servo) const {
-  if (!servo.model) return concat(model_text(robot::Protocol::v1, servo.model_number), ", not a model scara-exec drives");
+  if (!servo.model) return concat(robot::model_number_text(robot::Protocol::v1, servo.model_number), ", not a model scara-exec drives");
   const std::int32_t cw = servo.get(Setting::cw_angle_limit).value_or(0);
   const std::int32_t ccw = servo.get(Setting::ccw_angle_limit).value_or(0);
   const std::string limits = concat("CW ", std::to_string(cw), ", CCW ", std::to_string(ccw));

@@ -107,14 +107,6 @@ Expected<std::array<std::int32_t, 2>, std::string> joint_tick_limits(const robot
 //! Sets the host's side of the line to bps and drops what came at the old rate; the error text on failure.
 std::optional<std::string> set_line_rate(SerialPort& port, int bps);
 
-//! "XL430-W250 (model number 1060)", or "model number 30" for a model scara-exec does not drive
-//! on this protocol.
-std::string model_text(robot::Protocol protocol, std::uint16_t model_number);
-
-//! The model of a model number when it speaks this protocol (an MX-28 with 2.0 firmware is not
-//! a Protocol 1.0 servo), else nothing.
-const robot::ServoModel* model_on(robot::Protocol protocol, std::uint16_t model_number);
-
 //! Protocol 1.0 through the Bus (executor/dynamixel/bus.hpp) on an open serial port.
 class Protocol1SetupBus final : public SetupBus {
  public:

@@ -48,6 +48,15 @@ TEST(ServoModels, Protocol2ModelsAsTheEManualGivesThem) {
   EXPECT_EQ(find_servo_model("MX-28")->protocol, Protocol::v1);
 }
 
+TEST(ServoModels, AModelNumberIsNamedOnlyOnItsOwnProtocol) {
+  EXPECT_EQ(robot::find_servo_model(robot::Protocol::v1, 12)->name, "AX-12A");
+  EXPECT_EQ(robot::find_servo_model(robot::Protocol::v2, 12), nullptr);
+  EXPECT_EQ(robot::model_number_text(robot::Protocol::v1, 29), "MX-28 (model number 29)");
+  EXPECT_EQ(robot::model_number_text(robot::Protocol::v2, 1060), "XL430-W250 (model number 1060)");
+  EXPECT_EQ(robot::model_number_text(robot::Protocol::v2, 29), "model number 29");
+  EXPECT_EQ(robot::model_number_text(robot::Protocol::v1, 30), "model number 30");
+}
+
 TEST(TickConversion, ZeroTickAndCentre) {
   const RobotDescription& robot = reference_robot();
   EXPECT_EQ(joint_to_tick(robot.joints[1], 0).tick, 2048);

@@ -159,7 +159,7 @@ TEST_P(ExecPreflight, RefusesWithoutTorqueOrGoal) {
 INSTANTIATE_TEST_SUITE_P(
     Refusals, ExecPreflight,
     ::testing::Values(PreflightCase{"absent", "absent=3", "servo 3 (theta3) does not answer PING"},
-                      PreflightCase{"wrong_model", "model=2:12", "is model 12 (AX-12A), the description says 29 (MX-28)"},
+                      PreflightCase{"wrong_model", "model=2:12", "is AX-12A (model number 12), the description says MX-28 (model number 29)"},
                       PreflightCase{"d1_not_multi_turn", "limits=1:0:4095", "servo 1 (d1) is not in multi-turn mode"},
                       PreflightCase{"theta2_multi_turn", "limits=2:4095:4095", "is in multi-turn mode"},
                       PreflightCase{"wheel_mode", "limits=4:0:0", "servo 4 (theta4) is in wheel mode"},
@@ -208,7 +208,7 @@ INSTANTIATE_TEST_SUITE_P(
     RefusalsProtocol2, ExecPreflight,
     ::testing::Values(
         PreflightCase{"absent", "absent=3", "servo 3 (theta3) does not answer PING", kArmV2},
-        PreflightCase{"wrong_model", "model=2:1060", "is model 1060 (XL430-W250), the description says 1020 (XM430-W350)", kArmV2},
+        PreflightCase{"wrong_model", "model=2:1060", "is XL430-W250 (model number 1060), the description says XM430-W350 (model number 1020)", kArmV2},
         PreflightCase{"d1_not_extended", "opmode=1:3",
                       "servo 1 (d1) has Operating Mode (address 11) 3 (Position Control), the description says multi-turn", kArmV2},
         PreflightCase{"theta2_extended", "opmode=2:4", "the description says joint mode: needs 3", kArmV2},
