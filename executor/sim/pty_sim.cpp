@@ -87,10 +87,18 @@ std::string format_instruction(const LoggedInstruction& entry) {
   return line;
 }
 
-PtySimulator::PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions& options) : options_(options) {
-  if (!servos.empty() && servos.front().model->protocol == robot::Protocol::v2) chain2_.emplace(std::move(servos), options.seed);
-  else chain_.emplace(std::move(servos), options.seed);
+namespace {
+
+std::variant<Protocol1SimChain, Protocol2SimChain> chain_of(std::vector<SimServoSpec> servos, std::uint64_t seed) {
+  if (!servos.empty() && servos.front().model->protocol == robot::Protocol::v2)
+    return std::variant<Protocol1SimChain, Protocol2SimChain>(std::in_place_type<Protocol2SimChain>, std::move(servos), seed);
+  return std::variant<Protocol1SimChain, Protocol2SimChain>(std::in_place_type<Protocol1SimChain>, std::move(servos), seed);
 }
+
+}  // namespace
+
+PtySimulator::PtySimulator(std::vector<SimServoSpec> servos, const PtySimOptions& options)
+    : options_(options), chain_(chain_of(std::move(servos), options.seed)) {}
 
 void PtySimulator::connect_only(std::span<const std::size_t> servos) {
   std::lock_guard lock(chain_mutex_);
@@ -98,8 +106,7 @@ void PtySimulator::connect_only(std::span<const std::size_t> servos) {
     for (std::size_t k = 0; k < chain.size(); ++k)
       chain[k].set_connected(std::find(servos.begin(), servos.end(), k) != servos.end());
   };
-  if (chain_) plug(chain_->servos());
-  else plug(chain2_->servos());
+  std::visit([&](auto& chain) { plug(chain.servos()); }, chain_);
 }
 
 std::vector<double> PtySimulator::position_ticks(double t_s) {
@@ -111,8 +118,7 @@ std::vector<double> PtySimulator::position_ticks(double t_s) {
       ticks.push_back(s.position_tick());
     }
   };
-  if (chain_) collect(chain_->servos());
-  else collect(chain2_->servos());
+  std::visit([&](auto& chain) { collect(chain.servos()); }, chain_);
   return ticks;
 }
 
@@ -179,8 +185,12 @@ std::vector<SimReply> answer(Protocol2SimChain& chain, const protocol2::PacketFr
 
 void PtySimulator::serve() {
   try {
-    if (chain_) serve_chain(*chain_, InstructionReceiver{});
-    else serve_chain(*chain2_, protocol2::PacketFramer(protocol2::PacketFramer::Mode::consume));
+    std::visit(
+        [&](auto& chain) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(chain)>, Protocol1SimChain>) serve_chain(chain, InstructionReceiver{});
+          else serve_chain(chain, protocol2::PacketFramer(protocol2::PacketFramer::Mode::consume));
+        },
+        chain_);
   } catch (const std::exception& e) {
     bool out_of_memory = true;  // when even the classification cannot allocate
     try {

@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 #include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "executor/dynamixel/protocol1.hpp"
@@ -73,8 +74,8 @@ class PtySimulator {
   template <class F>
   auto with_chain(F&& f) {
     std::lock_guard lock(chain_mutex_);
-    if constexpr (std::is_invocable_v<F&, Protocol1SimChain&>) return f(*chain_);
-    else return f(*chain2_);
+    if constexpr (std::is_invocable_v<F&, Protocol1SimChain&>) return f(std::get<Protocol1SimChain>(chain_));
+    else return f(std::get<Protocol2SimChain>(chain_));
   }
   //! Every servo's shaft position at t_s, in ticks, in chain order (either protocol).
   std::vector<double> position_ticks(double t_s);
@@ -93,8 +94,7 @@ class PtySimulator {
   void serve_chain(Chain& chain, Receiver receiver);
 
   PtySimOptions options_;
-  std::optional<Protocol1SimChain> chain_;   //!< Protocol 1.0 servos
-  std::optional<Protocol2SimChain> chain2_;  //!< Protocol 2.0 servos
+  std::variant<Protocol1SimChain, Protocol2SimChain> chain_;  //!< in the servos' protocol
   int master_fd_ = -1;
   int slave_fd_ = -1;
   std::string device_path_;
