@@ -31,29 +31,44 @@ int median_of(const cv::Mat& grey, const cv::Mat& where, int centre = -1) {
   return 255;
 }
 
-cv::Mat disc(int radius) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)); }
 
-// Pixels on the crest of a dip towards `towards` (a level) across a bar a few px wide: nearer
-// that level than both pixels 2 px away on one of the four axes, by `margin` grey levels, and
-// at least a quarter of the contrast from `from` (the other level).
-cv::Mat crest(const cv::Mat& grey, double towards, double from, double margin) {
-  cv::Mat out = cv::Mat::zeros(grey.size(), CV_8U);
-  const double sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
+// How far each pixel stands out on the crest of a dip towards `towards` (a level) across a bar
+// a few px wide: by how many grey levels it is nearer that level than both pixels 2 px away, on
+// the best of the four axes (0 when on none; a crest by `margin` where it is at least that), for
+// the pixels at least a quarter of the contrast from `from` (the other level).
+cv::Mat crest_heights(const cv::Mat& grey, double towards, double from) {
+  cv::Mat out = cv::Mat::zeros(grey.size(), CV_16S);
+  const int sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
   const double floor = sign * (from + 0.25 * (towards - from));
   const int steps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
-  for (int y = 2; y + 2 < grey.rows; ++y)
+  for (int y = 2; y + 2 < grey.rows; ++y) {
+    const std::uint8_t* rows[5] = {grey.ptr<std::uint8_t>(y - 2), grey.ptr<std::uint8_t>(y - 1), grey.ptr<std::uint8_t>(y),
+                                   grey.ptr<std::uint8_t>(y + 1), grey.ptr<std::uint8_t>(y + 2)};
+    std::int16_t* o = out.ptr<std::int16_t>(y);
     for (int x = 2; x + 2 < grey.cols; ++x) {
-      const double g = sign * grey.at<std::uint8_t>(y, x);
+      const int g = sign * rows[2][x];
       if (g < floor) continue;
+      int best = 0;
       for (const auto& d : steps) {
-        const double a = sign * grey.at<std::uint8_t>(y - d[1], x - d[0]);
-        const double b = sign * grey.at<std::uint8_t>(y + d[1], x + d[0]);
-        if (g >= std::max(a, b) + margin) {
-          out.at<std::uint8_t>(y, x) = 255;
-          break;
-        }
+        const int a = sign * rows[2 - d[1]][x - d[0]];
+        const int b = sign * rows[2 + d[1]][x + d[0]];
+        best = std::max(best, g - std::max(a, b));
       }
+      o[x] = static_cast<std::int16_t>(best);
     }
+  }
+  return out;
+}
+
+// The crest pixels of crest_heights by `margin` (> 0) grey levels.
+cv::Mat crest(const cv::Mat& heights, double margin) {
+  cv::Mat out = cv::Mat::zeros(heights.size(), CV_8U);
+  for (int y = 0; y < heights.rows; ++y) {
+    const std::int16_t* h = heights.ptr<std::int16_t>(y);
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
+    for (int x = 0; x < heights.cols; ++x)
+      if (h[x] >= margin) o[x] = 255;
+  }
   return out;
 }
 
@@ -102,16 +117,43 @@ void open_diagonal_steps(cv::Mat& gap, const cv::Mat& crests, const cv::Mat& kee
 
 }  // namespace
 
+cv::Mat by_disc(const cv::Mat& image, int radius, cv::MorphTypes op) {
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
+  // The disc row by row: a centred run of half-width w at each offset dy. The image spread along
+  // x by each w (one 3-px step at a time), then taken at each dy's offset.
+  std::vector<int> half_width(static_cast<std::size_t>(disc.rows));
+  int widest = 0;
+  for (int i = 0; i < disc.rows; ++i) {
+    const int count = cv::countNonZero(disc.row(i));
+    half_width[static_cast<std::size_t>(i)] = count > 0 ? (count - 1) / 2 : -1;
+    widest = std::max(widest, half_width[static_cast<std::size_t>(i)]);
+  }
+  const cv::Mat step = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 1));
+  std::vector<cv::Mat> spread(static_cast<std::size_t>(widest) + 1);
+  spread[0] = image;
+  for (int w = 1; w <= widest; ++w) cv::morphologyEx(spread[static_cast<std::size_t>(w) - 1], spread[static_cast<std::size_t>(w)], op, step);
+  // Rows beyond the image are the morphology's default border: they change nothing.
+  cv::Mat out = spread[static_cast<std::size_t>(half_width[static_cast<std::size_t>(radius)])].clone();
+  for (int i = 0; i < disc.rows; ++i) {
+    const int dy = i - radius, w = half_width[static_cast<std::size_t>(i)];
+    if (dy == 0 || w < 0 || std::abs(dy) >= image.rows) continue;
+    cv::Mat to = out.rowRange(std::max(0, -dy), image.rows - std::max(0, dy));
+    const cv::Mat from = spread[static_cast<std::size_t>(w)].rowRange(std::max(0, dy), image.rows - std::max(0, -dy));
+    if (op == cv::MORPH_DILATE) cv::max(to, from, to);
+    else cv::min(to, from, to);
+  }
+  return out;
+}
+
 bool ObjectLevels::stands_out() const {
   return object_level >= 0 && ground_level >= 0 && contrast() >= std::max(8.0, 5 * ground_noise);
 }
 
 ObjectLevels object_levels(const cv::Mat& grey, const cv::Mat& object) {
-  cv::Mat inner, near, far;
-  cv::erode(object, inner, disc(3));
+  cv::Mat inner = by_disc(object, 3, cv::MORPH_ERODE);
   if (cv::countNonZero(inner) == 0) inner = object;
-  cv::dilate(object, near, disc(4));
-  cv::dilate(object, far, disc(8));
+  const cv::Mat near = by_disc(object, 4, cv::MORPH_DILATE);
+  const cv::Mat far = by_disc(object, 8, cv::MORPH_DILATE);
   const cv::Mat ring = far & ~near;
   ObjectLevels levels;
   levels.object_level = median_of(grey, inner);
@@ -141,18 +183,17 @@ cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int 
     cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
     // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
     const double margin = std::max(8.0, 3 * levels.ground_noise);
-    const cv::Mat spike_crests = crest(g, levels.object_level, levels.ground_level, margin);
-    const cv::Mat slot_crests = crest(g, levels.ground_level, levels.object_level, margin);
+    const cv::Mat spike_heights = crest_heights(g, levels.object_level, levels.ground_level);
+    const cv::Mat spike_crests = crest(spike_heights, margin);
+    const cv::Mat slot_crests = crest(crest_heights(g, levels.ground_level, levels.object_level), margin);
     cv::Mat ground_side = ~side;
     join_pieces_along_crests(ground_side, slot_crests);
     const double strong = std::max(margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
-    open_diagonal_steps(ground_side, slot_crests, crest(g, levels.object_level, levels.ground_level, strong), g,
+    open_diagonal_steps(ground_side, slot_crests, crest(spike_heights, strong), g,
                         levels.ground_level < levels.object_level);
     side = ~ground_side;
     join_pieces_along_crests(side, spike_crests);
-    cv::Mat within;
-    cv::dilate(object, within, disc(reach_px));
-    side &= within;
+    side &= by_disc(object, reach_px, cv::MORPH_DILATE);
     // Keep what is connected to the object's own pixels on that side (grown one px at a time).
     cv::Mat grown = side & object;
     if (cv::countNonZero(grown) == 0) continue;

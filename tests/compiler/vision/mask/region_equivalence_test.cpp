@@ -11,6 +11,7 @@
 
 #include "compiler/vision/corners/harris_outline.hpp"
 #include "compiler/vision/mask/mask.hpp"
+#include "compiler/vision/mask/mid_level_mask.hpp"
 #include "compiler/vision/edges/subpixel_edges.hpp"
 
 namespace scara::compiler::vision {
@@ -130,6 +131,26 @@ TEST(RegionEquivalence, HarrisCornersNearTheRingsEqualTheWholePhotos) {
   for (std::size_t i = 0; i < corners.size(); ++i) {
     EXPECT_NEAR(corners[i].x, expected[i].x, 1e-4) << "corner " << i;
     EXPECT_NEAR(corners[i].y, expected[i].y, 1e-4) << "corner " << i;
+  }
+}
+
+TEST(RegionEquivalence, DiscMorphologyRowByRowEqualsOpenCvs) {
+  cv::RNG rng(7);
+  for (const cv::Size size : {cv::Size(61, 47), cv::Size(40, 5), cv::Size(3, 30), cv::Size(1, 1)}) {
+    cv::Mat sparse(size, CV_8U), levels(size, CV_8U);
+    rng.fill(sparse, cv::RNG::UNIFORM, 0, 256);
+    sparse = sparse > 250;  // a few set pixels, some at the border
+    rng.fill(levels, cv::RNG::UNIFORM, 0, 256);
+    for (const cv::Mat& image : {sparse, levels, cv::Mat(255 - sparse)})
+      for (int radius = 0; radius <= 20; ++radius) {
+        const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
+        cv::Mat dilated, eroded;
+        cv::dilate(image, dilated, disc);
+        cv::erode(image, eroded, disc);
+        EXPECT_EQ(cv::norm(by_disc(image, radius, cv::MORPH_DILATE), dilated, cv::NORM_L1), 0)
+            << size << " radius " << radius;
+        EXPECT_EQ(cv::norm(by_disc(image, radius, cv::MORPH_ERODE), eroded, cv::NORM_L1), 0) << size << " radius " << radius;
+      }
   }
 }
 
