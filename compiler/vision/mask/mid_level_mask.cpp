@@ -117,30 +117,39 @@ void open_diagonal_steps(cv::Mat& gap, const cv::Mat& crests, const cv::Mat& kee
 
 }  // namespace
 
-cv::Mat by_disc(const cv::Mat& image, int radius, cv::MorphTypes op) {
+cv::Mat by_disc(const cv::Mat& mask, int radius, cv::MorphTypes op) {
   const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
-  // The disc row by row: a centred run of half-width w at each offset dy. The image spread along
-  // x by each w (one 3-px step at a time), then taken at each dy's offset.
-  std::vector<int> half_width(static_cast<std::size_t>(disc.rows));
-  int widest = 0;
-  for (int i = 0; i < disc.rows; ++i) {
-    const int count = cv::countNonZero(disc.row(i));
-    half_width[static_cast<std::size_t>(i)] = count > 0 ? (count - 1) / 2 : -1;
-    widest = std::max(widest, half_width[static_cast<std::size_t>(i)]);
+  // The disc row by row: a centred run of half-width w at each offset dy. A pixel is reached when
+  // some row dy away has a spread pixel within its w along x. Erosion is the dilation of the
+  // clear pixels (beyond the image all is set, so nothing is spread from there).
+  std::vector<int> half_width;
+  for (int i = 0; i < disc.rows; ++i) half_width.push_back((cv::countNonZero(disc.row(i)) - 1) / 2);
+  const int beyond = radius + 1;  // farther than every run reaches
+  const std::uint8_t spread_value = op == cv::MORPH_DILATE ? 255 : 0;
+  cv::Mat along_x(mask.size(), CV_16U);  // to the nearest spread pixel of the row, capped at `beyond`
+  for (int y = 0; y < mask.rows; ++y) {
+    const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
+    std::uint16_t* d = along_x.ptr<std::uint16_t>(y);
+    int run = beyond;
+    for (int x = 0; x < mask.cols; ++x) d[x] = static_cast<std::uint16_t>(run = m[x] == spread_value ? 0 : std::min(run + 1, beyond));
+    run = beyond;
+    for (int x = mask.cols - 1; x >= 0; --x) {
+      run = m[x] == spread_value ? 0 : std::min(run + 1, beyond);
+      d[x] = static_cast<std::uint16_t>(std::min<int>(d[x], run));
+    }
   }
-  const cv::Mat step = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 1));
-  std::vector<cv::Mat> spread(static_cast<std::size_t>(widest) + 1);
-  spread[0] = image;
-  for (int w = 1; w <= widest; ++w) cv::morphologyEx(spread[static_cast<std::size_t>(w) - 1], spread[static_cast<std::size_t>(w)], op, step);
-  // Rows beyond the image are the morphology's default border: they change nothing.
-  cv::Mat out = spread[static_cast<std::size_t>(half_width[static_cast<std::size_t>(radius)])].clone();
-  for (int i = 0; i < disc.rows; ++i) {
-    const int dy = i - radius, w = half_width[static_cast<std::size_t>(i)];
-    if (dy == 0 || w < 0 || std::abs(dy) >= image.rows) continue;
-    cv::Mat to = out.rowRange(std::max(0, -dy), image.rows - std::max(0, dy));
-    const cv::Mat from = spread[static_cast<std::size_t>(w)].rowRange(std::max(0, dy), image.rows - std::max(0, -dy));
-    if (op == cv::MORPH_DILATE) cv::max(to, from, to);
-    else cv::min(to, from, to);
+  cv::Mat out(mask.size(), CV_8U);
+  std::vector<std::uint8_t> reached(static_cast<std::size_t>(mask.cols));
+  for (int y = 0; y < mask.rows; ++y) {
+    std::fill(reached.begin(), reached.end(), std::uint8_t{0});
+    for (int dy = -radius; dy <= radius; ++dy) {
+      if (y + dy < 0 || y + dy >= mask.rows) continue;
+      const std::uint16_t* d = along_x.ptr<std::uint16_t>(y + dy);
+      const auto w = static_cast<std::uint16_t>(half_width[static_cast<std::size_t>(dy + radius)]);
+      for (int x = 0; x < mask.cols; ++x) reached[static_cast<std::size_t>(x)] |= static_cast<std::uint8_t>(d[x] <= w);
+    }
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
+    for (int x = 0; x < mask.cols; ++x) o[x] = reached[static_cast<std::size_t>(x)] ? spread_value : 255 - spread_value;
   }
   return out;
 }

@@ -7,10 +7,10 @@
 
 namespace scara::compiler::vision {
 
-//! `image` (CV_8U) dilated or eroded (op) by the disc of `radius` px (cv::MORPH_ELLIPSE, 2r + 1
-//! a side), as cv::dilate and cv::erode give it with their default border, at a cost that
+//! A mask (CV_8U, 0 or 255) dilated or eroded (op) by the disc of `radius` px (cv::MORPH_ELLIPSE,
+//! 2r + 1 a side), as cv::dilate and cv::erode give it with their default border, at a cost that
 //! grows with the radius instead of the disc's area.
-cv::Mat by_disc(const cv::Mat& image, int radius, cv::MorphTypes op);
+cv::Mat by_disc(const cv::Mat& mask, int radius, cv::MorphTypes op);
 
 //! An object's grey levels: its own (median 3 px inside) and its ground's (median 4-8 px outside).
 struct ObjectLevels {
