@@ -31,6 +31,7 @@ int median_of(const cv::Mat& grey, const cv::Mat& where, int centre = -1) {
   return 255;
 }
 
+cv::Mat disc(int radius) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)); }
 
 // How far each pixel stands out on the crest of a dip towards `towards` (a level) across a bar
 // a few px wide: by how many grey levels it is nearer that level than both pixels 2 px away, on
@@ -117,52 +118,16 @@ void open_diagonal_steps(cv::Mat& gap, const cv::Mat& crests, const cv::Mat& kee
 
 }  // namespace
 
-cv::Mat by_disc(const cv::Mat& mask, int radius, cv::MorphTypes op) {
-  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
-  // The disc row by row: a centred run of half-width w at each offset dy. A pixel is reached when
-  // some row dy away has a spread pixel within its w along x. Erosion is the dilation of the
-  // clear pixels (beyond the image all is set, so nothing is spread from there).
-  std::vector<int> half_width;
-  for (int i = 0; i < disc.rows; ++i) half_width.push_back((cv::countNonZero(disc.row(i)) - 1) / 2);
-  const int beyond = radius + 1;  // farther than every run reaches
-  const std::uint8_t spread_value = op == cv::MORPH_DILATE ? 255 : 0;
-  cv::Mat along_x(mask.size(), CV_16U);  // to the nearest spread pixel of the row, capped at `beyond`
-  for (int y = 0; y < mask.rows; ++y) {
-    const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
-    std::uint16_t* d = along_x.ptr<std::uint16_t>(y);
-    int run = beyond;
-    for (int x = 0; x < mask.cols; ++x) d[x] = static_cast<std::uint16_t>(run = m[x] == spread_value ? 0 : std::min(run + 1, beyond));
-    run = beyond;
-    for (int x = mask.cols - 1; x >= 0; --x) {
-      run = m[x] == spread_value ? 0 : std::min(run + 1, beyond);
-      d[x] = static_cast<std::uint16_t>(std::min<int>(d[x], run));
-    }
-  }
-  cv::Mat out(mask.size(), CV_8U);
-  std::vector<std::uint8_t> reached(static_cast<std::size_t>(mask.cols));
-  for (int y = 0; y < mask.rows; ++y) {
-    std::fill(reached.begin(), reached.end(), std::uint8_t{0});
-    for (int dy = -radius; dy <= radius; ++dy) {
-      if (y + dy < 0 || y + dy >= mask.rows) continue;
-      const std::uint16_t* d = along_x.ptr<std::uint16_t>(y + dy);
-      const auto w = static_cast<std::uint16_t>(half_width[static_cast<std::size_t>(dy + radius)]);
-      for (int x = 0; x < mask.cols; ++x) reached[static_cast<std::size_t>(x)] |= static_cast<std::uint8_t>(d[x] <= w);
-    }
-    std::uint8_t* o = out.ptr<std::uint8_t>(y);
-    for (int x = 0; x < mask.cols; ++x) o[x] = reached[static_cast<std::size_t>(x)] ? spread_value : 255 - spread_value;
-  }
-  return out;
-}
-
 bool ObjectLevels::stands_out() const {
   return object_level >= 0 && ground_level >= 0 && contrast() >= std::max(8.0, 5 * ground_noise);
 }
 
 ObjectLevels object_levels(const cv::Mat& grey, const cv::Mat& object) {
-  cv::Mat inner = by_disc(object, 3, cv::MORPH_ERODE);
+  cv::Mat inner, near, far;
+  cv::erode(object, inner, disc(3));
   if (cv::countNonZero(inner) == 0) inner = object;
-  const cv::Mat near = by_disc(object, 4, cv::MORPH_DILATE);
-  const cv::Mat far = by_disc(object, 8, cv::MORPH_DILATE);
+  cv::dilate(object, near, disc(4));
+  cv::dilate(object, far, disc(8));
   const cv::Mat ring = far & ~near;
   ObjectLevels levels;
   levels.object_level = median_of(grey, inner);
@@ -202,7 +167,9 @@ cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int 
                         levels.ground_level < levels.object_level);
     side = ~ground_side;
     join_pieces_along_crests(side, spike_crests);
-    side &= by_disc(object, reach_px, cv::MORPH_DILATE);
+    cv::Mat within;
+    cv::dilate(object, within, disc(reach_px));
+    side &= within;
     // Keep what is connected to the object's own pixels on that side (grown one px at a time).
     cv::Mat grown = side & object;
     if (cv::countNonZero(grown) == 0) continue;

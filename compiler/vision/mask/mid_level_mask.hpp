@@ -1,16 +1,10 @@
 #pragma once
 // Object masks moved to the grey-level edge, wherever the first threshold stopped (internal).
 #include <opencv2/core/mat.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <cstdlib>
 
 namespace scara::compiler::vision {
-
-//! A mask (CV_8U, 0 or 255) dilated or eroded (op) by the disc of `radius` px (cv::MORPH_ELLIPSE,
-//! 2r + 1 a side), as cv::dilate and cv::erode give it with their default border, at a cost that
-//! grows with the radius instead of the disc's area.
-cv::Mat by_disc(const cv::Mat& mask, int radius, cv::MorphTypes op);
 
 //! An object's grey levels: its own (median 3 px inside) and its ground's (median 4-8 px outside).
 struct ObjectLevels {

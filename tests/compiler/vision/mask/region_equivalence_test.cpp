@@ -11,7 +11,6 @@
 
 #include "compiler/vision/corners/harris_outline.hpp"
 #include "compiler/vision/mask/mask.hpp"
-#include "compiler/vision/mask/mid_level_mask.hpp"
 #include "compiler/vision/edges/subpixel_edges.hpp"
 
 namespace scara::compiler::vision {
@@ -131,26 +130,6 @@ TEST(RegionEquivalence, HarrisCornersNearTheRingsEqualTheWholePhotos) {
   for (std::size_t i = 0; i < corners.size(); ++i) {
     EXPECT_NEAR(corners[i].x, expected[i].x, 1e-4) << "corner " << i;
     EXPECT_NEAR(corners[i].y, expected[i].y, 1e-4) << "corner " << i;
-  }
-}
-
-TEST(RegionEquivalence, DiscMorphologyRowByRowEqualsOpenCvs) {
-  cv::RNG rng(7);
-  for (const cv::Size size : {cv::Size(61, 47), cv::Size(40, 5), cv::Size(3, 30), cv::Size(1, 1)}) {
-    cv::Mat noise(size, CV_8U);
-    rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
-    const cv::Mat sparse = noise > 250, dense = noise > 5;  // some set or clear pixels at the border
-    for (const cv::Mat& mask : {sparse, dense, cv::Mat(noise > 127), cv::Mat(cv::Mat::zeros(size, CV_8U)),
-                                cv::Mat(size, CV_8U, cv::Scalar(255))})
-      for (int radius = 0; radius <= 20; ++radius) {
-        const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
-        cv::Mat dilated, eroded;
-        cv::dilate(mask, dilated, disc);
-        cv::erode(mask, eroded, disc);
-        EXPECT_EQ(cv::norm(by_disc(mask, radius, cv::MORPH_DILATE), dilated, cv::NORM_L1), 0)
-            << size << " radius " << radius;
-        EXPECT_EQ(cv::norm(by_disc(mask, radius, cv::MORPH_ERODE), eroded, cv::NORM_L1), 0) << size << " radius " << radius;
-      }
   }
 }
 
