@@ -92,8 +92,12 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
   if (own == 0) return missed;
   const cv::Mat object = labels == own;
   cv::Mat others = cv::Mat::zeros(area.size(), CV_8U);
+  bool any_other = false;
   for (int label = 1; label < stats.rows; ++label)
-    if (label != own && stats.at<int>(label, cv::CC_STAT_AREA) >= kMinPiecePx) others.setTo(255, labels == label);
+    if (label != own && stats.at<int>(label, cv::CC_STAT_AREA) >= kMinPiecePx) {
+      others.setTo(255, labels == label);
+      any_other = true;
+    }
   const ObjectLevels levels = object_levels(g, object);
   if (!levels.stands_out()) return missed;
 
@@ -102,11 +106,19 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
   cv::Mat blurred;
   const double sigma = std::sqrt(std::max(blur_sigma_px * blur_sigma_px - 1.0 / 12, 0.09));
   cv::GaussianBlur(cover, blurred, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
-  // Compared only where this object is nearer than any other.
-  cv::Mat to_own, to_others;
-  cv::distanceTransform(~((cover > 0.5f) | object), to_own, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::distanceTransform(~others, to_others, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  const cv::Mat nearer = (to_own < to_others) & ~others;
+  // Compared only where this object is nearer than any other (everywhere when there is none, as
+  // long as the object leaves some of the area: a distance transform without a zero pixel gives
+  // every pixel the same huge distance).
+  const cv::Mat own_side = (cover > 0.5f) | object;
+  cv::Mat nearer;
+  if (any_other) {
+    cv::Mat to_own, to_others;
+    cv::distanceTransform(~own_side, to_own, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    cv::distanceTransform(~others, to_others, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    nearer = (to_own < to_others) & ~others;
+  } else {
+    nearer = cv::Mat(area.size(), CV_8U, cv::Scalar(static_cast<std::size_t>(cv::countNonZero(own_side)) < own_side.total() ? 255 : 0));
+  }
   const cv::Mat ground_where = (blurred < 0.01f) & nearer;
   const cv::Mat object_where = (blurred > 0.99f) & nearer;
   const cv::Mat ground_fit = plane(g, ground_where, levels.ground_noise);
@@ -155,8 +167,9 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
     const cv::Mat off = side == 0 ? difference > least : difference < -least;
     cv::Mat inscribed;
     const int count = cv::connectedComponents(off, regions[side], 8, CV_32S);
-    cv::distanceTransform(off, inscribed, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     found[side].resize(static_cast<std::size_t>(count));
+    if (count == 1) continue;  // no region of this sign
+    cv::distanceTransform(off, inscribed, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     for (int y = 0; y < area.height; ++y)
       for (int x = 0; x < area.width; ++x) {
         const auto r = static_cast<std::size_t>(regions[side].at<int>(y, x));
@@ -179,11 +192,13 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
   const cv::Mat reach = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * pair_px + 1, 2 * pair_px + 1));
   cv::Mat opposite[2];
   for (const int side : {0, 1}) {
+    if (found[side].size() == 1) continue;  // opposite[side] is read at this sign's regions only
     cv::Mat other_sign;
     cv::max(side == 0 ? -difference : difference, 0, other_sign);
     cv::dilate(other_sign, opposite[side], reach);
   }
   for (const int side : {0, 1}) {
+    if (found[side].size() == 1) continue;
     const bool object_side = side == 0;
     std::vector<double> other(found[side].size(), 0);
     for (int y = 0; y < area.height; ++y)
