@@ -78,21 +78,30 @@ cv::Mat crest(const cv::Mat& heights, double margin) {
 // closed into holes). The crest pixels that join two pieces of `pieces` are given to them.
 void join_pieces_along_crests(cv::Mat& pieces, const cv::Mat& crests) {
   cv::Mat piece_labels, crest_labels;
-  cv::connectedComponents(pieces, piece_labels, 8, CV_32S);
   const int crest_count = cv::connectedComponents(crests, crest_labels, 8, CV_32S);
+  if (crest_count == 1) return;  // no crest
+  cv::connectedComponents(pieces, piece_labels, 8, CV_32S);
   std::vector<int> first(static_cast<std::size_t>(crest_count), 0);
   std::vector<bool> joins(static_cast<std::size_t>(crest_count), false);
-  for (int y = 0; y < pieces.rows; ++y)
+  bool any = false;
+  for (int y = 0; y < pieces.rows; ++y) {
+    const int* cl = crest_labels.ptr<int>(y);
+    const int* pl = piece_labels.ptr<int>(y);
     for (int x = 0; x < pieces.cols; ++x) {
-      const int c = crest_labels.at<int>(y, x), p = piece_labels.at<int>(y, x);
+      const int c = cl[x], p = pl[x];
       if (c == 0 || p == 0) continue;
       int& f = first[static_cast<std::size_t>(c)];
       if (f == 0) f = p;
-      else if (f != p) joins[static_cast<std::size_t>(c)] = true;
+      else if (f != p) any = joins[static_cast<std::size_t>(c)] = true;
     }
-  for (int y = 0; y < pieces.rows; ++y)
+  }
+  if (!any) return;
+  for (int y = 0; y < pieces.rows; ++y) {
+    const int* cl = crest_labels.ptr<int>(y);
+    std::uint8_t* out = pieces.ptr<std::uint8_t>(y);
     for (int x = 0; x < pieces.cols; ++x)
-      if (joins[static_cast<std::size_t>(crest_labels.at<int>(y, x))]) pieces.at<std::uint8_t>(y, x) = 255;
+      if (joins[static_cast<std::size_t>(cl[x])]) out[x] = 255;
+  }
 }
 
 // The contours trace parts 8-connected and gaps 4-connected: a gap whose crest steps diagonally
