@@ -131,7 +131,12 @@ bool ObjectLevels::stands_out() const {
   return object_level >= 0 && ground_level >= 0 && contrast() >= std::max(8.0, 5 * ground_noise);
 }
 
-ObjectLevels object_levels(const cv::Mat& grey, const cv::Mat& object) {
+ObjectLevels object_levels(const cv::Mat& whole_grey, const cv::Mat& whole_object) {
+  // What is read lies within 8 px of the object: the work stays in its box and 9 px around.
+  cv::Rect room = cv::boundingRect(whole_object);
+  if (room.empty()) room = cv::Rect(0, 0, whole_object.cols, whole_object.rows);
+  room = cv::Rect(room.x - 9, room.y - 9, room.width + 18, room.height + 18) & cv::Rect(0, 0, whole_object.cols, whole_object.rows);
+  const cv::Mat grey = whole_grey(room), object = whole_object(room);
   cv::Mat inner, near, far;
   cv::erode(object, inner, disc(3));
   if (cv::countNonZero(inner) == 0) inner = object;
