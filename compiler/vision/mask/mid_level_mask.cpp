@@ -33,27 +33,43 @@ int median_of(const cv::Mat& grey, const cv::Mat& where, int centre = -1) {
 
 cv::Mat disc(int radius) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)); }
 
-// Pixels on the crest of a dip towards `towards` (a level) across a bar a few px wide: nearer
-// that level than both pixels 2 px away on one of the four axes, by `margin` grey levels, and
-// at least a quarter of the contrast from `from` (the other level).
-cv::Mat crest(const cv::Mat& grey, double towards, double from, double margin) {
-  cv::Mat out = cv::Mat::zeros(grey.size(), CV_8U);
-  const double sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
+// How far each pixel stands out on the crest of a dip towards `towards` (a level) across a bar
+// a few px wide: by how many grey levels it is nearer that level than both pixels 2 px away, on
+// the best of the four axes (0 when on none; a crest by `margin` where it is at least that), for
+// the pixels at least a quarter of the contrast from `from` (the other level).
+cv::Mat crest_heights(const cv::Mat& grey, double towards, double from) {
+  cv::Mat out = cv::Mat::zeros(grey.size(), CV_16S);
+  const int sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
   const double floor = sign * (from + 0.25 * (towards - from));
   const int steps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
-  for (int y = 2; y + 2 < grey.rows; ++y)
+  for (int y = 2; y + 2 < grey.rows; ++y) {
+    const std::uint8_t* rows[5] = {grey.ptr<std::uint8_t>(y - 2), grey.ptr<std::uint8_t>(y - 1), grey.ptr<std::uint8_t>(y),
+                                   grey.ptr<std::uint8_t>(y + 1), grey.ptr<std::uint8_t>(y + 2)};
+    std::int16_t* o = out.ptr<std::int16_t>(y);
     for (int x = 2; x + 2 < grey.cols; ++x) {
-      const double g = sign * grey.at<std::uint8_t>(y, x);
+      const int g = sign * rows[2][x];
       if (g < floor) continue;
+      int best = 0;
       for (const auto& d : steps) {
-        const double a = sign * grey.at<std::uint8_t>(y - d[1], x - d[0]);
-        const double b = sign * grey.at<std::uint8_t>(y + d[1], x + d[0]);
-        if (g >= std::max(a, b) + margin) {
-          out.at<std::uint8_t>(y, x) = 255;
-          break;
-        }
+        const int a = sign * rows[2 - d[1]][x - d[0]];
+        const int b = sign * rows[2 + d[1]][x + d[0]];
+        best = std::max(best, g - std::max(a, b));
       }
+      o[x] = static_cast<std::int16_t>(best);
     }
+  }
+  return out;
+}
+
+// The crest pixels of crest_heights by `margin` (> 0) grey levels.
+cv::Mat crest(const cv::Mat& heights, double margin) {
+  cv::Mat out = cv::Mat::zeros(heights.size(), CV_8U);
+  for (int y = 0; y < heights.rows; ++y) {
+    const std::int16_t* h = heights.ptr<std::int16_t>(y);
+    std::uint8_t* o = out.ptr<std::uint8_t>(y);
+    for (int x = 0; x < heights.cols; ++x)
+      if (h[x] >= margin) o[x] = 255;
+  }
   return out;
 }
 
@@ -62,21 +78,30 @@ cv::Mat crest(const cv::Mat& grey, double towards, double from, double margin) {
 // closed into holes). The crest pixels that join two pieces of `pieces` are given to them.
 void join_pieces_along_crests(cv::Mat& pieces, const cv::Mat& crests) {
   cv::Mat piece_labels, crest_labels;
-  cv::connectedComponents(pieces, piece_labels, 8, CV_32S);
   const int crest_count = cv::connectedComponents(crests, crest_labels, 8, CV_32S);
+  if (crest_count == 1) return;  // no crest
+  cv::connectedComponents(pieces, piece_labels, 8, CV_32S);
   std::vector<int> first(static_cast<std::size_t>(crest_count), 0);
   std::vector<bool> joins(static_cast<std::size_t>(crest_count), false);
-  for (int y = 0; y < pieces.rows; ++y)
+  bool any = false;
+  for (int y = 0; y < pieces.rows; ++y) {
+    const int* cl = crest_labels.ptr<int>(y);
+    const int* pl = piece_labels.ptr<int>(y);
     for (int x = 0; x < pieces.cols; ++x) {
-      const int c = crest_labels.at<int>(y, x), p = piece_labels.at<int>(y, x);
+      const int c = cl[x], p = pl[x];
       if (c == 0 || p == 0) continue;
       int& f = first[static_cast<std::size_t>(c)];
       if (f == 0) f = p;
-      else if (f != p) joins[static_cast<std::size_t>(c)] = true;
+      else if (f != p) any = joins[static_cast<std::size_t>(c)] = true;
     }
-  for (int y = 0; y < pieces.rows; ++y)
+  }
+  if (!any) return;
+  for (int y = 0; y < pieces.rows; ++y) {
+    const int* cl = crest_labels.ptr<int>(y);
+    std::uint8_t* out = pieces.ptr<std::uint8_t>(y);
     for (int x = 0; x < pieces.cols; ++x)
-      if (joins[static_cast<std::size_t>(crest_labels.at<int>(y, x))]) pieces.at<std::uint8_t>(y, x) = 255;
+      if (joins[static_cast<std::size_t>(cl[x])]) out[x] = 255;
+  }
 }
 
 // The contours trace parts 8-connected and gaps 4-connected: a gap whose crest steps diagonally
@@ -106,7 +131,12 @@ bool ObjectLevels::stands_out() const {
   return object_level >= 0 && ground_level >= 0 && contrast() >= std::max(8.0, 5 * ground_noise);
 }
 
-ObjectLevels object_levels(const cv::Mat& grey, const cv::Mat& object) {
+ObjectLevels object_levels(const cv::Mat& whole_grey, const cv::Mat& whole_object) {
+  // What is read lies within 8 px of the object: the work stays in its box and 9 px around.
+  cv::Rect room = cv::boundingRect(whole_object);
+  if (room.empty()) room = cv::Rect(0, 0, whole_object.cols, whole_object.rows);
+  room = cv::Rect(room.x - 9, room.y - 9, room.width + 18, room.height + 18) & cv::Rect(0, 0, whole_object.cols, whole_object.rows);
+  const cv::Mat grey = whole_grey(room), object = whole_object(room);
   cv::Mat inner, near, far;
   cv::erode(object, inner, disc(3));
   if (cv::countNonZero(inner) == 0) inner = object;
@@ -141,12 +171,13 @@ cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int 
     cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
     // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
     const double margin = std::max(8.0, 3 * levels.ground_noise);
-    const cv::Mat spike_crests = crest(g, levels.object_level, levels.ground_level, margin);
-    const cv::Mat slot_crests = crest(g, levels.ground_level, levels.object_level, margin);
+    const cv::Mat spike_heights = crest_heights(g, levels.object_level, levels.ground_level);
+    const cv::Mat spike_crests = crest(spike_heights, margin);
+    const cv::Mat slot_crests = crest(crest_heights(g, levels.ground_level, levels.object_level), margin);
     cv::Mat ground_side = ~side;
     join_pieces_along_crests(ground_side, slot_crests);
     const double strong = std::max(margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
-    open_diagonal_steps(ground_side, slot_crests, crest(g, levels.object_level, levels.ground_level, strong), g,
+    open_diagonal_steps(ground_side, slot_crests, crest(spike_heights, strong), g,
                         levels.ground_level < levels.object_level);
     side = ~ground_side;
     join_pieces_along_crests(side, spike_crests);
