@@ -5,9 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <thread>
 
 #include "exec_checks.hpp"
@@ -45,10 +43,6 @@ TEST_P(ExecStreamOnArm, FullProgramArrivesInOrderAndEndsAtTheLastSample) {
   const std::size_t n = program.body.samples.size();
   // The CSV has a header and one row per cycle: every sample in order, none skipped; a sample
   // sent again after a wait (a host stall here would do it, catch_up.hpp) repeats its row.
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line.rfind("phase,sample,t_s,lateness_us", 0), 0u);
   std::vector<LogRow> rows;
   for (const LogRow& r : read_log(csv))
     if (r.phase == "program") rows.push_back(r);
@@ -124,19 +118,11 @@ TEST(ExecStream, LowBaudRateStreamsTheWholeProgram) {
   expect_safe_writes(robot, run.log);
   // Not one timeout after another: a failed read is retried next cycle, so a stop alone would
   // not show reads lost to a short timeout. A row with no present position is an unanswered read.
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::size_t rows = 0;
+  const std::vector<LogRow> log = read_log(csv);
+  const std::size_t rows = log.size();
   std::size_t unanswered = 0;
-  while (std::getline(in, line)) {
-    std::vector<std::string> fields;
-    std::stringstream row(line);
-    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
-    ASSERT_GE(fields.size(), 12u) << line;
-    ++rows;
-    if (fields[8].empty() && fields[9].empty() && fields[10].empty() && fields[11].empty()) ++unanswered;
-  }
+  for (const LogRow& r : log)
+    unanswered += std::all_of(r.present.begin(), r.present.end(), [](const std::string& p) { return p.empty(); });
   EXPECT_GT(rows, program.body.samples.size() - 1);
   EXPECT_LT(unanswered * 20, rows) << unanswered << " of " << rows << " reads unanswered (a stalled test machine may lose one)";
 }
@@ -285,21 +271,11 @@ TEST(ExecStream, AnInterruptedRunLogsOnlyWhatWasSent) {
                                   stop = true;
                                 });
   ASSERT_EQ(exit_code(run.outcome), kExitInterrupted) << run.outcome.reason;
-  std::istringstream log(slurp(options.log_path));
-  std::string line;
-  std::getline(log, line);  // the header
-  std::size_t program_rows = 0;
-  while (std::getline(log, line)) {
-    std::vector<std::string> f;
-    std::stringstream fields(line);
-    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
-    ASSERT_GE(f.size(), 8u) << line;
-    if (f[0] != "program") continue;
-    ++program_rows;
-    const robot::ProgramSample& s = program.body.samples.at(std::stoul(f[1]));
-    for (std::size_t k = 0; k < robot::kJointCount; ++k) EXPECT_EQ(std::stoi(f[4 + k]), s.goal_tick[k]) << line;
-  }
-  EXPECT_EQ(program_rows, run.outcome.samples_streamed);
+  // Each program row holds its own sample's goals; the samples streamed are the rows' samples (a
+  // sample sent again after a wait repeats its row).
+  const std::optional<std::size_t> last = samples_in_order(program, read_log(options.log_path));
+  ASSERT_TRUE(last);
+  EXPECT_EQ(*last + 1, run.outcome.samples_streamed);
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ struct LogRow {
 inline std::vector<LogRow> read_log(const std::string& path) {
   std::ifstream in(path);
   std::string line;
-  std::getline(in, line);  // header
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("phase,sample,t_s,lateness_us", 0), 0u) << path << ": " << line;
   std::vector<LogRow> rows;
   while (std::getline(in, line)) {
     std::vector<std::string> f;
@@ -46,19 +47,28 @@ inline std::vector<LogRow> read_log(const std::string& path) {
   return rows;
 }
 
-// The timeline never ran faster than planned: the program's rows go through every sample in
-// order, each sent once or more, none skipped, each row's goals its sample's own.
-inline void expect_samples_in_order(const formats::Program& program, const std::vector<LogRow>& rows) {
+// The timeline never ran faster than planned: the program's rows go through the samples in
+// order from the first, each sent once or more, none skipped, each row's goals its sample's own.
+// The last sample sent, none when no program row was logged.
+inline std::optional<std::size_t> samples_in_order(const formats::Program& program, const std::vector<LogRow>& rows) {
   std::optional<std::size_t> last;
   for (const LogRow& r : rows) {
     if (r.phase != "program") continue;
-    ASSERT_LT(r.sample, program.body.samples.size());
+    if (r.sample >= program.body.samples.size()) {
+      ADD_FAILURE() << "sample " << r.sample << " is not in the program";
+      return last;
+    }
     EXPECT_TRUE(last ? r.sample == *last || r.sample == *last + 1 : r.sample == 0) << "sample " << r.sample << " after " << (last ? std::to_string(*last) : "none");
     for (std::size_t k = 0; k < robot::kJointCount; ++k)
       EXPECT_EQ(r.goal[k], std::to_string(program.body.samples[r.sample].goal_tick[k])) << "sample " << r.sample;
     last = r.sample;
   }
-  EXPECT_EQ(last, program.body.samples.size() - 1);
+  return last;
+}
+
+// The same for a run that went to the end: its last row is the program's last sample.
+inline void expect_samples_in_order(const formats::Program& program, const std::vector<LogRow>& rows) {
+  EXPECT_EQ(samples_in_order(program, rows), program.body.samples.size() - 1);
 }
 
 }  // namespace scara::executor::testing
