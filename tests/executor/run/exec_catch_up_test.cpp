@@ -56,23 +56,20 @@ formats::Program full_speed_program(const robot::RobotDescription& robot) {
 
 class CatchUpOnArm : public ::testing::TestWithParam<Arm> {};
 
-// The largest theta3 following error from row `from` on, rad: its present position against the
-// goal of the cycle before, as the streamer measures it (the log's own column is the first servo read's).
-double worst_theta3_error(const robot::JointDescription& theta3, const std::vector<LogRow>& rows, std::size_t from) {
-  double worst = 0;
-  for (std::size_t n = std::max<std::size_t>(from, 1); n < rows.size(); ++n)
-    if (rows[n].phase == "program" && rows[n - 1].phase == "program" && !rows[n].present[2].empty())
-      worst = std::max(worst, std::abs(robot::tick_to_joint(theta3, std::stoi(rows[n].present[2])) -
-                                       robot::tick_to_joint(theta3, std::stoi(rows[n - 1].goal[2]))));
-  return worst;
-}
-
 // Joint k's following error in row n, rad: its present position against the goal of the cycle
 // before, as the streamer measures it; none when k was not read (Protocol 1.0 reads one servo a cycle).
 std::optional<double> joint_error(const robot::JointDescription& joint, const std::vector<LogRow>& rows, std::size_t n,
                                   std::size_t k) {
   if (n == 0 || rows[n].phase != "program" || rows[n - 1].phase != "program" || rows[n].present[k].empty()) return std::nullopt;
   return std::abs(robot::tick_to_joint(joint, std::stoi(rows[n].present[k])) - robot::tick_to_joint(joint, std::stoi(rows[n - 1].goal[k])));
+}
+
+// The largest theta3 following error from row `from` on, rad.
+double worst_theta3_error(const robot::JointDescription& theta3, const std::vector<LogRow>& rows, std::size_t from) {
+  double worst = 0;
+  for (std::size_t n = from; n < rows.size(); ++n)
+    if (const auto e = joint_error(theta3, rows, n, 2)) worst = std::max(worst, *e);
+  return worst;
 }
 
 // Whether the timeline waited at row n: the cycle woke over a period late (the host stalled) or
