@@ -4,9 +4,11 @@
 // radius R has its centre at d = R / sin h and touches the edges at x_t = R cos²h / sin h; its
 // cap is {x < x_t, |y| < x tan h, outside the circle}. Blurred with a Gaussian of σ, the cap's
 // share at (x, y) is ∫ φσ(u - x) c(u) du with c(u) the Gaussian's weight across the cap at depth
-// u (exact: Φ differences between the circle's and the wedge's half-widths), taken by Simpson's
-// rule over [0, d - R] (no circle yet) and over the circle's part as u = d - R cos θ, which keeps
-// the integrand smooth where the circle's half-width starts as a square root.
+// u (exact: Φ differences between the circle's and the wedge's half-widths), taken by
+// Gauss-Legendre over [0, d - R] (no circle yet) and over the circle's part as u = d - R cos θ,
+// which keeps the integrand smooth where the circle's half-width starts as a square root. Each
+// piece takes nodes by its depth in σ (kNodesPerSigma), so a cap many σ deep is integrated as
+// closely as a small one.
 #include "compiler/vision/corners/fillet_fit.hpp"
 
 #include <algorithm>
@@ -20,6 +22,7 @@
 
 #include <Eigen/Dense>
 
+#include "compiler/vision/shared/gauss_legendre.hpp"
 #include "compiler/vision/shared/normal_cdf.hpp"
 #include "compiler/vision/corners/wedge_fit.hpp"
 #include "compiler/vision/shared/work_budget.hpp"
@@ -47,15 +50,15 @@ struct Pixel {
 // The cap's share at each pixel for one radius.
 using Caps = std::vector<double>;
 
-// Each cap's share costs about as much as kCapCost evaluations of a thin bar's level (its 26
-// Simpson nodes' exponentials and 104 Φ against the bar's 7 Φ): the unit of the work budget.
-constexpr std::int64_t kCapCost = 16;
+// Each node of a cap's share costs about as much as kCapNodeCost evaluations of a thin bar's
+// level (an exponential and two or four Φ against the bar's 7 Φ): the unit of the work budget.
+constexpr double kCapNodeCost = 0.6;
 
 Caps cap_shares(const std::vector<Pixel>& pixels, double opening, double sigma, double radius, std::int64_t& cost) {
-  cost += kCapCost * static_cast<std::int64_t>(pixels.size());
+  const BlurredFilletCap cap(opening, radius, sigma);
+  cost += static_cast<std::int64_t>(std::ceil(kCapNodeCost * cap.nodes())) * static_cast<std::int64_t>(pixels.size());
   Caps caps;
   caps.reserve(pixels.size());
-  const BlurredFilletCap cap(opening, radius, sigma);
   for (const Pixel& p : pixels) caps.push_back(cap.share(p.x, p.y));
   return caps;
 }
@@ -255,6 +258,18 @@ double contrast(const std::vector<Pixel>& pixels) {
   return det > 0 ? (n * sim - sm * si) / det : 0;
 }
 
+// Nodes per σ of a piece's depth, and at least: the cap's share within 3e-5 of the integral up
+// to 12 px radii at σ 0.5 px (corners_test.cpp).
+constexpr double kNodesPerSigma = 1.3;
+constexpr int kMinNodes = 4;
+// A node this many σ from the pixel's depth weighs under e^-36 of the nearest: left out.
+constexpr double kFarSigmas = 8.5;
+
+int nodes_for(double depth_px, double sigma_px) {
+  const double wanted = std::ceil(kNodesPerSigma * depth_px / sigma_px) + kMinNodes;
+  return static_cast<int>(std::clamp(wanted, double{kMinNodes}, double{GaussLegendre::kMaxNodes}));
+}
+
 }  // namespace
 
 BlurredFilletCap::BlurredFilletCap(double wedge_rad, double radius_px, double sigma_px) : sigma_(sigma_px) {
@@ -264,55 +279,43 @@ BlurredFilletCap::BlurredFilletCap(double wedge_rad, double radius_px, double si
   cap_ = true;
   tangent_x_ = radius_px * c * c / s;
   half_chord_ = radius_px * c;
-  // The nodes where Simpson's rule over [0, b] takes them: the ends exact, i times the step between.
-  const auto nodes = [&](double b, std::array<Node, kNodes>& out, auto at) {
-    const double step = (b - 0) / kIntervals;
-    for (int i = 0; i < kNodes; ++i) out[static_cast<std::size_t>(i)] = at(i == kIntervals ? b : 0 + i * step);
-    return step;
-  };
-  if (!(apex <= 0)) open_step_ = nodes(apex, open_, [&](double u) { return Node{u, u * slope, 0}; });
+  if (apex > 0) {
+    const GaussLegendre& rule = gauss_legendre(nodes_for(apex, sigma_px));
+    const double half = apex / 2;
+    for (int i = 0; i < rule.nodes; ++i) {
+      const double u = half + half * rule.x[static_cast<std::size_t>(i)];
+      open_.push_back({u, u * slope, 0, half * rule.w[static_cast<std::size_t>(i)]});
+    }
+  }
+  // Along the arc by θ from the apex: du = R sin θ dθ, at most R cos h.
   const double end = std::numbers::pi / 2 - h;
-  if (!(end <= 0))
-    arc_step_ = nodes(end, arc_, [&](double theta) {
-      const double u = centre - radius_px * std::cos(theta);
-      return Node{u, u * slope, radius_px * std::sin(theta)};
-    });
+  if (end > 0) {
+    const GaussLegendre& rule = gauss_legendre(nodes_for(end * half_chord_, sigma_px));
+    const double half = end / 2;
+    for (int i = 0; i < rule.nodes; ++i) {
+      const double theta = half + half * rule.x[static_cast<std::size_t>(i)];
+      const double u = centre - radius_px * std::cos(theta), disk = radius_px * std::sin(theta);
+      arc_.push_back({u, u * slope, disk, half * rule.w[static_cast<std::size_t>(i)] * disk});
+    }
+  }
 }
 
 double BlurredFilletCap::share(double x_px, double y_px) const {
   const double sigma = sigma_, reach = 6 * sigma;
   if (!cap_ || x_px < -reach || x_px > tangent_x_ + reach || std::abs(y_px) > half_chord_ + reach) return 0;
-  const auto weight = [&](const Node& n) {
-    const double z = (n.u - x_px) / sigma;
-    return std::exp(-0.5 * z * z);
-  };
   const auto phi = [&](double t) { return fast_normal_cdf((t - y_px) / sigma); };
-  const auto simpson = [](const std::array<double, kNodes>& f, double step) {
-    double sum = f[0] + f[kNodes - 1];
-    for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f[static_cast<std::size_t>(i)];
-    return sum * step / 3;
-  };
-  std::array<double, kNodes> f{};
-  std::optional<double> apex_term;
-  double open = 0, arc = 0;
-  if (open_step_ > 0) {
-    // No disk yet: Φ at its -y and +y edges is one value, (0 - y)/σ and (-0 - y)/σ being equal.
-    const double centre = phi(0.0);
-    for (std::size_t i = 0; i < kNodes; ++i) {
-      const Node& n = open_[i];
-      f[i] = weight(n) * (phi(n.w) - centre + centre - phi(-n.w));
-    }
-    open = simpson(f, open_step_);
-    apex_term = f[kNodes - 1];
+  double sum = 0;
+  for (const Node& n : open_) {
+    const double z = (n.u - x_px) / sigma;
+    if (std::abs(z) > kFarSigmas) continue;
+    sum += n.weight * std::exp(-0.5 * z * z) * (phi(n.w) - phi(-n.w));
   }
-  if (arc_step_ > 0) {
-    const auto term = [&](const Node& n) { return weight(n) * (phi(n.w) - phi(n.disk) + phi(-n.disk) - phi(-n.w)) * n.disk; };
-    // The arc starts at the apex with no disk: the open piece's last term, times that 0.
-    f[0] = apex_term ? *apex_term * arc_[0].disk : term(arc_[0]);
-    for (std::size_t i = 1; i < kNodes; ++i) f[i] = term(arc_[i]);
-    arc = simpson(f, arc_step_);
+  for (const Node& n : arc_) {
+    const double z = (n.u - x_px) / sigma;
+    if (std::abs(z) > kFarSigmas) continue;
+    sum += n.weight * std::exp(-0.5 * z * z) * (phi(n.w) - phi(n.disk) + phi(-n.disk) - phi(-n.w));
   }
-  return (open + arc) / (sigma * std::sqrt(2 * std::numbers::pi));
+  return sum / (sigma * std::sqrt(2 * std::numbers::pi));
 }
 
 namespace {

@@ -3,8 +3,8 @@
 // minus its fillet's cap, its edges held where the edge lines put them, fitted to the photo.
 #include <opencv2/core/mat.hpp>
 
-#include <array>
 #include <optional>
+#include <vector>
 
 #include "compiler/camera/pixel_point.hpp"
 #include "compiler/vision/corners/wedge_fit.hpp"
@@ -34,24 +34,24 @@ struct FilletFit {
 //! wedge of opening wedge_rad (vertex at the origin, bisector along +x: the region between the
 //! vertex, the two tangent points and the arc), blurred with a Gaussian of σ sigma_px, at
 //! share(x_px, y_px). The filleted wedge's share is blurred_wedge_share (wedge_fit.hpp) minus
-//! this. What depends on the fillet alone (the quadrature's depths and widths) is worked out
-//! once, for the many pixels of a fit.
+//! this. Within 3e-5 of the exact integral wherever the radius is up to 12 px and σ from 0.5 px
+//! (corners_test.cpp); what depends on the fillet alone (the quadrature's depths and widths)
+//! is worked out once, for the many pixels of a fit.
 class BlurredFilletCap {
  public:
   BlurredFilletCap(double wedge_rad, double radius_px, double sigma_px);
   double share(double x_px, double y_px) const;
-
-  static constexpr int kIntervals = 12;  //!< Simpson's rule, per piece (before the disk, along the arc)
-  static constexpr int kNodes = kIntervals + 1;
+  //! The quadrature's nodes (a share's cost): more where the cap is many σ deep.
+  int nodes() const { return static_cast<int>(open_.size() + arc_.size()); }
 
  private:
   struct Node {
     double u = 0, w = 0, disk = 0;  // depth along the bisector, the wedge's and the disk's half-widths
+    double weight = 0;              // the rule's weight, times the piece's Jacobian
   };
   bool cap_ = false;
   double sigma_ = 1, tangent_x_ = 0, half_chord_ = 0;
-  double open_step_ = 0, arc_step_ = 0;  // 0: that piece is empty
-  std::array<Node, kNodes> open_{}, arc_{};
+  std::vector<Node> open_, arc_;  // before the disk, along the arc (each may be empty)
 };
 
 //! Fits B + (A - B) (wedge - cap(R)) to the CV_8U grey pixels within seed.clear_px of the vertex

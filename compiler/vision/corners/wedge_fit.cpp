@@ -19,6 +19,7 @@
 #include <optional>
 #include <vector>
 
+#include "compiler/vision/shared/gauss_legendre.hpp"
 #include "compiler/vision/shared/normal_cdf.hpp"
 
 namespace scara::compiler::vision {
@@ -26,37 +27,6 @@ namespace {
 
 constexpr int kNodes = 24;
 constexpr double kMinContrast = 8;  // grey levels, as the refinement's edges (subpixel_edges.hpp)
-
-struct Quadrature {
-  std::array<double, kNodes> x{}, w{};  // on [-1, 1]
-};
-
-// Gauss-Legendre nodes and weights by Newton's method on the Legendre polynomial.
-const Quadrature& gauss_legendre() {
-  static const Quadrature q = [] {
-    Quadrature r;
-    for (int i = 0; i < kNodes; ++i) {
-      double z = std::cos(std::numbers::pi * (i + 0.75) / (kNodes + 0.5));
-      double derivative = 1;
-      for (int iteration = 0; iteration < 100; ++iteration) {
-        double p0 = 1, p1 = z;
-        for (int k = 2; k <= kNodes; ++k) {
-          const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        derivative = kNodes * (z * p1 - p0) / (z * z - 1);
-        const double step = p1 / derivative;
-        z -= step;
-        if (std::abs(step) < 1e-15) break;
-      }
-      r.x[static_cast<std::size_t>(i)] = z;
-      r.w[static_cast<std::size_t>(i)] = 2 / ((1 - z * z) * derivative * derivative);
-    }
-    return r;
-  }();
-  return q;
-}
 
 constexpr std::size_t kParams = 7;  // vx, vy, angle of edge a, angle of edge b, σ, A, B
 using Params = Eigen::Matrix<double, kParams, 1>;
@@ -133,7 +103,7 @@ double wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, 
   const double lo = std::max(0.0, x_px - 6 * sigma_px);
   const double slope = std::tan(wedge_rad / 2);
   if (std::abs(y_px) - hi * slope > 6 * sigma_px) return 0;
-  const Quadrature& q = gauss_legendre();
+  static const GaussLegendre& q = gauss_legendre(kNodes);
   const double half = (hi - lo) / 2, mid = (hi + lo) / 2;
   double sum = 0;
   for (int i = 0; i < kNodes; ++i) {

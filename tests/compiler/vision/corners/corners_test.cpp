@@ -2,9 +2,11 @@
 // tests over the part classes of shape_classes.hpp, and the blurred-corner model itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <numbers>
 #include <random>
 #include <string>
@@ -316,27 +318,25 @@ TEST(CornerModel, BlurredFilletCap) {
   EXPECT_GT(vision::BlurredFilletCap(kPi / 2, 6.0, 0.3).share(1.24, 0), 0.99);
 }
 
-// The cap's share with its nodes worked out once per fillet, against the integral written out
-// at each point (Simpson's rule on 12 intervals before the disk and along the arc, Φ from the
-// table): the same value to the bit.
+// The cap's share against its integral written out at each point, each piece by Simpson's rule
+// on 2000 intervals (u before the disk, θ along the arc) and Φ from erfc: within 3e-5 wherever a
+// fit looks (radii up to 12 px, σ from 0.5 px, any opening), however many σ deep the cap is.
 double cap_share_written_out(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px) {
   if (radius_px <= 0) return 0;
-  const double h = wedge_rad / 2, s = std::sin(h), c = std::cos(h), slope = std::tan(h);
-  const double centre = radius_px / s, apex = centre - radius_px, tangent_x = radius_px * c * c / s;
-  const double reach = 6 * sigma_px;
-  if (x_px < -reach || x_px > tangent_x + reach || std::abs(y_px) > radius_px * c + reach) return 0;
+  const double h = wedge_rad / 2, slope = std::tan(h), centre = radius_px / std::sin(h), apex = centre - radius_px;
   const auto simpson = [](auto f, double a, double b) {
+    constexpr int kIntervals = 2000;
     if (b <= a) return 0.0;
-    const double step = (b - a) / 12;
+    const double step = (b - a) / kIntervals;
     double sum = f(a) + f(b);
-    for (int i = 1; i < 12; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * step);
+    for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * step);
     return sum * step / 3;
   };
   const auto weight = [&](double u) { return std::exp(-0.5 * ((u - x_px) / sigma_px) * ((u - x_px) / sigma_px)); };
   const auto across = [&](double u, double disk) {
     const double w = u * slope;
-    return vision::fast_normal_cdf((w - y_px) / sigma_px) - vision::fast_normal_cdf((disk - y_px) / sigma_px) +
-           vision::fast_normal_cdf((-disk - y_px) / sigma_px) - vision::fast_normal_cdf((-w - y_px) / sigma_px);
+    return vision::normal_cdf((w - y_px) / sigma_px) - vision::normal_cdf((disk - y_px) / sigma_px) +
+           vision::normal_cdf((-disk - y_px) / sigma_px) - vision::normal_cdf((-w - y_px) / sigma_px);
   };
   const double open = simpson([&](double u) { return weight(u) * across(u, 0); }, 0, apex);
   const double arc = simpson(
@@ -348,24 +348,26 @@ double cap_share_written_out(double wedge_rad, double radius_px, double sigma_px
   return (open + arc) / (sigma_px * std::sqrt(2 * kPi));
 }
 
-TEST(CornerModel, BlurredFilletCapIsTheIntegralWrittenOut) {
+TEST(CornerModel, BlurredFilletCapIsItsIntegral) {
   std::mt19937 random(5);
-  std::uniform_real_distribution<double> wedge_deg(20, 170), radius_px(0.1, 12), sigma_px(0.4, 2), offset(-1, 1);
+  std::uniform_real_distribution<double> wedge_deg(20, 170), radius_px(0, 12), sigma_px(0.5, 2), unit(0, 1);
+  double worst = 0;
   int inside = 0;
-  for (int k = 0; k < 400; ++k) {
+  for (int k = 0; k < 300; ++k) {
     const double wedge = wedge_deg(random) * kPi / 180, radius = radius_px(random), sigma = sigma_px(random);
     const vision::BlurredFilletCap cap(wedge, radius, sigma);
-    for (int j = 0; j < 25; ++j) {
-      const double x = (radius + 8 * sigma) * offset(random), y = (radius + 8 * sigma) * offset(random);
+    const double h = wedge / 2, depth = radius * std::cos(h) * std::cos(h) / std::sin(h);
+    for (int j = 0; j < 8; ++j) {  // about the cap and its blur, more often inside the wedge
+      const double x = -3 * sigma + (depth + 6 * sigma) * unit(random);
+      const double y = (2 * unit(random) - 1) * (std::abs(x) * std::tan(h) + 3 * sigma);
       const double expected = cap_share_written_out(wedge, radius, sigma, x, y);
-      inside += expected != 0;
-      ASSERT_EQ(std::bit_cast<std::uint64_t>(cap.share(x, y)), std::bit_cast<std::uint64_t>(expected))
-          << wedge << " rad, r " << radius << ", σ " << sigma << " at " << x << "," << y;
+      inside += expected > 1e-3;
+      worst = std::max(worst, std::abs(cap.share(x, y) - expected));
+      ASSERT_NEAR(cap.share(x, y), expected, 3e-5) << wedge << " rad, r " << radius << ", σ " << sigma << " at " << x << "," << y;
     }
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(cap.share(0.0, 0.0)),
-              std::bit_cast<std::uint64_t>(cap_share_written_out(wedge, radius, sigma, 0.0, 0.0)));
   }
-  EXPECT_GT(inside, 3000);  // a third of the points or more see the cap's blur
+  EXPECT_GT(inside, 600);  // a quarter of the points or more see the cap
+  std::cout << "[ figures ] the blurred fillet cap's share, worst error against its integral: " << worst << "\n";
   EXPECT_EQ(vision::BlurredFilletCap(kPi / 2, 0.0, 1.0).share(0.5, 0.0), 0.0);
 }
 
