@@ -8,6 +8,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/corners/corner_sharpening.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corners/edge_lines.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corners/corner_model.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/shared/gauss_legendre.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/shared/normal_cdf.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corners/wedge_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corners/fillet_fit.cpp
