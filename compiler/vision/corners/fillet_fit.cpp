@@ -216,32 +216,15 @@ struct Wedge {
 // sharp wedge's share and its derivatives in the moves.
 std::vector<Pixel> window_pixels(const cv::Mat& grey, const Wedge& w, double window, double band) {
   const double bisector = w.angle_a + w.opening / 2, cb = std::cos(bisector), sb = std::sin(bisector);
-  // The wedge moved by one step of one move, either way: its opening, blur, axis and vertex shift.
-  struct Moved {
-    double opening, sigma, c, s, mx, my;
-  };
-  static constexpr std::array<double, kMoves> kSteps{0.05, 0.05, 0.05, 0.005, 0.005};
-  std::array<std::array<Moved, 2>, kMoves> moved{};
-  for (std::size_t k = 0; k < kMoves; ++k)
-    for (std::size_t side = 0; side < 2; ++side) {
-      std::array<double, kMoves> m{};
-      m[k] = side == 0 ? kSteps[k] : -kSteps[k];
-      const double a = w.angle_a + m[3], b = w.angle_a + w.opening + m[4], bi = (a + b) / 2;
-      moved[k][side] = {b - a, w.sigma + m[2], std::cos(bi), std::sin(bi), m[0], m[1]};
-    }
-  // The share at image offset (dx, dy) from the vertex of a moved wedge.
-  const auto share = [](double dx, double dy, const Moved& m) {
-    const double ex = dx - m.mx, ey = dy - m.my;
-    return blurred_wedge_share(m.opening, m.sigma, ex * m.c + ey * m.s, -ex * m.s + ey * m.c, NormalCdf::kTable);
-  };
   std::vector<Pixel> pixels;
   for (const GreyPixel& g : wedge_window(grey, {w.vx, w.vy}, w.angle_a, w.angle_a + w.opening, window, band)) {
     const double dx = g.column - w.vx, dy = g.row - w.vy;
     const double u = dx * cb + dy * sb, v = -dx * sb + dy * cb;
-    Pixel p{g.column, g.row, u, v, g.level, blurred_wedge_share(w.opening, w.sigma, u, v, NormalCdf::kTable), {}};
-    for (std::size_t k = 0; k < kMoves; ++k)
-      p.moved[k] = (share(dx, dy, moved[k][0]) - share(dx, dy, moved[k][1])) / (2 * kSteps[k]);
-    pixels.push_back(p);
+    const WedgeShareSlopes slopes = blurred_wedge_share_slopes(w.opening, w.sigma, u, v);
+    // The vertex's moves are the photo's x and y, the slopes' the wedge frame's.
+    pixels.push_back({g.column, g.row, u, v, g.level, blurred_wedge_share(w.opening, w.sigma, u, v, NormalCdf::kTable),
+                      {slopes.vertex_x * cb - slopes.vertex_y * sb, slopes.vertex_x * sb + slopes.vertex_y * cb, slopes.sigma,
+                       slopes.first_edge, slopes.second_edge}});
   }
   return pixels;
 }

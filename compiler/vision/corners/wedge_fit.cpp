@@ -123,6 +123,29 @@ double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, doubl
   return wedge_share(wedge_rad, sigma_px, x_px, y_px, [](double z) { return normal_cdf(z); });
 }
 
+// A moving boundary changes a blurred region's share by the blur's weight along it times the
+// boundary's outward speed (Reynolds' transport theorem). Along an edge's ray from the vertex,
+// at t along it and n across, the weight's integral is φ(n/σ) Φ(t/σ) / σ and its first moment
+// φ(n/σ) (φ(t/σ) + t/σ Φ(t/σ)); a turning edge moves r dα at r from the vertex, a moving vertex
+// moves both edges, and more blur acts as σ ∇² (the heat equation in σ²/2).
+WedgeShareSlopes blurred_wedge_share_slopes(double wedge_rad, double sigma_px, double x_px, double y_px) {
+  const double h = wedge_rad / 2, c = std::cos(h), s = std::sin(h);
+  const auto density = [](double z) { return std::exp(-0.5 * z * z) / std::sqrt(2 * std::numbers::pi); };
+  // Edge a along (c, -s), the wedge on its counter-clockwise side; edge b along (c, s), on its clockwise side.
+  const double ta = (x_px * c - y_px * s) / sigma_px, na = (x_px * s + y_px * c) / sigma_px;
+  const double tb = (x_px * c + y_px * s) / sigma_px, nb = (-x_px * s + y_px * c) / sigma_px;
+  const double da = density(na), db = density(nb), pa = fast_normal_cdf(ta), pb = fast_normal_cdf(tb);
+  const double fa = da * pa / sigma_px, fb = db * pb / sigma_px;  // the weight along each edge's ray
+  WedgeShareSlopes out;
+  // The outward normals: -(s, c) on edge a, (-s, c) on edge b.
+  out.vertex_x = -s * fa - s * fb;
+  out.vertex_y = -c * fa + c * fb;
+  out.sigma = -na * fa + nb * fb;
+  out.first_edge = -da * (density(ta) + ta * pa);
+  out.second_edge = db * (density(tb) + tb * pb);
+  return out;
+}
+
 std::optional<WedgeAngles> wedge_angles(const CornerRays& corner) {
   double angle_a = std::atan2(corner.a_dy, corner.a_dx), angle_b = std::atan2(corner.b_dy, corner.b_dx);
   double opening = std::remainder(angle_b - angle_a, 2 * std::numbers::pi);

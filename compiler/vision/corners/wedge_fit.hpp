@@ -42,8 +42,17 @@ enum class NormalCdf { kErfc, kTable };
 //! Grey level share (0 outside, 1 inside) of a wedge of opening wedge_rad with its vertex at the
 //! origin and its bisector along +x, blurred with a Gaussian of σ sigma_px, at (x_px, y_px).
 //! The wedge fit takes Φ from erfc (its vertex moves the sample programs' last digits with Φ's);
-//! the fillet fit's 11 shares a pixel from the table.
+//! the fillet fit from the table.
 double blurred_wedge_share(double wedge_rad, double sigma_px, double x_px, double y_px, NormalCdf cdf = NormalCdf::kErfc);
+
+//! How that share changes as the wedge moves (same frame; each a closed form, Φ from the table).
+struct WedgeShareSlopes {
+  double vertex_x = 0, vertex_y = 0;  //!< per px the vertex moves along x, along y
+  double sigma = 0;                   //!< per px of σ
+  double first_edge = 0;              //!< per rad the edge at -β/2 turns counter-clockwise
+  double second_edge = 0;             //!< per rad the edge at +β/2 turns counter-clockwise
+};
+WedgeShareSlopes blurred_wedge_share_slopes(double wedge_rad, double sigma_px, double x_px, double y_px);
 
 //! A wedge between two edge directions (image axes), counter-clockwise from its first edge.
 struct WedgeAngles {

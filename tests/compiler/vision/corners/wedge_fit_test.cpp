@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,58 @@ TEST(CornerWedgeFit, ShareOnTheBisectorIsTheCornerModelsLevel) {
   const double d = 0.6;  // px outside the edge y = x tan(half), 40 px from the vertex
   const double x = 40 * std::cos(half) - d * std::sin(half), y = 40 * std::sin(half) + d * std::cos(half);
   EXPECT_NEAR(vision::blurred_wedge_share(2 * half, 1.0, x, y), 0.5 * std::erfc(d / std::numbers::sqrt2), 1e-4);
+}
+
+// The wedge's share written out: its integral across (Φ) along u by Simpson's rule on 2000
+// intervals within 8.5σ of x.
+double wedge_share_written_out(double wedge_rad, double sigma, double x, double y) {
+  constexpr int kIntervals = 2000;
+  const double lo = std::max(0.0, x - 8.5 * sigma), hi = x + 8.5 * sigma, slope = std::tan(wedge_rad / 2);
+  if (hi <= lo) return 0;
+  const auto f = [&](double u) {
+    const double z = (u - x) / sigma;
+    return std::exp(-0.5 * z * z) * (vision::normal_cdf((u * slope - y) / sigma) + vision::normal_cdf((u * slope + y) / sigma) - 1);
+  };
+  const double step = (hi - lo) / kIntervals;
+  double sum = f(lo) + f(hi);
+  for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f(lo + i * step);
+  return sum * step / 3 / (sigma * std::sqrt(2 * kPi));
+}
+
+// The share's slopes in closed form against the central differences of its integral written
+// out (the wedge moved by 1e-3 and 2e-3 each way): within 1e-6 at points around the vertex and along
+// both edges.
+TEST(CornerWedgeFit, ShareSlopesAreItsDerivatives) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> wedge_deg(15, 170), sigma_px(0.4, 2), unit(-1, 1);
+  constexpr double kStep = 1e-3;
+  double largest = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double wedge = wedge_deg(random) * kPi / 180, sigma = sigma_px(random);
+    const double x = 8 * sigma * unit(random) + 2 * sigma, y = 8 * sigma * unit(random);
+    // The share of the wedge with its edges at angles a and b (from +x), vertex at (vx, vy).
+    const auto moved = [&](double vx, double vy, double s, double a, double b) {
+      const double bisector = (a + b) / 2, c = std::cos(bisector), sn = std::sin(bisector);
+      const double dx = x - vx, dy = y - vy;
+      return wedge_share_written_out(b - a, s, dx * c + dy * sn, -dx * sn + dy * c);
+    };
+    const double h = wedge / 2;
+    const auto difference = [&](auto at) {  // fourth order
+      return (8 * (at(kStep) - at(-kStep)) - (at(2 * kStep) - at(-2 * kStep))) / (12 * kStep);
+    };
+    const vision::WedgeShareSlopes slopes = vision::blurred_wedge_share_slopes(wedge, sigma, x, y);
+    const double expected[5] = {difference([&](double e) { return moved(e, 0, sigma, -h, h); }),
+                                difference([&](double e) { return moved(0, e, sigma, -h, h); }),
+                                difference([&](double e) { return moved(0, 0, sigma + e, -h, h); }),
+                                difference([&](double e) { return moved(0, 0, sigma, -h + e, h); }),
+                                difference([&](double e) { return moved(0, 0, sigma, -h, h + e); })};
+    const double got[5] = {slopes.vertex_x, slopes.vertex_y, slopes.sigma, slopes.first_edge, slopes.second_edge};
+    for (int j = 0; j < 5; ++j) {
+      largest = std::max(largest, std::abs(expected[j]));
+      ASSERT_NEAR(got[j], expected[j], 1e-6) << "slope " << j << ": " << wedge << " rad, σ " << sigma << " at " << x << "," << y;
+    }
+  }
+  EXPECT_GT(largest, 0.3);  // the points see the edges' blur, not only its tails
 }
 
 using Tip = vision::CornerRays;
