@@ -13,49 +13,60 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "compiler/vision/edges/edge_crossing.hpp"
 #include "compiler/vision/shared/normal_cdf.hpp"
 
 namespace scara::compiler::vision {
-namespace {
 
-// Level of the blurred wedge along its bisector, 1 inside, 0 outside, at inward distance x0.
-double level_inside(double wedge, double sigma, double x0) {
-  const double slope = std::tan(wedge / 2);
-  if (sigma <= 1e-6) return x0 > 0 ? 1.0 : 0.0;
-  const double lo = std::max(0.0, x0 - 7 * sigma), hi = std::max(lo, x0 + 7 * sigma);
-  constexpr int kSteps = 280;
-  const double h = (hi - lo) / kSteps;
-  if (h <= 0) return 0.0;
-  double sum = 0;
-  for (int i = 0; i <= kSteps; ++i) {  // Simpson's rule
-    const double x = lo + i * h;
-    const double u = (x - x0) / sigma;
-    const double f = std::exp(-0.5 * u * u) / (sigma * std::sqrt(2 * std::numbers::pi)) *
-                     (2 * normal_cdf(x * slope / sigma) - 1);
-    sum += f * (i == 0 || i == kSteps ? 1 : (i % 2 ? 4 : 2));
+BlurredWedgeBisector::BlurredWedgeBisector(double wedge_rad, double sigma_px, double from_px, double step_px)
+    : sigma_(sigma_px), from_(from_px), h_(step_px / 2) {
+  if (sigma_px <= 1e-6) return;
+  // 80 nodes a σ, or a σ / tan(β/2) where the wedge's width grows faster than the Gaussian falls.
+  const double slope = std::tan(wedge_rad / 2);
+  per_step_ = std::max(2, static_cast<int>(std::ceil(80 * step_px * std::max(1.0, slope) / sigma_px)));
+  h_ = step_px / per_step_;
+  reach_ = static_cast<int>(std::ceil(7 * sigma_px / h_));
+  // The deepest point is -from_px inside; the nodes go a reach beyond it, and one for parity.
+  const int nodes = static_cast<int>(std::lround(std::max(0.0, -from_px) / h_)) + reach_ + 2;
+  width_.resize(static_cast<std::size_t>(nodes));
+  for (int j = 0; j < nodes; ++j) width_[static_cast<std::size_t>(j)] = 2 * normal_cdf(j * h_ * slope / sigma_px) - 1;
+  weight_.resize(static_cast<std::size_t>(reach_ + 2));
+  for (int d = 0; d <= reach_ + 1; ++d) {
+    const double u = d * h_ / sigma_px;
+    weight_[static_cast<std::size_t>(d)] = std::exp(-0.5 * u * u) / (sigma_px * std::sqrt(2 * std::numbers::pi));
   }
-  return sum * h / 3;
 }
 
-}  // namespace
-
-double blurred_wedge_level(double wedge_rad, double sigma_px, double s_px) {
-  return level_inside(wedge_rad, sigma_px, -s_px);
+double BlurredWedgeBisector::level(int i) const {
+  const double s = from_ + i * (h_ * per_step_);
+  if (sigma_ <= 1e-6) return s < 0 ? 1.0 : 0.0;
+  const int m = static_cast<int>(std::lround(-s / h_));  // the point's node (x = -s inside)
+  const int last_node = static_cast<int>(width_.size()) - 1;
+  int first = std::max(0, m - reach_), last = m + reach_;
+  if (last <= 0) return 0.0;
+  if ((last - first) % 2) ++last;
+  last = std::min(last, last_node - ((last_node - first) % 2));
+  double sum = 0;
+  for (int j = first; j <= last; ++j) {
+    const double f = weight_[static_cast<std::size_t>(std::abs(j - m))] * width_[static_cast<std::size_t>(j)];
+    sum += f * (j == first || j == last ? 1 : ((j - first) % 2 ? 4 : 2));
+  }
+  return sum * h_ / 3;
 }
 
 double sharp_corner_recession_px(double wedge_rad, double sigma_px) {
   // The profile outward along the bisector, ground = 1, object = 0 (the refinement's view),
   // sampled every 0.05 px from 12 px inside to 6 px outside: each sample where it is read (NaN
-  // until then), as the whole profile costs 361 integrals.
+  // until then).
   constexpr double kStep = 0.05, kFrom = -12, kTo = 6;
   constexpr int kSamples = static_cast<int>((kTo - kFrom) / kStep) + 1;
   float profile[kSamples];
   std::fill(profile, profile + kSamples, std::numeric_limits<float>::quiet_NaN());
+  const BlurredWedgeBisector levels(wedge_rad, sigma_px, kFrom, kStep);
   const auto sample = [&](int i) {
-    if (std::isnan(profile[i]))
-      profile[i] = static_cast<float>(1 - blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
+    if (std::isnan(profile[i])) profile[i] = static_cast<float>(1 - levels.level(i));
     return profile[i];
   };
   // Start where the global half level lies (where a mask at mid contrast ends): the blurred

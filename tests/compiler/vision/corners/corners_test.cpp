@@ -246,11 +246,12 @@ TEST(StarTips, SurviveSimplificationAtTheDefaultTolerance) {
 
 // The model against what can be worked out by hand.
 TEST(CornerModel, LevelsOfBlurredWedges) {
-  EXPECT_NEAR(vision::blurred_wedge_level(kPi / 2, 1.0, 0.0), 0.25, 1e-4);    // a quarter plane at its vertex
-  EXPECT_NEAR(vision::blurred_wedge_level(kPi / 2, 1.0, -50.0), 1.0, 1e-4);   // deep inside
+  const vision::BlurredWedgeBisector quarter(kPi / 2, 1.0, -50, 0.05);  // s = -50 + i / 20
+  EXPECT_NEAR(quarter.level(1000), 0.25, 1e-4);  // a quarter plane at its vertex
+  EXPECT_NEAR(quarter.level(0), 1.0, 1e-4);      // deep inside
   // A quarter plane 1 px inside on its bisector: Φ(1/√2)² (each edge 1/√2 px away).
   const double phi = 0.5 * std::erfc(-1 / std::numbers::sqrt2 / std::numbers::sqrt2);
-  EXPECT_NEAR(vision::blurred_wedge_level(kPi / 2, 1.0, -1.0), phi * phi, 1e-4);
+  EXPECT_NEAR(quarter.level(980), phi * phi, 1e-4);
   // A quarter plane's half level on the bisector: Φ(u)² = 1/2 at u = t/(√2 σ) -> t = 0.771 σ;
   // the refinement's local levels move it by under 0.02 σ.
   EXPECT_NEAR(vision::sharp_corner_recession_px(kPi / 2, 1.0), 0.771, 0.02);
@@ -265,6 +266,42 @@ TEST(CornerModel, LevelsOfBlurredWedges) {
   }
 }
 
+// The bisector's levels against their integral written out at each point: Simpson's rule on
+// 20000 intervals within 9σ, Φ from erfc. Within 5e-10 inside, at and outside the vertex (the
+// profile keeps 7 digits).
+double bisector_level_written_out(double wedge_rad, double sigma, double s) {
+  constexpr int kIntervals = 20000;
+  const double slope = std::tan(wedge_rad / 2), lo = std::max(0.0, -s - 9 * sigma), hi = -s + 9 * sigma;
+  if (hi <= lo) return 0;
+  const auto f = [&](double x) {
+    const double u = (x + s) / sigma;
+    return std::exp(-0.5 * u * u) * (2 * vision::normal_cdf(x * slope / sigma) - 1);
+  };
+  const double step = (hi - lo) / kIntervals;
+  double sum = f(lo) + f(hi);
+  for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f(lo + i * step);
+  return sum * step / 3 / (sigma * std::sqrt(2 * kPi));
+}
+
+TEST(CornerModel, BisectorLevelsAreTheirIntegral) {
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> wedge_deg(5, 175), sigma_px(0.3, 2.5);
+  double worst = 0;
+  for (int k = 0; k < 30; ++k) {
+    const double wedge = wedge_deg(random) * kPi / 180, sigma = sigma_px(random);
+    const vision::BlurredWedgeBisector levels(wedge, sigma, -12, 0.05);
+    for (int i = 0; i <= 360; i += 9) {
+      const double expected = bisector_level_written_out(wedge, sigma, -12 + i * 0.05);
+      worst = std::max(worst, std::abs(levels.level(i) - expected));
+      ASSERT_NEAR(levels.level(i), expected, 5e-10) << wedge << " rad, σ " << sigma << ", sample " << i;
+    }
+  }
+  std::cout << "[ figures ] the bisector's levels, worst error against their integral: " << worst << "\n";
+  const vision::BlurredWedgeBisector step(kPi / 2, 1e-7, -12, 0.05);
+  EXPECT_EQ(step.level(239), 1.0);
+  EXPECT_EQ(step.level(241), 0.0);
+}
+
 // The recession reads its profile only where the half-level search and the crossing rule look:
 // the same value, to the bit, as from the whole profile (361 samples, the last half-level
 // crossing, the rule twice), over openings, blurs down to the step function and pathological ones.
@@ -272,8 +309,8 @@ double recession_from_the_whole_profile(double wedge_rad, double sigma_px) {
   constexpr double kStep = 0.05, kFrom = -12;
   constexpr int kSamples = 361;
   float profile[kSamples];
-  for (int i = 0; i < kSamples; ++i)
-    profile[i] = static_cast<float>(1 - vision::blurred_wedge_level(wedge_rad, sigma_px, kFrom + i * kStep));
+  const vision::BlurredWedgeBisector levels(wedge_rad, sigma_px, kFrom, kStep);
+  for (int i = 0; i < kSamples; ++i) profile[i] = static_cast<float>(1 - levels.level(i));
   double s = 0;
   for (int i = 0; i + 1 < kSamples; ++i)
     if (profile[i] < 0.5 && profile[i + 1] >= 0.5) s = kFrom + (i + (0.5 - profile[i]) / (profile[i + 1] - profile[i])) * kStep;

@@ -27,11 +27,12 @@ constexpr double kPi = std::numbers::pi;
 // On the bisector the wedge's share is the corner model's level (a Simpson integral there).
 TEST(CornerWedgeFit, ShareOnTheBisectorIsTheCornerModelsLevel) {
   for (double wedge_deg : {20.0, 45.0, 90.0, 140.0})
-    for (double sigma : {0.7, 1.2})
-      for (double x : {-3.0, -0.5, 0.0, 0.8, 2.5, 9.0})
-        EXPECT_NEAR(vision::blurred_wedge_share(wedge_deg * kPi / 180, sigma, x, 0.0),
-                    vision::blurred_wedge_level(wedge_deg * kPi / 180, sigma, -x), 2e-4)
-            << wedge_deg << "° σ " << sigma << " x " << x;
+    for (double sigma : {0.7, 1.2}) {
+      const vision::BlurredWedgeBisector levels(wedge_deg * kPi / 180, sigma, -9, 0.05);  // s = -9 + i / 20
+      for (int i : {0, 130, 164, 180, 190, 240})
+        EXPECT_NEAR(vision::blurred_wedge_share(wedge_deg * kPi / 180, sigma, 9 - i * 0.05, 0.0), levels.level(i), 2e-4)
+            << wedge_deg << "° σ " << sigma << " x " << 9 - i * 0.05;
+    }
   // Far along an edge the share is a straight edge's Φ(d/σ).
   const double half = 10 * kPi / 180;
   const double d = 0.6;  // px outside the edge y = x tan(half), 40 px from the vertex
