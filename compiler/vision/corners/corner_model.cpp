@@ -21,39 +21,47 @@
 namespace scara::compiler::vision {
 
 BlurredWedgeBisector::BlurredWedgeBisector(double wedge_rad, double sigma_px, double from_px, double step_px)
-    : sigma_(sigma_px), from_(from_px), h_(step_px / 2) {
+    : sigma_(sigma_px), from_(from_px), h_(step_px / 4) {
   if (sigma_px <= 1e-6) return;
-  // 80 nodes a σ, or a σ / tan(β/2) where the wedge's width grows faster than the Gaussian falls.
+  // 20 nodes a σ, or a σ / tan(β/2) where the wedge's width grows faster than the Gaussian
+  // falls; an even count a step, so that every other node is a grid too.
   const double slope = std::tan(wedge_rad / 2);
-  per_step_ = std::max(2, static_cast<int>(std::ceil(80 * step_px * std::max(1.0, slope) / sigma_px)));
+  per_step_ = std::max(4, static_cast<int>(std::ceil(20 * step_px * std::max(1.0, slope) / sigma_px)));
+  per_step_ += per_step_ % 2;
   h_ = step_px / per_step_;
   reach_ = static_cast<int>(std::ceil(7 * sigma_px / h_));
-  // The deepest point is -from_px inside; the nodes go a reach beyond it, and one for parity.
-  const int nodes = static_cast<int>(std::lround(std::max(0.0, -from_px) / h_)) + reach_ + 2;
+  // The deepest point is -from_px inside; the nodes go a reach beyond it, and three for parity.
+  const int nodes = static_cast<int>(std::lround(std::max(0.0, -from_px) / h_)) + reach_ + 4;
   width_.resize(static_cast<std::size_t>(nodes));
   for (int j = 0; j < nodes; ++j) width_[static_cast<std::size_t>(j)] = 2 * normal_cdf(j * h_ * slope / sigma_px) - 1;
-  weight_.resize(static_cast<std::size_t>(reach_ + 2));
-  for (int d = 0; d <= reach_ + 1; ++d) {
+  weight_.resize(static_cast<std::size_t>(reach_ + 4));
+  for (int d = 0; d < reach_ + 4; ++d) {
     const double u = d * h_ / sigma_px;
     weight_[static_cast<std::size_t>(d)] = std::exp(-0.5 * u * u) / (sigma_px * std::sqrt(2 * std::numbers::pi));
   }
 }
 
+// Simpson's rule on the nodes and on every other node, extrapolated (Richardson: the error of
+// both goes as the step's fourth power, chiefly from the wedge's start at the vertex).
 double BlurredWedgeBisector::level(int i) const {
   const double s = from_ + i * (h_ * per_step_);
   if (sigma_ <= 1e-6) return s < 0 ? 1.0 : 0.0;
   const int m = static_cast<int>(std::lround(-s / h_));  // the point's node (x = -s inside)
-  const int last_node = static_cast<int>(width_.size()) - 1;
-  int first = std::max(0, m - reach_), last = m + reach_;
+  const int first = std::max(0, m - reach_);
+  int last = m + reach_;
   if (last <= 0) return 0.0;
-  if ((last - first) % 2) ++last;
-  last = std::min(last, last_node - ((last_node - first) % 2));
-  double sum = 0;
+  last += (4 - (last - first) % 4) % 4;
+  while (last >= static_cast<int>(width_.size())) last -= 4;
+  double fine = 0, coarse = 0;
   for (int j = first; j <= last; ++j) {
     const double f = weight_[static_cast<std::size_t>(std::abs(j - m))] * width_[static_cast<std::size_t>(j)];
-    sum += f * (j == first || j == last ? 1 : ((j - first) % 2 ? 4 : 2));
+    const int r = j - first;
+    const bool end = j == first || j == last;
+    fine += f * (end ? 1 : (r % 2 ? 4 : 2));
+    if (r % 2 == 0) coarse += f * (end ? 1 : (r % 4 ? 4 : 2));
   }
-  return sum * h_ / 3;
+  const double at_h = fine * h_ / 3, at_2h = coarse * 2 * h_ / 3;
+  return at_h + (at_h - at_2h) / 15;
 }
 
 double sharp_corner_recession_px(double wedge_rad, double sigma_px) {

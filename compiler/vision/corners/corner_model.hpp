@@ -9,10 +9,10 @@ namespace scara::compiler::vision {
 //! the points of its bisector at signed distances s = from_px + i step_px from the vertex (s < 0:
 //! inside the wedge), i = 0, 1, ..., from_px a multiple of step_px: ∫ φσ(x + s) (2 Φ(x tan(β/2) / σ)
 //! - 1) dx over x > 0 (the Gaussian's integral across the wedge is exact), by Simpson's rule on
-//! one grid for all the points, every step_px / k from the vertex (k >= 2, at least 80 nodes a
-//! σ and a σ / tan(β/2)) and within 7σ of the point: the wedge's width term is worked out once a node and the
-//! Gaussian's weight once an offset, so a level costs multiply-adds. Within 5e-10 of the integral
-//! (corners_test.cpp).
+//! one grid for all the points, every step_px / k from the vertex (k >= 4, even, at least 20
+//! nodes a σ and a σ / tan(β/2)) and within 7σ of the point, extrapolated from every other node:
+//! the wedge's width term is worked out once a node and the Gaussian's weight once an offset, so
+//! a level costs multiply-adds. Within 1e-10 of the integral (corners_test.cpp).
 class BlurredWedgeBisector {
  public:
   BlurredWedgeBisector(double wedge_rad, double sigma_px, double from_px, double step_px);
@@ -20,7 +20,7 @@ class BlurredWedgeBisector {
 
  private:
   double sigma_, from_, h_;
-  int per_step_ = 2, reach_ = 0;  // nodes a step; the weights' reach, nodes
+  int per_step_ = 4, reach_ = 0;  // nodes a step (h_ = step / per_step_); the weights' reach, nodes
   std::vector<double> width_;     // 2 Φ(x tan(β/2) / σ) - 1 at the nodes x = j h
   std::vector<double> weight_;    // φσ at j h from the point
 };

@@ -267,7 +267,7 @@ TEST(CornerModel, LevelsOfBlurredWedges) {
 }
 
 // The bisector's levels against their integral written out at each point: Simpson's rule on
-// 20000 intervals within 9σ, Φ from erfc. Within 5e-10 inside, at and outside the vertex (the
+// 20000 intervals within 9σ, Φ from erfc. Within 1e-10 inside, at and outside the vertex (the
 // profile keeps 7 digits).
 double bisector_level_written_out(double wedge_rad, double sigma, double s) {
   constexpr int kIntervals = 20000;
@@ -293,7 +293,7 @@ TEST(CornerModel, BisectorLevelsAreTheirIntegral) {
     for (int i = 0; i <= 360; i += 9) {
       const double expected = bisector_level_written_out(wedge, sigma, -12 + i * 0.05);
       worst = std::max(worst, std::abs(levels.level(i) - expected));
-      ASSERT_NEAR(levels.level(i), expected, 5e-10) << wedge << " rad, σ " << sigma << ", sample " << i;
+      ASSERT_NEAR(levels.level(i), expected, 1e-10) << wedge << " rad, σ " << sigma << ", sample " << i;
     }
   }
   std::cout << "[ figures ] the bisector's levels, worst error against their integral: " << worst << "\n";
