@@ -75,22 +75,24 @@ struct Residuals : Eigen::DenseFunctor<double> {
   }
   mutable std::optional<Params> shares_for_;
   mutable std::vector<double> shares_;
-  // Forward differences in the vertex, the angles and σ; the levels enter linearly.
+  // The share's slopes in the vertex, the angles and σ (blurred_wedge_share_slopes, turned from
+  // the wedge's frame to the photo's); the levels enter linearly.
   int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jacobian) const {
-    static constexpr std::array<double, 5> kSteps{1e-4, 1e-4, 1e-5, 1e-5, 1e-4};
     const Params q = kept_a_wedge(x);
     const std::vector<double>& shares_at_q = shares(q);
+    const double opening = q[3] - q[2], bisector = q[2] + opening / 2, c = std::cos(bisector), s = std::sin(bisector);
     for (std::size_t i = 0; i < pixels.size(); ++i) {
       const auto k = static_cast<Eigen::Index>(i);
-      const double share = shares_at_q[i];
-      for (std::size_t j = 0; j < kSteps.size(); ++j) {
-        Params shifted = q;
-        shifted[static_cast<Eigen::Index>(j)] += kSteps[j];
-        jacobian(k, static_cast<Eigen::Index>(j)) =
-            -(q[5] - q[6]) * (share_at(shifted, pixels[i].x, pixels[i].y) - share) / kSteps[j];
-      }
-      jacobian(k, 5) = -share;
-      jacobian(k, 6) = share - 1;
+      const double dx = pixels[i].x - q[0], dy = pixels[i].y - q[1];
+      const WedgeShareSlopes slopes = blurred_wedge_share_slopes(opening, q[4], dx * c + dy * s, -dx * s + dy * c);
+      const double contrast = -(q[5] - q[6]);
+      jacobian(k, 0) = contrast * (slopes.vertex_x * c - slopes.vertex_y * s);
+      jacobian(k, 1) = contrast * (slopes.vertex_x * s + slopes.vertex_y * c);
+      jacobian(k, 2) = contrast * slopes.first_edge;
+      jacobian(k, 3) = contrast * slopes.second_edge;
+      jacobian(k, 4) = contrast * slopes.sigma;
+      jacobian(k, 5) = -shares_at_q[i];
+      jacobian(k, 6) = shares_at_q[i] - 1;
     }
     return 0;
   }
