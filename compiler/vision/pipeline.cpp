@@ -160,8 +160,12 @@ std::string missed_features_note(int number, const std::vector<vision::MissedFea
          " it near px " + format_fixed(largest.where_px.x_px, 0) + "," + format_fixed(largest.where_px.y_px, 0);
 }
 
+bool touches_border(const cv::Rect& box, cv::Size photo_size) {
+  return box.x <= 0 || box.y <= 0 || box.x + box.width >= photo_size.width || box.y + box.height >= photo_size.height;
+}
+
 // Object `number` kept (with its holes above the minimum area), or nothing when it is too small
-// or skipped at the border (counted and noted in report), or a failure.
+// or skipped at the border (counted and noted in report; its rings unrefined), or a failure.
 Expected<std::optional<Kept>, Failure> keep_object(int number, const vision::ObjectContours& object,
                                                    vision::ObjectRings rings, cv::Size photo_size,
                                                    const Calibration& calibration, const VisionOptions& options,
@@ -191,7 +195,7 @@ Expected<std::optional<Kept>, Failure> keep_object(int number, const vision::Obj
     return std::optional<Kept>{};
   }
   const cv::Rect& box = object.box;
-  if (box.x <= 0 || box.y <= 0 || box.x + box.width >= photo_size.width || box.y + box.height >= photo_size.height) {
+  if (touches_border(box, photo_size)) {
     const std::string where = "object " + std::to_string(number) + " (" + format_fixed(area, 1) +
                               " mm², bounding box at x " + std::to_string(box.x) + ".." +
                               std::to_string(box.x + box.width - 1) + " px, y " + std::to_string(box.y) + ".." +
@@ -346,9 +350,16 @@ Expected<OutlinesPx, VisionFailure> find_outlines(const cv::Mat& photo, const Ca
   std::vector<vision::ObjectRings> rings(count);
   std::vector<vision::RefineTotals> object_totals(count);
   vision::WorkBudget budget(fit_budget(photo.size()));
+  VisionOptions unrefined = options;
+  unrefined.refine_edges = false;
   vision::for_each_index(count, [&](std::size_t n) {
     if (!budget.exhausted())  // else the stage fails: the rest is not worth refining
-      rings[n] = vision::object_rings(found.objects[n], grey, mask->mask, camera, options, object_totals[n], &budget);
+    {
+      // An object the border policy skips keeps its pixel outline: refined, it would only be measured.
+      const bool skipped = options.border == BorderPolicy::kSkip && touches_border(found.objects[n].box, photo.size());
+      const VisionOptions& refine = skipped ? unrefined : options;
+      rings[n] = vision::object_rings(found.objects[n], grey, mask->mask, camera, refine, object_totals[n], &budget);
+    }
   });
   report.fit_evaluations = budget.spent();
   if (budget.exhausted())

@@ -139,7 +139,7 @@ TEST(CleanUp, SmallObjectsAndHolesAreRemovedAndCounted) {
   EXPECT_NE(none.error().message.find("no object above the minimum area 1000000.0 mm²"), std::string::npos);
 }
 
-TEST(Border, ObjectsTouchingTheBorderAreReported) {
+TEST(Border, ObjectsTouchingTheBorderAreReportedAndSkippedOnesNotRefined) {
   // The reference camera sees x_mm up to ~127: a plate from 110 to 140 mm runs off the image.
   SyntheticScene scene = scene_of({testing::part_with_hole_mm()[0], {testing::rectangle(110, 130, 140, 150), {}}});
   const cv::Mat photo = testing::render(scene);
@@ -164,6 +164,9 @@ TEST(Border, ObjectsTouchingTheBorderAreReported) {
   auto kept = extract_outlines(photo, calibration, std::nullopt, keep);
   ASSERT_TRUE(kept);
   EXPECT_EQ(kept->shapes_mm.size(), 2u);
+  // A skipped object is not refined (its corners are not fitted): only a kept one is.
+  EXPECT_GT(kept->report.fit_evaluations, skip->report.fit_evaluations);
+  EXPECT_GT(skip->report.fit_evaluations, 0);
 
   SyntheticScene only_border = scene_of({{testing::rectangle(110, 130, 140, 150), {}}});
   auto nothing = extract_outlines(testing::render(only_border), calibration, std::nullopt, VisionOptions{});
