@@ -102,7 +102,9 @@ TEST_F(ScaraCcTest, NotesSayWhetherToAct) {
     return err_text.substr(begin, err_text.find('\n', at) - begin);
   };
   EXPECT_NE(line_with("touches the image border: skipped").find(": check the preview: object "), std::string::npos) << err_text;
-  EXPECT_NE(line_with("corners rebuilt").find(": note, nothing to do: "), std::string::npos) << err_text;
+  // The kept rectangle's corners: rebuilt sharp, or kept as arcs.
+  const std::string corners = line_with("corners rebuilt").empty() ? line_with("fillets kept as the arc") : line_with("corners rebuilt");
+  EXPECT_NE(corners.find(": note, nothing to do: "), std::string::npos) << err_text;
 }
 
 TEST_F(ScaraCcTest, ToneIsInTheHeaderAndABadOneIsAUsageError) {
