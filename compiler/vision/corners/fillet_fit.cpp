@@ -245,8 +245,8 @@ double contrast(const std::vector<Pixel>& pixels) {
 // to 12 px radii at σ 0.5 px (corners_test.cpp).
 constexpr double kNodesPerSigma = 1.3;
 constexpr int kMinNodes = 4;
-// A node this many σ from the pixel's depth weighs under e^-36 of the nearest: left out.
-constexpr double kFarSigmas = 8.5;
+// A node this many σ from the pixel's depth weighs under e^-18 of the nearest, as the reach: left out.
+constexpr double kFarSigmas = 6;
 
 int nodes_for(double depth_px, double sigma_px) {
   const double wanted = std::ceil(kNodesPerSigma * depth_px / sigma_px) + kMinNodes;
