@@ -262,12 +262,13 @@ BlurredFilletCap::BlurredFilletCap(double wedge_rad, double radius_px, double si
   cap_ = true;
   tangent_x_ = radius_px * c * c / s;
   half_chord_ = radius_px * c;
+  const double to_share = 1 / (sigma_px * std::sqrt(2 * std::numbers::pi));  // the Gaussian's normalisation
   if (apex > 0) {
     const GaussLegendre& rule = gauss_legendre(nodes_for(apex, sigma_px));
     const double half = apex / 2;
     for (int i = 0; i < rule.nodes; ++i) {
       const double u = half + half * rule.x[static_cast<std::size_t>(i)];
-      open_.push_back({u, u * slope, 0, half * rule.w[static_cast<std::size_t>(i)]});
+      open_.push_back({u / sigma_px, u * slope / sigma_px, 0, half * rule.w[static_cast<std::size_t>(i)] * to_share});
     }
   }
   // Along the arc by θ from the apex: du = R sin θ dθ, at most R cos h.
@@ -278,27 +279,28 @@ BlurredFilletCap::BlurredFilletCap(double wedge_rad, double radius_px, double si
     for (int i = 0; i < rule.nodes; ++i) {
       const double theta = half + half * rule.x[static_cast<std::size_t>(i)];
       const double u = centre - radius_px * std::cos(theta), disk = radius_px * std::sin(theta);
-      arc_.push_back({u, u * slope, disk, half * rule.w[static_cast<std::size_t>(i)] * disk});
+      arc_.push_back({u / sigma_px, u * slope / sigma_px, disk / sigma_px, half * rule.w[static_cast<std::size_t>(i)] * disk * to_share});
     }
   }
 }
 
 double BlurredFilletCap::share(double x_px, double y_px) const {
-  const double sigma = sigma_, reach = 6 * sigma;
+  const double reach = 6 * sigma_;
   if (!cap_ || x_px < -reach || x_px > tangent_x_ + reach || std::abs(y_px) > half_chord_ + reach) return 0;
-  const auto phi = [&](double t) { return fast_normal_cdf((t - y_px) / sigma); };
+  const double x = x_px / sigma_, y = y_px / sigma_;  // the nodes are in σ too
   double sum = 0;
   for (const Node& n : open_) {
-    const double z = (n.u - x_px) / sigma;
+    const double z = n.u - x;
     if (std::abs(z) > kFarSigmas) continue;
-    sum += n.weight * std::exp(-0.5 * z * z) * (phi(n.w) - phi(-n.w));
+    sum += n.weight * std::exp(-0.5 * z * z) * (fast_normal_cdf(n.w - y) - fast_normal_cdf(-n.w - y));
   }
   for (const Node& n : arc_) {
-    const double z = (n.u - x_px) / sigma;
+    const double z = n.u - x;
     if (std::abs(z) > kFarSigmas) continue;
-    sum += n.weight * std::exp(-0.5 * z * z) * (phi(n.w) - phi(n.disk) + phi(-n.disk) - phi(-n.w));
+    sum += n.weight * std::exp(-0.5 * z * z) *
+           (fast_normal_cdf(n.w - y) - fast_normal_cdf(n.disk - y) + fast_normal_cdf(-n.disk - y) - fast_normal_cdf(-n.w - y));
   }
-  return sum / (sigma * std::sqrt(2 * std::numbers::pi));
+  return sum;
 }
 
 namespace {

@@ -46,8 +46,8 @@ class BlurredFilletCap {
 
  private:
   struct Node {
-    double u = 0, w = 0, disk = 0;  // depth along the bisector, the wedge's and the disk's half-widths
-    double weight = 0;              // the rule's weight, times the piece's Jacobian
+    double u = 0, w = 0, disk = 0;  // depth along the bisector, the wedge's and the disk's half-widths, in σ
+    double weight = 0;              // the rule's weight, times the piece's Jacobian and the Gaussian's normalisation
   };
   bool cap_ = false;
   double sigma_ = 1, tangent_x_ = 0, half_chord_ = 0;
