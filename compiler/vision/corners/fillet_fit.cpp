@@ -169,6 +169,8 @@ double cap_variance_inflation(const std::vector<Pixel>& pixels, const Caps& caps
 // interval from walks out of the minimum, so a sharp corner's profile needs about 16 of the 49
 // radii. A second dip farther than 1 px from the scan's best would be missed.
 class Profile {
+  static constexpr std::size_t kCoarse = static_cast<std::size_t>(1 / kRadiusStep);  // the scan's step
+
  public:
   Profile(const std::vector<Pixel>& pixels, double opening, double sigma, std::size_t size, std::int64_t& cost)
       : pixels_(pixels), opening_(opening), sigma_(sigma), cost_(cost), caps_(size + 1), solved_(size) {}
@@ -186,8 +188,45 @@ class Profile {
     return *solved_[k];
   }
 
+  // The first radius beyond `from` (upwards, or downwards) whose residual is above `level`: the
+  // scan's radii first (solved already), then the steps between the first of them above the
+  // level and the one before. Like the minimum, the profile is taken to be resolved by the scan's
+  // 1 px: no bump above the level between two scanned radii under it.
+  std::optional<std::size_t> first_above(std::size_t from, bool upwards, double level) {
+    const std::size_t last = size() - 1;
+    std::optional<std::size_t> scanned;  // the first scanned radius above the level
+    std::size_t before = from;          // and the one before it (or from)
+    if (upwards) {
+      for (std::size_t k = (from / kCoarse + 1) * kCoarse;; k += kCoarse) {
+        k = std::min(k, last);
+        if (k <= from) break;
+        if (at(k).ssr > level) {
+          scanned = k;
+          break;
+        }
+        before = k;
+        if (k == last) break;
+      }
+      if (!scanned) return std::nullopt;
+      for (std::size_t k = before + 1; k < *scanned; ++k)
+        if (at(k).ssr > level) return k;
+    } else {
+      for (std::size_t k = from; k-- > 0;) {
+        if (k % kCoarse != 0) continue;
+        if (at(k).ssr > level) {
+          scanned = k;
+          break;
+        }
+        before = k;
+      }
+      if (!scanned) return std::nullopt;
+      for (std::size_t k = before; k-- > *scanned + 1;)
+        if (at(k).ssr > level) return k;
+    }
+    return scanned;
+  }
+
   std::size_t minimum() {
-    constexpr std::size_t kCoarse = static_cast<std::size_t>(1 / kRadiusStep);
     std::size_t best = 0;
     const auto consider = [&](std::size_t k) {
       if (at(k).ssr < at(best).ssr) best = k;
@@ -377,18 +416,10 @@ std::optional<FilletFit> fit_fillet_once(const cv::Mat& grey, const FilletSeed& 
     return fit.radius_px + (at_k - fit.radius_px) * std::sqrt((within - ssr_min) / (ssr_k - ssr_min));
   };
   fit.radius_low_px = 0;
-  for (std::size_t k = best; k-- > 0;)
-    if (grid->at(k).ssr > within) {
-      fit.radius_low_px = crossing(k, k + 1);
-      break;
-    }
+  if (const auto k = grid->first_above(best, false, within)) fit.radius_low_px = crossing(*k, *k + 1);
   fit.searched_to_px = static_cast<double>(steps) * kRadiusStep;
   fit.radius_high_px = fit.searched_to_px;
-  for (std::size_t k = best + 1; k < grid->size(); ++k)
-    if (grid->at(k).ssr > within) {
-      fit.radius_high_px = crossing(k, k - 1);
-      break;
-    }
+  if (const auto k = grid->first_above(best, true, within)) fit.radius_high_px = crossing(*k, *k - 1);
   fit.radius_low_px = std::min(fit.radius_low_px, fit.radius_px);
   fit.radius_high_px = std::max(fit.radius_high_px, fit.radius_px);
   return fit;
