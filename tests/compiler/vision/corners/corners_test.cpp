@@ -23,6 +23,7 @@
 #include "class_photo.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
+#include "written_out.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -266,23 +267,9 @@ TEST(CornerModel, LevelsOfBlurredWedges) {
   }
 }
 
-// The bisector's levels against their integral written out at each point: Simpson's rule on
-// 20000 intervals within 9σ, Φ from erfc. Within 1e-10 inside, at and outside the vertex (the
-// profile keeps 7 digits).
-double bisector_level_written_out(double wedge_rad, double sigma, double s) {
-  constexpr int kIntervals = 20000;
-  const double slope = std::tan(wedge_rad / 2), lo = std::max(0.0, -s - 9 * sigma), hi = -s + 9 * sigma;
-  if (hi <= lo) return 0;
-  const auto f = [&](double x) {
-    const double u = (x + s) / sigma;
-    return std::exp(-0.5 * u * u) * (2 * vision::normal_cdf(x * slope / sigma) - 1);
-  };
-  const double step = (hi - lo) / kIntervals;
-  double sum = f(lo) + f(hi);
-  for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f(lo + i * step);
-  return sum * step / 3 / (sigma * std::sqrt(2 * kPi));
-}
-
+// The bisector's levels against the wedge's share written out there (Simpson's rule on 20000
+// intervals within 9σ, Φ from erfc): within 1e-10 inside, at and outside the vertex (the profile
+// keeps 7 digits).
 TEST(CornerModel, BisectorLevelsAreTheirIntegral) {
   std::mt19937 random(13);
   std::uniform_real_distribution<double> wedge_deg(5, 175), sigma_px(0.3, 2.5);
@@ -291,7 +278,7 @@ TEST(CornerModel, BisectorLevelsAreTheirIntegral) {
     const double wedge = wedge_deg(random) * kPi / 180, sigma = sigma_px(random);
     const vision::BlurredWedgeBisector levels(wedge, sigma, -12, 0.05);
     for (int i = 0; i <= 360; i += 9) {
-      const double expected = bisector_level_written_out(wedge, sigma, -12 + i * 0.05);
+      const double expected = testing::wedge_share_written_out(wedge, sigma, 12 - i * 0.05, 0, 20000);
       worst = std::max(worst, std::abs(levels.level(i) - expected));
       ASSERT_NEAR(levels.level(i), expected, 1e-10) << wedge << " rad, σ " << sigma << ", sample " << i;
     }
@@ -361,27 +348,19 @@ TEST(CornerModel, BlurredFilletCap) {
 double cap_share_written_out(double wedge_rad, double radius_px, double sigma_px, double x_px, double y_px) {
   if (radius_px <= 0) return 0;
   const double h = wedge_rad / 2, slope = std::tan(h), centre = radius_px / std::sin(h), apex = centre - radius_px;
-  const auto simpson = [](auto f, double a, double b) {
-    constexpr int kIntervals = 2000;
-    if (b <= a) return 0.0;
-    const double step = (b - a) / kIntervals;
-    double sum = f(a) + f(b);
-    for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f(a + i * step);
-    return sum * step / 3;
-  };
   const auto weight = [&](double u) { return std::exp(-0.5 * ((u - x_px) / sigma_px) * ((u - x_px) / sigma_px)); };
   const auto across = [&](double u, double disk) {
     const double w = u * slope;
     return vision::normal_cdf((w - y_px) / sigma_px) - vision::normal_cdf((disk - y_px) / sigma_px) +
            vision::normal_cdf((-disk - y_px) / sigma_px) - vision::normal_cdf((-w - y_px) / sigma_px);
   };
-  const double open = simpson([&](double u) { return weight(u) * across(u, 0); }, 0, apex);
-  const double arc = simpson(
+  const double open = testing::simpson([&](double u) { return weight(u) * across(u, 0); }, 0, apex, 2000);
+  const double arc = testing::simpson(
       [&](double theta) {
         const double u = centre - radius_px * std::cos(theta), disk = radius_px * std::sin(theta);
         return weight(u) * across(u, disk) * disk;
       },
-      0, kPi / 2 - h);
+      0, kPi / 2 - h, 2000);
   return (open + arc) / (sigma_px * std::sqrt(2 * kPi));
 }
 

@@ -18,6 +18,7 @@
 #include "compiler/vision/corners/wedge_fit.hpp"
 #include "shape_classes.hpp"
 #include "synthetic_photo.hpp"
+#include "written_out.hpp"
 
 namespace scara::compiler {
 namespace {
@@ -40,22 +41,6 @@ TEST(CornerWedgeFit, ShareOnTheBisectorIsTheCornerModelsLevel) {
   EXPECT_NEAR(vision::blurred_wedge_share(2 * half, 1.0, x, y), 0.5 * std::erfc(d / std::numbers::sqrt2), 1e-4);
 }
 
-// The wedge's share written out: its integral across (Φ) along u by Simpson's rule on 2000
-// intervals within 8.5σ of x.
-double wedge_share_written_out(double wedge_rad, double sigma, double x, double y) {
-  constexpr int kIntervals = 2000;
-  const double lo = std::max(0.0, x - 8.5 * sigma), hi = x + 8.5 * sigma, slope = std::tan(wedge_rad / 2);
-  if (hi <= lo) return 0;
-  const auto f = [&](double u) {
-    const double z = (u - x) / sigma;
-    return std::exp(-0.5 * z * z) * (vision::normal_cdf((u * slope - y) / sigma) + vision::normal_cdf((u * slope + y) / sigma) - 1);
-  };
-  const double step = (hi - lo) / kIntervals;
-  double sum = f(lo) + f(hi);
-  for (int i = 1; i < kIntervals; ++i) sum += (i % 2 ? 4 : 2) * f(lo + i * step);
-  return sum * step / 3 / (sigma * std::sqrt(2 * kPi));
-}
-
 // The share's slopes in closed form against the central differences of its integral written
 // out (the wedge moved by 1e-3 and 2e-3 each way): within 1e-6 at points around the vertex and along
 // both edges.
@@ -71,7 +56,7 @@ TEST(CornerWedgeFit, ShareSlopesAreItsDerivatives) {
     const auto moved = [&](double vx, double vy, double s, double a, double b) {
       const double bisector = (a + b) / 2, c = std::cos(bisector), sn = std::sin(bisector);
       const double dx = x - vx, dy = y - vy;
-      return wedge_share_written_out(b - a, s, dx * c + dy * sn, -dx * sn + dy * c);
+      return testing::wedge_share_written_out(b - a, s, dx * c + dy * sn, -dx * sn + dy * c, 2000);
     };
     const double h = wedge / 2;
     const auto difference = [&](auto at) {  // fourth order
