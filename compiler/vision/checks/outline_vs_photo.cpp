@@ -46,26 +46,31 @@ cv::Mat coverage(const std::vector<std::vector<PointPx>>& rings_px, cv::Rect are
 // over 3 noise σ from the first (a missed feature's pixels among the ground's); empty when
 // under 12 pixels.
 cv::Mat plane(const cv::Mat& grey, const cv::Mat& where, double noise) {
-  cv::Mat use = where.clone();
+  const double limit = 3 * std::max(noise, 1.0);
   cv::Vec3d fit;
   for (int pass = 0; pass < 2; ++pass) {
-    cv::Matx33d normal = cv::Matx33d::zeros();  // least squares by its normal equations
-    cv::Vec3d right(0, 0, 0);
-    int count = 0;
-    for (int y = 0; y < grey.rows; ++y)
-      for (int x = 0; x < grey.cols; ++x)
-        if (use.at<std::uint8_t>(y, x)) {
-          const cv::Vec3d row(1, x, y);
-          normal += row * row.t();
-          right += row * static_cast<double>(grey.at<std::uint8_t>(y, x));
-          ++count;
-        }
-    if (count < 12) return {};
-    cv::solve(normal, right, fit, cv::DECOMP_SVD);
-    for (int y = 0; y < grey.rows; ++y)
-      for (int x = 0; x < grey.cols; ++x)
-        if (std::abs(grey.at<std::uint8_t>(y, x) - (fit[0] + fit[1] * x + fit[2] * y)) > 3 * std::max(noise, 1.0))
-          use.at<std::uint8_t>(y, x) = 0;
+    // The normal equations' sums: integers, so summed exactly in any order.
+    std::int64_t n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, sg = 0, sxg = 0, syg = 0;
+    for (int y = 0; y < grey.rows; ++y) {
+      const std::uint8_t* use = where.ptr<std::uint8_t>(y);
+      const std::uint8_t* level = grey.ptr<std::uint8_t>(y);
+      for (int x = 0; x < grey.cols; ++x) {
+        if (!use[x] || (pass == 1 && std::abs(level[x] - (fit[0] + fit[1] * x + fit[2] * y)) > limit)) continue;
+        ++n;
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+        syy += y * y;
+        sg += level[x];
+        sxg += x * level[x];
+        syg += y * level[x];
+      }
+    }
+    if (n < 12) return {};
+    const auto d = [](std::int64_t v) { return static_cast<double>(v); };
+    const cv::Matx33d normal(d(n), d(sx), d(sy), d(sx), d(sxx), d(sxy), d(sy), d(sxy), d(syy));
+    cv::solve(normal, cv::Vec3d(d(sg), d(sxg), d(syg)), fit, cv::DECOMP_SVD);
   }
   return cv::Mat(fit, true);
 }
@@ -90,14 +95,23 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
   cv::connectedComponentsWithStats(mask(area), labels, stats, centroids, 8, CV_32S);
   const int own = labels.at<int>(inside_px - area.tl());
   if (own == 0) return missed;
-  const cv::Mat object = labels == own;
-  cv::Mat others = cv::Mat::zeros(area.size(), CV_8U);
+  std::vector<std::uint8_t> other_piece(static_cast<std::size_t>(stats.rows), 0);
   bool any_other = false;
   for (int label = 1; label < stats.rows; ++label)
     if (label != own && stats.at<int>(label, cv::CC_STAT_AREA) >= kMinPiecePx) {
-      others.setTo(255, labels == label);
+      other_piece[static_cast<std::size_t>(label)] = 255;
       any_other = true;
     }
+  cv::Mat object(area.size(), CV_8U), others(area.size(), CV_8U);
+  for (int y = 0; y < area.height; ++y) {
+    const int* label = labels.ptr<int>(y);
+    std::uint8_t* o = object.ptr<std::uint8_t>(y);
+    std::uint8_t* n = others.ptr<std::uint8_t>(y);
+    for (int x = 0; x < area.width; ++x) {
+      o[x] = label[x] == own ? 255 : 0;
+      n[x] = other_piece[static_cast<std::size_t>(label[x])];
+    }
+  }
   const ObjectLevels levels = object_levels(g, object);
   if (!levels.stands_out()) return missed;
 
@@ -129,19 +143,24 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
 
   // Difference in units of the contrast, positive where the photo is nearer the object's level.
   cv::Mat difference(area.size(), CV_32F, cv::Scalar(0));
-  for (int y = 0; y < area.height; ++y)
+  for (int y = 0; y < area.height; ++y) {
+    const int py = y + area.y;
+    if (py < kPhotoBorderPx || py >= grey.rows - kPhotoBorderPx) continue;
+    const std::uint8_t* compared = nearer.ptr<std::uint8_t>(y);
+    const std::uint8_t* photo_level = g.ptr<std::uint8_t>(y);
+    const float* share = blurred.ptr<float>(y);
+    float* out = difference.ptr<float>(y);
     for (int x = 0; x < area.width; ++x) {
-      const int px = x + area.x, py = y + area.y;
-      if (!nearer.at<std::uint8_t>(y, x) || px < kPhotoBorderPx || py < kPhotoBorderPx ||
-          px >= grey.cols - kPhotoBorderPx || py >= grey.rows - kPhotoBorderPx)
-        continue;
+      const int px = x + area.x;
+      if (!compared[x] || px < kPhotoBorderPx || px >= grey.cols - kPhotoBorderPx) continue;
       const double ground = at(ground_fit, x, y, levels.ground_level);
       const double level = at(object_fit, x, y, levels.object_level);
       const double contrast = level - ground;
       if (std::abs(contrast) < 0.5 * levels.contrast()) continue;  // planes gone astray far from their pixels
-      const double predicted = ground + contrast * blurred.at<float>(y, x);
-      difference.at<float>(y, x) = static_cast<float>((g.at<std::uint8_t>(y, x) - predicted) / contrast);
+      const double predicted = ground + contrast * share[x];
+      out[x] = static_cast<float>((photo_level[x] - predicted) / contrast);
     }
+  }
   // An outline a pixel off a straight edge (the least the pixel grid shows) leaves a difference
   // Φ((x + 1)/σ) − Φ(x/σ) whose sampled peak (a pixel centre up to half a pixel from it) is at
   // least Φ(1/σ) − ½; a spike 2 px wide (the narrowest the refinement rebuilds) that the outline
@@ -155,68 +174,70 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
   const double pixel_off = normal_cdf(1 / blur_sigma_px) - 0.5;
   const double spike = normal_cdf(1.5 / blur_sigma_px) - normal_cdf(-0.5 / blur_sigma_px);
   const double least = std::max(pixel_off / 2, noise), beyond = 1.25 + noise;
-  // Each sign's regions: their summed difference, farthest pixel, half-width, contact.
+  // Each sign's regions: their summed difference, farthest pixel, box, contact.
   struct Region {
     MissedFeature feature;
-    double farthest = 0, half_width = 0;
+    double farthest = 0;
+    cv::Rect box;
     bool touches = false;
   };
   cv::Mat regions[2];
   std::vector<Region> found[2];
   for (const int side : {0, 1}) {
     const cv::Mat off = side == 0 ? difference > least : difference < -least;
-    cv::Mat inscribed;
     const int count = cv::connectedComponents(off, regions[side], 8, CV_32S);
     found[side].resize(static_cast<std::size_t>(count));
-    if (count == 1) continue;  // no region of this sign
-    cv::distanceTransform(off, inscribed, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    for (int y = 0; y < area.height; ++y)
+    for (int y = 0; y < area.height; ++y) {
+      const int* label = regions[side].ptr<int>(y);
+      const float* value = difference.ptr<float>(y);
+      const std::uint8_t* at_edge = edge.ptr<std::uint8_t>(y);
       for (int x = 0; x < area.width; ++x) {
-        const auto r = static_cast<std::size_t>(regions[side].at<int>(y, x));
-        if (r == 0) continue;
-        Region& f = found[side][r];
-        const double d = std::abs(difference.at<float>(y, x));
+        if (label[x] == 0) continue;
+        Region& f = found[side][static_cast<std::size_t>(label[x])];
+        const double d = std::abs(value[x]);
         f.feature.area_px2 += d;
         if (d > f.farthest) {
           f.farthest = d;
           f.feature.where_px = {static_cast<double>(x + area.x), static_cast<double>(y + area.y)};
         }
-        f.half_width = std::max(f.half_width, static_cast<double>(inscribed.at<float>(y, x)));
-        f.touches = f.touches || edge.at<std::uint8_t>(y, x);
+        f.box = f.box.empty() ? cv::Rect(x, y, 1, 1) : f.box | cv::Rect(x, y, 1, 1);
+        f.touches = f.touches || at_edge[x];
       }
+    }
   }
   // An edge that a highlight or a shadow moved leaves both signs side by side, of like size,
   // within the blur's reach 2σ + 1 px; a feature gained or lost leaves the other sign under half
-  // its own there. `opposite[s]`: the largest difference of the other sign within that reach.
+  // its own there.
   const int pair_px = static_cast<int>(std::ceil(2 * blur_sigma_px + 1));
   const cv::Mat reach = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * pair_px + 1, 2 * pair_px + 1));
-  cv::Mat opposite[2];
+  const cv::Rect whole(0, 0, area.width, area.height);
   for (const int side : {0, 1}) {
-    if (found[side].size() == 1) continue;  // opposite[side] is read at this sign's regions only
-    cv::Mat other_sign;
-    cv::max(side == 0 ? -difference : difference, 0, other_sign);
-    cv::dilate(other_sign, opposite[side], reach);
-  }
-  for (const int side : {0, 1}) {
-    if (found[side].size() == 1) continue;
     const bool object_side = side == 0;
-    std::vector<double> other(found[side].size(), 0);
-    for (int y = 0; y < area.height; ++y)
-      for (int x = 0; x < area.width; ++x) {
-        double& o = other[static_cast<std::size_t>(regions[side].at<int>(y, x))];
-        o = std::max(o, static_cast<double>(opposite[side].at<float>(y, x)));
-      }
     for (std::size_t r = 1; r < found[side].size(); ++r) {
       Region& f = found[side][r];
       f.feature.object_side = object_side;
+      const double needed = object_side ? spike : pixel_off;
+      if (!f.touches || f.feature.area_px2 < kMinAreaPx2 || f.farthest < needed || f.farthest > beyond) continue;
+      // The width and the other sign only for a region the tests above keep, over its box: a
+      // region's pixel is nearest a pixel of no region within a pixel of the box (another
+      // region's pixels are never next to it), and the other sign read is within the reach.
+      const cv::Rect near = cv::Rect(f.box.x - 1, f.box.y - 1, f.box.width + 2, f.box.height + 2) & whole;
+      const cv::Mat own_pixels = regions[side](near) == static_cast<int>(r);
+      cv::Mat inscribed;
+      cv::distanceTransform(own_pixels, inscribed, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+      double half_width = 0;
+      cv::minMaxLoc(inscribed, nullptr, &half_width);
       // Thin: half as wide as the widest thin feature (4 px) and the blur's reach 2σ either side;
       // wider regions are a level the threshold stage speaks for (a shadow, a lighter area).
-      const bool thin = f.half_width <= 2 + 2 * blur_sigma_px;
-      const double needed = object_side ? spike : pixel_off;
-      const bool moved_edge = other[r] >= f.farthest / 2;
-      if (f.touches && !moved_edge && thin && f.feature.area_px2 >= kMinAreaPx2 && f.farthest >= needed &&
-          f.farthest <= beyond)
-        missed.push_back(f.feature);
+      if (half_width > 2 + 2 * blur_sigma_px) continue;
+      const cv::Rect within = cv::Rect(f.box.x - pair_px, f.box.y - pair_px, f.box.width + 2 * pair_px,
+                                       f.box.height + 2 * pair_px) & whole;
+      cv::Mat other_sign, opposite;
+      cv::max(side == 0 ? -difference(within) : difference(within), 0, other_sign);
+      cv::dilate(other_sign, opposite, reach);
+      double other = 0;
+      cv::minMaxLoc(opposite, nullptr, &other, nullptr, nullptr, regions[side](within) == static_cast<int>(r));
+      if (other < f.farthest / 2) missed.push_back(f.feature);
     }
   }
   return missed;
