@@ -4,6 +4,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 
 #include "compiler/vision/mask/mask.hpp"
 #include "compiler/vision/mask/mid_level_mask.hpp"
@@ -70,6 +72,13 @@ ThresholdCheck threshold_warnings(const cv::Mat& photo, const cv::Mat& grey, con
   const ObjectMask other_mask = object_mask(photo, grey, other);
   cv::Mat labels, boxes, centroids;
   const int count = cv::connectedComponentsWithStats(other_mask.mask, labels, boxes, centroids, 8, CV_32S);
+  std::vector<bool> in_mask(static_cast<std::size_t>(count), false);  // the second mask's pieces the mask has pixels of
+  for (int y = 0; y < labels.rows; ++y) {
+    const int* label = labels.ptr<int>(y);
+    const std::uint8_t* set = mask.ptr<std::uint8_t>(y);
+    for (int x = 0; x < labels.cols; ++x)
+      if (set[x]) in_mask[static_cast<std::size_t>(label[x])] = true;
+  }
   constexpr int kMaxChecked = 200;  // more than this: the second mask is texture itself
   int missed = 0, checked = 0;
   cv::Point first_missed;
@@ -79,8 +88,7 @@ ThresholdCheck threshold_warnings(const cv::Mat& photo, const cv::Mat& grey, con
     if (boxes.at<int>(label, cv::CC_STAT_AREA) < min_area_px) continue;
     if (box.x <= 0 || box.y <= 0 || box.x + box.width >= grey.cols || box.y + box.height >= grey.rows) continue;
     ++checked;
-    const cv::Mat component = labels(box) == label;
-    if (cv::countNonZero(component & mask(box)) > 0) continue;
+    if (in_mask[static_cast<std::size_t>(label)]) continue;
     const cv::Rect around = with_room(box, grey);
     const ObjectLevels levels = object_levels(grey(around), labels(around) == label);
     if (!levels.stands_out()) continue;
