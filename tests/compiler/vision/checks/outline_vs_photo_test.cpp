@@ -1,15 +1,19 @@
 // Features the photo shows that the outline does not follow are reported (outline_vs_photo.cpp):
 // a 2 px spike bent off the pixel grid, which the mask loses at blur 1 and more; and no report
-// where the outline follows the photo (the bench's classes, the sample scenes, real photos).
+// where the outline follows the photo (the bench's classes, the sample scenes, real photos); a
+// straight spike the mask lost, reported alike wherever it lies, across the compared area's edge too.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "compiler/calibration/calibration.hpp"
+#include "compiler/vision/checks/outline_vs_photo.hpp"
 #include "compiler/outline/outlines_mm.hpp"
 #include "geometry/ring_ops.hpp"
 #include "class_photo.hpp"
@@ -111,6 +115,60 @@ TEST(MissedFeatures, NoReportOnSampleAndRealPhotos) {
            {"smarties.png", "pca_test1.yaml"}}) {
     const ContourResult r = outlines_of(photo, calibration);
     EXPECT_FALSE(reports_a_missed_feature(r)) << photo << ":\n" << notes_of(r);
+  }
+}
+
+// A dark plate 120 x 60 px on a light ground, its edges a quarter pixel off the pixel grid and
+// blurred to σ 0.8 px, with a straight spike 2 px wide standing on its top edge that the mask
+// and the outline lack. The spike's region of the difference fills its own box (its width is
+// read next to the box) and, past 16 px, runs out of the compared area (the box and 16 px).
+struct SpikeScene {
+  cv::Mat grey, mask;
+  cv::Rect box;
+  std::vector<std::vector<PointPx>> rings_px;
+};
+
+SpikeScene spike_scene(cv::Point offset, int spike_px) {
+  constexpr int kFine = 8;  // drawn at 8x, then averaged over each pixel
+  const auto fine = [](double coarse) { return static_cast<int>(std::lround((coarse + 0.5) * kFine)); };
+  SpikeScene s;
+  const double x0 = 59.75 + offset.x, y0 = 79.75 + offset.y, x1 = x0 + 120, y1 = y0 + 60, spike_x = x0 + 40;
+  cv::Mat drawn(260 * kFine, 340 * kFine, CV_8U, cv::Scalar(200));
+  cv::rectangle(drawn, cv::Point(fine(x0), fine(y0)), cv::Point(fine(x1) - 1, fine(y1) - 1), cv::Scalar(50), cv::FILLED);
+  cv::rectangle(drawn, cv::Point(fine(spike_x), fine(y0 - spike_px)), cv::Point(fine(spike_x + 2) - 1, fine(y0) - 1),
+                cv::Scalar(50), cv::FILLED);
+  cv::Mat photo;
+  cv::resize(drawn, photo, cv::Size(340, 260), 0, 0, cv::INTER_AREA);
+  cv::GaussianBlur(photo, s.grey, cv::Size(), std::sqrt(0.8 * 0.8 - 1.0 / 12));
+  s.box = cv::Rect(60 + offset.x, 80 + offset.y, 120, 60);  // the pixels whose centres the plate holds
+  s.mask = cv::Mat::zeros(photo.size(), CV_8U);
+  cv::rectangle(s.mask, s.box, cv::Scalar(255), cv::FILLED);
+  s.rings_px = {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+  return s;
+}
+
+std::vector<vision::MissedFeature> missed_in(const SpikeScene& s) {
+  return vision::missed_features(s.grey, s.mask, (s.box.tl() + s.box.br()) / 2, s.box, s.rings_px, 0.8);
+}
+
+TEST(MissedFeatures, AStraightSpikeIsReportedTheSameWhereverItLies) {
+  for (const int spike_px : {10, 30}) {
+    const auto here = missed_in(spike_scene({0, 0}, spike_px));
+    ASSERT_EQ(here.size(), 1u) << "spike " << spike_px << " px";
+    const vision::MissedFeature& f = here[0];
+    EXPECT_TRUE(f.object_side);
+    EXPECT_GE(f.where_px.x_px, 99);
+    EXPECT_LE(f.where_px.x_px, 102);
+    EXPECT_LT(f.where_px.y_px, 80);
+    EXPECT_GE(f.where_px.y_px, 80 - std::min(spike_px, 16));
+    EXPECT_GE(f.area_px2, 2.0 * std::min(spike_px, 16) * 0.5);
+    const cv::Point shift(37, 23);
+    const auto there = missed_in(spike_scene(shift, spike_px));
+    ASSERT_EQ(there.size(), 1u) << "spike " << spike_px << " px, shifted";
+    EXPECT_EQ(there[0].where_px.x_px, f.where_px.x_px + shift.x);
+    EXPECT_EQ(there[0].where_px.y_px, f.where_px.y_px + shift.y);
+    EXPECT_EQ(there[0].area_px2, f.area_px2);
+    EXPECT_EQ(there[0].object_side, f.object_side);
   }
 }
 
