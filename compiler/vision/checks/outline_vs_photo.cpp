@@ -91,15 +91,20 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
   const cv::Rect area =
       cv::Rect(box.x - kMarginPx, box.y - kMarginPx, box.width + 2 * kMarginPx, box.height + 2 * kMarginPx) & photo;
   const cv::Mat g = grey(area);
-  cv::Mat labels, stats, centroids;
-  cv::connectedComponentsWithStats(mask(area), labels, stats, centroids, 8, CV_32S);
+  cv::Mat labels;
+  const auto pieces = static_cast<std::size_t>(cv::connectedComponents(mask(area), labels, 8, CV_32S));
   const int own = labels.at<int>(inside_px - area.tl());
   if (own == 0) return missed;
-  std::vector<std::uint8_t> other_piece(static_cast<std::size_t>(stats.rows), 0);
+  std::vector<int> piece_px(pieces, 0);
+  for (int y = 0; y < area.height; ++y) {
+    const int* label = labels.ptr<int>(y);
+    for (int x = 0; x < area.width; ++x) ++piece_px[static_cast<std::size_t>(label[x])];
+  }
+  std::vector<std::uint8_t> other_piece(pieces, 0);
   bool any_other = false;
-  for (int label = 1; label < stats.rows; ++label)
-    if (label != own && stats.at<int>(label, cv::CC_STAT_AREA) >= kMinPiecePx) {
-      other_piece[static_cast<std::size_t>(label)] = 255;
+  for (std::size_t label = 1; label < pieces; ++label)
+    if (static_cast<int>(label) != own && piece_px[label] >= kMinPiecePx) {
+      other_piece[label] = 255;
       any_other = true;
     }
   cv::Mat object(area.size(), CV_8U), others(area.size(), CV_8U);
@@ -218,9 +223,9 @@ std::vector<MissedFeature> missed_features(const cv::Mat& grey, const cv::Mat& m
       f.feature.object_side = object_side;
       const double needed = object_side ? spike : pixel_off;
       if (!f.touches || f.feature.area_px2 < kMinAreaPx2 || f.farthest < needed || f.farthest > beyond) continue;
-      // The width and the other sign only for a region the tests above keep, over its box: a
-      // region's pixel is nearest a pixel of no region within a pixel of the box (another
-      // region's pixels are never next to it), and the other sign read is within the reach.
+      // Width and other sign only for a region the tests above keep, each over its box: the
+      // pixel nearest a region's pixel outside it is in no other region (that one would touch
+      // it) and lies within a pixel of the box; the other sign is read within the reach.
       const cv::Rect near = cv::Rect(f.box.x - 1, f.box.y - 1, f.box.width + 2, f.box.height + 2) & whole;
       const cv::Mat own_pixels = regions[side](near) == static_cast<int>(r);
       cv::Mat inscribed;
