@@ -12,6 +12,7 @@ target_sources(scara_compiler PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/vision/shared/normal_cdf.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corners/wedge_fit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/corners/fillet_fit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vision/mask/disc_morphology.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/mask/mid_level_mask.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/object_rings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vision/checks/threshold_check.cpp

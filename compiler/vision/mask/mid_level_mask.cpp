@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "compiler/vision/mask/disc_morphology.hpp"
+
 namespace scara::compiler::vision {
 namespace {
 
@@ -30,8 +32,6 @@ int median_of(const cv::Mat& grey, const cv::Mat& where, int centre = -1) {
     if ((seen += histogram[v]) * 2 >= count) return v;
   return 255;
 }
-
-cv::Mat disc(int radius) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)); }
 
 // How far each pixel stands out on the crest of a dip towards `towards` (a level) across a bar
 // a few px wide: by how many grey levels it is nearer that level than both pixels 2 px away, on
@@ -125,6 +125,34 @@ void open_diagonal_steps(cv::Mat& gap, const cv::Mat& crests, const cv::Mat& kee
       }
 }
 
+// The pixels of `within` at most `steps` 8-connected steps inside it from a pixel of `seeds` (a
+// subset of it): `seeds` dilated by a 3 x 3 square and cut to `within`, `steps` times, as a
+// breadth-first walk that visits each pixel once.
+cv::Mat grown_within(const cv::Mat& seeds, const cv::Mat& within, int steps) {
+  cv::Mat out = seeds.clone();
+  std::vector<cv::Point> front, next;
+  for (int y = 0; y < seeds.rows; ++y) {
+    const std::uint8_t* s = seeds.ptr<std::uint8_t>(y);
+    for (int x = 0; x < seeds.cols; ++x)
+      if (s[x]) front.emplace_back(x, y);
+  }
+  for (int step = 0; step < steps && !front.empty(); ++step) {
+    next.clear();
+    for (const cv::Point p : front)
+      for (int y = std::max(p.y - 1, 0); y <= std::min(p.y + 1, out.rows - 1); ++y) {
+        const std::uint8_t* w = within.ptr<std::uint8_t>(y);
+        std::uint8_t* o = out.ptr<std::uint8_t>(y);
+        for (int x = std::max(p.x - 1, 0); x <= std::min(p.x + 1, out.cols - 1); ++x)
+          if (w[x] && !o[x]) {
+            o[x] = 255;
+            next.emplace_back(x, y);
+          }
+      }
+    front.swap(next);
+  }
+  return out;
+}
+
 }  // namespace
 
 bool ObjectLevels::stands_out() const {
@@ -137,11 +165,9 @@ ObjectLevels object_levels(const cv::Mat& whole_grey, const cv::Mat& whole_objec
   if (room.empty()) room = cv::Rect(0, 0, whole_object.cols, whole_object.rows);
   room = cv::Rect(room.x - 9, room.y - 9, room.width + 18, room.height + 18) & cv::Rect(0, 0, whole_object.cols, whole_object.rows);
   const cv::Mat grey = whole_grey(room), object = whole_object(room);
-  cv::Mat inner, near, far;
-  cv::erode(object, inner, disc(3));
+  cv::Mat inner = eroded_by_disc(object, 3);
   if (cv::countNonZero(inner) == 0) inner = object;
-  cv::dilate(object, near, disc(4));
-  cv::dilate(object, far, disc(8));
+  const cv::Mat near = dilated_by_disc(object, 4), far = dilated_by_disc(object, 8);
   const cv::Mat ring = far & ~near;
   ObjectLevels levels;
   levels.object_level = median_of(grey, inner);
@@ -181,20 +207,10 @@ cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int 
                         levels.ground_level < levels.object_level);
     side = ~ground_side;
     join_pieces_along_crests(side, spike_crests);
-    cv::Mat within;
-    cv::dilate(object, within, disc(reach_px));
-    side &= within;
-    // Keep what is connected to the object's own pixels on that side (grown one px at a time).
-    cv::Mat grown = side & object;
+    side &= dilated_by_disc(object, reach_px);
+    // Keep what is connected to the object's own pixels on that side, at most so many steps away.
+    const cv::Mat grown = grown_within(side & object, side, 4 * reach_px + 4 * std::max(box.width, box.height));
     if (cv::countNonZero(grown) == 0) continue;
-    const cv::Mat step = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-    for (int i = 0; i < 4 * reach_px + 4 * std::max(box.width, box.height); ++i) {
-      cv::Mat next;
-      cv::dilate(grown, next, step);
-      next &= side;
-      if (cv::countNonZero(next != grown) == 0) break;
-      grown = next;
-    }
     ++stats.objects;
     stats.pixels_added += cv::countNonZero(grown & ~object);
     stats.pixels_removed += cv::countNonZero(object & ~grown);

@@ -11,6 +11,7 @@ add_executable(vision_tests
   photo/photo_file_test.cpp
   mask/mask_modes_test.cpp
   mask/region_equivalence_test.cpp
+  mask/disc_morphology_test.cpp
   edges/spikes_and_slots_test.cpp
   corners/corners_test.cpp
   corners/wedge_fit_test.cpp
