@@ -24,13 +24,14 @@ std::vector<std::uint8_t> row_half_widths(int radius) {
 // Per pixel, the distance along its row to the nearest pixel whose setness is `set`, capped at 255.
 cv::Mat row_distances(const cv::Mat& mask, bool set) {
   cv::Mat out(mask.size(), CV_8U);
+  const int cols = mask.cols;  // a local: the byte stores below could alias the Mat's fields
   for (int y = 0; y < mask.rows; ++y) {
     const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
     std::uint8_t* d = out.ptr<std::uint8_t>(y);
     int last = 255;
-    for (int x = 0; x < mask.cols; ++x) d[x] = static_cast<std::uint8_t>(last = ((m[x] != 0) == set) ? 0 : std::min(last + 1, 255));
+    for (int x = 0; x < cols; ++x) d[x] = static_cast<std::uint8_t>(last = ((m[x] != 0) == set) ? 0 : std::min(last + 1, 255));
     last = 255;
-    for (int x = mask.cols - 1; x >= 0; --x) {
+    for (int x = cols - 1; x >= 0; --x) {
       last = ((m[x] != 0) == set) ? 0 : std::min(last + 1, 255);
       d[x] = static_cast<std::uint8_t>(std::min<int>(d[x], last));
     }
@@ -43,15 +44,16 @@ cv::Mat reached(const cv::Mat& mask, int radius, bool set) {
   const std::vector<std::uint8_t> widths = row_half_widths(radius);
   const cv::Mat distances = row_distances(mask, set);
   cv::Mat out(mask.size(), CV_8U);
-  for (int y = 0; y < mask.rows; ++y) {
+  const int rows = mask.rows, cols = mask.cols;  // locals: the byte stores could alias the Mats' fields
+  for (int y = 0; y < rows; ++y) {
     std::uint8_t* o = out.ptr<std::uint8_t>(y);
-    std::fill(o, o + mask.cols, std::uint8_t{0});
-    for (int dy = std::max(-radius, -y); dy <= radius && y + dy < mask.rows; ++dy) {
+    std::fill(o, o + cols, std::uint8_t{0});
+    for (int dy = std::max(-radius, -y); dy <= radius && y + dy < rows; ++dy) {
       const std::uint8_t* d = distances.ptr<std::uint8_t>(y + dy);
       const std::uint8_t w = widths[static_cast<std::size_t>(dy + radius)];
-      for (int x = 0; x < mask.cols; ++x) o[x] |= static_cast<std::uint8_t>(d[x] <= w);
+      for (int x = 0; x < cols; ++x) o[x] |= static_cast<std::uint8_t>(d[x] <= w);
     }
-    for (int x = 0; x < mask.cols; ++x) o[x] = static_cast<std::uint8_t>(-o[x]);
+    for (int x = 0; x < cols; ++x) o[x] = static_cast<std::uint8_t>(-o[x]);
   }
   return out;
 }
