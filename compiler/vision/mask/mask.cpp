@@ -114,24 +114,31 @@ cv::Mat flattened(const cv::Mat& grey, const VisionOptions& o) {
   return flat;
 }
 
-// The share of the mask's pixels (objects of at least 16 px) in objects that stand out of the
-// ground around them (ObjectLevels::stands_out, measured on `flat`).
-double standing_out_share(const cv::Mat& flat, const cv::Mat& mask) {
+// Whether at least half the mask's pixels (objects of at least 16 px) lie in objects that stand
+// out of the ground around them (ObjectLevels::stands_out, measured on `flat`); the objects are
+// measured until the answer is known.
+bool mostly_standing_out(const cv::Mat& flat, const cv::Mat& mask) {
   constexpr int kMinPixels = 16, kRoom = 9;  // object_levels' ground ring reaches 8 px out
   cv::Mat labels, boxes, centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, boxes, centroids, 8, CV_32S);
   const cv::Rect image(0, 0, mask.cols, mask.rows);
-  double all = 0, standing = 0;
+  long all = 0;
+  for (int label = 1; label < count; ++label)
+    if (const int area = boxes.at<int>(label, cv::CC_STAT_AREA); area >= kMinPixels) all += area;
+  if (all == 0) return true;
+  long standing = 0, unmeasured = all;
   for (int label = 1; label < count; ++label) {
     const int area = boxes.at<int>(label, cv::CC_STAT_AREA);
     if (area < kMinPixels) continue;
+    if (2 * standing >= all) return true;
+    if (2 * (standing + unmeasured) < all) return false;
     const cv::Rect box(boxes.at<int>(label, cv::CC_STAT_LEFT) - kRoom, boxes.at<int>(label, cv::CC_STAT_TOP) - kRoom,
                        boxes.at<int>(label, cv::CC_STAT_WIDTH) + 2 * kRoom, boxes.at<int>(label, cv::CC_STAT_HEIGHT) + 2 * kRoom);
     const cv::Rect around = box & image;
-    all += area;
+    unmeasured -= area;
     if (object_levels(flat(around), labels(around) == label).stands_out()) standing += area;
   }
-  return all > 0 ? standing / all : 1.0;
+  return 2 * standing >= all;
 }
 
 // Otsu's level, unless its mask follows the ground's texture: when most of the mask lies in
@@ -145,7 +152,7 @@ int texture_free_level(const cv::Mat& flat, int otsu, bool dark) {
   cv::Mat otsu_mask;
   cv::threshold(flat, otsu_mask, dark ? otsu : otsu - 1, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
   cv::morphologyEx(otsu_mask, otsu_mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3)));
-  if (standing_out_share(flat, otsu_mask) >= 0.5) return otsu;
+  if (mostly_standing_out(flat, otsu_mask)) return otsu;
   // Levels seen from the ground: 0 at white for dark parts, so the ground's far side is below the peak.
   std::array<double, 256> histogram{};
   for (int y = 0; y < flat.rows; ++y) {
