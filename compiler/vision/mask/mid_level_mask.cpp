@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "compiler/vision/mask/disc_morphology.hpp"
+#include "compiler/vision/shared/parallel_work.hpp"
 
 namespace scara::compiler::vision {
 namespace {
@@ -176,47 +177,71 @@ ObjectLevels object_levels(const cv::Mat& whole_grey, const cv::Mat& whole_objec
   return levels;
 }
 
+namespace {
+
+// One object moved to its mid level: its area of the photo, its pixels before and after.
+struct Regrown {
+  cv::Rect around;
+  cv::Mat object, grown;  //!< over `around`; `grown` empty when the object stays as it is
+};
+
+Regrown regrown(const cv::Mat& labels, const cv::Mat& grey, int label, cv::Rect box, bool dark, int reach_px) {
+  const int margin = reach_px + 9;  // the ground ring reaches 8 px out, the blur/dilation 1 more
+  Regrown r;
+  r.around = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+             cv::Rect(0, 0, labels.cols, labels.rows);
+  r.object = labels(r.around) == label;
+  const cv::Mat& object = r.object;
+  const cv::Mat g = grey(r.around);
+  const ObjectLevels levels = object_levels(g, object);
+  if (!levels.stands_out()) return r;  // e.g. a blob of background texture: left as it is
+  const double mid = (levels.object_level + levels.ground_level) / 2.0;
+  cv::Mat side;  // pixels on the object's side of the mid level
+  cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+  // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
+  const double crest_margin = std::max(8.0, 3 * levels.ground_noise);
+  const cv::Mat spike_heights = crest_heights(g, levels.object_level, levels.ground_level);
+  const cv::Mat spike_crests = crest(spike_heights, crest_margin);
+  const cv::Mat slot_crests = crest(crest_heights(g, levels.ground_level, levels.object_level), crest_margin);
+  cv::Mat ground_side = ~side;
+  join_pieces_along_crests(ground_side, slot_crests);
+  const double strong = std::max(crest_margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
+  open_diagonal_steps(ground_side, slot_crests, crest(spike_heights, strong), g, levels.ground_level < levels.object_level);
+  side = ~ground_side;
+  join_pieces_along_crests(side, spike_crests);
+  side &= dilated_by_disc(object, reach_px);
+  // Keep what is connected to the object's own pixels on that side, at most so many steps away.
+  cv::Mat grown = grown_within(side & object, side, 4 * reach_px + 4 * std::max(box.width, box.height));
+  if (cv::countNonZero(grown) > 0) r.grown = std::move(grown);
+  return r;
+}
+
+}  // namespace
+
 cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int reach_px, MidLevelStats& stats) {
   constexpr int kMinPixels = 16;
   cv::Mat labels, boxes, centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, boxes, centroids, 8, CV_32S);
-  cv::Mat out = mask.clone();
-  const int margin = reach_px + 9;  // the ground ring reaches 8 px out, the blur/dilation 1 more
-  const cv::Rect image(0, 0, mask.cols, mask.rows);
-  for (int label = 1; label < count; ++label) {
-    if (boxes.at<int>(label, cv::CC_STAT_AREA) < kMinPixels) continue;
+  std::vector<int> measured;
+  for (int label = 1; label < count; ++label)
+    if (boxes.at<int>(label, cv::CC_STAT_AREA) >= kMinPixels) measured.push_back(label);
+  // Each object reads only the first mask and the photo: on all cores, then written in label order.
+  std::vector<Regrown> objects(measured.size());
+  for_each_index(measured.size(), [&](std::size_t i) {
+    const int label = measured[i];
     const cv::Rect box(boxes.at<int>(label, cv::CC_STAT_LEFT), boxes.at<int>(label, cv::CC_STAT_TOP),
                        boxes.at<int>(label, cv::CC_STAT_WIDTH), boxes.at<int>(label, cv::CC_STAT_HEIGHT));
-    const cv::Rect around = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) & image;
-    const cv::Mat object = labels(around) == label;
-    const cv::Mat g = grey(around);
-    const ObjectLevels levels = object_levels(g, object);
-    if (!levels.stands_out()) continue;  // e.g. a blob of background texture: left as it is
-    const double mid = (levels.object_level + levels.ground_level) / 2.0;
-    cv::Mat side;  // pixels on the object's side of the mid level
-    cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
-    // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
-    const double margin = std::max(8.0, 3 * levels.ground_noise);
-    const cv::Mat spike_heights = crest_heights(g, levels.object_level, levels.ground_level);
-    const cv::Mat spike_crests = crest(spike_heights, margin);
-    const cv::Mat slot_crests = crest(crest_heights(g, levels.ground_level, levels.object_level), margin);
-    cv::Mat ground_side = ~side;
-    join_pieces_along_crests(ground_side, slot_crests);
-    const double strong = std::max(margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
-    open_diagonal_steps(ground_side, slot_crests, crest(spike_heights, strong), g,
-                        levels.ground_level < levels.object_level);
-    side = ~ground_side;
-    join_pieces_along_crests(side, spike_crests);
-    side &= dilated_by_disc(object, reach_px);
-    // Keep what is connected to the object's own pixels on that side, at most so many steps away.
-    const cv::Mat grown = grown_within(side & object, side, 4 * reach_px + 4 * std::max(box.width, box.height));
-    if (cv::countNonZero(grown) == 0) continue;
+    objects[i] = regrown(labels, grey, label, box, dark, reach_px);
+  });
+  cv::Mat out = mask.clone();
+  for (const Regrown& r : objects) {
+    if (r.grown.empty()) continue;
     ++stats.objects;
-    stats.pixels_added += cv::countNonZero(grown & ~object);
-    stats.pixels_removed += cv::countNonZero(object & ~grown);
-    cv::Mat target = out(around);
-    target.setTo(0, object);
-    target.setTo(255, grown);
+    stats.pixels_added += cv::countNonZero(r.grown & ~r.object);
+    stats.pixels_removed += cv::countNonZero(r.object & ~r.grown);
+    cv::Mat target = out(r.around);
+    target.setTo(0, r.object);
+    target.setTo(255, r.grown);
   }
   return out;
 }
