@@ -1,12 +1,14 @@
-// The disc is a stack of centred rows: a pixel is in the dilation when, on some row of it, the
-// nearest set pixel along the row (an integer distance, two passes) lies within that row's half
-// width. About 2r + 1 byte compares a pixel, which vectorise, against OpenCV's one a disc pixel.
+// The disc is a stack of centred rows: the dilation is, for each row of the disc, the runs of set
+// pixels of the mask's row that far away, each widened by that row's half width. Filling runs
+// costs about 2r + 1 byte stores a pixel near the set ones (whole words at a time), against
+// OpenCV's one comparison a disc pixel over the whole mask.
 #include "compiler/vision/mask/disc_morphology.hpp"
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace scara::compiler::vision {
@@ -21,39 +23,48 @@ std::vector<std::uint8_t> row_half_widths(int radius) {
   return widths;
 }
 
-// Per pixel, the distance along its row to the nearest pixel whose setness is `set`, capped at 255.
-cv::Mat row_distances(const cv::Mat& mask, bool set) {
-  cv::Mat out(mask.size(), CV_8U);
-  const int cols = mask.cols;  // a local: the byte stores below could alias the Mat's fields
+// The runs of pixels whose setness is `set`, row by row: row y's are runs[starts[y]] up to
+// runs[starts[y + 1]], each [begin, end).
+struct Runs {
+  std::vector<std::size_t> starts;
+  std::vector<std::pair<int, int>> runs;
+};
+
+Runs runs_of(const cv::Mat& mask, bool set) {
+  Runs r;
+  r.starts.reserve(static_cast<std::size_t>(mask.rows) + 1);
+  const int cols = mask.cols;
   for (int y = 0; y < mask.rows; ++y) {
+    r.starts.push_back(r.runs.size());
     const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
-    std::uint8_t* d = out.ptr<std::uint8_t>(y);
-    int last = 255;
-    for (int x = 0; x < cols; ++x) d[x] = static_cast<std::uint8_t>(last = ((m[x] != 0) == set) ? 0 : std::min(last + 1, 255));
-    last = 255;
-    for (int x = cols - 1; x >= 0; --x) {
-      last = ((m[x] != 0) == set) ? 0 : std::min(last + 1, 255);
-      d[x] = static_cast<std::uint8_t>(std::min<int>(d[x], last));
+    for (int x = 0; x < cols;) {
+      while (x < cols && (m[x] != 0) != set) ++x;
+      const int begin = x;
+      while (x < cols && (m[x] != 0) == set) ++x;
+      if (x > begin) r.runs.emplace_back(begin, x);
     }
   }
-  return out;
+  r.starts.push_back(r.runs.size());
+  return r;
 }
 
-// 255 where a pixel whose setness is `set` lies within the disc, else 0.
+// 255 where a pixel whose setness is `set` lies within the disc, else 0: each run of such pixels
+// widened by the half width of each row of the disc.
 cv::Mat reached(const cv::Mat& mask, int radius, bool set) {
   const std::vector<std::uint8_t> widths = row_half_widths(radius);
-  const cv::Mat distances = row_distances(mask, set);
-  cv::Mat out(mask.size(), CV_8U);
-  const int rows = mask.rows, cols = mask.cols;  // locals: the byte stores could alias the Mats' fields
+  const Runs runs = runs_of(mask, set);
+  cv::Mat out = cv::Mat::zeros(mask.size(), CV_8U);
+  const int rows = mask.rows, cols = mask.cols;
   for (int y = 0; y < rows; ++y) {
     std::uint8_t* o = out.ptr<std::uint8_t>(y);
-    std::fill(o, o + cols, std::uint8_t{0});
     for (int dy = std::max(-radius, -y); dy <= radius && y + dy < rows; ++dy) {
-      const std::uint8_t* d = distances.ptr<std::uint8_t>(y + dy);
-      const std::uint8_t w = widths[static_cast<std::size_t>(dy + radius)];
-      for (int x = 0; x < cols; ++x) o[x] |= static_cast<std::uint8_t>(d[x] <= w);
+      const int w = widths[static_cast<std::size_t>(dy + radius)];
+      const auto row = static_cast<std::size_t>(y + dy);
+      for (std::size_t i = runs.starts[row]; i < runs.starts[row + 1]; ++i) {
+        const auto [begin, end] = runs.runs[i];
+        std::fill(o + std::max(begin - w, 0), o + std::min(end + w, cols), std::uint8_t{255});
+      }
     }
-    for (int x = 0; x < cols; ++x) o[x] = static_cast<std::uint8_t>(-o[x]);
   }
   return out;
 }
@@ -65,6 +76,32 @@ cv::Mat dilated_by_disc(const cv::Mat& mask, int radius) { return reached(mask, 
 cv::Mat eroded_by_disc(const cv::Mat& mask, int radius) {
   cv::Mat out = reached(mask, radius, false);
   cv::bitwise_not(out, out);
+  return out;
+}
+
+cv::Mat grown_within(const cv::Mat& seeds, const cv::Mat& within, int steps) {
+  cv::Mat out = seeds.clone();
+  const int last_row = out.rows - 1, last_col = out.cols - 1;
+  std::vector<cv::Point> front, next;
+  for (int y = 0; y < seeds.rows; ++y) {
+    const std::uint8_t* s = seeds.ptr<std::uint8_t>(y);
+    for (int x = 0; x < seeds.cols; ++x)
+      if (s[x]) front.emplace_back(x, y);
+  }
+  for (int step = 0; step < steps && !front.empty(); ++step) {
+    next.clear();
+    for (const cv::Point p : front)
+      for (int y = std::max(p.y - 1, 0); y <= std::min(p.y + 1, last_row); ++y) {
+        const std::uint8_t* w = within.ptr<std::uint8_t>(y);
+        std::uint8_t* o = out.ptr<std::uint8_t>(y);
+        for (int x = std::max(p.x - 1, 0); x <= std::min(p.x + 1, last_col); ++x)
+          if (w[x] && !o[x]) {
+            o[x] = 255;
+            next.emplace_back(x, y);
+          }
+      }
+    front.swap(next);
+  }
   return out;
 }
 

@@ -126,34 +126,6 @@ void open_diagonal_steps(cv::Mat& gap, const cv::Mat& crests, const cv::Mat& kee
       }
 }
 
-// The pixels of `within` at most `steps` 8-connected steps inside it from a pixel of `seeds` (a
-// subset of it): `seeds` dilated by a 3 x 3 square and cut to `within`, `steps` times, as a
-// breadth-first walk that visits each pixel once.
-cv::Mat grown_within(const cv::Mat& seeds, const cv::Mat& within, int steps) {
-  cv::Mat out = seeds.clone();
-  std::vector<cv::Point> front, next;
-  for (int y = 0; y < seeds.rows; ++y) {
-    const std::uint8_t* s = seeds.ptr<std::uint8_t>(y);
-    for (int x = 0; x < seeds.cols; ++x)
-      if (s[x]) front.emplace_back(x, y);
-  }
-  for (int step = 0; step < steps && !front.empty(); ++step) {
-    next.clear();
-    for (const cv::Point p : front)
-      for (int y = std::max(p.y - 1, 0); y <= std::min(p.y + 1, out.rows - 1); ++y) {
-        const std::uint8_t* w = within.ptr<std::uint8_t>(y);
-        std::uint8_t* o = out.ptr<std::uint8_t>(y);
-        for (int x = std::max(p.x - 1, 0); x <= std::min(p.x + 1, out.cols - 1); ++x)
-          if (w[x] && !o[x]) {
-            o[x] = 255;
-            next.emplace_back(x, y);
-          }
-      }
-    front.swap(next);
-  }
-  return out;
-}
-
 }  // namespace
 
 bool ObjectLevels::stands_out() const {

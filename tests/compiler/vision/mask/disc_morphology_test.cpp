@@ -1,4 +1,5 @@
-// The row-by-row disc dilation and erosion equal OpenCV's with the elliptic element, pixel for pixel.
+// The row-by-row disc dilation and erosion equal OpenCV's with the elliptic element, and the
+// breadth-first growth the repeated 3 x 3 dilation, pixel for pixel.
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -58,6 +59,42 @@ TEST(DiscMorphology, EmptyAndFullMasks) {
   EXPECT_EQ(cv::countNonZero(dilated_by_disc(empty, 5)), 0);
   EXPECT_EQ(cv::countNonZero(eroded_by_disc(full, 5)), 600);
   EXPECT_EQ(cv::countNonZero(eroded_by_disc(empty, 5)), 0);
+}
+
+// The growth as mid_level_mask did it before: a 3 x 3 dilation cut to `within`, until it stops
+// changing or `steps` times.
+cv::Mat grown_by_dilation(const cv::Mat& seeds, const cv::Mat& within, int steps) {
+  cv::Mat grown = seeds.clone();
+  const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  for (int i = 0; i < steps; ++i) {
+    cv::Mat next;
+    cv::dilate(grown, next, square);
+    next &= within;
+    if (cv::countNonZero(next != grown) == 0) break;
+    grown = next;
+  }
+  return grown;
+}
+
+// A winding corridor (walls of random lines and blobs) grown from a few seeds, with step limits
+// that stop the growth part way and that let it fill every reachable pixel.
+TEST(GrownWithin, EqualsRepeatedSquareDilation) {
+  cv::RNG rng(28);
+  for (int trial = 0; trial < 40; ++trial) {
+    const cv::Size size(rng.uniform(1, 80), rng.uniform(1, 60));
+    cv::Mat within;
+    cv::bitwise_not(random_mask(rng, size), within);
+    for (int i = 0; i < 3; ++i)
+      cv::line(within, {rng.uniform(0, size.width), rng.uniform(0, size.height)},
+               {rng.uniform(0, size.width), rng.uniform(0, size.height)}, 0, 1);
+    cv::Mat seeds = cv::Mat::zeros(size, CV_8U);
+    for (int i = 0; i < 3; ++i) seeds.at<std::uint8_t>(rng.uniform(0, size.height), rng.uniform(0, size.width)) = 255;
+    seeds &= within;
+    for (const int steps : {0, 1, 3, 10, 1000}) {
+      EXPECT_EQ(differing(grown_within(seeds, within, steps), grown_by_dilation(seeds, within, steps)), 0)
+          << "trial " << trial << " steps " << steps;
+    }
+  }
 }
 
 }  // namespace
