@@ -34,44 +34,56 @@ int median_of(const cv::Mat& grey, const cv::Mat& where, int centre = -1) {
   return 255;
 }
 
-// How far each pixel stands out on the crest of a dip towards `towards` (a level) across a bar
-// a few px wide: by how many grey levels it is nearer that level than both pixels 2 px away, on
-// the best of the four axes (0 when on none; a crest by `margin` where it is at least that), for
-// the pixels at least a quarter of the contrast from `from` (the other level).
-cv::Mat crest_heights(const cv::Mat& grey, double towards, double from) {
-  cv::Mat out = cv::Mat::zeros(grey.size(), CV_16S);
-  const int sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
-  const double floor = sign * (from + 0.25 * (towards - from));
-  const int steps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
-  for (int y = 2; y + 2 < grey.rows; ++y) {
-    const std::uint8_t* rows[5] = {grey.ptr<std::uint8_t>(y - 2), grey.ptr<std::uint8_t>(y - 1), grey.ptr<std::uint8_t>(y),
-                                   grey.ptr<std::uint8_t>(y + 1), grey.ptr<std::uint8_t>(y + 2)};
-    std::int16_t* o = out.ptr<std::int16_t>(y);
-    for (int x = 2; x + 2 < grey.cols; ++x) {
-      const int g = sign * rows[2][x];
-      if (g < floor) continue;
-      int best = 0;
-      for (const auto& d : steps) {
-        const int a = sign * rows[2 - d[1]][x - d[0]];
-        const int b = sign * rows[2 + d[1]][x + d[0]];
-        best = std::max(best, g - std::max(a, b));
-      }
-      o[x] = static_cast<std::int16_t>(best);
+// How far a pixel stands out on the crest of a dip towards a level across a bar a few px wide:
+// by how many grey levels it is nearer that level than both pixels 2 px away, on the best of the
+// four axes (0 when on none), for the pixels at least a quarter of the contrast from the other
+// level; -1 for the others. `rows` are the five rows around the pixel's, `x` its column.
+class CrestHeight {
+ public:
+  CrestHeight(double towards, double from)
+      : sign_(towards < from ? -1 : 1), floor_(sign_ * (from + 0.25 * (towards - from))) {}
+  int operator()(const std::uint8_t* const rows[5], int x) const {
+    const int g = sign_ * rows[2][x];
+    if (g < floor_) return -1;
+    constexpr int kSteps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
+    int best = 0;
+    for (const auto& d : kSteps) {
+      const int a = sign_ * rows[2 - d[1]][x - d[0]];
+      const int b = sign_ * rows[2 + d[1]][x + d[0]];
+      best = std::max(best, g - std::max(a, b));
+    }
+    return best;
+  }
+
+ private:
+  int sign_;      // grey * sign rises towards the bar's level
+  double floor_;  // in grey * sign
+};
+
+// The crests of thin parts (towards the object's level) by `margin` and by `strong` grey levels,
+// and of thin gaps (towards the ground's) by `margin`; both margins > 0, 2 px in from the edge.
+struct Crests {
+  cv::Mat spikes, strong_spikes, slots;
+};
+
+Crests crests_of(const cv::Mat& grey, double object_level, double ground_level, double margin, double strong) {
+  Crests c{cv::Mat::zeros(grey.size(), CV_8U), cv::Mat::zeros(grey.size(), CV_8U), cv::Mat::zeros(grey.size(), CV_8U)};
+  const CrestHeight spike(object_level, ground_level), slot(ground_level, object_level);
+  const int rows = grey.rows, cols = grey.cols;  // locals: the byte stores could alias the Mats' fields
+  for (int y = 2; y + 2 < rows; ++y) {
+    const std::uint8_t* around[5] = {grey.ptr<std::uint8_t>(y - 2), grey.ptr<std::uint8_t>(y - 1), grey.ptr<std::uint8_t>(y),
+                                     grey.ptr<std::uint8_t>(y + 1), grey.ptr<std::uint8_t>(y + 2)};
+    std::uint8_t* spikes = c.spikes.ptr<std::uint8_t>(y);
+    std::uint8_t* strong_spikes = c.strong_spikes.ptr<std::uint8_t>(y);
+    std::uint8_t* slots = c.slots.ptr<std::uint8_t>(y);
+    for (int x = 2; x + 2 < cols; ++x) {
+      const int up = spike(around, x), down = slot(around, x);
+      if (up >= margin) spikes[x] = 255;
+      if (up >= strong) strong_spikes[x] = 255;
+      if (down >= margin) slots[x] = 255;
     }
   }
-  return out;
-}
-
-// The crest pixels of crest_heights by `margin` (> 0) grey levels.
-cv::Mat crest(const cv::Mat& heights, double margin) {
-  cv::Mat out = cv::Mat::zeros(heights.size(), CV_8U);
-  for (int y = 0; y < heights.rows; ++y) {
-    const std::int16_t* h = heights.ptr<std::int16_t>(y);
-    std::uint8_t* o = out.ptr<std::uint8_t>(y);
-    for (int x = 0; x < heights.cols; ++x)
-      if (h[x] >= margin) o[x] = 255;
-  }
-  return out;
+  return c;
 }
 
 // Where a bar thinner than the blur dips to within the noise of the mid level, its pixel centres
@@ -172,15 +184,13 @@ Regrown regrown(const cv::Mat& labels, const cv::Mat& grey, int label, cv::Rect 
   cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
   // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
   const double crest_margin = std::max(8.0, 3 * levels.ground_noise);
-  const cv::Mat spike_heights = crest_heights(g, levels.object_level, levels.ground_level);
-  const cv::Mat spike_crests = crest(spike_heights, crest_margin);
-  const cv::Mat slot_crests = crest(crest_heights(g, levels.ground_level, levels.object_level), crest_margin);
-  cv::Mat ground_side = ~side;
-  join_pieces_along_crests(ground_side, slot_crests);
   const double strong = std::max(crest_margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
-  open_diagonal_steps(ground_side, slot_crests, crest(spike_heights, strong), g, levels.ground_level < levels.object_level);
+  const Crests crests = crests_of(g, levels.object_level, levels.ground_level, crest_margin, strong);
+  cv::Mat ground_side = ~side;
+  join_pieces_along_crests(ground_side, crests.slots);
+  open_diagonal_steps(ground_side, crests.slots, crests.strong_spikes, g, levels.ground_level < levels.object_level);
   side = ~ground_side;
-  join_pieces_along_crests(side, spike_crests);
+  join_pieces_along_crests(side, crests.spikes);
   side &= dilated_by_disc(object, reach_px);
   // Keep what is connected to the object's own pixels on that side, at most so many steps away.
   cv::Mat grown = grown_within(side & object, side, 4 * reach_px + 4 * std::max(box.width, box.height));
