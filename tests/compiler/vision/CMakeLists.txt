@@ -12,6 +12,7 @@ add_executable(vision_tests
   mask/mask_modes_test.cpp
   mask/region_equivalence_test.cpp
   mask/disc_morphology_test.cpp
+  mask/mid_level_mask_test.cpp
   edges/spikes_and_slots_test.cpp
   corners/corners_test.cpp
   corners/wedge_fit_test.cpp
