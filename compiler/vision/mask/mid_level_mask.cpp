@@ -8,6 +8,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "compiler/vision/mask/disc_morphology.hpp"
+#include "compiler/vision/shared/parallel_work.hpp"
+
 namespace scara::compiler::vision {
 namespace {
 
@@ -31,46 +34,56 @@ int median_of(const cv::Mat& grey, const cv::Mat& where, int centre = -1) {
   return 255;
 }
 
-cv::Mat disc(int radius) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)); }
+// How far a pixel stands out on the crest of a dip towards a level across a bar a few px wide:
+// by how many grey levels it is nearer that level than both pixels 2 px away, on the best of the
+// four axes (0 when on none), for the pixels at least a quarter of the contrast from the other
+// level; -1 for the others. `rows` are the five rows around the pixel's, `x` its column.
+class CrestHeight {
+ public:
+  CrestHeight(double towards, double from)
+      : sign_(towards < from ? -1 : 1), floor_(sign_ * (from + 0.25 * (towards - from))) {}
+  int operator()(const std::uint8_t* const rows[5], int x) const {
+    const int g = sign_ * rows[2][x];
+    if (g < floor_) return -1;
+    constexpr int kSteps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
+    int best = 0;
+    for (const auto& d : kSteps) {
+      const int a = sign_ * rows[2 - d[1]][x - d[0]];
+      const int b = sign_ * rows[2 + d[1]][x + d[0]];
+      best = std::max(best, g - std::max(a, b));
+    }
+    return best;
+  }
 
-// How far each pixel stands out on the crest of a dip towards `towards` (a level) across a bar
-// a few px wide: by how many grey levels it is nearer that level than both pixels 2 px away, on
-// the best of the four axes (0 when on none; a crest by `margin` where it is at least that), for
-// the pixels at least a quarter of the contrast from `from` (the other level).
-cv::Mat crest_heights(const cv::Mat& grey, double towards, double from) {
-  cv::Mat out = cv::Mat::zeros(grey.size(), CV_16S);
-  const int sign = towards < from ? -1 : 1;  // grey * sign rises towards the bar's level
-  const double floor = sign * (from + 0.25 * (towards - from));
-  const int steps[4][2] = {{2, 0}, {0, 2}, {2, 2}, {2, -2}};
-  for (int y = 2; y + 2 < grey.rows; ++y) {
-    const std::uint8_t* rows[5] = {grey.ptr<std::uint8_t>(y - 2), grey.ptr<std::uint8_t>(y - 1), grey.ptr<std::uint8_t>(y),
-                                   grey.ptr<std::uint8_t>(y + 1), grey.ptr<std::uint8_t>(y + 2)};
-    std::int16_t* o = out.ptr<std::int16_t>(y);
-    for (int x = 2; x + 2 < grey.cols; ++x) {
-      const int g = sign * rows[2][x];
-      if (g < floor) continue;
-      int best = 0;
-      for (const auto& d : steps) {
-        const int a = sign * rows[2 - d[1]][x - d[0]];
-        const int b = sign * rows[2 + d[1]][x + d[0]];
-        best = std::max(best, g - std::max(a, b));
-      }
-      o[x] = static_cast<std::int16_t>(best);
+ private:
+  int sign_;      // grey * sign rises towards the bar's level
+  double floor_;  // in grey * sign
+};
+
+// The crests of thin parts (towards the object's level) by `margin` and by `strong` grey levels,
+// and of thin gaps (towards the ground's) by `margin`; both margins > 0, 2 px in from the edge.
+struct Crests {
+  cv::Mat spikes, strong_spikes, slots;
+};
+
+Crests crests_of(const cv::Mat& grey, double object_level, double ground_level, double margin, double strong) {
+  Crests c{cv::Mat::zeros(grey.size(), CV_8U), cv::Mat::zeros(grey.size(), CV_8U), cv::Mat::zeros(grey.size(), CV_8U)};
+  const CrestHeight spike(object_level, ground_level), slot(ground_level, object_level);
+  const int rows = grey.rows, cols = grey.cols;  // locals: the byte stores could alias the Mats' fields
+  for (int y = 2; y + 2 < rows; ++y) {
+    const std::uint8_t* around[5] = {grey.ptr<std::uint8_t>(y - 2), grey.ptr<std::uint8_t>(y - 1), grey.ptr<std::uint8_t>(y),
+                                     grey.ptr<std::uint8_t>(y + 1), grey.ptr<std::uint8_t>(y + 2)};
+    std::uint8_t* spikes = c.spikes.ptr<std::uint8_t>(y);
+    std::uint8_t* strong_spikes = c.strong_spikes.ptr<std::uint8_t>(y);
+    std::uint8_t* slots = c.slots.ptr<std::uint8_t>(y);
+    for (int x = 2; x + 2 < cols; ++x) {
+      const int up = spike(around, x), down = slot(around, x);
+      if (up >= margin) spikes[x] = 255;
+      if (up >= strong) strong_spikes[x] = 255;
+      if (down >= margin) slots[x] = 255;
     }
   }
-  return out;
-}
-
-// The crest pixels of crest_heights by `margin` (> 0) grey levels.
-cv::Mat crest(const cv::Mat& heights, double margin) {
-  cv::Mat out = cv::Mat::zeros(heights.size(), CV_8U);
-  for (int y = 0; y < heights.rows; ++y) {
-    const std::int16_t* h = heights.ptr<std::int16_t>(y);
-    std::uint8_t* o = out.ptr<std::uint8_t>(y);
-    for (int x = 0; x < heights.cols; ++x)
-      if (h[x] >= margin) o[x] = 255;
-  }
-  return out;
+  return c;
 }
 
 // Where a bar thinner than the blur dips to within the noise of the mid level, its pixel centres
@@ -137,11 +150,9 @@ ObjectLevels object_levels(const cv::Mat& whole_grey, const cv::Mat& whole_objec
   if (room.empty()) room = cv::Rect(0, 0, whole_object.cols, whole_object.rows);
   room = cv::Rect(room.x - 9, room.y - 9, room.width + 18, room.height + 18) & cv::Rect(0, 0, whole_object.cols, whole_object.rows);
   const cv::Mat grey = whole_grey(room), object = whole_object(room);
-  cv::Mat inner, near, far;
-  cv::erode(object, inner, disc(3));
+  cv::Mat inner = eroded_by_disc(object, 3);
   if (cv::countNonZero(inner) == 0) inner = object;
-  cv::dilate(object, near, disc(4));
-  cv::dilate(object, far, disc(8));
+  const cv::Mat near = dilated_by_disc(object, 4), far = dilated_by_disc(object, 8);
   const cv::Mat ring = far & ~near;
   ObjectLevels levels;
   levels.object_level = median_of(grey, inner);
@@ -150,57 +161,69 @@ ObjectLevels object_levels(const cv::Mat& whole_grey, const cv::Mat& whole_objec
   return levels;
 }
 
+namespace {
+
+// One object moved to its mid level: its area of the photo, its pixels before and after.
+struct Regrown {
+  cv::Rect around;
+  cv::Mat object, grown;  //!< over `around`; `grown` empty when the object stays as it is
+};
+
+Regrown regrown(const cv::Mat& labels, const cv::Mat& grey, int label, cv::Rect box, bool dark, int reach_px) {
+  const int margin = reach_px + 9;  // the ground ring reaches 8 px out, the blur/dilation 1 more
+  Regrown r;
+  r.around = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+             cv::Rect(0, 0, labels.cols, labels.rows);
+  r.object = labels(r.around) == label;
+  const cv::Mat& object = r.object;
+  const cv::Mat g = grey(r.around);
+  const ObjectLevels levels = object_levels(g, object);
+  if (!levels.stands_out()) return r;  // e.g. a blob of background texture: left as it is
+  const double mid = (levels.object_level + levels.ground_level) / 2.0;
+  cv::Mat side;  // pixels on the object's side of the mid level
+  cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+  // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
+  const double crest_margin = std::max(8.0, 3 * levels.ground_noise);
+  const double strong = std::max(crest_margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
+  const Crests crests = crests_of(g, levels.object_level, levels.ground_level, crest_margin, strong);
+  cv::Mat ground_side = ~side;
+  join_pieces_along_crests(ground_side, crests.slots);
+  open_diagonal_steps(ground_side, crests.slots, crests.strong_spikes, g, levels.ground_level < levels.object_level);
+  side = ~ground_side;
+  join_pieces_along_crests(side, crests.spikes);
+  side &= dilated_by_disc(object, reach_px);
+  // Keep what is connected to the object's own pixels on that side, at most so many steps away.
+  cv::Mat grown = grown_within(side & object, side, 4 * reach_px + 4 * std::max(box.width, box.height));
+  if (cv::countNonZero(grown) > 0) r.grown = std::move(grown);
+  return r;
+}
+
+}  // namespace
+
 cv::Mat mid_level_mask(const cv::Mat& mask, const cv::Mat& grey, bool dark, int reach_px, MidLevelStats& stats) {
   constexpr int kMinPixels = 16;
   cv::Mat labels, boxes, centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, boxes, centroids, 8, CV_32S);
-  cv::Mat out = mask.clone();
-  const int margin = reach_px + 9;  // the ground ring reaches 8 px out, the blur/dilation 1 more
-  const cv::Rect image(0, 0, mask.cols, mask.rows);
-  for (int label = 1; label < count; ++label) {
-    if (boxes.at<int>(label, cv::CC_STAT_AREA) < kMinPixels) continue;
+  std::vector<int> measured;
+  for (int label = 1; label < count; ++label)
+    if (boxes.at<int>(label, cv::CC_STAT_AREA) >= kMinPixels) measured.push_back(label);
+  // Each object reads only the first mask and the photo: on all cores, then written in label order.
+  std::vector<Regrown> objects(measured.size());
+  for_each_index(measured.size(), [&](std::size_t i) {
+    const int label = measured[i];
     const cv::Rect box(boxes.at<int>(label, cv::CC_STAT_LEFT), boxes.at<int>(label, cv::CC_STAT_TOP),
                        boxes.at<int>(label, cv::CC_STAT_WIDTH), boxes.at<int>(label, cv::CC_STAT_HEIGHT));
-    const cv::Rect around = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) & image;
-    const cv::Mat object = labels(around) == label;
-    const cv::Mat g = grey(around);
-    const ObjectLevels levels = object_levels(g, object);
-    if (!levels.stands_out()) continue;  // e.g. a blob of background texture: left as it is
-    const double mid = (levels.object_level + levels.ground_level) / 2.0;
-    cv::Mat side;  // pixels on the object's side of the mid level
-    cv::threshold(g, side, mid, 255, dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
-    // Thin parts and gaps whose pixel centres straddle the mid level, joined up again.
-    const double margin = std::max(8.0, 3 * levels.ground_noise);
-    const cv::Mat spike_heights = crest_heights(g, levels.object_level, levels.ground_level);
-    const cv::Mat spike_crests = crest(spike_heights, margin);
-    const cv::Mat slot_crests = crest(crest_heights(g, levels.ground_level, levels.object_level), margin);
-    cv::Mat ground_side = ~side;
-    join_pieces_along_crests(ground_side, slot_crests);
-    const double strong = std::max(margin, 0.15 * levels.contrast());  // across a thin part, not along a gap
-    open_diagonal_steps(ground_side, slot_crests, crest(spike_heights, strong), g,
-                        levels.ground_level < levels.object_level);
-    side = ~ground_side;
-    join_pieces_along_crests(side, spike_crests);
-    cv::Mat within;
-    cv::dilate(object, within, disc(reach_px));
-    side &= within;
-    // Keep what is connected to the object's own pixels on that side (grown one px at a time).
-    cv::Mat grown = side & object;
-    if (cv::countNonZero(grown) == 0) continue;
-    const cv::Mat step = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-    for (int i = 0; i < 4 * reach_px + 4 * std::max(box.width, box.height); ++i) {
-      cv::Mat next;
-      cv::dilate(grown, next, step);
-      next &= side;
-      if (cv::countNonZero(next != grown) == 0) break;
-      grown = next;
-    }
+    objects[i] = regrown(labels, grey, label, box, dark, reach_px);
+  });
+  cv::Mat out = mask.clone();
+  for (const Regrown& r : objects) {
+    if (r.grown.empty()) continue;
     ++stats.objects;
-    stats.pixels_added += cv::countNonZero(grown & ~object);
-    stats.pixels_removed += cv::countNonZero(object & ~grown);
-    cv::Mat target = out(around);
-    target.setTo(0, object);
-    target.setTo(255, grown);
+    stats.pixels_added += cv::countNonZero(r.grown & ~r.object);
+    stats.pixels_removed += cv::countNonZero(r.object & ~r.grown);
+    cv::Mat target = out(r.around);
+    target.setTo(0, r.object);
+    target.setTo(255, r.grown);
   }
   return out;
 }
