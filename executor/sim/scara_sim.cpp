@@ -24,16 +24,14 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
-const char* kUsage =
-    "usage: scara-sim --robot R.yaml [--log FILE] [--baud BPS] [--seed N] [--fault KIND=ID[:VALUE]]...\n"
-    "Serves the robot's servos (IDs, models, modes from R.yaml, at their zero ticks) on a new\n"
-    "pseudo-terminal, prints its device path on the first line, and runs until SIGINT or SIGTERM.\n"
-    "--log FILE writes every instruction received, with its time in seconds since start.\n"
-    "Faults (repeatable): absent=ID, drop=ID:RATE[:FROM_S], corrupt=ID:RATE[:FROM_S], silent=ID:T_S,\n"
-    "overload=ID:T_S, overheat=ID:T_S, stuck=ID:T_S, voltage=ID:DV (0.1 V), temperature=ID:C,\n"
-    "model=ID:NUMBER, limits=ID:CW:CCW; position=ID:TICK sets where a servo starts (default its zero tick),\n"
-    "delay=ID:RAW its Return Delay Time register (default 250 = 500 us, as from the factory);\n"
-    "factory=ID starts it as from the factory (ID 1, the model's factory rate and angle limits).\n";
+std::string usage() {
+  return "usage: scara-sim --robot R.yaml [--log FILE] [--baud BPS] [--seed N] [--fault KIND=ID[:VALUE]]...\n"
+         "Serves the robot's servos (IDs, models, modes from R.yaml, at their zero ticks) on a new\n"
+         "pseudo-terminal, prints its device path on the first line, and runs until SIGINT or SIGTERM.\n"
+         "--log FILE writes every instruction received, with its time in seconds since start.\n"
+         "Faults (--fault, repeatable; FROM_S, T_S in seconds since start):\n" +
+         executor::sim_fault_help();
+}
 
 }  // namespace
 
@@ -56,15 +54,15 @@ int scara::executor::run_scara_sim(int argc, const char* const* argv, std::ostre
     po::store(po::parse_command_line(argc, argv, desc), vm);
     po::notify(vm);
   } catch (const po::error& e) {
-    err << "scara-sim: " << e.what() << "\n" << kUsage;
+    err << "scara-sim: " << e.what() << "\n" << usage();
     return kExitUsage;
   }
   if (vm.count("help")) {
-    out << kUsage;
+    out << usage();
     return kExitOk;
   }
   if (robot_path.empty()) {
-    err << "scara-sim: --robot is required\n" << kUsage;
+    err << "scara-sim: --robot is required\n" << usage();
     return kExitUsage;
   }
   if (auto collision = formats::output_collision({robot_path}, {options.log_path})) {

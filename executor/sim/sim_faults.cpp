@@ -7,6 +7,48 @@
 namespace scara::executor {
 namespace {
 
+struct FaultForm {
+  const char* kind;
+  const char* form;  // after KIND=
+  const char* does;
+};
+
+constexpr FaultForm kFaults[] = {
+    {"absent", "ID", "never answers anything"},
+    {"drop", "ID:RATE[:FROM_S]", "drops that share of its replies (from FROM_S on)"},
+    {"corrupt", "ID:RATE[:FROM_S]", "damages that share of its replies (from FROM_S on)"},
+    {"babble", "ID:FROM_S:UNTIL_S", "garbage jams the bus: no reply gets through"},
+    {"stall", "ID:FROM_S:MS", "the host side holds every reply for MS ms, then delivers them in order"},
+    {"backlog", "ID:FROM_S:MS", "the host's writes are held for MS ms, then reach the servos at once"},
+    {"garble", "ID:FROM_S:COUNT", "COUNT instructions arrive with a bad checksum (Checksum Error bit)"},
+    {"reject", "ID:FROM_S", "answers every instruction with the Instruction Error bit"},
+    {"write-error", "ID:BITS", "answers every WRITE with these status error bits and executes none"},
+    {"silent", "ID:T_S", "stops answering from T_S on"},
+    {"overload", "ID:T_S", "raises Overload (and shuts down) at T_S"},
+    {"overheat", "ID:T_S", "raises Overheating at T_S"},
+    {"stuck", "ID:T_S", "blocked from T_S on: stops moving, no error bit"},
+    {"position", "ID:TICK", "where it starts (default its zero tick)"},
+    {"delay", "ID:RAW", "its Return Delay Time register (default 250 = 500 us, as from the factory)"},
+    {"baud", "ID:RAW", "its Baud Rate register (default the bus's rate)"},
+    {"factory", "ID", "starts as from the factory (ID 1, the model's factory rate and limits)"},
+    {"eeprom_lost", "ID", "an EEPROM WRITE is answered without error but not kept (a worn EEPROM)"},
+    {"voltage", "ID:DV", "Present Voltage, 0.1 V"},
+    {"temperature", "ID:C", "Present Temperature, deg C"},
+    {"model", "ID:NUMBER", "answers this model number"},
+    {"limits", "ID:CW:CCW", "angle limits (2.0: Min/Max Position Limit)"},
+    {"offset", "ID:TICKS", "Multi Turn Offset (MX), Homing Offset (2.0)"},
+    {"divider", "ID:N", "Resolution Divider (MX)"},
+    {"opmode", "ID:N", "Operating Mode (2.0)"},
+    {"drive", "ID:BITS", "Drive Mode (2.0)"},
+    {"vlimit", "ID:N", "Velocity Limit (2.0)"},
+};
+
+std::string fault_kinds() {
+  std::string kinds;
+  for (const FaultForm& f : kFaults) kinds += (kinds.empty() ? "" : ", ") + std::string(f.kind);
+  return kinds;
+}
+
 std::vector<std::string> split(const std::string& text, char by) {
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -154,9 +196,15 @@ std::optional<std::string> apply_sim_fault(std::vector<SimServoSpec>& servos, co
       if (v != std::floor(v) || v < 0 || v > 4095) return "fault '" + option + "': angle limits must be whole numbers within 0..4095";
     servo->angle_limits = std::array<std::uint16_t, 2>{static_cast<std::uint16_t>(values[0]), static_cast<std::uint16_t>(values[1])};
   } else {
-    return "unknown fault kind '" + kind + "' (absent, drop, corrupt, babble, stall, backlog, garble, reject, write-error, silent, overload, overheat, stuck, position, delay, baud, factory, eeprom_lost, voltage, temperature, model, limits, offset, divider, opmode, drive, vlimit)";
+    return "unknown fault kind '" + kind + "' (" + fault_kinds() + ")";
   }
   return std::nullopt;
+}
+
+std::string sim_fault_help() {
+  std::string help;
+  for (const FaultForm& f : kFaults) help += "  " + std::string(f.kind) + "=" + f.form + "  " + f.does + "\n";
+  return help;
 }
 
 }  // namespace scara::executor

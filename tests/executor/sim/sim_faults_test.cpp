@@ -2,7 +2,9 @@
 // hold is refused with a message naming it, never clamped into range.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "exec_fixture.hpp"
 #include "executor/sim/sim_faults.hpp"
@@ -42,6 +44,32 @@ TEST(SimFault, ValuesInsideTheRangesAreTaken) {
   EXPECT_EQ(servos[1].return_delay, 254);
   EXPECT_EQ(servos[3].initial_position_tick, 1023);
   EXPECT_EQ(servos[0].initial_position_tick, -28672);
+}
+
+// The help lists every kind the parser takes: each kind in it, with its form's fields as 1, is
+// known (it may refuse the values, never the kind), and an unknown kind's message names them all.
+TEST(SimFault, TheHelpListsEveryKindThereIs) {
+  const std::string help = sim_fault_help();
+  std::istringstream lines(help);
+  std::vector<std::string> kinds;
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t eq = line.find('=');
+    ASSERT_NE(eq, std::string::npos) << line;
+    const std::string kind = line.substr(line.find_first_not_of(' '), eq - line.find_first_not_of(' '));
+    const std::string form = line.substr(eq + 1, line.find(' ', eq) - eq - 1);
+    std::string option = kind + "=1";
+    for (char c : form.substr(0, form.find('[')))
+      if (c == ':') option += ":1";
+    std::vector<SimServoSpec> servos = sim_servos_for(testing::sample_robot());
+    const auto error = apply_sim_fault(servos, option);
+    EXPECT_TRUE(!error || error->find("unknown fault kind") == std::string::npos) << option << ": " << *error;
+    kinds.push_back(kind);
+  }
+  EXPECT_GE(kinds.size(), 27u);
+  std::vector<SimServoSpec> servos = sim_servos_for(testing::sample_robot());
+  const auto unknown = apply_sim_fault(servos, "wobble=1");
+  ASSERT_TRUE(unknown.has_value());
+  for (const std::string& kind : kinds) EXPECT_NE(unknown->find(kind), std::string::npos) << kind;
 }
 
 }  // namespace
