@@ -166,8 +166,9 @@ double cap_variance_inflation(const std::vector<Pixel>& pixels, const Caps& caps
 
 // The residual sum of squares at the grid's radii (k steps of kRadiusStep), each solved when
 // first asked for: the minimum comes from a scan every px and the steps around its best, the
-// interval from walks out of the minimum, so a sharp corner's profile needs about 16 of the 49
-// radii. A second dip farther than 1 px from the scan's best would be missed.
+// interval's ends from the scan and the steps before its first radius beyond them, so a profile
+// needs about 17 of the 49 radii. A second dip farther than 1 px from the scan's best would be
+// missed.
 class Profile {
   static constexpr std::size_t kCoarse = static_cast<std::size_t>(1 / kRadiusStep);  // the scan's step
 

@@ -57,7 +57,7 @@ class BlurredFilletCap {
 //! Fits B + (A - B) (wedge - cap(R)) to the CV_8U grey pixels within seed.clear_px of the vertex
 //! (and the tangent points of a fillet of half the largest radius, plus the band) and within
 //! 3σ + 1.5 px of an edge, the edges and σ held near the seed's: for the R of a 0.25 px grid
-//! (a scan every px and the steps about its best, the interval's walks out of the minimum) the
+//! (a scan every px and the steps about its best; the interval's ends from the scan, then its steps) the
 //! levels A, B and five small moves of the wedge (its vertex, σ, both edges' angles, linearised)
 //! by linear least squares, the minimum refined by a parabola; then once more about the wedge
 //! so moved. The interval is the profile's, its variance inflated by the residuals' correlation
