@@ -282,4 +282,15 @@ std::vector<geometry::ShapeMm> several_objects_mm() {
   return shapes;
 }
 
+cv::Mat blurred_with_noise(const cv::Mat& drawn, double blur_px, double noise_sigma, std::uint64_t seed) {
+  cv::Mat blurred;
+  cv::GaussianBlur(drawn, blurred, cv::Size(0, 0), blur_px);
+  cv::Mat noise(drawn.size(), CV_MAKETYPE(CV_16S, drawn.channels()));
+  cv::RNG rng(seed);
+  rng.fill(noise, cv::RNG::NORMAL, 0, noise_sigma);
+  cv::Mat out;
+  cv::add(blurred, noise, out, cv::noArray(), drawn.type());
+  return out;
+}
+
 }  // namespace scara::testing

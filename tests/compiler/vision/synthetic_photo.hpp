@@ -67,6 +67,10 @@ compiler::Calibration truth_calibration(const SyntheticScene& scene);
 //! Renders the scene (8-bit grey, or BGR when colour is set).
 cv::Mat render(const SyntheticScene& scene);
 
+//! A drawn 8-bit picture (grey or BGR) blurred with σ blur_px, plus Gaussian noise of σ
+//! noise_sigma grey levels (seeded), saturated to 8 bits: for tests that draw with OpenCV.
+cv::Mat blurred_with_noise(const cv::Mat& drawn, double blur_px, double noise_sigma, std::uint64_t seed);
+
 //! A regular polygon (CCW) of `sides` vertices with circumradius r_mm, first vertex at angle_rad.
 geometry::RingMm regular_polygon(double cx_mm, double cy_mm, double r_mm, int sides, double angle_rad = 0);
 //! An axis-aligned rectangle (CCW).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "compiler/vision/mask/mid_level_mask.hpp"
+#include "synthetic_photo.hpp"
 
 namespace scara::compiler::vision {
 namespace {
@@ -22,13 +23,7 @@ cv::Mat test_grey() {
   cv::rectangle(grey, cv::Rect(60, 110, 2, 25), cv::Scalar(50), cv::FILLED);   // spike
   cv::circle(grey, {250, 120}, 30, cv::Scalar(60), cv::FILLED);
   cv::rectangle(grey, cv::Rect(150, 0, 80, 12), cv::Scalar(55), cv::FILLED);
-  cv::GaussianBlur(grey, grey, cv::Size(0, 0), 1.2);
-  cv::Mat noise(grey.size(), CV_16S);
-  cv::RNG rng(26);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 2);
-  cv::Mat out;
-  cv::add(grey, noise, out, cv::noArray(), CV_8U);
-  return out;
+  return testing::blurred_with_noise(grey, 1.2, 2, 26);
 }
 
 struct Moved {

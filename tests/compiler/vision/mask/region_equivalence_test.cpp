@@ -12,6 +12,7 @@
 #include "compiler/vision/corners/harris_outline.hpp"
 #include "compiler/vision/mask/mask.hpp"
 #include "compiler/vision/edges/subpixel_edges.hpp"
+#include "synthetic_photo.hpp"
 
 namespace scara::compiler::vision {
 namespace {
@@ -26,13 +27,7 @@ cv::Mat test_photo() {
   };
   cv::fillPoly(photo, dark, cv::Scalar(40, 45, 50));
   cv::circle(photo, {270, 190}, 30, cv::Scalar(60, 60, 150), cv::FILLED);
-  cv::GaussianBlur(photo, photo, cv::Size(0, 0), 1.0);
-  cv::Mat noise(photo.size(), CV_8UC3);
-  cv::RNG rng(11);
-  rng.fill(noise, cv::RNG::NORMAL, 0, 3);
-  cv::Mat out;
-  cv::add(photo, noise, out, cv::noArray(), CV_8UC3);
-  return out;
+  return testing::blurred_with_noise(photo, 1.0, 3, 11);
 }
 
 cv::Mat grey_of(const cv::Mat& photo) {
