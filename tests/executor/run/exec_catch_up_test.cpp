@@ -87,7 +87,9 @@ struct Recovery {
   //! last read over kBackShare that followed it, s.
   double back_s = 0;
   std::size_t later_waits = 0;       //!< cycles after `from` in which the timeline waited again
-  std::size_t reads_after_back = 0;  //!< revolute joints' reads after the last read over kBackShare
+  //! Revolute joints' reads after the wait at `from` was recovered from: after the last read over
+  //! kBackShare before the machine's next wait (a later wait's own recovery is back_s's to bound).
+  std::size_t reads_after_back = 0;
 };
 
 Recovery recovery(const robot::RobotDescription& robot, const std::vector<LogRow>& rows, std::size_t from, double period_s) {
@@ -100,7 +102,7 @@ Recovery recovery(const robot::RobotDescription& robot, const std::vector<LogRow
       if (const auto e = joint_error(robot.joints[k], rows, n, k)) {
         r.worst_rad[k] = std::max(r.worst_rad[k], *e);
         if (*e < kBackShare * robot.joints[k].limits.following_error) continue;
-        last_over = n, over = true;
+        if (last_wait == from) last_over = n, over = true;
         r.back_s = std::max(r.back_s, static_cast<double>(n + 1 - last_wait) * period_s);
       }
   }
