@@ -69,7 +69,6 @@ std::optional<std::string> set_line_rate(SerialPort& port, int bps) {
   return std::nullopt;
 }
 
-
 namespace {
 
 // The longest Return Delay Time a Protocol 1.0 servo can be set to (254 × 2 µs): a scan must

@@ -194,37 +194,20 @@ class Profile {
   // level and the one before. Like the minimum, the profile is taken to be resolved by the scan's
   // 1 px: no bump above the level between two scanned radii under it.
   std::optional<std::size_t> first_above(std::size_t from, bool upwards, double level) {
-    const std::size_t last = size() - 1;
-    std::optional<std::size_t> scanned;  // the first scanned radius above the level
-    std::size_t before = from;          // and the one before it (or from)
-    if (upwards) {
-      for (std::size_t k = (from / kCoarse + 1) * kCoarse;; k += kCoarse) {
-        k = std::min(k, last);
-        if (k <= from) break;
-        if (at(k).ssr > level) {
-          scanned = k;
-          break;
-        }
-        before = k;
-        if (k == last) break;
+    std::vector<std::size_t> scanned;  // beyond `from`, in the walk's order
+    for (std::size_t k : scan())
+      if (upwards ? k > from : k < from) scanned.push_back(k);
+    if (!upwards) std::reverse(scanned.begin(), scanned.end());
+    std::size_t before = from;
+    for (std::size_t k : scanned) {
+      if (at(k).ssr > level) {
+        for (std::size_t step = upwards ? before + 1 : before - 1; step != k; upwards ? ++step : --step)
+          if (at(step).ssr > level) return step;
+        return k;
       }
-      if (!scanned) return std::nullopt;
-      for (std::size_t k = before + 1; k < *scanned; ++k)
-        if (at(k).ssr > level) return k;
-    } else {
-      for (std::size_t k = from; k-- > 0;) {
-        if (k % kCoarse != 0) continue;
-        if (at(k).ssr > level) {
-          scanned = k;
-          break;
-        }
-        before = k;
-      }
-      if (!scanned) return std::nullopt;
-      for (std::size_t k = before; k-- > *scanned + 1;)
-        if (at(k).ssr > level) return k;
+      before = k;
     }
-    return scanned;
+    return std::nullopt;
   }
 
   std::size_t minimum() {
@@ -232,14 +215,21 @@ class Profile {
     const auto consider = [&](std::size_t k) {
       if (at(k).ssr < at(best).ssr) best = k;
     };
-    for (std::size_t k = 0; k < size(); k += kCoarse) consider(k);
-    consider(size() - 1);
+    for (std::size_t k : scan()) consider(k);
     const std::size_t coarse = best;
     for (std::size_t k = coarse > kCoarse ? coarse - kCoarse + 1 : 0; k < std::min(size(), coarse + kCoarse); ++k) consider(k);
     return best;
   }
 
  private:
+  // The scan's radii: every px, and the grid's last.
+  std::vector<std::size_t> scan() const {
+    std::vector<std::size_t> radii;
+    for (std::size_t k = 0; k < size(); k += kCoarse) radii.push_back(k);
+    if (radii.back() != size() - 1) radii.push_back(size() - 1);
+    return radii;
+  }
+
   const std::vector<Pixel>& pixels_;
   double opening_, sigma_;
   std::int64_t& cost_;

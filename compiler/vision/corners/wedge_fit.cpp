@@ -12,7 +12,6 @@
 #include <unsupported/Eigen/LevenbergMarquardt>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <numbers>
