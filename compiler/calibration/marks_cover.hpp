@@ -1,6 +1,7 @@
 #pragma once
 // A marks grid over all the arm reaches in a calibrated camera's photo, in few enough marks to
 // draw in a few minutes: the layout of `scara-calib marks --cover CALIB.yaml`.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
